@@ -1,0 +1,27 @@
+//! # microlauncher
+//!
+//! A 6DOF model of a three-stage micro-launcher and its attitude control, after
+//! *Nonlinear Model for Micro-Launcher Attitude Control* (the paper; relation numbers in
+//! the docs refer to it), delivered as two FMI 2.0 Co-Simulation FMUs.
+//!
+//! Modules, one concern each (see ARCHITECTURE.md for the call chain):
+//! - [`environment`]: WGS-84 constants, J2 gravity, Earth rotation, US-76 atmosphere.
+//! - [`vehicle`]: mass/thrust tables, stage events, aerodynamics (10), thrust and RCS
+//!   (11)-(12), actuators (36), the typed and validated parameter set.
+//! - [`frames`]: the elementary rotations and the frames of the paper.
+//! - [`dynamics`]: the paper's state and right-hand side: translational dynamics in the
+//!   quasi-velocity frame, kinematics (4), rotation (5)-(9), Euler angles (13)-(20),
+//!   aerodynamic angles (21)-(25).
+//! - [`integration`]: fixed-step RK4 with sub-steps that land on stage events.
+//! - [`orbit`]: osculating orbital elements.
+//! - [`verification`]: an independent inertial Cartesian/quaternion formulation (oracle).
+//! - [`fmi`]: the generic FMI 2.0 Co-Simulation layer (all unsafe code lives there).
+
+pub mod environment;
+pub mod vehicle;
+pub mod frames;
+pub mod dynamics;
+pub mod integration;
+pub mod orbit;
+pub mod verification;
+pub mod fmi;
