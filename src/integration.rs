@@ -1,1 +1,129 @@
-//! (being written)
+//! Fixed-step explicit integration with sub-steps that land on events.
+//!
+//! The vehicle's tables are piecewise linear with jumps and kinks at stage events; a
+//! Runge-Kutta step that straddles one converges only to first order. [`substeps`] cuts an
+//! interval `[t0, t1]` at every breakpoint inside it and then into equal pieces no longer
+//! than the maximum step, so that each RK4 step sees smooth data. The integrator is
+//! generic over the state dimension and knows nothing of the physics.
+
+use nalgebra::SVector;
+
+/// Relative tolerance under which a breakpoint is taken to coincide with an interval end.
+pub const TIME_EPSILON_REL: f64 = 1e-12;
+
+/// One classical fourth-order Runge-Kutta step of size `h` from `(t, x)`.
+#[inline]
+pub fn rk4_step<const N: usize, F>(f: &mut F, t: f64, x: &SVector<f64, N>, h: f64) -> SVector<f64, N>
+where
+    F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
+{
+    let half = 0.5 * h;
+    let k1 = f(t, x);
+    let k2 = f(t + half, &(x + k1 * half));
+    let k3 = f(t + half, &(x + k2 * half));
+    let k4 = f(t + h, &(x + k3 * h));
+    x + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0)
+}
+
+/// The sub-steps `(t_a, t_b)` covering `[t0, t1]`: cut at every breakpoint strictly inside,
+/// then each piece into the fewest equal steps no longer than `max_step`. The last `t_b` is
+/// exactly `t1`. `breakpoints` must be sorted. Allocation-free.
+pub fn substeps(t0: f64, t1: f64, max_step: f64, breakpoints: &[f64]) -> Substeps<'_> {
+    debug_assert!(max_step > 0.0 && t1 >= t0);
+    let eps = TIME_EPSILON_REL * t1.abs().max(1.0);
+    let first = breakpoints.partition_point(|&b| b <= t0 + eps);
+    let mut it = Substeps { breakpoints, next_bp: first, t1, eps, max_step, piece_start: t0, piece_end: t0, h: 0.0, i: 0, n: 0 };
+    it.open_piece(t0);
+    it
+}
+
+/// Iterator returned by [`substeps`].
+pub struct Substeps<'a> {
+    breakpoints: &'a [f64],
+    next_bp: usize,
+    t1: f64,
+    eps: f64,
+    max_step: f64,
+    piece_start: f64,
+    piece_end: f64,
+    h: f64,
+    i: usize,
+    n: usize,
+}
+
+impl Substeps<'_> {
+    fn open_piece(&mut self, a: f64) {
+        let b = match self.breakpoints.get(self.next_bp) {
+            Some(&bp) if bp < self.t1 - self.eps => {
+                self.next_bp += 1;
+                bp
+            }
+            _ => self.t1,
+        };
+        self.piece_start = a;
+        self.piece_end = b;
+        self.n = ((b - a) / self.max_step).ceil().max(1.0) as usize;
+        self.h = (b - a) / self.n as f64;
+        self.i = 0;
+    }
+}
+
+impl Iterator for Substeps<'_> {
+    type Item = (f64, f64);
+    fn next(&mut self) -> Option<(f64, f64)> {
+        if self.i == self.n {
+            if self.piece_end >= self.t1 {
+                return None;
+            }
+            let a = self.piece_end;
+            self.open_piece(a);
+        }
+        let ta = self.piece_start + self.h * self.i as f64;
+        self.i += 1;
+        let tb = if self.i == self.n { self.piece_end } else { self.piece_start + self.h * self.i as f64 };
+        Some((ta, tb))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector2;
+
+    #[test]
+    fn substeps_land_on_breakpoints_and_end_exactly() {
+        let bps = [0.0, 0.35, 0.7, 2.0];
+        let s: Vec<_> = substeps(0.3, 0.8, 0.1, &bps).collect();
+        assert_eq!(s.first().unwrap().0, 0.3);
+        assert_eq!(s.last().unwrap().1, 0.8);
+        assert!(s.iter().any(|&(_, b)| b == 0.35));
+        assert!(s.iter().any(|&(_, b)| b == 0.7));
+        for w in s.windows(2) {
+            assert_eq!(w[0].1, w[1].0);
+        }
+        for &(a, b) in &s {
+            assert!(b - a <= 0.1 + 1e-15 && b > a);
+        }
+        // A breakpoint at the interval start is not a cut.
+        let s: Vec<_> = substeps(0.35, 0.45, 1.0, &bps).collect();
+        assert_eq!(s, vec![(0.35, 0.45)]);
+    }
+
+    #[test]
+    fn rk4_is_fourth_order_on_a_harmonic_oscillator() {
+        let mut f = |_t: f64, x: &Vector2<f64>| Vector2::new(x[1], -x[0]);
+        let run = |h: f64, f: &mut dyn FnMut(f64, &Vector2<f64>) -> Vector2<f64>| {
+            let mut x = Vector2::new(1.0, 0.0);
+            let n = (10.0 / h).round() as usize;
+            let mut g = |t: f64, x: &Vector2<f64>| f(t, x);
+            for i in 0..n {
+                x = rk4_step(&mut g, i as f64 * h, &x, h);
+            }
+            (x[0] - 10f64.cos()).abs()
+        };
+        let e1 = run(0.1, &mut f);
+        let e2 = run(0.05, &mut f);
+        let order = (e1 / e2).log2();
+        assert!((order - 4.0).abs() < 0.2, "observed order {order}");
+    }
+}

@@ -23,5 +23,6 @@ pub mod frames;
 pub mod dynamics;
 pub mod integration;
 pub mod orbit;
+pub mod plant;
 pub mod verification;
 pub mod fmi;

@@ -1,1 +1,18 @@
-//! (being written)
+//! The paper's 6DOF equations of motion.
+//!
+//! - [`state`]: the named state vector (translational states in the quasi-velocity frame
+//!   and spherical coordinates, body rates, both Euler-angle sets, aerodynamic angles,
+//!   actuator deflections).
+//! - [`loads`]: forces and moments in body axes (relations (10)-(12)) and rotational
+//!   dynamics (9), shared with the independent oracle.
+//! - [`rhs`]: the right-hand side: the derived translational equations, kinematics (4),
+//!   Euler kinematics (13)-(20), aerodynamic angles (21)-(25), actuators (36).
+//!
+//! Units are SI throughout; angles in radians.
+
+pub mod loads;
+pub mod rhs;
+pub mod state;
+
+pub use rhs::{evaluate, Evaluation, FormulationSettings, GravityModel, LaunchFrames, LaunchSite, RhsContext};
+pub use state::{PaperState, StateVector, STATE_LEN};

@@ -1,0 +1,117 @@
+//! Forces and moments on the vehicle in body axes, about the current centre of mass.
+//!
+//! One function, [`body_loads`], shared by the paper's formulation ([`super::rhs`]) and by
+//! the independent inertial oracle ([`crate::verification`]): both integrate the same
+//! forces, so any disagreement between them is in the equations of motion or the
+//! kinematics, which is what the oracle is there to check.
+//!
+//! Aerodynamics: relation (10) about the model's moment reference point, transferred to the
+//! centre of mass. Thrust and RCS: relations (11)-(12), with the ambient-pressure
+//! correction `T = T_vac - p_a A_e`.
+
+use nalgebra::Vector3;
+
+use crate::environment::atmosphere::{us76, AtmosphereSample};
+use crate::environment::constants::EARTH_EQUATORIAL_RADIUS_M;
+use crate::vehicle::actuators::Deflections;
+use crate::vehicle::propulsion::{thrust_loads, thrust_n};
+use crate::vehicle::{MassProperties, VehicleParams, VehicleSegment};
+
+/// Below this Earth-relative speed the non-dimensional rates p_hat = p L / V are computed
+/// with this speed instead, so that they stay finite at lift-off (where q_dyn is ~0 anyway).
+pub const MIN_SPEED_FOR_RATES_M_S: f64 = 1.0;
+
+/// What the loads depend on.
+#[derive(Clone, Copy, Debug)]
+pub struct LoadsInput {
+    /// Time on the vehicle's tables [s] (the mission time until an engine cut-off).
+    pub table_time_s: f64,
+    /// Distance from the Earth's centre [m]; the altitude is `radius - R_equatorial`.
+    pub radius_m: f64,
+    /// Speed relative to the air (Earth-relative, no wind) [m/s].
+    pub airspeed_m_s: f64,
+    /// Incidence alpha [rad] (velocity in body axes is V [c_a c_b, -s_a c_b, s_b]).
+    pub alpha_rad: f64,
+    /// Sideslip beta* [rad].
+    pub beta_rad: f64,
+    /// Body rates p, q, r relative to inertial space, body axes [rad/s].
+    pub body_rate_rad_s: Vector3<f64>,
+    /// Actuator deflections.
+    pub deflections: Deflections,
+}
+
+/// The loads and the quantities computed on the way.
+#[derive(Clone, Copy, Debug)]
+pub struct BodyLoads {
+    /// Total force (aerodynamic + thrust), body axes [N].
+    pub force_body_n: Vector3<f64>,
+    /// Total moment about the centre of mass, body axes [N m].
+    pub moment_body_n_m: Vector3<f64>,
+    /// Aerodynamic force alone, body axes [N].
+    pub aero_force_body_n: Vector3<f64>,
+    pub mass: MassProperties,
+    /// Main-engine thrust after the ambient-pressure correction [N].
+    pub thrust_n: f64,
+    pub atmosphere: AtmosphereSample,
+    pub mach: f64,
+    pub dynamic_pressure_pa: f64,
+    pub altitude_m: f64,
+}
+
+/// Forces and moments in body axes about the current centre of mass.
+pub fn body_loads(vehicle: &VehicleParams, segment: &VehicleSegment, input: &LoadsInput) -> BodyLoads {
+    let t = input.table_time_s;
+    let mass = segment.mass_properties(t);
+    let altitude_m = input.radius_m - EARTH_EQUATORIAL_RADIUS_M;
+    let atmosphere = us76(altitude_m);
+    let v = input.airspeed_m_s;
+    let mach = v / atmosphere.speed_of_sound_m_s;
+    let dynamic_pressure_pa = 0.5 * atmosphere.density_kg_m3 * v * v;
+
+    let aero_model = &vehicle.aero;
+    let rate_scale = aero_model.reference_length_m / v.max(MIN_SPEED_FOR_RATES_M_S);
+    let w = input.body_rate_rad_s * rate_scale;
+    let thrust_vac = segment.thrust_vac_n(t);
+    let burning = thrust_vac > 0.0;
+    let coefficients =
+        aero_model.coefficients(mach, input.alpha_rad, input.beta_rad, w.x, w.y, w.z, burning);
+    let (aero_force_body_n, aero_moment) =
+        aero_model.loads_about_cg(&coefficients, dynamic_pressure_pa, mass.x_cg_from_nose_m);
+
+    let thrust = if burning {
+        thrust_n(thrust_vac, atmosphere.pressure_pa, segment.nozzle_exit_area_m2())
+    } else {
+        0.0
+    };
+    // x_T: body x-coordinate of the nozzle exit relative to the centre of mass (negative).
+    let x_thrust_body_m = mass.x_cg_from_nose_m - segment.nozzle_exit_from_nose_m();
+    let d = input.deflections;
+    let (thrust_force, thrust_moment) =
+        thrust_loads(thrust, d.yaw_m_rad, d.pitch_n_rad, x_thrust_body_m, &vehicle.rcs, d.roll);
+
+    BodyLoads {
+        force_body_n: aero_force_body_n + thrust_force,
+        moment_body_n_m: aero_moment + thrust_moment,
+        aero_force_body_n,
+        mass,
+        thrust_n: thrust,
+        atmosphere,
+        mach,
+        dynamic_pressure_pa,
+        altitude_m,
+    }
+}
+
+/// Relation (9): rigid-body rotation with A the roll inertia and B = C the transverse one,
+/// body axes. Returns d(p, q, r)/dt [rad/s^2]. (The variable-mass terms are neglected, as in
+/// the paper.)
+pub fn body_rate_derivative(mass: &MassProperties, moment_body_n_m: &Vector3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
+    let a = mass.roll_inertia_kg_m2;
+    let b = mass.transverse_inertia_kg_m2;
+    let k = 1.0 - a / b;
+    Vector3::new(
+        moment_body_n_m.x / a,
+        moment_body_n_m.y / b + k * w.z * w.x,
+        moment_body_n_m.z / b - k * w.x * w.y,
+    )
+}

@@ -1,0 +1,316 @@
+//! The right-hand side of the paper's 6DOF model.
+//!
+//! ## Translational dynamics in the quasi-velocity frame (derived; the paper cites [1])
+//!
+//! Relation (1) is Newton's law for the Earth-relative velocity **V** written in the
+//! quasi-velocity frame V, which turns relative to the Earth with relation (3)'s
+//! `Omega_V* = (w_l, w_m, w_n)`:
+//!
+//! ```text
+//! dV/dt|_V + Omega_V* x V = N/m + g + a_c,    a_c = -2 Omega x V - Omega x (Omega x r)
+//! ```
+//!
+//! With `V = (V, 0, 0)` in V, `Omega_V* x V = (0, w_n V, -w_m V)`, so with `a` the right-hand
+//! side in V components:
+//!
+//! ```text
+//! dV/dt     = a_x
+//! dgamma/dt = a_y / V + dphi/dt cos chi - dlambda/dt cos phi sin chi
+//! dchi/dt   = [ -a_z / V - dlambda/dt (sin phi cos gamma - cos phi cos chi sin gamma)
+//!               + dphi/dt sin chi sin gamma ] / cos gamma
+//! ```
+//!
+//! (the gamma' and chi' terms of (3) moved to the left). Over a non-rotating sphere the
+//! transport terms reduce to the textbook `V cos(gamma)/R` and `V/R cos(gamma) sin(chi) tan(phi)`.
+//! Gravity is J2 with radial and northward components; `a_c` holds Coriolis and
+//! centrifugal terms (the paper's `a_c`; the centrifugal part is included because `g` here
+//! is gravitation, not apparent gravity). Everything is formed in the geographic frame
+//! G (north, up, east) and rotated into V with `A_VG = R_z(gamma) R_y(chi)`; the aerodynamic
+//! and thrust force comes from body axes with `A_BV^T` (relation (22)'s matrix).
+//! The derivation is checked against an independent inertial Cartesian integration in
+//! `crate::verification` and in the tests.
+//!
+//! ## Singular configurations
+//!
+//! - chi is undefined for a vertical velocity: at lift-off (gamma = 90 deg) `1 / cos gamma`
+//!   blows up. While the horizontal speed `V |cos gamma|` is below
+//!   [`FormulationSettings::track_hold_below_horizontal_speed_m_s`] chi is held
+//!   (dchi/dt = 0). The lateral velocity that is then neglected is a few mm/s (Coriolis over
+//!   the vertical rise), which the oracle comparison bounds.
+//! - The geographic 2-3-1 angles are singular at theta_g = +-90 deg, i.e. in the vertical
+//!   flight. While |theta_g| is above [`FormulationSettings::geographic_sync_above_pitch_rad`]
+//!   their rates are set to zero and the plant re-initialises them after each step from the
+//!   attitude matrix (`A_BG = A_BS A_SI A_IG`); below it relation (19) is integrated as the
+//!   paper does. They are used only in the injection phases, far from the singularity.
+//!
+//! ## Earth rotation in body axes
+//!
+//! The start frame is frozen in inertial space at lift-off, so (13) takes the inertial
+//! rates p, q, r directly, and the Earth's axis has constant start-frame components.
+//! Relation (23), `Omega_p A_I [cos phi, sin phi, 0]`, is this vector for a launch towards
+//! the north at latitude phi; here it is `Omega A_BS (A_SI e_z)` for any azimuth.
+
+use nalgebra::{Matrix3, Vector3};
+
+use super::loads::{body_loads, body_rate_derivative, BodyLoads, LoadsInput};
+use super::state::{PaperState, StateVector};
+use crate::environment::constants::{EARTH_GM_M3_S2, EARTH_ROTATION_RATE_RAD_S};
+use crate::environment::gravity::j2_gravity;
+use crate::frames::{
+    body_from_geographic, body_from_start, body_from_velocity, geographic_angles_from_matrix,
+    geographic_from_ecef, start_from_geographic, velocity_from_geographic, GeographicAngles,
+};
+use crate::vehicle::actuators::{Commands, Deflections};
+use crate::vehicle::{VehicleParams, VehicleSegment};
+
+/// Where and in which direction the vehicle is launched; fixes the start frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LaunchSite {
+    /// Geocentric latitude of the pad [rad].
+    pub latitude_rad: f64,
+    /// Longitude of the pad [rad].
+    pub longitude_rad: f64,
+    /// Launch azimuth, from north towards east [rad]: the start frame's x axis.
+    pub azimuth_rad: f64,
+}
+
+/// Matrices derived once from the launch site.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LaunchFrames {
+    pub site: LaunchSite,
+    /// `A_SI`: ECI to the (inertially frozen) start frame. ECI = ECEF at t = 0.
+    pub start_from_eci: Matrix3<f64>,
+    /// The Earth's rotation vector in start-frame components [rad/s].
+    pub earth_rate_start_rad_s: Vector3<f64>,
+}
+
+impl LaunchFrames {
+    pub fn new(site: LaunchSite) -> Self {
+        let start_from_eci = start_from_geographic(site.azimuth_rad)
+            * geographic_from_ecef(site.latitude_rad, site.longitude_rad);
+        let earth_rate_start_rad_s = start_from_eci * Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S);
+        LaunchFrames { site, start_from_eci, earth_rate_start_rad_s }
+    }
+
+    /// `A_GI`: ECI to the geographic frame at latitude `lat`, Earth-fixed longitude `lon`,
+    /// mission time `t`.
+    pub fn geographic_from_eci(&self, lat_rad: f64, lon_rad: f64, t_s: f64) -> Matrix3<f64> {
+        geographic_from_ecef(lat_rad, lon_rad + EARTH_ROTATION_RATE_RAD_S * t_s)
+    }
+
+    /// The geographic angles implied by the start-frame attitude at a given position.
+    pub fn geographic_angles_from_start(&self, state: &PaperState, t_s: f64) -> GeographicAngles {
+        let a_bg = body_from_start(&state.start)
+            * self.start_from_eci
+            * self.geographic_from_eci(state.latitude_rad, state.longitude_rad, t_s).transpose();
+        geographic_angles_from_matrix(&a_bg)
+    }
+}
+
+/// Which gravitational field the equations use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum GravityModel {
+    /// No gravitation (closed-form checks such as Tsiolkovsky's burn).
+    None,
+    /// Point mass, mu / r^2 (two-body checks).
+    PointMass,
+    /// Point mass plus J2, radial and polar components (the paper's model).
+    #[default]
+    J2,
+}
+
+impl GravityModel {
+    /// Radial (outward) and northward components [m/s^2] at radius `r`, geocentric latitude `lat`.
+    pub fn radial_north_m_s2(self, radius_m: f64, latitude_rad: f64) -> (f64, f64) {
+        match self {
+            GravityModel::None => (0.0, 0.0),
+            GravityModel::PointMass => (-EARTH_GM_M3_S2 / (radius_m * radius_m), 0.0),
+            GravityModel::J2 => {
+                let g = j2_gravity(radius_m, latitude_rad);
+                (g.radial_m_s2, g.north_m_s2)
+            }
+        }
+    }
+}
+
+/// Numerical choices of the formulation (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FormulationSettings {
+    /// The gravitational field (J2 by default).
+    pub gravity: GravityModel,
+    /// Hold chi while the horizontal speed is below this [m/s].
+    pub track_hold_below_horizontal_speed_m_s: f64,
+    /// Slave the geographic angles to the start-frame attitude while |theta_g| exceeds this [rad].
+    pub geographic_sync_above_pitch_rad: f64,
+}
+
+impl Default for FormulationSettings {
+    fn default() -> Self {
+        FormulationSettings {
+            gravity: GravityModel::J2,
+            track_hold_below_horizontal_speed_m_s: 0.5,
+            geographic_sync_above_pitch_rad: 80f64.to_radians(),
+        }
+    }
+}
+
+/// Everything the right-hand side needs besides time and state.
+#[derive(Clone, Copy)]
+pub struct RhsContext<'a> {
+    pub vehicle: &'a VehicleParams,
+    /// The vehicle's tables on the current sub-step (frozen after a cut-off).
+    pub segment: &'a VehicleSegment,
+    pub frames: &'a LaunchFrames,
+    pub settings: &'a FormulationSettings,
+    /// Commands u_l, u_m, u_n held over the communication step.
+    pub commands: Commands,
+}
+
+/// The derivative and the intermediate quantities the outputs need.
+#[derive(Clone, Copy, Debug)]
+pub struct Evaluation {
+    pub derivative: StateVector,
+    pub loads: BodyLoads,
+    /// Relation (3) components of Omega_V* [rad/s].
+    pub omega_v_star_rad_s: Vector3<f64>,
+    /// Latitude and longitude rates (relation 4) [rad/s].
+    pub latitude_rate_rad_s: f64,
+    pub longitude_rate_rad_s: f64,
+    /// Body rates relative to the Earth, relation (25) [rad/s].
+    pub body_rate_rel_earth_rad_s: Vector3<f64>,
+}
+
+/// The paper's right-hand side at mission time `t_s`.
+pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
+    let s = PaperState::from_vector(x);
+    let v = s.speed_m_s;
+    let (sg, cg) = s.climb_gamma_rad.sin_cos();
+    let (sc, cc) = s.track_chi_rad.sin_cos();
+    let (sp, cp) = s.latitude_rad.sin_cos();
+    let r = s.radius_m;
+    let w = s.body_rate_rad_s;
+    let omega = EARTH_ROTATION_RATE_RAD_S;
+
+    // Loads in body axes (relations 10-12).
+    let loads = body_loads(
+        ctx.vehicle,
+        ctx.segment,
+        &LoadsInput {
+            table_time_s: t_s,
+            radius_m: r,
+            airspeed_m_s: v,
+            alpha_rad: s.aero.incidence_alpha_rad,
+            beta_rad: s.aero.sideslip_beta_rad,
+            body_rate_rad_s: w,
+            deflections: s.deflections,
+        },
+    );
+    let m = loads.mass.mass_kg;
+
+    // Kinematics, relation (4).
+    let lat_rate = v * cc * cg / r;
+    let lon_rate = -v * sc * cg / (r * cp);
+    let radius_rate = v * sg;
+
+    // Accelerations in the geographic frame G = (north, up, east).
+    let (g_radial, g_north) = ctx.settings.gravity.radial_north_m_s2(r, s.latitude_rad);
+    let g_g = Vector3::new(g_north, g_radial, 0.0);
+    let centrifugal_g = Vector3::new(-sp, cp, 0.0) * (omega * omega * r * cp);
+    let v_g = Vector3::new(v * cg * cc, v * sg, -v * cg * sc);
+    let coriolis_g = Vector3::new(
+        -2.0 * omega * sp * v_g.z,
+        2.0 * omega * cp * v_g.z,
+        -2.0 * omega * (cp * v_g.y - sp * v_g.x),
+    );
+    let a_vg = velocity_from_geographic(s.climb_gamma_rad, s.track_chi_rad);
+    let a_bv = body_from_velocity(&s.aero);
+    let a_v = a_bv.transpose() * (loads.force_body_n / m) + a_vg * (g_g + centrifugal_g + coriolis_g);
+
+    // Relation (1) projected on the quasi-velocity frame.
+    let speed_rate = a_v.x;
+    let climb_rate = a_v.y / v + lat_rate * cc - lon_rate * cp * sc;
+    let horizontal_speed = v * cg.abs();
+    let track_rate = if horizontal_speed < ctx.settings.track_hold_below_horizontal_speed_m_s {
+        0.0
+    } else {
+        (-a_v.z / v - lon_rate * (sp * cg - cp * cc * sg) + lat_rate * sc * sg) / cg
+    };
+
+    // Relation (3): Omega_V* in quasi-velocity components.
+    let w_l = lon_rate * (cp * cc * cg + sp * sg) + lat_rate * sc * cg + track_rate * sg;
+    let w_m = lon_rate * (-cp * cc * sg + sp * cg) - lat_rate * sc * sg + track_rate * cg;
+    let w_n = lon_rate * cp * sc - lat_rate * cc + climb_rate;
+
+    // Rotational dynamics, relation (9).
+    let rate_dot = body_rate_derivative(&loads.mass, &loads.moment_body_n_m, &w);
+
+    // Start-frame 3-2-1 angles, relations (13)-(14).
+    let (s_phi, c_phi) = s.start.roll_phi_rad.sin_cos();
+    let (s_psi, c_psi) = s.start.yaw_psi_rad.sin_cos();
+    let t_psi = s_psi / c_psi;
+    let roll_rate = w.x + s_phi * t_psi * w.y + c_phi * t_psi * w.z;
+    let yaw_rate = c_phi * w.y - s_phi * w.z;
+    let pitch_rate = (s_phi * w.y + c_phi * w.z) / c_psi;
+
+    // Geographic 2-3-1 angles, relations (15)-(20).
+    let (s_phig, c_phig) = s.geographic.roll_phi_g_rad.sin_cos();
+    let (s_thg, c_thg) = s.geographic.pitch_theta_g_rad.sin_cos();
+    let (g_roll_rate, g_yaw_rate, g_pitch_rate) =
+        if s.geographic.pitch_theta_g_rad.abs() > ctx.settings.geographic_sync_above_pitch_rad {
+            (0.0, 0.0, 0.0)
+        } else {
+            let lon_rate_inertial = lon_rate + omega; // relation (18)
+            let omega_gi_g = Vector3::new(lon_rate_inertial * cp, lon_rate_inertial * sp, -lat_rate); // (17)
+            let wb = w - body_from_geographic(&s.geographic) * omega_gi_g; // (16)
+            let t_thg = s_thg / c_thg;
+            (
+                wb.x - c_phig * t_thg * wb.y + s_phig * t_thg * wb.z,
+                (c_phig * wb.y - s_phig * wb.z) / c_thg,
+                s_phig * wb.y + c_phig * wb.z,
+            )
+        };
+
+    // Aerodynamic angles, relations (23)-(25).
+    let earth_rate_body = body_from_start(&s.start) * ctx.frames.earth_rate_start_rad_s;
+    let w_rel = w - earth_rate_body;
+    let (s_mu, c_mu) = s.aero.bank_mu_rad.sin_cos();
+    let (s_b, c_b) = s.aero.sideslip_beta_rad.sin_cos();
+    let (s_a, c_a) = s.aero.incidence_alpha_rad.sin_cos();
+    let t_b = s_b / c_b;
+    let mu_rate = w_rel.x * c_a / c_b - w_rel.y * s_a / c_b - w_l - (w_m * s_mu - w_n * c_mu) * t_b;
+    let beta_rate = w_rel.x * s_a + w_rel.y * c_a - w_m * c_mu - w_n * s_mu;
+    let alpha_rate = -w_rel.x * c_a * t_b + w_rel.y * s_a * t_b + w_rel.z + w_m * s_mu / c_b - w_n * c_mu / c_b;
+
+    // Actuators, relation (36).
+    let d_rate: Deflections = ctx.vehicle.actuators.rates(&s.deflections, &ctx.commands);
+
+    let derivative = PaperState {
+        speed_m_s: speed_rate,
+        climb_gamma_rad: climb_rate,
+        track_chi_rad: track_rate,
+        latitude_rad: lat_rate,
+        longitude_rad: lon_rate,
+        radius_m: radius_rate,
+        body_rate_rad_s: rate_dot,
+        start: crate::frames::StartAngles { roll_phi_rad: roll_rate, yaw_psi_rad: yaw_rate, pitch_theta_rad: pitch_rate },
+        geographic: GeographicAngles { roll_phi_g_rad: g_roll_rate, yaw_psi_g_rad: g_yaw_rate, pitch_theta_g_rad: g_pitch_rate },
+        aero: crate::frames::AeroAngles { bank_mu_rad: mu_rate, sideslip_beta_rad: beta_rate, incidence_alpha_rad: alpha_rate },
+        deflections: d_rate,
+    }
+    .to_vector();
+
+    Evaluation {
+        derivative,
+        loads,
+        omega_v_star_rad_s: Vector3::new(w_l, w_m, w_n),
+        latitude_rate_rad_s: lat_rate,
+        longitude_rate_rad_s: lon_rate,
+        body_rate_rel_earth_rad_s: w_rel,
+    }
+}
+
+/// The derivative alone (the integrator's view).
+#[inline]
+pub fn derivative(t_s: f64, x: &StateVector, ctx: &RhsContext) -> StateVector {
+    evaluate(t_s, x, ctx).derivative
+}

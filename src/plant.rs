@@ -1,0 +1,419 @@
+//! The launcher plant as a stepping simulation: the paper's state, the vehicle, the launch
+//! frames and the actuator commands, advanced by RK4 sub-steps that land on every table
+//! breakpoint and stage event. This is what the `LauncherPlant` FMU wraps.
+//!
+//! Time: mission time t [s] from lift-off. The vehicle's tables run on mission time until
+//! an engine cut-off is commanded; from then on the mass properties are frozen and the
+//! main engine gives no thrust.
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use crate::dynamics::rhs::{derivative, evaluate, Evaluation};
+use crate::dynamics::{FormulationSettings, LaunchFrames, LaunchSite, PaperState, RhsContext, StateVector};
+use crate::environment::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_ROTATION_RATE_RAD_S};
+use crate::frames::{
+    aero_angles_from_matrix, body_from_start, velocity_from_geographic, StartAngles,
+};
+use crate::integration::{rk4_step, substeps};
+use crate::orbit::{elements_from_state, OrbitalElements};
+use crate::vehicle::actuators::{Commands, Deflections};
+use crate::vehicle::{VehicleParams, VehicleSegment};
+
+/// Initial conditions at lift-off (the paper's section VI).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InitialConditions {
+    /// Geocentric latitude of the pad [rad] (paper: 0).
+    pub latitude_rad: f64,
+    /// Longitude of the pad [rad].
+    pub longitude_rad: f64,
+    /// Launch azimuth from north towards east [rad]: the start frame's x axis and the
+    /// plane of the pitch-over.
+    pub azimuth_rad: f64,
+    /// Altitude above the equatorial radius [m] (paper: 1 m).
+    pub altitude_m: f64,
+    /// Earth-relative speed along the vehicle axis [m/s] (paper: 1 m/s).
+    pub speed_m_s: f64,
+    /// Start-frame pitch theta_0 [rad] (paper: 90 deg, vertical).
+    pub pitch_rad: f64,
+}
+
+impl Default for InitialConditions {
+    fn default() -> Self {
+        InitialConditions {
+            latitude_rad: 0.0,
+            longitude_rad: 0.0,
+            azimuth_rad: 0.0,
+            altitude_m: 1.0,
+            speed_m_s: 1.0,
+            pitch_rad: 90f64.to_radians(),
+        }
+    }
+}
+
+/// Everything that defines a plant run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlantConfig {
+    pub vehicle: VehicleParams,
+    pub initial: InitialConditions,
+    /// Largest internal RK4 step [s]; a communication step is cut into equal sub-steps no
+    /// longer than this, and at every breakpoint.
+    pub max_step_s: f64,
+    pub formulation: FormulationSettings,
+}
+
+impl PlantConfig {
+    /// The reference vehicle and the paper's initial conditions.
+    pub fn reference() -> Self {
+        PlantConfig {
+            vehicle: VehicleParams::reference(),
+            initial: InitialConditions::default(),
+            max_step_s: 0.01,
+            formulation: FormulationSettings::default(),
+        }
+    }
+
+    /// Checks the configuration; the error names the offending field.
+    pub fn validate(&self) -> Result<(), String> {
+        self.vehicle.validate().map_err(|e| format!("vehicle.{e}"))?;
+        let ic = &self.initial;
+        let finite = [
+            ("initial.latitude", ic.latitude_rad),
+            ("initial.longitude", ic.longitude_rad),
+            ("initial.azimuth", ic.azimuth_rad),
+            ("initial.altitude", ic.altitude_m),
+            ("initial.speed", ic.speed_m_s),
+            ("initial.pitch", ic.pitch_rad),
+            ("integration.max_step", self.max_step_s),
+        ];
+        for (name, v) in finite {
+            if !v.is_finite() {
+                return Err(format!("{name}: must be finite (got {v})"));
+            }
+        }
+        if ic.latitude_rad.abs() >= 89f64.to_radians() {
+            return Err(format!("initial.latitude: must be within +-89 deg (got {} deg)", ic.latitude_rad.to_degrees()));
+        }
+        if ic.speed_m_s <= 0.0 {
+            return Err(format!("initial.speed: must be positive, the quasi-velocity frame needs a velocity (got {})", ic.speed_m_s));
+        }
+        if ic.altitude_m < 0.0 {
+            return Err(format!("initial.altitude: must not be negative (got {})", ic.altitude_m));
+        }
+        if ic.pitch_rad.abs() > 90f64.to_radians() + 1e-12 {
+            return Err(format!("initial.pitch: must be within +-90 deg (got {} deg)", ic.pitch_rad.to_degrees()));
+        }
+        if !(self.max_step_s > 0.0 && self.max_step_s <= 1.0) {
+            return Err(format!("integration.max_step: must be in (0, 1] s (got {})", self.max_step_s));
+        }
+        Ok(())
+    }
+}
+
+/// Why a flight stopped being a flight.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FlightFailure {
+    /// The altitude went below zero after lift-off.
+    GroundImpact { time_s: f64 },
+    /// A state became NaN or infinite.
+    NonFiniteState { time_s: f64, component: &'static str },
+}
+
+impl std::fmt::Display for FlightFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FlightFailure::GroundImpact { time_s } => write!(f, "ground impact at t = {time_s:.3} s"),
+            FlightFailure::NonFiniteState { time_s, component } => {
+                write!(f, "state '{component}' became non-finite at t = {time_s:.3} s")
+            }
+        }
+    }
+}
+
+/// Everything a user of the plant reads after a step (the figures 5-7 quantities and more).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PlantOutputs {
+    pub time_s: f64,
+    pub state: PaperState,
+    pub altitude_m: f64,
+    pub mach: f64,
+    pub dynamic_pressure_pa: f64,
+    pub mass_kg: f64,
+    pub thrust_n: f64,
+    pub stage: u32,
+    pub engine_cut_off: bool,
+    pub orbit: OrbitalElements,
+    pub position_eci_m: Vector3<f64>,
+    pub velocity_eci_m_s: Vector3<f64>,
+    /// Axial load factor (non-gravitational acceleration along body x) [m/s^2].
+    pub axial_acceleration_m_s2: f64,
+}
+
+/// The stepping plant.
+#[derive(Clone, Debug)]
+pub struct Plant {
+    config: PlantConfig,
+    frames: LaunchFrames,
+    breakpoints: Vec<f64>,
+    time_s: f64,
+    state: StateVector,
+    commands: Commands,
+    cut_off_at_s: Option<f64>,
+    outputs: PlantOutputs,
+}
+
+impl Plant {
+    /// Builds the plant at lift-off. Fails with the field's name when the configuration is
+    /// invalid.
+    pub fn new(config: PlantConfig) -> Result<Self, String> {
+        config.validate()?;
+        let ic = config.initial;
+        let frames = LaunchFrames::new(LaunchSite {
+            latitude_rad: ic.latitude_rad,
+            longitude_rad: ic.longitude_rad,
+            azimuth_rad: ic.azimuth_rad,
+        });
+        let breakpoints = config.vehicle.breakpoint_times();
+        let state = initial_state(&ic, &frames).to_vector();
+        let mut plant = Plant {
+            config,
+            frames,
+            breakpoints,
+            time_s: 0.0,
+            state,
+            commands: Commands::default(),
+            cut_off_at_s: None,
+            outputs: PlantOutputs::default(),
+        };
+        plant.refresh_outputs();
+        Ok(plant)
+    }
+
+    /// Builds the plant at an arbitrary time and state (for verification runs that start
+    /// in flight or in orbit). The launch site of `config.initial` still fixes the start frame.
+    pub fn with_state(config: PlantConfig, time_s: f64, state: PaperState) -> Result<Self, String> {
+        let mut plant = Plant::new(config)?;
+        plant.time_s = time_s;
+        plant.state = state.to_vector();
+        plant.refresh_outputs();
+        Ok(plant)
+    }
+
+    pub fn config(&self) -> &PlantConfig {
+        &self.config
+    }
+    pub fn frames(&self) -> &LaunchFrames {
+        &self.frames
+    }
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+    pub fn state_vector(&self) -> &StateVector {
+        &self.state
+    }
+    pub fn state(&self) -> PaperState {
+        PaperState::from_vector(&self.state)
+    }
+    pub fn outputs(&self) -> &PlantOutputs {
+        &self.outputs
+    }
+    pub fn commands(&self) -> Commands {
+        self.commands
+    }
+    pub fn cut_off_time_s(&self) -> Option<f64> {
+        self.cut_off_at_s
+    }
+
+    /// Sets the actuator commands u_l, u_m, u_n held over the next step.
+    pub fn set_commands(&mut self, commands: Commands) {
+        self.commands = commands;
+    }
+
+    /// Commands the main-engine cut-off now (irreversible).
+    pub fn cut_off_engine(&mut self) {
+        if self.cut_off_at_s.is_none() {
+            self.cut_off_at_s = Some(self.time_s);
+            self.refresh_outputs();
+        }
+    }
+
+    /// Restores a plant from its raw parts (used by FMU state restore).
+    pub fn restore(&mut self, time_s: f64, state: StateVector, commands: Commands, cut_off_at_s: Option<f64>) {
+        self.time_s = time_s;
+        self.state = state;
+        self.commands = commands;
+        self.cut_off_at_s = cut_off_at_s;
+        self.refresh_outputs();
+    }
+
+    fn segment_at(&self, t_s: f64) -> VehicleSegment {
+        match self.cut_off_at_s {
+            Some(tc) => self.config.vehicle.segment(tc).frozen(tc),
+            None => self.config.vehicle.segment(t_s),
+        }
+    }
+
+    /// Integrates exactly to `time + h` with the commands held. On failure the plant keeps
+    /// the last good state and time and returns what happened.
+    pub fn step(&mut self, h: f64) -> Result<(), FlightFailure> {
+        let t0 = self.time_s;
+        let t1 = t0 + h;
+        let mut x = self.state;
+        let mut t_reached = t0;
+        for (ta, tb) in substeps(t0, t1, self.config.max_step_s, &self.breakpoints) {
+            let segment = self.segment_at(ta);
+            let ctx = RhsContext {
+                vehicle: &self.config.vehicle,
+                segment: &segment,
+                frames: &self.frames,
+                settings: &self.config.formulation,
+                commands: self.commands,
+            };
+            let mut f = |t: f64, x: &StateVector| derivative(t, x, &ctx);
+            let x_new = rk4_step(&mut f, ta, &x, tb - ta);
+            if let Some(i) = x_new.iter().position(|v| !v.is_finite()) {
+                self.accept(t_reached, x);
+                return Err(FlightFailure::NonFiniteState { time_s: tb, component: PaperState::NAMES[i] });
+            }
+            x = x_new;
+            t_reached = tb;
+            self.sync_geographic(&mut x, tb);
+            if x[5] < EARTH_EQUATORIAL_RADIUS_M && tb > 1.0 {
+                self.accept(t_reached, x);
+                return Err(FlightFailure::GroundImpact { time_s: tb });
+            }
+        }
+        self.accept(t1, x);
+        Ok(())
+    }
+
+    fn accept(&mut self, t: f64, x: StateVector) {
+        self.time_s = t;
+        self.state = x;
+        self.refresh_outputs();
+    }
+
+    /// Slaves the geographic angles to the start-frame attitude near their singularity.
+    fn sync_geographic(&self, x: &mut StateVector, t_s: f64) {
+        if x[14].abs() > self.config.formulation.geographic_sync_above_pitch_rad {
+            let mut s = PaperState::from_vector(x);
+            s.geographic = self.frames.geographic_angles_from_start(&s, t_s);
+            *x = s.to_vector();
+        }
+    }
+
+    /// One evaluation of the right-hand side at the current state (for outputs and tests).
+    pub fn evaluate_now(&self) -> Evaluation {
+        let segment = self.segment_at(self.time_s);
+        let ctx = RhsContext {
+            vehicle: &self.config.vehicle,
+            segment: &segment,
+            frames: &self.frames,
+            settings: &self.config.formulation,
+            commands: self.commands,
+        };
+        evaluate(self.time_s, &self.state, &ctx)
+    }
+
+    fn refresh_outputs(&mut self) {
+        let eval = self.evaluate_now();
+        let s = PaperState::from_vector(&self.state);
+        let (position_eci_m, velocity_eci_m_s) = inertial_state(&s, &self.frames, self.time_s);
+        self.outputs = PlantOutputs {
+            time_s: self.time_s,
+            state: s,
+            altitude_m: eval.loads.altitude_m,
+            mach: eval.loads.mach,
+            dynamic_pressure_pa: eval.loads.dynamic_pressure_pa,
+            mass_kg: eval.loads.mass.mass_kg,
+            thrust_n: eval.loads.thrust_n,
+            stage: self.config.vehicle.stage_number(self.time_s),
+            engine_cut_off: self.cut_off_at_s.is_some(),
+            orbit: elements_from_state(&position_eci_m, &velocity_eci_m_s),
+            position_eci_m,
+            velocity_eci_m_s,
+            axial_acceleration_m_s2: eval.loads.force_body_n.x / eval.loads.mass.mass_kg,
+        };
+    }
+}
+
+/// The paper's state at lift-off from the initial conditions: start-frame attitude
+/// (phi, psi, theta) = (0, 0, theta_0), velocity along the body axis, body rates equal to
+/// the Earth's rotation (the vehicle stands on the rotating pad), geographic and
+/// aerodynamic angles computed from the attitude matrices.
+pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames) -> PaperState {
+    let start = StartAngles { roll_phi_rad: 0.0, yaw_psi_rad: 0.0, pitch_theta_rad: ic.pitch_rad };
+    let a_bs = body_from_start(&start);
+    let mut s = PaperState {
+        speed_m_s: ic.speed_m_s,
+        climb_gamma_rad: ic.pitch_rad,
+        track_chi_rad: -ic.azimuth_rad,
+        latitude_rad: ic.latitude_rad,
+        longitude_rad: ic.longitude_rad,
+        radius_m: EARTH_EQUATORIAL_RADIUS_M + ic.altitude_m,
+        body_rate_rad_s: a_bs * frames.earth_rate_start_rad_s,
+        start,
+        deflections: Deflections::default(),
+        ..Default::default()
+    };
+    s.geographic = frames.geographic_angles_from_start(&s, 0.0);
+    // The aerodynamic angles come from the attitude matrix itself: at exactly vertical
+    // flight the geographic angles are degenerate and would lose the roll/heading split.
+    let a_bg = a_bs * frames.start_from_eci * frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, 0.0).transpose();
+    s.aero = aero_angles_from_matrix(&(a_bg * velocity_from_geographic(s.climb_gamma_rad, s.track_chi_rad).transpose()));
+    s
+}
+
+/// Inertial (ECI) position and velocity of the paper's state at mission time `t_s`.
+pub fn inertial_state(s: &PaperState, frames: &LaunchFrames, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let a_gi = frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, t_s);
+    let (sg, cg) = s.climb_gamma_rad.sin_cos();
+    let (sc, cc) = s.track_chi_rad.sin_cos();
+    let v = s.speed_m_s;
+    let r = s.radius_m;
+    let v_rel_g = Vector3::new(v * cg * cc, v * sg, -v * cg * sc);
+    let transport_g = Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S * r * s.latitude_rad.cos());
+    let a_ig = a_gi.transpose();
+    (a_ig * Vector3::new(0.0, r, 0.0), a_ig * (v_rel_g + transport_g))
+}
+
+/// The inverse of [`inertial_state`]: the paper's state for an inertial position,
+/// velocity, attitude `A_BI` (ECI to body) and body rates at mission time `t_s`.
+/// The actuator deflections are zero. Used to start verification runs anywhere.
+pub fn paper_state_from_inertial(
+    position_eci_m: &Vector3<f64>,
+    velocity_eci_m_s: &Vector3<f64>,
+    body_from_eci: &nalgebra::Matrix3<f64>,
+    body_rate_rad_s: &Vector3<f64>,
+    frames: &LaunchFrames,
+    t_s: f64,
+) -> PaperState {
+    use crate::frames::{geographic_angles_from_matrix, start_angles_from_matrix};
+    let r = position_eci_m.norm();
+    let latitude_rad = (position_eci_m.z / r).asin();
+    let inertial_longitude = position_eci_m.y.atan2(position_eci_m.x);
+    let longitude_rad = inertial_longitude - EARTH_ROTATION_RATE_RAD_S * t_s;
+    let a_gi = frames.geographic_from_eci(latitude_rad, longitude_rad, t_s);
+    let omega = Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S);
+    let v_rel_g = a_gi * (velocity_eci_m_s - omega.cross(position_eci_m));
+    let speed_m_s = v_rel_g.norm();
+    let climb_gamma_rad = (v_rel_g.y / speed_m_s).asin();
+    let track_chi_rad = (-v_rel_g.z).atan2(v_rel_g.x);
+    let a_bg = body_from_eci * a_gi.transpose();
+    let a_bs = body_from_eci * frames.start_from_eci.transpose();
+    let a_bv = a_bg * velocity_from_geographic(climb_gamma_rad, track_chi_rad).transpose();
+    PaperState {
+        speed_m_s,
+        climb_gamma_rad,
+        track_chi_rad,
+        latitude_rad,
+        longitude_rad,
+        radius_m: r,
+        body_rate_rad_s: *body_rate_rad_s,
+        start: start_angles_from_matrix(&a_bs),
+        geographic: geographic_angles_from_matrix(&a_bg),
+        aero: aero_angles_from_matrix(&a_bv),
+        deflections: Deflections::default(),
+    }
+}
