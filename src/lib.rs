@@ -24,5 +24,7 @@ pub mod dynamics;
 pub mod integration;
 pub mod orbit;
 pub mod plant;
+pub mod guidance;
+pub mod control;
 pub mod verification;
 pub mod fmi;
