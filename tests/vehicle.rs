@@ -1,0 +1,494 @@
+//! Integration tests of the vehicle module: reference data, validation, JSON, segments.
+
+use std::path::PathBuf;
+
+use microlauncher::vehicle::*;
+
+const G0: f64 = 9.80665;
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+fn reference() -> VehicleParams {
+    VehicleParams::reference()
+}
+
+fn err(v: &VehicleParams) -> (String, String) {
+    let e = v.validate().expect_err("validation must fail");
+    (e.path, e.reason)
+}
+
+fn close(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol
+}
+
+// --- reference data -------------------------------------------------------------------
+
+#[test]
+fn reference_validates() {
+    let v = reference();
+    assert_eq!(v.validate(), Ok(()));
+    assert_eq!(v.stages.len(), 3);
+    assert_eq!(v.mass_table.len(), 11);
+    assert_eq!(v.payload_kg, 50.0);
+    assert_eq!(v.mass_table[1].mass_kg, 5365.51);
+    assert_eq!(v.mass_table[1].x_cg_from_nose_m, 7.0003);
+    assert_eq!(v.mass_table[1].roll_inertia_kg_m2, 462.01);
+    assert_eq!(v.mass_table[1].transverse_inertia_kg_m2, 37442.95);
+}
+
+#[test]
+fn reference_vehicle_json_is_current() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources/reference_vehicle.json");
+    let json = reference().to_json_pretty() + "\n";
+    if std::env::var("UPDATE_GOLDEN").as_deref() == Ok("1") {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, &json).unwrap();
+    }
+    let stored = std::fs::read_to_string(&path).expect("resources/reference_vehicle.json (UPDATE_GOLDEN=1 regenerates)");
+    assert!(stored == json, "resources/reference_vehicle.json is stale: rerun with UPDATE_GOLDEN=1");
+    assert_eq!(VehicleParams::from_json_file(&path).unwrap(), reference());
+}
+
+#[test]
+fn json_round_trip_equals() {
+    let v = reference();
+    let back = VehicleParams::from_json_str(&v.to_json_pretty()).unwrap();
+    assert_eq!(back, v);
+    assert_eq!(back.to_json_pretty(), v.to_json_pretty());
+}
+
+#[test]
+fn json_unknown_field_is_rejected() {
+    let json = reference().to_json_pretty().replacen("\"payload_kg\"", "\"payload_mass\": 1.0, \"payload_kg\"", 1);
+    let e = VehicleParams::from_json_str(&json).unwrap_err();
+    assert_eq!(e.path, "json");
+    assert!(e.reason.contains("unknown field `payload_mass`"), "{}", e.reason);
+}
+
+#[test]
+fn json_invalid_values_are_rejected() {
+    let json = reference().to_json_pretty().replacen("\"payload_kg\": 50.0", "\"payload_kg\": -50.0", 1);
+    let e = VehicleParams::from_json_str(&json).unwrap_err();
+    assert_eq!(e.to_string(), "payload_kg: must be positive (got -50.0)");
+    let e = VehicleParams::from_json_file(std::path::Path::new("/nonexistent/vehicle.json")).unwrap_err();
+    assert_eq!(e.path, "/nonexistent/vehicle.json");
+}
+
+// --- validation: one test per error class ---------------------------------------------
+
+#[test]
+fn error_non_finite() {
+    let mut v = reference();
+    v.aero.d4[3] = f64::NAN;
+    assert_eq!(err(&v), ("aero.d4[3]".into(), "must be finite (got NaN)".into()));
+    let mut v = reference();
+    v.mass_table[2].x_cg_from_nose_m = f64::INFINITY;
+    assert_eq!(err(&v), ("mass_table[2].x_cg_from_nose_m".into(), "must be finite (got inf)".into()));
+    let mut v = reference();
+    v.stages[2].thrust_table[1].t_s = f64::NAN;
+    assert_eq!(err(&v), ("stages[2].thrust_table[1].t_s".into(), "must be finite (got NaN)".into()));
+    let mut v = reference();
+    v.events[5].t_s = f64::NEG_INFINITY;
+    assert_eq!(err(&v), ("events[5].t_s".into(), "must be finite (got -inf)".into()));
+    let mut v = reference();
+    v.aero.mach[0] = f64::NAN;
+    assert_eq!(err(&v), ("aero.mach[0]".into(), "must be finite (got NaN)".into()));
+    let mut v = reference();
+    v.rcs.arm_m = f64::NAN;
+    assert_eq!(err(&v), ("rcs.arm_m".into(), "must be finite (got NaN)".into()));
+}
+
+#[test]
+fn error_non_positive_mass_or_inertia() {
+    let mut v = reference();
+    v.mass_table[0].mass_kg = 0.0;
+    assert_eq!(err(&v), ("mass_table[0].mass_kg".into(), "must be positive (got 0.0)".into()));
+    let mut v = reference();
+    v.mass_table[6].roll_inertia_kg_m2 = -1.0;
+    assert_eq!(err(&v), ("mass_table[6].roll_inertia_kg_m2".into(), "must be positive (got -1.0)".into()));
+    let mut v = reference();
+    v.mass_table[10].transverse_inertia_kg_m2 = 0.0;
+    assert_eq!(err(&v), ("mass_table[10].transverse_inertia_kg_m2".into(), "must be positive (got 0.0)".into()));
+}
+
+#[test]
+fn error_times_decreasing() {
+    let mut v = reference();
+    v.mass_table[3].t_s = 74.0;
+    let e = v.validate().unwrap_err();
+    assert_eq!(e.to_string(), "mass_table[3].t_s: times must not decrease (74.0 after 75.0)");
+    let mut v = reference();
+    v.stages[0].thrust_table[2].t_s = 9.5;
+    assert_eq!(
+        err(&v),
+        ("stages[0].thrust_table[2].t_s".into(), "times must not decrease (9.5 after 10.0)".into())
+    );
+}
+
+#[test]
+fn error_three_equal_times() {
+    let mut v = reference();
+    v.mass_table[4].t_s = 75.0;
+    assert_eq!(
+        err(&v),
+        ("mass_table[4].t_s".into(), "at most two rows may share a time (a jump); three rows at 75.0".into())
+    );
+}
+
+#[test]
+fn error_empty_tables() {
+    let mut v = reference();
+    v.mass_table.clear();
+    assert_eq!(err(&v), ("mass_table".into(), "must not be empty".into()));
+    let mut v = reference();
+    v.stages[1].thrust_table.clear();
+    assert_eq!(err(&v), ("stages[1].thrust_table".into(), "must not be empty".into()));
+    let mut v = reference();
+    v.stages.clear();
+    v.events.clear();
+    assert_eq!(err(&v), ("stages".into(), "must not be empty".into()));
+    let mut v = reference();
+    v.aero.mach.clear();
+    assert_eq!(err(&v), ("aero.mach".into(), "must not be empty".into()));
+}
+
+#[test]
+fn error_aero_vector_length() {
+    let mut v = reference();
+    v.aero.b3.pop();
+    assert_eq!(err(&v), ("aero.b3".into(), "length 8 differs from the Mach vector's length 9".into()));
+}
+
+#[test]
+fn error_mach_not_strictly_increasing() {
+    let mut v = reference();
+    v.aero.mach[3] = 1.0;
+    assert_eq!(err(&v), ("aero.mach[3]".into(), "Mach breakpoints must increase strictly (1.0 after 1.0)".into()));
+}
+
+#[test]
+fn error_negative_thrust() {
+    let mut v = reference();
+    v.stages[0].thrust_table[1].thrust_vac_n = -1.0;
+    assert_eq!(err(&v), ("stages[0].thrust_table[1].thrust_vac_n".into(), "must not be negative (got -1.0)".into()));
+}
+
+#[test]
+fn error_negative_exit_area() {
+    let mut v = reference();
+    v.stages[2].nozzle_exit_area_m2 = -0.02;
+    assert_eq!(err(&v), ("stages[2].nozzle_exit_area_m2".into(), "must not be negative (got -0.02)".into()));
+}
+
+#[test]
+fn error_non_positive_time_constant() {
+    let mut v = reference();
+    v.actuators.tau_yaw_s = 0.0;
+    assert_eq!(err(&v), ("actuators.tau_yaw_s".into(), "must be positive (got 0.0)".into()));
+}
+
+#[test]
+fn error_non_positive_limit() {
+    let mut v = reference();
+    v.actuators.pitch_limit_rad = -0.1;
+    assert_eq!(err(&v), ("actuators.pitch_limit_rad".into(), "must be positive (got -0.1)".into()));
+    let mut v = reference();
+    v.actuators.roll_limit = 0.0;
+    assert_eq!(err(&v), ("actuators.roll_limit".into(), "must be positive (got 0.0)".into()));
+}
+
+#[test]
+fn error_propellant_overburn() {
+    let mut v = reference();
+    v.stages[1].propellant_kg = 990.0;
+    assert_eq!(
+        err(&v),
+        (
+            "stages[1].propellant_kg".into(),
+            "stage 'stage 2 (solid)' burns 999.85 kg over its thrust table but holds 990.00 kg (more than 0.5 % over)"
+                .into()
+        )
+    );
+    // Within the 0.5 % tolerance.
+    v.stages[1].propellant_kg = 996.0;
+    assert_eq!(v.validate(), Ok(()));
+}
+
+#[test]
+fn error_mass_increasing() {
+    let mut v = reference();
+    v.mass_table[4].mass_kg = 1500.0;
+    assert_eq!(err(&v), ("mass_table[4].mass_kg".into(), "mass must never increase (1500.0 after 1495.0)".into()));
+}
+
+#[test]
+fn error_payload_non_positive() {
+    let mut v = reference();
+    v.payload_kg = 0.0;
+    assert_eq!(err(&v), ("payload_kg".into(), "must be positive (got 0.0)".into()));
+}
+
+#[test]
+fn error_reference_area_or_length() {
+    let mut v = reference();
+    v.aero.reference_area_m2 = 0.0;
+    assert_eq!(err(&v), ("aero.reference_area_m2".into(), "must be positive (got 0.0)".into()));
+    let mut v = reference();
+    v.aero.reference_length_m = -0.8;
+    assert_eq!(err(&v), ("aero.reference_length_m".into(), "must be positive (got -0.8)".into()));
+}
+
+#[test]
+fn error_event_stage_does_not_exist() {
+    let mut v = reference();
+    v.events[3].kind = EventKind::Ignition { stage: 4 };
+    assert_eq!(err(&v), ("events[3].kind".into(), "stage 4 does not exist (stages are numbered 1 to 3)".into()));
+    let mut v = reference();
+    v.events[6].kind = EventKind::Separation { stage: 0 };
+    assert_eq!(err(&v), ("events[6].kind".into(), "stage 0 does not exist (stages are numbered 1 to 3)".into()));
+}
+
+#[test]
+fn error_overlapping_burns() {
+    let mut v = reference();
+    v.stages[1].thrust_table.insert(0, ThrustPoint { t_s: 78.0, thrust_vac_n: 0.0 });
+    v.stages[1].thrust_table.insert(0, ThrustPoint { t_s: 70.0, thrust_vac_n: 0.0 });
+    assert_eq!(err(&v), ("stages[1].thrust_table".into(), "burn 70.0..133.0 s overlaps stages[0] (0.0..75.0 s)".into()));
+}
+
+// --- tables, segments, events ---------------------------------------------------------
+
+#[test]
+fn breakpoints() {
+    assert_eq!(
+        reference().breakpoint_times(),
+        vec![0.0, 10.0, 75.0, 78.0, 133.0, 134.0, 224.7, 511.8]
+    );
+}
+
+#[test]
+fn segments_at_jumps_give_left_and_right_values() {
+    let v = reference();
+    // Stage-1 separation at 75 s: 1995 kg at the end of the previous segment, 1495 after.
+    let before = v.segment(60.0);
+    assert_eq!(before.t_end_s, 75.0);
+    let left = before.mass_properties(75.0);
+    assert!(close(left.mass_kg, 1995.0, 1e-9));
+    assert!(close(left.x_cg_from_nose_m, 4.97, 1e-12));
+    assert!(close(left.roll_inertia_kg_m2, 202.0, 1e-9));
+    assert!(close(left.transverse_inertia_kg_m2, 13664.0, 1e-8));
+    assert!(close(before.thrust_vac_n(75.0), 139_800.0, 1e-9));
+    let after = v.segment(75.0);
+    assert_eq!(after.mass_start, MassProperties { mass_kg: 1495.0, x_cg_from_nose_m: 3.63, roll_inertia_kg_m2: 122.0, transverse_inertia_kg_m2: 1205.0 });
+    assert_eq!(after.mass_rate, MassProperties::default());
+    assert_eq!(after.thrust_vac_n(76.0), 0.0);
+    assert_eq!(after.burning_stage(), None);
+    assert_eq!(after.t_end_s, 78.0);
+    // Thrust step at 10 s.
+    assert_eq!(v.segment(5.0).thrust_vac_n(10.0), 223_700.0);
+    assert_eq!(v.segment(10.0).thrust_vac_n(10.0), 139_800.0);
+    // Fairing jettison at 133 s and stage-2 separation at 134 s.
+    let s = v.segment(120.0);
+    assert!(close(s.mass_properties(133.0).mass_kg, 495.0, 1e-9));
+    assert_eq!(s.thrust_vac_n(133.0), 51_700.0);
+    let s = v.segment(133.0);
+    assert_eq!(s.mass_start.mass_kg, 470.0);
+    assert_eq!(s.thrust_vac_n(133.0), 0.0);
+    assert_eq!(s.mass_properties(134.0).mass_kg, 470.0);
+    assert_eq!(v.segment(134.0).mass_start.mass_kg, 350.0);
+    // Stage-3 burnout.
+    let s = v.segment(500.0);
+    assert!(close(s.mass_properties(511.8).mass_kg, 114.0, 1e-9));
+    assert_eq!(s.thrust_vac_n(511.8), 2_500.0);
+    assert_eq!(v.segment(511.8).thrust_vac_n(511.8), 0.0);
+    assert_eq!(v.segment(511.8).t_end_s, f64::INFINITY);
+}
+
+#[test]
+fn mass_properties_at_a_few_times() {
+    let v = reference();
+    let mdot1 = 223_700.0 / (275.0 * G0);
+    let m = v.mass_properties(5.0);
+    assert!(close(m.mass_kg, 6195.0 - 0.5 * (6195.0 - 5365.51), 1e-9));
+    assert!(close(m.mass_kg, 6195.0 - 5.0 * mdot1, 0.01));
+    // Linear in mass between lift-off and burnout: x_cg at 5 s.
+    let f = (6195.0 - m.mass_kg) / 4200.0;
+    assert!(close(m.x_cg_from_nose_m, 7.5 - f * 2.53, 1e-4));
+    let m = v.mass_properties(105.5);
+    assert!(close(m.mass_kg, 995.0, 1e-9));
+    assert!(close(m.x_cg_from_nose_m, (3.63 + 2.861) / 2.0, 1e-12));
+    assert!(close(m.roll_inertia_kg_m2, 84.0, 1e-9));
+    assert!(close(m.transverse_inertia_kg_m2, 918.5, 1e-9));
+    let m = v.mass_properties(200.0);
+    assert_eq!((m.mass_kg, m.x_cg_from_nose_m), (350.0, 2.45));
+    let m = v.mass_properties(300.0);
+    assert!(close(m.mass_kg, 350.0 - 236.0 * (300.0 - 224.7) / 287.1, 1e-9));
+    assert!(close(m.mass_kg, 288.10, 0.01));
+    let m = v.mass_properties(600.0);
+    assert_eq!(m, MassProperties { mass_kg: 114.0, x_cg_from_nose_m: 2.11, roll_inertia_kg_m2: 9.0, transverse_inertia_kg_m2: 59.0 });
+    let m = v.mass_properties(-1.0);
+    assert_eq!(m.mass_kg, 6195.0);
+    // Slope during the stage-1 second phase equals the propellant flow within 0.05 %.
+    let s = v.segment(40.0);
+    let mdot = 139_800.0 / (275.0 * G0);
+    assert!((s.mass_rate.mass_kg + mdot).abs() / mdot < 5e-4, "{}", s.mass_rate.mass_kg);
+}
+
+#[test]
+fn thrust_at_a_few_times() {
+    let v = reference();
+    let cases = [
+        (5.0, 223_700.0, Some(0), 12.1, 0.20),
+        (50.0, 139_800.0, Some(0), 12.1, 0.20),
+        (100.0, 51_700.0, Some(1), 6.5, 0.12),
+        (300.0, 2_500.0, Some(2), 3.2, 0.02),
+        (600.0, 0.0, None, 3.2, 0.02),
+    ];
+    for (t, thrust, stage, x_noz, area) in cases {
+        let s = v.segment(t);
+        assert_eq!(s.thrust_vac_n(t), thrust, "t = {t}");
+        assert_eq!(v.thrust_vac_n(t), thrust, "t = {t}");
+        assert_eq!(s.burning_stage(), stage, "t = {t}");
+        assert_eq!(s.nozzle_exit_from_nose_m(), x_noz, "t = {t}");
+        assert_eq!(s.nozzle_exit_area_m2(), area, "t = {t}");
+    }
+    assert_eq!(v.thrust_vac_n(76.0), 0.0);
+    assert_eq!(v.thrust_vac_n(180.0), 0.0);
+}
+
+#[test]
+fn sea_level_thrust_at_lift_off() {
+    let v = reference();
+    let s = v.segment(0.0);
+    let t = thrust_n(s.thrust_vac_n(0.0), 101_325.0, s.nozzle_exit_area_m2());
+    assert!(close(t, 203_435.0, 1e-6));
+    // Thrust-to-weight about 3.35 in vacuum, 3.35 * (203435 / 223700) at sea level.
+    let tw = t / (s.mass_start.mass_kg * G0);
+    assert!(close(tw, 3.349, 0.001), "{tw}");
+}
+
+#[test]
+fn burned_propellant_matches_mass_table() {
+    let v = reference();
+    let drops = [(0.0, 75.0), (78.0, 133.0), (224.7, 511.8)];
+    let expected_burn = [4199.01, 999.85, 236.10];
+    for (i, ((t0, t1), eb)) in drops.iter().zip(expected_burn).enumerate() {
+        let burned = v.stages[i].burned_propellant_kg();
+        assert!(close(burned, eb, 0.01), "stage {}: {burned}", i + 1);
+        let m0 = v.segment(*t0).mass_start.mass_kg;
+        let m1 = v.segment(t1 - 1.0).mass_properties(*t1).mass_kg;
+        let drop = m0 - m1;
+        assert!((burned - drop).abs() / drop < 0.005, "stage {}: burned {burned}, table drop {drop}", i + 1);
+        assert!(burned <= v.stages[i].propellant_kg * 1.005);
+    }
+    // Stage 3 keeps 240 - 236.1 = 3.9 kg (the 4 kg unusable residual).
+    assert!(close(v.stages[2].propellant_kg - v.stages[2].burned_propellant_kg(), 3.9, 0.01));
+}
+
+#[test]
+fn stage_number_follows_separations() {
+    let v = reference();
+    assert_eq!(v.stage_number(-1.0), 1);
+    assert_eq!(v.stage_number(0.0), 1);
+    assert_eq!(v.stage_number(74.99), 1);
+    assert_eq!(v.stage_number(75.0), 2);
+    assert_eq!(v.stage_number(133.99), 2);
+    assert_eq!(v.stage_number(134.0), 3);
+    assert_eq!(v.stage_number(1e4), 3);
+    // In the coast after separation the nozzle data are those of the current stage.
+    assert_eq!(v.segment(76.0).nozzle_exit_from_nose_m(), 6.5);
+    assert_eq!(v.segment(180.0).nozzle_exit_from_nose_m(), 3.2);
+}
+
+#[test]
+fn frozen_segment_after_cut_off() {
+    let v = reference();
+    let s = v.segment(300.0);
+    let fz = s.frozen(400.0);
+    let m = s.mass_properties(400.0);
+    assert_eq!(fz.t_start_s, 400.0);
+    assert_eq!(fz.mass_properties(400.0), m);
+    assert_eq!(fz.mass_properties(500.0), m);
+    assert_eq!(fz.thrust_vac_n(450.0), 0.0);
+    assert_eq!(fz.burning_stage(), None);
+    assert_eq!(fz.nozzle_exit_from_nose_m(), 3.2);
+    assert!(close(m.mass_kg, 350.0 - 236.0 * (400.0 - 224.7) / 287.1, 1e-9));
+}
+
+#[test]
+fn mass_is_monotone_and_inertia_positive_over_the_flight() {
+    let v = reference();
+    let mut last = f64::INFINITY;
+    let bps = v.breakpoint_times();
+    let mut t = 0.0;
+    while t < 700.0 {
+        let s = v.segment(t);
+        let t_end = s.t_end_s.min(700.0);
+        for k in 0..=10 {
+            let tk = t + (t_end - t) * k as f64 / 10.0;
+            let m = s.mass_properties(tk);
+            assert!(m.mass_kg <= last + 1e-9, "t = {tk}");
+            assert!(m.roll_inertia_kg_m2 > 0.0 && m.transverse_inertia_kg_m2 > 0.0);
+            last = m.mass_kg;
+        }
+        assert!(t_end == 700.0 || bps.contains(&t_end));
+        t = t_end;
+    }
+}
+
+// --- aerodynamics and thrust on the reference vehicle ---------------------------------
+
+#[test]
+fn aero_signs_and_static_margin_at_lift_off() {
+    let v = reference();
+    let x_cg = v.mass_properties(0.0).x_cg_from_nose_m;
+    assert_eq!(x_cg, 7.5);
+    let a = &v.aero;
+    let q = 50_000.0;
+    let f0 = q * a.reference_area_m2;
+    let h0 = f0 * a.reference_length_m;
+    let c = a.coefficients(0.9, 3.0 * DEG, 0.0, 0.0, 0.0, 0.0, true);
+    let (f, m) = a.loads_about_cg(&c, q, x_cg);
+    assert!(f.y > 0.0, "positive alpha gives +y force");
+    assert!(m.z / h0 > 0.0, "positive alpha pitches up about the CG");
+    assert!(close(-(m.z / h0) / (f.y / f0), -5.0, 1e-6), "static margin in calibres");
+    assert!(close(f.x / f0, -0.40, 1e-12)); // C_A(0.9) = 0.40
+    let c = a.coefficients(0.9, 0.0, 3.0 * DEG, 0.0, 0.0, 0.0, true);
+    let (f, m) = a.loads_about_cg(&c, q, x_cg);
+    assert!(f.z < 0.0, "positive beta gives -z force");
+    assert!(m.y / h0 > 0.0, "positive beta gives positive C_m");
+    assert!(close((m.y / h0) / (f.z / f0), -5.0, 1e-6));
+    // The margin shrinks as the CG moves forward: at stage-1 burnout x_cg = 4.97 m.
+    let c = a.coefficients(0.9, 3.0 * DEG, 0.0, 0.0, 0.0, 0.0, true);
+    let (f, m) = a.loads_about_cg(&c, q, 4.97);
+    assert!(close(-(m.z / h0) / (f.y / f0), (3.5 - 4.97) / 0.8, 1e-6));
+}
+
+#[test]
+fn thrust_loads_on_the_reference_vehicle() {
+    let v = reference();
+    let s = v.segment(0.0);
+    let x_t = s.mass_start.x_cg_from_nose_m - s.nozzle_exit_from_nose_m();
+    assert!(close(x_t, -4.6, 1e-12));
+    let t = 200_000.0;
+    let d = 3.0 * DEG;
+    let (f, m) = thrust_loads(t, 0.0, d, x_t, &v.rcs, 0.0);
+    assert!(close(f.y, -t * d.sin(), 1e-9));
+    assert!(m.z > 0.0 && close(m.z, 4.6 * t * d.sin(), 1e-6));
+    let (f, m) = thrust_loads(t, d, 0.0, x_t, &v.rcs, 0.0);
+    assert!(close(f.z, t * d.sin(), 1e-9));
+    // M = -x_T Z: with the nozzle behind the CG (x_T < 0) a positive delta_m gives M > 0.
+    assert!(m.y > 0.0 && close(m.y, 4.6 * t * d.sin(), 1e-6));
+    let (_, m) = thrust_loads(0.0, 0.0, 0.0, x_t, &v.rcs, -1.0);
+    assert_eq!(m.x, -8.0);
+}
+
+#[test]
+fn actuator_saturation_on_the_reference_vehicle() {
+    let a = reference().actuators;
+    let d = Deflections { roll: -0.5, yaw_m_rad: 0.02, pitch_n_rad: 0.0 };
+    let u = Commands { u_l: 10.0 * a.roll_limit, u_m: -10.0 * a.yaw_limit_rad, u_n: 10.0 * a.pitch_limit_rad };
+    let r = a.rates(&d, &u);
+    assert!(close(r.roll, (1.0 + 0.5) / 0.1, 1e-12));
+    assert!(close(r.yaw_m_rad, (-0.10472 - 0.02) / 0.1, 1e-12));
+    assert!(close(r.pitch_n_rad, 0.10472 / 0.1, 1e-12));
+}
