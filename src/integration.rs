@@ -5,6 +5,10 @@
 //! interval `[t0, t1]` at every breakpoint inside it and then into equal pieces no longer
 //! than the maximum step, so that each RK4 step sees smooth data. The integrator is
 //! generic over the state dimension and knows nothing of the physics.
+//!
+//! A sub-step may start a rounding error before a breakpoint (communication times are
+//! sums of step sizes); callers pick the table piece of a sub-step by its midpoint, which
+//! always lies strictly inside one piece.
 
 use nalgebra::SVector;
 

@@ -262,7 +262,9 @@ impl Plant {
         let mut x = self.state;
         let mut t_reached = t0;
         for (ta, tb) in substeps(t0, t1, self.config.max_step_s, &self.breakpoints) {
-            let segment = self.segment_at(ta);
+            // The table piece of a sub-step is the one containing its midpoint: sub-steps
+            // never cross a breakpoint, but one may start a rounding error before it.
+            let segment = self.segment_at(0.5 * (ta + tb));
             let ctx = RhsContext {
                 vehicle: &self.config.vehicle,
                 segment: &segment,

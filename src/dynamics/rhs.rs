@@ -33,10 +33,14 @@
 //! ## Singular configurations
 //!
 //! - chi is undefined for a vertical velocity: at lift-off (gamma = 90 deg) `1 / cos gamma`
-//!   blows up. While the horizontal speed `V |cos gamma|` is below
-//!   [`FormulationSettings::track_hold_below_horizontal_speed_m_s`] chi is held
-//!   (dchi/dt = 0). The lateral velocity that is then neglected is a few mm/s (Coriolis over
-//!   the vertical rise), which the oracle comparison bounds.
+//!   blows up. The chi rate is multiplied by `v_h^2 / (v_h^2 + eps^2)` with the horizontal
+//!   speed `v_h = V cos gamma` and `eps` =
+//!   [`FormulationSettings::track_regularisation_speed_m_s`] (0.01 m/s by default):
+//!   exact once the horizontal speed is well above eps, smooth (so RK4 keeps its order)
+//!   and finite at the vertical. What it neglects is a cross-track horizontal velocity of
+//!   the order of eps during the vertical rise (the Coriolis drift there is a few mm/s);
+//!   the oracle comparison bounds the effect (about 0.5 m over a 50 s open-loop flight
+//!   with lateral thrust; the error scales with eps).
 //! - The geographic 2-3-1 angles are singular at theta_g = +-90 deg, i.e. in the vertical
 //!   flight. While |theta_g| is above [`FormulationSettings::geographic_sync_above_pitch_rad`]
 //!   their rates are set to zero and the plant re-initialises them after each step from the
@@ -138,8 +142,8 @@ impl GravityModel {
 pub struct FormulationSettings {
     /// The gravitational field (J2 by default).
     pub gravity: GravityModel,
-    /// Hold chi while the horizontal speed is below this [m/s].
-    pub track_hold_below_horizontal_speed_m_s: f64,
+    /// Horizontal speed scale eps of the chi-rate regularisation near the vertical [m/s].
+    pub track_regularisation_speed_m_s: f64,
     /// Slave the geographic angles to the start-frame attitude while |theta_g| exceeds this [rad].
     pub geographic_sync_above_pitch_rad: f64,
 }
@@ -148,7 +152,7 @@ impl Default for FormulationSettings {
     fn default() -> Self {
         FormulationSettings {
             gravity: GravityModel::J2,
-            track_hold_below_horizontal_speed_m_s: 0.5,
+            track_regularisation_speed_m_s: 0.01,
             geographic_sync_above_pitch_rad: 80f64.to_radians(),
         }
     }
@@ -229,12 +233,12 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     // Relation (1) projected on the quasi-velocity frame.
     let speed_rate = a_v.x;
     let climb_rate = a_v.y / v + lat_rate * cc - lon_rate * cp * sc;
-    let horizontal_speed = v * cg.abs();
-    let track_rate = if horizontal_speed < ctx.settings.track_hold_below_horizontal_speed_m_s {
-        0.0
-    } else {
-        (-a_v.z / v - lon_rate * (sp * cg - cp * cc * sg) + lat_rate * sc * sg) / cg
-    };
+    // d(chi)/dt = N / cos(gamma), regularised near the vertical (see the module docs):
+    // multiplied by v_h^2 / (v_h^2 + eps^2), v_h = V cos(gamma), which keeps it smooth and
+    // finite at cos(gamma) = 0.
+    let track_numerator = -a_v.z / v - lon_rate * (sp * cg - cp * cc * sg) + lat_rate * sc * sg;
+    let eps = ctx.settings.track_regularisation_speed_m_s;
+    let track_rate = track_numerator * v * v * cg / (v * v * cg * cg + eps * eps);
 
     // Relation (3): Omega_V* in quasi-velocity components.
     let w_l = lon_rate * (cp * cc * cg + sp * sg) + lat_rate * sc * cg + track_rate * sg;

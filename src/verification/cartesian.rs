@@ -179,7 +179,7 @@ impl Oracle {
         let t1 = self.time_s + h;
         let mut x = self.state;
         for (ta, tb) in substeps(self.time_s, t1, self.max_step_s, &self.breakpoints) {
-            let segment = self.vehicle.segment(ta);
+            let segment = self.vehicle.segment(0.5 * (ta + tb));
             let (vehicle, commands, gravity) = (&self.vehicle, self.commands, self.gravity);
             let mut f = |t: f64, x: &OracleVector| oracle_evaluate(t, x, vehicle, &segment, &commands, gravity).0;
             x = rk4_step(&mut f, ta, &x, tb - ta);

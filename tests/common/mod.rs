@@ -74,12 +74,13 @@ impl Measured {
 }
 
 /// A plain PD attitude loop: the paper's timeline (vertical to 2 s, pitch-over to 58 deg by
-/// 7 s, constant pitch for 10 s) and then zero incidence and sideslip (gravity turn).
+/// 7 s, constant pitch for 10 s) and then zero incidence and sideslip (gravity turn). The
+/// nozzle commands are scaled by the vehicle's control authority B / (T l) from the
+/// reference tables, so that the loop has the same bandwidth (6 rad/s) on every stage.
 pub fn test_autopilot(m: &Measured) -> Commands {
     let (t1, t2, hold_end) = (2.0, 7.0, 17.0);
     let theta1 = 58f64.to_radians();
     let vertical = 90f64.to_radians();
-    let (k_att, k_rate, k_roll, k_p) = (1.5, 0.5, 2.0, 4.0);
     let (pitch_err, yaw_err) = if m.t_s < t1 {
         (m.pitch_rad - vertical, m.yaw_rad)
     } else if m.t_s < t2 {
@@ -88,8 +89,16 @@ pub fn test_autopilot(m: &Measured) -> Commands {
     } else if m.t_s < hold_end {
         (m.pitch_rad - theta1, m.yaw_rad)
     } else {
-        (m.alpha_rad, -m.beta_rad)
+        (m.alpha_rad, m.beta_rad)
     };
+    let vehicle = reference_vehicle();
+    let seg = vehicle.segment(m.t_s);
+    let mp = seg.mass_properties(m.t_s);
+    let arm = seg.nozzle_exit_from_nose_m() - mp.x_cg_from_nose_m;
+    let authority = seg.thrust_vac_n(m.t_s) * arm / mp.transverse_inertia_kg_m2; // rad/s^2 per rad
+    let (wn, zeta) = (6.0, 0.7);
+    let (k_att, k_rate) = if authority > 1.0 { (wn * wn / authority, 2.0 * zeta * wn / authority) } else { (0.0, 0.0) };
+    let (k_roll, k_p) = (2.0, 4.0);
     Commands {
         u_l: -k_roll * m.roll_rad - k_p * m.rates.x,
         u_m: -k_att * yaw_err - k_rate * m.rates.y,
@@ -97,3 +106,7 @@ pub fn test_autopilot(m: &Measured) -> Commands {
     }
 }
 
+fn reference_vehicle() -> &'static VehicleParams {
+    static V: std::sync::OnceLock<VehicleParams> = std::sync::OnceLock::new();
+    V.get_or_init(VehicleParams::reference)
+}
