@@ -1,0 +1,781 @@
+//! The generic bodies of the 34 exported fmi2 functions, one per C function, called by the
+//! one-line wrappers that [`crate::export_fmi2!`] generates for a model type.
+//!
+//! Every body that takes an instance goes through [`guarded`]: NULL check of the instance,
+//! `catch_unwind` (a panic becomes `fmi2Error`, the instance moves to Error and the panic
+//! message is logged, checklist 28), the state mask ([`Func::mask`]), then the work. An
+//! `Err` from the work is logged as "fmi2Xxx: <reason> (state S)" and moves the instance to
+//! Error. NULL array arguments are refused before any `slice::from_raw_parts`, and every
+//! `CStr::from_ptr` is preceded by a NULL check.
+
+use std::any::Any;
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use super::instance::{
+    deserialize_snapshot, free_instance_handle, instance_mut, into_instance_handle, resource_path, Func, Instance,
+    State,
+};
+use super::logging::{sanitized_cstring, LogSink};
+use super::model::{FmiModel, InstantiateContext, StepOutcome};
+use super::types::fmi2Status::*;
+use super::types::*;
+use super::variables::VarKind;
+
+/// How a body fails.
+enum Fail {
+    /// `fmi2Discard`; the body has already set the state it leaves the instance in.
+    Discard(String),
+    /// `fmi2Error`; the wrapper moves the instance to Error.
+    Error(String),
+}
+
+impl From<String> for Fail {
+    fn from(s: String) -> Self {
+        Fail::Error(s)
+    }
+}
+impl From<&str> for Fail {
+    fn from(s: &str) -> Self {
+        Fail::Error(s.to_string())
+    }
+}
+
+type Outcome = Result<fmi2Status, Fail>;
+
+fn panic_text(p: &(dyn Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        (*s).to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "(non-string panic payload)".to_string()
+    }
+}
+
+/// Runs `body` on the instance behind `c`, after the NULL check and the state mask, under
+/// `catch_unwind`. See the module documentation.
+///
+/// # Safety
+/// `c` must be NULL or a live handle of an `Instance<M>`.
+unsafe fn guarded<M: FmiModel>(c: fmi2Component, f: Func, body: impl FnOnce(&mut Instance<M>) -> Outcome) -> fmi2Status {
+    // SAFETY: per the contract.
+    let Some(inst) = (unsafe { instance_mut::<M>(c) }) else {
+        return fmi2Error; // No instance: nothing to log through.
+    };
+    let state_before = inst.state();
+    let result = catch_unwind(AssertUnwindSafe(|| -> Outcome {
+        if f.unsupported() {
+            return Err(Fail::Error(format!("not supported by {} (state {})", M::MODEL_IDENTIFIER, inst.state().name())));
+        }
+        if !f.allowed_in(inst.state()) {
+            return Err(Fail::Error(format!("illegal call in state {}", inst.state().name())));
+        }
+        body(inst)
+    }));
+    match result {
+        Ok(Ok(status)) => status,
+        Ok(Err(Fail::Discard(msg))) => {
+            inst.sink.status(fmi2Discard, &format!("{}: {msg}", f.name()));
+            fmi2Discard
+        }
+        Ok(Err(Fail::Error(msg))) => {
+            inst.set_state(State::Error);
+            inst.sink.status(fmi2Error, &format!("{}: {msg} (state {})", f.name(), state_before.name()));
+            fmi2Error
+        }
+        Err(payload) => {
+            inst.set_state(State::Error);
+            let text = panic_text(payload.as_ref());
+            // Logging itself must not unwind out of here either.
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                inst.sink.status(
+                    fmi2Error,
+                    &format!("{}: the model panicked: {text} (state {}); instance is now in state Error", f.name(), state_before.name()),
+                )
+            }));
+            fmi2Error
+        }
+    }
+}
+
+/// Checks an array argument and makes a slice of it (`nvr == 0` never touches the pointer).
+///
+/// # Safety
+/// A non-NULL `p` must point to `n` readable values.
+unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fail> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(Fail::Error(format!("{what} is NULL with {n} elements")));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(Fail::Error(format!("{what} has an impossible length {n}")));
+    }
+    // SAFETY: non-NULL, length bounded, readability per the contract.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// Mutable counterpart of [`slice_in`].
+///
+/// # Safety
+/// A non-NULL `p` must point to `n` writable values.
+unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Fail> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(Fail::Error(format!("{what} is NULL with {n} elements")));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(Fail::Error(format!("{what} has an impossible length {n}")));
+    }
+    // SAFETY: non-NULL, length bounded, writability per the contract.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// A NULL-checked, UTF-8-checked C string argument.
+///
+/// # Safety
+/// A non-NULL `p` must point to a NUL-terminated string.
+unsafe fn str_in<'a>(p: *const c_char, what: &str) -> Result<&'a str, String> {
+    if p.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: non-NULL, NUL-terminated per the contract.
+    unsafe { CStr::from_ptr(p) }.to_str().map_err(|_| format!("{what} is not valid UTF-8"))
+}
+
+fn status_of(s: fmi2Status) -> Outcome {
+    Ok(s)
+}
+
+// ---- Platform ------------------------------------------------------------------------------
+
+/// `fmi2GetTypesPlatform`: "default".
+pub fn fmi2_get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+/// `fmi2GetVersion`: "2.0".
+pub fn fmi2_get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+// ---- Creation and destruction ------------------------------------------------------------
+
+/// `fmi2Instantiate`. NULL on any refusal (logged when a logger is available).
+///
+/// # Safety
+/// Pointer arguments must be NULL or valid per the FMI 2.0 standard.
+pub unsafe fn fmi2_instantiate<M: FmiModel>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: NULL-checked; valid per the contract otherwise. Copied (checklist 19).
+        let Some(cb) = (unsafe { functions.as_ref() }).copied() else { return std::ptr::null_mut() };
+        let Some(logger) = cb.logger else { return std::ptr::null_mut() };
+        // SAFETY: per the contract.
+        let name_res = unsafe { str_in(instance_name, "instanceName") };
+        let name_c = match &name_res {
+            Ok(n) => sanitized_cstring(n),
+            Err(_) => CString::default(),
+        };
+        let sink = LogSink::new(Some(logger), cb.componentEnvironment, name_c, M::log_categories(), logging_on != 0);
+        let refuse = |msg: String| {
+            sink.status(fmi2Error, &format!("fmi2Instantiate: {msg}"));
+            std::ptr::null_mut()
+        };
+        let name = match name_res {
+            Ok("") => return refuse("instanceName is empty".into()),
+            Ok(n) => n.to_string(),
+            Err(e) => return refuse(e),
+        };
+        if fmu_type != fmi2CoSimulation {
+            return refuse(format!("fmuType {fmu_type} requested, {} supports only fmi2CoSimulation (1)", M::MODEL_IDENTIFIER));
+        }
+        // SAFETY: per the contract.
+        match unsafe { str_in(guid, "fmuGUID") } {
+            Ok(g) if g == M::GUID => {}
+            Ok(g) => return refuse(format!("fmuGUID {g:?} does not match {:?} of {}", M::GUID, M::MODEL_IDENTIFIER)),
+            Err(e) => return refuse(e),
+        }
+        let resource = if resource_location.is_null() {
+            None
+        } else {
+            // SAFETY: per the contract.
+            match unsafe { str_in(resource_location, "fmuResourceLocation") }.and_then(|u| resource_path(u)) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    sink.status(fmi2Warning, &format!("fmi2Instantiate: {e}; continuing without resources"));
+                    None
+                }
+            }
+        };
+        let ctx = InstantiateContext { instance_name: name, resource_location: resource, visible: visible != 0, logging_on: logging_on != 0 };
+        // The instance takes the sink; refusals below log through a second, borrowed view.
+        let probe = LogSink::new(Some(logger), cb.componentEnvironment, sink.name.clone(), &[], true);
+        match Instance::<M>::new(sink, ctx) {
+            Ok(inst) => {
+                inst.sink.emit(fmi2OK, "logAll", &format!("fmi2Instantiate: {} instantiated", M::MODEL_IDENTIFIER));
+                into_instance_handle(Box::new(inst))
+            }
+            Err(e) => {
+                probe.status(fmi2Error, &format!("fmi2Instantiate: {e}"));
+                std::ptr::null_mut()
+            }
+        }
+    }));
+    r.unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi2FreeInstance`: NULL does nothing; frees the instance and its FMU states.
+///
+/// # Safety
+/// `c` must be NULL or a live handle of an `Instance<M>`; it is dead afterwards.
+pub unsafe fn fmi2_free_instance<M: FmiModel>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: per the contract; this is the only place instances are freed.
+        unsafe { free_instance_handle::<M>(c) }
+    }));
+}
+
+/// `fmi2SetDebugLogging`. `nCategories == 0` applies `loggingOn` to every category.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_set_debug_logging<M: FmiModel>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n_categories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::SetDebugLogging, |inst| {
+            let on = logging_on != 0;
+            let cats = slice_in(categories, n_categories, "categories")?;
+            if cats.is_empty() {
+                inst.sink.categories.iter_mut().for_each(|(_, e)| *e = on);
+                return status_of(fmi2OK);
+            }
+            for &p in cats {
+                let name = str_in(p, "a category")?;
+                match inst.sink.categories.iter_mut().find(|(c, _)| c == name) {
+                    Some((_, e)) => *e = on,
+                    None => return Err(format!("unknown log category {name:?}").into()),
+                }
+            }
+            status_of(fmi2OK)
+        })
+    }
+}
+
+// ---- Lifecycle -----------------------------------------------------------------------------
+
+/// `fmi2SetupExperiment` (the tolerance is accepted and not used: fixed-step models).
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_setup_experiment<M: FmiModel>(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::SetupExperiment, |inst| {
+            if !start_time.is_finite() {
+                return Err(format!("startTime {start_time} is not finite").into());
+            }
+            let stop = if stop_time_defined != 0 {
+                if !(stop_time.is_finite() && stop_time >= start_time) {
+                    return Err(format!("stopTime {stop_time} is not a finite time >= startTime {start_time}").into());
+                }
+                Some(stop_time)
+            } else {
+                None
+            };
+            inst.layer.start_time = start_time;
+            inst.layer.stop_time = stop;
+            inst.layer.time = start_time;
+            inst.layer.last_successful_time = start_time;
+            status_of(fmi2OK)
+        })
+    }
+}
+
+/// `fmi2EnterInitializationMode`.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_enter_initialization_mode<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::EnterInitializationMode, |inst| {
+            let (t0, stop) = (inst.layer.start_time, inst.layer.stop_time);
+            let Instance { model, sink, .. } = inst;
+            let mut log = super::logging::Logger::new(sink);
+            model.enter_initialization(t0, stop, &mut log)?;
+            let worst = log.worst();
+            inst.set_state(State::InitializationMode);
+            status_of(worst)
+        })
+    }
+}
+
+/// `fmi2ExitInitializationMode`: the model validates its parameters here.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_exit_initialization_mode<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::ExitInitializationMode, |inst| {
+            let Instance { model, sink, .. } = inst;
+            let mut log = super::logging::Logger::new(sink);
+            model.exit_initialization(&mut log)?;
+            let worst = log.worst();
+            inst.set_state(State::StepComplete);
+            status_of(worst)
+        })
+    }
+}
+
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_terminate<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::Terminate, |inst| {
+            let Instance { model, sink, .. } = inst;
+            let mut log = super::logging::Logger::new(sink);
+            model.terminate(&mut log)?;
+            let worst = log.worst();
+            inst.set_state(State::Terminated);
+            status_of(worst)
+        })
+    }
+}
+
+/// `fmi2Reset`: back to Instantiated with the start values, time 0.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_reset<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::Reset, |inst| {
+            inst.reset()?;
+            status_of(fmi2OK)
+        })
+    }
+}
+
+// ---- Getters and setters -----------------------------------------------------------------------
+
+macro_rules! getter {
+    ($(#[$doc:meta])* $fn_name:ident, $func:expr, $kind:expr, $cty:ty, |$m:ident, $vr:ident| $get:expr) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
+        pub unsafe fn $fn_name<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $cty) -> fmi2Status {
+            // SAFETY: per the contract.
+            unsafe {
+                guarded::<M>(c, $func, |inst| {
+                    let vrs = slice_in(vr, nvr, "vr[]")?;
+                    let out = slice_out(value, nvr, "value[]")?;
+                    for (&$vr, o) in vrs.iter().zip(out.iter_mut()) {
+                        let v = inst.variable($vr, $kind)?;
+                        let $m = &inst.model;
+                        *o = $get.map_err(|e| format!("{} (vr {}): {e}", v.name, $vr))?;
+                    }
+                    status_of(fmi2OK)
+                })
+            }
+        }
+    };
+}
+
+getter!(/// `fmi2GetReal`.
+    fmi2_get_real, Func::GetReal, VarKind::Real, fmi2Real, |m, r| m.get_real(r));
+getter!(/// `fmi2GetInteger`.
+    fmi2_get_integer, Func::GetInteger, VarKind::Integer, fmi2Integer, |m, r| m.get_integer(r));
+getter!(/// `fmi2GetBoolean` (writes `fmi2True`/`fmi2False`).
+    fmi2_get_boolean, Func::GetBoolean, VarKind::Boolean, fmi2Boolean,
+    |m, r| m.get_boolean(r).map(|b| if b { fmi2True } else { fmi2False }));
+
+/// `fmi2GetString`: the pointers stay valid until the next `fmi2GetString` on this
+/// instance (or its freeing); the instance owns the strings.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_get_string<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::GetString, |inst| {
+            let vrs = slice_in(vr, nvr, "vr[]")?;
+            let out = slice_out(value, nvr, "value[]")?;
+            let mut strings = Vec::with_capacity(nvr);
+            for &r in vrs {
+                let v = inst.variable(r, VarKind::String)?;
+                let s = inst.model.get_string(r).map_err(|e| format!("{} (vr {r}): {e}", v.name))?;
+                strings.push(sanitized_cstring(s));
+            }
+            for (o, s) in out.iter_mut().zip(&strings) {
+                *o = s.as_ptr();
+            }
+            inst.strings = strings;
+            status_of(fmi2OK)
+        })
+    }
+}
+
+macro_rules! setter {
+    ($(#[$doc:meta])* $fn_name:ident, $func:expr, $kind:expr, $cty:ty, |$m:ident, $vr:ident, $x:ident| $set:expr) => {
+        $(#[$doc])*
+        ///
+        /// # Safety
+        /// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
+        pub unsafe fn $fn_name<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $cty) -> fmi2Status {
+            // SAFETY: per the contract.
+            unsafe {
+                guarded::<M>(c, $func, |inst| {
+                    let vrs = slice_in(vr, nvr, "vr[]")?;
+                    let vals = slice_in(value, nvr, "value[]")?;
+                    for (&$vr, &$x) in vrs.iter().zip(vals) {
+                        let v = inst.variable($vr, $kind)?;
+                        inst.check_settable(v)?;
+                        let name = v.name.clone();
+                        let $m = &mut inst.model;
+                        $set.map_err(|e| format!("{name} (vr {}): {e}", $vr))?;
+                    }
+                    status_of(fmi2OK)
+                })
+            }
+        }
+    };
+}
+
+setter!(/// `fmi2SetReal`. Non-finite values are refused by the layer for every variable.
+    fmi2_set_real, Func::SetReal, VarKind::Real, fmi2Real,
+    |m, r, x| if x.is_finite() { m.set_real(r, x) } else { Err(format!("value {x} is not finite")) });
+setter!(/// `fmi2SetInteger`.
+    fmi2_set_integer, Func::SetInteger, VarKind::Integer, fmi2Integer, |m, r, x| m.set_integer(r, x));
+setter!(/// `fmi2SetBoolean` (any non-zero is true).
+    fmi2_set_boolean, Func::SetBoolean, VarKind::Boolean, fmi2Boolean, |m, r, x| m.set_boolean(r, x != 0));
+
+/// `fmi2SetString`. NULL elements are refused.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_set_string<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::SetString, |inst| {
+            let vrs = slice_in(vr, nvr, "vr[]")?;
+            let vals = slice_in(value, nvr, "value[]")?;
+            for (&r, &p) in vrs.iter().zip(vals) {
+                let v = inst.variable(r, VarKind::String)?;
+                inst.check_settable(v)?;
+                let name = v.name.clone();
+                let s = str_in(p, "value[]").map_err(|e| format!("{name} (vr {r}): {e}"))?;
+                inst.model.set_string(r, s).map_err(|e| format!("{name} (vr {r}): {e}"))?;
+            }
+            status_of(fmi2OK)
+        })
+    }
+}
+
+// ---- FMU states ----------------------------------------------------------------------------------
+
+/// `fmi2GetFMUstate`: allocates when `*state == NULL`, overwrites it otherwise.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_get_fmu_state<M: FmiModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::GetFMUstate, |inst| {
+            let slot = state.as_mut().ok_or("FMUstate is NULL")?;
+            inst.get_state(slot)?;
+            status_of(fmi2OK)
+        })
+    }
+}
+
+/// `fmi2SetFMUstate` (also accepted in Error: restores the state the snapshot was taken in).
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_set_fmu_state<M: FmiModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::SetFMUstate, |inst| {
+            inst.set_state_from(state)?;
+            status_of(fmi2OK)
+        })
+    }
+}
+
+/// `fmi2FreeFMUstate`: NULL (or `*state == NULL`) is fine; sets `*state` to NULL.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_free_fmu_state<M: FmiModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::FreeFMUstate, |inst| {
+            if let Some(slot) = state.as_mut() {
+                inst.free_state(slot)?;
+            }
+            status_of(fmi2OK)
+        })
+    }
+}
+
+/// `fmi2SerializedFMUstateSize`.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_serialized_fmu_state_size<M: FmiModel>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::SerializedFMUstateSize, |inst| {
+            let out = size.as_mut().ok_or("size is NULL")?;
+            *out = inst.serialize_state(state)?.len();
+            status_of(fmi2OK)
+        })
+    }
+}
+
+/// `fmi2SerializeFMUstate`: `size` must be at least the serialized size.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_serialize_fmu_state<M: FmiModel>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::SerializeFMUstate, |inst| {
+            let data = inst.serialize_state(state)?;
+            if size < data.len() {
+                return Err(format!("buffer of {size} bytes, {} needed", data.len()).into());
+            }
+            let out = slice_out(bytes as *mut u8, data.len(), "serializedState")?;
+            out.copy_from_slice(&data);
+            status_of(fmi2OK)
+        })
+    }
+}
+
+/// `fmi2DeSerializeFMUstate`: checks the header (magic, version, GUID hash, length);
+/// allocates when `*state == NULL`, overwrites it otherwise.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_deserialize_fmu_state<M: FmiModel>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::DeSerializeFMUstate, |inst| {
+            let slot = state.as_mut().ok_or("FMUstate is NULL")?;
+            let data = slice_in(bytes as *const u8, size, "serializedState")?;
+            let snap = deserialize_snapshot::<M>(data)?;
+            inst.store_state(slot, snap)?;
+            status_of(fmi2OK)
+        })
+    }
+}
+
+// ---- Unsupported -------------------------------------------------------------------------------
+
+/// `fmi2GetDirectionalDerivative`: not supported, `fmi2Error`.
+///
+/// # Safety
+/// `c` NULL or a live instance.
+pub unsafe fn fmi2_get_directional_derivative<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe { guarded::<M>(c, Func::GetDirectionalDerivative, |_| status_of(fmi2Error)) }
+}
+
+/// `fmi2SetRealInputDerivatives`: not supported, `fmi2Error`.
+///
+/// # Safety
+/// `c` NULL or a live instance.
+pub unsafe fn fmi2_set_real_input_derivatives<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe { guarded::<M>(c, Func::SetRealInputDerivatives, |_| status_of(fmi2Error)) }
+}
+
+/// `fmi2GetRealOutputDerivatives`: not supported, `fmi2Error`.
+///
+/// # Safety
+/// `c` NULL or a live instance.
+pub unsafe fn fmi2_get_real_output_derivatives<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe { guarded::<M>(c, Func::GetRealOutputDerivatives, |_| status_of(fmi2Error)) }
+}
+
+/// `fmi2CancelStep`: not supported (no asynchronous steps), `fmi2Error`.
+///
+/// # Safety
+/// `c` NULL or a live instance.
+pub unsafe fn fmi2_cancel_step<M: FmiModel>(c: fmi2Component) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe { guarded::<M>(c, Func::CancelStep, |_| status_of(fmi2Error)) }
+}
+
+// ---- Stepping ------------------------------------------------------------------------------------
+
+/// Relative time tolerance of the communication-point and stop-time checks.
+pub fn time_tolerance(t: f64) -> f64 {
+    1e-9 * t.abs().max(1.0)
+}
+
+/// `fmi2DoStep`: `h > 0`; `tc` must equal the instance time within [`time_tolerance`];
+/// `tc + h` must not pass a defined stop time; the model integrates exactly to `tc + h`.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_do_step<M: FmiModel>(c: fmi2Component, tc: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::DoStep, |inst| {
+            if !(h.is_finite() && h > 0.0) {
+                return Err(format!("communicationStepSize {h} must be finite and > 0").into());
+            }
+            let t = inst.layer.time;
+            if !tc.is_finite() || (tc - t).abs() > time_tolerance(t) {
+                return Err(format!("currentCommunicationPoint {tc:?} differs from the instance time {t:?}").into());
+            }
+            if let Some(stop) = inst.layer.stop_time {
+                if tc + h > stop + time_tolerance(stop) {
+                    return Err(format!("step to {:?} passes the stop time {stop:?}", tc + h).into());
+                }
+            }
+            let Instance { model, sink, .. } = inst;
+            let mut log = super::logging::Logger::new(sink);
+            let outcome = model.do_step(tc, h, &mut log);
+            let worst = log.worst();
+            match outcome {
+                StepOutcome::Ok => {
+                    inst.layer.time = tc + h;
+                    inst.layer.last_successful_time = tc + h;
+                    status_of(worst)
+                }
+                StepOutcome::Discard(msg) => {
+                    inst.layer.time = tc;
+                    inst.layer.last_successful_time = tc;
+                    inst.layer.discarded = true;
+                    inst.set_state(State::StepFailed);
+                    Err(Fail::Discard(format!("step from {tc:?} by {h:?} discarded: {msg}")))
+                }
+                StepOutcome::Error(msg) => Err(format!("step from {tc:?} by {h:?} failed: {msg}").into()),
+            }
+        })
+    }
+}
+
+/// `fmi2GetStatus`: no asynchronous step, so no status kind is available: `fmi2Discard`.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_get_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::GetStatus, |_| {
+            if value.is_null() {
+                return Err("value is NULL".into());
+            }
+            Err(Fail::Discard(format!("status kind {kind} is not available (no asynchronous fmi2DoStep)")))
+        })
+    }
+}
+
+/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` answers; other kinds `fmi2Discard`.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_get_real_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::GetRealStatus, |inst| {
+            let out = value.as_mut().ok_or("value is NULL")?;
+            if kind == fmi2LastSuccessfulTime {
+                *out = inst.layer.last_successful_time;
+                return status_of(fmi2OK);
+            }
+            Err(Fail::Discard(format!("status kind {kind} is not available as a Real")))
+        })
+    }
+}
+
+/// `fmi2GetIntegerStatus`: no Integer status kinds exist in FMI 2.0: `fmi2Discard`.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_get_integer_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::GetIntegerStatus, |_| {
+            if value.is_null() {
+                return Err("value is NULL".into());
+            }
+            Err(Fail::Discard(format!("status kind {kind} is not available as an Integer")))
+        })
+    }
+}
+
+/// `fmi2GetBooleanStatus`: `fmi2Terminated` answers (true after a discarded step).
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_get_boolean_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::GetBooleanStatus, |inst| {
+            let out = value.as_mut().ok_or("value is NULL")?;
+            if kind == fmi2Terminated {
+                *out = if inst.layer.discarded { fmi2True } else { fmi2False };
+                return status_of(fmi2OK);
+            }
+            Err(Fail::Discard(format!("status kind {kind} is not available as a Boolean")))
+        })
+    }
+}
+
+/// `fmi2GetStringStatus`: no pending step, so `fmi2PendingStatus` is unavailable: `fmi2Discard`.
+///
+/// # Safety
+/// Per the FMI 2.0 standard.
+pub unsafe fn fmi2_get_string_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::GetStringStatus, |_| {
+            if value.is_null() {
+                return Err("value is NULL".into());
+            }
+            Err(Fail::Discard(format!("status kind {kind} is not available as a String (no pending step)")))
+        })
+    }
+}

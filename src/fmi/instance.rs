@@ -1,0 +1,630 @@
+//! The instance behind an `fmi2Component`, its state machine, FMU-state snapshots and
+//! their serialization, and the two raw-pointer conversions (one place each).
+//!
+//! ## State machine (FMI 2.0 section 4.2.4, as masks in the manner of the Reference FMUs)
+//! `StepInProgress`/`StepCanceled` never occur (no asynchronous `fmi2DoStep`). Any call that
+//! returns `fmi2Error` moves the instance to `Error` (the spec: "the simulation cannot be
+//! continued"); from there only `fmi2Reset`, `fmi2SetFMUstate` and `fmi2FreeInstance` are
+//! accepted (checklist 23; the spec would also allow the getters and
+//! `fmi2SetDebugLogging`, this layer is stricter on purpose). See [`Func::mask`].
+
+use std::collections::HashMap;
+use std::ffi::CString;
+use std::path::PathBuf;
+
+use super::logging::LogSink;
+use super::model::{FmiModel, InstantiateContext};
+use super::types::*;
+use super::variables::{validate_variables, Start, VarKind, Variable};
+
+/// The layer's view of where the instance is in the co-simulation state machine.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    /// After `fmi2DoStep` returned `fmi2Discard`.
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl State {
+    pub const ALL: [State; 7] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepFailed,
+        State::Terminated,
+        State::Error,
+        State::Fatal,
+    ];
+    pub const fn bit(self) -> u8 {
+        match self {
+            State::Instantiated => 1,
+            State::InitializationMode => 2,
+            State::StepComplete => 4,
+            State::StepFailed => 8,
+            State::Terminated => 16,
+            State::Error => 32,
+            State::Fatal => 64,
+        }
+    }
+    pub fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "Instantiated",
+            State::InitializationMode => "InitializationMode",
+            State::StepComplete => "StepComplete",
+            State::StepFailed => "StepFailed",
+            State::Terminated => "Terminated",
+            State::Error => "Error",
+            State::Fatal => "Fatal",
+        }
+    }
+    fn code(self) -> u8 {
+        self.bit()
+    }
+    fn from_code(c: u8) -> Option<State> {
+        State::ALL.into_iter().find(|s| s.code() == c)
+    }
+}
+
+const INST: u8 = State::Instantiated.bit();
+const INIT: u8 = State::InitializationMode.bit();
+const DONE: u8 = State::StepComplete.bit();
+const FAIL: u8 = State::StepFailed.bit();
+const TERM: u8 = State::Terminated.bit();
+const ERR: u8 = State::Error.bit();
+
+/// The fmi2 functions that take an instance, for the state masks and log lines.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Func {
+    SetDebugLogging,
+    FreeInstance,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    GetReal,
+    GetInteger,
+    GetBoolean,
+    GetString,
+    SetReal,
+    SetInteger,
+    SetBoolean,
+    SetString,
+    GetFMUstate,
+    SetFMUstate,
+    FreeFMUstate,
+    SerializedFMUstateSize,
+    SerializeFMUstate,
+    DeSerializeFMUstate,
+    GetDirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    DoStep,
+    CancelStep,
+    GetStatus,
+    GetRealStatus,
+    GetIntegerStatus,
+    GetBooleanStatus,
+    GetStringStatus,
+}
+
+impl Func {
+    pub const ALL: [Func; 31] = [
+        Func::SetDebugLogging,
+        Func::FreeInstance,
+        Func::SetupExperiment,
+        Func::EnterInitializationMode,
+        Func::ExitInitializationMode,
+        Func::Terminate,
+        Func::Reset,
+        Func::GetReal,
+        Func::GetInteger,
+        Func::GetBoolean,
+        Func::GetString,
+        Func::SetReal,
+        Func::SetInteger,
+        Func::SetBoolean,
+        Func::SetString,
+        Func::GetFMUstate,
+        Func::SetFMUstate,
+        Func::FreeFMUstate,
+        Func::SerializedFMUstateSize,
+        Func::SerializeFMUstate,
+        Func::DeSerializeFMUstate,
+        Func::GetDirectionalDerivative,
+        Func::SetRealInputDerivatives,
+        Func::GetRealOutputDerivatives,
+        Func::DoStep,
+        Func::CancelStep,
+        Func::GetStatus,
+        Func::GetRealStatus,
+        Func::GetIntegerStatus,
+        Func::GetBooleanStatus,
+        Func::GetStringStatus,
+    ];
+
+    /// The C name, for log lines.
+    pub fn name(self) -> &'static str {
+        match self {
+            Func::SetDebugLogging => "fmi2SetDebugLogging",
+            Func::FreeInstance => "fmi2FreeInstance",
+            Func::SetupExperiment => "fmi2SetupExperiment",
+            Func::EnterInitializationMode => "fmi2EnterInitializationMode",
+            Func::ExitInitializationMode => "fmi2ExitInitializationMode",
+            Func::Terminate => "fmi2Terminate",
+            Func::Reset => "fmi2Reset",
+            Func::GetReal => "fmi2GetReal",
+            Func::GetInteger => "fmi2GetInteger",
+            Func::GetBoolean => "fmi2GetBoolean",
+            Func::GetString => "fmi2GetString",
+            Func::SetReal => "fmi2SetReal",
+            Func::SetInteger => "fmi2SetInteger",
+            Func::SetBoolean => "fmi2SetBoolean",
+            Func::SetString => "fmi2SetString",
+            Func::GetFMUstate => "fmi2GetFMUstate",
+            Func::SetFMUstate => "fmi2SetFMUstate",
+            Func::FreeFMUstate => "fmi2FreeFMUstate",
+            Func::SerializedFMUstateSize => "fmi2SerializedFMUstateSize",
+            Func::SerializeFMUstate => "fmi2SerializeFMUstate",
+            Func::DeSerializeFMUstate => "fmi2DeSerializeFMUstate",
+            Func::GetDirectionalDerivative => "fmi2GetDirectionalDerivative",
+            Func::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Func::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Func::DoStep => "fmi2DoStep",
+            Func::CancelStep => "fmi2CancelStep",
+            Func::GetStatus => "fmi2GetStatus",
+            Func::GetRealStatus => "fmi2GetRealStatus",
+            Func::GetIntegerStatus => "fmi2GetIntegerStatus",
+            Func::GetBooleanStatus => "fmi2GetBooleanStatus",
+            Func::GetStringStatus => "fmi2GetStringStatus",
+        }
+    }
+
+    /// The states in which the function is accepted (bit set of [`State::bit`]).
+    pub const fn mask(self) -> u8 {
+        match self {
+            Func::SetDebugLogging => INST | INIT | DONE | FAIL | TERM,
+            Func::FreeInstance => INST | INIT | DONE | FAIL | TERM | ERR | State::Fatal.bit(),
+            Func::SetupExperiment | Func::EnterInitializationMode => INST,
+            Func::ExitInitializationMode => INIT,
+            Func::Terminate => DONE | FAIL,
+            Func::Reset => INST | INIT | DONE | FAIL | TERM | ERR,
+            Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString => INIT | DONE | FAIL | TERM,
+            Func::SetReal | Func::SetInteger | Func::SetBoolean | Func::SetString => INST | INIT | DONE,
+            Func::GetFMUstate
+            | Func::FreeFMUstate
+            | Func::SerializedFMUstateSize
+            | Func::SerializeFMUstate
+            | Func::DeSerializeFMUstate => INST | INIT | DONE | FAIL | TERM,
+            Func::SetFMUstate => INST | INIT | DONE | FAIL | TERM | ERR,
+            Func::DoStep => DONE,
+            Func::GetStatus
+            | Func::GetRealStatus
+            | Func::GetIntegerStatus
+            | Func::GetBooleanStatus
+            | Func::GetStringStatus => DONE | FAIL | TERM,
+            // Unsupported: refused in every state with "not supported".
+            Func::GetDirectionalDerivative
+            | Func::SetRealInputDerivatives
+            | Func::GetRealOutputDerivatives
+            | Func::CancelStep => 0,
+        }
+    }
+
+    /// Whether the function is one this FMU does not support (always `fmi2Error`).
+    pub const fn unsupported(self) -> bool {
+        self.mask() == 0
+    }
+
+    pub fn allowed_in(self, s: State) -> bool {
+        self.mask() & s.bit() != 0
+    }
+}
+
+/// The layer's part of an FMU state: everything besides the model's own bytes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct LayerState {
+    pub state: State,
+    pub time: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub last_successful_time: f64,
+    pub discarded: bool,
+}
+
+impl LayerState {
+    fn fresh() -> Self {
+        LayerState {
+            state: State::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            last_successful_time: 0.0,
+            discarded: false,
+        }
+    }
+}
+
+/// What an `fmi2FMUstate` points to.
+pub(crate) struct Snapshot {
+    pub layer: LayerState,
+    pub model_bytes: Vec<u8>,
+}
+
+/// One FMU instance. Owned through the `fmi2Component` handle.
+pub struct Instance<M: FmiModel> {
+    pub(crate) sink: LogSink,
+    pub(crate) ctx: InstantiateContext,
+    pub(crate) model: M,
+    pub(crate) vars: Vec<Variable>,
+    index: HashMap<u32, usize>,
+    pub(crate) layer: LayerState,
+    /// Strings handed out by the last `fmi2GetString`, valid until the next one.
+    pub(crate) strings: Vec<CString>,
+    /// The FMU states allocated for this instance and not yet freed; freed with it.
+    live_states: Vec<*mut Snapshot>,
+}
+
+impl<M: FmiModel> Instance<M> {
+    /// Creates the model and writes the table's start values (see [`crate::fmi::variables`]).
+    pub(crate) fn new(sink: LogSink, ctx: InstantiateContext) -> Result<Self, String> {
+        let vars = M::variables();
+        validate_variables(&vars).map_err(|e| format!("invalid variable table of {}: {e}", M::MODEL_NAME))?;
+        let index = vars.iter().enumerate().map(|(i, v)| (v.value_reference, i)).collect();
+        let model = fresh_model::<M>(&ctx, &vars)?;
+        Ok(Instance { sink, ctx, model, vars, index, layer: LayerState::fresh(), strings: Vec::new(), live_states: Vec::new() })
+    }
+
+    pub fn state(&self) -> State {
+        self.layer.state
+    }
+
+    pub(crate) fn set_state(&mut self, s: State) {
+        self.layer.state = s;
+    }
+
+    /// Back to the just-instantiated state: model re-created with its start values, time 0.
+    pub(crate) fn reset(&mut self) -> Result<(), String> {
+        self.model = fresh_model::<M>(&self.ctx, &self.vars)?;
+        self.layer = LayerState::fresh();
+        self.strings.clear();
+        Ok(())
+    }
+
+    /// The variable of a value reference, checked against the expected type.
+    pub(crate) fn variable(&self, vr: u32, kind: VarKind) -> Result<&Variable, String> {
+        let v = self
+            .index
+            .get(&vr)
+            .map(|&i| &self.vars[i])
+            .ok_or_else(|| format!("unknown value reference {vr}"))?;
+        if v.kind != kind {
+            return Err(format!("value reference {vr} ({}) is a {:?} variable, not {:?}", v.name, v.kind, kind));
+        }
+        Ok(v)
+    }
+
+    /// Whether the variable may be set in the current state (checklist 17).
+    pub(crate) fn check_settable(&self, v: &Variable) -> Result<(), String> {
+        let ok = match self.layer.state {
+            State::Instantiated => v.settable_when_instantiated(),
+            State::InitializationMode => v.settable_in_initialization(),
+            State::StepComplete => v.settable_at_step(),
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(format!(
+                "{} (vr {}, causality {:?}, variability {:?}, initial {:?}) may not be set in state {}",
+                v.name,
+                v.value_reference,
+                v.causality,
+                v.variability,
+                v.effective_initial(),
+                self.layer.state.name()
+            ))
+        }
+    }
+
+    // ---- FMU states -------------------------------------------------------------------
+
+    fn snapshot_now(&self) -> Snapshot {
+        let mut model_bytes = Vec::new();
+        self.model.serialize_state(&mut model_bytes);
+        Snapshot { layer: self.layer, model_bytes }
+    }
+
+    fn owns(&self, p: *mut Snapshot) -> bool {
+        !p.is_null() && self.live_states.contains(&p)
+    }
+
+    /// Registers a new snapshot or overwrites the one `*slot` points to.
+    pub(crate) fn store_state(&mut self, slot: &mut fmi2FMUstate, snap: Snapshot) -> Result<(), String> {
+        let p = *slot as *mut Snapshot;
+        if p.is_null() {
+            let raw = into_state_handle(Box::new(snap));
+            self.live_states.push(raw);
+            *slot = raw as fmi2FMUstate;
+            Ok(())
+        } else if self.owns(p) {
+            // SAFETY: p is one of this instance's live snapshots (checked above).
+            unsafe { *p = snap };
+            Ok(())
+        } else {
+            Err("the FMU state is not one of this instance's states".into())
+        }
+    }
+
+    pub(crate) fn get_state(&mut self, slot: &mut fmi2FMUstate) -> Result<(), String> {
+        let snap = self.snapshot_now();
+        self.store_state(slot, snap)
+    }
+
+    fn snapshot_ref(&self, s: fmi2FMUstate) -> Result<&Snapshot, String> {
+        let p = s as *mut Snapshot;
+        if p.is_null() {
+            return Err("the FMU state is NULL".into());
+        }
+        if !self.owns(p) {
+            return Err("the FMU state is not one of this instance's states".into());
+        }
+        // SAFETY: p is one of this instance's live snapshots.
+        Ok(unsafe { &*p })
+    }
+
+    pub(crate) fn set_state_from(&mut self, s: fmi2FMUstate) -> Result<(), String> {
+        let p = s as *mut Snapshot;
+        let (layer, bytes) = {
+            let snap = self.snapshot_ref(s)?;
+            (snap.layer, snap.model_bytes.clone())
+        };
+        debug_assert!(self.owns(p));
+        self.model.deserialize_state(&bytes)?;
+        self.layer = layer;
+        self.strings.clear();
+        Ok(())
+    }
+
+    pub(crate) fn free_state(&mut self, slot: &mut fmi2FMUstate) -> Result<(), String> {
+        let p = *slot as *mut Snapshot;
+        if p.is_null() {
+            return Ok(());
+        }
+        if !self.owns(p) {
+            return Err("the FMU state is not one of this instance's states".into());
+        }
+        self.live_states.retain(|q| *q != p);
+        // SAFETY: p was made by into_state_handle and was just unregistered.
+        unsafe { free_state_handle(p) };
+        *slot = std::ptr::null_mut();
+        Ok(())
+    }
+
+    pub(crate) fn serialize_state(&self, s: fmi2FMUstate) -> Result<Vec<u8>, String> {
+        Ok(serialize_snapshot::<M>(self.snapshot_ref(s)?))
+    }
+}
+
+impl<M: FmiModel> Drop for Instance<M> {
+    fn drop(&mut self) {
+        for p in std::mem::take(&mut self.live_states) {
+            // SAFETY: every registered pointer came from into_state_handle, once.
+            unsafe { free_state_handle(p) };
+        }
+    }
+}
+
+fn fresh_model<M: FmiModel>(ctx: &InstantiateContext, vars: &[Variable]) -> Result<M, String> {
+    let mut m = M::instantiate(ctx)?;
+    for v in vars.iter().filter(|v| v.settable_when_instantiated()) {
+        let r = match &v.start {
+            Start::None => Ok(()),
+            Start::Real(x) => m.set_real(v.value_reference, *x),
+            Start::Integer(i) => m.set_integer(v.value_reference, *i),
+            Start::Boolean(b) => m.set_boolean(v.value_reference, *b),
+            Start::String(s) => m.set_string(v.value_reference, s),
+        };
+        r.map_err(|e| format!("start value of {} rejected by the model: {e}", v.name))?;
+    }
+    Ok(m)
+}
+
+// ---- The raw-pointer conversions, one place each ----------------------------------------
+
+/// The only `Box::into_raw` of an instance.
+pub(crate) fn into_instance_handle<M: FmiModel>(b: Box<Instance<M>>) -> fmi2Component {
+    Box::into_raw(b) as fmi2Component
+}
+
+/// The NULL check and cast of an instance handle.
+///
+/// # Safety
+/// `c` must be NULL or a handle from [`into_instance_handle::<M>`] not yet freed.
+pub(crate) unsafe fn instance_mut<'a, M: FmiModel>(c: fmi2Component) -> Option<&'a mut Instance<M>> {
+    // SAFETY: per the contract, a non-NULL c points to a live Instance<M>.
+    unsafe { (c as *mut Instance<M>).as_mut() }
+}
+
+/// The only `Box::from_raw` of an instance.
+///
+/// # Safety
+/// `c` must be a non-NULL handle from [`into_instance_handle::<M>`], freed only here.
+pub(crate) unsafe fn free_instance_handle<M: FmiModel>(c: fmi2Component) {
+    // SAFETY: per the contract.
+    drop(unsafe { Box::from_raw(c as *mut Instance<M>) });
+}
+
+/// The only `Box::into_raw` of a snapshot.
+fn into_state_handle(b: Box<Snapshot>) -> *mut Snapshot {
+    Box::into_raw(b)
+}
+
+/// The only `Box::from_raw` of a snapshot.
+///
+/// # Safety
+/// `p` must come from [`into_state_handle`] and be freed only once.
+unsafe fn free_state_handle(p: *mut Snapshot) {
+    // SAFETY: per the contract.
+    drop(unsafe { Box::from_raw(p) });
+}
+
+// ---- Serialized FMU states ---------------------------------------------------------------
+
+/// Magic of a serialized FMU state of this layer.
+pub const STATE_MAGIC: [u8; 8] = *b"MLFMI2ST";
+/// Version of the serialized layout.
+pub const STATE_VERSION: u32 = 1;
+/// Header: magic (8), version (u32), GUID hash (u64), payload length (u64); little-endian.
+pub const STATE_HEADER_LEN: usize = 8 + 4 + 8 + 8;
+
+/// FNV-1a 64 of the GUID (stable across Rust versions, unlike `DefaultHasher`).
+pub fn guid_hash(guid: &str) -> u64 {
+    guid.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
+pub(crate) fn serialize_snapshot<M: FmiModel>(s: &Snapshot) -> Vec<u8> {
+    let mut payload = Vec::with_capacity(48 + s.model_bytes.len());
+    let l = &s.layer;
+    payload.push(l.state.code());
+    payload.extend_from_slice(&l.time.to_le_bytes());
+    payload.extend_from_slice(&l.start_time.to_le_bytes());
+    payload.push(l.stop_time.is_some() as u8);
+    payload.extend_from_slice(&l.stop_time.unwrap_or(0.0).to_le_bytes());
+    payload.extend_from_slice(&l.last_successful_time.to_le_bytes());
+    payload.push(l.discarded as u8);
+    payload.extend_from_slice(&s.model_bytes);
+    let mut out = Vec::with_capacity(STATE_HEADER_LEN + payload.len());
+    out.extend_from_slice(&STATE_MAGIC);
+    out.extend_from_slice(&STATE_VERSION.to_le_bytes());
+    out.extend_from_slice(&guid_hash(M::GUID).to_le_bytes());
+    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    out.extend_from_slice(&payload);
+    out
+}
+
+pub(crate) fn deserialize_snapshot<M: FmiModel>(bytes: &[u8]) -> Result<Snapshot, String> {
+    fn take<'b>(b: &mut &'b [u8], n: usize) -> Result<&'b [u8], String> {
+        if b.len() < n {
+            return Err("serialized FMU state is truncated".into());
+        }
+        let (h, t) = b.split_at(n);
+        *b = t;
+        Ok(h)
+    }
+    fn f64_of(b: &mut &[u8]) -> Result<f64, String> {
+        Ok(f64::from_le_bytes(take(b, 8)?.try_into().expect("8 bytes")))
+    }
+    let mut b = bytes;
+    if take(&mut b, 8)? != STATE_MAGIC {
+        return Err("not a serialized FMU state of this layer (bad magic)".into());
+    }
+    let version = u32::from_le_bytes(take(&mut b, 4)?.try_into().expect("4 bytes"));
+    if version != STATE_VERSION {
+        return Err(format!("serialized FMU state version {version}, expected {STATE_VERSION}"));
+    }
+    let hash = u64::from_le_bytes(take(&mut b, 8)?.try_into().expect("8 bytes"));
+    if hash != guid_hash(M::GUID) {
+        return Err(format!("serialized FMU state belongs to another FMU (GUID hash differs from {})", M::GUID));
+    }
+    let len = u64::from_le_bytes(take(&mut b, 8)?.try_into().expect("8 bytes"));
+    if len > b.len() as u64 {
+        return Err(format!("serialized FMU state declares {len} payload bytes, {} given", b.len()));
+    }
+    let mut p = &b[..len as usize];
+    let state = State::from_code(take(&mut p, 1)?[0]).ok_or("serialized FMU state has an unknown state code")?;
+    if matches!(state, State::Error | State::Fatal) {
+        return Err("serialized FMU state was taken in an error state".into());
+    }
+    let time = f64_of(&mut p)?;
+    let start_time = f64_of(&mut p)?;
+    let has_stop = take(&mut p, 1)?[0] != 0;
+    let stop = f64_of(&mut p)?;
+    let last_successful_time = f64_of(&mut p)?;
+    let discarded = take(&mut p, 1)?[0] != 0;
+    Ok(Snapshot {
+        layer: LayerState { state, time, start_time, stop_time: has_stop.then_some(stop), last_successful_time, discarded },
+        model_bytes: p.to_vec(),
+    })
+}
+
+// ---- Resource location --------------------------------------------------------------------
+
+/// Decodes `fmuResourceLocation` (checklist 19): `file:///p`, `file:/p` and
+/// `file://localhost/p`, with percent-decoding. Other forms are refused.
+pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
+    let rest = uri
+        .strip_prefix("file://localhost/")
+        .or_else(|| uri.strip_prefix("file:///"))
+        .or_else(|| uri.strip_prefix("file:/").filter(|r| !r.starts_with('/')))
+        .ok_or_else(|| format!("resource location {uri:?} is not a file:///, file:/ or file://localhost/ URI"))?;
+    let raw = rest.as_bytes();
+    let mut bytes = Vec::with_capacity(raw.len() + 1);
+    bytes.push(b'/');
+    let mut i = 0;
+    while i < raw.len() {
+        if raw[i] == b'%' {
+            let hex = raw.get(i + 1..i + 3).and_then(|h| std::str::from_utf8(h).ok());
+            let v = hex
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
+                .ok_or_else(|| format!("resource location {uri:?} has a bad percent escape"))?;
+            bytes.push(v);
+            i += 3;
+        } else {
+            bytes.push(raw[i]);
+            i += 1;
+        }
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::OsStringExt;
+        Ok(PathBuf::from(std::ffi::OsString::from_vec(bytes)))
+    }
+    #[cfg(not(unix))]
+    {
+        Ok(PathBuf::from(String::from_utf8_lossy(&bytes).into_owned()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resource_uris() {
+        for (uri, path) in [
+            ("file:///tmp/fmu/resources", "/tmp/fmu/resources"),
+            ("file:/tmp/fmu/resources/", "/tmp/fmu/resources/"),
+            ("file://localhost/tmp/a%20b/r", "/tmp/a b/r"),
+            ("file:///tmp/%C3%A9t%c3%a9", "/tmp/été"),
+        ] {
+            assert_eq!(resource_path(uri).unwrap(), PathBuf::from(path), "{uri}");
+        }
+        for bad in ["http://x/y", "/tmp/x", "file://host/x", "file:///a%2", "file:///a%zz", "file://"] {
+            assert!(resource_path(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn masks_follow_the_table() {
+        assert!(Func::DoStep.allowed_in(State::StepComplete));
+        assert!(!Func::DoStep.allowed_in(State::StepFailed));
+        for f in Func::ALL {
+            let in_error = f.allowed_in(State::Error);
+            let expected = matches!(f, Func::Reset | Func::SetFMUstate | Func::FreeInstance);
+            assert_eq!(in_error, expected, "{} in Error", f.name());
+        }
+        assert_eq!(Func::ALL.iter().filter(|f| f.unsupported()).count(), 4);
+    }
+
+    #[test]
+    fn guid_hash_is_fnv1a() {
+        assert_eq!(guid_hash(""), 0xcbf2_9ce4_8422_2325);
+        assert_eq!(guid_hash("a"), 0xaf63_dc4c_8601_ec8c);
+    }
+}

@@ -1,0 +1,100 @@
+//! The trait a model implements to become an FMI 2.0 Co-Simulation slave.
+//!
+//! The model side is safe Rust: it sees value references, numbers and strings, never a
+//! pointer. The layer ([`crate::fmi::export`]) checks states, NULLs and value references
+//! before calling in, so a model only validates values (ranges, NaN) and computes.
+
+use std::path::PathBuf;
+
+pub use super::logging::Logger;
+use super::variables::Variable;
+
+/// `<DefaultExperiment>` (checklist 14). Units: seconds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+    pub tolerance: Option<f64>,
+}
+
+/// What `fmi2Instantiate` hands the model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InstantiateContext {
+    /// The instance name (copied; non-empty).
+    pub instance_name: String,
+    /// The FMU's `resources/` directory, decoded from a `file:` URI, if the master gave one.
+    pub resource_location: Option<PathBuf>,
+    pub visible: bool,
+    pub logging_on: bool,
+}
+
+/// The result of one communication step.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepOutcome {
+    /// Integrated exactly to `t + h`.
+    Ok,
+    /// The step could not be completed but the instance is consistent (the model must leave
+    /// its state at `t`): `fmi2DoStep` returns `fmi2Discard`, the layer enters StepFailed and
+    /// reports `fmi2LastSuccessfulTime = t` and `fmi2Terminated = true`.
+    Discard(String),
+    /// The model cannot continue: `fmi2DoStep` returns `fmi2Error`.
+    Error(String),
+}
+
+/// A model behind the generic FMI layer.
+///
+/// Value references passed to the getters and setters are always ones of
+/// [`FmiModel::variables`] with the matching type; setters are only called in states where
+/// the table allows it. Errors are returned as text naming the variable; the layer logs them
+/// and returns `fmi2Error`.
+pub trait FmiModel: Sized + Send + 'static {
+    /// `modelName`.
+    const MODEL_NAME: &'static str;
+    /// `modelIdentifier`: a C identifier, the library's file stem.
+    const MODEL_IDENTIFIER: &'static str;
+    /// `guid`, checked by `fmi2Instantiate`.
+    const GUID: &'static str;
+    /// `description`.
+    const DESCRIPTION: &'static str;
+    /// `generationTool`.
+    const GENERATION_TOOL: &'static str = concat!("microlauncher ", env!("CARGO_PKG_VERSION"));
+
+    /// The interface table (see [`crate::fmi::variables`] for the ownership decision). Must
+    /// be deterministic; it is called once per instance and once per XML generation.
+    fn variables() -> Vec<Variable>;
+    fn default_experiment() -> DefaultExperiment;
+    /// The model's own log categories (name, description), after the standard ones.
+    fn log_categories() -> &'static [(&'static str, &'static str)];
+
+    /// A fresh instance. The layer then writes every start value of the table that may be
+    /// set before initialization through the setters below.
+    fn instantiate(ctx: &InstantiateContext) -> Result<Self, String>;
+
+    fn get_real(&self, vr: u32) -> Result<f64, String>;
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
+    fn get_integer(&self, vr: u32) -> Result<i32, String>;
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String>;
+    fn get_boolean(&self, vr: u32) -> Result<bool, String>;
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String>;
+    /// The string is copied by the layer into memory it owns until the next `fmi2GetString`.
+    fn get_string(&self, vr: u32) -> Result<&str, String>;
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String>;
+
+    /// `fmi2EnterInitializationMode`, after `fmi2SetupExperiment` (stop time if defined).
+    fn enter_initialization(&mut self, start_time: f64, stop_time: Option<f64>, log: &mut Logger) -> Result<(), String>;
+    /// `fmi2ExitInitializationMode`: validate the parameters (the error names the variable)
+    /// and compute the outputs at the start time.
+    fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), String>;
+    /// Advance from `t` to exactly `t + h` (`h > 0`; the layer has checked `t`).
+    fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome;
+    /// `fmi2Terminate` (nothing by default).
+    fn terminate(&mut self, _log: &mut Logger) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Append the complete model state (everything that influences later outputs).
+    fn serialize_state(&self, out: &mut Vec<u8>);
+    /// Restore a state written by [`FmiModel::serialize_state`] of the same model.
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String>;
+}

@@ -1,0 +1,588 @@
+//! The model interface table: one [`Variable`] per FMI scalar variable.
+//!
+//! This table is the single source of truth for a model's interface. It drives
+//! - the generated `modelDescription.xml` ([`crate::fmi::model_description`]),
+//! - the layer's checks in `fmi2Get*`/`fmi2Set*` (unknown value reference, wrong type, and
+//!   whether the variable may be set in the current state, checklist 17),
+//! - the start values: after `M::instantiate` and after `fmi2Reset` the layer writes every
+//!   `start` that may be set before initialization through the model's own setters, so the
+//!   model's defaults cannot drift from the XML.
+//!
+//! ## Ownership decision
+//! Models return the table by value from `FmiModel::variables()` (a `Vec<Variable>`), built
+//! at run time with loops where tables need hundreds of entries. Names and descriptions are
+//! `Cow<'static, str>`: literals cost nothing, generated names (`"thrust.table[3]"`) are
+//! owned. Each instance keeps its own copy and frees it with the instance; nothing lives
+//! in a process-wide static, so unloading the library (fmpy does, after every
+//! `fmi2FreeInstance`) leaks nothing (checklist 29).
+//!
+//! ## Value references
+//! In this crate value references are unique across *all* types (FMI allows the same number
+//! for a Real and an Integer; we do not), so a dependency list of value references maps to
+//! one variable without ambiguity. Aliases (two names, one value reference) are not used.
+
+use std::borrow::Cow;
+
+/// The base type of a scalar variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VarKind {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+/// `causality` (FMI 2.0 section 2.2.7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// `variability` (FMI 2.0 section 2.2.7). Always written to the XML (checklist 6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// `initial` (FMI 2.0 section 2.2.7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// The `start` attribute; its variant must match the variable's [`VarKind`].
+#[derive(Debug, Clone, PartialEq)]
+pub enum Start {
+    None,
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(Cow<'static, str>),
+}
+
+/// One scalar variable of the model interface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Variable {
+    /// Name in the `structured` naming convention (`a.b`, `a[1]`, checklist 10).
+    pub name: Cow<'static, str>,
+    /// Value reference, unique across all types in this crate.
+    pub value_reference: u32,
+    pub kind: VarKind,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None`: attribute omitted, the standard's default for the combination applies
+    /// (see [`Variable::effective_initial`]).
+    pub initial: Option<Initial>,
+    pub start: Start,
+    /// A unit declared in [`UNITS`] (Real variables only).
+    pub unit: Option<&'static str>,
+    pub description: Cow<'static, str>,
+    /// Inclusive bounds, Real and Integer only; written as `min`/`max`.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// Outputs only: value references of the inputs this output depends on at
+    /// communication points. `None` writes no attribute ("depends on all knowns");
+    /// `Some(vec![])` writes `dependencies=""` (depends on none, checklist 9).
+    pub dependencies: Option<Vec<u32>>,
+}
+
+impl Variable {
+    fn new(name: impl Into<Cow<'static, str>>, vr: u32, kind: VarKind) -> Self {
+        Variable {
+            name: name.into(),
+            value_reference: vr,
+            kind,
+            causality: Causality::Local,
+            variability: if kind == VarKind::Real { Variability::Continuous } else { Variability::Discrete },
+            initial: None,
+            start: Start::None,
+            unit: None,
+            description: Cow::Borrowed(""),
+            min: None,
+            max: None,
+            dependencies: None,
+        }
+    }
+    /// A Real variable, by default a continuous local without start.
+    pub fn real(name: impl Into<Cow<'static, str>>, vr: u32) -> Self {
+        Self::new(name, vr, VarKind::Real)
+    }
+    /// An Integer variable, by default a discrete local without start.
+    pub fn integer(name: impl Into<Cow<'static, str>>, vr: u32) -> Self {
+        Self::new(name, vr, VarKind::Integer)
+    }
+    /// A Boolean variable, by default a discrete local without start.
+    pub fn boolean(name: impl Into<Cow<'static, str>>, vr: u32) -> Self {
+        Self::new(name, vr, VarKind::Boolean)
+    }
+    /// A String variable, by default a discrete local without start.
+    pub fn string(name: impl Into<Cow<'static, str>>, vr: u32) -> Self {
+        Self::new(name, vr, VarKind::String)
+    }
+    /// `causality="parameter" variability="fixed"`.
+    pub fn parameter(mut self) -> Self {
+        self.causality = Causality::Parameter;
+        self.variability = Variability::Fixed;
+        self
+    }
+    /// `causality="parameter" variability="tunable"` (settable at StepComplete).
+    pub fn tunable_parameter(mut self) -> Self {
+        self.causality = Causality::Parameter;
+        self.variability = Variability::Tunable;
+        self
+    }
+    /// `causality="calculatedParameter" variability="fixed"`.
+    pub fn calculated_parameter(mut self) -> Self {
+        self.causality = Causality::CalculatedParameter;
+        self.variability = Variability::Fixed;
+        self
+    }
+    /// `causality="input"` (continuous for Real, discrete otherwise).
+    pub fn input(mut self) -> Self {
+        self.causality = Causality::Input;
+        self
+    }
+    /// `causality="output"` with the given input dependencies (value references).
+    pub fn output(mut self, dependencies: &[u32]) -> Self {
+        self.causality = Causality::Output;
+        self.dependencies = Some(dependencies.to_vec());
+        self
+    }
+    /// `causality="output"` without a `dependencies` attribute (depends on all knowns).
+    pub fn output_depending_on_all(mut self) -> Self {
+        self.causality = Causality::Output;
+        self.dependencies = None;
+        self
+    }
+    /// `causality="independent"` (the time variable; Real, continuous, no start).
+    pub fn independent(mut self) -> Self {
+        self.causality = Causality::Independent;
+        self.variability = Variability::Continuous;
+        self
+    }
+    pub fn local(mut self) -> Self {
+        self.causality = Causality::Local;
+        self
+    }
+    pub fn variability(mut self, v: Variability) -> Self {
+        self.variability = v;
+        self
+    }
+    pub fn initial(mut self, i: Initial) -> Self {
+        self.initial = Some(i);
+        self
+    }
+    pub fn start(mut self, s: Start) -> Self {
+        self.start = s;
+        self
+    }
+    pub fn start_real(self, v: f64) -> Self {
+        self.start(Start::Real(v))
+    }
+    pub fn start_integer(self, v: i32) -> Self {
+        self.start(Start::Integer(v))
+    }
+    pub fn start_boolean(self, v: bool) -> Self {
+        self.start(Start::Boolean(v))
+    }
+    pub fn start_string(self, v: impl Into<Cow<'static, str>>) -> Self {
+        self.start(Start::String(v.into()))
+    }
+    pub fn unit(mut self, u: &'static str) -> Self {
+        self.unit = Some(u);
+        self
+    }
+    pub fn description(mut self, d: impl Into<Cow<'static, str>>) -> Self {
+        self.description = d.into();
+        self
+    }
+    pub fn min(mut self, v: f64) -> Self {
+        self.min = Some(v);
+        self
+    }
+    pub fn max(mut self, v: f64) -> Self {
+        self.max = Some(v);
+        self
+    }
+
+    /// The `initial` that applies: the declared one, or the standard's default for the
+    /// causality/variability combination; `None` where `initial` is not allowed (inputs,
+    /// the independent variable).
+    pub fn effective_initial(&self) -> Option<Initial> {
+        if self.initial.is_some() {
+            return self.initial;
+        }
+        use Causality as C;
+        use Variability as V;
+        match (self.causality, self.variability) {
+            (C::Input, _) | (C::Independent, _) => None,
+            (_, V::Constant) => Some(Initial::Exact),
+            (C::Parameter, _) => Some(Initial::Exact),
+            _ => Some(Initial::Calculated),
+        }
+    }
+
+    /// Whether `fmi2Set*` may write this variable before initialization (Instantiated):
+    /// non-constant with initial exact/approx, or an input (inputs carry a start value).
+    pub fn settable_when_instantiated(&self) -> bool {
+        self.variability != Variability::Constant
+            && (self.causality == Causality::Input
+                || matches!(self.effective_initial(), Some(Initial::Exact | Initial::Approx)))
+    }
+    /// Whether `fmi2Set*` may write this variable in Initialization Mode: non-constant with
+    /// initial exact, or an input.
+    pub fn settable_in_initialization(&self) -> bool {
+        self.variability != Variability::Constant
+            && (self.causality == Causality::Input || self.effective_initial() == Some(Initial::Exact))
+    }
+    /// Whether `fmi2Set*` may write this variable at a communication point: inputs and
+    /// tunable parameters.
+    pub fn settable_at_step(&self) -> bool {
+        self.causality == Causality::Input
+            || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+    }
+}
+
+/// An SI base-unit exponent vector for `<BaseUnit>`: kg, m, s, A, K, mol, cd, rad.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct BaseUnit {
+    pub kg: i8,
+    pub m: i8,
+    pub s: i8,
+    pub a: i8,
+    pub k: i8,
+    pub mol: i8,
+    pub cd: i8,
+    pub rad: i8,
+}
+
+const fn bu(kg: i8, m: i8, s: i8, rad: i8) -> BaseUnit {
+    BaseUnit { kg, m, s, a: 0, k: 0, mol: 0, cd: 0, rad }
+}
+
+/// The units variables may reference, with their SI base-unit exponents (checklist 11).
+/// Only the units actually used by a model are written to its `UnitDefinitions`.
+pub const UNITS: &[(&str, BaseUnit)] = &[
+    ("1", bu(0, 0, 0, 0)),
+    ("s", bu(0, 0, 1, 0)),
+    ("m", bu(0, 1, 0, 0)),
+    ("m/s", bu(0, 1, -1, 0)),
+    ("m/s2", bu(0, 1, -2, 0)),
+    ("km", bu(0, 1, 0, 0)), // factor 1000, see unit_factor
+    ("kg", bu(1, 0, 0, 0)),
+    ("kg/s", bu(1, 0, -1, 0)),
+    ("kg.m2", bu(1, 2, 0, 0)),
+    ("kg/m3", bu(1, -3, 0, 0)),
+    ("m2", bu(0, 2, 0, 0)),
+    ("N", bu(1, 1, -2, 0)),
+    ("N.m", bu(1, 2, -2, 0)),
+    ("N/m", bu(1, 0, -2, 0)),
+    ("N.s/m", bu(1, 0, -1, 0)),
+    ("Pa", bu(1, -1, -2, 0)),
+    ("K", BaseUnit { kg: 0, m: 0, s: 0, a: 0, k: 1, mol: 0, cd: 0, rad: 0 }),
+    ("rad", bu(0, 0, 0, 1)),
+    ("rad/s", bu(0, 0, -1, 1)),
+    ("rad/s2", bu(0, 0, -2, 1)),
+    ("deg", bu(0, 0, 0, 1)), // factor pi/180, see unit_factor
+    ("deg/s", bu(0, 0, -1, 1)),
+    ("1/s", bu(0, 0, -1, 0)),
+];
+
+/// The `factor` of a unit with respect to its base units (1 unless stated).
+pub fn unit_factor(unit: &str) -> f64 {
+    match unit {
+        "km" => 1000.0,
+        "deg" | "deg/s" => std::f64::consts::PI / 180.0,
+        _ => 1.0,
+    }
+}
+
+/// Looks a unit up in [`UNITS`].
+pub fn base_unit(unit: &str) -> Option<BaseUnit> {
+    UNITS.iter().find(|(n, _)| *n == unit).map(|(_, b)| *b)
+}
+
+/// Whether `name` follows `variableNamingConvention="structured"` as this crate uses it:
+/// dot-separated identifiers (`[A-Za-z_][A-Za-z0-9_]*`), each optionally followed by
+/// array subscripts of unsigned integers (`a[1]`, `m[2,3]`). Quoted names (`'...'`) and
+/// `der(...)` are not used here and are rejected.
+pub fn is_structured_name(name: &str) -> bool {
+    fn ident(s: &str) -> bool {
+        let mut c = s.chars();
+        matches!(c.next(), Some(ch) if ch.is_ascii_alphabetic() || ch == '_')
+            && c.all(|ch| ch.is_ascii_alphanumeric() || ch == '_')
+    }
+    if name.is_empty() {
+        return false;
+    }
+    name.split('.').all(|part| {
+        let (id, rest) = match part.find('[') {
+            Some(i) => (&part[..i], &part[i..]),
+            None => (part, ""),
+        };
+        if !ident(id) {
+            return false;
+        }
+        let mut rest = rest;
+        while !rest.is_empty() {
+            let Some(inner) = rest.strip_prefix('[') else { return false };
+            let Some(close) = inner.find(']') else { return false };
+            let ok = inner[..close]
+                .split(',')
+                .all(|n| !n.is_empty() && n.chars().all(|c| c.is_ascii_digit()));
+            if !ok {
+                return false;
+            }
+            rest = &inner[close + 1..];
+        }
+        true
+    })
+}
+
+/// Checks a model's table against the FMI 2.0 rules (section 2.2.7 table of legal
+/// causality/variability/initial combinations, start rules, checklist 6-11) and the
+/// crate's own rules (unique names and value references, declared units, dependencies
+/// that name inputs). Returns every problem found, one per line.
+pub fn validate_variables(vars: &[Variable]) -> Result<(), String> {
+    use Causality as C;
+    use Variability as V;
+    let mut errs = Vec::new();
+    let mut names = std::collections::HashSet::new();
+    let mut vrs = std::collections::HashMap::new();
+    let mut independents = 0;
+    for v in vars {
+        let n = &v.name;
+        if !is_structured_name(n) {
+            errs.push(format!("{n}: name is not in the structured naming convention"));
+        }
+        if !names.insert(n.as_ref()) {
+            errs.push(format!("{n}: duplicate name"));
+        }
+        if let Some(other) = vrs.insert(v.value_reference, n.as_ref()) {
+            errs.push(format!("{n}: value reference {} already used by {other}", v.value_reference));
+        }
+        // Causality x variability (FMI 2.0 table in 2.2.7).
+        let legal = match (v.causality, v.variability) {
+            (C::Parameter | C::CalculatedParameter, V::Fixed | V::Tunable) => true,
+            (C::Input, V::Discrete | V::Continuous) => true,
+            (C::Output, V::Constant | V::Discrete | V::Continuous) => true,
+            (C::Local, _) => true,
+            (C::Independent, V::Continuous) => true,
+            _ => false,
+        };
+        if !legal {
+            errs.push(format!("{n}: causality {:?} with variability {:?} is illegal", v.causality, v.variability));
+        }
+        if v.kind != VarKind::Real && v.variability == V::Continuous {
+            errs.push(format!("{n}: only Real variables may be continuous"));
+        }
+        // Initial (cases A-G of the table).
+        if let Some(i) = v.initial {
+            let allowed: &[Initial] = match (v.causality, v.variability) {
+                (C::Input, _) | (C::Independent, _) => &[],
+                (_, V::Constant) => &[Initial::Exact],
+                (C::Parameter, _) => &[Initial::Exact],
+                (C::CalculatedParameter, _) | (C::Local, V::Fixed | V::Tunable) => &[Initial::Approx, Initial::Calculated],
+                _ => &[Initial::Exact, Initial::Approx, Initial::Calculated],
+            };
+            if !allowed.contains(&i) {
+                errs.push(format!("{n}: initial {:?} is illegal for causality {:?} / variability {:?}", i, v.causality, v.variability));
+            }
+        }
+        if v.kind == VarKind::Real && v.causality == C::Independent && v.start != Start::None {
+            errs.push(format!("{n}: the independent variable must not have a start value"));
+        }
+        if v.causality == C::Independent {
+            independents += 1;
+            if v.kind != VarKind::Real {
+                errs.push(format!("{n}: the independent variable must be Real"));
+            }
+        }
+        // Start (checklist 7).
+        let needs_start = v.causality == C::Input
+            || v.causality == C::Parameter
+            || matches!(v.effective_initial(), Some(Initial::Exact | Initial::Approx));
+        let forbids_start = v.causality == C::Independent || v.effective_initial() == Some(Initial::Calculated);
+        let has_start = v.start != Start::None;
+        if needs_start && !has_start {
+            errs.push(format!("{n}: a start value is required"));
+        }
+        if forbids_start && has_start {
+            errs.push(format!("{n}: a start value is not allowed (initial calculated or independent)"));
+        }
+        let kind_ok = matches!(
+            (&v.start, v.kind),
+            (Start::None, _)
+                | (Start::Real(_), VarKind::Real)
+                | (Start::Integer(_), VarKind::Integer)
+                | (Start::Boolean(_), VarKind::Boolean)
+                | (Start::String(_), VarKind::String)
+        );
+        if !kind_ok {
+            errs.push(format!("{n}: start value of the wrong type for a {:?} variable", v.kind));
+        }
+        if let Start::Real(x) = v.start {
+            if !x.is_finite() {
+                errs.push(format!("{n}: start value {x} is not finite"));
+            }
+        }
+        if let Start::String(s) = &v.start {
+            if s.contains('\0') {
+                errs.push(format!("{n}: start string contains NUL"));
+            }
+        }
+        // Units, bounds.
+        if let Some(u) = v.unit {
+            if v.kind != VarKind::Real {
+                errs.push(format!("{n}: only Real variables carry a unit"));
+            }
+            if base_unit(u).is_none() {
+                errs.push(format!("{n}: unit {u:?} is not declared in UNITS"));
+            }
+        }
+        if (v.min.is_some() || v.max.is_some()) && !matches!(v.kind, VarKind::Real | VarKind::Integer) {
+            errs.push(format!("{n}: min/max only apply to Real and Integer"));
+        }
+        if let (Some(lo), Some(hi)) = (v.min, v.max) {
+            if !(lo <= hi) {
+                errs.push(format!("{n}: min {lo} > max {hi}"));
+            }
+        }
+        let start_num = match v.start {
+            Start::Real(x) => Some(x),
+            Start::Integer(i) => Some(i as f64),
+            _ => None,
+        };
+        if let Some(x) = start_num {
+            if v.min.is_some_and(|lo| x < lo) || v.max.is_some_and(|hi| x > hi) {
+                errs.push(format!("{n}: start {x} outside [min, max]"));
+            }
+        }
+        if v.kind == VarKind::Integer {
+            for b in [v.min, v.max].into_iter().flatten() {
+                if b.fract() != 0.0 || b < i32::MIN as f64 || b > i32::MAX as f64 {
+                    errs.push(format!("{n}: Integer bound {b} is not an i32"));
+                }
+            }
+        }
+        if v.dependencies.is_some() && v.causality != C::Output {
+            errs.push(format!("{n}: dependencies are only declared for outputs"));
+        }
+    }
+    if independents > 1 {
+        errs.push("more than one independent variable".to_string());
+    }
+    // Dependencies must name inputs (the knowns at communication points in CS).
+    for v in vars {
+        for d in v.dependencies.iter().flatten() {
+            match vars.iter().find(|w| w.value_reference == *d) {
+                Some(w) if w.causality == C::Input => {}
+                Some(w) => errs.push(format!("{}: dependency {} ({}) is not an input", v.name, d, w.name)),
+                None => errs.push(format!("{}: dependency {} is not a value reference", v.name, d)),
+            }
+        }
+    }
+    if errs.is_empty() {
+        Ok(())
+    } else {
+        Err(errs.join("\n"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn good() -> Vec<Variable> {
+        vec![
+            Variable::real("time", 0).independent().unit("s"),
+            Variable::real("k", 1).parameter().start_real(2.0).unit("N/m").min(0.0),
+            Variable::real("g", 2).tunable_parameter().start_real(9.81).unit("m/s2"),
+            Variable::real("F", 3).input().start_real(0.0).unit("N"),
+            Variable::real("x", 4).output(&[]).unit("m"),
+            Variable::real("y", 5).output(&[3]).initial(Initial::Exact).start_real(1.0),
+            Variable::integer("n", 6).output(&[]),
+            Variable::boolean("flag", 7).parameter().start_boolean(false),
+            Variable::string("label", 8).parameter().start_string("a"),
+            Variable::real("w", 9).calculated_parameter(),
+            Variable::real("table.f[1]", 10).parameter().start_real(1.0),
+            Variable::real("c", 11).output(&[]).variability(Variability::Constant).start_real(3.0),
+        ]
+    }
+
+    #[test]
+    fn legal_table_passes() {
+        validate_variables(&good()).unwrap();
+    }
+
+    #[test]
+    fn illegal_combinations_are_named() {
+        let cases: Vec<(Variable, &str)> = vec![
+            (Variable::real("a", 100).input().variability(Variability::Fixed).start_real(0.0), "illegal"),
+            (Variable::real("a", 100).parameter().variability(Variability::Continuous).start_real(0.0), "illegal"),
+            (Variable::integer("a", 100).output(&[]).variability(Variability::Continuous), "continuous"),
+            (Variable::real("a", 100).input().initial(Initial::Exact).start_real(0.0), "initial"),
+            (Variable::real("a", 100).parameter().initial(Initial::Calculated).start_real(0.0), "initial"),
+            (Variable::real("a", 100).calculated_parameter().initial(Initial::Exact).start_real(0.0), "initial"),
+            (Variable::real("a", 100).parameter(), "required"),
+            (Variable::real("a", 100).input(), "required"),
+            (Variable::real("a", 100).output(&[]).start_real(1.0), "not allowed"),
+            (Variable::real("a", 100).independent().start_real(0.0), "independent"),
+            (Variable::real("a", 100).parameter().start_integer(1), "wrong type"),
+            (Variable::real("a", 100).parameter().start_real(5.0).max(1.0), "outside"),
+            (Variable::real("a", 100).parameter().start_real(1.0).unit("furlong"), "unit"),
+            (Variable::real("a", 100).output(&[4]), "not an input"),
+            (Variable::real("a", 100).output(&[999]), "not a value reference"),
+            (Variable::real("1a", 100).output(&[]), "naming"),
+            (Variable::real("a[x]", 100).output(&[]), "naming"),
+            (Variable::real("k", 100).output(&[]), "duplicate name"),
+            (Variable::real("z", 1).output(&[]), "already used"),
+            (Variable::real("t2", 100).independent(), "more than one"),
+            (Variable::real("a", 100).parameter().start_real(f64::NAN), "finite"),
+        ];
+        for (v, needle) in cases {
+            let mut t = good();
+            let name = v.name.clone();
+            t.push(v);
+            let e = validate_variables(&t).expect_err(&name);
+            assert!(e.contains(needle), "{name}: expected {needle:?} in {e:?}");
+        }
+    }
+
+    #[test]
+    fn structured_names() {
+        for ok in ["a", "a.b", "a[1]", "a.b[2].c", "m[1,2]", "_x1"] {
+            assert!(is_structured_name(ok), "{ok}");
+        }
+        for bad in ["", "a.", ".a", "a[]", "a[1", "a b", "a[1]x", "der(x)", "a-b"] {
+            assert!(!is_structured_name(bad), "{bad}");
+        }
+    }
+
+    #[test]
+    fn default_initial_and_settability() {
+        let t = good();
+        assert_eq!(t[1].effective_initial(), Some(Initial::Exact));
+        assert_eq!(t[3].effective_initial(), None);
+        assert_eq!(t[4].effective_initial(), Some(Initial::Calculated));
+        assert_eq!(t[9].effective_initial(), Some(Initial::Calculated));
+        assert!(t[1].settable_when_instantiated() && t[1].settable_in_initialization() && !t[1].settable_at_step());
+        assert!(t[2].settable_at_step());
+        assert!(t[3].settable_when_instantiated() && t[3].settable_in_initialization() && t[3].settable_at_step());
+        assert!(!t[4].settable_when_instantiated());
+        assert!(t[5].settable_when_instantiated() && !t[5].settable_at_step());
+        assert!(!t[0].settable_when_instantiated());
+        assert!(!t[11].settable_when_instantiated());
+    }
+}
