@@ -66,10 +66,10 @@ unsafe fn guarded<M: FmiModel>(c: fmi2Component, f: Func, body: impl FnOnce(&mut
     let state_before = inst.state();
     let result = catch_unwind(AssertUnwindSafe(|| -> Outcome {
         if f.unsupported() {
-            return Err(Fail::Error(format!("not supported by {} (state {})", M::MODEL_IDENTIFIER, inst.state().name())));
+            return Err(Fail::Error(format!("not supported by {}", M::MODEL_IDENTIFIER)));
         }
         if !f.allowed_in(inst.state()) {
-            return Err(Fail::Error(format!("illegal call in state {}", inst.state().name())));
+            return Err(Fail::Error("illegal call sequence".to_string()));
         }
         body(inst)
     }));
