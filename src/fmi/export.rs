@@ -211,7 +211,7 @@ pub unsafe fn fmi2_instantiate<M: FmiModel>(
             None
         } else {
             // SAFETY: per the contract.
-            match unsafe { str_in(resource_location, "fmuResourceLocation") }.and_then(|u| resource_path(u)) {
+            match unsafe { str_in(resource_location, "fmuResourceLocation") }.and_then(resource_path) {
                 Ok(p) => Some(p),
                 Err(e) => {
                     sink.status(fmi2Warning, &format!("fmi2Instantiate: {e}; continuing without resources"));

@@ -12,7 +12,7 @@
 //! - [`logging`]: the master's logger behind a safe [`Logger`].
 //! - [`instance`]: instance, state machine, FMU-state snapshots, resource URIs.
 //! - [`export`]: the generic bodies of the 34 functions.
-//! - [`model_description`]: `modelDescription.xml`.
+//! - [`model_description`]: the writer of `modelDescription.xml`.
 //!
 //! A model crate (a thin `cdylib`) writes `microlauncher::export_fmi2!(MyModel);` once.
 

@@ -63,8 +63,11 @@ fn join(ix: &[usize]) -> String {
     ix.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
 }
 
-/// The `<Unknown>` lists: (1-based index, dependencies as 1-based indices or None).
-pub fn model_structure(vars: &[Variable]) -> (Vec<(usize, Option<Vec<usize>>)>, Vec<(usize, Option<Vec<usize>>)>) {
+/// One `<Unknown>`: 1-based index, and dependencies as 1-based indices (None: no attribute).
+pub type Unknown = (usize, Option<Vec<usize>>);
+
+/// The `<Unknown>` lists `(Outputs, InitialUnknowns)`.
+pub fn model_structure(vars: &[Variable]) -> (Vec<Unknown>, Vec<Unknown>) {
     let index_of = |vr: u32| vars.iter().position(|v| v.value_reference == vr).map(|i| i + 1);
     let deps_of = |v: &Variable| -> Option<Vec<usize>> {
         v.dependencies.as_ref().map(|d| {

@@ -372,7 +372,8 @@ pub fn validate_variables(vars: &[Variable]) -> Result<(), String> {
         if let Some(other) = vrs.insert(v.value_reference, n.as_ref()) {
             errs.push(format!("{n}: value reference {} already used by {other}", v.value_reference));
         }
-        // Causality x variability (FMI 2.0 table in 2.2.7).
+        // Causality x variability (FMI 2.0 table in 2.2.7), written as the table reads.
+        #[allow(clippy::match_like_matches_macro)]
         let legal = match (v.causality, v.variability) {
             (C::Parameter | C::CalculatedParameter, V::Fixed | V::Tunable) => true,
             (C::Input, V::Discrete | V::Continuous) => true,
@@ -455,7 +456,7 @@ pub fn validate_variables(vars: &[Variable]) -> Result<(), String> {
             errs.push(format!("{n}: min/max only apply to Real and Integer"));
         }
         if let (Some(lo), Some(hi)) = (v.min, v.max) {
-            if !(lo <= hi) {
+            if lo.is_nan() || hi.is_nan() || lo > hi {
                 errs.push(format!("{n}: min {lo} > max {hi}"));
             }
         }

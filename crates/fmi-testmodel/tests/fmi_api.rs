@@ -31,7 +31,8 @@ fn null_instance_is_an_error_and_free_null_is_a_noop() {
 
 #[test]
 fn null_arrays_with_nvr_are_errors() {
-    let cases: [(&str, fn(fmi2Component) -> fmi2Status); 4] = [
+    type Call = fn(fmi2Component) -> fmi2Status;
+    let cases: [(&str, Call); 4] = [
         ("vr[] is NULL", |c| unsafe { fmi2GetReal(c, null(), 2, [0.0; 2].as_mut_ptr()) }),
         ("value[] is NULL", |c| unsafe { fmi2GetReal(c, [vr::X, vr::V].as_ptr(), 2, null_mut()) }),
         ("value[] is NULL", |c| unsafe { fmi2SetReal(c, [vr::F].as_ptr(), 1, null()) }),
@@ -75,7 +76,8 @@ fn instantiate(rec: &Recorder, name: Option<&str>, ty: fmi2Type, guid: Option<&s
 
 #[test]
 fn instantiate_refusals_return_null_and_log() {
-    let cases: [(Option<&str>, fmi2Type, Option<&str>, &str); 5] = [
+    type Case<'a> = (Option<&'a str>, fmi2Type, Option<&'a str>, &'a str);
+    let cases: [Case; 5] = [
         (Some("a"), fmi2CoSimulation, Some("{wrong}"), "{wrong}"),
         (Some("a"), fmi2CoSimulation, None, "fmuGUID is NULL"),
         (None, fmi2CoSimulation, Some(GUID), "instanceName is NULL"),
@@ -209,10 +211,10 @@ fn get_string_pointers_are_owned_by_the_instance() {
 fn nvr_zero_is_ok_without_touching_arrays() {
     let mut f = Fmu::new();
     f.init(None);
-    let dangling = 0x1 as *mut f64; // never dereferenced when nvr == 0
+    let dangling = std::ptr::dangling_mut::<f64>(); // never dereferenced when nvr == 0
     unsafe {
-        assert_eq!(fmi2GetReal(f.c, 0x1 as *const u32, 0, dangling), fmi2OK);
-        assert_eq!(fmi2SetReal(f.c, 0x1 as *const u32, 0, dangling), fmi2OK);
+        assert_eq!(fmi2GetReal(f.c, std::ptr::dangling::<u32>(), 0, dangling), fmi2OK);
+        assert_eq!(fmi2SetReal(f.c, std::ptr::dangling::<u32>(), 0, dangling), fmi2OK);
     }
 }
 
