@@ -26,5 +26,8 @@ pub mod orbit;
 pub mod plant;
 pub mod guidance;
 pub mod control;
+pub mod controller;
+pub mod mission;
 pub mod verification;
 pub mod fmi;
+pub mod models;

@@ -156,6 +156,9 @@ pub struct Plant {
     config: PlantConfig,
     frames: LaunchFrames,
     breakpoints: Vec<f64>,
+    /// The vehicle's table pieces between consecutive breakpoints (index i covers
+    /// `[breakpoints[i-1], breakpoints[i]]`; 0 is before the first, the last after the last).
+    segments: Vec<VehicleSegment>,
     time_s: f64,
     state: StateVector,
     commands: Commands,
@@ -175,11 +178,13 @@ impl Plant {
             azimuth_rad: ic.azimuth_rad,
         });
         let breakpoints = config.vehicle.breakpoint_times();
+        let segments = piece_table(&config.vehicle, &breakpoints);
         let state = initial_state(&ic, &frames).to_vector();
         let mut plant = Plant {
             config,
             frames,
             breakpoints,
+            segments,
             time_s: 0.0,
             state,
             commands: Commands::default(),
@@ -247,20 +252,34 @@ impl Plant {
         self.refresh_outputs();
     }
 
+    /// The vehicle's table piece in force at `t_s` (frozen after a cut-off). At a
+    /// breakpoint this is the piece after it.
     fn segment_at(&self, t_s: f64) -> VehicleSegment {
         match self.cut_off_at_s {
-            Some(tc) => self.config.vehicle.segment(tc).frozen(tc),
-            None => self.config.vehicle.segment(t_s),
+            Some(tc) => self.piece(tc).frozen(tc),
+            None => self.piece(t_s),
         }
     }
 
+    fn piece(&self, t_s: f64) -> VehicleSegment {
+        self.segments[self.breakpoints.partition_point(|&b| b <= t_s)]
+    }
+
+    /// Propellant left in the stage the vehicle is on [kg] (loaded minus burned, from the
+    /// thrust table and the specific impulse, up to the cut-off if one was commanded).
+    pub fn propellant_remaining_kg(&self) -> f64 {
+        let stage = self.config.vehicle.stage_number(self.time_s) as usize;
+        let t_table = self.cut_off_at_s.unwrap_or(self.time_s);
+        self.config.vehicle.stages.get(stage.wrapping_sub(1)).map_or(0.0, |s| s.propellant_kg - s.burned_propellant_until_kg(t_table))
+    }
+
     /// Integrates exactly to `time + h` with the commands held. On failure the plant keeps
-    /// the last good state and time and returns what happened.
+    /// the state and time it had before the step (the last good ones) and returns what
+    /// happened and when.
     pub fn step(&mut self, h: f64) -> Result<(), FlightFailure> {
         let t0 = self.time_s;
         let t1 = t0 + h;
         let mut x = self.state;
-        let mut t_reached = t0;
         for (ta, tb) in substeps(t0, t1, self.config.max_step_s, &self.breakpoints) {
             // The table piece of a sub-step is the one containing its midpoint: sub-steps
             // never cross a breakpoint, but one may start a rounding error before it.
@@ -275,14 +294,11 @@ impl Plant {
             let mut f = |t: f64, x: &StateVector| derivative(t, x, &ctx);
             let x_new = rk4_step(&mut f, ta, &x, tb - ta);
             if let Some(i) = x_new.iter().position(|v| !v.is_finite()) {
-                self.accept(t_reached, x);
                 return Err(FlightFailure::NonFiniteState { time_s: tb, component: PaperState::NAMES[i] });
             }
             x = x_new;
-            t_reached = tb;
             self.sync_geographic(&mut x, tb);
             if x[5] < EARTH_EQUATORIAL_RADIUS_M && tb > 1.0 {
-                self.accept(t_reached, x);
                 return Err(FlightFailure::GroundImpact { time_s: tb });
             }
         }
@@ -338,6 +354,20 @@ impl Plant {
             axial_acceleration_m_s2: eval.loads.force_body_n.x / eval.loads.mass.mass_kg,
         };
     }
+}
+
+/// The table pieces for every interval between breakpoints (see [`Plant::segment_at`]).
+fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> Vec<VehicleSegment> {
+    let mut probes = Vec::with_capacity(breakpoints.len() + 1);
+    match breakpoints.first() {
+        Some(&b) => probes.push(b - 1.0),
+        None => probes.push(0.0),
+    }
+    probes.extend(breakpoints.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+    if let Some(&b) = breakpoints.last() {
+        probes.push(b + 1.0);
+    }
+    probes.into_iter().map(|t| vehicle.segment(t)).collect()
 }
 
 /// The paper's state at lift-off from the initial conditions: start-frame attitude

@@ -66,6 +66,28 @@ impl Stage {
     }
 }
 
+impl Stage {
+    /// Propellant burned from the start of the table up to `t_s`,
+    /// `integral T_vac / (Isp g0) dt` \[kg\] (exact for the linear segments).
+    pub fn burned_propellant_until_kg(&self, t_s: f64) -> f64 {
+        let mut impulse = 0.0;
+        for w in self.thrust_table.windows(2) {
+            let (a, b) = (&w[0], &w[1]);
+            if t_s <= a.t_s || b.t_s <= a.t_s {
+                if t_s <= a.t_s {
+                    break;
+                }
+                continue;
+            }
+            let tb = t_s.min(b.t_s);
+            let slope = (b.thrust_vac_n - a.thrust_vac_n) / (b.t_s - a.t_s);
+            let fb = a.thrust_vac_n + slope * (tb - a.t_s);
+            impulse += 0.5 * (a.thrust_vac_n + fb) * (tb - a.t_s);
+        }
+        impulse / (self.isp_vac_s * G0_M_S2)
+    }
+}
+
 /// Delivered main-engine thrust `T = T_vac - p_ambient A_exit` \[N\] while the stage burns
 /// (`thrust_vac_n > 0`), else 0. If the ambient pressure would make it negative (an
 /// over-expanded nozzle at very low vacuum thrust) it returns 0: the engine does not pull

@@ -1,0 +1,179 @@
+//! The guidance-and-control unit: guidance ([`crate::guidance`]) picks the phase and the
+//! desired angles, control ([`crate::control`]) turns the attitude errors into the actuator
+//! commands with the law of the phase. It is sampled: at each sample it reads the
+//! measurements and produces commands that are held until the next sample.
+//!
+//! Gains: one set of relation (26) gains for the ascending law (27) and one for the
+//! injection law (29), each scaled per stage on the nozzle channels (a gain schedule: the
+//! vehicle's thrust-vector authority T l / B changes by a factor of about 15 between the
+//! stages, see the README's tuning notes); the roll channel is not scaled (the RCS does not
+//! change).
+
+use crate::control::{ascending_law, injection_law, roll_only_law, Gains, LoopInputs};
+use crate::frames::{GeographicAngles, StartAngles};
+use crate::guidance::{DesiredAngles, Guidance, GuidanceInputs, GuidanceOutput, GuidanceParams, LawKind, Phase};
+use crate::vehicle::actuators::{Commands, Deflections};
+
+/// All controller parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControllerParams {
+    pub guidance: GuidanceParams,
+    /// Gains of the ascending law (27).
+    pub ascent_gains: Gains,
+    /// Gains of the injection law (29).
+    pub injection_gains: Gains,
+    /// Per-stage factors on the nozzle-channel gains (k_pitch, k_yaw, k_q, k_r, k_alpha,
+    /// k_beta), stages 1, 2, 3.
+    pub stage_gain_scale: [f64; 3],
+}
+
+impl Default for ControllerParams {
+    fn default() -> Self {
+        ControllerParams {
+            guidance: GuidanceParams::default(),
+            ascent_gains: default_gains(),
+            injection_gains: default_gains(),
+            stage_gain_scale: [1.0, 0.15, 1.0],
+        }
+    }
+}
+
+/// The project's default gains (rad/rad, rad/(rad/s)); see the README for how they were
+/// obtained from the printed ones.
+pub fn default_gains() -> Gains {
+    Gains {
+        k_roll: 0.175,
+        k_pitch: 1.4,
+        k_yaw: 1.4,
+        k_p: 0.35,
+        k_q: 1.05,
+        k_r: 1.05,
+        k_alpha: 0.35,
+        k_beta: 0.35,
+        k_delta_n: 0.0,
+        k_delta_m: 0.0,
+    }
+}
+
+impl ControllerParams {
+    pub fn validate(&self) -> Result<(), String> {
+        self.guidance.validate()?;
+        self.ascent_gains.validate().map_err(|e| e.replacen("control.", "control.ascent.", 1))?;
+        self.injection_gains.validate().map_err(|e| e.replacen("control.", "control.injection.", 1))?;
+        for (i, s) in self.stage_gain_scale.iter().enumerate() {
+            if !s.is_finite() || *s < 0.0 {
+                return Err(format!("control.stage_gain_scale[{}]: must be finite and non-negative (got {s})", i + 1));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What the controller reads at a sample (the plant's outputs of the same names).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ControllerInputs {
+    pub time_s: f64,
+    pub start: StartAngles,
+    pub geographic: GeographicAngles,
+    pub p_rad_s: f64,
+    pub q_rad_s: f64,
+    pub r_rad_s: f64,
+    pub alpha_rad: f64,
+    pub beta_rad: f64,
+    pub deflections: Deflections,
+    pub eccentricity: f64,
+    pub inclination_rad: f64,
+    pub eccentric_anomaly_rad: f64,
+    pub track_chi_rad: f64,
+    pub thrust_n: f64,
+    pub stage: i32,
+}
+
+/// What the controller produces at a sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControllerOutputs {
+    pub commands: Commands,
+    pub cut_off: bool,
+    pub phase: Phase,
+    pub law: LawKind,
+    pub desired: DesiredAngles,
+}
+
+impl Default for ControllerOutputs {
+    fn default() -> Self {
+        ControllerOutputs {
+            commands: Commands::default(),
+            cut_off: false,
+            phase: Phase::Vertical,
+            law: LawKind::Ascending,
+            desired: DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 90f64.to_radians() },
+        }
+    }
+}
+
+/// The sampled controller.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Controller {
+    pub params: ControllerParams,
+    pub guidance: Guidance,
+    pub outputs: ControllerOutputs,
+}
+
+impl Controller {
+    pub fn new(params: ControllerParams) -> Self {
+        Controller { params, guidance: Guidance::default(), outputs: ControllerOutputs::default() }
+    }
+
+    /// One sample: guidance, then the phase's command law.
+    pub fn sample(&mut self, m: &ControllerInputs) -> ControllerOutputs {
+        let p = &self.params;
+        let g: GuidanceOutput = self.guidance.update(
+            &p.guidance,
+            &GuidanceInputs {
+                time_s: m.time_s,
+                start: m.start,
+                geographic: m.geographic,
+                alpha_rad: m.alpha_rad,
+                beta_rad: m.beta_rad,
+                track_chi_rad: m.track_chi_rad,
+                eccentricity: m.eccentricity,
+                inclination_rad: m.inclination_rad,
+                eccentric_anomaly_rad: m.eccentric_anomaly_rad,
+                thrust_n: m.thrust_n,
+                stage: m.stage,
+            },
+        );
+        let scale = p.stage_gain_scale[(m.stage.clamp(1, 3) - 1) as usize];
+        let loop_inputs = LoopInputs {
+            p_rad_s: m.p_rad_s,
+            q_rad_s: m.q_rad_s,
+            r_rad_s: m.r_rad_s,
+            alpha_rad: m.alpha_rad,
+            beta_rad: m.beta_rad,
+            deflections: m.deflections,
+        };
+        let commands = match g.law {
+            LawKind::Ascending => ascending_law(&scaled(&p.ascent_gains, scale), &m.start, &g.desired, &loop_inputs),
+            LawKind::Injection => injection_law(&scaled(&p.injection_gains, scale), &m.geographic, &g.desired, &loop_inputs),
+            LawKind::RollOnlyStart => roll_only_law(&p.ascent_gains, m.start.roll_phi_rad, g.desired.roll_rad, m.p_rad_s),
+            LawKind::RollOnlyGeographic => {
+                roll_only_law(&p.injection_gains, m.geographic.roll_phi_g_rad, g.desired.roll_rad, m.p_rad_s)
+            }
+        };
+        self.outputs = ControllerOutputs { commands, cut_off: g.cut_off, phase: g.phase, law: g.law, desired: g.desired };
+        self.outputs
+    }
+}
+
+/// The gains with the nozzle channels multiplied by `scale`.
+fn scaled(g: &Gains, scale: f64) -> Gains {
+    Gains {
+        k_pitch: g.k_pitch * scale,
+        k_yaw: g.k_yaw * scale,
+        k_q: g.k_q * scale,
+        k_r: g.k_r * scale,
+        k_alpha: g.k_alpha * scale,
+        k_beta: g.k_beta * scale,
+        ..*g
+    }
+}

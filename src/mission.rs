@@ -1,0 +1,257 @@
+//! The reference mission: the plant and the controller coupled at a fixed communication
+//! step, in-process, with exactly the coupling a co-simulation master uses on the two FMUs
+//! (Jacobi: at each communication point both read the other's outputs, then both step;
+//! the controller's commands computed from the measurements at t are applied by the plant
+//! from t + h). Also the per-sample record of the figures' quantities and the summary of a
+//! flight, shared with the FMU runner so that both report the same way.
+
+use crate::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
+use crate::guidance::Phase;
+use crate::plant::{Plant, PlantConfig, PlantOutputs};
+
+/// The plant outputs the controller reads (the controller FMU's inputs).
+pub fn controller_inputs(o: &PlantOutputs) -> ControllerInputs {
+    let s = &o.state;
+    ControllerInputs {
+        time_s: o.time_s,
+        start: s.start,
+        geographic: s.geographic,
+        p_rad_s: s.body_rate_rad_s.x,
+        q_rad_s: s.body_rate_rad_s.y,
+        r_rad_s: s.body_rate_rad_s.z,
+        alpha_rad: s.aero.incidence_alpha_rad,
+        beta_rad: s.aero.sideslip_beta_rad,
+        deflections: s.deflections,
+        eccentricity: o.orbit.eccentricity,
+        inclination_rad: o.orbit.inclination_rad,
+        eccentric_anomaly_rad: o.orbit.eccentric_anomaly_rad,
+        track_chi_rad: s.track_chi_rad,
+        thrust_n: o.thrust_n,
+        stage: o.stage as i32,
+    }
+}
+
+/// One row of the trajectory record: the quantities of the paper's figures 5-7 and the
+/// flight data. SI units, angles in radians.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Sample {
+    pub time_s: f64,
+    pub phase: i32,
+    pub stage: i32,
+    pub altitude_m: f64,
+    pub speed_m_s: f64,
+    pub mach: f64,
+    pub dynamic_pressure_pa: f64,
+    pub mass_kg: f64,
+    pub thrust_n: f64,
+    pub propellant_kg: f64,
+    pub climb_angle_rad: f64,
+    pub pitch_rad: f64,
+    pub pitch_desired_rad: f64,
+    pub alpha_rad: f64,
+    pub yaw_rad: f64,
+    pub yaw_desired_rad: f64,
+    pub beta_rad: f64,
+    pub track_angle_rad: f64,
+    pub roll_rate_rad_s: f64,
+    pub roll_rad: f64,
+    pub delta_l: f64,
+    pub delta_m_rad: f64,
+    pub delta_n_rad: f64,
+    pub geographic_pitch_rad: f64,
+    pub geographic_yaw_rad: f64,
+    pub geographic_roll_rad: f64,
+    /// 1 when the desired angles are start-frame angles, 2 when geographic.
+    pub angle_set: i32,
+    pub semi_major_axis_m: f64,
+    pub eccentricity: f64,
+    pub inclination_rad: f64,
+    pub perigee_altitude_m: f64,
+    pub apogee_altitude_m: f64,
+}
+
+impl Sample {
+    /// CSV header matching [`Sample::csv_row`].
+    pub const CSV_HEADER: &'static str = "time_s,phase,stage,altitude_m,speed_m_s,mach,dynamic_pressure_pa,mass_kg,thrust_n,propellant_kg,climb_angle_deg,pitch_deg,pitch_desired_deg,alpha_deg,yaw_deg,yaw_desired_deg,beta_deg,track_angle_deg,roll_rate_deg_s,roll_deg,delta_l,delta_m_deg,delta_n_deg,geographic_pitch_deg,geographic_yaw_deg,geographic_roll_deg,angle_set,semi_major_axis_m,eccentricity,inclination_deg,perigee_altitude_m,apogee_altitude_m";
+
+    /// One CSV line (angles in degrees).
+    pub fn csv_row(&self) -> String {
+        let d = f64::to_degrees;
+        format!(
+            "{:.3},{},{},{:.3},{:.4},{:.5},{:.3},{:.4},{:.2},{:.4},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.6},{:.5},{:.5},{:.5},{:.5},{:.5},{},{:.3},{:.7},{:.6},{:.3},{:.3}",
+            self.time_s, self.phase, self.stage, self.altitude_m, self.speed_m_s, self.mach, self.dynamic_pressure_pa,
+            self.mass_kg, self.thrust_n, self.propellant_kg, d(self.climb_angle_rad), d(self.pitch_rad),
+            d(self.pitch_desired_rad), d(self.alpha_rad), d(self.yaw_rad), d(self.yaw_desired_rad), d(self.beta_rad),
+            d(self.track_angle_rad), d(self.roll_rate_rad_s), d(self.roll_rad), self.delta_l, d(self.delta_m_rad),
+            d(self.delta_n_rad), d(self.geographic_pitch_rad), d(self.geographic_yaw_rad), d(self.geographic_roll_rad),
+            self.angle_set, self.semi_major_axis_m, self.eccentricity, d(self.inclination_rad), self.perigee_altitude_m,
+            self.apogee_altitude_m.min(1e12),
+        )
+    }
+
+    /// The sample from the plant's outputs and the controller's decision in force.
+    pub fn from_parts(o: &PlantOutputs, propellant_kg: f64, c: &ControllerOutputs) -> Self {
+        let s = &o.state;
+        let geographic = matches!(c.law, crate::guidance::LawKind::Injection | crate::guidance::LawKind::RollOnlyGeographic);
+        Sample {
+            time_s: o.time_s,
+            phase: c.phase.index(),
+            stage: o.stage as i32,
+            altitude_m: o.altitude_m,
+            speed_m_s: s.speed_m_s,
+            mach: o.mach,
+            dynamic_pressure_pa: o.dynamic_pressure_pa,
+            mass_kg: o.mass_kg,
+            thrust_n: o.thrust_n,
+            propellant_kg,
+            climb_angle_rad: s.climb_gamma_rad,
+            pitch_rad: s.start.pitch_theta_rad,
+            pitch_desired_rad: c.desired.pitch_rad,
+            alpha_rad: s.aero.incidence_alpha_rad,
+            yaw_rad: s.start.yaw_psi_rad,
+            yaw_desired_rad: c.desired.yaw_rad,
+            beta_rad: s.aero.sideslip_beta_rad,
+            track_angle_rad: s.track_chi_rad,
+            roll_rate_rad_s: s.body_rate_rad_s.x,
+            roll_rad: s.start.roll_phi_rad,
+            delta_l: s.deflections.roll,
+            delta_m_rad: s.deflections.yaw_m_rad,
+            delta_n_rad: s.deflections.pitch_n_rad,
+            geographic_pitch_rad: s.geographic.pitch_theta_g_rad,
+            geographic_yaw_rad: s.geographic.yaw_psi_g_rad,
+            geographic_roll_rad: s.geographic.roll_phi_g_rad,
+            angle_set: if geographic { 2 } else { 1 },
+            semi_major_axis_m: o.orbit.semi_major_axis_m,
+            eccentricity: o.orbit.eccentricity,
+            inclination_rad: o.orbit.inclination_rad,
+            perigee_altitude_m: o.orbit.perigee_altitude_m,
+            apogee_altitude_m: o.orbit.apogee_altitude_m,
+        }
+    }
+}
+
+/// The summary of a flight, built sample by sample.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Summary {
+    /// (time, new phase index) at every phase change, first entry at the first sample.
+    pub phase_changes: Vec<(f64, i32)>,
+    /// (time, new stage) at every stage change.
+    pub stage_changes: Vec<(f64, i32)>,
+    /// (time, thrust on?) at every change of the main-engine state.
+    pub thrust_changes: Vec<(f64, bool)>,
+    pub mach_one_s: Option<f64>,
+    /// Maximum dynamic pressure [Pa], its time [s], altitude [m] and Mach.
+    pub max_dynamic_pressure: (f64, f64, f64, f64),
+    pub last: Sample,
+    pub samples: usize,
+}
+
+impl Summary {
+    pub fn push(&mut self, s: &Sample) {
+        let first = self.samples == 0;
+        if first || s.phase != self.last.phase {
+            self.phase_changes.push((s.time_s, s.phase));
+        }
+        if first || s.stage != self.last.stage {
+            self.stage_changes.push((s.time_s, s.stage));
+        }
+        let on = s.thrust_n > 0.0;
+        if first || on != (self.last.thrust_n > 0.0) {
+            self.thrust_changes.push((s.time_s, on));
+        }
+        if self.mach_one_s.is_none() && s.mach >= 1.0 {
+            self.mach_one_s = Some(s.time_s);
+        }
+        if s.dynamic_pressure_pa > self.max_dynamic_pressure.0 {
+            self.max_dynamic_pressure = (s.dynamic_pressure_pa, s.time_s, s.altitude_m, s.mach);
+        }
+        self.last = *s;
+        self.samples += 1;
+    }
+
+    /// Mean orbit altitude (a - R_e) [m].
+    pub fn mean_altitude_m(&self) -> f64 {
+        0.5 * (self.last.perigee_altitude_m + self.last.apogee_altitude_m)
+    }
+
+    /// The human-readable report the main job prints.
+    pub fn report(&self) -> String {
+        let mut out = String::new();
+        let name = |i: i32| Phase::from_index(i).map_or("?", |p| p.name());
+        out.push_str("Guidance phases\n");
+        for (t, p) in &self.phase_changes {
+            out.push_str(&format!("  t = {t:8.2} s  phase {p} ({})\n", name(*p)));
+        }
+        out.push_str("Stage and engine events\n");
+        for (t, s) in &self.stage_changes {
+            out.push_str(&format!("  t = {t:8.2} s  on stage {s}\n"));
+        }
+        for (t, on) in &self.thrust_changes {
+            out.push_str(&format!("  t = {t:8.2} s  main engine {}\n", if *on { "burning" } else { "off" }));
+        }
+        if let Some(t) = self.mach_one_s {
+            out.push_str(&format!("Mach 1 at t = {t:.2} s\n"));
+        }
+        let (q, tq, hq, mq) = self.max_dynamic_pressure;
+        out.push_str(&format!("Maximum dynamic pressure {:.1} kPa at t = {tq:.2} s, altitude {:.2} km, Mach {mq:.2}\n", q / 1e3, hq / 1e3));
+        let l = &self.last;
+        out.push_str(&format!("Final orbit (t = {:.2} s)\n", l.time_s));
+        out.push_str(&format!("  perigee altitude  {:10.3} km\n", l.perigee_altitude_m / 1e3));
+        out.push_str(&format!("  apogee altitude   {:10.3} km\n", l.apogee_altitude_m / 1e3));
+        out.push_str(&format!("  mean altitude     {:10.3} km\n", self.mean_altitude_m() / 1e3));
+        out.push_str(&format!("  eccentricity      {:10.6}\n", l.eccentricity));
+        out.push_str(&format!("  inclination       {:10.4} deg\n", l.inclination_rad.to_degrees()));
+        out.push_str(&format!("  propellant left   {:10.3} kg (stage {})\n", l.propellant_kg, l.stage));
+        out
+    }
+}
+
+/// What [`fly`] returns.
+#[derive(Clone, Debug)]
+pub struct Flight {
+    pub summary: Summary,
+    /// The flight failure, if the plant stopped early.
+    pub failure: Option<String>,
+    pub plant: Plant,
+    pub controller: Controller,
+}
+
+/// Flies the mission in-process with communication step `h` until `t_end` or until the
+/// plant fails, calling `record` with every sample (including t = 0).
+pub fn fly(
+    plant_config: PlantConfig,
+    controller_params: ControllerParams,
+    h: f64,
+    t_end: f64,
+    mut record: impl FnMut(&Sample),
+) -> Result<Flight, String> {
+    controller_params.validate()?;
+    let mut plant = Plant::new(plant_config)?;
+    let mut controller = Controller::new(controller_params);
+    let mut summary = Summary::default();
+    let mut held = ControllerOutputs::default();
+    let n = (t_end / h).round() as usize;
+    let mut failure = None;
+    for k in 0..=n {
+        let o = *plant.outputs();
+        let sample = Sample::from_parts(&o, plant.propellant_remaining_kg(), &held);
+        summary.push(&sample);
+        record(&sample);
+        if k == n {
+            break;
+        }
+        // Jacobi coupling: the plant gets the commands the controller produced at the
+        // previous point; the controller samples the plant outputs at this point.
+        plant.set_commands(held.commands);
+        if held.cut_off {
+            plant.cut_off_engine();
+        }
+        let next = controller.sample(&controller_inputs(&o));
+        if let Err(e) = plant.step(h) {
+            failure = Some(e.to_string());
+            break;
+        }
+        held = next;
+    }
+    Ok(Flight { summary, failure, plant, controller })
+}

@@ -1,0 +1,829 @@
+//! `LauncherPlant`: the 6DOF plant ([`crate::plant::Plant`]) with its actuators as an FMI
+//! 2.0 Co-Simulation model.
+//!
+//! Inputs: the actuator commands `command.u_l`, `command.u_m`, `command.u_n` (relation 36)
+//! and the main-engine cut-off `engine.cutoff`. Outputs: the quantities of the paper's
+//! figures 5-7, flight data, the osculating orbit. Parameters: the vehicle (tables with a
+//! row count, stage data, aerodynamic coefficients against Mach), actuators, RCS, initial
+//! conditions and integration settings, or a vehicle file (`vehicle.file`, JSON, resolved
+//! against the FMU's `resources/` when relative).
+//!
+//! Every output is a function of the state alone (`dependencies=""`): the commands act
+//! through the actuator lags and a cut-off set at a communication point takes effect in the
+//! step that starts there.
+//!
+//! Value references: time 0; Real outputs 100 + i (see [`OUTPUTS`]); `stage` 190,
+//! `engine.is_cut_off` 191; inputs 200-203; Real parameters 300 + i ([`REAL_PARAMS`]); Integer
+//! parameters 400-405; `vehicle.file` 450; mass table 1000 + 5 row + column; stage k
+//! (0-based) 2000 + 100 k: thrust table + 2 row + column, scalars + 90 + j; aerodynamic
+//! Mach breakpoints 3000 + row, coefficient c at 3100 + 16 c + row.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use super::vehicle_buffer::{VehicleBuffer, AERO_COEFFICIENTS, MAX_MACH_ROWS, MAX_MASS_ROWS, MAX_STAGES, MAX_THRUST_ROWS};
+use crate::dynamics::{FormulationSettings, GravityModel, StateVector, STATE_LEN};
+use crate::fmi::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
+use crate::plant::{InitialConditions, Plant, PlantConfig};
+use crate::vehicle::actuators::Commands;
+use crate::vehicle::VehicleParams;
+
+/// Value references.
+pub mod vr {
+    pub const TIME: u32 = 0;
+    pub const OUTPUT: u32 = 100;
+    pub const STAGE: u32 = 190;
+    pub const IS_CUT_OFF: u32 = 191;
+    pub const U_L: u32 = 200;
+    pub const U_M: u32 = 201;
+    pub const U_N: u32 = 202;
+    pub const CUTOFF: u32 = 203;
+    pub const REAL_PARAM: u32 = 300;
+    pub const MASS_ROWS: u32 = 400;
+    pub const THRUST_ROWS: u32 = 401; // + stage (0-based), three stages
+    pub const MACH_ROWS: u32 = 404;
+    pub const GRAVITY_MODEL: u32 = 405;
+    pub const VEHICLE_FILE: u32 = 450;
+    pub const MASS_TABLE: u32 = 1000;
+    pub const STAGE_BASE: u32 = 2000;
+    pub const STAGE_SCALARS: u32 = 90;
+    pub const AERO_MACH: u32 = 3000;
+    pub const AERO_COEF: u32 = 3100;
+}
+
+/// Real outputs: name, unit, description. Value reference 100 + index.
+pub const OUTPUTS: [(&str, &str, &str); 39] = [
+    ("altitude", "m", "Altitude above the equatorial radius"),
+    ("speed", "m/s", "Earth-relative speed V"),
+    ("mach", "1", "Mach number"),
+    ("dynamic_pressure", "Pa", "Dynamic pressure"),
+    ("mass", "kg", "Vehicle mass"),
+    ("thrust", "N", "Main-engine thrust after the ambient-pressure correction"),
+    ("climb_angle", "rad", "Climb angle gamma (Fig. 5 'ga')"),
+    ("track_angle", "rad", "Track angle chi, positive from north towards west (Fig. 6 'hi')"),
+    ("attitude.start.roll", "rad", "Start-frame roll phi, relation (13) (Fig. 7 'fi')"),
+    ("attitude.start.yaw", "rad", "Start-frame yaw psi, relation (13) (Fig. 6 'ps')"),
+    ("attitude.start.pitch", "rad", "Start-frame pitch theta, relation (13) (Fig. 5 'Te')"),
+    ("attitude.geographic.roll", "rad", "Geographic roll phi_g, relation (19)"),
+    ("attitude.geographic.yaw", "rad", "Geographic yaw (heading) psi_g, positive towards west, relation (19)"),
+    ("attitude.geographic.pitch", "rad", "Geographic pitch theta_g above the horizon, relation (19)"),
+    ("aero.alpha", "rad", "Incidence alpha, relation (24) (Fig. 5 'alfa')"),
+    ("aero.beta", "rad", "Sideslip beta*, relation (24) (Fig. 6 'beta')"),
+    ("aero.bank", "rad", "Aerodynamic bank angle mu, relation (24)"),
+    ("rates.p", "rad/s", "Roll rate p (inertial, body axes) (Fig. 7 'p')"),
+    ("rates.q", "rad/s", "Body rate q about y (yaw channel)"),
+    ("rates.r", "rad/s", "Body rate r about z (pitch channel)"),
+    ("actuator.delta_l", "1", "Equivalent roll RCS deflection delta_l (Fig. 7 'dl')"),
+    ("actuator.delta_m", "rad", "Yaw-channel thrust deflection delta_m (Fig. 6 'dm')"),
+    ("actuator.delta_n", "rad", "Pitch-channel thrust deflection delta_n (Fig. 5 'dn')"),
+    ("orbit.semi_major_axis", "m", "Osculating semi-major axis"),
+    ("orbit.eccentricity", "1", "Osculating eccentricity"),
+    ("orbit.inclination", "rad", "Osculating inclination"),
+    ("orbit.perigee_altitude", "m", "Osculating perigee altitude above the equatorial radius"),
+    ("orbit.apogee_altitude", "m", "Osculating apogee altitude above the equatorial radius (1e30 for an open orbit)"),
+    ("orbit.eccentric_anomaly", "rad", "Osculating eccentric anomaly (psi of relations 31-32)"),
+    ("latitude", "rad", "Geocentric latitude"),
+    ("longitude", "rad", "Earth-fixed longitude"),
+    ("propellant_remaining", "kg", "Propellant left in the stage the vehicle is on"),
+    ("axial_acceleration", "m/s2", "Non-gravitational acceleration along the body axis"),
+    ("position_eci.x", "m", "Inertial position, x"),
+    ("position_eci.y", "m", "Inertial position, y"),
+    ("position_eci.z", "m", "Inertial position, z (Earth's axis)"),
+    ("velocity_eci.x", "m/s", "Inertial velocity, x"),
+    ("velocity_eci.y", "m/s", "Inertial velocity, y"),
+    ("velocity_eci.z", "m/s", "Inertial velocity, z"),
+];
+
+/// Scalar Real parameters: name, unit, description, min, max. Value reference 300 + index.
+pub const REAL_PARAMS: [(&str, &str, &str, f64, f64); 20] = [
+    ("initial.latitude", "rad", "Geocentric latitude of the pad", -1.55, 1.55),
+    ("initial.longitude", "rad", "Longitude of the pad", -7.0, 7.0),
+    ("initial.azimuth", "rad", "Launch azimuth from north towards east (start-frame x axis)", -7.0, 7.0),
+    ("initial.altitude", "m", "Altitude at lift-off", 0.0, 1e5),
+    ("initial.speed", "m/s", "Earth-relative speed along the axis at lift-off (must be > 0)", 1e-6, 1e4),
+    ("initial.pitch", "rad", "Start-frame pitch at lift-off (pi/2: vertical)", -1.5707963267948966, 1.5707963267948966),
+    ("integration.max_step", "s", "Largest internal RK4 step", 1e-5, 1.0),
+    ("integration.track_regularisation_speed", "m/s", "Horizontal-speed scale of the track-angle regularisation at the vertical", 1e-9, 10.0),
+    ("integration.geographic_sync_pitch", "rad", "Geographic angles slaved to the attitude matrix above this |pitch|", 0.5, 1.5707963267948966),
+    ("vehicle.aero.reference_area", "m2", "Aerodynamic reference area S_ref", 1e-6, 1e3),
+    ("vehicle.aero.reference_length", "m", "Aerodynamic reference length L_ref", 1e-6, 1e3),
+    ("vehicle.aero.moment_reference_x", "m", "Moment reference point, distance from the nose", -1e3, 1e3),
+    ("actuator.tau_roll", "s", "Roll RCS time constant tau_dl, relation (36)", 1e-4, 100.0),
+    ("actuator.tau_yaw", "s", "Yaw TVC time constant tau_dm, relation (36)", 1e-4, 100.0),
+    ("actuator.tau_pitch", "s", "Pitch TVC time constant tau_dn, relation (36)", 1e-4, 100.0),
+    ("actuator.roll_limit", "1", "Limit of the equivalent roll deflection delta_l", 1e-9, 1e3),
+    ("actuator.yaw_limit", "rad", "Limit of the yaw nozzle deflection delta_m", 1e-9, 1.5),
+    ("actuator.pitch_limit", "rad", "Limit of the pitch nozzle deflection delta_n", 1e-9, 1.5),
+    ("rcs.thrust", "N", "Roll RCS thrust T_r, relation (12)", 0.0, 1e6),
+    ("rcs.arm", "m", "Roll RCS arm d, relation (12)", 0.0, 100.0),
+];
+
+/// Columns of the mass table.
+const MASS_COLUMNS: [(&str, &str, &str); 5] = [
+    ("time", "s", "time since lift-off"),
+    ("mass", "kg", "mass"),
+    ("x_cg", "m", "centre of mass, distance from the nose"),
+    ("roll_inertia", "kg.m2", "roll moment of inertia A"),
+    ("transverse_inertia", "kg.m2", "transverse moment of inertia B = C"),
+];
+
+/// Scalars of each stage.
+const STAGE_SCALARS: [(&str, &str, &str, f64, f64); 4] = [
+    ("nozzle_exit_area", "m2", "nozzle exit area A_e (thrust loss p_a A_e)", 0.0, 100.0),
+    ("nozzle_exit_x", "m", "nozzle exit, distance from the nose (thrust arm)", -1e3, 1e3),
+    ("propellant", "kg", "loaded propellant", 0.0, 1e7),
+    ("isp", "s", "vacuum specific impulse", 1.0, 1e4),
+];
+
+/// The plant FMU model.
+#[derive(Clone, Debug)]
+pub struct LauncherPlantFmu {
+    resources: Option<PathBuf>,
+    buffer: VehicleBuffer,
+    real_params: [f64; REAL_PARAMS.len()],
+    gravity_model: i32,
+    vehicle_file: String,
+    commands: Commands,
+    cutoff_input: bool,
+    plant: Option<Plant>,
+    /// Start time of the experiment (the plant's mission time is relative to lift-off at 0).
+    time_s: f64,
+    failure: Option<String>,
+}
+
+/// What a serialised plant FMU state holds.
+#[derive(Serialize, Deserialize)]
+struct Snapshot {
+    vehicle: VehicleParams,
+    real_params: Vec<f64>,
+    gravity_model: i32,
+    vehicle_file: String,
+    commands: [f64; 3],
+    cutoff_input: bool,
+    time_s: f64,
+    plant: Option<PlantSnapshot>,
+    failure: Option<String>,
+}
+
+#[derive(Serialize, Deserialize)]
+struct PlantSnapshot {
+    time_s: f64,
+    state: Vec<f64>,
+    commands: [f64; 3],
+    cut_off_at_s: Option<f64>,
+}
+
+fn reference_real_params() -> [f64; REAL_PARAMS.len()] {
+    let c = PlantConfig::reference();
+    let v = &c.vehicle;
+    let ic = c.initial;
+    let f = c.formulation;
+    [
+        ic.latitude_rad,
+        ic.longitude_rad,
+        ic.azimuth_rad,
+        ic.altitude_m,
+        ic.speed_m_s,
+        ic.pitch_rad,
+        c.max_step_s,
+        f.track_regularisation_speed_m_s,
+        f.geographic_sync_above_pitch_rad,
+        v.aero.reference_area_m2,
+        v.aero.reference_length_m,
+        v.aero.moment_reference_from_nose_m,
+        v.actuators.tau_roll_s,
+        v.actuators.tau_yaw_s,
+        v.actuators.tau_pitch_s,
+        v.actuators.roll_limit,
+        v.actuators.yaw_limit_rad,
+        v.actuators.pitch_limit_rad,
+        v.rcs.thrust_n,
+        v.rcs.arm_m,
+    ]
+}
+
+fn gravity_from_index(i: i32) -> Option<GravityModel> {
+    match i {
+        0 => Some(GravityModel::None),
+        1 => Some(GravityModel::PointMass),
+        2 => Some(GravityModel::J2),
+        _ => None,
+    }
+}
+
+fn check_real(name: &str, v: f64, min: f64, max: f64) -> Result<f64, String> {
+    if !v.is_finite() {
+        return Err(format!("{name}: must be finite (got {v})"));
+    }
+    if v < min || v > max {
+        return Err(format!("{name}: {v} is outside its range [{min}, {max}]"));
+    }
+    Ok(v)
+}
+
+/// A cell of the vehicle tables (0-based indices).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Cell {
+    Mass { row: usize, col: usize },
+    Thrust { stage: usize, row: usize, col: usize },
+    StageScalar { stage: usize, j: usize },
+    Mach { row: usize },
+    Coefficient { c: usize, row: usize },
+}
+
+impl Cell {
+    /// The cell behind a value reference, if it is one.
+    fn from_vr(r: u32) -> Option<Cell> {
+        if (vr::MASS_TABLE..vr::MASS_TABLE + 5 * MAX_MASS_ROWS as u32).contains(&r) {
+            let k = (r - vr::MASS_TABLE) as usize;
+            return Some(Cell::Mass { row: k / 5, col: k % 5 });
+        }
+        if (vr::STAGE_BASE..vr::STAGE_BASE + 100 * MAX_STAGES as u32).contains(&r) {
+            let k = (r - vr::STAGE_BASE) as usize;
+            let (stage, j) = (k / 100, k % 100);
+            if j < 2 * MAX_THRUST_ROWS {
+                return Some(Cell::Thrust { stage, row: j / 2, col: j % 2 });
+            }
+            let j = j.checked_sub(vr::STAGE_SCALARS as usize)?;
+            return (j < STAGE_SCALARS.len()).then_some(Cell::StageScalar { stage, j });
+        }
+        if (vr::AERO_MACH..vr::AERO_MACH + MAX_MACH_ROWS as u32).contains(&r) {
+            return Some(Cell::Mach { row: (r - vr::AERO_MACH) as usize });
+        }
+        if (vr::AERO_COEF..vr::AERO_COEF + 16 * AERO_COEFFICIENTS.len() as u32).contains(&r) {
+            let k = (r - vr::AERO_COEF) as usize;
+            let (c, row) = (k / 16, k % 16);
+            return (row < MAX_MACH_ROWS).then_some(Cell::Coefficient { c, row });
+        }
+        None
+    }
+
+    fn vr(self) -> u32 {
+        match self {
+            Cell::Mass { row, col } => vr::MASS_TABLE + (5 * row + col) as u32,
+            Cell::Thrust { stage, row, col } => vr::STAGE_BASE + (100 * stage + 2 * row + col) as u32,
+            Cell::StageScalar { stage, j } => vr::STAGE_BASE + (100 * stage) as u32 + vr::STAGE_SCALARS + j as u32,
+            Cell::Mach { row } => vr::AERO_MACH + row as u32,
+            Cell::Coefficient { c, row } => vr::AERO_COEF + (16 * c + row) as u32,
+        }
+    }
+
+    /// Every cell, in value-reference order.
+    fn all() -> impl Iterator<Item = Cell> {
+        let mass = (0..MAX_MASS_ROWS).flat_map(|row| (0..5).map(move |col| Cell::Mass { row, col }));
+        let stages = (0..MAX_STAGES).flat_map(|stage| {
+            (0..MAX_THRUST_ROWS)
+                .flat_map(move |row| (0..2).map(move |col| Cell::Thrust { stage, row, col }))
+                .chain((0..STAGE_SCALARS.len()).map(move |j| Cell::StageScalar { stage, j }))
+        });
+        let mach = (0..MAX_MACH_ROWS).map(|row| Cell::Mach { row });
+        let coef = (0..AERO_COEFFICIENTS.len()).flat_map(|c| (0..MAX_MACH_ROWS).map(move |row| Cell::Coefficient { c, row }));
+        mass.chain(stages).chain(mach).chain(coef)
+    }
+
+    /// Name, unit, description and range.
+    fn meta(self) -> (String, &'static str, String, f64, f64) {
+        match self {
+            Cell::Mass { row, col } => {
+                let (n, unit, what) = MASS_COLUMNS[col];
+                (format!("vehicle.mass_table[{}].{n}", row + 1), unit, format!("Mass table row {}: {what} (Fig. 2)", row + 1), -1e9, 1e9)
+            }
+            Cell::Thrust { stage, row, col } => {
+                let (n, unit, what) = if col == 0 { ("time", "s", "time since lift-off") } else { ("thrust_vac", "N", "vacuum thrust (Fig. 3)") };
+                (
+                    format!("vehicle.stage[{}].thrust_table[{}].{n}", stage + 1, row + 1),
+                    unit,
+                    format!("Stage {} thrust table row {}: {what}", stage + 1, row + 1),
+                    -1e9,
+                    1e9,
+                )
+            }
+            Cell::StageScalar { stage, j } => {
+                let (n, unit, what, min, max) = STAGE_SCALARS[j];
+                (format!("vehicle.stage[{}].{n}", stage + 1), unit, format!("Stage {}: {what}", stage + 1), min, max)
+            }
+            Cell::Mach { row } => {
+                (format!("vehicle.aero.mach[{}]", row + 1), "1", format!("Aerodynamic tables: Mach breakpoint {}", row + 1), 0.0, 1e3)
+            }
+            Cell::Coefficient { c, row } => (
+                format!("vehicle.aero.{}[{}]", AERO_COEFFICIENTS[c], row + 1),
+                "1",
+                format!("Relation (10) coefficient {} at Mach breakpoint {} (body axes, about the moment reference point)", AERO_COEFFICIENTS[c], row + 1),
+                -1e9,
+                1e9,
+            ),
+        }
+    }
+}
+
+impl LauncherPlantFmu {
+    /// The configuration the parameters describe (not validated).
+    pub fn config(&self) -> PlantConfig {
+        let p = &self.real_params;
+        let mut vehicle = self.buffer.to_params();
+        vehicle.aero.reference_area_m2 = p[9];
+        vehicle.aero.reference_length_m = p[10];
+        vehicle.aero.moment_reference_from_nose_m = p[11];
+        vehicle.actuators.tau_roll_s = p[12];
+        vehicle.actuators.tau_yaw_s = p[13];
+        vehicle.actuators.tau_pitch_s = p[14];
+        vehicle.actuators.roll_limit = p[15];
+        vehicle.actuators.yaw_limit_rad = p[16];
+        vehicle.actuators.pitch_limit_rad = p[17];
+        vehicle.rcs.thrust_n = p[18];
+        vehicle.rcs.arm_m = p[19];
+        PlantConfig {
+            vehicle,
+            initial: InitialConditions {
+                latitude_rad: p[0],
+                longitude_rad: p[1],
+                azimuth_rad: p[2],
+                altitude_m: p[3],
+                speed_m_s: p[4],
+                pitch_rad: p[5],
+            },
+            max_step_s: p[6],
+            formulation: FormulationSettings {
+                gravity: gravity_from_index(self.gravity_model).unwrap_or_default(),
+                track_regularisation_speed_m_s: p[7],
+                geographic_sync_above_pitch_rad: p[8],
+            },
+        }
+    }
+
+    /// The running plant (after initialization).
+    pub fn plant(&self) -> Option<&Plant> {
+        self.plant.as_ref()
+    }
+
+    fn load_vehicle_file(&mut self, file: &str) -> Result<(), String> {
+        let path = Path::new(file);
+        let resolved = if path.is_absolute() {
+            path.to_path_buf()
+        } else {
+            match &self.resources {
+                Some(r) if r.join(path).exists() => r.join(path),
+                _ => path.to_path_buf(),
+            }
+        };
+        let v = VehicleParams::from_json_file(&resolved)
+            .map_err(|e| format!("vehicle.file: cannot use '{}': {e}", resolved.display()))?;
+        let buffer = VehicleBuffer::from_params(&v).map_err(|e| format!("vehicle.file: '{}': {e}", resolved.display()))?;
+        self.buffer = buffer;
+        let p = &mut self.real_params;
+        p[9] = v.aero.reference_area_m2;
+        p[10] = v.aero.reference_length_m;
+        p[11] = v.aero.moment_reference_from_nose_m;
+        p[12] = v.actuators.tau_roll_s;
+        p[13] = v.actuators.tau_yaw_s;
+        p[14] = v.actuators.tau_pitch_s;
+        p[15] = v.actuators.roll_limit;
+        p[16] = v.actuators.yaw_limit_rad;
+        p[17] = v.actuators.pitch_limit_rad;
+        p[18] = v.rcs.thrust_n;
+        p[19] = v.rcs.arm_m;
+        Ok(())
+    }
+
+    fn output(&self, i: usize) -> f64 {
+        let Some(plant) = &self.plant else {
+            return f64::NAN;
+        };
+        let o = plant.outputs();
+        let s = &o.state;
+        match i {
+            0 => o.altitude_m,
+            1 => s.speed_m_s,
+            2 => o.mach,
+            3 => o.dynamic_pressure_pa,
+            4 => o.mass_kg,
+            5 => o.thrust_n,
+            6 => s.climb_gamma_rad,
+            7 => s.track_chi_rad,
+            8 => s.start.roll_phi_rad,
+            9 => s.start.yaw_psi_rad,
+            10 => s.start.pitch_theta_rad,
+            11 => s.geographic.roll_phi_g_rad,
+            12 => s.geographic.yaw_psi_g_rad,
+            13 => s.geographic.pitch_theta_g_rad,
+            14 => s.aero.incidence_alpha_rad,
+            15 => s.aero.sideslip_beta_rad,
+            16 => s.aero.bank_mu_rad,
+            17 => s.body_rate_rad_s.x,
+            18 => s.body_rate_rad_s.y,
+            19 => s.body_rate_rad_s.z,
+            20 => s.deflections.roll,
+            21 => s.deflections.yaw_m_rad,
+            22 => s.deflections.pitch_n_rad,
+            23 => o.orbit.semi_major_axis_m,
+            24 => o.orbit.eccentricity,
+            25 => o.orbit.inclination_rad,
+            26 => o.orbit.perigee_altitude_m,
+            27 => o.orbit.apogee_altitude_m.min(1e30),
+            28 => o.orbit.eccentric_anomaly_rad,
+            29 => s.latitude_rad,
+            30 => s.longitude_rad,
+            31 => plant.propellant_remaining_kg(),
+            32 => o.axial_acceleration_m_s2,
+            33 => o.position_eci_m.x,
+            34 => o.position_eci_m.y,
+            35 => o.position_eci_m.z,
+            36 => o.velocity_eci_m_s.x,
+            37 => o.velocity_eci_m_s.y,
+            38 => o.velocity_eci_m_s.z,
+            _ => f64::NAN,
+        }
+    }
+
+    /// The value of a table cell.
+    fn cell_value(&self, c: Cell) -> f64 {
+        let b = &self.buffer;
+        match c {
+            Cell::Mass { row, col } => {
+                let m = &b.mass[row];
+                [m.t_s, m.mass_kg, m.x_cg_from_nose_m, m.roll_inertia_kg_m2, m.transverse_inertia_kg_m2][col]
+            }
+            Cell::Thrust { stage, row, col } => {
+                let p = &b.stages[stage].thrust[row];
+                if col == 0 { p.t_s } else { p.thrust_vac_n }
+            }
+            Cell::StageScalar { stage, j } => {
+                let s = &b.stages[stage];
+                [s.nozzle_exit_area_m2, s.nozzle_exit_from_nose_m, s.propellant_kg, s.isp_vac_s][j]
+            }
+            Cell::Mach { row } => b.mach[row],
+            Cell::Coefficient { c, row } => b.coefficients[c][row],
+        }
+    }
+
+    /// The storage of a table cell.
+    fn cell_mut(&mut self, c: Cell) -> &mut f64 {
+        let b = &mut self.buffer;
+        match c {
+            Cell::Mass { row, col } => {
+                let m = &mut b.mass[row];
+                match col {
+                    0 => &mut m.t_s,
+                    1 => &mut m.mass_kg,
+                    2 => &mut m.x_cg_from_nose_m,
+                    3 => &mut m.roll_inertia_kg_m2,
+                    _ => &mut m.transverse_inertia_kg_m2,
+                }
+            }
+            Cell::Thrust { stage, row, col } => {
+                let p = &mut b.stages[stage].thrust[row];
+                if col == 0 { &mut p.t_s } else { &mut p.thrust_vac_n }
+            }
+            Cell::StageScalar { stage, j } => {
+                let s = &mut b.stages[stage];
+                match j {
+                    0 => &mut s.nozzle_exit_area_m2,
+                    1 => &mut s.nozzle_exit_from_nose_m,
+                    2 => &mut s.propellant_kg,
+                    _ => &mut s.isp_vac_s,
+                }
+            }
+            Cell::Mach { row } => &mut b.mach[row],
+            Cell::Coefficient { c, row } => &mut b.coefficients[c][row],
+        }
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        let c = |u: &Commands| [u.u_l, u.u_m, u.u_n];
+        Snapshot {
+            vehicle: self.buffer.to_params(),
+            real_params: self.real_params.to_vec(),
+            gravity_model: self.gravity_model,
+            vehicle_file: self.vehicle_file.clone(),
+            commands: c(&self.commands),
+            cutoff_input: self.cutoff_input,
+            time_s: self.time_s,
+            plant: self.plant.as_ref().map(|p| PlantSnapshot {
+                time_s: p.time_s(),
+                state: p.state_vector().iter().copied().collect(),
+                commands: c(&p.commands()),
+                cut_off_at_s: p.cut_off_time_s(),
+            }),
+            failure: self.failure.clone(),
+        }
+    }
+}
+
+impl FmiModel for LauncherPlantFmu {
+    const MODEL_NAME: &'static str = "LauncherPlant";
+    const MODEL_IDENTIFIER: &'static str = "LauncherPlant";
+    const GUID: &'static str = "{5f1d3c8e-7a2b-4c61-9e0d-1b7f4a2c9d11}";
+    const DESCRIPTION: &'static str = "6DOF three-stage micro-launcher plant (translational dynamics in the quasi-velocity frame over a rotating J2 Earth, body-frame rotation, start-frame and geographic Euler angles, aerodynamic angles, polynomial aerodynamics, TVC and roll RCS with first-order actuators)";
+
+    fn variables() -> Vec<Variable> {
+        let reference = VehicleParams::reference();
+        let buffer = VehicleBuffer::from_params(&reference).expect("the reference vehicle fits the FMU tables");
+        let params = reference_real_params();
+        let mut v = Vec::with_capacity(700);
+        v.push(Variable::real("time", vr::TIME).independent().unit("s").description("Mission time since lift-off"));
+        for (i, (name, unit, desc)) in OUTPUTS.iter().enumerate() {
+            let mut var = Variable::real(*name, vr::OUTPUT + i as u32).output(&[]).description(*desc);
+            if *unit != "1" {
+                var = var.unit(unit);
+            }
+            v.push(var);
+        }
+        v.push(Variable::integer("stage", vr::STAGE).output(&[]).description("Stage the vehicle is on (1, 2, 3)"));
+        v.push(Variable::boolean("engine.is_cut_off", vr::IS_CUT_OFF).output(&[]).description("The main engine has been cut off"));
+        v.push(Variable::real("command.u_l", vr::U_L).input().start_real(0.0).description("Roll command u_l, relation (27)/(29)"));
+        v.push(Variable::real("command.u_m", vr::U_M).input().start_real(0.0).unit("rad").description("Yaw-channel command u_m (drives delta_m)"));
+        v.push(Variable::real("command.u_n", vr::U_N).input().start_real(0.0).unit("rad").description("Pitch-channel command u_n (drives delta_n)"));
+        v.push(Variable::boolean("engine.cutoff", vr::CUTOFF).input().start_boolean(false).description("Cut the main engine off (irreversible) at the start of the next step"));
+        for (i, (name, unit, desc, min, max)) in REAL_PARAMS.iter().enumerate() {
+            let mut var = Variable::real(*name, vr::REAL_PARAM + i as u32).parameter().start_real(params[i]).min(*min).max(*max).description(*desc);
+            if *unit != "1" {
+                var = var.unit(unit);
+            }
+            v.push(var);
+        }
+        v.push(
+            Variable::integer("vehicle.mass_table.rows", vr::MASS_ROWS)
+                .parameter()
+                .start_integer(buffer.mass_rows as i32)
+                .min(1.0)
+                .max(MAX_MASS_ROWS as f64)
+                .description("Rows of the mass table in use"),
+        );
+        for k in 0..MAX_STAGES {
+            v.push(
+                Variable::integer(format!("vehicle.stage[{}].thrust_table.rows", k + 1), vr::THRUST_ROWS + k as u32)
+                    .parameter()
+                    .start_integer(buffer.stages[k].thrust_rows as i32)
+                    .min(0.0)
+                    .max(MAX_THRUST_ROWS as f64)
+                    .description(format!("Rows of the stage-{} vacuum thrust table in use", k + 1)),
+            );
+        }
+        v.push(
+            Variable::integer("vehicle.aero.mach_rows", vr::MACH_ROWS)
+                .parameter()
+                .start_integer(buffer.mach_rows as i32)
+                .min(1.0)
+                .max(MAX_MACH_ROWS as f64)
+                .description("Mach breakpoints of the aerodynamic tables in use"),
+        );
+        v.push(
+            Variable::integer("integration.gravity_model", vr::GRAVITY_MODEL)
+                .parameter()
+                .start_integer(2)
+                .min(0.0)
+                .max(2.0)
+                .description("Gravitation: 0 none, 1 point mass, 2 point mass + J2 (the paper's)"),
+        );
+        v.push(
+            Variable::string("vehicle.file", vr::VEHICLE_FILE)
+                .parameter()
+                .start_string("")
+                .description("Vehicle JSON file (relative paths are looked up in the FMU's resources/ first); applied when set, cells set afterwards override it; empty: the built-in reference vehicle (resources/reference_vehicle.json)"),
+        );
+        let mut probe = LauncherPlantFmu::fresh(None);
+        probe.buffer = buffer;
+        for c in Cell::all() {
+            let (name, unit, desc, min, max) = c.meta();
+            let mut var = Variable::real(name, c.vr()).parameter().start_real(probe.cell_value(c)).min(min).max(max).description(desc);
+            if unit != "1" {
+                var = var.unit(unit);
+            }
+            v.push(var);
+        }
+        v
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment { start_time: 0.0, stop_time: 520.0, step_size: 0.01, tolerance: None }
+    }
+
+    fn log_categories() -> &'static [(&'static str, &'static str)] {
+        &[("logEvents", "Stage events, cut-off and flight failures"), ("logStep", "Every communication step (verbose)")]
+    }
+
+    fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
+        Ok(LauncherPlantFmu::fresh(ctx.resource_location.clone()))
+    }
+
+    fn get_real(&self, r: u32) -> Result<f64, String> {
+        if r == vr::TIME {
+            return Ok(self.time_s);
+        }
+        if (vr::OUTPUT..vr::OUTPUT + OUTPUTS.len() as u32).contains(&r) {
+            return Ok(self.output((r - vr::OUTPUT) as usize));
+        }
+        match r {
+            vr::U_L => return Ok(self.commands.u_l),
+            vr::U_M => return Ok(self.commands.u_m),
+            vr::U_N => return Ok(self.commands.u_n),
+            _ => {}
+        }
+        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
+            return Ok(self.real_params[(r - vr::REAL_PARAM) as usize]);
+        }
+        Cell::from_vr(r).map(|c| self.cell_value(c)).ok_or_else(|| format!("no Real variable {r}"))
+    }
+
+    fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
+        match r {
+            vr::U_L => {
+                self.commands.u_l = check_real("command.u_l", value, f64::MIN, f64::MAX)?;
+                return Ok(());
+            }
+            vr::U_M => {
+                self.commands.u_m = check_real("command.u_m", value, f64::MIN, f64::MAX)?;
+                return Ok(());
+            }
+            vr::U_N => {
+                self.commands.u_n = check_real("command.u_n", value, f64::MIN, f64::MAX)?;
+                return Ok(());
+            }
+            _ => {}
+        }
+        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
+            let i = (r - vr::REAL_PARAM) as usize;
+            let (name, _, _, min, max) = REAL_PARAMS[i];
+            self.real_params[i] = check_real(name, value, min, max)?;
+            return Ok(());
+        }
+        match Cell::from_vr(r) {
+            Some(c) => {
+                let (name, _, _, min, max) = c.meta();
+                *self.cell_mut(c) = check_real(&name, value, min, max)?;
+                Ok(())
+            }
+            None => Err(format!("Real variable {r} cannot be set")),
+        }
+    }
+
+    fn get_integer(&self, r: u32) -> Result<i32, String> {
+        match r {
+            vr::STAGE => Ok(self.plant.as_ref().map_or(1, |p| p.outputs().stage as i32)),
+            vr::MASS_ROWS => Ok(self.buffer.mass_rows as i32),
+            vr::MACH_ROWS => Ok(self.buffer.mach_rows as i32),
+            vr::GRAVITY_MODEL => Ok(self.gravity_model),
+            _ if (vr::THRUST_ROWS..vr::THRUST_ROWS + MAX_STAGES as u32).contains(&r) => {
+                Ok(self.buffer.stages[(r - vr::THRUST_ROWS) as usize].thrust_rows as i32)
+            }
+            _ => Err(format!("no Integer variable {r}")),
+        }
+    }
+
+    fn set_integer(&mut self, r: u32, value: i32) -> Result<(), String> {
+        let in_range = |name: &str, v: i32, lo: i32, hi: i32| {
+            if (lo..=hi).contains(&v) {
+                Ok(v as usize)
+            } else {
+                Err(format!("{name}: {v} is outside its range [{lo}, {hi}]"))
+            }
+        };
+        match r {
+            vr::MASS_ROWS => self.buffer.mass_rows = in_range("vehicle.mass_table.rows", value, 1, MAX_MASS_ROWS as i32)?,
+            vr::MACH_ROWS => self.buffer.mach_rows = in_range("vehicle.aero.mach_rows", value, 1, MAX_MACH_ROWS as i32)?,
+            vr::GRAVITY_MODEL => self.gravity_model = in_range("integration.gravity_model", value, 0, 2)? as i32,
+            _ if (vr::THRUST_ROWS..vr::THRUST_ROWS + MAX_STAGES as u32).contains(&r) => {
+                let k = (r - vr::THRUST_ROWS) as usize;
+                self.buffer.stages[k].thrust_rows =
+                    in_range(&format!("vehicle.stage[{}].thrust_table.rows", k + 1), value, 0, MAX_THRUST_ROWS as i32)?;
+            }
+            _ => return Err(format!("Integer variable {r} cannot be set")),
+        }
+        Ok(())
+    }
+
+    fn get_boolean(&self, r: u32) -> Result<bool, String> {
+        match r {
+            vr::CUTOFF => Ok(self.cutoff_input),
+            vr::IS_CUT_OFF => Ok(self.plant.as_ref().is_some_and(|p| p.cut_off_time_s().is_some())),
+            _ => Err(format!("no Boolean variable {r}")),
+        }
+    }
+
+    fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), String> {
+        match r {
+            vr::CUTOFF => {
+                self.cutoff_input = value;
+                Ok(())
+            }
+            _ => Err(format!("Boolean variable {r} cannot be set")),
+        }
+    }
+
+    fn get_string(&self, r: u32) -> Result<&str, String> {
+        match r {
+            vr::VEHICLE_FILE => Ok(&self.vehicle_file),
+            _ => Err(format!("no String variable {r}")),
+        }
+    }
+
+    fn set_string(&mut self, r: u32, value: &str) -> Result<(), String> {
+        match r {
+            vr::VEHICLE_FILE => {
+                if !value.is_empty() {
+                    self.load_vehicle_file(value)?;
+                }
+                self.vehicle_file = value.to_string();
+                Ok(())
+            }
+            _ => Err(format!("String variable {r} cannot be set")),
+        }
+    }
+
+    fn enter_initialization(&mut self, start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), String> {
+        if start_time != 0.0 {
+            return Err(format!("start time must be 0 (lift-off), got {start_time} s"));
+        }
+        self.time_s = start_time;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), String> {
+        let mut plant = Plant::new(self.config())?;
+        plant.set_commands(self.commands);
+        log.log("logEvents", &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n));
+        self.plant = Some(plant);
+        self.failure = None;
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
+        let Some(plant) = self.plant.as_mut() else {
+            return StepOutcome::Error("the plant is not initialised".into());
+        };
+        if self.cutoff_input && plant.cut_off_time_s().is_none() {
+            plant.cut_off_engine();
+            log.log("logEvents", &format!("main-engine cut-off at t = {t:.3} s"));
+        }
+        plant.set_commands(self.commands);
+        let stage_before = plant.outputs().stage;
+        match plant.step(h) {
+            Ok(()) => {
+                self.time_s = t + h;
+                let stage = plant.outputs().stage;
+                if stage != stage_before {
+                    log.log("logEvents", &format!("t = {:.3} s: now on stage {stage}", self.time_s));
+                }
+                if log.enabled("logStep") {
+                    let o = plant.outputs();
+                    log.log("logStep", &format!("t = {:.3} s, altitude {:.1} m, speed {:.2} m/s", self.time_s, o.altitude_m, o.state.speed_m_s));
+                }
+                StepOutcome::Ok
+            }
+            Err(failure) => {
+                let message = format!("flight failure: {failure} (step from t = {t} s; outputs stay at t = {t} s)");
+                self.failure = Some(message.clone());
+                StepOutcome::Discard(message)
+            }
+        }
+    }
+
+    fn serialize_state(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(serde_json::to_string(&self.snapshot()).expect("serialisable snapshot").as_bytes());
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let s: Snapshot = serde_json::from_slice(bytes).map_err(|e| format!("not a LauncherPlant state: {e}"))?;
+        if s.real_params.len() != REAL_PARAMS.len() {
+            return Err("LauncherPlant state of another version".into());
+        }
+        let buffer = VehicleBuffer::from_params(&s.vehicle).map_err(|e| e.to_string())?;
+        let mut model = LauncherPlantFmu { resources: self.resources.clone(), buffer, ..LauncherPlantFmu::fresh(None) };
+        model.real_params.copy_from_slice(&s.real_params);
+        model.gravity_model = s.gravity_model;
+        model.vehicle_file = s.vehicle_file;
+        model.commands = Commands { u_l: s.commands[0], u_m: s.commands[1], u_n: s.commands[2] };
+        model.cutoff_input = s.cutoff_input;
+        model.time_s = s.time_s;
+        model.failure = s.failure;
+        if let Some(p) = s.plant {
+            if p.state.len() != STATE_LEN {
+                return Err("LauncherPlant state of another version".into());
+            }
+            let mut plant = Plant::new(model.config())?;
+            let state = StateVector::from_iterator(p.state.iter().copied());
+            plant.restore(p.time_s, state, Commands { u_l: p.commands[0], u_m: p.commands[1], u_n: p.commands[2] }, p.cut_off_at_s);
+            model.plant = Some(plant);
+        }
+        *self = model;
+        Ok(())
+    }
+}
+
+impl LauncherPlantFmu {
+    fn fresh(resources: Option<PathBuf>) -> Self {
+        LauncherPlantFmu {
+            resources,
+            buffer: VehicleBuffer::from_params(&VehicleParams::reference()).expect("reference vehicle fits"),
+            real_params: reference_real_params(),
+            gravity_model: 2,
+            vehicle_file: String::new(),
+            commands: Commands::default(),
+            cutoff_input: false,
+            plant: None,
+            time_s: 0.0,
+            failure: None,
+        }
+    }
+}
