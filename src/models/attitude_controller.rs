@@ -1,1 +1,566 @@
-//! (being written)
+//! `AttitudeController`: guidance and control ([`crate::controller::Controller`]) as an FMI
+//! 2.0 Co-Simulation model.
+//!
+//! A sampled controller: in the step from t to t + h it reads its inputs (the plant's
+//! outputs at t, same names) and produces the commands that its outputs hold from then
+//! on. The outputs therefore depend on no input at the same communication point
+//! (`dependencies=""`): the plant-controller loop is not algebraic. Before the first step
+//! the outputs are the lift-off values (no command, phase 1).
+//!
+//! Value references: time 0; inputs 100 + i ([`REAL_INPUTS`]), `stage` 150; Real outputs
+//! 200 + i ([`REAL_OUTPUTS`]), `engine.cutoff` 220, `guidance.phase` 221,
+//! `guidance.angle_set` 222; guidance parameters 300 + i ([`GUIDANCE_PARAMS`]); ascent
+//! gains 400 + i, injection gains 420 + i ([`GAIN_NAMES`]); stage gain scales 440 + i.
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::Gains;
+use crate::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
+use crate::fmi::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
+use crate::guidance::{Guidance, GuidanceParams, LawKind, Phase};
+use crate::vehicle::actuators::Commands;
+
+/// Value references.
+pub mod vr {
+    pub const TIME: u32 = 0;
+    pub const INPUT: u32 = 100;
+    pub const STAGE: u32 = 150;
+    pub const OUTPUT: u32 = 200;
+    pub const CUTOFF: u32 = 220;
+    pub const PHASE: u32 = 221;
+    pub const ANGLE_SET: u32 = 222;
+    pub const GUIDANCE: u32 = 300;
+    pub const ASCENT_GAINS: u32 = 400;
+    pub const INJECTION_GAINS: u32 = 420;
+    pub const STAGE_SCALE: u32 = 440;
+}
+
+/// Real inputs (plant outputs of the same names): name, unit, description.
+pub const REAL_INPUTS: [(&str, &str, &str); 18] = [
+    ("attitude.start.roll", "rad", "Start-frame roll phi"),
+    ("attitude.start.yaw", "rad", "Start-frame yaw psi"),
+    ("attitude.start.pitch", "rad", "Start-frame pitch theta"),
+    ("attitude.geographic.roll", "rad", "Geographic roll phi_g"),
+    ("attitude.geographic.yaw", "rad", "Geographic yaw psi_g"),
+    ("attitude.geographic.pitch", "rad", "Geographic pitch theta_g"),
+    ("rates.p", "rad/s", "Body rate p"),
+    ("rates.q", "rad/s", "Body rate q"),
+    ("rates.r", "rad/s", "Body rate r"),
+    ("aero.alpha", "rad", "Incidence alpha"),
+    ("aero.beta", "rad", "Sideslip beta*"),
+    ("actuator.delta_l", "1", "Roll RCS deflection delta_l"),
+    ("actuator.delta_m", "rad", "Yaw nozzle deflection delta_m"),
+    ("actuator.delta_n", "rad", "Pitch nozzle deflection delta_n"),
+    ("orbit.eccentricity", "1", "Osculating eccentricity"),
+    ("orbit.inclination", "rad", "Osculating inclination"),
+    ("orbit.eccentric_anomaly", "rad", "Osculating eccentric anomaly"),
+    ("track_angle", "rad", "Track angle chi"),
+];
+/// The thrust input comes after the angles (a separate constant keeps the table above
+/// about the attitude loop).
+pub const THRUST_INPUT: (&str, &str, &str) = ("thrust", "N", "Main-engine thrust (zero: coast)");
+
+/// Real outputs: name, unit, description.
+pub const REAL_OUTPUTS: [(&str, &str, &str); 6] = [
+    ("command.u_l", "1", "Roll command u_l"),
+    ("command.u_m", "rad", "Yaw-channel command u_m"),
+    ("command.u_n", "rad", "Pitch-channel command u_n"),
+    ("guidance.desired.roll", "rad", "Desired roll of the active angle set"),
+    ("guidance.desired.yaw", "rad", "Desired yaw of the active angle set"),
+    ("guidance.desired.pitch", "rad", "Desired pitch of the active angle set (Fig. 5 'Ted')"),
+];
+
+/// Guidance parameters: name, unit, description, min, max.
+pub const GUIDANCE_PARAMS: [(&str, &str, &str, f64, f64); 14] = [
+    ("guidance.t1", "s", "End of the vertical flight t1", 0.0, 1e4),
+    ("guidance.t2", "s", "End of the pitch-over t2", 0.0, 1e4),
+    ("guidance.theta0", "rad", "Start-frame pitch at lift-off theta_0", 0.0, 1.5707963267948966),
+    ("guidance.theta1", "rad", "Pitch at the end of the pitch-over theta_1", 0.0, 1.5707963267948966),
+    ("guidance.delta1", "s", "Constant-pitch duration Delta1", 0.0, 1e4),
+    ("guidance.delta2", "s", "Coast from the end of the stage-2 burn to the injection Delta2 (must match the vehicle's stage-3 ignition)", 0.0, 1e4),
+    ("guidance.delta3", "s", "Semi-major-axis raise duration Delta3", 0.0, 1e4),
+    ("guidance.yaw_ascent", "rad", "Desired start-frame yaw in the ascent psi_d", -1.5, 1.5),
+    ("guidance.roll", "rad", "Desired roll phi_d", -3.15, 3.15),
+    ("guidance.k3", "1", "Inclination feedback gain k3, relation (35)", 0.0, 1e3),
+    ("guidance.target_inclination", "rad", "Target inclination i_d, relation (35)", 0.0, 3.141592653589793),
+    ("guidance.cutoff_eccentricity", "1", "Cut-off when the eccentricity falls below this", 1e-9, 0.5),
+    ("guidance.coast_thrust_threshold", "N", "Thrust below which the vehicle coasts (roll control only)", 0.0, 1e6),
+    ("guidance.blend_time", "s", "Fade time of the bumpless-transfer offsets", 0.0, 1e3),
+];
+
+/// Gain names (relation 26), in [`Gains`] field order.
+pub const GAIN_NAMES: [(&str, &str); 10] = [
+    ("k_roll", "roll-angle gain k_u^phi"),
+    ("k_pitch", "pitch-angle gain k_u^theta"),
+    ("k_yaw", "yaw-angle gain k_u^psi"),
+    ("k_p", "roll-rate gain k_u^p [s]"),
+    ("k_q", "yaw-rate gain k_u^q [s]"),
+    ("k_r", "pitch-rate gain k_u^r [s]"),
+    ("k_alpha", "incidence gain k_u^alpha"),
+    ("k_beta", "sideslip gain k_u^beta"),
+    ("k_delta_n", "pitch-deflection feedback k_u^delta_n"),
+    ("k_delta_m", "yaw-deflection feedback k_u^delta_m"),
+];
+
+fn guidance_values(g: &GuidanceParams) -> [f64; 14] {
+    [
+        g.t1_s, g.t2_s, g.theta0_rad, g.theta1_rad, g.delta1_s, g.delta2_s, g.delta3_s, g.yaw_ascent_rad, g.roll_rad, g.k3,
+        g.target_inclination_rad, g.cutoff_eccentricity, g.coast_thrust_threshold_n, g.blend_time_s,
+    ]
+}
+
+fn guidance_field(g: &mut GuidanceParams, i: usize) -> &mut f64 {
+    match i {
+        0 => &mut g.t1_s,
+        1 => &mut g.t2_s,
+        2 => &mut g.theta0_rad,
+        3 => &mut g.theta1_rad,
+        4 => &mut g.delta1_s,
+        5 => &mut g.delta2_s,
+        6 => &mut g.delta3_s,
+        7 => &mut g.yaw_ascent_rad,
+        8 => &mut g.roll_rad,
+        9 => &mut g.k3,
+        10 => &mut g.target_inclination_rad,
+        11 => &mut g.cutoff_eccentricity,
+        12 => &mut g.coast_thrust_threshold_n,
+        _ => &mut g.blend_time_s,
+    }
+}
+
+fn gain_values(g: &Gains) -> [f64; 10] {
+    [g.k_roll, g.k_pitch, g.k_yaw, g.k_p, g.k_q, g.k_r, g.k_alpha, g.k_beta, g.k_delta_n, g.k_delta_m]
+}
+
+fn gain_field(g: &mut Gains, i: usize) -> &mut f64 {
+    match i {
+        0 => &mut g.k_roll,
+        1 => &mut g.k_pitch,
+        2 => &mut g.k_yaw,
+        3 => &mut g.k_p,
+        4 => &mut g.k_q,
+        5 => &mut g.k_r,
+        6 => &mut g.k_alpha,
+        7 => &mut g.k_beta,
+        8 => &mut g.k_delta_n,
+        _ => &mut g.k_delta_m,
+    }
+}
+
+/// The controller FMU model.
+#[derive(Clone, Debug)]
+pub struct AttitudeControllerFmu {
+    params: ControllerParams,
+    inputs: ControllerInputs,
+    controller: Controller,
+    time_s: f64,
+}
+
+#[derive(Serialize, Deserialize)]
+struct Snapshot {
+    guidance: Vec<f64>,
+    ascent: Vec<f64>,
+    injection: Vec<f64>,
+    scale: [f64; 3],
+    inputs: Vec<f64>,
+    stage: i32,
+    time_s: f64,
+    machine: MachineSnapshot,
+    outputs: Vec<f64>,
+    outputs_cut_off: bool,
+    outputs_phase: i32,
+    outputs_law: u8,
+}
+
+#[derive(Serialize, Deserialize)]
+struct MachineSnapshot {
+    phase: i32,
+    stage2_burnout_s: Option<f64>,
+    injection_start_s: Option<f64>,
+    stage2_burning_seen: bool,
+    min_eccentricity: f64,
+    blend: [f64; 3],
+    blend_start_s: f64,
+    last_law: Option<u8>,
+}
+
+fn law_code(l: LawKind) -> u8 {
+    match l {
+        LawKind::Ascending => 0,
+        LawKind::Injection => 1,
+        LawKind::RollOnlyStart => 2,
+        LawKind::RollOnlyGeographic => 3,
+    }
+}
+
+fn law_from_code(c: u8) -> Result<LawKind, String> {
+    Ok(match c {
+        0 => LawKind::Ascending,
+        1 => LawKind::Injection,
+        2 => LawKind::RollOnlyStart,
+        3 => LawKind::RollOnlyGeographic,
+        _ => return Err(format!("unknown law code {c}")),
+    })
+}
+
+impl AttitudeControllerFmu {
+    fn input_value(&self, i: usize) -> f64 {
+        let m = &self.inputs;
+        match i {
+            0 => m.start.roll_phi_rad,
+            1 => m.start.yaw_psi_rad,
+            2 => m.start.pitch_theta_rad,
+            3 => m.geographic.roll_phi_g_rad,
+            4 => m.geographic.yaw_psi_g_rad,
+            5 => m.geographic.pitch_theta_g_rad,
+            6 => m.p_rad_s,
+            7 => m.q_rad_s,
+            8 => m.r_rad_s,
+            9 => m.alpha_rad,
+            10 => m.beta_rad,
+            11 => m.deflections.roll,
+            12 => m.deflections.yaw_m_rad,
+            13 => m.deflections.pitch_n_rad,
+            14 => m.eccentricity,
+            15 => m.inclination_rad,
+            16 => m.eccentric_anomaly_rad,
+            17 => m.track_chi_rad,
+            _ => m.thrust_n,
+        }
+    }
+
+    fn input_field(&mut self, i: usize) -> &mut f64 {
+        let m = &mut self.inputs;
+        match i {
+            0 => &mut m.start.roll_phi_rad,
+            1 => &mut m.start.yaw_psi_rad,
+            2 => &mut m.start.pitch_theta_rad,
+            3 => &mut m.geographic.roll_phi_g_rad,
+            4 => &mut m.geographic.yaw_psi_g_rad,
+            5 => &mut m.geographic.pitch_theta_g_rad,
+            6 => &mut m.p_rad_s,
+            7 => &mut m.q_rad_s,
+            8 => &mut m.r_rad_s,
+            9 => &mut m.alpha_rad,
+            10 => &mut m.beta_rad,
+            11 => &mut m.deflections.roll,
+            12 => &mut m.deflections.yaw_m_rad,
+            13 => &mut m.deflections.pitch_n_rad,
+            14 => &mut m.eccentricity,
+            15 => &mut m.inclination_rad,
+            16 => &mut m.eccentric_anomaly_rad,
+            17 => &mut m.track_chi_rad,
+            _ => &mut m.thrust_n,
+        }
+    }
+
+    fn output_value(&self, i: usize) -> f64 {
+        let o = &self.controller.outputs;
+        match i {
+            0 => o.commands.u_l,
+            1 => o.commands.u_m,
+            2 => o.commands.u_n,
+            3 => o.desired.roll_rad,
+            4 => o.desired.yaw_rad,
+            _ => o.desired.pitch_rad,
+        }
+    }
+
+    /// The controller (for tests).
+    pub fn controller(&self) -> &Controller {
+        &self.controller
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        let g = &self.controller.guidance;
+        let o = &self.controller.outputs;
+        Snapshot {
+            guidance: guidance_values(&self.params.guidance).to_vec(),
+            ascent: gain_values(&self.params.ascent_gains).to_vec(),
+            injection: gain_values(&self.params.injection_gains).to_vec(),
+            scale: self.params.stage_gain_scale,
+            inputs: (0..=REAL_INPUTS.len()).map(|i| self.input_value(i)).collect(),
+            stage: self.inputs.stage,
+            time_s: self.time_s,
+            machine: MachineSnapshot {
+                phase: g.phase.index(),
+                stage2_burnout_s: g.stage2_burnout_s,
+                injection_start_s: g.injection_start_s,
+                stage2_burning_seen: g.stage2_burning_seen,
+                min_eccentricity: g.min_eccentricity,
+                blend: [g.blend_offset.roll_rad, g.blend_offset.yaw_rad, g.blend_offset.pitch_rad],
+                blend_start_s: g.blend_start_s,
+                last_law: g.last_law.map(law_code),
+            },
+            outputs: (0..REAL_OUTPUTS.len()).map(|i| self.output_value(i)).collect(),
+            outputs_cut_off: o.cut_off,
+            outputs_phase: o.phase.index(),
+            outputs_law: law_code(o.law),
+        }
+    }
+}
+
+fn check(name: &str, v: f64, min: f64, max: f64) -> Result<f64, String> {
+    if !v.is_finite() {
+        return Err(format!("{name}: must be finite (got {v})"));
+    }
+    if v < min || v > max {
+        return Err(format!("{name}: {v} is outside its range [{min}, {max}]"));
+    }
+    Ok(v)
+}
+
+impl FmiModel for AttitudeControllerFmu {
+    const MODEL_NAME: &'static str = "AttitudeController";
+    const MODEL_IDENTIFIER: &'static str = "AttitudeController";
+    const GUID: &'static str = "{9b3e6f20-4c8d-4e1a-a7b5-2d6c0f8e3a42}";
+    const DESCRIPTION: &'static str = "Guidance and attitude control of the micro-launcher: flight phases, command laws (27) and (29), optimal injection steering (31)-(35)";
+
+    fn variables() -> Vec<Variable> {
+        let p = ControllerParams::default();
+        let mut v = Vec::with_capacity(80);
+        v.push(Variable::real("time", vr::TIME).independent().unit("s").description("Mission time since lift-off"));
+        for (i, (name, unit, desc)) in REAL_INPUTS.iter().chain(std::iter::once(&THRUST_INPUT)).enumerate() {
+            let mut var = Variable::real(*name, vr::INPUT + i as u32).input().start_real(0.0).description(*desc);
+            if *unit != "1" {
+                var = var.unit(unit);
+            }
+            v.push(var);
+        }
+        v.push(Variable::integer("stage", vr::STAGE).input().start_integer(1).description("Stage the vehicle is on"));
+        for (i, (name, unit, desc)) in REAL_OUTPUTS.iter().enumerate() {
+            let mut var = Variable::real(*name, vr::OUTPUT + i as u32).output(&[]).description(*desc);
+            if *unit != "1" {
+                var = var.unit(unit);
+            }
+            v.push(var);
+        }
+        v.push(Variable::boolean("engine.cutoff", vr::CUTOFF).output(&[]).description("Main-engine cut-off command (end of mission)"));
+        v.push(Variable::integer("guidance.phase", vr::PHASE).output(&[]).description("Guidance phase: 1 vertical, 2 pitch-over, 3 constant pitch, 4 gravity turn, 5 coast, 6 semi-major-axis raise, 7 circularisation, 8 end of mission"));
+        v.push(Variable::integer("guidance.angle_set", vr::ANGLE_SET).output(&[]).description("Angle set of the command law: 1 start frame (27), 2 geographic (29)"));
+        let gv = guidance_values(&p.guidance);
+        for (i, (name, unit, desc, min, max)) in GUIDANCE_PARAMS.iter().enumerate() {
+            let mut var = Variable::real(*name, vr::GUIDANCE + i as u32).parameter().start_real(gv[i]).min(*min).max(*max).description(*desc);
+            if *unit != "1" {
+                var = var.unit(unit);
+            }
+            v.push(var);
+        }
+        for (set, base, gains) in [("ascent", vr::ASCENT_GAINS, &p.ascent_gains), ("injection", vr::INJECTION_GAINS, &p.injection_gains)] {
+            let values = gain_values(gains);
+            for (i, (name, desc)) in GAIN_NAMES.iter().enumerate() {
+                v.push(
+                    Variable::real(format!("control.{set}.{name}"), base + i as u32)
+                        .parameter()
+                        .start_real(values[i])
+                        .min(0.0)
+                        .max(1e4)
+                        .description(format!("Relation (26) {desc}, {set} law")),
+                );
+            }
+        }
+        for k in 0..3 {
+            v.push(
+                Variable::real(format!("control.stage_gain_scale[{}]", k + 1), vr::STAGE_SCALE + k as u32)
+                    .parameter()
+                    .start_real(p.stage_gain_scale[k])
+                    .min(0.0)
+                    .max(1e3)
+                    .description(format!("Factor on the nozzle-channel gains while on stage {} (gain schedule)", k + 1)),
+            );
+        }
+        v
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment { start_time: 0.0, stop_time: 520.0, step_size: 0.01, tolerance: None }
+    }
+
+    fn log_categories() -> &'static [(&'static str, &'static str)] {
+        &[("logPhases", "Guidance phase changes and the cut-off")]
+    }
+
+    fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
+        let params = ControllerParams::default();
+        Ok(AttitudeControllerFmu {
+            params,
+            inputs: ControllerInputs { stage: 1, ..Default::default() },
+            controller: Controller::new(params),
+            time_s: 0.0,
+        })
+    }
+
+    fn get_real(&self, r: u32) -> Result<f64, String> {
+        if r == vr::TIME {
+            return Ok(self.time_s);
+        }
+        let n_in = REAL_INPUTS.len() as u32 + 1;
+        if (vr::INPUT..vr::INPUT + n_in).contains(&r) {
+            return Ok(self.input_value((r - vr::INPUT) as usize));
+        }
+        if (vr::OUTPUT..vr::OUTPUT + REAL_OUTPUTS.len() as u32).contains(&r) {
+            return Ok(self.output_value((r - vr::OUTPUT) as usize));
+        }
+        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
+            return Ok(guidance_values(&self.params.guidance)[(r - vr::GUIDANCE) as usize]);
+        }
+        if (vr::ASCENT_GAINS..vr::ASCENT_GAINS + 10).contains(&r) {
+            return Ok(gain_values(&self.params.ascent_gains)[(r - vr::ASCENT_GAINS) as usize]);
+        }
+        if (vr::INJECTION_GAINS..vr::INJECTION_GAINS + 10).contains(&r) {
+            return Ok(gain_values(&self.params.injection_gains)[(r - vr::INJECTION_GAINS) as usize]);
+        }
+        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
+            return Ok(self.params.stage_gain_scale[(r - vr::STAGE_SCALE) as usize]);
+        }
+        Err(format!("no Real variable {r}"))
+    }
+
+    fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
+        let n_in = REAL_INPUTS.len() as u32 + 1;
+        if (vr::INPUT..vr::INPUT + n_in).contains(&r) {
+            let i = (r - vr::INPUT) as usize;
+            let name = REAL_INPUTS.get(i).map_or(THRUST_INPUT.0, |x| x.0);
+            *self.input_field(i) = check(name, value, f64::MIN, f64::MAX)?;
+            return Ok(());
+        }
+        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
+            let i = (r - vr::GUIDANCE) as usize;
+            let (name, _, _, min, max) = GUIDANCE_PARAMS[i];
+            *guidance_field(&mut self.params.guidance, i) = check(name, value, min, max)?;
+            return Ok(());
+        }
+        for (base, set) in [(vr::ASCENT_GAINS, "ascent"), (vr::INJECTION_GAINS, "injection")] {
+            if (base..base + 10).contains(&r) {
+                let i = (r - base) as usize;
+                let gains = if set == "ascent" { &mut self.params.ascent_gains } else { &mut self.params.injection_gains };
+                let v = check(&format!("control.{set}.{}", GAIN_NAMES[i].0), value, 0.0, 1e4)?;
+                *gain_field(gains, i) = v;
+                return Ok(());
+            }
+        }
+        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
+            let k = (r - vr::STAGE_SCALE) as usize;
+            self.params.stage_gain_scale[k] = check(&format!("control.stage_gain_scale[{}]", k + 1), value, 0.0, 1e3)?;
+            return Ok(());
+        }
+        Err(format!("Real variable {r} cannot be set"))
+    }
+
+    fn get_integer(&self, r: u32) -> Result<i32, String> {
+        match r {
+            vr::STAGE => Ok(self.inputs.stage),
+            vr::PHASE => Ok(self.controller.outputs.phase.index()),
+            vr::ANGLE_SET => Ok(match self.controller.outputs.law {
+                LawKind::Injection | LawKind::RollOnlyGeographic => 2,
+                _ => 1,
+            }),
+            _ => Err(format!("no Integer variable {r}")),
+        }
+    }
+
+    fn set_integer(&mut self, r: u32, value: i32) -> Result<(), String> {
+        match r {
+            vr::STAGE => {
+                self.inputs.stage = value;
+                Ok(())
+            }
+            _ => Err(format!("Integer variable {r} cannot be set")),
+        }
+    }
+
+    fn get_boolean(&self, r: u32) -> Result<bool, String> {
+        match r {
+            vr::CUTOFF => Ok(self.controller.outputs.cut_off),
+            _ => Err(format!("no Boolean variable {r}")),
+        }
+    }
+
+    fn set_boolean(&mut self, r: u32, _value: bool) -> Result<(), String> {
+        Err(format!("Boolean variable {r} cannot be set"))
+    }
+
+    fn get_string(&self, r: u32) -> Result<&str, String> {
+        Err(format!("no String variable {r}"))
+    }
+
+    fn set_string(&mut self, r: u32, _value: &str) -> Result<(), String> {
+        Err(format!("String variable {r} cannot be set"))
+    }
+
+    fn enter_initialization(&mut self, start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), String> {
+        if start_time != 0.0 {
+            return Err(format!("start time must be 0 (lift-off), got {start_time} s"));
+        }
+        self.time_s = start_time;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
+        self.params.validate()?;
+        self.controller = Controller::new(self.params);
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
+        let before = self.controller.outputs.phase;
+        let mut m = self.inputs;
+        m.time_s = t;
+        let out = self.controller.sample(&m);
+        if out.phase != before && log.enabled("logPhases") {
+            log.log("logPhases", &format!("t = {t:.3} s: phase {} ({}){}", out.phase.index(), out.phase.name(), if out.cut_off { ", cut-off" } else { "" }));
+        }
+        self.time_s = t + h;
+        StepOutcome::Ok
+    }
+
+    fn serialize_state(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(serde_json::to_string(&self.snapshot()).expect("serialisable snapshot").as_bytes());
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let s: Snapshot = serde_json::from_slice(bytes).map_err(|e| format!("not an AttitudeController state: {e}"))?;
+        if s.guidance.len() != GUIDANCE_PARAMS.len() || s.ascent.len() != 10 || s.injection.len() != 10 || s.inputs.len() != REAL_INPUTS.len() + 1 || s.outputs.len() != REAL_OUTPUTS.len() {
+            return Err("AttitudeController state of another version".into());
+        }
+        let mut model = self.clone();
+        for (i, v) in s.guidance.iter().enumerate() {
+            *guidance_field(&mut model.params.guidance, i) = *v;
+        }
+        for (i, v) in s.ascent.iter().enumerate() {
+            *gain_field(&mut model.params.ascent_gains, i) = *v;
+        }
+        for (i, v) in s.injection.iter().enumerate() {
+            *gain_field(&mut model.params.injection_gains, i) = *v;
+        }
+        model.params.stage_gain_scale = s.scale;
+        for (i, v) in s.inputs.iter().enumerate() {
+            *model.input_field(i) = *v;
+        }
+        model.inputs.stage = s.stage;
+        model.time_s = s.time_s;
+        let mm = &s.machine;
+        let phase = |i: i32| Phase::from_index(i).ok_or_else(|| format!("unknown phase {i}"));
+        let guidance = Guidance {
+            phase: phase(mm.phase)?,
+            stage2_burnout_s: mm.stage2_burnout_s,
+            injection_start_s: mm.injection_start_s,
+            stage2_burning_seen: mm.stage2_burning_seen,
+            min_eccentricity: mm.min_eccentricity,
+            blend_offset: crate::guidance::DesiredAngles { roll_rad: mm.blend[0], yaw_rad: mm.blend[1], pitch_rad: mm.blend[2] },
+            blend_start_s: mm.blend_start_s,
+            last_law: mm.last_law.map(law_from_code).transpose()?,
+        };
+        let outputs = ControllerOutputs {
+            commands: Commands { u_l: s.outputs[0], u_m: s.outputs[1], u_n: s.outputs[2] },
+            cut_off: s.outputs_cut_off,
+            phase: phase(s.outputs_phase)?,
+            law: law_from_code(s.outputs_law)?,
+            desired: crate::guidance::DesiredAngles { roll_rad: s.outputs[3], yaw_rad: s.outputs[4], pitch_rad: s.outputs[5] },
+        };
+        model.controller = Controller { params: model.params, guidance, outputs };
+        *self = model;
+        Ok(())
+    }
+}
+
