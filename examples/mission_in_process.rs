@@ -15,7 +15,7 @@ fn main() {
     if let Ok(az) = std::env::var("AZIMUTH_DEG") { plant.initial.azimuth_rad = az.parse::<f64>().unwrap().to_radians(); }
     let params = ControllerParams::default();
     let t0 = std::time::Instant::now();
-    let flight = fly(plant, params, 0.01, 600.0, |s| {
+    let flight = fly(plant, params, 0.01, 6600.0, |s| {
         if let Some(f) = csv.as_mut() {
             if (s.time_s * 100.0).round() as i64 % 10 == 0 {
                 writeln!(f, "{}", s.csv_row()).unwrap();

@@ -1,50 +1,24 @@
 use microlauncher::controller::ControllerParams;
 use microlauncher::mission::fly;
 use microlauncher::plant::PlantConfig;
-use microlauncher::vehicle::{EventKind, VehicleParams};
-fn modify(mut v: VehicleParams, p2: f64, thrust3: f64) -> VehicleParams {
-    use microlauncher::vehicle::tables::ThrustPoint;
-    let g0 = 9.80665;
-    let dp2 = p2 - v.stages[1].propellant_kg;
-    let mdot2 = v.stages[1].thrust_table[0].thrust_vac_n / (v.stages[1].isp_vac_s * g0);
-    let b2 = 78.0 + p2 / mdot2;
-    let t2 = v.stages[1].thrust_table[0].thrust_vac_n;
-    v.stages[1].propellant_kg = p2;
-    v.stages[1].thrust_table = vec![ThrustPoint { t_s: 78.0, thrust_vac_n: t2 }, ThrustPoint { t_s: b2, thrust_vac_n: t2 }, ThrustPoint { t_s: b2, thrust_vac_n: 0.0 }];
-    let ign3 = b2 + 91.7;
-    let mdot3 = thrust3 / (v.stages[2].isp_vac_s * g0);
-    let bo3 = ign3 + 236.0 / mdot3;
-    v.stages[2].thrust_table = vec![ThrustPoint { t_s: ign3, thrust_vac_n: thrust3 }, ThrustPoint { t_s: bo3, thrust_vac_n: thrust3 }, ThrustPoint { t_s: bo3, thrust_vac_n: 0.0 }];
-    for (i, row) in v.mass_table.iter_mut().enumerate() {
-        if i <= 4 { row.mass_kg += dp2; }
-        match i { 5 | 6 => row.t_s = b2, 7 | 8 => row.t_s = b2 + 1.0, 9 => row.t_s = ign3, 10 => row.t_s = bo3, _ => {} }
-    }
-    for e in &mut v.events {
-        match e.kind {
-            EventKind::Burnout { stage: 2 } | EventKind::FairingJettison => e.t_s = b2,
-            EventKind::Separation { stage: 2 } => e.t_s = b2 + 1.0,
-            EventKind::Ignition { stage: 3 } => e.t_s = ign3,
-            EventKind::Burnout { stage: 3 } => e.t_s = bo3,
-            _ => {}
-        }
-    }
-    v
-}
-
+use microlauncher::vehicle::VehicleParams;
 fn main() {
     let args: Vec<f64> = std::env::args().skip(1).map(|a| a.parse().unwrap()).collect();
     let (thrust, az, k3) = (args[0], args[1], args[2]);
     let p2 = args.get(3).copied().unwrap_or(1000.0);
     let mut pc = PlantConfig::reference();
-    pc.vehicle = modify(pc.vehicle, p2, thrust);
+    if p2 > 0.0 { pc.vehicle = VehicleParams::reference_family(p2, thrust); }
     pc.vehicle.validate().unwrap();
     pc.initial.azimuth_rad = az.to_radians();
     let mut cp = ControllerParams::default();
     cp.guidance.k3 = k3;
+    if let Some(mp) = args.get(4) { cp.guidance.max_injection_pitch_rad = mp.to_radians(); }
+    if let Some(c) = args.get(5) { cp.guidance.cutoff_eccentricity = *c; }
     let dump = std::env::var("DUMP").is_ok();
     let mut last_phase = 0;
     let (mut hmin, mut hmax, mut t8) = (f64::INFINITY, f64::NEG_INFINITY, f64::NAN);
-    let f = fly(pc, cp, 0.01, 6600.0, |x| {
+    let h = args.get(6).copied().unwrap_or(0.01);
+    let f = fly(pc, cp, h, 6600.0, |x| {
         if x.phase == 8 {
             if t8.is_nan() { t8 = x.time_s; }
             if x.time_s > t8 + 10.0 && x.time_s < t8 + 5800.0 { hmin = hmin.min(x.altitude_m); hmax = hmax.max(x.altitude_m); }
@@ -61,7 +35,8 @@ fn main() {
     let s = &f.summary;
     let l = &s.last;
     let end = s.phase_changes.iter().find(|p| p.1 == 8).map(|p| p.0).unwrap_or(f64::NAN);
+    if let Some(m) = f.summary.mean_elements { println!("  MEAN: alt {:.2} km, rp {:.2} ra {:.2} diff {:.2} km, e {:.6}, i {:.3}", m.mean_altitude_m/1e3, m.perigee_altitude_m/1e3, m.apogee_altitude_m/1e3, (m.apogee_altitude_m-m.perigee_altitude_m)/1e3, m.eccentricity, m.inclination_rad.to_degrees()); }
     println!("  revolution after cut-off: altitude {:.2} .. {:.2} km, mean {:.2} km, spread {:.2} km", hmin / 1e3, hmax / 1e3, 0.5 * (hmin + hmax) / 1e3, (hmax - hmin) / 1e3);
-    println!("T3={thrust} az={az} k3={k3} p2={p2}: end {end:.1} s perigee {:.1} apogee {:.1} mean {:.1} km e {:.5} i {:.3} prop {:.1} {}",
+    println!("T3={thrust} az={az} k3={k3} p2={p2} maxp={:?}:", args.get(4)); println!(" end {end:.1} s perigee {:.1} apogee {:.1} mean {:.1} km e {:.5} i {:.3} prop {:.1} {}",
         l.perigee_altitude_m/1e3, l.apogee_altitude_m/1e3, s.mean_altitude_m()/1e3, l.eccentricity, l.inclination_rad.to_degrees(), l.propellant_kg, f.failure.unwrap_or_default());
 }

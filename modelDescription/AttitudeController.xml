@@ -182,7 +182,7 @@
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="guidance.k3" valueReference="309" description="Inclination feedback gain k3, relation (35)" causality="parameter" variability="fixed">
-      <Real min="0" max="1000" start="2"/>
+      <Real min="0" max="1000" start="20"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="guidance.target_inclination" valueReference="310" description="Target inclination i_d, relation (35)" causality="parameter" variability="fixed">
@@ -190,7 +190,7 @@
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="guidance.cutoff_eccentricity" valueReference="311" description="Cut-off when the eccentricity falls below this" causality="parameter" variability="fixed">
-      <Real min="1e-9" max="0.5" start="0.0005"/>
+      <Real min="1e-9" max="0.5" start="0.0003"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="guidance.coast_thrust_threshold" valueReference="312" description="Thrust below which the vehicle coasts (roll control only)" causality="parameter" variability="fixed">

@@ -19,7 +19,10 @@
 //! the ascent; the injection starts Delta2 after the end of the stage-2 burn (which must
 //! match the vehicle's stage-3 ignition); circularisation follows Delta3 later; the
 //! mission ends when the eccentricity falls below the cut-off value, when it starts to
-//! grow again after having fallen below the stop window, or when stage 3 runs out.
+//! grow again (by [`CUTOFF_RISE_ECCENTRICITY`]) after having fallen below
+//! [`CUTOFF_WINDOW_ECCENTRICITY`] (the minimum was passed: near a circular orbit the
+//! optimal direction of (32) turns quickly with the eccentric anomaly and the burn would
+//! only pump the eccentricity up again), or when stage 3 runs out.
 //!
 //! Relation (34) as printed, `psi_d = delta_2 cos chi`, leaves out the rotation by the
 //! track angle chi that the text just before it describes ("through a simple rotation
@@ -33,6 +36,11 @@
 //! over `blend_time_s`, so that the command signals do not jump.
 
 use crate::frames::{GeographicAngles, StartAngles};
+
+/// The end-of-mission test arms once the eccentricity is below this in the circularisation.
+pub const CUTOFF_WINDOW_ECCENTRICITY: f64 = 0.05;
+/// Rise of the eccentricity above its minimum that ends the circularisation.
+pub const CUTOFF_RISE_ECCENTRICITY: f64 = 2e-5;
 
 /// Guidance phase index (the `guidance.phase` output).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -116,6 +124,8 @@ pub struct GuidanceParams {
     pub coast_thrust_threshold_n: f64,
     /// Fade time of the bumpless-transfer offsets [s].
     pub blend_time_s: f64,
+    /// Bound on the in-plane injection angle delta_1 of (31)-(32) [rad] (see the module docs).
+    pub max_injection_pitch_rad: f64,
 }
 
 impl Default for GuidanceParams {
@@ -130,11 +140,12 @@ impl Default for GuidanceParams {
             delta3_s: 172.9,
             yaw_ascent_rad: 0.0,
             roll_rad: 0.0,
-            k3: 2.0,
+            k3: 20.0,
             target_inclination_rad: 80f64.to_radians(),
-            cutoff_eccentricity: 5e-4,
+            cutoff_eccentricity: 3e-4,
             coast_thrust_threshold_n: 1.0,
             blend_time_s: 5.0,
+            max_injection_pitch_rad: 90f64.to_radians(),
         }
     }
 }
@@ -157,6 +168,7 @@ impl GuidanceParams {
             ("guidance.cutoff_eccentricity", self.cutoff_eccentricity),
             ("guidance.coast_thrust_threshold", self.coast_thrust_threshold_n),
             ("guidance.blend_time", self.blend_time_s),
+            ("guidance.max_injection_pitch", self.max_injection_pitch_rad),
         ];
         for (name, v) in all {
             if !v.is_finite() {
@@ -193,6 +205,12 @@ impl GuidanceParams {
         }
         if self.coast_thrust_threshold_n < 0.0 {
             return Err(format!("guidance.coast_thrust_threshold: must not be negative (got {})", self.coast_thrust_threshold_n));
+        }
+        if !(self.max_injection_pitch_rad > 0.0 && self.max_injection_pitch_rad <= std::f64::consts::FRAC_PI_2) {
+            return Err(format!(
+                "guidance.max_injection_pitch: must be in (0, 90] deg (got {} deg)",
+                self.max_injection_pitch_rad.to_degrees()
+            ));
         }
         if self.blend_time_s < 0.0 {
             return Err(format!("guidance.blend_time: must not be negative (got {})", self.blend_time_s));
@@ -335,6 +353,7 @@ impl Guidance {
                 } else {
                     delta1_decrease_eccentricity(m.eccentricity, m.eccentric_anomaly_rad)
                 };
+                let d1 = d1.clamp(-p.max_injection_pitch_rad, p.max_injection_pitch_rad);
                 let d2 = delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad);
                 (LawKind::Injection, injection_desired_angles(d1, d2, m.track_chi_rad, p.roll_rad))
             }
@@ -370,7 +389,11 @@ impl Guidance {
             Phase::Circularisation => {
                 let e = m.eccentricity;
                 let stage3_out = !powered;
-                let rising = e > self.min_eccentricity * 1.5 && self.min_eccentricity < 10.0 * p.cutoff_eccentricity;
+                // The minimum has passed: e grew again after the burn brought it below the
+                // window (the osculating e changes by ~3e-5 per 10 ms sample at the end of
+                // the burn, far more than J2 moves it in that time).
+                let rising = self.min_eccentricity < CUTOFF_WINDOW_ECCENTRICITY
+                    && e > self.min_eccentricity + CUTOFF_RISE_ECCENTRICITY;
                 self.min_eccentricity = self.min_eccentricity.min(e);
                 if e < p.cutoff_eccentricity || stage3_out || rising {
                     Phase::EndOfMission

@@ -68,6 +68,9 @@ pub struct Sample {
     pub inclination_rad: f64,
     pub perigee_altitude_m: f64,
     pub apogee_altitude_m: f64,
+    /// Inertial position and velocity (for the orbit-averaged elements).
+    pub position_eci_m: [f64; 3],
+    pub velocity_eci_m_s: [f64; 3],
 }
 
 impl Sample {
@@ -126,8 +129,47 @@ impl Sample {
             inclination_rad: o.orbit.inclination_rad,
             perigee_altitude_m: o.orbit.perigee_altitude_m,
             apogee_altitude_m: o.orbit.apogee_altitude_m,
+            position_eci_m: o.position_eci_m.into(),
+            velocity_eci_m_s: o.velocity_eci_m_s.into(),
         }
     }
+}
+
+/// Orbit-averaged ("mean") elements over one revolution after the cut-off.
+///
+/// The osculating elements of a near-circular orbit under J2 oscillate twice per
+/// revolution (for the reference orbit the radius varies by about +-5 km and the osculating
+/// eccentricity by about 7e-4 even when the orbit is as circular as J2 allows), so the
+/// apogee-perigee difference of a single osculating sample says little. Averaging the
+/// osculating semi-major axis and eccentricity vector over one revolution removes the
+/// short-period terms to first order in J2 (the usual first-order mean elements).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MeanElements {
+    pub semi_major_axis_m: f64,
+    pub eccentricity: f64,
+    pub inclination_rad: f64,
+    /// Mean altitude a - R_e [m].
+    pub mean_altitude_m: f64,
+    pub perigee_altitude_m: f64,
+    pub apogee_altitude_m: f64,
+    /// Lowest and highest altitude actually flown over the revolution [m].
+    pub min_altitude_m: f64,
+    pub max_altitude_m: f64,
+    /// Averaging window [s].
+    pub window_s: f64,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct MeanAccumulator {
+    start_s: f64,
+    period_s: f64,
+    n: usize,
+    sum_a: f64,
+    sum_e: [f64; 3],
+    sum_h: [f64; 3],
+    min_alt: f64,
+    max_alt: f64,
+    done: bool,
 }
 
 /// The summary of a flight, built sample by sample.
@@ -144,6 +186,13 @@ pub struct Summary {
     pub max_dynamic_pressure: (f64, f64, f64, f64),
     pub last: Sample,
     pub samples: usize,
+    /// Time of the cut-off (first sample in phase 8).
+    pub cut_off_s: Option<f64>,
+    /// The orbit-averaged elements once a whole revolution after the cut-off was flown.
+    pub mean_elements: Option<MeanElements>,
+    /// The last sample of the powered flight (before the cut-off).
+    pub at_cut_off: Option<Sample>,
+    mean: MeanAccumulator,
 }
 
 impl Summary {
@@ -165,13 +214,61 @@ impl Summary {
         if s.dynamic_pressure_pa > self.max_dynamic_pressure.0 {
             self.max_dynamic_pressure = (s.dynamic_pressure_pa, s.time_s, s.altitude_m, s.mach);
         }
+        if s.phase == Phase::EndOfMission.index() && self.cut_off_s.is_none() {
+            self.cut_off_s = Some(s.time_s);
+            self.at_cut_off = Some(*s);
+            let period = crate::orbit::period_s(s.semi_major_axis_m.max(1.0));
+            self.mean = MeanAccumulator { start_s: s.time_s, period_s: period, min_alt: f64::INFINITY, max_alt: f64::NEG_INFINITY, ..Default::default() };
+        }
+        if self.cut_off_s.is_some() && !self.mean.done {
+            self.accumulate_mean(s);
+        }
         self.last = *s;
         self.samples += 1;
     }
 
-    /// Mean orbit altitude (a - R_e) [m].
+    fn accumulate_mean(&mut self, s: &Sample) {
+        use crate::environment::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_GM_M3_S2};
+        use nalgebra::Vector3;
+        let m = &mut self.mean;
+        if s.time_s > m.start_s + m.period_s {
+            m.done = true;
+            let n = m.n.max(1) as f64;
+            let a = m.sum_a / n;
+            let e_vec = Vector3::from(m.sum_e) / n;
+            let h = Vector3::from(m.sum_h);
+            let e = e_vec.norm();
+            self.mean_elements = Some(MeanElements {
+                semi_major_axis_m: a,
+                eccentricity: e,
+                inclination_rad: (h.z / h.norm()).clamp(-1.0, 1.0).acos(),
+                mean_altitude_m: a - EARTH_EQUATORIAL_RADIUS_M,
+                perigee_altitude_m: a * (1.0 - e) - EARTH_EQUATORIAL_RADIUS_M,
+                apogee_altitude_m: a * (1.0 + e) - EARTH_EQUATORIAL_RADIUS_M,
+                min_altitude_m: m.min_alt,
+                max_altitude_m: m.max_alt,
+                window_s: m.period_s,
+            });
+            return;
+        }
+        let r = Vector3::from(s.position_eci_m);
+        let v = Vector3::from(s.velocity_eci_m_s);
+        let h = r.cross(&v);
+        let e_vec = v.cross(&h) / EARTH_GM_M3_S2 - r / r.norm();
+        m.n += 1;
+        m.sum_a += s.semi_major_axis_m;
+        for i in 0..3 {
+            m.sum_e[i] += e_vec[i];
+            m.sum_h[i] += h[i] / h.norm();
+        }
+        m.min_alt = m.min_alt.min(s.altitude_m);
+        m.max_alt = m.max_alt.max(s.altitude_m);
+    }
+
+    /// Mean orbit altitude [m]: of the averaged elements when available, else of the
+    /// last osculating elements.
     pub fn mean_altitude_m(&self) -> f64 {
-        0.5 * (self.last.perigee_altitude_m + self.last.apogee_altitude_m)
+        self.mean_elements.map_or(0.5 * (self.last.perigee_altitude_m + self.last.apogee_altitude_m), |m| m.mean_altitude_m)
     }
 
     /// The human-readable report the main job prints.
@@ -194,14 +291,24 @@ impl Summary {
         }
         let (q, tq, hq, mq) = self.max_dynamic_pressure;
         out.push_str(&format!("Maximum dynamic pressure {:.1} kPa at t = {tq:.2} s, altitude {:.2} km, Mach {mq:.2}\n", q / 1e3, hq / 1e3));
-        let l = &self.last;
-        out.push_str(&format!("Final orbit (t = {:.2} s)\n", l.time_s));
+        let l = self.at_cut_off.as_ref().unwrap_or(&self.last);
+        out.push_str(&format!("Orbit at the cut-off, osculating (t = {:.2} s)\n", l.time_s));
         out.push_str(&format!("  perigee altitude  {:10.3} km\n", l.perigee_altitude_m / 1e3));
         out.push_str(&format!("  apogee altitude   {:10.3} km\n", l.apogee_altitude_m / 1e3));
-        out.push_str(&format!("  mean altitude     {:10.3} km\n", self.mean_altitude_m() / 1e3));
+        out.push_str(&format!("  mean altitude     {:10.3} km\n", 0.5 * (l.perigee_altitude_m + l.apogee_altitude_m) / 1e3));
         out.push_str(&format!("  eccentricity      {:10.6}\n", l.eccentricity));
         out.push_str(&format!("  inclination       {:10.4} deg\n", l.inclination_rad.to_degrees()));
         out.push_str(&format!("  propellant left   {:10.3} kg (stage {})\n", l.propellant_kg, l.stage));
+        if let Some(m) = &self.mean_elements {
+            out.push_str(&format!("Final orbit, averaged over the revolution after the cut-off ({:.0} s)\n", m.window_s));
+            out.push_str(&format!("  mean altitude     {:10.3} km\n", m.mean_altitude_m / 1e3));
+            out.push_str(&format!("  perigee altitude  {:10.3} km\n", m.perigee_altitude_m / 1e3));
+            out.push_str(&format!("  apogee altitude   {:10.3} km\n", m.apogee_altitude_m / 1e3));
+            out.push_str(&format!("  apogee - perigee  {:10.3} km\n", (m.apogee_altitude_m - m.perigee_altitude_m) / 1e3));
+            out.push_str(&format!("  eccentricity      {:10.6}\n", m.eccentricity));
+            out.push_str(&format!("  inclination       {:10.4} deg\n", m.inclination_rad.to_degrees()));
+            out.push_str(&format!("  altitude flown    {:10.3} .. {:.3} km\n", m.min_altitude_m / 1e3, m.max_altitude_m / 1e3));
+        }
         out
     }
 }

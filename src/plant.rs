@@ -13,7 +13,8 @@ use crate::dynamics::rhs::{derivative, evaluate, Evaluation};
 use crate::dynamics::{FormulationSettings, LaunchFrames, LaunchSite, PaperState, RhsContext, StateVector};
 use crate::environment::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_ROTATION_RATE_RAD_S};
 use crate::frames::{
-    aero_angles_from_matrix, body_from_start, velocity_from_geographic, StartAngles,
+    aero_angles_from_matrix, body_from_geographic, body_from_start, start_angles_from_matrix, velocity_from_geographic,
+    StartAngles,
 };
 use crate::integration::{rk4_step, substeps};
 use crate::orbit::{elements_from_state, OrbitalElements};
@@ -29,7 +30,9 @@ pub struct InitialConditions {
     /// Longitude of the pad [rad].
     pub longitude_rad: f64,
     /// Launch azimuth from north towards east [rad]: the start frame's x axis and the
-    /// plane of the pitch-over.
+    /// plane of the pitch-over. The default, 8 deg, gives an 80.4 deg orbit at the end of
+    /// the ascent (a due-north launch from the rotating equator gives about 86 deg); the
+    /// injection's inclination feedback (35) trims the rest.
     pub azimuth_rad: f64,
     /// Altitude above the equatorial radius [m] (paper: 1 m).
     pub altitude_m: f64,
@@ -44,7 +47,7 @@ impl Default for InitialConditions {
         InitialConditions {
             latitude_rad: 0.0,
             longitude_rad: 0.0,
-            azimuth_rad: 0.0,
+            azimuth_rad: 8f64.to_radians(),
             altitude_m: 1.0,
             speed_m_s: 1.0,
             pitch_rad: 90f64.to_radians(),
@@ -297,7 +300,7 @@ impl Plant {
                 return Err(FlightFailure::NonFiniteState { time_s: tb, component: PaperState::NAMES[i] });
             }
             x = x_new;
-            self.sync_geographic(&mut x, tb);
+            self.sync_angle_sets(&mut x, tb);
             if x[5] < EARTH_EQUATORIAL_RADIUS_M && tb > 1.0 {
                 return Err(FlightFailure::GroundImpact { time_s: tb });
             }
@@ -312,13 +315,34 @@ impl Plant {
         self.refresh_outputs();
     }
 
-    /// Slaves the geographic angles to the start-frame attitude near their singularity.
-    fn sync_geographic(&self, x: &mut StateVector, t_s: f64) {
-        if x[14].abs() > self.config.formulation.geographic_sync_above_pitch_rad {
-            let mut s = PaperState::from_vector(x);
-            s.geographic = self.frames.geographic_angles_from_start(&s, t_s);
-            *x = s.to_vector();
+    /// Keeps the three angle sets away from their singularities (see
+    /// [`crate::dynamics::rhs`]): the geographic angles are slaved to the start-frame
+    /// attitude near theta_g = +-90 deg; the start-frame angles are re-initialised from the
+    /// geographic ones near psi = +-90 deg (in a tumbling coast; the two singularities are
+    /// never reached together on a near-polar orbit, whose start-frame z axis stays
+    /// horizontal); the aerodynamic angles are re-initialised from the attitude and the
+    /// velocity near beta* = +-90 deg (in a coast the body does not follow the velocity).
+    fn sync_angle_sets(&self, x: &mut StateVector, t_s: f64) {
+        let f = &self.config.formulation;
+        let geographic_slaved = x[14].abs() > f.geographic_sync_above_pitch_rad;
+        let start_singular = x[10].abs() > f.start_resync_above_yaw_rad;
+        let aero_singular = x[16].abs() > f.aero_resync_above_sideslip_rad;
+        if !(geographic_slaved || start_singular || aero_singular) {
+            return;
         }
+        let mut s = PaperState::from_vector(x);
+        if geographic_slaved {
+            s.geographic = self.frames.geographic_angles_from_start(&s, t_s);
+        } else if start_singular {
+            let a_bi = body_from_geographic(&s.geographic) * self.frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, t_s);
+            s.start = start_angles_from_matrix(&(a_bi * self.frames.start_from_eci.transpose()));
+        }
+        if aero_singular {
+            let a_bi = body_from_start(&s.start) * self.frames.start_from_eci;
+            let a_bg = a_bi * self.frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, t_s).transpose();
+            s.aero = aero_angles_from_matrix(&(a_bg * velocity_from_geographic(s.climb_gamma_rad, s.track_chi_rad).transpose()));
+        }
+        *x = s.to_vector();
     }
 
     /// One evaluation of the right-hand side at the current state (for outputs and tests).

@@ -46,6 +46,11 @@
 //!   their rates are set to zero and the plant re-initialises them after each step from the
 //!   attitude matrix (`A_BG = A_BS A_SI A_IG`); below it relation (19) is integrated as the
 //!   paper does. They are used only in the injection phases, far from the singularity.
+//! - The start-frame angles are singular at psi = +-90 deg and the aerodynamic angles at
+//!   beta* = +-90 deg; neither is reached in powered flight, but a tumbling coast can
+//!   reach both. The plant re-initialises the start-frame angles from the geographic ones
+//!   past [`FormulationSettings::start_resync_above_yaw_rad`] and the aerodynamic angles
+//!   from the attitude and velocity past [`FormulationSettings::aero_resync_above_sideslip_rad`].
 //!
 //! ## Earth rotation in body axes
 //!
@@ -146,6 +151,10 @@ pub struct FormulationSettings {
     pub track_regularisation_speed_m_s: f64,
     /// Slave the geographic angles to the start-frame attitude while |theta_g| exceeds this [rad].
     pub geographic_sync_above_pitch_rad: f64,
+    /// Re-initialise the start-frame angles from the geographic ones when |psi| exceeds this [rad].
+    pub start_resync_above_yaw_rad: f64,
+    /// Re-initialise the aerodynamic angles from the attitude when |beta*| exceeds this [rad].
+    pub aero_resync_above_sideslip_rad: f64,
 }
 
 impl Default for FormulationSettings {
@@ -154,6 +163,8 @@ impl Default for FormulationSettings {
             gravity: GravityModel::J2,
             track_regularisation_speed_m_s: 0.01,
             geographic_sync_above_pitch_rad: 80f64.to_radians(),
+            start_resync_above_yaw_rad: 80f64.to_radians(),
+            aero_resync_above_sideslip_rad: 80f64.to_radians(),
         }
     }
 }

@@ -96,7 +96,7 @@ pub const OUTPUTS: [(&str, &str, &str); 39] = [
 ];
 
 /// Scalar Real parameters: name, unit, description, min, max. Value reference 300 + index.
-pub const REAL_PARAMS: [(&str, &str, &str, f64, f64); 20] = [
+pub const REAL_PARAMS: [(&str, &str, &str, f64, f64); 22] = [
     ("initial.latitude", "rad", "Geocentric latitude of the pad", -1.55, 1.55),
     ("initial.longitude", "rad", "Longitude of the pad", -7.0, 7.0),
     ("initial.azimuth", "rad", "Launch azimuth from north towards east (start-frame x axis)", -7.0, 7.0),
@@ -117,6 +117,8 @@ pub const REAL_PARAMS: [(&str, &str, &str, f64, f64); 20] = [
     ("actuator.pitch_limit", "rad", "Limit of the pitch nozzle deflection delta_n", 1e-9, 1.5),
     ("rcs.thrust", "N", "Roll RCS thrust T_r, relation (12)", 0.0, 1e6),
     ("rcs.arm", "m", "Roll RCS arm d, relation (12)", 0.0, 100.0),
+    ("integration.start_resync_yaw", "rad", "Start-frame angles re-initialised from the geographic ones above this |yaw|", 0.5, 1.5707963267948966),
+    ("integration.aero_resync_sideslip", "rad", "Aerodynamic angles re-initialised from the attitude above this |sideslip|", 0.5, 1.5707963267948966),
 ];
 
 /// Columns of the mass table.
@@ -200,6 +202,8 @@ fn reference_real_params() -> [f64; REAL_PARAMS.len()] {
         v.actuators.pitch_limit_rad,
         v.rcs.thrust_n,
         v.rcs.arm_m,
+        f.start_resync_above_yaw_rad,
+        f.aero_resync_above_sideslip_rad,
     ]
 }
 
@@ -348,6 +352,8 @@ impl LauncherPlantFmu {
                 gravity: gravity_from_index(self.gravity_model).unwrap_or_default(),
                 track_regularisation_speed_m_s: p[7],
                 geographic_sync_above_pitch_rad: p[8],
+                start_resync_above_yaw_rad: p[20],
+                aero_resync_above_sideslip_rad: p[21],
             },
         }
     }

@@ -195,13 +195,48 @@ impl Default for VehicleParams {
     }
 }
 
-fn round_to(x: f64, decimals: i32) -> f64 {
-    let s = 10f64.powi(decimals);
-    (x * s).round() / s
-}
 
 fn mp(t_s: f64, mass_kg: f64, x_cg: f64, a: f64, b: f64) -> MassPoint {
     MassPoint { t_s, mass_kg, x_cg_from_nose_m: x_cg, roll_inertia_kg_m2: a, transverse_inertia_kg_m2: b }
+}
+
+/// Coast between the stage-1 burnout (75 s) and the stage-2 ignition [s]. The vehicle is
+/// aerodynamically unstable and uncontrolled in pitch and yaw while no engine burns; at
+/// the 10-15 kPa of the separation its incidence grows by a factor e every 0.6 s, so the
+/// 3 s of reference-vehicle.md let it reach 10-20 deg before stage 2 lights; 1 s keeps it
+/// under 1 deg.
+pub const STAGE1_SEPARATION_COAST_S: f64 = 1.0;
+
+/// Stage-2 burn time of the reference vehicle [s].
+pub const REFERENCE_STAGE2_BURN_S: f64 = 65.5;
+/// Stage-3 vacuum thrust of the reference vehicle [N].
+pub const REFERENCE_STAGE3_THRUST_N: f64 = 1_500.0;
+
+/// Centroid of the stage-2 propellant grain, distance from the nose [m].
+pub const STAGE2_GRAIN_CENTROID_M: f64 = 4.85;
+/// Length of the stage-2 propellant grain [m].
+pub const STAGE2_GRAIN_LENGTH_M: f64 = 2.9;
+/// Radius of the stage-2 propellant grain [m].
+pub const STAGE2_GRAIN_RADIUS_M: f64 = 0.35;
+
+/// A mass-table row with a solid cylinder of mass `dm` (axis along the vehicle, centred
+/// `x_from_nose_m` from the nose, given length and radius) added: new mass and centre of
+/// mass, roll inertia `+ dm r^2 / 2`, transverse inertia by the parallel-axis theorem.
+pub fn add_point_mass(row: MassPoint, dm: f64, x_from_nose_m: f64, length_m: f64, radius_m: f64) -> MassPoint {
+    let m = row.mass_kg + dm;
+    let x = (row.mass_kg * row.x_cg_from_nose_m + dm * x_from_nose_m) / m;
+    let own_transverse = dm * (length_m * length_m / 12.0 + radius_m * radius_m / 4.0);
+    let b = row.transverse_inertia_kg_m2
+        + row.mass_kg * (row.x_cg_from_nose_m - x).powi(2)
+        + own_transverse
+        + dm * (x_from_nose_m - x).powi(2);
+    MassPoint {
+        t_s: row.t_s,
+        mass_kg: m,
+        x_cg_from_nose_m: x,
+        roll_inertia_kg_m2: row.roll_inertia_kg_m2 + 0.5 * dm * radius_m * radius_m,
+        transverse_inertia_kg_m2: b,
+    }
 }
 
 fn tp(t_s: f64, thrust_vac_n: f64) -> ThrustPoint {
@@ -255,73 +290,108 @@ fn check_times(table: &str, times: &[f64]) -> Result<(), VehicleError> {
 }
 
 impl VehicleParams {
-    /// The reference (stand-in) vehicle of reference-vehicle.md, self-consistent:
+    /// The reference (stand-in) vehicle: reference-vehicle.md's proposal, with two changes
+    /// that make the paper's timeline (t1 = 2 s, t2 = 7 s, theta1 = 58 deg, Delta1 = 10 s,
+    /// Delta2 = 91.7 s, Delta3 = 172.9 s) reach the paper's 496 km circular orbit with the
+    /// paper's injection steering (31)-(35) (the tuning study is in the README):
+    ///
+    /// 1. **Stage 2 burns 65.5 s instead of 55 s** (1190.7 kg instead of 1000 kg, same
+    ///    thrust and Isp; 1192 kg loaded). With 1000 kg the orbit came out at 560-600 km:
+    ///    the circularisation keeps the vehicle near the apogee reached at the end of the
+    ///    semi-major-axis raise, so the final altitude follows the ascent's energy. The
+    ///    extra 190.7 kg is added to the rows before the stage-2 burnout as a cylinder of
+    ///    propellant centred 4.85 m from the nose (2.9 m long, 0.35 m radius) by the
+    ///    parallel-axis theorem ([`add_point_mass`]).
+    /// 2. **Stage 3 thrust 1.5 kN instead of 2.5 kN** (same Isp and propellant, so a 478 s
+    ///    burn). With 2.5 kN the raise of the fixed Delta3 put far more energy into the
+    ///    orbit than the circularisation could shape: the optimal direction of (32) turned
+    ///    towards the vertical while the eccentricity was still 0.05.
+    /// 3. **A 1 s stage-1/stage-2 separation coast instead of 3 s** (see
+    ///    [`STAGE1_SEPARATION_COAST_S`]).
     ///
     /// **Stages** (vacuum thrust, Isp, loaded propellant, nozzle exit area; nozzle exit
     /// positions from the nose are assumptions: the stage-1 nozzle at the aft end of the
     /// 12.1 m body, stage 2 at 6.5 m, stage 3 at 3.2 m):
     /// - stage 1 (solid): 223.7 kN for 0-10 s, then 139.8 kN to 75 s; Isp 275 s; 4200 kg;
     ///   0.20 m^2. Burns 829.49 + 3369.51 = 4199.01 kg.
-    /// - stage 2 (solid): 51.7 kN from 78 s to 133 s (3 s coast after separation);
-    ///   Isp 290 s; 1000 kg; 0.12 m^2. Burns 999.85 kg.
-    /// - stage 3 (liquid): 2.50 kN constant, Isp 310 s (0.8224 kg/s); 240 kg loaded of
-    ///   which 4 kg are an unusable residual; ignition at 133 + 91.7 = 224.7 s (the paper's
-    ///   coast Delta2), burnout when 236 kg are burned, after 287.1 s, at 511.8 s;
-    ///   0.02 m^2. Burns 236.10 kg. (The guidance normally cuts it off earlier, see
-    ///   [`VehicleSegment::frozen`].)
+    /// - stage 2 (solid): 51.7 kN from 76 s to 141.5 s (1 s coast after separation);
+    ///   Isp 290 s; 1192 kg loaded; 0.12 m^2. Burns 1190.74 kg.
+    /// - stage 3 (liquid): 1.50 kN constant, Isp 310 s (0.4934 kg/s); 240 kg loaded of
+    ///   which 4 kg are an unusable residual; ignition at 141.5 + 91.7 = 233.2 s (the
+    ///   paper's coast Delta2), burnout when 236 kg are burned, after 478.3 s, at 711.5 s;
+    ///   0.02 m^2. (The guidance normally cuts it off earlier, see [`VehicleSegment::frozen`].)
     ///
-    /// **Mass table** (t, m, x_cg, A, B), linear between rows:
-    /// - 0 s: 6195 kg, 7.50 m, 526, 43295 (lift-off).
-    /// - 10 s: 6195 - 10 s x 82.949 kg/s = 5365.51 kg (exactly the thrust/Isp flow); x_cg, A,
-    ///   B interpolated linearly in mass between lift-off and stage-1 burnout, which keeps
-    ///   them linear in time on both sides: 7.0003 m, 462.01, 37442.95.
-    /// - 75 s: 1995 kg, 4.97, 202, 13664 (stage-1 burnout); jump to 1495 kg, 3.63, 122,
-    ///   1205 (stage-1 separation, 500 kg dry).
-    /// - 78 s: 1495 kg (coast, constant), stage-2 ignition.
-    /// - 133 s: 495 kg, 2.861 m, 46, 632 (stage-2 burnout, fairing still on: the
-    ///   25 kg fairing is put at 1.0 m from the nose with its own A = 3 and B = 10 kg m^2,
-    ///   added to the fairing-off state by the parallel-axis theorem), jump to 470 kg,
-    ///   2.96, 43, 531 (fairing jettison).
-    /// - 134 s: jump from 470 kg to 350 kg, 2.45, 24, 95 (stage-2 separation, 120 kg dry;
-    ///   350 = 50 payload + 60 dry + 240 propellant), constant to 224.7 s.
-    /// - 511.8 s: 114 kg, 2.11, 9, 59 (stage-3 burnout: 50 + 60 + 4 residual), constant after.
+    /// **Mass table** (t, m, x_cg, A, B), linear between rows (rows before 142 s include the
+    /// extra stage-2 propellant):
+    /// - 0 s: 6385.74 kg (6195 + 190.74), lift-off.
+    /// - 10 s: lift-off minus 10 s x 82.949 kg/s (exactly the thrust/Isp flow); x_cg, A, B
+    ///   interpolated linearly in mass between lift-off and stage-1 burnout, which keeps
+    ///   them linear in time on both sides.
+    /// - 75 s: 2185.74 kg (stage-1 burnout); jump to 1685.74 kg (stage-1 separation, 500 kg dry).
+    /// - 76 s: 1685.74 kg (coast, constant), stage-2 ignition.
+    /// - 141.5 s: 495 kg, 2.861 m, 46, 632 (stage-2 burnout, fairing still on: the 25 kg
+    ///   fairing is put at 1.0 m from the nose with its own A = 3 and B = 10 kg m^2, added
+    ///   to the fairing-off state by the parallel-axis theorem), jump to 470 kg, 2.96, 43,
+    ///   531 (fairing jettison).
+    /// - 142.5 s: jump from 470 kg to 350 kg, 2.45, 24, 95 (stage-2 separation, 120 kg dry;
+    ///   350 = 50 payload + 60 dry + 240 propellant), constant to 233.2 s.
+    /// - 711.5 s: 114 kg, 2.11, 9, 59 (stage-3 burnout: 50 + 60 + 4 residual), constant after.
     ///
-    /// **Events**: Ignition 1 at 0; Burnout 1 and Separation 1 at 75; Ignition 2 at 78;
-    /// Burnout 2 and FairingJettison at 133; Separation 2 at 134; Ignition 3 at 224.7;
-    /// Burnout 3 at 511.8.
+    /// **Events**: Ignition 1 at 0; Burnout 1 and Separation 1 at 75; Ignition 2 at 76;
+    /// Burnout 2 and FairingJettison at 141.5; Separation 2 at 142.5; Ignition 3 at 233.2;
+    /// Burnout 3 at 711.5.
     ///
     /// Aerodynamics: [`AeroModel::reference`]; actuators: [`Actuators::reference`]; RCS:
     /// [`RollRcs::reference`]. Payload 50 kg.
     pub fn reference() -> Self {
+        Self::reference_family(REFERENCE_STAGE2_BURN_S, REFERENCE_STAGE3_THRUST_N)
+    }
+
+    /// The family the reference vehicle is taken from: everything as in
+    /// [`VehicleParams::reference`] but the stage-2 burn time (same thrust and Isp, so the
+    /// propellant scales with it) and the stage-3 thrust (same Isp and propellant, so the
+    /// burn time scales inversely). Used by the tuning study.
+    pub fn reference_family(stage2_burn_s: f64, stage3_thrust_n: f64) -> Self {
         let g0 = G0_M_S2;
         let (t1a, t1b, isp1) = (223_700.0, 139_800.0, 275.0);
-        // Stage-1 10 s point: exactly the flow of the first 10 s.
-        let lift_off = mp(0.0, 6195.0, 7.50, 526.0, 43295.0);
-        let burnout1 = mp(75.0, 1995.0, 4.97, 202.0, 13664.0);
-        let m10 = round_to(lift_off.mass_kg - 10.0 * t1a / (isp1 * g0), 2);
+        // Stage 2: 51.7 kN for 65.5 s at Isp 290 s (1190.7 kg, against the 1000 kg of
+        // reference-vehicle.md: see the docs above). The extra propellant is added to every
+        // row before the stage-2 burnout as a point mass with its own inertia.
+        let (thrust2, isp2, t_ign2, burn2) = (51_700.0, 290.0, 75.0 + STAGE1_SEPARATION_COAST_S, stage2_burn_s);
+        let propellant2 = thrust2 / (isp2 * g0) * burn2;
+        let extra2 = propellant2 - 1000.0;
+        let with_extra = |row: MassPoint| add_point_mass(row, extra2, STAGE2_GRAIN_CENTROID_M, STAGE2_GRAIN_LENGTH_M, STAGE2_GRAIN_RADIUS_M);
+        let lift_off = with_extra(mp(0.0, 6195.0, 7.50, 526.0, 43295.0));
+        let burnout1 = with_extra(mp(75.0, 1995.0, 4.97, 202.0, 13664.0));
+        let m10 = lift_off.mass_kg - 10.0 * t1a / (isp1 * g0);
         let f = (lift_off.mass_kg - m10) / (lift_off.mass_kg - burnout1.mass_kg);
         let lerp = |a: f64, b: f64| a + f * (b - a);
         let row10 = mp(
             10.0,
             m10,
-            round_to(lerp(lift_off.x_cg_from_nose_m, burnout1.x_cg_from_nose_m), 4),
-            round_to(lerp(lift_off.roll_inertia_kg_m2, burnout1.roll_inertia_kg_m2), 2),
-            round_to(lerp(lift_off.transverse_inertia_kg_m2, burnout1.transverse_inertia_kg_m2), 2),
+            lerp(lift_off.x_cg_from_nose_m, burnout1.x_cg_from_nose_m),
+            lerp(lift_off.roll_inertia_kg_m2, burnout1.roll_inertia_kg_m2),
+            lerp(lift_off.transverse_inertia_kg_m2, burnout1.transverse_inertia_kg_m2),
         );
-        let sep1 = mp(75.0, 1495.0, 3.63, 122.0, 1205.0);
-        let fairing_off = mp(133.0, 470.0, 2.96, 43.0, 531.0);
-        let stage3_full = mp(134.0, 350.0, 2.45, 24.0, 95.0);
-        let t_ign3 = 133.0 + 91.7;
-        let t_bo3 = 511.8;
+        let sep1 = with_extra(mp(75.0, 1495.0, 3.63, 122.0, 1205.0));
+        let t_bo2 = t_ign2 + burn2;
+        let fairing_off = mp(t_bo2, 470.0, 2.96, 43.0, 531.0);
+        let t_sep2 = t_bo2 + 1.0;
+        let stage3_full = mp(t_sep2, 350.0, 2.45, 24.0, 95.0);
+        // Stage 3: 1.5 kN at Isp 310 s, ignition after the paper's coast Delta2 = 91.7 s,
+        // burnout when 236 kg are burned.
+        let (thrust3, isp3) = (stage3_thrust_n, 310.0);
+        let t_ign3 = t_bo2 + 91.7;
+        let t_bo3 = t_ign3 + 236.0 / (thrust3 / (isp3 * g0));
         let mass_table = vec![
             lift_off,
             row10,
             burnout1,
             sep1,
-            MassPoint { t_s: 78.0, ..sep1 },
-            mp(133.0, 495.0, 2.861, 46.0, 632.0),
+            MassPoint { t_s: t_ign2, ..sep1 },
+            mp(t_bo2, 495.0, 2.861, 46.0, 632.0),
             fairing_off,
-            MassPoint { t_s: 134.0, ..fairing_off },
+            MassPoint { t_s: t_sep2, ..fairing_off },
             stage3_full,
             MassPoint { t_s: t_ign3, ..stage3_full },
             mp(t_bo3, 114.0, 2.11, 9.0, 59.0),
@@ -337,19 +407,19 @@ impl VehicleParams {
             },
             Stage {
                 name: "stage 2 (solid)".into(),
-                thrust_table: vec![tp(78.0, 51_700.0), tp(133.0, 51_700.0), tp(133.0, 0.0)],
+                thrust_table: vec![tp(t_ign2, thrust2), tp(t_bo2, thrust2), tp(t_bo2, 0.0)],
                 nozzle_exit_area_m2: 0.12,
                 nozzle_exit_from_nose_m: 6.5,
-                propellant_kg: 1000.0,
-                isp_vac_s: 290.0,
+                propellant_kg: (propellant2 + 1.5).round(),
+                isp_vac_s: isp2,
             },
             Stage {
                 name: "stage 3 (liquid)".into(),
-                thrust_table: vec![tp(t_ign3, 2_500.0), tp(t_bo3, 2_500.0), tp(t_bo3, 0.0)],
+                thrust_table: vec![tp(t_ign3, thrust3), tp(t_bo3, thrust3), tp(t_bo3, 0.0)],
                 nozzle_exit_area_m2: 0.02,
                 nozzle_exit_from_nose_m: 3.2,
                 propellant_kg: 240.0,
-                isp_vac_s: 310.0,
+                isp_vac_s: isp3,
             },
         ];
         let ev = |t_s: f64, kind: EventKind| StageEvent { t_s, kind };
@@ -357,10 +427,10 @@ impl VehicleParams {
             ev(0.0, EventKind::Ignition { stage: 1 }),
             ev(75.0, EventKind::Burnout { stage: 1 }),
             ev(75.0, EventKind::Separation { stage: 1 }),
-            ev(78.0, EventKind::Ignition { stage: 2 }),
-            ev(133.0, EventKind::Burnout { stage: 2 }),
-            ev(133.0, EventKind::FairingJettison),
-            ev(134.0, EventKind::Separation { stage: 2 }),
+            ev(t_ign2, EventKind::Ignition { stage: 2 }),
+            ev(t_bo2, EventKind::Burnout { stage: 2 }),
+            ev(t_bo2, EventKind::FairingJettison),
+            ev(t_sep2, EventKind::Separation { stage: 2 }),
             ev(t_ign3, EventKind::Ignition { stage: 3 }),
             ev(t_bo3, EventKind::Burnout { stage: 3 }),
         ];
