@@ -1,0 +1,531 @@
+//! The co-simulation master: connects FMU instances by name and flies them with a fixed
+//! communication step and the Jacobi algorithm (at each communication point t: read all
+//! outputs of every FMU, set the connected inputs of every FMU, then `fmi2DoStep` every
+//! FMU from t to t + h). This is the coupling of [`microlauncher::mission::fly`].
+
+use std::collections::HashMap;
+use std::fmt::Write as _;
+
+use microlauncher::fmi::types::*;
+use microlauncher::mission::{Sample, Summary};
+
+use crate::fmu::{CallError, Causality, Fmu, Instance, ModelDescription, VarType};
+
+/// One connection: an output of one FMU feeds the input of the same name of another.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Connection {
+    pub name: String,
+    pub ty: VarType,
+    /// Index of the FMU that owns the output, and its value reference.
+    pub from: usize,
+    pub from_vr: fmi2ValueReference,
+    /// Index of the FMU that owns the input, and its value reference.
+    pub to: usize,
+    pub to_vr: fmi2ValueReference,
+}
+
+/// Connects every input of every FMU to the output of the same name of another FMU.
+/// Fails when an input has no such output, when two FMUs offer it, or when the types differ.
+pub fn connect(mds: &[&ModelDescription]) -> Result<Vec<Connection>, String> {
+    let mut connections = Vec::new();
+    let mut problems = Vec::new();
+    for (to, md) in mds.iter().enumerate() {
+        for input in md.with_causality(Causality::Input) {
+            let sources: Vec<(usize, &crate::fmu::ScalarVariable)> = mds
+                .iter()
+                .enumerate()
+                .filter(|(from, _)| *from != to)
+                .filter_map(|(from, m)| m.variable(&input.name).filter(|v| v.causality == Causality::Output).map(|v| (from, v)))
+                .collect();
+            match sources.as_slice() {
+                [] => problems.push(format!("input {}.{} ({}) is not connected: no other FMU has an output of that name", md.model_identifier, input.name, input.ty)),
+                [(from, out)] if out.ty != input.ty => problems.push(format!(
+                    "input {}.{} is {} but output {}.{} is {}",
+                    md.model_identifier, input.name, input.ty, mds[*from].model_identifier, out.name, out.ty
+                )),
+                [(from, out)] => connections.push(Connection {
+                    name: input.name.clone(),
+                    ty: input.ty,
+                    from: *from,
+                    from_vr: out.value_reference,
+                    to,
+                    to_vr: input.value_reference,
+                }),
+                many => problems.push(format!(
+                    "input {}.{} has {} candidate outputs ({})",
+                    md.model_identifier,
+                    input.name,
+                    many.len(),
+                    many.iter().map(|(f, _)| mds[*f].model_identifier.as_str()).collect::<Vec<_>>().join(", ")
+                )),
+            }
+        }
+    }
+    if problems.is_empty() {
+        Ok(connections)
+    } else {
+        Err(problems.join("\n"))
+    }
+}
+
+/// The connection table, one line per connection.
+pub fn connection_table(mds: &[&ModelDescription], connections: &[Connection]) -> String {
+    let mut out = String::new();
+    let width = connections.iter().map(|c| c.name.len()).max().unwrap_or(0);
+    let _ = writeln!(out, "{} connections:", connections.len());
+    for c in connections {
+        let _ = writeln!(
+            out,
+            "  {:<18} {:<w$} (vr {:>4}) -> {:<18} {:<w$} (vr {:>4})  {}",
+            mds[c.from].model_identifier,
+            c.name,
+            c.from_vr,
+            mds[c.to].model_identifier,
+            c.name,
+            c.to_vr,
+            c.ty,
+            w = width
+        );
+    }
+    out
+}
+
+/// The output values of one FMU, read in one call per type.
+#[derive(Default)]
+struct Outputs {
+    real_vrs: Vec<fmi2ValueReference>,
+    real: Vec<f64>,
+    int_vrs: Vec<fmi2ValueReference>,
+    int: Vec<i32>,
+    bool_vrs: Vec<fmi2ValueReference>,
+    boolean: Vec<fmi2Boolean>,
+    string_vrs: Vec<fmi2ValueReference>,
+    string: Vec<String>,
+    /// value reference and type -> index in the vectors above
+    index: HashMap<(VarType, fmi2ValueReference), usize>,
+    by_name: HashMap<String, (VarType, usize)>,
+}
+
+impl Outputs {
+    fn new(md: &ModelDescription) -> Outputs {
+        let mut o = Outputs::default();
+        for v in md.with_causality(Causality::Output) {
+            let ty = if v.ty == VarType::Enumeration { VarType::Integer } else { v.ty };
+            let vrs = match ty {
+                VarType::Real => &mut o.real_vrs,
+                VarType::Integer | VarType::Enumeration => &mut o.int_vrs,
+                VarType::Boolean => &mut o.bool_vrs,
+                VarType::String => &mut o.string_vrs,
+            };
+            let i = vrs.len();
+            vrs.push(v.value_reference);
+            o.index.insert((ty, v.value_reference), i);
+            o.by_name.insert(v.name.clone(), (ty, i));
+        }
+        o.real = vec![0.0; o.real_vrs.len()];
+        o.int = vec![0; o.int_vrs.len()];
+        o.boolean = vec![0; o.bool_vrs.len()];
+        o
+    }
+
+    fn read(&mut self, inst: &Instance) -> Result<(), CallError> {
+        if !self.real_vrs.is_empty() {
+            inst.get_real(&self.real_vrs, &mut self.real)?;
+        }
+        if !self.int_vrs.is_empty() {
+            inst.get_integer(&self.int_vrs, &mut self.int)?;
+        }
+        if !self.bool_vrs.is_empty() {
+            inst.get_boolean(&self.bool_vrs, &mut self.boolean)?;
+        }
+        if !self.string_vrs.is_empty() {
+            self.string = inst.get_string(&self.string_vrs)?;
+        }
+        Ok(())
+    }
+}
+
+/// The inputs of one FMU with the output each one reads (FMU index, index in its vector).
+#[derive(Default)]
+struct Inputs {
+    real_vrs: Vec<fmi2ValueReference>,
+    real_src: Vec<(usize, usize)>,
+    real: Vec<f64>,
+    int_vrs: Vec<fmi2ValueReference>,
+    int_src: Vec<(usize, usize)>,
+    int: Vec<i32>,
+    bool_vrs: Vec<fmi2ValueReference>,
+    bool_src: Vec<(usize, usize)>,
+    boolean: Vec<fmi2Boolean>,
+    string_vrs: Vec<fmi2ValueReference>,
+    string_src: Vec<(usize, usize)>,
+}
+
+impl Inputs {
+    fn new(to: usize, connections: &[Connection], outputs: &[Outputs]) -> Inputs {
+        let mut i = Inputs::default();
+        for c in connections.iter().filter(|c| c.to == to) {
+            let ty = if c.ty == VarType::Enumeration { VarType::Integer } else { c.ty };
+            let src = (c.from, outputs[c.from].index[&(ty, c.from_vr)]);
+            match ty {
+                VarType::Real => {
+                    i.real_vrs.push(c.to_vr);
+                    i.real_src.push(src);
+                }
+                VarType::Integer | VarType::Enumeration => {
+                    i.int_vrs.push(c.to_vr);
+                    i.int_src.push(src);
+                }
+                VarType::Boolean => {
+                    i.bool_vrs.push(c.to_vr);
+                    i.bool_src.push(src);
+                }
+                VarType::String => {
+                    i.string_vrs.push(c.to_vr);
+                    i.string_src.push(src);
+                }
+            }
+        }
+        i.real = vec![0.0; i.real_vrs.len()];
+        i.int = vec![0; i.int_vrs.len()];
+        i.boolean = vec![0; i.bool_vrs.len()];
+        i
+    }
+
+    fn write(&mut self, inst: &Instance, outputs: &[Outputs]) -> Result<(), CallError> {
+        if !self.real_vrs.is_empty() {
+            for (v, &(f, k)) in self.real.iter_mut().zip(&self.real_src) {
+                *v = outputs[f].real[k];
+            }
+            inst.set_real(&self.real_vrs, &self.real)?;
+        }
+        if !self.int_vrs.is_empty() {
+            for (v, &(f, k)) in self.int.iter_mut().zip(&self.int_src) {
+                *v = outputs[f].int[k];
+            }
+            inst.set_integer(&self.int_vrs, &self.int)?;
+        }
+        if !self.bool_vrs.is_empty() {
+            for (v, &(f, k)) in self.boolean.iter_mut().zip(&self.bool_src) {
+                *v = outputs[f].boolean[k];
+            }
+            inst.set_boolean(&self.bool_vrs, &self.boolean)?;
+        }
+        if !self.string_vrs.is_empty() {
+            let s: Vec<&str> = self.string_src.iter().map(|&(f, k)| outputs[f].string[k].as_str()).collect();
+            inst.set_string(&self.string_vrs, &s)?;
+        }
+        Ok(())
+    }
+}
+
+type RealField = fn(&mut Sample, f64);
+type IntField = fn(&mut Sample, i32);
+
+/// The FMU output behind each field of [`Sample`] (the time is the master's).
+fn sample_real_fields() -> Vec<(&'static str, RealField)> {
+    vec![
+        ("altitude", |s, v| s.altitude_m = v),
+        ("speed", |s, v| s.speed_m_s = v),
+        ("mach", |s, v| s.mach = v),
+        ("dynamic_pressure", |s, v| s.dynamic_pressure_pa = v),
+        ("mass", |s, v| s.mass_kg = v),
+        ("thrust", |s, v| s.thrust_n = v),
+        ("propellant_remaining", |s, v| s.propellant_kg = v),
+        ("climb_angle", |s, v| s.climb_angle_rad = v),
+        ("attitude.start.pitch", |s, v| s.pitch_rad = v),
+        ("guidance.desired.pitch", |s, v| s.pitch_desired_rad = v),
+        ("aero.alpha", |s, v| s.alpha_rad = v),
+        ("attitude.start.yaw", |s, v| s.yaw_rad = v),
+        ("guidance.desired.yaw", |s, v| s.yaw_desired_rad = v),
+        ("aero.beta", |s, v| s.beta_rad = v),
+        ("track_angle", |s, v| s.track_angle_rad = v),
+        ("rates.p", |s, v| s.roll_rate_rad_s = v),
+        ("attitude.start.roll", |s, v| s.roll_rad = v),
+        ("actuator.delta_l", |s, v| s.delta_l = v),
+        ("actuator.delta_m", |s, v| s.delta_m_rad = v),
+        ("actuator.delta_n", |s, v| s.delta_n_rad = v),
+        ("attitude.geographic.pitch", |s, v| s.geographic_pitch_rad = v),
+        ("attitude.geographic.yaw", |s, v| s.geographic_yaw_rad = v),
+        ("attitude.geographic.roll", |s, v| s.geographic_roll_rad = v),
+        ("orbit.semi_major_axis", |s, v| s.semi_major_axis_m = v),
+        ("orbit.eccentricity", |s, v| s.eccentricity = v),
+        ("orbit.inclination", |s, v| s.inclination_rad = v),
+        ("orbit.perigee_altitude", |s, v| s.perigee_altitude_m = v),
+        ("orbit.apogee_altitude", |s, v| s.apogee_altitude_m = v),
+    ]
+}
+
+fn sample_int_fields() -> Vec<(&'static str, IntField)> {
+    vec![("guidance.phase", |s, v| s.phase = v), ("stage", |s, v| s.stage = v), ("guidance.angle_set", |s, v| s.angle_set = v)]
+}
+
+/// The guidance phase of the end of the mission (cut-off).
+pub const END_OF_MISSION_PHASE: i32 = 8;
+
+/// What the run is asked to do.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// Communication step h [s].
+    pub step: f64,
+    /// Stop time [s].
+    pub stop: f64,
+    /// Coast after the end of mission (phase 8) [s].
+    pub coast: f64,
+    /// Parameters to set before the initialisation: (name, value as text).
+    pub sets: Vec<(String, String)>,
+    /// Enable the models' event log categories (stage events, phase changes) and echo
+    /// every FMU message to stderr as it arrives.
+    pub echo_events: bool,
+}
+
+impl Default for RunOptions {
+    fn default() -> Self {
+        RunOptions { step: 0.01, stop: 7000.0, coast: 5700.0, sets: Vec::new(), echo_events: false }
+    }
+}
+
+/// Why the run ended.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StopReason {
+    /// End of mission (phase 8) at `at` plus the coast.
+    EndOfMissionCoast { end_of_mission_s: f64 },
+    /// The stop time.
+    StopTime,
+    /// A DoStep did not return fmi2OK.
+    StepFailed,
+}
+
+/// The altitude extremes of the coast after the end of mission.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Extremes {
+    pub from_s: f64,
+    pub to_s: f64,
+    pub min_altitude_m: f64,
+    pub min_time_s: f64,
+    pub max_altitude_m: f64,
+    pub max_time_s: f64,
+}
+
+impl Extremes {
+    pub fn mean_m(&self) -> f64 {
+        0.5 * (self.min_altitude_m + self.max_altitude_m)
+    }
+    pub fn spread_m(&self) -> f64 {
+        self.max_altitude_m - self.min_altitude_m
+    }
+}
+
+/// What the run produced.
+#[derive(Clone, Debug)]
+pub struct RunResult {
+    pub summary: Summary,
+    pub stop_reason: StopReason,
+    /// The failing DoStep and its log, when the run stopped on one.
+    pub failure: Option<CallError>,
+    /// Samples from the first one with phase 8 to the end.
+    pub extremes: Option<Extremes>,
+    /// The sample at the end of mission (first one with phase 8).
+    pub at_end_of_mission: Option<Sample>,
+    pub steps: usize,
+    pub wall_s: f64,
+}
+
+/// The two instances, their connections and the per-step buffers.
+pub struct Master {
+    pub instances: Vec<Instance>,
+    pub connections: Vec<Connection>,
+    outputs: Vec<Outputs>,
+    inputs: Vec<Inputs>,
+    real_fields: Vec<((usize, usize), RealField)>,
+    int_fields: Vec<((usize, usize), IntField)>,
+    phase_src: (usize, usize),
+}
+
+impl Master {
+    /// Instantiates the FMUs (instance name = model identifier), connects them, and maps
+    /// the [`Sample`] fields to their outputs.
+    pub fn new(fmus: Vec<Fmu>, opts: &RunOptions) -> Result<Master, String> {
+        let mds: Vec<ModelDescription> = fmus.iter().map(|f| f.md.clone()).collect();
+        let refs: Vec<&ModelDescription> = mds.iter().collect();
+        let connections = connect(&refs)?;
+        let mut instances = Vec::new();
+        for f in fmus {
+            let name = f.md.model_identifier.clone();
+            instances.push(Instance::new(f, &name, false, opts.echo_events)?);
+        }
+        let outputs: Vec<Outputs> = mds.iter().map(Outputs::new).collect();
+        let inputs = (0..mds.len()).map(|to| Inputs::new(to, &connections, &outputs)).collect();
+        let find = |name: &str, want: VarType| -> Result<(usize, usize), String> {
+            let hits: Vec<(usize, usize)> = outputs
+                .iter()
+                .enumerate()
+                .filter_map(|(f, o)| o.by_name.get(name).filter(|(t, _)| *t == want).map(|(_, i)| (f, *i)))
+                .collect();
+            match hits.as_slice() {
+                [one] => Ok(*one),
+                [] => Err(format!("no FMU has a {want} output {name:?} (needed for the trajectory record)")),
+                _ => Err(format!("several FMUs have an output {name:?}")),
+            }
+        };
+        let real_fields = sample_real_fields().into_iter().map(|(n, f)| Ok((find(n, VarType::Real)?, f))).collect::<Result<_, String>>()?;
+        let int_fields = sample_int_fields().into_iter().map(|(n, f)| Ok((find(n, VarType::Integer)?, f))).collect::<Result<_, String>>()?;
+        let phase_src = find("guidance.phase", VarType::Integer)?;
+        Ok(Master { instances, connections, outputs, inputs, real_fields, int_fields, phase_src })
+    }
+
+    pub fn connection_table(&self) -> String {
+        let mds: Vec<&ModelDescription> = self.instances.iter().map(|i| i.md()).collect();
+        connection_table(&mds, &self.connections)
+    }
+
+    /// Sets the `--set` parameters (each in every FMU that has a parameter of that name).
+    fn apply_sets(&self, sets: &[(String, String)]) -> Result<(), String> {
+        for (name, value) in sets {
+            let mut found = false;
+            for inst in &self.instances {
+                let Some(v) = inst.md().variable(name) else { continue };
+                if v.causality != Causality::Parameter {
+                    return Err(format!("--set {name}: {}.{name} is an {} variable, not a parameter", inst.name, v.causality.name()));
+                }
+                inst.set_from_text(name, value).map_err(|e| format!("--set {name}={value}: {e}"))?;
+                found = true;
+            }
+            if !found {
+                let near: Vec<&str> = self
+                    .instances
+                    .iter()
+                    .flat_map(|i| i.md().with_causality(Causality::Parameter))
+                    .map(|v| v.name.as_str())
+                    .filter(|n| n.contains(name.as_str()) || name.contains(*n))
+                    .take(8)
+                    .collect();
+                return Err(format!(
+                    "--set {name}: no FMU has a parameter of that name{}",
+                    if near.is_empty() { String::new() } else { format!(" (similar: {})", near.join(", ")) }
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Initialises both FMUs (parameters set in the Instantiated state, start time 0).
+    pub fn initialise(&self, opts: &RunOptions) -> Result<(), String> {
+        for inst in &self.instances {
+            if opts.echo_events {
+                let cats: Vec<&str> = inst.md().log_categories.iter().map(String::as_str).filter(|c| matches!(*c, "logEvents" | "logPhases")).collect();
+                if !cats.is_empty() {
+                    inst.set_debug_logging(true, &cats).map_err(|e| e.to_string())?;
+                }
+            }
+        }
+        self.apply_sets(&opts.sets)?;
+        for inst in &self.instances {
+            inst.setup_experiment(0.0, None).map_err(|e| e.to_string())?;
+            inst.enter_initialization_mode().map_err(|e| e.to_string())?;
+        }
+        for inst in &self.instances {
+            inst.exit_initialization_mode().map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+
+    fn read_outputs(&mut self) -> Result<(), CallError> {
+        for (o, inst) in self.outputs.iter_mut().zip(&self.instances) {
+            o.read(inst)?;
+        }
+        Ok(())
+    }
+
+    fn sample(&self, t: f64) -> Sample {
+        let mut s = Sample { time_s: t, ..Default::default() };
+        for &((f, i), set) in &self.real_fields {
+            set(&mut s, self.outputs[f].real[i]);
+        }
+        for &((f, i), set) in &self.int_fields {
+            set(&mut s, self.outputs[f].int[i]);
+        }
+        s
+    }
+
+    /// Flies from t = 0 (after [`Master::initialise`]): Jacobi steps of `opts.step` until
+    /// the end of mission plus the coast, the stop time or a failed DoStep. Calls `record`
+    /// with every sample (index k, t = k h accumulated as t + h like the plant's clock).
+    pub fn run(&mut self, opts: &RunOptions, mut record: impl FnMut(usize, &Sample)) -> Result<RunResult, String> {
+        let h = opts.step;
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(format!("the communication step must be positive (got {h})"));
+        }
+        let wall = std::time::Instant::now();
+        let n_stop = (opts.stop / h).round() as usize;
+        let n_coast = (opts.coast.max(0.0) / h).round() as usize;
+        let mut end_k = n_stop;
+        let mut summary = Summary::default();
+        let mut stop_reason = StopReason::StopTime;
+        let mut failure = None;
+        let mut extremes: Option<Extremes> = None;
+        let mut at_end: Option<Sample> = None;
+        let mut t = 0.0_f64;
+        let mut k = 0usize;
+        loop {
+            self.read_outputs().map_err(|e| e.to_string())?;
+            let s = self.sample(t);
+            let phase = self.outputs[self.phase_src.0].int[self.phase_src.1];
+            if phase == END_OF_MISSION_PHASE && at_end.is_none() {
+                at_end = Some(s);
+                if k + n_coast < end_k {
+                    end_k = k + n_coast;
+                    stop_reason = StopReason::EndOfMissionCoast { end_of_mission_s: t };
+                }
+            }
+            if at_end.is_some() {
+                let e = extremes.get_or_insert(Extremes {
+                    from_s: t,
+                    to_s: t,
+                    min_altitude_m: f64::INFINITY,
+                    min_time_s: t,
+                    max_altitude_m: f64::NEG_INFINITY,
+                    max_time_s: t,
+                });
+                e.to_s = t;
+                if s.altitude_m < e.min_altitude_m {
+                    e.min_altitude_m = s.altitude_m;
+                    e.min_time_s = t;
+                }
+                if s.altitude_m > e.max_altitude_m {
+                    e.max_altitude_m = s.altitude_m;
+                    e.max_time_s = t;
+                }
+            }
+            summary.push(&s);
+            record(k, &s);
+            if k >= end_k {
+                break;
+            }
+            // Jacobi: every input from the outputs read at t, then every FMU steps.
+            for (to, inst) in self.instances.iter().enumerate() {
+                self.inputs[to].write(inst, &self.outputs).map_err(|e| e.to_string())?;
+            }
+            let mut failed = None;
+            for inst in &self.instances {
+                if let Err(e) = inst.do_step(t, h) {
+                    failed = Some(e);
+                    break;
+                }
+            }
+            if let Some(e) = failed {
+                stop_reason = StopReason::StepFailed;
+                failure = Some(e);
+                break;
+            }
+            t += h;
+            k += 1;
+        }
+        Ok(RunResult { summary, stop_reason, failure, extremes, at_end_of_mission: at_end, steps: k, wall_s: wall.elapsed().as_secs_f64() })
+    }
+
+    /// `fmi2Terminate` on every instance (they are freed when the master is dropped).
+    pub fn terminate(&self) -> Vec<String> {
+        self.instances.iter().filter_map(|i| i.terminate().err().map(|e| e.to_string())).collect()
+    }
+}
