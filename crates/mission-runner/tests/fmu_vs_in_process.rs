@@ -1,0 +1,179 @@
+//! The runner's coupling on the FMUs against the in-process reference mission
+//! (`microlauncher::mission::fly`, the same Jacobi coupling on the same models): the first
+//! 30 s of the mission must agree to 1e-9 relative in every recorded quantity (in fact they
+//! are bit-identical: same code, same operations, same order).
+//!
+//! The FMUs are the cdylibs of the current source, built by cargo as dev-dependencies
+//! (target/<profile>/deps/lib{launcher_plant,attitude_controller}.so), laid out as
+//! extracted FMUs in a temporary directory (modelDescription.xml from modelDescription/,
+//! binaries/linux64/<Id>.so, resources/); a second test also goes through a zipped .fmu.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use microlauncher::controller::ControllerParams;
+use microlauncher::mission::{fly, Sample};
+use microlauncher::plant::PlantConfig;
+use mission_runner::fmu::{Fmu, TempDir};
+use mission_runner::master::{connect, Master, RunOptions};
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap()
+}
+
+fn cdylib(lib: &str) -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap();
+    let so = deps.join(format!("lib{lib}.so"));
+    assert!(so.exists(), "{} not built (it is a dev-dependency of mission-runner)", so.display());
+    so
+}
+
+/// An extracted-FMU directory for `id` under `root`.
+fn fmu_dir(root: &Path, id: &str, lib: &str) -> PathBuf {
+    let d = root.join(id);
+    std::fs::create_dir_all(d.join("binaries/linux64")).unwrap();
+    std::fs::copy(repo().join(format!("modelDescription/{id}.xml")), d.join("modelDescription.xml")).unwrap();
+    std::fs::copy(cdylib(lib), d.join(format!("binaries/linux64/{id}.so"))).unwrap();
+    if id == "LauncherPlant" {
+        std::fs::create_dir_all(d.join("resources")).unwrap();
+        std::fs::copy(repo().join("resources/reference_vehicle.json"), d.join("resources/reference_vehicle.json")).unwrap();
+    }
+    d
+}
+
+fn fields(s: &Sample) -> Vec<(&'static str, f64)> {
+    vec![
+        ("time_s", s.time_s),
+        ("phase", s.phase as f64),
+        ("stage", s.stage as f64),
+        ("altitude_m", s.altitude_m),
+        ("speed_m_s", s.speed_m_s),
+        ("mach", s.mach),
+        ("dynamic_pressure_pa", s.dynamic_pressure_pa),
+        ("mass_kg", s.mass_kg),
+        ("thrust_n", s.thrust_n),
+        ("propellant_kg", s.propellant_kg),
+        ("climb_angle_rad", s.climb_angle_rad),
+        ("pitch_rad", s.pitch_rad),
+        ("pitch_desired_rad", s.pitch_desired_rad),
+        ("alpha_rad", s.alpha_rad),
+        ("yaw_rad", s.yaw_rad),
+        ("yaw_desired_rad", s.yaw_desired_rad),
+        ("beta_rad", s.beta_rad),
+        ("track_angle_rad", s.track_angle_rad),
+        ("roll_rate_rad_s", s.roll_rate_rad_s),
+        ("roll_rad", s.roll_rad),
+        ("delta_l", s.delta_l),
+        ("delta_m_rad", s.delta_m_rad),
+        ("delta_n_rad", s.delta_n_rad),
+        ("geographic_pitch_rad", s.geographic_pitch_rad),
+        ("geographic_yaw_rad", s.geographic_yaw_rad),
+        ("geographic_roll_rad", s.geographic_roll_rad),
+        ("angle_set", s.angle_set as f64),
+        ("semi_major_axis_m", s.semi_major_axis_m),
+        ("eccentricity", s.eccentricity),
+        ("inclination_rad", s.inclination_rad),
+        ("perigee_altitude_m", s.perigee_altitude_m),
+        ("apogee_altitude_m", s.apogee_altitude_m),
+    ]
+}
+
+fn run_fmus(plant: &Path, controller: &Path, stop: f64) -> (Vec<Sample>, mission_runner::master::RunResult) {
+    let opts = RunOptions { stop, ..RunOptions::default() };
+    let mut master = Master::new(vec![Fmu::open(plant).unwrap(), Fmu::open(controller).unwrap()], &opts).unwrap();
+    master.initialise(&opts).unwrap();
+    let mut samples = Vec::new();
+    let r = master.run(&opts, |_, s| samples.push(*s)).unwrap();
+    assert!(r.failure.is_none(), "{:?}", r.failure.map(|f| f.to_string()));
+    assert!(master.terminate().is_empty());
+    (samples, r)
+}
+
+fn compare(fmu: &[Sample], reference: &[Sample]) {
+    assert_eq!(fmu.len(), reference.len(), "sample counts differ");
+    let (mut worst, mut worst_at, mut identical, mut total) = (0.0_f64, String::new(), 0usize, 0usize);
+    for (a, b) in fmu.iter().zip(reference) {
+        for ((name, x), (_, y)) in fields(a).into_iter().zip(fields(b)) {
+            total += 1;
+            if x.to_bits() == y.to_bits() {
+                identical += 1;
+                continue;
+            }
+            let rel = (x - y).abs() / x.abs().max(y.abs()).max(1e-300);
+            if rel > worst {
+                worst = rel;
+                worst_at = format!("{name} at t = {}: FMU {x:e}, in-process {y:e}", b.time_s);
+            }
+        }
+    }
+    println!("{identical} of {total} values bit-identical; worst relative difference {worst:e} {worst_at}");
+    assert!(worst <= 1e-9, "FMU run and in-process run differ: {worst:e} ({worst_at})");
+}
+
+fn reference(stop: f64) -> (Vec<Sample>, microlauncher::mission::Summary) {
+    let mut samples = Vec::new();
+    let flight = fly(PlantConfig::reference(), ControllerParams::default(), 0.01, stop, |s| samples.push(*s)).unwrap();
+    assert!(flight.failure.is_none());
+    (samples, flight.summary)
+}
+
+#[test]
+fn fmu_coupling_equals_the_in_process_mission_over_the_first_30_s() {
+    let tmp = TempDir::new("mission-runner-test").unwrap();
+    let plant = fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant");
+    let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
+    let (fmu, r) = run_fmus(&plant, &controller, 30.0);
+    let (reference, summary) = reference(30.0);
+    assert_eq!(fmu.len(), 3001);
+    assert_eq!(fmu.last().unwrap().time_s, reference.last().unwrap().time_s);
+    // The phases the first 30 s go through: vertical, pitch-over, constant pitch, gravity turn.
+    assert_eq!(r.summary.phase_changes.iter().map(|p| p.1).collect::<Vec<_>>(), vec![1, 2, 3, 4]);
+    compare(&fmu, &reference);
+    assert_eq!(r.summary, summary, "the summaries differ");
+}
+
+#[test]
+fn a_zipped_fmu_is_extracted_and_couples_the_same() {
+    let tmp = TempDir::new("mission-runner-zip").unwrap();
+    let plant_dir = fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant");
+    let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
+    let fmu_path = tmp.path().join("LauncherPlant.fmu");
+    let mut z = zip::ZipWriter::new(std::fs::File::create(&fmu_path).unwrap());
+    let o = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
+    for rel in ["modelDescription.xml", "binaries/linux64/LauncherPlant.so", "resources/reference_vehicle.json"] {
+        z.start_file(rel, o).unwrap();
+        z.write_all(&std::fs::read(plant_dir.join(rel)).unwrap()).unwrap();
+    }
+    z.finish().unwrap();
+    let (fmu, _) = run_fmus(&fmu_path, &controller, 2.0);
+    let (reference, _) = reference(2.0);
+    compare(&fmu, &reference);
+}
+
+#[test]
+fn every_input_is_connected_and_a_missing_output_is_reported() {
+    let tmp = TempDir::new("mission-runner-conn").unwrap();
+    let plant = Fmu::open(&fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant")).unwrap();
+    let controller = Fmu::open(&fmu_dir(tmp.path(), "AttitudeController", "attitude_controller")).unwrap();
+    let c = connect(&[&plant.md, &controller.md]).unwrap();
+    let n_inputs = plant.md.variables.iter().chain(&controller.md.variables).filter(|v| v.causality == mission_runner::fmu::Causality::Input).count();
+    assert_eq!(c.len(), n_inputs);
+    assert!(c.iter().any(|c| c.name == "engine.cutoff" && c.from == 1 && c.to == 0));
+    assert!(c.iter().any(|c| c.name == "stage" && c.from == 0 && c.to == 1));
+    // The controller alone: none of its inputs has a source.
+    let e = connect(&[&controller.md]).unwrap_err();
+    assert!(e.contains("AttitudeController.rates.p") && e.contains("not connected"), "{e}");
+}
+
+#[test]
+fn the_whole_powered_flight_and_the_cut_off_are_identical_too() {
+    // 600 s: every guidance phase, both staging events and the end of mission (phase 8).
+    let tmp = TempDir::new("mission-runner-600").unwrap();
+    let plant = fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant");
+    let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
+    let (fmu, r) = run_fmus(&plant, &controller, 600.0);
+    let (reference, summary) = reference(600.0);
+    compare(&fmu, &reference);
+    assert_eq!(r.summary, summary);
+}
