@@ -263,6 +263,9 @@ fn sample_int_fields() -> Vec<(&'static str, IntField)> {
 /// The guidance phase of the end of the mission (cut-off).
 pub const END_OF_MISSION_PHASE: i32 = 8;
 
+/// `orbit.apogee_altitude` of the plant FMU for an open orbit.
+pub const OPEN_ORBIT_APOGEE_M: f64 = 1e30;
+
 /// What the run is asked to do.
 #[derive(Clone, Debug)]
 pub struct RunOptions {
@@ -444,6 +447,11 @@ impl Master {
         }
         for &((f, i), set) in &self.int_fields {
             set(&mut s, self.outputs[f].int[i]);
+        }
+        // The plant FMU reports the apogee of an open orbit as 1e30 (its documented
+        // stand-in for infinity); the in-process record has +inf there.
+        if s.apogee_altitude_m >= OPEN_ORBIT_APOGEE_M {
+            s.apogee_altitude_m = f64::INFINITY;
         }
         s
     }

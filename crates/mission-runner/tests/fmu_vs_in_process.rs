@@ -100,7 +100,10 @@ fn compare(fmu: &[Sample], reference: &[Sample]) {
                 identical += 1;
                 continue;
             }
-            let rel = (x - y).abs() / x.abs().max(y.abs()).max(1e-300);
+            println!("not bit-identical: {name} at t = {}: FMU {x:e} ({:#x}), in-process {y:e} ({:#x})", b.time_s, x.to_bits(), y.to_bits());
+            assert!(!x.is_nan() && !y.is_nan(), "{name} at t = {}: FMU {x}, in-process {y}", b.time_s);
+            // A non-finite value on either side that is not bit-identical is a failure.
+            let rel = if x.is_finite() && y.is_finite() { (x - y).abs() / x.abs().max(y.abs()).max(1e-300) } else { f64::INFINITY };
             if rel > worst {
                 worst = rel;
                 worst_at = format!("{name} at t = {}: FMU {x:e}, in-process {y:e}", b.time_s);
@@ -176,4 +179,25 @@ fn the_whole_powered_flight_and_the_cut_off_are_identical_too() {
     let (reference, summary) = reference(600.0);
     compare(&fmu, &reference);
     assert_eq!(r.summary, summary);
+}
+
+#[test]
+#[ignore = "the whole default mission (about 10 s in release): cargo test --release -p mission-runner -- --ignored"]
+fn the_whole_default_mission_is_identical_up_to_its_end() {
+    let tmp = TempDir::new("mission-runner-full").unwrap();
+    let plant = fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant");
+    let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
+    let opts = RunOptions::default();
+    let mut master = Master::new(vec![Fmu::open(&plant).unwrap(), Fmu::open(&controller).unwrap()], &opts).unwrap();
+    master.initialise(&opts).unwrap();
+    let mut fmu = Vec::new();
+    let r = master.run(&opts, |_, s| fmu.push(*s)).unwrap();
+    let mut reference = Vec::new();
+    let t_end = r.summary.last.time_s;
+    let flight = fly(PlantConfig::reference(), ControllerParams::default(), 0.01, opts.stop, |s| reference.push(*s)).unwrap();
+    // Both end at the same sample: the end of the coast, or the same failure.
+    println!("FMU run ended at t = {t_end} s ({:?}); in-process: {:?}", r.stop_reason, flight.failure);
+    assert_eq!(r.failure.is_some(), flight.failure.is_some());
+    reference.truncate(fmu.len());
+    compare(&fmu, &reference);
 }
