@@ -253,6 +253,12 @@ fn sample_real_fields() -> Vec<(&'static str, RealField)> {
         ("orbit.inclination", |s, v| s.inclination_rad = v),
         ("orbit.perigee_altitude", |s, v| s.perigee_altitude_m = v),
         ("orbit.apogee_altitude", |s, v| s.apogee_altitude_m = v),
+        ("position_eci.x", |s, v| s.position_eci_m[0] = v),
+        ("position_eci.y", |s, v| s.position_eci_m[1] = v),
+        ("position_eci.z", |s, v| s.position_eci_m[2] = v),
+        ("velocity_eci.x", |s, v| s.velocity_eci_m_s[0] = v),
+        ("velocity_eci.y", |s, v| s.velocity_eci_m_s[1] = v),
+        ("velocity_eci.z", |s, v| s.velocity_eci_m_s[2] = v),
     ]
 }
 
