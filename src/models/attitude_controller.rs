@@ -178,7 +178,9 @@ struct MachineSnapshot {
     stage2_burnout_s: Option<f64>,
     injection_start_s: Option<f64>,
     stage2_burning_seen: bool,
-    min_eccentricity: f64,
+    /// `None` for the initial +infinity (JSON has no infinity: serde_json writes `null`
+    /// for it, which an `f64` field cannot read back).
+    min_eccentricity: Option<f64>,
     blend: [f64; 3],
     blend_start_s: f64,
     last_law: Option<u8>,
@@ -287,7 +289,7 @@ impl AttitudeControllerFmu {
                 stage2_burnout_s: g.stage2_burnout_s,
                 injection_start_s: g.injection_start_s,
                 stage2_burning_seen: g.stage2_burning_seen,
-                min_eccentricity: g.min_eccentricity,
+                min_eccentricity: g.min_eccentricity.is_finite().then_some(g.min_eccentricity),
                 blend: [g.blend_offset.roll_rad, g.blend_offset.yaw_rad, g.blend_offset.pitch_rad],
                 blend_start_s: g.blend_start_s,
                 last_law: g.last_law.map(law_code),
@@ -546,7 +548,7 @@ impl FmiModel for AttitudeControllerFmu {
             stage2_burnout_s: mm.stage2_burnout_s,
             injection_start_s: mm.injection_start_s,
             stage2_burning_seen: mm.stage2_burning_seen,
-            min_eccentricity: mm.min_eccentricity,
+            min_eccentricity: mm.min_eccentricity.unwrap_or(f64::INFINITY),
             blend_offset: crate::guidance::DesiredAngles { roll_rad: mm.blend[0], yaw_rad: mm.blend[1], pitch_rad: mm.blend[2] },
             blend_start_s: mm.blend_start_s,
             last_law: mm.last_law.map(law_from_code).transpose()?,
