@@ -7,6 +7,7 @@ import threading
 import time
 
 import psutil
+from fmpy import extract
 import pytest
 
 from conftest import IDS
@@ -67,9 +68,12 @@ def one_cycle(d, md, fmu_id):
     s.freeInstance()                    # fmi2FreeInstance, then dlclose
 
 
-def test_thousand_load_step_unload_cycles_leave_rss_flat(unzipdirs, mds):
+def test_thousand_load_step_unload_cycles_leave_rss_flat(fmu_paths, mds, tmp_path):
     """RSS after cycle 1000 minus RSS after cycle 100 < 2 MB (a leak of 1 kB per cycle of
-    each FMU would add 1.8 MB; the libraries themselves are 8 MB each)."""
+    each FMU would add 1.8 MB; the libraries themselves are 8 MB each). The FMUs are
+    extracted to a directory of their own, so that no other test's handle keeps these
+    library files loaded, and afterwards neither file may still be mapped."""
+    unzipdirs = {i: extract(str(fmu_paths[i]), unzipdir=str(tmp_path / i)) for i in IDS}
     proc = psutil.Process()
     t0 = time.monotonic()
     rss = {}
@@ -84,6 +88,6 @@ def test_thousand_load_step_unload_cycles_leave_rss_flat(unzipdirs, mds):
           f"{rss[1000] / 2**20:.1f} MB at 1000, growth {growth / 1024:.0f} kB")
     maps = open("/proc/self/maps").read()
     for fmu_id in IDS:
-        assert f"{fmu_id}.so" not in maps, f"{fmu_id}.so is still mapped: dlclose did not unload it"
+        assert str(tmp_path / fmu_id) not in maps, f"{fmu_id}.so is still mapped: dlclose did not unload it"
     assert growth < 2 * 2**20, f"RSS grew by {growth / 1024:.0f} kB between cycle 100 and 1000"
     assert elapsed < 120
