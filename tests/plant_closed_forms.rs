@@ -101,10 +101,11 @@ fn two_body_orbit_closes_after_its_period() {
 
 #[test]
 fn vacuum_burn_without_gravity_gives_tsiolkovsky_speed() {
-    // Stage 3 burns from 224.7 s; start high up, body along the inertial velocity and not
+    // During the stage-3 burn; start high up, body along the inertial velocity and not
     // rotating, so that the thrust stays along the velocity.
     let vehicle = without_aerodynamics(VehicleParams::reference());
-    let (t0, t1) = (230.0, 500.0);
+    let ignition = vehicle.stages[2].thrust_table[0].t_s;
+    let (t0, t1) = (ignition + 5.0, ignition + 270.0);
     let seg0 = vehicle.segment(t0);
     let m0 = seg0.mass_properties(t0).mass_kg;
     let m1 = vehicle.segment(t1).mass_properties(t1).mass_kg;
