@@ -20,6 +20,73 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol
 }
 
+// --- the reference vehicle's documented construction ----------------------------------
+
+/// Stage-2 ignition (75 s stage-1 burnout + 1 s separation coast), burnout after the
+/// 65.5 s burn (fairing jettison), separation 1 s later; stage-3 ignition after the
+/// 91.7 s coast [s].
+const T_IGN2: f64 = 76.0;
+const T_BO2: f64 = 141.5;
+const T_SEP2: f64 = 142.5;
+const T_IGN3: f64 = 233.2;
+
+/// Stage-2 propellant burned: 51.7 kN at Isp 290 s for 65.5 s (1190.73 kg) [kg].
+fn stage2_burned() -> f64 {
+    51_700.0 / (290.0 * G0) * 65.5
+}
+
+/// The stage-2 propellant added over the 1000 kg of reference-vehicle.md (190.73 kg).
+fn stage2_extra() -> f64 {
+    stage2_burned() - 1000.0
+}
+
+/// Stage-3 propellant flow: 1.5 kN at Isp 310 s (0.4934 kg/s) [kg/s].
+fn stage3_mdot() -> f64 {
+    1_500.0 / (310.0 * G0)
+}
+
+/// Stage-3 burn time until 236 kg are burned (478.3 s) [s].
+fn stage3_burn() -> f64 {
+    236.0 / stage3_mdot()
+}
+
+/// Stage-3 burnout (711.5 s) [s].
+fn t_bo3() -> f64 {
+    T_IGN3 + stage3_burn()
+}
+
+fn props(mass_kg: f64, x_cg: f64, a: f64, b: f64) -> MassProperties {
+    MassProperties { mass_kg, x_cg_from_nose_m: x_cg, roll_inertia_kg_m2: a, transverse_inertia_kg_m2: b }
+}
+
+/// A row of the original (reference-vehicle.md) table with the extra stage-2 propellant
+/// added as a solid cylinder centred 4.85 m from the nose, 2.9 m long, 0.35 m radius
+/// (parallel-axis theorem), as the reference vehicle's docs describe.
+fn with_stage2_extra(row: MassProperties) -> MassProperties {
+    let (dm, xp, l, r) = (stage2_extra(), 4.85, 2.9, 0.35);
+    let m = row.mass_kg + dm;
+    let x = (row.mass_kg * row.x_cg_from_nose_m + dm * xp) / m;
+    let own = dm * (l * l / 12.0 + r * r / 4.0);
+    let b = row.transverse_inertia_kg_m2 + row.mass_kg * (row.x_cg_from_nose_m - x).powi(2) + own + dm * (xp - x).powi(2);
+    props(m, x, row.roll_inertia_kg_m2 + 0.5 * dm * r * r, b)
+}
+
+/// Lift-off row: 6195 kg, 7.50 m, 526, 43295 plus the extra stage-2 propellant.
+fn lift_off() -> MassProperties {
+    with_stage2_extra(props(6195.0, 7.50, 526.0, 43295.0))
+}
+
+/// Stage-1 burnout row (before the separation jump): 1995 kg, 4.97 m, 202, 13664 plus the
+/// extra stage-2 propellant.
+fn stage1_burnout() -> MassProperties {
+    with_stage2_extra(props(1995.0, 4.97, 202.0, 13664.0))
+}
+
+/// After the stage-1 separation: 1495 kg, 3.63 m, 122, 1205 plus the extra propellant.
+fn stage1_separated() -> MassProperties {
+    with_stage2_extra(props(1495.0, 3.63, 122.0, 1205.0))
+}
+
 // --- reference data -------------------------------------------------------------------
 
 #[test]
@@ -29,10 +96,22 @@ fn reference_validates() {
     assert_eq!(v.stages.len(), 3);
     assert_eq!(v.mass_table.len(), 11);
     assert_eq!(v.payload_kg, 50.0);
-    assert_eq!(v.mass_table[1].mass_kg, 5365.51);
-    assert_eq!(v.mass_table[1].x_cg_from_nose_m, 7.0003);
-    assert_eq!(v.mass_table[1].roll_inertia_kg_m2, 462.01);
-    assert_eq!(v.mass_table[1].transverse_inertia_kg_m2, 37442.95);
+    // Lift-off mass 6195 + 190.73 kg.
+    let l = lift_off();
+    assert!(close(l.mass_kg, 6385.73, 0.001), "{}", l.mass_kg);
+    assert_eq!(v.mass_table[0].mass_kg, 6195.0 + stage2_extra());
+    // The 10 s row: lift-off minus 10 s of the stage-1 thrust/Isp flow; x_cg, A, B
+    // linear in mass between lift-off and the stage-1 burnout.
+    let b = stage1_burnout();
+    let m10 = l.mass_kg - 10.0 * 223_700.0 / (275.0 * G0);
+    let f = (l.mass_kg - m10) / (l.mass_kg - b.mass_kg);
+    let lerp = |p: f64, q: f64| p + f * (q - p);
+    assert!(close(m10, 5556.237, 0.001), "{m10}");
+    assert_eq!(v.mass_table[1].t_s, 10.0);
+    assert_eq!(v.mass_table[1].mass_kg, m10);
+    assert_eq!(v.mass_table[1].x_cg_from_nose_m, lerp(l.x_cg_from_nose_m, b.x_cg_from_nose_m));
+    assert_eq!(v.mass_table[1].roll_inertia_kg_m2, lerp(l.roll_inertia_kg_m2, b.roll_inertia_kg_m2));
+    assert_eq!(v.mass_table[1].transverse_inertia_kg_m2, lerp(l.transverse_inertia_kg_m2, b.transverse_inertia_kg_m2));
 }
 
 #[test]
@@ -199,25 +278,27 @@ fn error_non_positive_limit() {
 #[test]
 fn error_propellant_overburn() {
     let mut v = reference();
-    v.stages[1].propellant_kg = 990.0;
+    v.stages[1].propellant_kg = 1180.0;
     assert_eq!(
         err(&v),
         (
             "stages[1].propellant_kg".into(),
-            "stage 'stage 2 (solid)' burns 999.85 kg over its thrust table but holds 990.00 kg (more than 0.5 % over)"
+            "stage 'stage 2 (solid)' burns 1190.73 kg over its thrust table but holds 1180.00 kg (more than 0.5 % over)"
                 .into()
         )
     );
     // Within the 0.5 % tolerance.
-    v.stages[1].propellant_kg = 996.0;
+    v.stages[1].propellant_kg = 1186.0;
     assert_eq!(v.validate(), Ok(()));
 }
 
 #[test]
 fn error_mass_increasing() {
     let mut v = reference();
-    v.mass_table[4].mass_kg = 1500.0;
-    assert_eq!(err(&v), ("mass_table[4].mass_kg".into(), "mass must never increase (1500.0 after 1495.0)".into()));
+    v.mass_table[4].mass_kg = 1700.0;
+    let after = stage1_separated().mass_kg;
+    assert!(close(after, 1685.73, 0.001), "{after}");
+    assert_eq!(err(&v), ("mass_table[4].mass_kg".into(), format!("mass must never increase (1700.0 after {after:?})")));
 }
 
 #[test]
@@ -250,83 +331,94 @@ fn error_event_stage_does_not_exist() {
 #[test]
 fn error_overlapping_burns() {
     let mut v = reference();
-    v.stages[1].thrust_table.insert(0, ThrustPoint { t_s: 78.0, thrust_vac_n: 0.0 });
+    v.stages[1].thrust_table.insert(0, ThrustPoint { t_s: T_IGN2, thrust_vac_n: 0.0 });
     v.stages[1].thrust_table.insert(0, ThrustPoint { t_s: 70.0, thrust_vac_n: 0.0 });
-    assert_eq!(err(&v), ("stages[1].thrust_table".into(), "burn 70.0..133.0 s overlaps stages[0] (0.0..75.0 s)".into()));
+    assert_eq!(err(&v), ("stages[1].thrust_table".into(), "burn 70.0..141.5 s overlaps stages[0] (0.0..75.0 s)".into()));
 }
 
 // --- tables, segments, events ---------------------------------------------------------
 
 #[test]
 fn breakpoints() {
+    assert!(close(t_bo3(), 711.5, 0.01), "{}", t_bo3());
     assert_eq!(
         reference().breakpoint_times(),
-        vec![0.0, 10.0, 75.0, 78.0, 133.0, 134.0, 224.7, 511.8]
+        vec![0.0, 10.0, 75.0, T_IGN2, T_BO2, T_SEP2, T_IGN3, t_bo3()]
     );
 }
 
 #[test]
 fn segments_at_jumps_give_left_and_right_values() {
     let v = reference();
-    // Stage-1 separation at 75 s: 1995 kg at the end of the previous segment, 1495 after.
+    // Stage-1 separation at 75 s: 2185.73 kg at the end of the previous segment, 1685.73
+    // after (1995 and 1495 plus the extra stage-2 propellant).
     let before = v.segment(60.0);
     assert_eq!(before.t_end_s, 75.0);
     let left = before.mass_properties(75.0);
-    assert!(close(left.mass_kg, 1995.0, 1e-9));
-    assert!(close(left.x_cg_from_nose_m, 4.97, 1e-12));
-    assert!(close(left.roll_inertia_kg_m2, 202.0, 1e-9));
-    assert!(close(left.transverse_inertia_kg_m2, 13664.0, 1e-8));
+    let expected = stage1_burnout();
+    assert!(close(expected.mass_kg, 2185.73, 0.001), "{}", expected.mass_kg);
+    assert!(close(left.mass_kg, expected.mass_kg, 1e-9));
+    assert!(close(left.x_cg_from_nose_m, expected.x_cg_from_nose_m, 1e-12));
+    assert!(close(left.roll_inertia_kg_m2, expected.roll_inertia_kg_m2, 1e-9));
+    assert!(close(left.transverse_inertia_kg_m2, expected.transverse_inertia_kg_m2, 1e-8));
     assert!(close(before.thrust_vac_n(75.0), 139_800.0, 1e-9));
     let after = v.segment(75.0);
-    assert_eq!(after.mass_start, MassProperties { mass_kg: 1495.0, x_cg_from_nose_m: 3.63, roll_inertia_kg_m2: 122.0, transverse_inertia_kg_m2: 1205.0 });
+    assert_eq!(after.mass_start, stage1_separated());
     assert_eq!(after.mass_rate, MassProperties::default());
-    assert_eq!(after.thrust_vac_n(76.0), 0.0);
+    assert_eq!(after.thrust_vac_n(75.5), 0.0);
     assert_eq!(after.burning_stage(), None);
-    assert_eq!(after.t_end_s, 78.0);
+    assert_eq!(after.t_end_s, T_IGN2);
     // Thrust step at 10 s.
     assert_eq!(v.segment(5.0).thrust_vac_n(10.0), 223_700.0);
     assert_eq!(v.segment(10.0).thrust_vac_n(10.0), 139_800.0);
-    // Fairing jettison at 133 s and stage-2 separation at 134 s.
+    // Fairing jettison at 141.5 s and stage-2 separation at 142.5 s.
     let s = v.segment(120.0);
-    assert!(close(s.mass_properties(133.0).mass_kg, 495.0, 1e-9));
-    assert_eq!(s.thrust_vac_n(133.0), 51_700.0);
-    let s = v.segment(133.0);
+    assert!(close(s.mass_properties(T_BO2).mass_kg, 495.0, 1e-9));
+    assert_eq!(s.thrust_vac_n(T_BO2), 51_700.0);
+    let s = v.segment(T_BO2);
     assert_eq!(s.mass_start.mass_kg, 470.0);
-    assert_eq!(s.thrust_vac_n(133.0), 0.0);
-    assert_eq!(s.mass_properties(134.0).mass_kg, 470.0);
-    assert_eq!(v.segment(134.0).mass_start.mass_kg, 350.0);
+    assert_eq!(s.thrust_vac_n(T_BO2), 0.0);
+    assert_eq!(s.mass_properties(T_SEP2).mass_kg, 470.0);
+    assert_eq!(v.segment(T_SEP2).mass_start.mass_kg, 350.0);
     // Stage-3 burnout.
+    let t3 = t_bo3();
     let s = v.segment(500.0);
-    assert!(close(s.mass_properties(511.8).mass_kg, 114.0, 1e-9));
-    assert_eq!(s.thrust_vac_n(511.8), 2_500.0);
-    assert_eq!(v.segment(511.8).thrust_vac_n(511.8), 0.0);
-    assert_eq!(v.segment(511.8).t_end_s, f64::INFINITY);
+    assert!(close(s.mass_properties(t3).mass_kg, 114.0, 1e-9));
+    assert_eq!(s.thrust_vac_n(t3), 1_500.0);
+    assert_eq!(v.segment(t3).thrust_vac_n(t3), 0.0);
+    assert_eq!(v.segment(t3).t_end_s, f64::INFINITY);
 }
 
 #[test]
 fn mass_properties_at_a_few_times() {
     let v = reference();
     let mdot1 = 223_700.0 / (275.0 * G0);
+    let l = lift_off();
+    let m10 = l.mass_kg - 10.0 * 223_700.0 / (275.0 * G0);
     let m = v.mass_properties(5.0);
-    assert!(close(m.mass_kg, 6195.0 - 0.5 * (6195.0 - 5365.51), 1e-9));
-    assert!(close(m.mass_kg, 6195.0 - 5.0 * mdot1, 0.01));
-    // Linear in mass between lift-off and burnout: x_cg at 5 s.
-    let f = (6195.0 - m.mass_kg) / 4200.0;
-    assert!(close(m.x_cg_from_nose_m, 7.5 - f * 2.53, 1e-4));
-    let m = v.mass_properties(105.5);
-    assert!(close(m.mass_kg, 995.0, 1e-9));
-    assert!(close(m.x_cg_from_nose_m, (3.63 + 2.861) / 2.0, 1e-12));
-    assert!(close(m.roll_inertia_kg_m2, 84.0, 1e-9));
-    assert!(close(m.transverse_inertia_kg_m2, 918.5, 1e-9));
+    assert!(close(m.mass_kg, l.mass_kg - 0.5 * (l.mass_kg - m10), 1e-9));
+    assert!(close(m.mass_kg, l.mass_kg - 5.0 * mdot1, 0.01));
+    // Linear in mass between lift-off and burnout (4200 kg apart): x_cg at 5 s.
+    let b = stage1_burnout();
+    let f = (l.mass_kg - m.mass_kg) / 4200.0;
+    assert!(close(m.x_cg_from_nose_m, l.x_cg_from_nose_m - f * (l.x_cg_from_nose_m - b.x_cg_from_nose_m), 1e-4));
+    // Half-way through the stage-2 burn (76 s to 141.5 s).
+    let sep = stage1_separated();
+    let m = v.mass_properties(0.5 * (T_IGN2 + T_BO2));
+    assert!(close(m.mass_kg, (sep.mass_kg + 495.0) / 2.0, 1e-9));
+    assert!(close(m.x_cg_from_nose_m, (sep.x_cg_from_nose_m + 2.861) / 2.0, 1e-12));
+    assert!(close(m.roll_inertia_kg_m2, (sep.roll_inertia_kg_m2 + 46.0) / 2.0, 1e-9));
+    assert!(close(m.transverse_inertia_kg_m2, (sep.transverse_inertia_kg_m2 + 632.0) / 2.0, 1e-9));
     let m = v.mass_properties(200.0);
     assert_eq!((m.mass_kg, m.x_cg_from_nose_m), (350.0, 2.45));
     let m = v.mass_properties(300.0);
-    assert!(close(m.mass_kg, 350.0 - 236.0 * (300.0 - 224.7) / 287.1, 1e-9));
-    assert!(close(m.mass_kg, 288.10, 0.01));
-    let m = v.mass_properties(600.0);
+    assert!(close(m.mass_kg, 350.0 - 236.0 * (300.0 - T_IGN3) / stage3_burn(), 1e-9));
+    assert!(close(m.mass_kg, 350.0 - (300.0 - T_IGN3) * stage3_mdot(), 1e-9));
+    assert!(close(m.mass_kg, 317.04, 0.01));
+    let m = v.mass_properties(800.0);
     assert_eq!(m, MassProperties { mass_kg: 114.0, x_cg_from_nose_m: 2.11, roll_inertia_kg_m2: 9.0, transverse_inertia_kg_m2: 59.0 });
     let m = v.mass_properties(-1.0);
-    assert_eq!(m.mass_kg, 6195.0);
+    assert_eq!(m.mass_kg, l.mass_kg);
     // Slope during the stage-1 second phase equals the propellant flow within 0.05 %.
     let s = v.segment(40.0);
     let mdot = 139_800.0 / (275.0 * G0);
@@ -340,8 +432,8 @@ fn thrust_at_a_few_times() {
         (5.0, 223_700.0, Some(0), 12.1, 0.20),
         (50.0, 139_800.0, Some(0), 12.1, 0.20),
         (100.0, 51_700.0, Some(1), 6.5, 0.12),
-        (300.0, 2_500.0, Some(2), 3.2, 0.02),
-        (600.0, 0.0, None, 3.2, 0.02),
+        (300.0, 1_500.0, Some(2), 3.2, 0.02),
+        (800.0, 0.0, None, 3.2, 0.02),
     ];
     for (t, thrust, stage, x_noz, area) in cases {
         let s = v.segment(t);
@@ -351,7 +443,7 @@ fn thrust_at_a_few_times() {
         assert_eq!(s.nozzle_exit_from_nose_m(), x_noz, "t = {t}");
         assert_eq!(s.nozzle_exit_area_m2(), area, "t = {t}");
     }
-    assert_eq!(v.thrust_vac_n(76.0), 0.0);
+    assert_eq!(v.thrust_vac_n(75.5), 0.0);
     assert_eq!(v.thrust_vac_n(180.0), 0.0);
 }
 
@@ -361,16 +453,18 @@ fn sea_level_thrust_at_lift_off() {
     let s = v.segment(0.0);
     let t = thrust_n(s.thrust_vac_n(0.0), 101_325.0, s.nozzle_exit_area_m2());
     assert!(close(t, 203_435.0, 1e-6));
-    // Thrust-to-weight about 3.35 in vacuum, 3.35 * (203435 / 223700) at sea level.
+    // Thrust-to-weight 3.572 in vacuum, 3.572 * (203435 / 223700) = 3.249 at sea level
+    // (lift-off mass 6385.73 kg).
     let tw = t / (s.mass_start.mass_kg * G0);
-    assert!(close(tw, 3.349, 0.001), "{tw}");
+    assert!(close(tw, 3.249, 0.001), "{tw}");
 }
 
 #[test]
 fn burned_propellant_matches_mass_table() {
     let v = reference();
-    let drops = [(0.0, 75.0), (78.0, 133.0), (224.7, 511.8)];
-    let expected_burn = [4199.01, 999.85, 236.10];
+    let drops = [(0.0, 75.0), (T_IGN2, T_BO2), (T_IGN3, t_bo3())];
+    let expected_burn = [4199.01, 1190.73, 236.00];
+    assert!(close(stage2_burned(), 1190.73, 0.001));
     for (i, ((t0, t1), eb)) in drops.iter().zip(expected_burn).enumerate() {
         let burned = v.stages[i].burned_propellant_kg();
         assert!(close(burned, eb, 0.01), "stage {}: {burned}", i + 1);
@@ -380,8 +474,10 @@ fn burned_propellant_matches_mass_table() {
         assert!((burned - drop).abs() / drop < 0.005, "stage {}: burned {burned}, table drop {drop}", i + 1);
         assert!(burned <= v.stages[i].propellant_kg * 1.005);
     }
-    // Stage 3 keeps 240 - 236.1 = 3.9 kg (the 4 kg unusable residual).
-    assert!(close(v.stages[2].propellant_kg - v.stages[2].burned_propellant_kg(), 3.9, 0.01));
+    // Stage 2 holds 1192 kg (1.27 kg unburned); stage 3 keeps 240 - 236 = 4 kg (the 4 kg
+    // unusable residual).
+    assert_eq!(v.stages[1].propellant_kg, 1192.0);
+    assert!(close(v.stages[2].propellant_kg - v.stages[2].burned_propellant_kg(), 4.0, 0.01));
 }
 
 #[test]
@@ -391,11 +487,11 @@ fn stage_number_follows_separations() {
     assert_eq!(v.stage_number(0.0), 1);
     assert_eq!(v.stage_number(74.99), 1);
     assert_eq!(v.stage_number(75.0), 2);
-    assert_eq!(v.stage_number(133.99), 2);
-    assert_eq!(v.stage_number(134.0), 3);
+    assert_eq!(v.stage_number(142.49), 2);
+    assert_eq!(v.stage_number(T_SEP2), 3);
     assert_eq!(v.stage_number(1e4), 3);
     // In the coast after separation the nozzle data are those of the current stage.
-    assert_eq!(v.segment(76.0).nozzle_exit_from_nose_m(), 6.5);
+    assert_eq!(v.segment(75.5).nozzle_exit_from_nose_m(), 6.5);
     assert_eq!(v.segment(180.0).nozzle_exit_from_nose_m(), 3.2);
 }
 
@@ -411,7 +507,7 @@ fn frozen_segment_after_cut_off() {
     assert_eq!(fz.thrust_vac_n(450.0), 0.0);
     assert_eq!(fz.burning_stage(), None);
     assert_eq!(fz.nozzle_exit_from_nose_m(), 3.2);
-    assert!(close(m.mass_kg, 350.0 - 236.0 * (400.0 - 224.7) / 287.1, 1e-9));
+    assert!(close(m.mass_kg, 350.0 - 236.0 * (400.0 - T_IGN3) / stage3_burn(), 1e-9));
 }
 
 #[test]
@@ -441,7 +537,8 @@ fn mass_is_monotone_and_inertia_positive_over_the_flight() {
 fn aero_signs_and_static_margin_at_lift_off() {
     let v = reference();
     let x_cg = v.mass_properties(0.0).x_cg_from_nose_m;
-    assert_eq!(x_cg, 7.5);
+    assert_eq!(x_cg, lift_off().x_cg_from_nose_m);
+    assert!(close(x_cg, 7.4208, 1e-4), "{x_cg}");
     let a = &v.aero;
     let q = 50_000.0;
     let f0 = q * a.reference_area_m2;
@@ -450,17 +547,21 @@ fn aero_signs_and_static_margin_at_lift_off() {
     let (f, m) = a.loads_about_cg(&c, q, x_cg);
     assert!(f.y > 0.0, "positive alpha gives +y force");
     assert!(m.z / h0 > 0.0, "positive alpha pitches up about the CG");
-    assert!(close(-(m.z / h0) / (f.y / f0), -5.0, 1e-6), "static margin in calibres");
+    assert!(close(-(m.z / h0) / (f.y / f0), (3.5 - x_cg) / 0.8, 1e-6), "static margin in calibres");
+    assert!(close(-(m.z / h0) / (f.y / f0), -4.901, 1e-3));
     assert!(close(f.x / f0, -0.40, 1e-12)); // C_A(0.9) = 0.40
     let c = a.coefficients(0.9, 0.0, 3.0 * DEG, 0.0, 0.0, 0.0, true);
     let (f, m) = a.loads_about_cg(&c, q, x_cg);
     assert!(f.z < 0.0, "positive beta gives -z force");
     assert!(m.y / h0 > 0.0, "positive beta gives positive C_m");
-    assert!(close((m.y / h0) / (f.z / f0), -5.0, 1e-6));
-    // The margin shrinks as the CG moves forward: at stage-1 burnout x_cg = 4.97 m.
+    assert!(close((m.y / h0) / (f.z / f0), (3.5 - x_cg) / 0.8, 1e-6));
+    // The margin shrinks as the CG moves forward: at stage-1 burnout x_cg = 4.96 m.
+    let x_bo = v.segment(60.0).mass_properties(75.0).x_cg_from_nose_m;
+    assert!(close(x_bo, stage1_burnout().x_cg_from_nose_m, 1e-12));
+    assert!(close(x_bo, 4.9595, 1e-4), "{x_bo}");
     let c = a.coefficients(0.9, 3.0 * DEG, 0.0, 0.0, 0.0, 0.0, true);
-    let (f, m) = a.loads_about_cg(&c, q, 4.97);
-    assert!(close(-(m.z / h0) / (f.y / f0), (3.5 - 4.97) / 0.8, 1e-6));
+    let (f, m) = a.loads_about_cg(&c, q, x_bo);
+    assert!(close(-(m.z / h0) / (f.y / f0), (3.5 - x_bo) / 0.8, 1e-6));
 }
 
 #[test]
@@ -468,16 +569,17 @@ fn thrust_loads_on_the_reference_vehicle() {
     let v = reference();
     let s = v.segment(0.0);
     let x_t = s.mass_start.x_cg_from_nose_m - s.nozzle_exit_from_nose_m();
-    assert!(close(x_t, -4.6, 1e-12));
+    assert!(close(x_t, lift_off().x_cg_from_nose_m - 12.1, 1e-12));
+    assert!(close(x_t, -4.6792, 1e-4), "{x_t}");
     let t = 200_000.0;
     let d = 3.0 * DEG;
     let (f, m) = thrust_loads(t, 0.0, d, x_t, &v.rcs, 0.0);
     assert!(close(f.y, -t * d.sin(), 1e-9));
-    assert!(m.z > 0.0 && close(m.z, 4.6 * t * d.sin(), 1e-6));
+    assert!(m.z > 0.0 && close(m.z, -x_t * t * d.sin(), 1e-6));
     let (f, m) = thrust_loads(t, d, 0.0, x_t, &v.rcs, 0.0);
     assert!(close(f.z, t * d.sin(), 1e-9));
     // M = -x_T Z: with the nozzle behind the CG (x_T < 0) a positive delta_m gives M > 0.
-    assert!(m.y > 0.0 && close(m.y, 4.6 * t * d.sin(), 1e-6));
+    assert!(m.y > 0.0 && close(m.y, -x_t * t * d.sin(), 1e-6));
     let (_, m) = thrust_loads(0.0, 0.0, 0.0, x_t, &v.rcs, -1.0);
     assert_eq!(m.x, -8.0);
 }
