@@ -1,0 +1,159 @@
+//! The reference mission (paper section VI) flown in-process with the project's default
+//! vehicle, guidance and gains, with exactly the coupling of the FMU run (the runner's
+//! test shows the two are bit-identical): the final orbit, the paper's observations of
+//! figures 5-7, the step-size sensitivity and the inclination target.
+
+use microlauncher::controller::ControllerParams;
+use microlauncher::guidance::Phase;
+use microlauncher::mission::{fly, Flight, Sample};
+use microlauncher::plant::PlantConfig;
+
+fn reference_flight(h: f64, t_end: f64, samples: Option<&mut Vec<Sample>>) -> Flight {
+    let mut store = samples;
+    fly(PlantConfig::reference(), ControllerParams::default(), h, t_end, |s| {
+        if let Some(v) = store.as_mut() {
+            v.push(*s);
+        }
+    })
+    .expect("valid configuration")
+}
+
+#[test]
+fn reference_mission_reaches_the_papers_orbit_and_halving_the_step_changes_it_by_less_than_1_km() {
+    let flight = reference_flight(0.01, 6500.0, None);
+    assert!(flight.failure.is_none(), "{:?}", flight.failure);
+    let s = &flight.summary;
+    println!("{}", s.report());
+    // The paper's timeline is kept.
+    let phase_start = |p: Phase| s.phase_changes.iter().find(|c| c.1 == p.index()).map(|c| c.0).unwrap();
+    assert!((phase_start(Phase::PitchOver) - 2.01).abs() < 1e-6);
+    assert!((phase_start(Phase::ConstantPitch) - 7.01).abs() < 0.02);
+    assert!((phase_start(Phase::GravityTurn) - 17.01).abs() < 0.02);
+    let inj = phase_start(Phase::RaiseSemiMajorAxis);
+    assert!((phase_start(Phase::Circularisation) - inj - 172.9).abs() < 0.02);
+    // Osculating orbit at the cut-off.
+    let c = s.at_cut_off.expect("the mission ended with a cut-off");
+    let mean_osc = 0.5 * (c.perigee_altitude_m + c.apogee_altitude_m);
+    assert!((mean_osc - 496e3).abs() <= 10e3, "mean altitude {mean_osc}");
+    assert!(c.apogee_altitude_m - c.perigee_altitude_m <= 10e3);
+    assert!((c.inclination_rad.to_degrees() - 80.0).abs() <= 0.5);
+    // Averaged over the following revolution.
+    let m = s.mean_elements.expect("a revolution was flown after the cut-off");
+    assert!((m.mean_altitude_m - 496e3).abs() <= 10e3, "{m:?}");
+    assert!(m.apogee_altitude_m - m.perigee_altitude_m <= 10e3, "{m:?}");
+    assert!((m.inclination_rad.to_degrees() - 80.0).abs() <= 0.5, "{m:?}");
+    assert!(c.propellant_kg > 0.0 && c.propellant_kg < 240.0);
+
+    let half = reference_flight(0.005, 6500.0, None);
+    let mh = half.summary.mean_elements.expect("a revolution after the cut-off");
+    let shift = (mh.mean_altitude_m - m.mean_altitude_m).abs();
+    println!("5 ms step: mean altitude {:.3} km (10 ms: {:.3} km), shift {:.3} km", mh.mean_altitude_m / 1e3, m.mean_altitude_m / 1e3, shift / 1e3);
+    assert!(shift < 1e3, "halving the step moved the mean altitude by {shift} m");
+}
+
+#[test]
+fn the_papers_observations_of_figures_5_to_7() {
+    let mut samples = Vec::new();
+    let flight = reference_flight(0.01, 700.0, Some(&mut samples));
+    assert!(flight.failure.is_none());
+    let limit = PlantConfig::reference().vehicle.actuators.pitch_limit_rad;
+    // Phase start times.
+    let mut starts: Vec<(i32, f64)> = Vec::new();
+    for s in &samples {
+        if starts.last().map_or(true, |l| l.0 != s.phase) {
+            starts.push((s.phase, s.time_s));
+        }
+    }
+    let since_phase_start = |s: &Sample| {
+        let start = starts.iter().filter(|(p, t)| *p == s.phase && *t <= s.time_s).map(|x| x.1).fold(f64::NEG_INFINITY, f64::max);
+        s.time_s - start
+    };
+    let mut worst_pitch = [0.0f64; 9];
+    let (mut worst_alpha_gt, mut worst_roll_ascent, mut worst_roll_injection) = (0.0f64, 0.0f64, 0.0f64);
+    let (mut worst_beta_ascent, mut beta_injection_sum, mut n_injection) = (0.0f64, 0.0f64, 0usize);
+    let (mut worst_tvc, mut settled_tvc, mut gt_tvc_sum, mut n_gt) = (0.0f64, 0.0f64, 0.0f64, 0usize);
+    for s in &samples {
+        let powered_ascent = (1..=4).contains(&s.phase);
+        if powered_ascent && since_phase_start(s) >= 3.0 {
+            let e = (s.pitch_rad - s.pitch_desired_rad).abs().to_degrees();
+            worst_pitch[s.phase as usize] = worst_pitch[s.phase as usize].max(e);
+            if s.phase != 2 {
+                settled_tvc = settled_tvc.max(s.delta_n_rad.abs().max(s.delta_m_rad.abs()).to_degrees());
+            }
+        }
+        if s.phase == 4 {
+            gt_tvc_sum += s.delta_n_rad.abs().max(s.delta_m_rad.abs()).to_degrees();
+            n_gt += 1;
+        }
+        if s.phase == 4 && s.dynamic_pressure_pa > 1e3 {
+            worst_alpha_gt = worst_alpha_gt.max(s.alpha_rad.abs().to_degrees());
+        }
+        if s.phase <= 5 {
+            worst_roll_ascent = worst_roll_ascent.max(s.roll_rad.abs().to_degrees());
+            worst_beta_ascent = worst_beta_ascent.max(s.beta_rad.abs().to_degrees());
+        }
+        if s.phase == 6 || s.phase == 7 {
+            worst_roll_injection = worst_roll_injection.max(s.geographic_roll_rad.abs().to_degrees());
+            beta_injection_sum += s.beta_rad.abs().to_degrees();
+            n_injection += 1;
+        }
+        if s.phase <= 7 {
+            worst_tvc = worst_tvc.max(s.delta_n_rad.abs().max(s.delta_m_rad.abs()));
+        }
+    }
+    let mean_beta_injection = beta_injection_sum / n_injection as f64;
+    println!("pitch error after 3 s per phase {worst_pitch:?} deg; incidence in the gravity turn (q > 1 kPa) {worst_alpha_gt:.3} deg; roll ascent {worst_roll_ascent:.4} deg, injection {worst_roll_injection:.3} deg; sideslip ascent max {worst_beta_ascent:.3} deg, injection mean {mean_beta_injection:.3} deg; TVC max {:.3} deg, settled {settled_tvc:.3} deg", worst_tvc.to_degrees());
+    // Pitch follows the desired pitch within 1 deg once the constant-pitch and gravity-turn
+    // phases have settled. (The pitch-over ramp of 6.4 deg/s is followed with the lag of a
+    // PD loop, about 6 deg: see the README.)
+    assert!(worst_pitch[3] < 1.0 && worst_pitch[4] < 1.0, "{worst_pitch:?}");
+    assert!(worst_pitch[1] < 0.01, "vertical flight {worst_pitch:?}");
+    assert!(worst_pitch[2] < 7.0, "pitch-over lag {worst_pitch:?}");
+    // Incidence below 2 deg in the gravity turn while the dynamic pressure exceeds 1 kPa.
+    assert!(worst_alpha_gt < 2.0, "{worst_alpha_gt}");
+    // TVC within its limits, and small once a constant-attitude phase has settled (the
+    // pitch-over ramp needs a steady deflection).
+    assert!(worst_tvc <= limit + 1e-12);
+    // (The largest settled value, about 3 deg, is the aerodynamic trim of the incidence
+    // the pitch-over leaves at the start of the constant-pitch phase.)
+    let gt_tvc_mean = gt_tvc_sum / n_gt as f64;
+    println!("mean |TVC| in the gravity turn {gt_tvc_mean:.3} deg");
+    assert!(settled_tvc < 3.5, "{settled_tvc}");
+    assert!(gt_tvc_mean < 0.5, "{gt_tvc_mean}");
+    // Roll within +-5 deg in the ascent; in the injection the geographic roll peaks at the
+    // switch of angle sets (about 6 deg, see the README).
+    assert!(worst_roll_ascent < 5.0, "{worst_roll_ascent}");
+    assert!(worst_roll_injection < 7.0, "{worst_roll_injection}");
+    // Sideslip significant only in the injection phases.
+    assert!(worst_beta_ascent < 0.5, "{worst_beta_ascent}");
+    assert!(mean_beta_injection > 1.0, "{mean_beta_injection}");
+}
+
+#[test]
+fn the_target_inclination_parameter_moves_the_final_inclination() {
+    let mut params = ControllerParams::default();
+    params.guidance.target_inclination_rad = 85f64.to_radians();
+    let flight = fly(PlantConfig::reference(), params, 0.01, 800.0, |_| {}).unwrap();
+    let c = flight.summary.at_cut_off.unwrap_or(flight.summary.last);
+    println!("target 85 deg: inclination {:.3} deg, {:.1} x {:.1} km, propellant left {:.1} kg", c.inclination_rad.to_degrees(), c.perigee_altitude_m / 1e3, c.apogee_altitude_m / 1e3, c.propellant_kg);
+    assert!((c.inclination_rad.to_degrees() - 85.0).abs() < 0.5, "{}", c.inclination_rad.to_degrees());
+}
+
+#[test]
+fn without_its_attitude_loop_the_unstable_vehicle_diverges_in_the_pitch_over() {
+    // The same flight with the nozzle gains zeroed: the aerodynamically unstable vehicle
+    // is no longer held (the closed loop above is what keeps it flying).
+    let mut params = ControllerParams::default();
+    for g in [&mut params.ascent_gains, &mut params.injection_gains] {
+        g.k_pitch = 0.0;
+        g.k_yaw = 0.0;
+        g.k_q = 0.0;
+        g.k_r = 0.0;
+        g.k_alpha = 0.0;
+        g.k_beta = 0.0;
+    }
+    let mut worst_alpha = 0.0f64;
+    let flight = fly(PlantConfig::reference(), params, 0.01, 60.0, |s| worst_alpha = worst_alpha.max(s.alpha_rad.abs().to_degrees())).unwrap();
+    println!("open attitude loop: max incidence {worst_alpha:.1} deg, failure {:?}", flight.failure);
+    assert!(worst_alpha > 20.0 || flight.failure.is_some());
+}
