@@ -8,12 +8,16 @@
 //! - `resources/...` (the plant: `reference_vehicle.json`; the controller: `README.txt`),
 //! - `documentation/index.html` (generated from the variable table).
 //!
+//! It also writes the Markdown interface tables `docs/interface/<Id>.md` for the README
+//! ([`fmu_pack::interface_docs`], checked by `crates/fmu-pack/tests/interface_docs.rs`).
+//!
 //! Entries use `/`, none starts with `/` or `.`, every entry is deflated, no ZIP64, no
 //! links, no directory entries; timestamps are fixed (1980-01-01) so that the same inputs
 //! give the same bytes.
 //!
-//! Usage: `fmu-pack [--out DIR] [--lib-dir DIR] [--root DIR] [--model-descriptions DIR]`
-//! (defaults: `dist`, `<root>/target/release`, the current directory, `<root>/modelDescription`).
+//! Usage: `fmu-pack [--out DIR] [--lib-dir DIR] [--root DIR] [--model-descriptions DIR]
+//! [--interface-docs DIR]` (defaults: `dist`, `<root>/target/release`, the current
+//! directory, `<root>/modelDescription`, `<root>/docs/interface`).
 
 use std::fs;
 use std::io::Write;
@@ -41,17 +45,19 @@ struct Options {
     out: PathBuf,
     lib_dir: PathBuf,
     md_dir: PathBuf,
+    docs_dir: PathBuf,
 }
 
 fn usage() -> &'static str {
-    "usage: fmu-pack [--out DIR] [--lib-dir DIR] [--root DIR] [--model-descriptions DIR]\n\
-     Writes <model-descriptions>/<Id>.xml and <out>/<Id>.fmu for LauncherPlant and AttitudeController.\n\
-     Defaults: --root . --out <root>/dist --lib-dir <root>/target/release --model-descriptions <root>/modelDescription"
+    "usage: fmu-pack [--out DIR] [--lib-dir DIR] [--root DIR] [--model-descriptions DIR] [--interface-docs DIR]\n\
+     Writes <model-descriptions>/<Id>.xml, <interface-docs>/<Id>.md and <out>/<Id>.fmu for LauncherPlant and AttitudeController.\n\
+     Defaults: --root . --out <root>/dist --lib-dir <root>/target/release --model-descriptions <root>/modelDescription\n\
+     --interface-docs <root>/docs/interface"
 }
 
 fn parse_args() -> Result<Options, String> {
     let mut root = PathBuf::from(".");
-    let (mut out, mut lib_dir, mut md_dir) = (None, None, None);
+    let (mut out, mut lib_dir, mut md_dir, mut docs_dir) = (None, None, None, None);
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = |name: &str| args.next().ok_or_else(|| format!("{name} needs a value\n{}", usage()));
@@ -60,6 +66,7 @@ fn parse_args() -> Result<Options, String> {
             "--lib-dir" => lib_dir = Some(PathBuf::from(value("--lib-dir")?)),
             "--root" => root = PathBuf::from(value("--root")?),
             "--model-descriptions" => md_dir = Some(PathBuf::from(value("--model-descriptions")?)),
+            "--interface-docs" => docs_dir = Some(PathBuf::from(value("--interface-docs")?)),
             "-h" | "--help" => {
                 println!("{}", usage());
                 std::process::exit(0);
@@ -71,6 +78,7 @@ fn parse_args() -> Result<Options, String> {
         out: out.unwrap_or_else(|| root.join("dist")),
         lib_dir: lib_dir.unwrap_or_else(|| root.join("target").join("release")),
         md_dir: md_dir.unwrap_or_else(|| root.join("modelDescription")),
+        docs_dir: docs_dir.unwrap_or_else(|| root.join("docs").join("interface")),
         root,
     })
 }
@@ -214,8 +222,22 @@ fn pack<M: FmiModel>(opts: &Options, spec: &Spec) -> Result<PathBuf, String> {
     Ok(fmu_path)
 }
 
+/// Writes `<docs_dir>/<Id>.md` for both FMUs (only files whose contents change).
+fn write_interface_docs(docs_dir: &Path) -> Result<(), String> {
+    fs::create_dir_all(docs_dir).map_err(|e| format!("{}: {e}", docs_dir.display()))?;
+    for (file, md) in fmu_pack::interface_docs() {
+        let path = docs_dir.join(file);
+        if fs::read_to_string(&path).ok().as_deref() != Some(md.as_str()) {
+            fs::write(&path, &md).map_err(|e| format!("{}: {e}", path.display()))?;
+            eprintln!("fmu-pack: updated {}", path.display());
+        }
+    }
+    Ok(())
+}
+
 fn run() -> Result<(), String> {
     let opts = parse_args()?;
+    write_interface_docs(&opts.docs_dir)?;
     let vehicle_path = opts.root.join("resources").join("reference_vehicle.json");
     let vehicle = fs::read(&vehicle_path).map_err(|e| format!("{}: {e}", vehicle_path.display()))?;
     let plant = Spec {
