@@ -133,3 +133,88 @@ pub fn injection_law(g: &Gains, a: &GeographicAngles, d: &DesiredAngles, l: &Loo
 pub fn roll_only_law(g: &Gains, roll_rad: f64, desired_roll_rad: f64, p_rad_s: f64) -> Commands {
     Commands { u_l: -g.k_roll * wrap_pi(roll_rad - desired_roll_rad) - g.k_p * p_rad_s, u_m: 0.0, u_n: 0.0 }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn gains() -> Gains {
+        Gains { k_roll: 2.0, k_pitch: 3.0, k_yaw: 5.0, k_p: 7.0, k_q: 11.0, k_r: 13.0, k_alpha: 17.0, k_beta: 19.0, k_delta_n: 23.0, k_delta_m: 29.0 }
+    }
+
+    fn loop_inputs() -> LoopInputs {
+        LoopInputs {
+            p_rad_s: 0.01,
+            q_rad_s: -0.02,
+            r_rad_s: 0.03,
+            alpha_rad: 0.004,
+            beta_rad: -0.005,
+            deflections: Deflections { roll: 0.1, yaw_m_rad: 0.002, pitch_n_rad: -0.003 },
+        }
+    }
+
+    #[test]
+    fn relation_27_by_hand_with_zero_roll_and_yaw() {
+        let g = gains();
+        let l = loop_inputs();
+        let a = StartAngles { roll_phi_rad: 0.0, yaw_psi_rad: 0.0, pitch_theta_rad: 1.0 };
+        let d = DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.9 };
+        let u = ascending_law(&g, &a, &d, &l);
+        // u_l = -k_phi*0 - k_p p + u_theta sin(0)
+        assert!((u.u_l - (-7.0 * 0.01)).abs() < 1e-15);
+        // u_m = -u_psi - 0 - k_q q - k_beta beta - k_dm delta_m
+        assert!((u.u_m - (-11.0 * -0.02 - 19.0 * -0.005 - 29.0 * 0.002)).abs() < 1e-15);
+        // u_n = 0 - k_theta (theta - theta_d) - k_r r - k_alpha alpha - k_dn delta_n
+        assert!((u.u_n - (-3.0 * 0.1 - 13.0 * 0.03 - 17.0 * 0.004 - 23.0 * -0.003)).abs() < 1e-14);
+    }
+
+    #[test]
+    fn relation_27_by_hand_with_roll_and_yaw() {
+        let g = gains();
+        let l = LoopInputs { deflections: Deflections::default(), ..loop_inputs() };
+        let (phi, psi, theta) = (0.3f64, -0.2f64, 0.7f64);
+        let a = StartAngles { roll_phi_rad: phi, yaw_psi_rad: psi, pitch_theta_rad: theta };
+        let d = DesiredAngles { roll_rad: 0.1, yaw_rad: 0.05, pitch_rad: 0.6 };
+        let (ur, up, uy) = (2.0 * (phi - 0.1), 3.0 * (theta - 0.6), 5.0 * (psi - 0.05));
+        let u = ascending_law(&g, &a, &d, &l);
+        let ul = -ur - 7.0 * 0.01 + up * psi.sin();
+        let um = -uy * phi.cos() - up * phi.sin() * psi.cos() - 11.0 * -0.02 - 19.0 * -0.005;
+        let un = uy * phi.sin() - up * phi.cos() * psi.cos() - 13.0 * 0.03 - 17.0 * 0.004;
+        assert!((u.u_l - ul).abs() < 1e-14 && (u.u_m - um).abs() < 1e-14 && (u.u_n - un).abs() < 1e-14, "{u:?}");
+    }
+
+    #[test]
+    fn relation_29_by_hand() {
+        let g = gains();
+        let l = LoopInputs { deflections: Deflections::default(), ..loop_inputs() };
+        let (phi, psi, theta) = (-0.1f64, 0.4f64, 0.2f64);
+        let a = GeographicAngles { roll_phi_g_rad: phi, yaw_psi_g_rad: psi, pitch_theta_g_rad: theta };
+        let d = DesiredAngles { roll_rad: 0.0, yaw_rad: 0.3, pitch_rad: 0.25 };
+        let (ur, up, uy) = (2.0 * phi, 3.0 * (theta - 0.25), 5.0 * (psi - 0.3));
+        let u = injection_law(&g, &a, &d, &l);
+        let ul = -ur - 7.0 * 0.01 + uy * theta.sin();
+        let um = -uy * phi.cos() * theta.cos() - up * phi.sin() - 11.0 * -0.02 - 19.0 * -0.005;
+        let un = uy * phi.sin() * theta.cos() - up * phi.cos() - 13.0 * 0.03 - 17.0 * 0.004;
+        assert!((u.u_l - ul).abs() < 1e-14 && (u.u_m - um).abs() < 1e-14 && (u.u_n - un).abs() < 1e-14, "{u:?}");
+    }
+
+    #[test]
+    fn signs_drive_the_errors_to_zero() {
+        // Pitch too high -> negative u_n (negative delta_n gives a negative pitch moment).
+        let g = gains();
+        let zero = LoopInputs::default();
+        let a = StartAngles { pitch_theta_rad: 1.0, ..Default::default() };
+        let d = DesiredAngles { pitch_rad: 0.9, ..Default::default() };
+        assert!(ascending_law(&g, &a, &d, &zero).u_n < 0.0);
+        // Yaw too large -> negative u_m (negative delta_m gives a negative yaw moment M).
+        let a = StartAngles { yaw_psi_rad: 0.1, ..Default::default() };
+        assert!(ascending_law(&g, &a, &DesiredAngles::default(), &zero).u_m < 0.0);
+        // Roll only: u_l = -k_phi (phi - phi_d) - k_p p, no nozzle command.
+        let u = roll_only_law(&g, 0.2, 0.05, -0.01);
+        assert!((u.u_l - (-2.0 * 0.15 + 7.0 * 0.01)).abs() < 1e-15);
+        assert_eq!((u.u_m, u.u_n), (0.0, 0.0));
+        // Angle errors are wrapped: 359 deg of roll is -1 deg.
+        let u = roll_only_law(&g, 359f64.to_radians(), 0.0, 0.0);
+        assert!((u.u_l - 2.0 * 1f64.to_radians()).abs() < 1e-12);
+    }
+}

@@ -457,3 +457,170 @@ pub fn wrap_pi(a: f64) -> f64 {
     }
     x
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn deg(x: f64) -> f64 {
+        x.to_radians()
+    }
+
+    fn inputs(t: f64, thrust: f64, stage: i32) -> GuidanceInputs {
+        GuidanceInputs { time_s: t, thrust_n: thrust, stage, start: StartAngles { pitch_theta_rad: deg(90.0), ..Default::default() }, ..Default::default() }
+    }
+
+    #[test]
+    fn ascending_phases_switch_on_time_and_coast_without_thrust() {
+        let p = GuidanceParams::default();
+        let mut g = Guidance::default();
+        let mut phase_at = |t: f64, thrust: f64, stage: i32| g.update(&p, &inputs(t, thrust, stage)).phase;
+        assert_eq!(phase_at(0.0, 2e5, 1), Phase::Vertical);
+        assert_eq!(phase_at(1.99, 2e5, 1), Phase::Vertical);
+        assert_eq!(phase_at(2.0, 2e5, 1), Phase::PitchOver);
+        assert_eq!(phase_at(6.99, 2e5, 1), Phase::PitchOver);
+        assert_eq!(phase_at(7.0, 2e5, 1), Phase::ConstantPitch);
+        assert_eq!(phase_at(16.99, 2e5, 1), Phase::ConstantPitch);
+        assert_eq!(phase_at(17.0, 2e5, 1), Phase::GravityTurn);
+        assert_eq!(phase_at(75.5, 0.0, 2), Phase::Coast);
+        assert_eq!(phase_at(76.0, 5e4, 2), Phase::GravityTurn);
+        assert_eq!(phase_at(141.5, 0.0, 2), Phase::Coast);
+        assert_eq!(phase_at(200.0, 0.0, 3), Phase::Coast);
+        // Injection Delta2 after the end of the stage-2 burn, raise for Delta3.
+        assert_eq!(phase_at(141.5 + 91.69, 0.0, 3), Phase::Coast);
+        assert_eq!(phase_at(141.5 + 91.7, 0.0, 3), Phase::RaiseSemiMajorAxis);
+        assert_eq!(phase_at(300.0, 1500.0, 3), Phase::RaiseSemiMajorAxis);
+        assert_eq!(phase_at(141.5 + 91.7 + 172.9, 1500.0, 3), Phase::Circularisation);
+    }
+
+    fn into_circularisation(p: &GuidanceParams) -> Guidance {
+        let mut g = Guidance::default();
+        g.update(p, &inputs(100.0, 5e4, 2));
+        g.update(p, &inputs(141.5, 0.0, 2));
+        g.update(p, &inputs(233.2, 1500.0, 3));
+        assert_eq!(g.update(p, &inputs(406.1, 1500.0, 3)).phase, Phase::Circularisation);
+        g
+    }
+
+    #[test]
+    fn circularisation_ends_below_the_cutoff_eccentricity() {
+        let p = GuidanceParams::default();
+        let mut g = into_circularisation(&p);
+        let mut m = inputs(500.0, 1500.0, 3);
+        m.eccentricity = 0.01;
+        assert_eq!(g.update(&p, &m).phase, Phase::Circularisation);
+        m.eccentricity = 2.9e-4;
+        let out = g.update(&p, &m);
+        assert_eq!(out.phase, Phase::EndOfMission);
+        assert!(out.cut_off);
+        assert_eq!(out.law, LawKind::RollOnlyGeographic);
+        // End of mission is final.
+        m.eccentricity = 0.5;
+        assert_eq!(g.update(&p, &m).phase, Phase::EndOfMission);
+    }
+
+    #[test]
+    fn circularisation_ends_when_the_eccentricity_passes_its_minimum() {
+        let p = GuidanceParams::default();
+        let mut g = into_circularisation(&p);
+        let mut m = inputs(500.0, 1500.0, 3);
+        for e in [0.2, 0.06, 0.01, 0.004, 0.003] {
+            m.eccentricity = e;
+            assert_eq!(g.update(&p, &m).phase, Phase::Circularisation, "e = {e}");
+        }
+        m.eccentricity = 0.003 + 1e-5; // within the rise tolerance
+        assert_eq!(g.update(&p, &m).phase, Phase::Circularisation);
+        m.eccentricity = 0.003 + 3e-5;
+        assert_eq!(g.update(&p, &m).phase, Phase::EndOfMission);
+    }
+
+    #[test]
+    fn circularisation_ends_when_stage_3_runs_out() {
+        let p = GuidanceParams::default();
+        let mut g = into_circularisation(&p);
+        let mut m = inputs(711.5, 0.0, 3);
+        m.eccentricity = 0.02;
+        assert_eq!(g.update(&p, &m).phase, Phase::EndOfMission);
+    }
+
+    #[test]
+    fn desired_pitch_ramps_linearly_in_the_pitch_over() {
+        let p = GuidanceParams::default();
+        let mut g = Guidance::default();
+        g.update(&p, &inputs(0.0, 2e5, 1));
+        let out = g.update(&p, &inputs(4.5, 2e5, 1));
+        // Halfway from 90 to 58 deg (the bumpless offset is zero within one law).
+        assert!((out.desired.pitch_rad.to_degrees() - 74.0).abs() < 1e-12);
+        let out = g.update(&p, &inputs(10.0, 2e5, 1));
+        assert!((out.desired.pitch_rad.to_degrees() - 58.0).abs() < 1e-12);
+        // Gravity turn: zero incidence, theta_d = theta - alpha.
+        let mut m = inputs(30.0, 2e5, 1);
+        m.start.pitch_theta_rad = deg(45.0);
+        m.alpha_rad = deg(1.5);
+        assert!((g.update(&p, &m).desired.pitch_rad.to_degrees() - 43.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn relations_31_32_35_against_hand_values() {
+        // (31): e = 0.5, E = 90 deg: atan(0.5 / sqrt(0.75)) = 30 deg (the flight-path angle).
+        assert!((delta1_raise_semi_major_axis(0.5, deg(90.0)).to_degrees() - 30.0).abs() < 1e-12);
+        assert_eq!(delta1_raise_semi_major_axis(0.3, 0.0), 0.0);
+        // (32): e = 0.4, E = 90 deg: f = 1, zeta^2 - f^2 = -e^2, delta = atan(-zeta / e).
+        let zeta = (1.0f64 - 0.16).sqrt();
+        assert!((delta1_decrease_eccentricity(0.4, deg(90.0)) - (-zeta / 0.4).atan()).abs() < 1e-12);
+        // Same as the Gauss-equation form tan(delta) = sin(nu) / (cos(nu) + cos(E)).
+        for (e, big_e) in [(0.3f64, 2.5f64), (0.1, 2.9), (0.6, 1.9)] {
+            let f = 1.0 - e * big_e.cos();
+            let (sin_nu, cos_nu) = ((1.0 - e * e).sqrt() * big_e.sin() / f, (big_e.cos() - e) / f);
+            let expected = (sin_nu / (cos_nu + big_e.cos())).atan();
+            assert!((delta1_decrease_eccentricity(e, big_e) - expected).abs() < 1e-12, "e {e} E {big_e}");
+        }
+        // At apogee the circularisation thrust is horizontal.
+        assert!(delta1_decrease_eccentricity(0.2, std::f64::consts::PI).abs() < 1e-12);
+        // (35): k3 = 20, i = 81 deg, i_d = 80 deg: delta_2 = -20 deg.
+        assert!((delta2_inclination(20.0, deg(81.0), deg(80.0)).to_degrees() + 20.0).abs() < 1e-12);
+        // (34) as read here: psi_d = chi + delta_2 cos(chi).
+        let d = injection_desired_angles(deg(3.0), deg(-2.0), deg(-7.0), 0.0);
+        assert!((d.pitch_rad.to_degrees() - 3.0).abs() < 1e-12);
+        assert!((d.yaw_rad - (deg(-7.0) + deg(-2.0) * deg(-7.0).cos())).abs() < 1e-15);
+    }
+
+    #[test]
+    fn the_switch_of_angle_sets_is_bumpless() {
+        let p = GuidanceParams::default();
+        let mut g = Guidance::default();
+        g.update(&p, &inputs(100.0, 5e4, 2));
+        g.update(&p, &inputs(141.5, 0.0, 2));
+        let mut m = inputs(233.2, 1500.0, 3);
+        m.geographic = GeographicAngles { roll_phi_g_rad: deg(2.0), yaw_psi_g_rad: deg(-9.0), pitch_theta_g_rad: deg(12.0) };
+        m.eccentricity = 0.6;
+        m.eccentric_anomaly_rad = deg(150.0);
+        m.track_chi_rad = deg(-6.0);
+        m.inclination_rad = deg(80.4);
+        let out = g.update(&p, &m);
+        assert_eq!(out.law, LawKind::Injection);
+        // At the switch the desired angles equal the measured ones: no error, no jump.
+        assert!(wrap_pi(out.desired.pitch_rad - m.geographic.pitch_theta_g_rad).abs() < 1e-12);
+        assert!(wrap_pi(out.desired.yaw_rad - m.geographic.yaw_psi_g_rad).abs() < 1e-12);
+        assert!(wrap_pi(out.desired.roll_rad - m.geographic.roll_phi_g_rad).abs() < 1e-12);
+        // The offset fades out over the blend time.
+        m.time_s += p.blend_time_s;
+        let out = g.update(&p, &m);
+        let target = delta1_raise_semi_major_axis(0.6, deg(150.0));
+        assert!((out.desired.pitch_rad - target).abs() < 1e-12);
+    }
+
+    #[test]
+    fn parameters_are_validated_with_their_names() {
+        let mut p = GuidanceParams::default();
+        p.t2_s = 1.0;
+        assert!(p.validate().unwrap_err().starts_with("guidance.t2:"));
+        let mut p = GuidanceParams::default();
+        p.k3 = f64::NAN;
+        assert!(p.validate().unwrap_err().starts_with("guidance.k3: must be finite"));
+        let mut p = GuidanceParams::default();
+        p.cutoff_eccentricity = 0.0;
+        assert!(p.validate().unwrap_err().starts_with("guidance.cutoff_eccentricity"));
+        assert!(GuidanceParams::default().validate().is_ok());
+    }
+}
