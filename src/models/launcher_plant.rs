@@ -102,10 +102,10 @@ pub const REAL_PARAMS: [(&str, &str, &str, f64, f64); 22] = [
     ("initial.azimuth", "rad", "Launch azimuth from north towards east (start-frame x axis)", -7.0, 7.0),
     ("initial.altitude", "m", "Altitude at lift-off", 0.0, 1e5),
     ("initial.speed", "m/s", "Earth-relative speed along the axis at lift-off (must be > 0)", 1e-6, 1e4),
-    ("initial.pitch", "rad", "Start-frame pitch at lift-off (pi/2: vertical)", -1.5707963267948966, 1.5707963267948966),
+    ("initial.pitch", "rad", "Start-frame pitch at lift-off (pi/2: vertical)", -std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2),
     ("integration.max_step", "s", "Largest internal RK4 step", 1e-5, 1.0),
     ("integration.track_regularisation_speed", "m/s", "Horizontal-speed scale of the track-angle regularisation at the vertical", 1e-9, 10.0),
-    ("integration.geographic_sync_pitch", "rad", "Geographic angles slaved to the attitude matrix above this |pitch|", 0.5, 1.5707963267948966),
+    ("integration.geographic_sync_pitch", "rad", "Geographic angles slaved to the attitude matrix above this |pitch|", 0.5, std::f64::consts::FRAC_PI_2),
     ("vehicle.aero.reference_area", "m2", "Aerodynamic reference area S_ref", 1e-6, 1e3),
     ("vehicle.aero.reference_length", "m", "Aerodynamic reference length L_ref", 1e-6, 1e3),
     ("vehicle.aero.moment_reference_x", "m", "Moment reference point, distance from the nose", -1e3, 1e3),
@@ -117,8 +117,8 @@ pub const REAL_PARAMS: [(&str, &str, &str, f64, f64); 22] = [
     ("actuator.pitch_limit", "rad", "Limit of the pitch nozzle deflection delta_n", 1e-9, 1.5),
     ("rcs.thrust", "N", "Roll RCS thrust T_r, relation (12)", 0.0, 1e6),
     ("rcs.arm", "m", "Roll RCS arm d, relation (12)", 0.0, 100.0),
-    ("integration.start_resync_yaw", "rad", "Start-frame angles re-initialised from the geographic ones above this |yaw|", 0.5, 1.5707963267948966),
-    ("integration.aero_resync_sideslip", "rad", "Aerodynamic angles re-initialised from the attitude above this |sideslip|", 0.5, 1.5707963267948966),
+    ("integration.start_resync_yaw", "rad", "Start-frame angles re-initialised from the geographic ones above this |yaw|", 0.5, std::f64::consts::FRAC_PI_2),
+    ("integration.aero_resync_sideslip", "rad", "Aerodynamic angles re-initialised from the attitude above this |sideslip|", 0.5, std::f64::consts::FRAC_PI_2),
 ];
 
 /// Columns of the mass table.

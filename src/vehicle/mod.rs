@@ -299,7 +299,7 @@ impl VehicleParams {
     ///    thrust and Isp; 1192 kg loaded). With 1000 kg the orbit came out at 560-600 km:
     ///    the circularisation keeps the vehicle near the apogee reached at the end of the
     ///    semi-major-axis raise, so the final altitude follows the ascent's energy. The
-    ///    extra 190.7 kg is added to the rows before the stage-2 burnout as a cylinder of
+    ///    extra 190.73 kg is added to the rows before the stage-2 burnout as a cylinder of
     ///    propellant centred 4.85 m from the nose (2.9 m long, 0.35 m radius) by the
     ///    parallel-axis theorem ([`add_point_mass`]).
     /// 2. **Stage 3 thrust 1.5 kN instead of 2.5 kN** (same Isp and propellant, so a 478 s
@@ -315,20 +315,20 @@ impl VehicleParams {
     /// - stage 1 (solid): 223.7 kN for 0-10 s, then 139.8 kN to 75 s; Isp 275 s; 4200 kg;
     ///   0.20 m^2. Burns 829.49 + 3369.51 = 4199.01 kg.
     /// - stage 2 (solid): 51.7 kN from 76 s to 141.5 s (1 s coast after separation);
-    ///   Isp 290 s; 1192 kg loaded; 0.12 m^2. Burns 1190.74 kg.
+    ///   Isp 290 s; 1192 kg loaded; 0.12 m^2. Burns 1190.73 kg.
     /// - stage 3 (liquid): 1.50 kN constant, Isp 310 s (0.4934 kg/s); 240 kg loaded of
     ///   which 4 kg are an unusable residual; ignition at 141.5 + 91.7 = 233.2 s (the
-    ///   paper's coast Delta2), burnout when 236 kg are burned, after 478.3 s, at 711.5 s;
+    ///   paper's coast Delta2), burnout when 236 kg are burned, after 478.3 s, at 711.50 s;
     ///   0.02 m^2. (The guidance normally cuts it off earlier, see [`VehicleSegment::frozen`].)
     ///
-    /// **Mass table** (t, m, x_cg, A, B), linear between rows (rows before 142 s include the
+    /// **Mass table** (t, m, x_cg, A, B), linear between rows (rows before the 141.5 s burnout include the
     /// extra stage-2 propellant):
-    /// - 0 s: 6385.74 kg (6195 + 190.74), lift-off.
+    /// - 0 s: 6385.73 kg (6195 + 190.73), lift-off.
     /// - 10 s: lift-off minus 10 s x 82.949 kg/s (exactly the thrust/Isp flow); x_cg, A, B
     ///   interpolated linearly in mass between lift-off and stage-1 burnout, which keeps
     ///   them linear in time on both sides.
-    /// - 75 s: 2185.74 kg (stage-1 burnout); jump to 1685.74 kg (stage-1 separation, 500 kg dry).
-    /// - 76 s: 1685.74 kg (coast, constant), stage-2 ignition.
+    /// - 75 s: 2185.73 kg (stage-1 burnout); jump to 1685.73 kg (stage-1 separation, 500 kg dry).
+    /// - 76 s: 1685.73 kg (coast, constant), stage-2 ignition.
     /// - 141.5 s: 495 kg, 2.861 m, 46, 632 (stage-2 burnout, fairing still on: the 25 kg
     ///   fairing is put at 1.0 m from the nose with its own A = 3 and B = 10 kg m^2, added
     ///   to the fairing-off state by the parallel-axis theorem), jump to 470 kg, 2.96, 43,
