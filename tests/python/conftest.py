@@ -235,11 +235,20 @@ def raw(raws, fmu_id):
     return r
 
 
+def plant_start_value(fmu_path, name):
+    """The start value of a plant variable in its modelDescription.xml."""
+    from fmpy import read_model_description
+    md = read_model_description(str(fmu_path))
+    return float(next(v for v in md.modelVariables if v.name == name).start)
+
+
 def stable_plant_params():
     """Zero commands leave the reference vehicle vertical only briefly: it is statically
     unstable and tumbles at about 11 s. With the normal-force and moment coefficients
-    zeroed it rises vertically for the whole of a 20 s run."""
-    sv = {}
+    zeroed it rises vertically for the whole of a 20 s run. The launch azimuth is set to
+    0 (due north from the equator): then the Earth's rotation, which the vehicle carries
+    from the pad, is along the start frame's x axis and does not turn the pitch."""
+    sv = {"initial.azimuth": 0.0}
     for c in ["b1", "b2", "b3", "b4", "c1", "c2", "c3", "c5", "d1", "d2", "d3", "d4"]:
         for k in range(1, 10):
             sv[f"vehicle.aero.{c}[{k}]"] = 0.0

@@ -6,7 +6,7 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from conftest import CONTROLLER_INPUTS, IDS, stable_plant_params
+from conftest import CONTROLLER_INPUTS, IDS, plant_start_value, stable_plant_params
 
 
 @pytest.mark.parametrize("fmu_id", IDS)
@@ -27,15 +27,18 @@ def test_plant_alone_rises_vertically_for_20s(fmu_paths):
     assert np.all(np.diff(r["altitude"]) > 0)
     assert np.all(np.diff(r["mass"]) < 0)
     assert r["altitude"][-1] > 4000.0
-    assert r["mass"][0] == 6195.0 and r["mass"][-1] < 5000.0
+    lift_off_mass = plant_start_value(fmu_paths["LauncherPlant"], "vehicle.mass_table[1].mass")
+    assert r["mass"][0] == pytest.approx(lift_off_mass, rel=1e-12) and r["mass"][-1] < lift_off_mass - 1200.0
     assert np.all(np.abs(r["attitude.start.pitch"] - np.pi / 2) < 1e-9)
     assert np.all(np.abs(r["climb_angle"] - np.pi / 2) < 1e-9)
     assert np.all(r["stage"] == 1)
 
 
 def test_plant_alone_reference_vehicle_vertical_until_8s(fmu_paths):
-    """The reference vehicle with zero commands: vertical, rising and burning for 8 s."""
+    """The reference vehicle with zero commands, launched due north (azimuth 0, see
+    stable_plant_params): vertical, rising and burning for 8 s."""
     r = simulate_fmu(str(fmu_paths["LauncherPlant"]), stop_time=8.0, step_size=0.01, output_interval=0.05,
+                     start_values={"initial.azimuth": 0.0},
                      output=["altitude", "mass", "attitude.start.pitch", "rates.q"])
     assert len(r) == 161
     for name in r.dtype.names:
