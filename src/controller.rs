@@ -156,9 +156,10 @@ impl Controller {
             LawKind::Ascending => ascending_law(&scaled(&p.ascent_gains, scale), &m.start, &g.desired, &loop_inputs),
             LawKind::Injection => injection_law(&scaled(&p.injection_gains, scale), &m.geographic, &g.desired, &loop_inputs),
             LawKind::RollOnlyStart => roll_only_law(&p.ascent_gains, m.start.roll_phi_rad, g.desired.roll_rad, m.p_rad_s),
-            LawKind::RollOnlyGeographic => {
-                roll_only_law(&p.injection_gains, m.geographic.roll_phi_g_rad, g.desired.roll_rad, m.p_rad_s)
-            }
+            // After the cut-off the orbit is reached: the RCS only damps the roll rate (the
+            // geographic roll is not held, since the uncontrolled vehicle turns through the
+            // vertical where the geographic angles are degenerate).
+            LawKind::RollOnlyGeographic => roll_only_law(&Gains { k_roll: 0.0, ..p.injection_gains }, 0.0, 0.0, m.p_rad_s),
         };
         self.outputs = ControllerOutputs { commands, cut_off: g.cut_off, phase: g.phase, law: g.law, desired: g.desired };
         self.outputs

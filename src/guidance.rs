@@ -10,7 +10,7 @@
 //! | 5 | coast (no thrust) | start, roll only | roll channel only, by the RCS |
 //! | 6 | semi-major-axis raise, Delta3 | geographic (2-3-1) | theta_d = delta_1 of (31), psi_d of (34)-(35) |
 //! | 7 | circularisation | geographic | theta_d = delta_1 of (32), psi_d of (34)-(35) |
-//! | 8 | end of mission (cut-off) | geographic, roll only | roll channel only |
+//! | 8 | end of mission (cut-off) | geographic, roll rate only | roll-rate damping by the RCS |
 //!
 //! The paper's own phase index `ic` counts the coast inside the gravity turn, so its phases
 //! 5 and 6 are phases 6 and 7 here.
@@ -346,7 +346,12 @@ impl Guidance {
                 LawKind::Ascending,
                 DesiredAngles { roll_rad: p.roll_rad, yaw_rad: p.yaw_ascent_rad, pitch_rad: m.start.pitch_theta_rad - m.alpha_rad },
             ),
-            Phase::Coast => (LawKind::RollOnlyStart, DesiredAngles { roll_rad: p.roll_rad, ..Default::default() }),
+            // Roll only: the pitch and yaw are not controlled; their "desired" values are the
+            // measured ones (no error), which is also what the outputs then show.
+            Phase::Coast => (
+                LawKind::RollOnlyStart,
+                DesiredAngles { roll_rad: p.roll_rad, yaw_rad: m.start.yaw_psi_rad, pitch_rad: m.start.pitch_theta_rad },
+            ),
             Phase::RaiseSemiMajorAxis | Phase::Circularisation => {
                 let d1 = if self.phase == Phase::RaiseSemiMajorAxis {
                     delta1_raise_semi_major_axis(m.eccentricity, m.eccentric_anomaly_rad)
@@ -357,7 +362,14 @@ impl Guidance {
                 let d2 = delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad);
                 (LawKind::Injection, injection_desired_angles(d1, d2, m.track_chi_rad, p.roll_rad))
             }
-            Phase::EndOfMission => (LawKind::RollOnlyGeographic, DesiredAngles { roll_rad: p.roll_rad, ..Default::default() }),
+            Phase::EndOfMission => (
+                LawKind::RollOnlyGeographic,
+                DesiredAngles {
+                    roll_rad: m.geographic.roll_phi_g_rad,
+                    yaw_rad: m.geographic.yaw_psi_g_rad,
+                    pitch_rad: m.geographic.pitch_theta_g_rad,
+                },
+            ),
         };
 
         // Bumpless transfer when the law changes: carry the error at the switch.

@@ -21,6 +21,13 @@ use crate::vehicle::{MassProperties, VehicleParams, VehicleSegment};
 /// with this speed instead, so that they stay finite at lift-off (where q_dyn is ~0 anyway).
 pub const MIN_SPEED_FOR_RATES_M_S: f64 = 1.0;
 
+/// Relation (10) is a small-angle polynomial: its alpha^3, alpha^4 terms grow without
+/// bound, so at the large angles of a tumbling coast (where the dynamic pressure is tiny
+/// but not zero) it would produce forces no body has. The angles entering the polynomial
+/// are held at +-this value [rad]; the loads are unchanged below it (the powered flight
+/// stays below 15 deg of incidence).
+pub const AERO_POLYNOMIAL_ANGLE_LIMIT_RAD: f64 = 0.3490658503988659; // 20 deg
+
 /// What the loads depend on.
 #[derive(Clone, Copy, Debug)]
 pub struct LoadsInput {
@@ -73,8 +80,16 @@ pub fn body_loads(vehicle: &VehicleParams, segment: &VehicleSegment, input: &Loa
     let w = input.body_rate_rad_s * rate_scale;
     let thrust_vac = segment.thrust_vac_n(t);
     let burning = thrust_vac > 0.0;
-    let coefficients =
-        aero_model.coefficients(mach, input.alpha_rad, input.beta_rad, w.x, w.y, w.z, burning);
+    let lim = AERO_POLYNOMIAL_ANGLE_LIMIT_RAD;
+    let coefficients = aero_model.coefficients(
+        mach,
+        input.alpha_rad.clamp(-lim, lim),
+        input.beta_rad.clamp(-lim, lim),
+        w.x,
+        w.y,
+        w.z,
+        burning,
+    );
     let (aero_force_body_n, aero_moment) =
         aero_model.loads_about_cg(&coefficients, dynamic_pressure_pa, mass.x_cg_from_nose_m);
 
