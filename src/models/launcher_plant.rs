@@ -321,6 +321,74 @@ impl Cell {
     }
 }
 
+/// The FMI variable name for a path of [`VehicleParams::validate`]'s errors (0-based JSON
+/// indices and field names) so that a rejected parameter is reported by the name the user
+/// set it with. Paths without an FMI variable (stage names, events) are reported as fields
+/// of the vehicle file.
+pub fn fmi_name_of_vehicle_path(path: &str) -> String {
+    fn split_index(s: &str) -> Option<(&str, usize, &str)> {
+        let open = s.find('[')?;
+        let close = s[open..].find(']')? + open;
+        let i = s[open + 1..close].parse().ok()?;
+        Some((&s[..open], i, &s[close + 1..]))
+    }
+    let field = |f: &str| -> Option<&'static str> {
+        Some(match f {
+            "t_s" => "time",
+            "mass_kg" => "mass",
+            "x_cg_from_nose_m" => "x_cg",
+            "roll_inertia_kg_m2" => "roll_inertia",
+            "transverse_inertia_kg_m2" => "transverse_inertia",
+            "thrust_vac_n" => "thrust_vac",
+            "nozzle_exit_area_m2" => "nozzle_exit_area",
+            "nozzle_exit_from_nose_m" => "nozzle_exit_x",
+            "propellant_kg" => "propellant",
+            "isp_vac_s" => "isp",
+            _ => return None,
+        })
+    };
+    let mapped = (|| -> Option<String> {
+        match path {
+            "actuators.tau_roll_s" => return Some("actuator.tau_roll".into()),
+            "actuators.tau_yaw_s" => return Some("actuator.tau_yaw".into()),
+            "actuators.tau_pitch_s" => return Some("actuator.tau_pitch".into()),
+            "actuators.roll_limit" => return Some("actuator.roll_limit".into()),
+            "actuators.yaw_limit_rad" => return Some("actuator.yaw_limit".into()),
+            "actuators.pitch_limit_rad" => return Some("actuator.pitch_limit".into()),
+            "rcs.thrust_n" => return Some("rcs.thrust".into()),
+            "rcs.arm_m" => return Some("rcs.arm".into()),
+            "aero.reference_area_m2" => return Some("vehicle.aero.reference_area".into()),
+            "aero.reference_length_m" => return Some("vehicle.aero.reference_length".into()),
+            "aero.moment_reference_from_nose_m" => return Some("vehicle.aero.moment_reference_x".into()),
+            "mass_table" => return Some("vehicle.mass_table.rows".into()),
+            "aero.mach" => return Some("vehicle.aero.mach_rows".into()),
+            _ => {}
+        }
+        if let Some(rest) = path.strip_prefix("mass_table") {
+            let (_, i, f) = split_index(rest)?;
+            return Some(format!("vehicle.mass_table[{}].{}", i + 1, field(f.strip_prefix('.')?)?));
+        }
+        if let Some(rest) = path.strip_prefix("stages") {
+            let (_, k, tail) = split_index(rest)?;
+            let tail = tail.strip_prefix('.')?;
+            if let Some(t) = tail.strip_prefix("thrust_table") {
+                if t.is_empty() {
+                    return Some(format!("vehicle.stage[{}].thrust_table.rows", k + 1));
+                }
+                let (_, i, f) = split_index(t)?;
+                return Some(format!("vehicle.stage[{}].thrust_table[{}].{}", k + 1, i + 1, field(f.strip_prefix('.')?)?));
+            }
+            return Some(format!("vehicle.stage[{}].{}", k + 1, field(tail)?));
+        }
+        if let Some(rest) = path.strip_prefix("aero.") {
+            let (name, i, _) = split_index(rest)?;
+            return Some(format!("vehicle.aero.{name}[{}]", i + 1));
+        }
+        None
+    })();
+    mapped.unwrap_or_else(|| format!("vehicle file field '{path}'"))
+}
+
 impl LauncherPlantFmu {
     /// The configuration the parameters describe (not validated).
     pub fn config(&self) -> PlantConfig {
@@ -746,7 +814,9 @@ impl FmiModel for LauncherPlantFmu {
     }
 
     fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), String> {
-        let mut plant = Plant::new(self.config())?;
+        let config = self.config();
+        config.vehicle.validate().map_err(|e| format!("{}: {}", fmi_name_of_vehicle_path(&e.path), e.reason))?;
+        let mut plant = Plant::new(config)?;
         plant.set_commands(self.commands);
         log.log("logEvents", &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n));
         self.plant = Some(plant);
@@ -814,6 +884,24 @@ impl FmiModel for LauncherPlantFmu {
         }
         *self = model;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fmi_name_of_vehicle_path as name;
+
+    #[test]
+    fn vehicle_error_paths_become_fmi_variable_names() {
+        assert_eq!(name("mass_table[1].t_s"), "vehicle.mass_table[2].time");
+        assert_eq!(name("mass_table[0].transverse_inertia_kg_m2"), "vehicle.mass_table[1].transverse_inertia");
+        assert_eq!(name("stages[2].thrust_table[1].thrust_vac_n"), "vehicle.stage[3].thrust_table[2].thrust_vac");
+        assert_eq!(name("stages[1].thrust_table"), "vehicle.stage[2].thrust_table.rows");
+        assert_eq!(name("stages[1].propellant_kg"), "vehicle.stage[2].propellant");
+        assert_eq!(name("aero.b1[3]"), "vehicle.aero.b1[4]");
+        assert_eq!(name("aero.mach[0]"), "vehicle.aero.mach[1]");
+        assert_eq!(name("actuators.tau_pitch_s"), "actuator.tau_pitch");
+        assert_eq!(name("events[2].kind"), "vehicle file field 'events[2].kind'");
     }
 }
 

@@ -22,7 +22,7 @@ def test_mass_table_time_not_increasing_rejected_at_exit_initialization(raws):
     assert raw.fmi2ExitInitializationMode(c) == ERROR
     (e,) = raw.errors()
     assert e["status"] == ERROR and "fmi2ExitInitializationMode" in e["msg"]
-    assert "mass_table" in e["msg"], e["msg"]
+    assert "vehicle.mass_table[2].time: times must not decrease (1.0 after 5.0)" in e["msg"], e["msg"]
     raw.fmi2FreeInstance(c)
 
 
