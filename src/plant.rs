@@ -55,6 +55,30 @@ impl Default for InitialConditions {
     }
 }
 
+/// When a flight is declared failed (besides a non-finite state and ground impact).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FailureLimits {
+    /// Tumbling: |alpha| or |beta*| above this while the dynamic pressure exceeds
+    /// `tumbling_min_dynamic_pressure_pa` [rad].
+    pub tumbling_incidence_rad: f64,
+    /// Dynamic pressure above which a large incidence is a loss of control [Pa].
+    pub tumbling_min_dynamic_pressure_pa: f64,
+    /// After the engine cut-off, an altitude below this is an orbit decayed into the
+    /// atmosphere [m] (0 disables the check).
+    pub reentry_altitude_m: f64,
+}
+
+impl Default for FailureLimits {
+    fn default() -> Self {
+        FailureLimits {
+            tumbling_incidence_rad: 45f64.to_radians(),
+            tumbling_min_dynamic_pressure_pa: 1000.0,
+            reentry_altitude_m: 100e3,
+        }
+    }
+}
+
 /// Everything that defines a plant run.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlantConfig {
@@ -64,6 +88,7 @@ pub struct PlantConfig {
     /// longer than this, and at every breakpoint.
     pub max_step_s: f64,
     pub formulation: FormulationSettings,
+    pub failure: FailureLimits,
 }
 
 impl PlantConfig {
@@ -74,6 +99,7 @@ impl PlantConfig {
             initial: InitialConditions::default(),
             max_step_s: 0.01,
             formulation: FormulationSettings::default(),
+            failure: FailureLimits::default(),
         }
     }
 
@@ -107,6 +133,16 @@ impl PlantConfig {
         if ic.pitch_rad.abs() > 90f64.to_radians() + 1e-12 {
             return Err(format!("initial.pitch: must be within +-90 deg (got {} deg)", ic.pitch_rad.to_degrees()));
         }
+        let f = &self.failure;
+        for (name, v) in [
+            ("failure.tumbling_incidence", f.tumbling_incidence_rad),
+            ("failure.tumbling_min_dynamic_pressure", f.tumbling_min_dynamic_pressure_pa),
+            ("failure.reentry_altitude", f.reentry_altitude_m),
+        ] {
+            if !v.is_finite() || v < 0.0 {
+                return Err(format!("{name}: must be finite and non-negative (got {v})"));
+            }
+        }
         if !(self.max_step_s > 0.0 && self.max_step_s <= 1.0) {
             return Err(format!("integration.max_step: must be in (0, 1] s (got {})", self.max_step_s));
         }
@@ -121,6 +157,10 @@ pub enum FlightFailure {
     GroundImpact { time_s: f64 },
     /// A state became NaN or infinite.
     NonFiniteState { time_s: f64, component: &'static str },
+    /// The incidence or sideslip exceeded the tumbling limit under dynamic pressure.
+    Tumbling { time_s: f64, incidence_rad: f64, sideslip_rad: f64, dynamic_pressure_pa: f64 },
+    /// After the cut-off the vehicle came down into the atmosphere.
+    OrbitDecay { time_s: f64, altitude_m: f64 },
 }
 
 impl std::fmt::Display for FlightFailure {
@@ -129,6 +169,16 @@ impl std::fmt::Display for FlightFailure {
             FlightFailure::GroundImpact { time_s } => write!(f, "ground impact at t = {time_s:.3} s"),
             FlightFailure::NonFiniteState { time_s, component } => {
                 write!(f, "state '{component}' became non-finite at t = {time_s:.3} s")
+            }
+            FlightFailure::Tumbling { time_s, incidence_rad, sideslip_rad, dynamic_pressure_pa } => write!(
+                f,
+                "tumbling at t = {time_s:.3} s: incidence {:.1} deg, sideslip {:.1} deg at a dynamic pressure of {:.2} kPa",
+                incidence_rad.to_degrees(),
+                sideslip_rad.to_degrees(),
+                dynamic_pressure_pa / 1e3
+            ),
+            FlightFailure::OrbitDecay { time_s, altitude_m } => {
+                write!(f, "orbit decayed into the atmosphere: altitude {:.1} km at t = {time_s:.3} s after the cut-off", altitude_m / 1e3)
             }
         }
     }
@@ -301,11 +351,29 @@ impl Plant {
             }
             x = x_new;
             self.sync_angle_sets(&mut x, tb);
-            if x[5] < EARTH_EQUATORIAL_RADIUS_M && tb > 1.0 {
-                return Err(FlightFailure::GroundImpact { time_s: tb });
-            }
+            self.check_flight(&x, tb)?;
         }
         self.accept(t1, x);
+        Ok(())
+    }
+
+    /// The failure criteria after a sub-step ending at `t_s` in state `x`.
+    fn check_flight(&self, x: &StateVector, t_s: f64) -> Result<(), FlightFailure> {
+        let altitude_m = x[5] - EARTH_EQUATORIAL_RADIUS_M;
+        if altitude_m < 0.0 {
+            return Err(FlightFailure::GroundImpact { time_s: t_s });
+        }
+        let lim = &self.config.failure;
+        let (alpha, beta) = (crate::guidance::wrap_pi(x[17]), crate::guidance::wrap_pi(x[16]));
+        if alpha.abs().max(beta.abs()) > lim.tumbling_incidence_rad {
+            let q = 0.5 * crate::environment::atmosphere::us76(altitude_m).density_kg_m3 * x[0] * x[0];
+            if q > lim.tumbling_min_dynamic_pressure_pa {
+                return Err(FlightFailure::Tumbling { time_s: t_s, incidence_rad: alpha, sideslip_rad: beta, dynamic_pressure_pa: q });
+            }
+        }
+        if self.cut_off_at_s.is_some() && altitude_m < lim.reentry_altitude_m {
+            return Err(FlightFailure::OrbitDecay { time_s: t_s, altitude_m });
+        }
         Ok(())
     }
 

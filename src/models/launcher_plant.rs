@@ -96,7 +96,7 @@ pub const OUTPUTS: [(&str, &str, &str); 39] = [
 ];
 
 /// Scalar Real parameters: name, unit, description, min, max. Value reference 300 + index.
-pub const REAL_PARAMS: [(&str, &str, &str, f64, f64); 22] = [
+pub const REAL_PARAMS: [(&str, &str, &str, f64, f64); 25] = [
     ("initial.latitude", "rad", "Geocentric latitude of the pad", -1.55, 1.55),
     ("initial.longitude", "rad", "Longitude of the pad", -7.0, 7.0),
     ("initial.azimuth", "rad", "Launch azimuth from north towards east (start-frame x axis)", -7.0, 7.0),
@@ -119,6 +119,9 @@ pub const REAL_PARAMS: [(&str, &str, &str, f64, f64); 22] = [
     ("rcs.arm", "m", "Roll RCS arm d, relation (12)", 0.0, 100.0),
     ("integration.start_resync_yaw", "rad", "Start-frame angles re-initialised from the geographic ones above this |yaw|", 0.5, std::f64::consts::FRAC_PI_2),
     ("integration.aero_resync_sideslip", "rad", "Aerodynamic angles re-initialised from the attitude above this |sideslip|", 0.5, std::f64::consts::FRAC_PI_2),
+    ("failure.tumbling_incidence", "rad", "Flight failure (Discard): |incidence| or |sideslip| above this under dynamic pressure", 0.0, std::f64::consts::PI),
+    ("failure.tumbling_min_dynamic_pressure", "Pa", "Dynamic pressure above which a large incidence is a loss of control", 0.0, 1e7),
+    ("failure.reentry_altitude", "m", "Flight failure (Discard): altitude below this after the cut-off (0: no check)", 0.0, 1e6),
 ];
 
 /// Columns of the mass table.
@@ -204,6 +207,9 @@ fn reference_real_params() -> [f64; REAL_PARAMS.len()] {
         v.rcs.arm_m,
         f.start_resync_above_yaw_rad,
         f.aero_resync_above_sideslip_rad,
+        c.failure.tumbling_incidence_rad,
+        c.failure.tumbling_min_dynamic_pressure_pa,
+        c.failure.reentry_altitude_m,
     ]
 }
 
@@ -422,6 +428,11 @@ impl LauncherPlantFmu {
                 geographic_sync_above_pitch_rad: p[8],
                 start_resync_above_yaw_rad: p[20],
                 aero_resync_above_sideslip_rad: p[21],
+            },
+            failure: crate::plant::FailureLimits {
+                tumbling_incidence_rad: p[22],
+                tumbling_min_dynamic_pressure_pa: p[23],
+                reentry_altitude_m: p[24],
             },
         }
     }

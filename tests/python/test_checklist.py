@@ -539,12 +539,11 @@ def test_22_do_step_size_exact_arrival_and_stop_time(raw, fmu_id):
 
 def test_23_status_after_discard_plant_horizontal_lift_off(raws):
     """The plant made to fail on purpose: initial.pitch = 0 (horizontal at lift-off, 1 m
-    up) hits the ground. Measured with 0.1 s steps: the step from t = 1.0 s returns
-    fmi2Discard ("ground impact at t = 1.010 s"); fmi2Terminated is true,
-    fmi2LastSuccessfulTime is 1.0 (the start of the discarded step), the outputs stay
-    readable at t = 1.0, further steps are refused, Terminate is OK. Note: the plant checks
-    for ground impact only after 1 s of flight, so the altitude is already below zero from
-    t = 0.5 s (-3.87 m at 1.0 s) while fmi2DoStep still returns fmi2OK."""
+    up) hits the ground. Measured with 0.1 s steps: the step from t = 0.4 s returns
+    fmi2Discard ("ground impact at t = 0.4.. s", the altitude is checked after every
+    internal sub-step); fmi2Terminated is true, fmi2LastSuccessfulTime is 0.4 (the start of
+    the discarded step), the outputs stay readable at t = 0.4 (still above the ground),
+    further steps are refused, Terminate is OK."""
     raw = raws["LauncherPlant"]
     raw.messages.clear()
     c = raw.instantiate()
@@ -562,8 +561,8 @@ def test_23_status_after_discard_plant_horizontal_lift_off(raws):
             break
         t += h
     assert st == DISCARD, (st, raw.messages[-2:])
-    assert t == pytest.approx(1.0)
-    assert raw.get(c, "altitude") < 0.0    # see the docstring: the 1 s grace period
+    assert t == pytest.approx(0.4)
+    assert 0.0 <= raw.get(c, "altitude") < 1.0    # the last good outputs, just above the ground
     m = raw.messages[-1]
     assert m["status"] == DISCARD and m["category"] == "logStatusDiscard" and "flight failure" in m["msg"], m
     term = c_int(0)
