@@ -42,10 +42,10 @@ impl Default for ControllerParams {
 /// obtained from the printed ones.
 pub fn default_gains() -> Gains {
     Gains {
-        k_roll: 2.0,
+        k_roll: 8.0,
         k_pitch: 1.4,
         k_yaw: 1.4,
-        k_p: 2.0,
+        k_p: 4.0,
         k_q: 1.05,
         k_r: 1.05,
         k_alpha: 0.35,
