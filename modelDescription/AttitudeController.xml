@@ -202,7 +202,7 @@
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="control.ascent.k_roll" valueReference="400" description="Relation (26) roll-angle gain k_u^phi, ascent law" causality="parameter" variability="fixed">
-      <Real min="0" max="10000" start="2"/>
+      <Real min="0" max="10000" start="8"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="control.ascent.k_pitch" valueReference="401" description="Relation (26) pitch-angle gain k_u^theta, ascent law" causality="parameter" variability="fixed">
@@ -214,7 +214,7 @@
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="control.ascent.k_p" valueReference="403" description="Relation (26) roll-rate gain k_u^p [s], ascent law" causality="parameter" variability="fixed">
-      <Real min="0" max="10000" start="2"/>
+      <Real min="0" max="10000" start="4"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="control.ascent.k_q" valueReference="404" description="Relation (26) yaw-rate gain k_u^q [s], ascent law" causality="parameter" variability="fixed">
@@ -242,7 +242,7 @@
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="control.injection.k_roll" valueReference="420" description="Relation (26) roll-angle gain k_u^phi, injection law" causality="parameter" variability="fixed">
-      <Real min="0" max="10000" start="2"/>
+      <Real min="0" max="10000" start="8"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="control.injection.k_pitch" valueReference="421" description="Relation (26) pitch-angle gain k_u^theta, injection law" causality="parameter" variability="fixed">
@@ -254,7 +254,7 @@
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="control.injection.k_p" valueReference="423" description="Relation (26) roll-rate gain k_u^p [s], injection law" causality="parameter" variability="fixed">
-      <Real min="0" max="10000" start="2"/>
+      <Real min="0" max="10000" start="4"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="control.injection.k_q" valueReference="424" description="Relation (26) yaw-rate gain k_u^q [s], injection law" causality="parameter" variability="fixed">

@@ -120,10 +120,10 @@ fn the_papers_observations_of_figures_5_to_7() {
     println!("mean |TVC| in the gravity turn {gt_tvc_mean:.3} deg");
     assert!(settled_tvc < 3.5, "{settled_tvc}");
     assert!(gt_tvc_mean < 0.5, "{gt_tvc_mean}");
-    // Roll within +-5 deg in the ascent; in the injection the geographic roll peaks at the
-    // switch of angle sets (about 6 deg, see the README).
+    // Roll within +-5 deg throughout the powered flight (start-frame roll in the ascent,
+    // geographic roll in the injection).
     assert!(worst_roll_ascent < 5.0, "{worst_roll_ascent}");
-    assert!(worst_roll_injection < 7.0, "{worst_roll_injection}");
+    assert!(worst_roll_injection < 5.0, "{worst_roll_injection}");
     // Sideslip significant only in the injection phases.
     assert!(worst_beta_ascent < 0.5, "{worst_beta_ascent}");
     assert!(mean_beta_injection > 1.0, "{mean_beta_injection}");
