@@ -22,7 +22,7 @@
     <Category name="logAll" description="All messages"/>
     <Category name="logPhases" description="Guidance phase changes and the cut-off"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="520" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="700" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="time" valueReference="0" description="Mission time since lift-off" causality="independent" variability="continuous">

@@ -44,7 +44,7 @@
     <Category name="logEvents" description="Stage events, cut-off and flight failures"/>
     <Category name="logStep" description="Every communication step (verbose)"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="520" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="700" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="time" valueReference="0" description="Mission time since lift-off" causality="independent" variability="continuous">
