@@ -133,162 +133,166 @@
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 28 -->
+    <ScalarVariable name="control.pitch_rate_feed_forward" valueReference="450" description="Feed the desired pitch rate of the pitch-over forward into the rate signals u_q, u_r (false: exactly relation (26))" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 29 -->
     <ScalarVariable name="engine.cutoff" valueReference="220" description="Main-engine cut-off command (end of mission)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 29 -->
+    <!-- index 30 -->
     <ScalarVariable name="guidance.phase" valueReference="221" description="Guidance phase: 1 vertical, 2 pitch-over, 3 constant pitch, 4 gravity turn, 5 coast, 6 semi-major-axis raise, 7 circularisation, 8 end of mission" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 30 -->
+    <!-- index 31 -->
     <ScalarVariable name="guidance.angle_set" valueReference="222" description="Angle set of the command law: 1 start frame (27), 2 geographic (29)" causality="output" variability="discrete">
       <Integer/>
     </ScalarVariable>
-    <!-- index 31 -->
+    <!-- index 32 -->
     <ScalarVariable name="guidance.t1" valueReference="300" description="End of the vertical flight t1" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="10000" start="2"/>
     </ScalarVariable>
-    <!-- index 32 -->
+    <!-- index 33 -->
     <ScalarVariable name="guidance.t2" valueReference="301" description="End of the pitch-over t2" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="10000" start="7"/>
     </ScalarVariable>
-    <!-- index 33 -->
+    <!-- index 34 -->
     <ScalarVariable name="guidance.theta0" valueReference="302" description="Start-frame pitch at lift-off theta_0" causality="parameter" variability="fixed">
       <Real unit="rad" min="0" max="1.5707963267948966" start="1.5707963267948966"/>
     </ScalarVariable>
-    <!-- index 34 -->
+    <!-- index 35 -->
     <ScalarVariable name="guidance.theta1" valueReference="303" description="Pitch at the end of the pitch-over theta_1" causality="parameter" variability="fixed">
       <Real unit="rad" min="0" max="1.5707963267948966" start="1.0122909661567112"/>
     </ScalarVariable>
-    <!-- index 35 -->
+    <!-- index 36 -->
     <ScalarVariable name="guidance.delta1" valueReference="304" description="Constant-pitch duration Delta1" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="10000" start="10"/>
     </ScalarVariable>
-    <!-- index 36 -->
+    <!-- index 37 -->
     <ScalarVariable name="guidance.delta2" valueReference="305" description="Coast from the end of the stage-2 burn to the injection Delta2 (must match the vehicle&apos;s stage-3 ignition)" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="10000" start="91.7"/>
     </ScalarVariable>
-    <!-- index 37 -->
+    <!-- index 38 -->
     <ScalarVariable name="guidance.delta3" valueReference="306" description="Semi-major-axis raise duration Delta3" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="10000" start="172.9"/>
     </ScalarVariable>
-    <!-- index 38 -->
+    <!-- index 39 -->
     <ScalarVariable name="guidance.yaw_ascent" valueReference="307" description="Desired start-frame yaw in the ascent psi_d" causality="parameter" variability="fixed">
       <Real unit="rad" min="-1.5" max="1.5" start="0"/>
     </ScalarVariable>
-    <!-- index 39 -->
+    <!-- index 40 -->
     <ScalarVariable name="guidance.roll" valueReference="308" description="Desired roll phi_d" causality="parameter" variability="fixed">
       <Real unit="rad" min="-3.15" max="3.15" start="0"/>
     </ScalarVariable>
-    <!-- index 40 -->
+    <!-- index 41 -->
     <ScalarVariable name="guidance.k3" valueReference="309" description="Inclination feedback gain k3, relation (35)" causality="parameter" variability="fixed">
       <Real min="0" max="1000" start="20"/>
     </ScalarVariable>
-    <!-- index 41 -->
+    <!-- index 42 -->
     <ScalarVariable name="guidance.target_inclination" valueReference="310" description="Target inclination i_d, relation (35)" causality="parameter" variability="fixed">
       <Real unit="rad" min="0" max="3.141592653589793" start="1.3962634015954636"/>
     </ScalarVariable>
-    <!-- index 42 -->
+    <!-- index 43 -->
     <ScalarVariable name="guidance.cutoff_eccentricity" valueReference="311" description="Cut-off when the eccentricity falls below this" causality="parameter" variability="fixed">
       <Real min="1e-9" max="0.5" start="0.0003"/>
     </ScalarVariable>
-    <!-- index 43 -->
+    <!-- index 44 -->
     <ScalarVariable name="guidance.coast_thrust_threshold" valueReference="312" description="Thrust below which the vehicle coasts (roll control only)" causality="parameter" variability="fixed">
       <Real unit="N" min="0" max="1000000" start="1"/>
     </ScalarVariable>
-    <!-- index 44 -->
+    <!-- index 45 -->
     <ScalarVariable name="guidance.blend_time" valueReference="313" description="Fade time of the bumpless-transfer offsets" causality="parameter" variability="fixed">
       <Real unit="s" min="0" max="1000" start="5"/>
     </ScalarVariable>
-    <!-- index 45 -->
+    <!-- index 46 -->
     <ScalarVariable name="control.ascent.k_roll" valueReference="400" description="Relation (26) roll-angle gain k_u^phi, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="8"/>
     </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="control.ascent.k_pitch" valueReference="401" description="Relation (26) pitch-angle gain k_u^theta, ascent law" causality="parameter" variability="fixed">
-      <Real min="0" max="10000" start="1.4"/>
-    </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="control.ascent.k_yaw" valueReference="402" description="Relation (26) yaw-angle gain k_u^psi, ascent law" causality="parameter" variability="fixed">
-      <Real min="0" max="10000" start="1.4"/>
+    <ScalarVariable name="control.ascent.k_pitch" valueReference="401" description="Relation (26) pitch-angle gain k_u^theta, ascent law" causality="parameter" variability="fixed">
+      <Real min="0" max="10000" start="3"/>
     </ScalarVariable>
     <!-- index 48 -->
+    <ScalarVariable name="control.ascent.k_yaw" valueReference="402" description="Relation (26) yaw-angle gain k_u^psi, ascent law" causality="parameter" variability="fixed">
+      <Real min="0" max="10000" start="3"/>
+    </ScalarVariable>
+    <!-- index 49 -->
     <ScalarVariable name="control.ascent.k_p" valueReference="403" description="Relation (26) roll-rate gain k_u^p [s], ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="4"/>
     </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="control.ascent.k_q" valueReference="404" description="Relation (26) yaw-rate gain k_u^q [s], ascent law" causality="parameter" variability="fixed">
-      <Real min="0" max="10000" start="1.05"/>
-    </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="control.ascent.k_r" valueReference="405" description="Relation (26) pitch-rate gain k_u^r [s], ascent law" causality="parameter" variability="fixed">
-      <Real min="0" max="10000" start="1.05"/>
+    <ScalarVariable name="control.ascent.k_q" valueReference="404" description="Relation (26) yaw-rate gain k_u^q [s], ascent law" causality="parameter" variability="fixed">
+      <Real min="0" max="10000" start="0.6"/>
     </ScalarVariable>
     <!-- index 51 -->
+    <ScalarVariable name="control.ascent.k_r" valueReference="405" description="Relation (26) pitch-rate gain k_u^r [s], ascent law" causality="parameter" variability="fixed">
+      <Real min="0" max="10000" start="0.6"/>
+    </ScalarVariable>
+    <!-- index 52 -->
     <ScalarVariable name="control.ascent.k_alpha" valueReference="406" description="Relation (26) incidence gain k_u^alpha, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0.35"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="control.ascent.k_beta" valueReference="407" description="Relation (26) sideslip gain k_u^beta, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0.35"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="control.ascent.k_delta_n" valueReference="408" description="Relation (26) pitch-deflection feedback k_u^delta_n, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="control.ascent.k_delta_m" valueReference="409" description="Relation (26) yaw-deflection feedback k_u^delta_m, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="control.injection.k_roll" valueReference="420" description="Relation (26) roll-angle gain k_u^phi, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="8"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="control.injection.k_pitch" valueReference="421" description="Relation (26) pitch-angle gain k_u^theta, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="1.4"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="control.injection.k_yaw" valueReference="422" description="Relation (26) yaw-angle gain k_u^psi, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="1.4"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="control.injection.k_p" valueReference="423" description="Relation (26) roll-rate gain k_u^p [s], injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="4"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="control.injection.k_q" valueReference="424" description="Relation (26) yaw-rate gain k_u^q [s], injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="1.05"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="control.injection.k_r" valueReference="425" description="Relation (26) pitch-rate gain k_u^r [s], injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="1.05"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="control.injection.k_alpha" valueReference="426" description="Relation (26) incidence gain k_u^alpha, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0.35"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="control.injection.k_beta" valueReference="427" description="Relation (26) sideslip gain k_u^beta, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0.35"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="control.injection.k_delta_n" valueReference="428" description="Relation (26) pitch-deflection feedback k_u^delta_n, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="control.injection.k_delta_m" valueReference="429" description="Relation (26) yaw-deflection feedback k_u^delta_m, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="control.stage_gain_scale[1]" valueReference="440" description="Factor on the nozzle-channel gains while on stage 1 (gain schedule)" causality="parameter" variability="fixed">
       <Real min="0" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="control.stage_gain_scale[2]" valueReference="441" description="Factor on the nozzle-channel gains while on stage 2 (gain schedule)" causality="parameter" variability="fixed">
       <Real min="0" max="1000" start="0.15"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="control.stage_gain_scale[3]" valueReference="442" description="Factor on the nozzle-channel gains while on stage 3 (gain schedule)" causality="parameter" variability="fixed">
       <Real min="0" max="1000" start="1"/>
     </ScalarVariable>
@@ -301,20 +305,20 @@
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
       <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
       <Unknown index="29" dependencies=""/>
       <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="22" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67"/>
-      <Unknown index="23" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67"/>
-      <Unknown index="24" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67"/>
-      <Unknown index="25" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67"/>
-      <Unknown index="26" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67"/>
-      <Unknown index="27" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67"/>
-      <Unknown index="28" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67"/>
-      <Unknown index="29" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67"/>
-      <Unknown index="30" dependencies="31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67"/>
+      <Unknown index="22" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="23" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="24" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="25" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="26" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="27" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="29" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="30" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="31" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

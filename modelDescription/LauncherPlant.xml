@@ -364,19 +364,19 @@
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="vehicle.mass_table[1].mass" valueReference="1001" description="Mass table row 1: mass (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="-1000000000" max="1000000000" start="6385.7296544199335"/>
+      <Real unit="kg" min="-1000000000" max="1000000000" start="6049.416698591403"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="vehicle.mass_table[1].x_cg" valueReference="1002" description="Mass table row 1: centre of mass, distance from the nose (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-1000000000" max="1000000000" start="7.420849517351086"/>
+      <Real unit="m" min="-1000000000" max="1000000000" start="7.563774041028223"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="vehicle.mass_table[1].roll_inertia" valueReference="1003" description="Mass table row 1: roll moment of inertia A (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="537.6821913332209"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="517.0830227887234"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="vehicle.mass_table[1].transverse_inertia" valueReference="1004" description="Mass table row 1: transverse moment of inertia B = C (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="44733.90448116582"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="42141.54939294043"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="vehicle.mass_table[2].time" valueReference="1005" description="Mass table row 2: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
@@ -384,19 +384,19 @@
     </ScalarVariable>
     <!-- index 85 -->
     <ScalarVariable name="vehicle.mass_table[2].mass" valueReference="1006" description="Mass table row 2: mass (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="-1000000000" max="1000000000" start="5556.236865899342"/>
+      <Real unit="kg" min="-1000000000" max="1000000000" start="5219.923910070811"/>
     </ScalarVariable>
     <!-- index 86 -->
     <ScalarVariable name="vehicle.mass_table[2].x_cg" valueReference="1007" description="Mass table row 2: centre of mass, distance from the nose (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-1000000000" max="1000000000" start="6.934742870528932"/>
+      <Real unit="m" min="-1000000000" max="1000000000" start="7.053373733625439"/>
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable name="vehicle.mass_table[2].roll_inertia" valueReference="1008" description="Mass table row 2: roll moment of inertia A (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="473.69274764734666"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="453.09357910284916"/>
     </ScalarVariable>
     <!-- index 88 -->
     <ScalarVariable name="vehicle.mass_table[2].transverse_inertia" valueReference="1009" description="Mass table row 2: transverse moment of inertia B = C (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="38625.69993347321"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="36495.80443611655"/>
     </ScalarVariable>
     <!-- index 89 -->
     <ScalarVariable name="vehicle.mass_table[3].time" valueReference="1010" description="Mass table row 3: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
@@ -404,19 +404,19 @@
     </ScalarVariable>
     <!-- index 90 -->
     <ScalarVariable name="vehicle.mass_table[3].mass" valueReference="1011" description="Mass table row 3: mass (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="-1000000000" max="1000000000" start="2185.7296544199335"/>
+      <Real unit="kg" min="-1000000000" max="1000000000" start="1849.4166985914026"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="vehicle.mass_table[3].x_cg" valueReference="1012" description="Mass table row 3: centre of mass, distance from the nose (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-1000000000" max="1000000000" start="4.959528641621295"/>
+      <Real unit="m" min="-1000000000" max="1000000000" start="4.979446219547135"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="vehicle.mass_table[3].roll_inertia" valueReference="1013" description="Mass table row 3: roll moment of inertia A (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="213.6821913332209"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="193.0830227887234"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="vehicle.mass_table[3].transverse_inertia" valueReference="1014" description="Mass table row 3: transverse moment of inertia B = C (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="13806.01763833511"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="13555.25045603092"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable name="vehicle.mass_table[4].time" valueReference="1015" description="Mass table row 4: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
@@ -424,19 +424,19 @@
     </ScalarVariable>
     <!-- index 95 -->
     <ScalarVariable name="vehicle.mass_table[4].mass" valueReference="1016" description="Mass table row 4: mass (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="-1000000000" max="1000000000" start="1685.7296544199335"/>
+      <Real unit="kg" min="-1000000000" max="1000000000" start="1349.4166985914026"/>
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="vehicle.mass_table[4].x_cg" valueReference="1017" description="Mass table row 4: centre of mass, distance from the nose (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-1000000000" max="1000000000" start="3.768035288032225"/>
+      <Real unit="m" min="-1000000000" max="1000000000" start="3.498378961143811"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable name="vehicle.mass_table[4].roll_inertia" valueReference="1018" description="Mass table row 4: roll moment of inertia A (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="133.6821913332209"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="113.08302278872341"/>
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="vehicle.mass_table[4].transverse_inertia" valueReference="1019" description="Mass table row 4: transverse moment of inertia B = C (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="1596.2733569812226"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="858.448268220701"/>
     </ScalarVariable>
     <!-- index 99 -->
     <ScalarVariable name="vehicle.mass_table[5].time" valueReference="1020" description="Mass table row 5: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
@@ -444,23 +444,23 @@
     </ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable name="vehicle.mass_table[5].mass" valueReference="1021" description="Mass table row 5: mass (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="-1000000000" max="1000000000" start="1685.7296544199335"/>
+      <Real unit="kg" min="-1000000000" max="1000000000" start="1349.4166985914026"/>
     </ScalarVariable>
     <!-- index 101 -->
     <ScalarVariable name="vehicle.mass_table[5].x_cg" valueReference="1022" description="Mass table row 5: centre of mass, distance from the nose (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-1000000000" max="1000000000" start="3.768035288032225"/>
+      <Real unit="m" min="-1000000000" max="1000000000" start="3.498378961143811"/>
     </ScalarVariable>
     <!-- index 102 -->
     <ScalarVariable name="vehicle.mass_table[5].roll_inertia" valueReference="1023" description="Mass table row 5: roll moment of inertia A (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="133.6821913332209"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="113.08302278872341"/>
     </ScalarVariable>
     <!-- index 103 -->
     <ScalarVariable name="vehicle.mass_table[5].transverse_inertia" valueReference="1024" description="Mass table row 5: transverse moment of inertia B = C (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="1596.2733569812226"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="858.448268220701"/>
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable name="vehicle.mass_table[6].time" valueReference="1025" description="Mass table row 6: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="141.5"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="123"/>
     </ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable name="vehicle.mass_table[6].mass" valueReference="1026" description="Mass table row 6: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -480,7 +480,7 @@
     </ScalarVariable>
     <!-- index 109 -->
     <ScalarVariable name="vehicle.mass_table[7].time" valueReference="1030" description="Mass table row 7: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="141.5"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="123"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="vehicle.mass_table[7].mass" valueReference="1031" description="Mass table row 7: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -500,7 +500,7 @@
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="vehicle.mass_table[8].time" valueReference="1035" description="Mass table row 8: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="142.5"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="124"/>
     </ScalarVariable>
     <!-- index 115 -->
     <ScalarVariable name="vehicle.mass_table[8].mass" valueReference="1036" description="Mass table row 8: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -520,7 +520,7 @@
     </ScalarVariable>
     <!-- index 119 -->
     <ScalarVariable name="vehicle.mass_table[9].time" valueReference="1040" description="Mass table row 9: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="142.5"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="124"/>
     </ScalarVariable>
     <!-- index 120 -->
     <ScalarVariable name="vehicle.mass_table[9].mass" valueReference="1041" description="Mass table row 9: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -540,7 +540,7 @@
     </ScalarVariable>
     <!-- index 124 -->
     <ScalarVariable name="vehicle.mass_table[10].time" valueReference="1045" description="Mass table row 10: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="233.2"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="214.7"/>
     </ScalarVariable>
     <!-- index 125 -->
     <ScalarVariable name="vehicle.mass_table[10].mass" valueReference="1046" description="Mass table row 10: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -560,7 +560,7 @@
     </ScalarVariable>
     <!-- index 129 -->
     <ScalarVariable name="vehicle.mass_table[11].time" valueReference="1050" description="Mass table row 11: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="711.5030093333332"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="649.5209175757575"/>
     </ScalarVariable>
     <!-- index 130 -->
     <ScalarVariable name="vehicle.mass_table[11].mass" valueReference="1051" description="Mass table row 11: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -768,7 +768,7 @@
     </ScalarVariable>
     <!-- index 181 -->
     <ScalarVariable name="vehicle.stage[2].thrust_table[2].time" valueReference="2102" description="Stage 2 thrust table row 2: time since lift-off" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="141.5"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="123"/>
     </ScalarVariable>
     <!-- index 182 -->
     <ScalarVariable name="vehicle.stage[2].thrust_table[2].thrust_vac" valueReference="2103" description="Stage 2 thrust table row 2: vacuum thrust (Fig. 3)" causality="parameter" variability="fixed">
@@ -776,7 +776,7 @@
     </ScalarVariable>
     <!-- index 183 -->
     <ScalarVariable name="vehicle.stage[2].thrust_table[3].time" valueReference="2104" description="Stage 2 thrust table row 3: time since lift-off" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="141.5"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="123"/>
     </ScalarVariable>
     <!-- index 184 -->
     <ScalarVariable name="vehicle.stage[2].thrust_table[3].thrust_vac" valueReference="2105" description="Stage 2 thrust table row 3: vacuum thrust (Fig. 3)" causality="parameter" variability="fixed">
@@ -832,7 +832,7 @@
     </ScalarVariable>
     <!-- index 197 -->
     <ScalarVariable name="vehicle.stage[2].propellant" valueReference="2192" description="Stage 2: loaded propellant" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0" max="10000000" start="1192"/>
+      <Real unit="kg" min="0" max="10000000" start="856"/>
     </ScalarVariable>
     <!-- index 198 -->
     <ScalarVariable name="vehicle.stage[2].isp" valueReference="2193" description="Stage 2: vacuum specific impulse" causality="parameter" variability="fixed">
@@ -840,23 +840,23 @@
     </ScalarVariable>
     <!-- index 199 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[1].time" valueReference="2200" description="Stage 3 thrust table row 1: time since lift-off" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="233.2"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="214.7"/>
     </ScalarVariable>
     <!-- index 200 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[1].thrust_vac" valueReference="2201" description="Stage 3 thrust table row 1: vacuum thrust (Fig. 3)" causality="parameter" variability="fixed">
-      <Real unit="N" min="-1000000000" max="1000000000" start="1500"/>
+      <Real unit="N" min="-1000000000" max="1000000000" start="1650"/>
     </ScalarVariable>
     <!-- index 201 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[2].time" valueReference="2202" description="Stage 3 thrust table row 2: time since lift-off" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="711.5030093333332"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="649.5209175757575"/>
     </ScalarVariable>
     <!-- index 202 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[2].thrust_vac" valueReference="2203" description="Stage 3 thrust table row 2: vacuum thrust (Fig. 3)" causality="parameter" variability="fixed">
-      <Real unit="N" min="-1000000000" max="1000000000" start="1500"/>
+      <Real unit="N" min="-1000000000" max="1000000000" start="1650"/>
     </ScalarVariable>
     <!-- index 203 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[3].time" valueReference="2204" description="Stage 3 thrust table row 3: time since lift-off" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="711.5030093333332"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="649.5209175757575"/>
     </ScalarVariable>
     <!-- index 204 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[3].thrust_vac" valueReference="2205" description="Stage 3 thrust table row 3: vacuum thrust (Fig. 3)" causality="parameter" variability="fixed">

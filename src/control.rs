@@ -71,6 +71,12 @@ pub struct LoopInputs {
     pub alpha_rad: f64,
     pub beta_rad: f64,
     pub deflections: Deflections,
+    /// Body rates q_d, r_d that realise the rate of the desired angles (the pitch-over
+    /// ramp), subtracted in the rate signals: u_q = k_q (q - q_d), u_r = k_r (r - r_d).
+    /// Zero in every phase whose desired angles are constant, where the signals are exactly
+    /// the paper's (26).
+    pub desired_q_rad_s: f64,
+    pub desired_r_rad_s: f64,
 }
 
 /// The command signals of relation (26) for given angle errors.
@@ -96,8 +102,8 @@ pub fn signals(g: &Gains, roll_err: f64, pitch_err: f64, yaw_err: f64, l: &LoopI
         u_pitch: g.k_pitch * wrap_pi(pitch_err),
         u_yaw: g.k_yaw * wrap_pi(yaw_err),
         u_p: g.k_p * l.p_rad_s,
-        u_q: g.k_q * l.q_rad_s,
-        u_r: g.k_r * l.r_rad_s,
+        u_q: g.k_q * (l.q_rad_s - l.desired_q_rad_s),
+        u_r: g.k_r * (l.r_rad_s - l.desired_r_rad_s),
         u_alpha: g.k_alpha * l.alpha_rad,
         u_beta: g.k_beta * l.beta_rad,
         u_delta_n: g.k_delta_n * l.deflections.pitch_n_rad,
@@ -150,6 +156,8 @@ mod tests {
             alpha_rad: 0.004,
             beta_rad: -0.005,
             deflections: Deflections { roll: 0.1, yaw_m_rad: 0.002, pitch_n_rad: -0.003 },
+            desired_q_rad_s: 0.0,
+            desired_r_rad_s: 0.0,
         }
     }
 
@@ -196,6 +204,15 @@ mod tests {
         let um = -uy * phi.cos() * theta.cos() - up * phi.sin() - 11.0 * -0.02 - 19.0 * -0.005;
         let un = uy * phi.sin() * theta.cos() - up * phi.cos() - 13.0 * 0.03 - 17.0 * 0.004;
         assert!((u.u_l - ul).abs() < 1e-14 && (u.u_m - um).abs() < 1e-14 && (u.u_n - un).abs() < 1e-14, "{u:?}");
+    }
+
+    #[test]
+    fn the_rate_feed_forward_subtracts_the_desired_rates() {
+        let g = gains();
+        let l = LoopInputs { desired_q_rad_s: 0.005, desired_r_rad_s: -0.11, ..loop_inputs() };
+        let s = signals(&g, 0.0, 0.0, 0.0, &l);
+        assert!((s.u_q - 11.0 * (-0.02 - 0.005)).abs() < 1e-15);
+        assert!((s.u_r - 13.0 * (0.03 + 0.11)).abs() < 1e-15);
     }
 
     #[test]

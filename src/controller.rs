@@ -25,21 +25,27 @@ pub struct ControllerParams {
     /// Per-stage factors on the nozzle-channel gains (k_pitch, k_yaw, k_q, k_r, k_alpha,
     /// k_beta), stages 1, 2, 3.
     pub stage_gain_scale: [f64; 3],
+    /// Feed the desired pitch rate of the pitch-over forward into the rate signals
+    /// (`control::LoopInputs`): without it the PD law (27) lags the 6.4 deg/s ramp by
+    /// k_r / k_theta seconds (several degrees).
+    pub pitch_rate_feed_forward: bool,
 }
 
 impl Default for ControllerParams {
     fn default() -> Self {
         ControllerParams {
             guidance: GuidanceParams::default(),
-            ascent_gains: default_gains(),
+            ascent_gains: Gains { k_pitch: 3.0, k_yaw: 3.0, k_q: 0.6, k_r: 0.6, ..default_gains() },
             injection_gains: default_gains(),
             stage_gain_scale: [1.0, 0.15, 1.0],
+            pitch_rate_feed_forward: true,
         }
     }
 }
 
-/// The project's default gains (rad/rad, rad/(rad/s)); see the README for how they were
-/// obtained from the printed ones.
+/// The project's default injection gains (rad/rad, rad/(rad/s)); the ascent gains are these
+/// with a stiffer attitude loop (k_theta = k_psi = 3, k_q = k_r = 0.6). See the README for
+/// how they were obtained from the printed ones.
 pub fn default_gains() -> Gains {
     Gains {
         k_roll: 8.0,
@@ -144,6 +150,11 @@ impl Controller {
             },
         );
         let scale = p.stage_gain_scale[(m.stage.clamp(1, 3) - 1) as usize];
+        // The body rates that turn the start-frame pitch at the desired rate (relation (13)
+        // for the pitch alone: theta' = (sin(phi) q + cos(phi) r) / cos(psi)).
+        let (sphi, cphi) = m.start.roll_phi_rad.sin_cos();
+        let cpsi = m.start.yaw_psi_rad.cos();
+        let feed_forward = if p.pitch_rate_feed_forward { g.desired_pitch_rate_rad_s } else { 0.0 };
         let loop_inputs = LoopInputs {
             p_rad_s: m.p_rad_s,
             q_rad_s: m.q_rad_s,
@@ -151,6 +162,8 @@ impl Controller {
             alpha_rad: m.alpha_rad,
             beta_rad: m.beta_rad,
             deflections: m.deflections,
+            desired_q_rad_s: feed_forward * cpsi * sphi,
+            desired_r_rad_s: feed_forward * cpsi * cphi,
         };
         let commands = match g.law {
             LawKind::Ascending => ascending_law(&scaled(&p.ascent_gains, scale), &m.start, &g.desired, &loop_inputs),

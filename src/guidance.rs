@@ -252,6 +252,9 @@ pub struct GuidanceOutput {
     pub law: LawKind,
     /// Desired angles in the law's angle set, bumpless offsets included.
     pub desired: DesiredAngles,
+    /// Rate of the desired start-frame pitch [rad/s]: the slope of the pitch-over ramp in
+    /// phase 2, zero in every other phase.
+    pub desired_pitch_rate_rad_s: f64,
     /// Command the main-engine cut-off.
     pub cut_off: bool,
 }
@@ -391,7 +394,9 @@ impl Guidance {
             yaw_rad: target.yaw_rad + fade * self.blend_offset.yaw_rad,
             pitch_rad: target.pitch_rad + fade * self.blend_offset.pitch_rad,
         };
-        GuidanceOutput { phase: self.phase, law, desired, cut_off: self.phase == Phase::EndOfMission }
+        let desired_pitch_rate_rad_s =
+            if self.phase == Phase::PitchOver { (p.theta1_rad - p.theta0_rad) / (p.t2_s - p.t1_s) } else { 0.0 };
+        GuidanceOutput { phase: self.phase, law, desired, desired_pitch_rate_rad_s, cut_off: self.phase == Phase::EndOfMission }
     }
 
     fn next_phase(&mut self, p: &GuidanceParams, m: &GuidanceInputs, powered: bool) -> Phase {
@@ -561,8 +566,9 @@ mod tests {
         let mut g = Guidance::default();
         g.update(&p, &inputs(0.0, 2e5, 1));
         let out = g.update(&p, &inputs(4.5, 2e5, 1));
-        // Halfway from 90 to 58 deg (the bumpless offset is zero within one law).
+        // Halfway from 90 to 58 deg (the bumpless offset is zero within one law), at -6.4 deg/s.
         assert!((out.desired.pitch_rad.to_degrees() - 74.0).abs() < 1e-12);
+        assert!((out.desired_pitch_rate_rad_s.to_degrees() + 6.4).abs() < 1e-12);
         let out = g.update(&p, &inputs(10.0, 2e5, 1));
         assert!((out.desired.pitch_rad.to_degrees() - 58.0).abs() < 1e-12);
         // Gravity turn: zero incidence, theta_d = theta - alpha.

@@ -33,6 +33,7 @@ pub mod vr {
     pub const ASCENT_GAINS: u32 = 400;
     pub const INJECTION_GAINS: u32 = 420;
     pub const STAGE_SCALE: u32 = 440;
+    pub const FEED_FORWARD: u32 = 450;
 }
 
 /// Real inputs (plant outputs of the same names): name, unit, description.
@@ -162,6 +163,7 @@ struct Snapshot {
     ascent: Vec<f64>,
     injection: Vec<f64>,
     scale: [f64; 3],
+    feed_forward: bool,
     inputs: Vec<f64>,
     stage: i32,
     time_s: f64,
@@ -281,6 +283,7 @@ impl AttitudeControllerFmu {
             ascent: gain_values(&self.params.ascent_gains).to_vec(),
             injection: gain_values(&self.params.injection_gains).to_vec(),
             scale: self.params.stage_gain_scale,
+            feed_forward: self.params.pitch_rate_feed_forward,
             inputs: (0..=REAL_INPUTS.len()).map(|i| self.input_value(i)).collect(),
             stage: self.inputs.stage,
             time_s: self.time_s,
@@ -337,6 +340,12 @@ impl FmiModel for AttitudeControllerFmu {
             }
             v.push(var);
         }
+        v.push(
+            Variable::boolean("control.pitch_rate_feed_forward", vr::FEED_FORWARD)
+                .parameter()
+                .start_boolean(p.pitch_rate_feed_forward)
+                .description("Feed the desired pitch rate of the pitch-over forward into the rate signals u_q, u_r (false: exactly relation (26))"),
+        );
         v.push(Variable::boolean("engine.cutoff", vr::CUTOFF).output(&[]).description("Main-engine cut-off command (end of mission)"));
         v.push(Variable::integer("guidance.phase", vr::PHASE).output(&[]).description("Guidance phase: 1 vertical, 2 pitch-over, 3 constant pitch, 4 gravity turn, 5 coast, 6 semi-major-axis raise, 7 circularisation, 8 end of mission"));
         v.push(Variable::integer("guidance.angle_set", vr::ANGLE_SET).output(&[]).description("Angle set of the command law: 1 start frame (27), 2 geographic (29)"));
@@ -474,12 +483,19 @@ impl FmiModel for AttitudeControllerFmu {
     fn get_boolean(&self, r: u32) -> Result<bool, String> {
         match r {
             vr::CUTOFF => Ok(self.controller.outputs.cut_off),
+            vr::FEED_FORWARD => Ok(self.params.pitch_rate_feed_forward),
             _ => Err(format!("no Boolean variable {r}")),
         }
     }
 
-    fn set_boolean(&mut self, r: u32, _value: bool) -> Result<(), String> {
-        Err(format!("Boolean variable {r} cannot be set"))
+    fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), String> {
+        match r {
+            vr::FEED_FORWARD => {
+                self.params.pitch_rate_feed_forward = value;
+                Ok(())
+            }
+            _ => Err(format!("Boolean variable {r} cannot be set")),
+        }
     }
 
     fn get_string(&self, r: u32) -> Result<&str, String> {
@@ -536,6 +552,7 @@ impl FmiModel for AttitudeControllerFmu {
             *gain_field(&mut model.params.injection_gains, i) = *v;
         }
         model.params.stage_gain_scale = s.scale;
+        model.params.pitch_rate_feed_forward = s.feed_forward;
         for (i, v) in s.inputs.iter().enumerate() {
             *model.input_field(i) = *v;
         }

@@ -208,9 +208,9 @@ fn mp(t_s: f64, mass_kg: f64, x_cg: f64, a: f64, b: f64) -> MassPoint {
 pub const STAGE1_SEPARATION_COAST_S: f64 = 1.0;
 
 /// Stage-2 burn time of the reference vehicle [s].
-pub const REFERENCE_STAGE2_BURN_S: f64 = 65.5;
+pub const REFERENCE_STAGE2_BURN_S: f64 = 47.0;
 /// Stage-3 vacuum thrust of the reference vehicle [N].
-pub const REFERENCE_STAGE3_THRUST_N: f64 = 1_500.0;
+pub const REFERENCE_STAGE3_THRUST_N: f64 = 1_650.0;
 
 /// Centroid of the stage-2 propellant grain, distance from the nose [m].
 pub const STAGE2_GRAIN_CENTROID_M: f64 = 4.85;
