@@ -22,35 +22,41 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 
 // --- the reference vehicle's documented construction ----------------------------------
 
-/// Stage-2 ignition (75 s stage-1 burnout + 1 s separation coast), burnout after the
-/// 65.5 s burn (fairing jettison), separation 1 s later; stage-3 ignition after the
-/// 91.7 s coast [s].
-const T_IGN2: f64 = 76.0;
-const T_BO2: f64 = 141.5;
-const T_SEP2: f64 = 142.5;
-const T_IGN3: f64 = 233.2;
+// The numbers in the comments and the literal expected values below are those of the
+// current tuning, REFERENCE_STAGE2_BURN_S = 47 s and REFERENCE_STAGE3_THRUST_N = 1650 N.
 
-/// Stage-2 propellant burned: 51.7 kN at Isp 290 s for 65.5 s (1190.73 kg) [kg].
+/// Stage-2 ignition (75 s stage-1 burnout + 1 s separation coast), burnout after the
+/// REFERENCE_STAGE2_BURN_S burn (123 s, fairing jettison), separation 1 s later (124 s);
+/// stage-3 ignition after the 91.7 s coast (214.7 s) [s].
+const T_IGN2: f64 = 76.0;
+const T_BO2: f64 = T_IGN2 + REFERENCE_STAGE2_BURN_S;
+const T_SEP2: f64 = T_BO2 + 1.0;
+const T_IGN3: f64 = T_BO2 + 91.7;
+
+/// Stage-2 propellant burned: 51.7 kN at Isp 290 s for REFERENCE_STAGE2_BURN_S
+/// (854.42 kg) [kg].
 fn stage2_burned() -> f64 {
-    51_700.0 / (290.0 * G0) * 65.5
+    51_700.0 / (290.0 * G0) * REFERENCE_STAGE2_BURN_S
 }
 
-/// The stage-2 propellant added over the 1000 kg of reference-vehicle.md (190.73 kg).
+/// The stage-2 propellant added over the 1000 kg of reference-vehicle.md (-145.58 kg:
+/// negative, i.e. removed, with the 47 s burn).
 fn stage2_extra() -> f64 {
     stage2_burned() - 1000.0
 }
 
-/// Stage-3 propellant flow: 1.5 kN at Isp 310 s (0.4934 kg/s) [kg/s].
+/// Stage-3 propellant flow: REFERENCE_STAGE3_THRUST_N (1.65 kN) at Isp 310 s
+/// (0.5428 kg/s) [kg/s].
 fn stage3_mdot() -> f64 {
-    1_500.0 / (310.0 * G0)
+    REFERENCE_STAGE3_THRUST_N / (310.0 * G0)
 }
 
-/// Stage-3 burn time until 236 kg are burned (478.3 s) [s].
+/// Stage-3 burn time until 236 kg are burned (434.8 s) [s].
 fn stage3_burn() -> f64 {
     236.0 / stage3_mdot()
 }
 
-/// Stage-3 burnout (711.5 s) [s].
+/// Stage-3 burnout (649.5 s) [s].
 fn t_bo3() -> f64 {
     T_IGN3 + stage3_burn()
 }
@@ -60,7 +66,7 @@ fn props(mass_kg: f64, x_cg: f64, a: f64, b: f64) -> MassProperties {
 }
 
 /// A row of the original (reference-vehicle.md) table with the extra stage-2 propellant
-/// added as a solid cylinder centred 4.85 m from the nose, 2.9 m long, 0.35 m radius
+/// (negative with the current tuning) added as a solid cylinder centred 4.85 m from the nose, 2.9 m long, 0.35 m radius
 /// (parallel-axis theorem), as the reference vehicle's docs describe.
 fn with_stage2_extra(row: MassProperties) -> MassProperties {
     let (dm, xp, l, r) = (stage2_extra(), 4.85, 2.9, 0.35);
@@ -96,9 +102,9 @@ fn reference_validates() {
     assert_eq!(v.stages.len(), 3);
     assert_eq!(v.mass_table.len(), 11);
     assert_eq!(v.payload_kg, 50.0);
-    // Lift-off mass 6195 + 190.73 kg.
+    // Lift-off mass 6195 - 145.58 kg.
     let l = lift_off();
-    assert!(close(l.mass_kg, 6385.73, 0.001), "{}", l.mass_kg);
+    assert!(close(l.mass_kg, 6049.417, 0.001), "{}", l.mass_kg);
     assert_eq!(v.mass_table[0].mass_kg, 6195.0 + stage2_extra());
     // The 10 s row: lift-off minus 10 s of the stage-1 thrust/Isp flow; x_cg, A, B
     // linear in mass between lift-off and the stage-1 burnout.
@@ -106,7 +112,7 @@ fn reference_validates() {
     let m10 = l.mass_kg - 10.0 * 223_700.0 / (275.0 * G0);
     let f = (l.mass_kg - m10) / (l.mass_kg - b.mass_kg);
     let lerp = |p: f64, q: f64| p + f * (q - p);
-    assert!(close(m10, 5556.237, 0.001), "{m10}");
+    assert!(close(m10, 5219.924, 0.001), "{m10}");
     assert_eq!(v.mass_table[1].t_s, 10.0);
     assert_eq!(v.mass_table[1].mass_kg, m10);
     assert_eq!(v.mass_table[1].x_cg_from_nose_m, lerp(l.x_cg_from_nose_m, b.x_cg_from_nose_m));
@@ -278,17 +284,20 @@ fn error_non_positive_limit() {
 #[test]
 fn error_propellant_overburn() {
     let mut v = reference();
-    v.stages[1].propellant_kg = 1180.0;
+    v.stages[1].propellant_kg = 840.0;
     assert_eq!(
         err(&v),
         (
             "stages[1].propellant_kg".into(),
-            "stage 'stage 2 (solid)' burns 1190.73 kg over its thrust table but holds 1180.00 kg (more than 0.5 % over)"
+            "stage 'stage 2 (solid)' burns 854.42 kg over its thrust table but holds 840.00 kg (more than 0.5 % over)"
                 .into()
         )
     );
-    // Within the 0.5 % tolerance.
-    v.stages[1].propellant_kg = 1186.0;
+    // 850 kg is just outside the 0.5 % tolerance (850 * 1.005 = 854.25 < 854.42) ...
+    v.stages[1].propellant_kg = 850.0;
+    assert_eq!(err(&v).0, "stages[1].propellant_kg");
+    // ... 851 kg within it (855.26 kg).
+    v.stages[1].propellant_kg = 851.0;
     assert_eq!(v.validate(), Ok(()));
 }
 
@@ -297,7 +306,7 @@ fn error_mass_increasing() {
     let mut v = reference();
     v.mass_table[4].mass_kg = 1700.0;
     let after = stage1_separated().mass_kg;
-    assert!(close(after, 1685.73, 0.001), "{after}");
+    assert!(close(after, 1349.417, 0.001), "{after}");
     assert_eq!(err(&v), ("mass_table[4].mass_kg".into(), format!("mass must never increase (1700.0 after {after:?})")));
 }
 
@@ -333,14 +342,15 @@ fn error_overlapping_burns() {
     let mut v = reference();
     v.stages[1].thrust_table.insert(0, ThrustPoint { t_s: T_IGN2, thrust_vac_n: 0.0 });
     v.stages[1].thrust_table.insert(0, ThrustPoint { t_s: 70.0, thrust_vac_n: 0.0 });
-    assert_eq!(err(&v), ("stages[1].thrust_table".into(), "burn 70.0..141.5 s overlaps stages[0] (0.0..75.0 s)".into()));
+    assert_eq!(err(&v), ("stages[1].thrust_table".into(), format!("burn 70.0..{T_BO2:?} s overlaps stages[0] (0.0..75.0 s)")));
 }
 
 // --- tables, segments, events ---------------------------------------------------------
 
 #[test]
 fn breakpoints() {
-    assert!(close(t_bo3(), 711.5, 0.01), "{}", t_bo3());
+    assert_eq!((T_IGN2, T_BO2, T_SEP2, T_IGN3), (76.0, 123.0, 124.0, 214.7));
+    assert!(close(t_bo3(), 649.52, 0.01), "{}", t_bo3());
     assert_eq!(
         reference().breakpoint_times(),
         vec![0.0, 10.0, 75.0, T_IGN2, T_BO2, T_SEP2, T_IGN3, t_bo3()]
@@ -350,13 +360,13 @@ fn breakpoints() {
 #[test]
 fn segments_at_jumps_give_left_and_right_values() {
     let v = reference();
-    // Stage-1 separation at 75 s: 2185.73 kg at the end of the previous segment, 1685.73
-    // after (1995 and 1495 plus the extra stage-2 propellant).
+    // Stage-1 separation at 75 s: 1849.42 kg at the end of the previous segment, 1349.42
+    // after (1995 and 1495 plus the (negative) extra stage-2 propellant).
     let before = v.segment(60.0);
     assert_eq!(before.t_end_s, 75.0);
     let left = before.mass_properties(75.0);
     let expected = stage1_burnout();
-    assert!(close(expected.mass_kg, 2185.73, 0.001), "{}", expected.mass_kg);
+    assert!(close(expected.mass_kg, 1849.417, 0.001), "{}", expected.mass_kg);
     assert!(close(left.mass_kg, expected.mass_kg, 1e-9));
     assert!(close(left.x_cg_from_nose_m, expected.x_cg_from_nose_m, 1e-12));
     assert!(close(left.roll_inertia_kg_m2, expected.roll_inertia_kg_m2, 1e-9));
@@ -371,7 +381,9 @@ fn segments_at_jumps_give_left_and_right_values() {
     // Thrust step at 10 s.
     assert_eq!(v.segment(5.0).thrust_vac_n(10.0), 223_700.0);
     assert_eq!(v.segment(10.0).thrust_vac_n(10.0), 139_800.0);
-    // Fairing jettison at 141.5 s and stage-2 separation at 142.5 s.
+    // Fairing jettison at 123 s and stage-2 separation at 124 s (120 s: during the
+    // stage-2 burn).
+    assert!(T_IGN2 < 120.0 && 120.0 < T_BO2);
     let s = v.segment(120.0);
     assert!(close(s.mass_properties(T_BO2).mass_kg, 495.0, 1e-9));
     assert_eq!(s.thrust_vac_n(T_BO2), 51_700.0);
@@ -382,9 +394,10 @@ fn segments_at_jumps_give_left_and_right_values() {
     assert_eq!(v.segment(T_SEP2).mass_start.mass_kg, 350.0);
     // Stage-3 burnout.
     let t3 = t_bo3();
+    assert!(T_IGN3 < 500.0 && 500.0 < t3);
     let s = v.segment(500.0);
     assert!(close(s.mass_properties(t3).mass_kg, 114.0, 1e-9));
-    assert_eq!(s.thrust_vac_n(t3), 1_500.0);
+    assert_eq!(s.thrust_vac_n(t3), REFERENCE_STAGE3_THRUST_N);
     assert_eq!(v.segment(t3).thrust_vac_n(t3), 0.0);
     assert_eq!(v.segment(t3).t_end_s, f64::INFINITY);
 }
@@ -402,19 +415,22 @@ fn mass_properties_at_a_few_times() {
     let b = stage1_burnout();
     let f = (l.mass_kg - m.mass_kg) / 4200.0;
     assert!(close(m.x_cg_from_nose_m, l.x_cg_from_nose_m - f * (l.x_cg_from_nose_m - b.x_cg_from_nose_m), 1e-4));
-    // Half-way through the stage-2 burn (76 s to 141.5 s).
+    // Half-way through the stage-2 burn (76 s to 123 s).
     let sep = stage1_separated();
     let m = v.mass_properties(0.5 * (T_IGN2 + T_BO2));
     assert!(close(m.mass_kg, (sep.mass_kg + 495.0) / 2.0, 1e-9));
     assert!(close(m.x_cg_from_nose_m, (sep.x_cg_from_nose_m + 2.861) / 2.0, 1e-12));
     assert!(close(m.roll_inertia_kg_m2, (sep.roll_inertia_kg_m2 + 46.0) / 2.0, 1e-9));
     assert!(close(m.transverse_inertia_kg_m2, (sep.transverse_inertia_kg_m2 + 632.0) / 2.0, 1e-9));
+    // In the coast after the stage-2 separation (124 s to 214.7 s).
+    assert!(T_SEP2 < 200.0 && 200.0 < T_IGN3);
     let m = v.mass_properties(200.0);
     assert_eq!((m.mass_kg, m.x_cg_from_nose_m), (350.0, 2.45));
     let m = v.mass_properties(300.0);
     assert!(close(m.mass_kg, 350.0 - 236.0 * (300.0 - T_IGN3) / stage3_burn(), 1e-9));
     assert!(close(m.mass_kg, 350.0 - (300.0 - T_IGN3) * stage3_mdot(), 1e-9));
-    assert!(close(m.mass_kg, 317.04, 0.01));
+    assert!(close(m.mass_kg, 303.70, 0.01));
+    assert!(800.0 > t_bo3());
     let m = v.mass_properties(800.0);
     assert_eq!(m, MassProperties { mass_kg: 114.0, x_cg_from_nose_m: 2.11, roll_inertia_kg_m2: 9.0, transverse_inertia_kg_m2: 59.0 });
     let m = v.mass_properties(-1.0);
@@ -432,7 +448,7 @@ fn thrust_at_a_few_times() {
         (5.0, 223_700.0, Some(0), 12.1, 0.20),
         (50.0, 139_800.0, Some(0), 12.1, 0.20),
         (100.0, 51_700.0, Some(1), 6.5, 0.12),
-        (300.0, 1_500.0, Some(2), 3.2, 0.02),
+        (300.0, REFERENCE_STAGE3_THRUST_N, Some(2), 3.2, 0.02),
         (800.0, 0.0, None, 3.2, 0.02),
     ];
     for (t, thrust, stage, x_noz, area) in cases {
@@ -444,6 +460,8 @@ fn thrust_at_a_few_times() {
         assert_eq!(s.nozzle_exit_area_m2(), area, "t = {t}");
     }
     assert_eq!(v.thrust_vac_n(75.5), 0.0);
+    assert!(T_IGN2 < 100.0 && 100.0 < T_BO2 && T_IGN3 < 300.0 && 300.0 < t_bo3() && 800.0 > t_bo3());
+    assert!(T_SEP2 < 180.0 && 180.0 < T_IGN3);
     assert_eq!(v.thrust_vac_n(180.0), 0.0);
 }
 
@@ -453,18 +471,18 @@ fn sea_level_thrust_at_lift_off() {
     let s = v.segment(0.0);
     let t = thrust_n(s.thrust_vac_n(0.0), 101_325.0, s.nozzle_exit_area_m2());
     assert!(close(t, 203_435.0, 1e-6));
-    // Thrust-to-weight 3.572 in vacuum, 3.572 * (203435 / 223700) = 3.249 at sea level
-    // (lift-off mass 6385.73 kg).
+    // Thrust-to-weight 3.771 in vacuum, 3.771 * (203435 / 223700) = 3.429 at sea level
+    // (lift-off mass 6049.42 kg).
     let tw = t / (s.mass_start.mass_kg * G0);
-    assert!(close(tw, 3.249, 0.001), "{tw}");
+    assert!(close(tw, 3.429, 0.001), "{tw}");
 }
 
 #[test]
 fn burned_propellant_matches_mass_table() {
     let v = reference();
     let drops = [(0.0, 75.0), (T_IGN2, T_BO2), (T_IGN3, t_bo3())];
-    let expected_burn = [4199.01, 1190.73, 236.00];
-    assert!(close(stage2_burned(), 1190.73, 0.001));
+    let expected_burn = [4199.01, 854.42, 236.00];
+    assert!(close(stage2_burned(), 854.417, 0.001));
     for (i, ((t0, t1), eb)) in drops.iter().zip(expected_burn).enumerate() {
         let burned = v.stages[i].burned_propellant_kg();
         assert!(close(burned, eb, 0.01), "stage {}: {burned}", i + 1);
@@ -474,9 +492,10 @@ fn burned_propellant_matches_mass_table() {
         assert!((burned - drop).abs() / drop < 0.005, "stage {}: burned {burned}, table drop {drop}", i + 1);
         assert!(burned <= v.stages[i].propellant_kg * 1.005);
     }
-    // Stage 2 holds 1192 kg (1.27 kg unburned); stage 3 keeps 240 - 236 = 4 kg (the 4 kg
-    // unusable residual).
-    assert_eq!(v.stages[1].propellant_kg, 1192.0);
+    // Stage 2 holds (854.42 + 1.5).round() = 856 kg (1.58 kg unburned); stage 3 keeps
+    // 240 - 236 = 4 kg (the 4 kg unusable residual).
+    assert_eq!(v.stages[1].propellant_kg, (stage2_burned() + 1.5).round());
+    assert_eq!(v.stages[1].propellant_kg, 856.0);
     assert!(close(v.stages[2].propellant_kg - v.stages[2].burned_propellant_kg(), 4.0, 0.01));
 }
 
@@ -487,17 +506,20 @@ fn stage_number_follows_separations() {
     assert_eq!(v.stage_number(0.0), 1);
     assert_eq!(v.stage_number(74.99), 1);
     assert_eq!(v.stage_number(75.0), 2);
-    assert_eq!(v.stage_number(142.49), 2);
+    assert_eq!(v.stage_number(T_SEP2 - 0.01), 2);
     assert_eq!(v.stage_number(T_SEP2), 3);
     assert_eq!(v.stage_number(1e4), 3);
     // In the coast after separation the nozzle data are those of the current stage.
     assert_eq!(v.segment(75.5).nozzle_exit_from_nose_m(), 6.5);
+    assert!(T_SEP2 < 180.0 && 180.0 < T_IGN3);
     assert_eq!(v.segment(180.0).nozzle_exit_from_nose_m(), 3.2);
 }
 
 #[test]
 fn frozen_segment_after_cut_off() {
     let v = reference();
+    // Cut-off at 400 s, inside the stage-3 burn (214.7 s to 649.5 s).
+    assert!(T_IGN3 < 300.0 && 400.0 < t_bo3());
     let s = v.segment(300.0);
     let fz = s.frozen(400.0);
     let m = s.mass_properties(400.0);
@@ -538,7 +560,7 @@ fn aero_signs_and_static_margin_at_lift_off() {
     let v = reference();
     let x_cg = v.mass_properties(0.0).x_cg_from_nose_m;
     assert_eq!(x_cg, lift_off().x_cg_from_nose_m);
-    assert!(close(x_cg, 7.4208, 1e-4), "{x_cg}");
+    assert!(close(x_cg, 7.5638, 1e-4), "{x_cg}");
     let a = &v.aero;
     let q = 50_000.0;
     let f0 = q * a.reference_area_m2;
@@ -548,17 +570,17 @@ fn aero_signs_and_static_margin_at_lift_off() {
     assert!(f.y > 0.0, "positive alpha gives +y force");
     assert!(m.z / h0 > 0.0, "positive alpha pitches up about the CG");
     assert!(close(-(m.z / h0) / (f.y / f0), (3.5 - x_cg) / 0.8, 1e-6), "static margin in calibres");
-    assert!(close(-(m.z / h0) / (f.y / f0), -4.901, 1e-3));
+    assert!(close(-(m.z / h0) / (f.y / f0), -5.080, 1e-3));
     assert!(close(f.x / f0, -0.40, 1e-12)); // C_A(0.9) = 0.40
     let c = a.coefficients(0.9, 0.0, 3.0 * DEG, 0.0, 0.0, 0.0, true);
     let (f, m) = a.loads_about_cg(&c, q, x_cg);
     assert!(f.z < 0.0, "positive beta gives -z force");
     assert!(m.y / h0 > 0.0, "positive beta gives positive C_m");
     assert!(close((m.y / h0) / (f.z / f0), (3.5 - x_cg) / 0.8, 1e-6));
-    // The margin shrinks as the CG moves forward: at stage-1 burnout x_cg = 4.96 m.
+    // The margin shrinks as the CG moves forward: at stage-1 burnout x_cg = 4.98 m.
     let x_bo = v.segment(60.0).mass_properties(75.0).x_cg_from_nose_m;
     assert!(close(x_bo, stage1_burnout().x_cg_from_nose_m, 1e-12));
-    assert!(close(x_bo, 4.9595, 1e-4), "{x_bo}");
+    assert!(close(x_bo, 4.9794, 1e-4), "{x_bo}");
     let c = a.coefficients(0.9, 3.0 * DEG, 0.0, 0.0, 0.0, 0.0, true);
     let (f, m) = a.loads_about_cg(&c, q, x_bo);
     assert!(close(-(m.z / h0) / (f.y / f0), (3.5 - x_bo) / 0.8, 1e-6));
@@ -570,7 +592,7 @@ fn thrust_loads_on_the_reference_vehicle() {
     let s = v.segment(0.0);
     let x_t = s.mass_start.x_cg_from_nose_m - s.nozzle_exit_from_nose_m();
     assert!(close(x_t, lift_off().x_cg_from_nose_m - 12.1, 1e-12));
-    assert!(close(x_t, -4.6792, 1e-4), "{x_t}");
+    assert!(close(x_t, -4.5362, 1e-4), "{x_t}");
     let t = 200_000.0;
     let d = 3.0 * DEG;
     let (f, m) = thrust_loads(t, 0.0, d, x_t, &v.rcs, 0.0);
