@@ -290,22 +290,22 @@ fn check_times(table: &str, times: &[f64]) -> Result<(), VehicleError> {
 }
 
 impl VehicleParams {
-    /// The reference (stand-in) vehicle: reference-vehicle.md's proposal, with two changes
+    /// The reference (stand-in) vehicle: reference-vehicle.md's proposal, with three changes
     /// that make the paper's timeline (t1 = 2 s, t2 = 7 s, theta1 = 58 deg, Delta1 = 10 s,
     /// Delta2 = 91.7 s, Delta3 = 172.9 s) reach the paper's 496 km circular orbit with the
-    /// paper's injection steering (31)-(35) (the tuning study is in the README):
+    /// paper's injection steering (31)-(35) and the project's attitude loop (the tuning
+    /// study is in the README and `examples/tune.rs`):
     ///
-    /// 1. **Stage 2 burns 65.5 s instead of 55 s** (1190.7 kg instead of 1000 kg, same
-    ///    thrust and Isp; 1192 kg loaded). With 1000 kg the orbit came out at 560-600 km:
-    ///    the circularisation keeps the vehicle near the apogee reached at the end of the
-    ///    semi-major-axis raise, so the final altitude follows the ascent's energy. The
-    ///    extra 190.73 kg is added to the rows before the stage-2 burnout as a cylinder of
-    ///    propellant centred 4.85 m from the nose (2.9 m long, 0.35 m radius) by the
-    ///    parallel-axis theorem ([`add_point_mass`]).
-    /// 2. **Stage 3 thrust 1.5 kN instead of 2.5 kN** (same Isp and propellant, so a 478 s
-    ///    burn). With 2.5 kN the raise of the fixed Delta3 put far more energy into the
-    ///    orbit than the circularisation could shape: the optimal direction of (32) turned
-    ///    towards the vertical while the eccentricity was still 0.05.
+    /// 1. **Stage 2 burns 47 s instead of 55 s** (854.42 kg instead of 1000 kg, same thrust
+    ///    and Isp; 856 kg loaded). The circularisation keeps the vehicle near the apogee
+    ///    reached at the end of the fixed Delta3 raise, so the final altitude follows the
+    ///    ascent's energy; the stage-2 burn is the knob. The 145.58 kg less are removed from
+    ///    the rows before the stage-2 burnout as a cylinder of propellant centred 4.85 m from
+    ///    the nose (2.9 m long, 0.35 m radius) by the parallel-axis theorem ([`add_point_mass`]).
+    /// 2. **Stage 3 thrust 1.65 kN instead of 2.5 kN** (same Isp and propellant, so a 434.8 s
+    ///    burn). With 2.5 kN the raise of the fixed Delta3 put more energy into the orbit
+    ///    than the circularisation could shape: the optimal direction of (32) turned towards
+    ///    the vertical while the eccentricity was still 0.05.
     /// 3. **A 1 s stage-1/stage-2 separation coast instead of 3 s** (see
     ///    [`STAGE1_SEPARATION_COAST_S`]).
     ///
@@ -314,32 +314,32 @@ impl VehicleParams {
     /// 12.1 m body, stage 2 at 6.5 m, stage 3 at 3.2 m):
     /// - stage 1 (solid): 223.7 kN for 0-10 s, then 139.8 kN to 75 s; Isp 275 s; 4200 kg;
     ///   0.20 m^2. Burns 829.49 + 3369.51 = 4199.01 kg.
-    /// - stage 2 (solid): 51.7 kN from 76 s to 141.5 s (1 s coast after separation);
-    ///   Isp 290 s; 1192 kg loaded; 0.12 m^2. Burns 1190.73 kg.
-    /// - stage 3 (liquid): 1.50 kN constant, Isp 310 s (0.4934 kg/s); 240 kg loaded of
-    ///   which 4 kg are an unusable residual; ignition at 141.5 + 91.7 = 233.2 s (the
-    ///   paper's coast Delta2), burnout when 236 kg are burned, after 478.3 s, at 711.50 s;
-    ///   0.02 m^2. (The guidance normally cuts it off earlier, see [`VehicleSegment::frozen`].)
+    /// - stage 2 (solid): 51.7 kN from 76 s to 123 s (1 s coast after separation);
+    ///   Isp 290 s; 856 kg loaded; 0.12 m^2. Burns 854.42 kg.
+    /// - stage 3 (liquid): 1.65 kN constant, Isp 310 s (0.5428 kg/s); 240 kg loaded of which
+    ///   4 kg are an unusable residual; ignition at 123 + 91.7 = 214.7 s (the paper's coast
+    ///   Delta2), burnout when 236 kg are burned, after 434.8 s, at 649.52 s; 0.02 m^2. (The
+    ///   guidance normally cuts it off earlier, see [`VehicleSegment::frozen`].)
     ///
-    /// **Mass table** (t, m, x_cg, A, B), linear between rows (rows before the 141.5 s burnout include the
-    /// extra stage-2 propellant):
-    /// - 0 s: 6385.73 kg (6195 + 190.73), lift-off.
+    /// **Mass table** (t, m, x_cg, A, B), linear between rows (rows before the 123 s burnout
+    /// have the stage-2 propellant difference removed):
+    /// - 0 s: 6049.42 kg (6195 - 145.58), lift-off.
     /// - 10 s: lift-off minus 10 s x 82.949 kg/s (exactly the thrust/Isp flow); x_cg, A, B
     ///   interpolated linearly in mass between lift-off and stage-1 burnout, which keeps
     ///   them linear in time on both sides.
-    /// - 75 s: 2185.73 kg (stage-1 burnout); jump to 1685.73 kg (stage-1 separation, 500 kg dry).
-    /// - 76 s: 1685.73 kg (coast, constant), stage-2 ignition.
-    /// - 141.5 s: 495 kg, 2.861 m, 46, 632 (stage-2 burnout, fairing still on: the 25 kg
+    /// - 75 s: 1849.42 kg (stage-1 burnout); jump to 1349.42 kg (stage-1 separation, 500 kg dry).
+    /// - 76 s: 1349.42 kg (coast, constant), stage-2 ignition.
+    /// - 123 s: 495 kg, 2.861 m, 46, 632 (stage-2 burnout, fairing still on: the 25 kg
     ///   fairing is put at 1.0 m from the nose with its own A = 3 and B = 10 kg m^2, added
     ///   to the fairing-off state by the parallel-axis theorem), jump to 470 kg, 2.96, 43,
     ///   531 (fairing jettison).
-    /// - 142.5 s: jump from 470 kg to 350 kg, 2.45, 24, 95 (stage-2 separation, 120 kg dry;
-    ///   350 = 50 payload + 60 dry + 240 propellant), constant to 233.2 s.
-    /// - 711.5 s: 114 kg, 2.11, 9, 59 (stage-3 burnout: 50 + 60 + 4 residual), constant after.
+    /// - 124 s: jump from 470 kg to 350 kg, 2.45, 24, 95 (stage-2 separation, 120 kg dry;
+    ///   350 = 50 payload + 60 dry + 240 propellant), constant to 214.7 s.
+    /// - 649.52 s: 114 kg, 2.11, 9, 59 (stage-3 burnout: 50 + 60 + 4 residual), constant after.
     ///
     /// **Events**: Ignition 1 at 0; Burnout 1 and Separation 1 at 75; Ignition 2 at 76;
-    /// Burnout 2 and FairingJettison at 141.5; Separation 2 at 142.5; Ignition 3 at 233.2;
-    /// Burnout 3 at 711.5.
+    /// Burnout 2 and FairingJettison at 123; Separation 2 at 124; Ignition 3 at 214.7;
+    /// Burnout 3 at 649.52.
     ///
     /// Aerodynamics: [`AeroModel::reference`]; actuators: [`Actuators::reference`]; RCS:
     /// [`RollRcs::reference`]. Payload 50 kg.
@@ -354,8 +354,8 @@ impl VehicleParams {
     pub fn reference_family(stage2_burn_s: f64, stage3_thrust_n: f64) -> Self {
         let g0 = G0_M_S2;
         let (t1a, t1b, isp1) = (223_700.0, 139_800.0, 275.0);
-        // Stage 2: 51.7 kN for 65.5 s at Isp 290 s (1190.7 kg, against the 1000 kg of
-        // reference-vehicle.md: see the docs above). The extra propellant is added to every
+        // Stage 2: 51.7 kN for 47 s at Isp 290 s (854.4 kg, against the 1000 kg of
+        // reference-vehicle.md: see the docs above). The difference is added (here: removed) at every
         // row before the stage-2 burnout as a point mass with its own inertia.
         let (thrust2, isp2, t_ign2, burn2) = (51_700.0, 290.0, 75.0 + STAGE1_SEPARATION_COAST_S, stage2_burn_s);
         let propellant2 = thrust2 / (isp2 * g0) * burn2;
@@ -378,7 +378,7 @@ impl VehicleParams {
         let fairing_off = mp(t_bo2, 470.0, 2.96, 43.0, 531.0);
         let t_sep2 = t_bo2 + 1.0;
         let stage3_full = mp(t_sep2, 350.0, 2.45, 24.0, 95.0);
-        // Stage 3: 1.5 kN at Isp 310 s, ignition after the paper's coast Delta2 = 91.7 s,
+        // Stage 3: 1.65 kN at Isp 310 s, ignition after the paper's coast Delta2 = 91.7 s,
         // burnout when 236 kg are burned.
         let (thrust3, isp3) = (stage3_thrust_n, 310.0);
         let t_ign3 = t_bo2 + 91.7;
