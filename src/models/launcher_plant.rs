@@ -830,7 +830,10 @@ impl FmiModel for LauncherPlantFmu {
         };
         if self.cutoff_input && plant.cut_off_time_s().is_none() {
             plant.cut_off_engine();
-            log.log("logEvents", &format!("main-engine cut-off at t = {t:.3} s"));
+            // Formatted only when delivered: stepping allocates nothing (tests/alloc_free_stepping.rs).
+            if log.enabled("logEvents") {
+                log.log("logEvents", &format!("main-engine cut-off at t = {t:.3} s"));
+            }
         }
         plant.set_commands(self.commands);
         let stage_before = plant.outputs().stage;
@@ -838,7 +841,7 @@ impl FmiModel for LauncherPlantFmu {
             Ok(()) => {
                 self.time_s = t + h;
                 let stage = plant.outputs().stage;
-                if stage != stage_before {
+                if stage != stage_before && log.enabled("logEvents") {
                     log.log("logEvents", &format!("t = {:.3} s: now on stage {stage}", self.time_s));
                 }
                 if log.enabled("logStep") {
