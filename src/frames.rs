@@ -34,21 +34,37 @@ use nalgebra::{Matrix3, Vector3};
 /// Passive rotation about x by `angle_rad`.
 #[inline]
 pub fn rot_x(angle_rad: f64) -> Matrix3<f64> {
-    let (s, c) = angle_rad.sin_cos();
-    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, s, 0.0, -s, c)
+    rot_x_sc(angle_rad.sin_cos())
 }
 
 /// Passive rotation about y by `angle_rad`.
 #[inline]
 pub fn rot_y(angle_rad: f64) -> Matrix3<f64> {
-    let (s, c) = angle_rad.sin_cos();
-    Matrix3::new(c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c)
+    rot_y_sc(angle_rad.sin_cos())
 }
 
 /// Passive rotation about z by `angle_rad`.
 #[inline]
 pub fn rot_z(angle_rad: f64) -> Matrix3<f64> {
-    let (s, c) = angle_rad.sin_cos();
+    rot_z_sc(angle_rad.sin_cos())
+}
+
+/// [`rot_x`] from the angle's `(sin, cos)` (callers that already have them: the
+/// right-hand side, which would otherwise evaluate every sine twice).
+#[inline]
+pub fn rot_x_sc((s, c): (f64, f64)) -> Matrix3<f64> {
+    Matrix3::new(1.0, 0.0, 0.0, 0.0, c, s, 0.0, -s, c)
+}
+
+/// [`rot_y`] from the angle's `(sin, cos)`.
+#[inline]
+pub fn rot_y_sc((s, c): (f64, f64)) -> Matrix3<f64> {
+    Matrix3::new(c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c)
+}
+
+/// [`rot_z`] from the angle's `(sin, cos)`.
+#[inline]
+pub fn rot_z_sc((s, c): (f64, f64)) -> Matrix3<f64> {
     Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
@@ -100,6 +116,31 @@ pub fn body_from_velocity(a: &AeroAngles) -> Matrix3<f64> {
 /// angle chi.
 pub fn velocity_from_geographic(climb_gamma_rad: f64, track_chi_rad: f64) -> Matrix3<f64> {
     rot_z(climb_gamma_rad) * rot_y(track_chi_rad)
+}
+
+/// The same matrices from the angles' `(sin, cos)` pairs (bit-identical to the functions
+/// above, which compute the pairs themselves): [`body_from_start`] from (phi, psi, theta).
+#[inline]
+pub fn body_from_start_sc(phi: (f64, f64), psi: (f64, f64), theta: (f64, f64)) -> Matrix3<f64> {
+    rot_x_sc(phi) * rot_y_sc(psi) * rot_z_sc(theta)
+}
+
+/// [`body_from_geographic`] from (phi_g, theta_g, psi_g).
+#[inline]
+pub fn body_from_geographic_sc(phi_g: (f64, f64), theta_g: (f64, f64), psi_g: (f64, f64)) -> Matrix3<f64> {
+    rot_x_sc(phi_g) * rot_z_sc(theta_g) * rot_y_sc(psi_g)
+}
+
+/// [`body_from_velocity`] from (alpha, beta*, mu).
+#[inline]
+pub fn body_from_velocity_sc(alpha: (f64, f64), beta: (f64, f64), mu: (f64, f64)) -> Matrix3<f64> {
+    rot_z_sc(alpha) * rot_y_sc(beta) * rot_x_sc(mu)
+}
+
+/// [`velocity_from_geographic`] from (gamma, chi).
+#[inline]
+pub fn velocity_from_geographic_sc(climb_gamma: (f64, f64), track_chi: (f64, f64)) -> Matrix3<f64> {
+    rot_z_sc(climb_gamma) * rot_y_sc(track_chi)
 }
 
 /// `A_GE`: ECEF (or ECI, with the inertial longitude) to the geographic frame at geocentric

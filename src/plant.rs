@@ -9,6 +9,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+use crate::dynamics::loads::{body_loads, BodyLoads, LoadsInput};
 use crate::dynamics::rhs::{derivative, evaluate, Evaluation};
 use crate::dynamics::{FormulationSettings, LaunchFrames, LaunchSite, PaperState, RhsContext, StateVector};
 use crate::environment::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_ROTATION_RATE_RAD_S};
@@ -358,24 +359,46 @@ impl Plant {
         evaluate(self.time_s, &self.state, &ctx)
     }
 
+    /// The loads at the current state: what the outputs need from the right-hand side
+    /// (the same call [`evaluate`] makes, so the values are those of [`Plant::evaluate_now`]).
+    fn loads_now(&self) -> BodyLoads {
+        let segment = self.segment_at(self.time_s);
+        let s = PaperState::from_vector(&self.state);
+        body_loads(
+            &self.config.vehicle,
+            &segment,
+            &LoadsInput {
+                table_time_s: self.time_s,
+                radius_m: s.radius_m,
+                airspeed_m_s: s.speed_m_s,
+                alpha_rad: s.aero.incidence_alpha_rad,
+                beta_rad: s.aero.sideslip_beta_rad,
+                body_rate_rad_s: s.body_rate_rad_s,
+                deflections: s.deflections,
+            },
+        )
+    }
+
     fn refresh_outputs(&mut self) {
-        let eval = self.evaluate_now();
+        // Only the loads: the rest of a right-hand-side evaluation (frames, rates of every
+        // angle set) would be a fifth RHS evaluation per step for nothing the outputs use.
+        let loads = self.loads_now();
         let s = PaperState::from_vector(&self.state);
         let (position_eci_m, velocity_eci_m_s) = inertial_state(&s, &self.frames, self.time_s);
         self.outputs = PlantOutputs {
             time_s: self.time_s,
             state: s,
-            altitude_m: eval.loads.altitude_m,
-            mach: eval.loads.mach,
-            dynamic_pressure_pa: eval.loads.dynamic_pressure_pa,
-            mass_kg: eval.loads.mass.mass_kg,
-            thrust_n: eval.loads.thrust_n,
+            altitude_m: loads.altitude_m,
+            mach: loads.mach,
+            dynamic_pressure_pa: loads.dynamic_pressure_pa,
+            mass_kg: loads.mass.mass_kg,
+            thrust_n: loads.thrust_n,
             stage: self.config.vehicle.stage_number(self.time_s),
             engine_cut_off: self.cut_off_at_s.is_some(),
             orbit: elements_from_state(&position_eci_m, &velocity_eci_m_s),
             position_eci_m,
             velocity_eci_m_s,
-            axial_acceleration_m_s2: eval.loads.force_body_n.x / eval.loads.mass.mass_kg,
+            axial_acceleration_m_s2: loads.force_body_n.x / loads.mass.mass_kg,
         };
     }
 }

@@ -64,10 +64,10 @@ use nalgebra::{Matrix3, Vector3};
 use super::loads::{body_loads, body_rate_derivative, BodyLoads, LoadsInput};
 use super::state::{PaperState, StateVector};
 use crate::environment::constants::{EARTH_GM_M3_S2, EARTH_ROTATION_RATE_RAD_S};
-use crate::environment::gravity::j2_gravity;
+use crate::environment::gravity::{j2_gravity, j2_gravity_sc};
 use crate::frames::{
-    body_from_geographic, body_from_start, body_from_velocity, geographic_angles_from_matrix,
-    geographic_from_ecef, start_from_geographic, velocity_from_geographic, GeographicAngles,
+    body_from_geographic_sc, body_from_start, body_from_start_sc, body_from_velocity_sc, geographic_angles_from_matrix,
+    geographic_from_ecef, start_from_geographic, velocity_from_geographic_sc, GeographicAngles,
 };
 use crate::vehicle::actuators::{Commands, Deflections};
 use crate::vehicle::{VehicleParams, VehicleSegment};
@@ -140,6 +140,19 @@ impl GravityModel {
             }
         }
     }
+
+    /// [`GravityModel::radial_north_m_s2`] from the sine and cosine of the latitude.
+    #[inline]
+    pub fn radial_north_sc_m_s2(self, radius_m: f64, sin_latitude: f64, cos_latitude: f64) -> (f64, f64) {
+        match self {
+            GravityModel::None => (0.0, 0.0),
+            GravityModel::PointMass => (-EARTH_GM_M3_S2 / (radius_m * radius_m), 0.0),
+            GravityModel::J2 => {
+                let g = j2_gravity_sc(radius_m, sin_latitude, cos_latitude);
+                (g.radial_m_s2, g.north_m_s2)
+            }
+        }
+    }
 }
 
 /// Numerical choices of the formulation (see the module docs).
@@ -195,6 +208,17 @@ pub struct Evaluation {
     pub body_rate_rel_earth_rad_s: Vector3<f64>,
 }
 
+/// Transcendental calls of one [`evaluate`] (counted in the code, reported by
+/// `cargo bench --bench plant`; every `sin_cos` is one call of libm's `sincos`):
+/// 9 `sin_cos` here (gamma, chi, latitude; phi, psi, theta; alpha, beta*, mu), 3 more
+/// (phi_g, theta_g, psi_g) when the geographic angles are integrated (below
+/// |theta_g| = 80 deg, i.e. everywhere but the vertical rise), 2 in the thrust loads
+/// (delta_m, delta_n); the atmosphere adds one `powf` (or `exp` in its isothermal
+/// layers; `exp` and `powf` above 86 km) and one `sqrt`. Every matrix is built from these
+/// pairs (`frames::*_sc`): none re-evaluates a sine (before issue 6 the matrices
+/// recomputed 9 of them, and the J2 gravity the latitude's).
+pub const SIN_COS_PER_EVALUATION: usize = 9 + 3 + 2;
+
 /// The paper's right-hand side at mission time `t_s`.
 pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let s = PaperState::from_vector(x);
@@ -228,7 +252,7 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let radius_rate = v * sg;
 
     // Accelerations in the geographic frame G = (north, up, east).
-    let (g_radial, g_north) = ctx.settings.gravity.radial_north_m_s2(r, s.latitude_rad);
+    let (g_radial, g_north) = ctx.settings.gravity.radial_north_sc_m_s2(r, sp, cp);
     let g_g = Vector3::new(g_north, g_radial, 0.0);
     let centrifugal_g = Vector3::new(-sp, cp, 0.0) * (omega * omega * r * cp);
     let v_g = Vector3::new(v * cg * cc, v * sg, -v * cg * sc);
@@ -237,8 +261,11 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
         2.0 * omega * cp * v_g.z,
         -2.0 * omega * (cp * v_g.y - sp * v_g.x),
     );
-    let a_vg = velocity_from_geographic(s.climb_gamma_rad, s.track_chi_rad);
-    let a_bv = body_from_velocity(&s.aero);
+    let a_vg = velocity_from_geographic_sc((sg, cg), (sc, cc));
+    let (s_mu, c_mu) = s.aero.bank_mu_rad.sin_cos();
+    let (s_b, c_b) = s.aero.sideslip_beta_rad.sin_cos();
+    let (s_a, c_a) = s.aero.incidence_alpha_rad.sin_cos();
+    let a_bv = body_from_velocity_sc((s_a, c_a), (s_b, c_b), (s_mu, c_mu));
     let a_v = a_bv.transpose() * (loads.force_body_n / m) + a_vg * (g_g + centrifugal_g + coriolis_g);
 
     // Relation (1) projected on the quasi-velocity frame.
@@ -268,15 +295,16 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let pitch_rate = (s_phi * w.y + c_phi * w.z) / c_psi;
 
     // Geographic 2-3-1 angles, relations (15)-(20).
-    let (s_phig, c_phig) = s.geographic.roll_phi_g_rad.sin_cos();
-    let (s_thg, c_thg) = s.geographic.pitch_theta_g_rad.sin_cos();
     let (g_roll_rate, g_yaw_rate, g_pitch_rate) =
         if s.geographic.pitch_theta_g_rad.abs() > ctx.settings.geographic_sync_above_pitch_rad {
             (0.0, 0.0, 0.0)
         } else {
+            let (s_phig, c_phig) = s.geographic.roll_phi_g_rad.sin_cos();
+            let (s_thg, c_thg) = s.geographic.pitch_theta_g_rad.sin_cos();
+            let psi_g = s.geographic.yaw_psi_g_rad.sin_cos();
             let lon_rate_inertial = lon_rate + omega; // relation (18)
             let omega_gi_g = Vector3::new(lon_rate_inertial * cp, lon_rate_inertial * sp, -lat_rate); // (17)
-            let wb = w - body_from_geographic(&s.geographic) * omega_gi_g; // (16)
+            let wb = w - body_from_geographic_sc((s_phig, c_phig), (s_thg, c_thg), psi_g) * omega_gi_g; // (16)
             let t_thg = s_thg / c_thg;
             (
                 wb.x - c_phig * t_thg * wb.y + s_phig * t_thg * wb.z,
@@ -286,11 +314,9 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
         };
 
     // Aerodynamic angles, relations (23)-(25).
-    let earth_rate_body = body_from_start(&s.start) * ctx.frames.earth_rate_start_rad_s;
+    let a_bs = body_from_start_sc((s_phi, c_phi), (s_psi, c_psi), s.start.pitch_theta_rad.sin_cos());
+    let earth_rate_body = a_bs * ctx.frames.earth_rate_start_rad_s;
     let w_rel = w - earth_rate_body;
-    let (s_mu, c_mu) = s.aero.bank_mu_rad.sin_cos();
-    let (s_b, c_b) = s.aero.sideslip_beta_rad.sin_cos();
-    let (s_a, c_a) = s.aero.incidence_alpha_rad.sin_cos();
     let t_b = s_b / c_b;
     let mu_rate = w_rel.x * c_a / c_b - w_rel.y * s_a / c_b - w_l - (w_m * s_mu - w_n * c_mu) * t_b;
     let beta_rate = w_rel.x * s_a + w_rel.y * c_a - w_m * c_mu - w_n * s_mu;

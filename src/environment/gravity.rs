@@ -41,9 +41,15 @@ pub struct GravityComponents {
 /// `g_r = -mu/r^2 [1 - 1.5 J2 (R/r)^2 (3 sin^2 phi - 1)]`,
 /// `g_north = -3 mu J2 R^2 sin phi cos phi / r^4`.
 pub fn j2_gravity(radius_m: f64, geocentric_latitude_rad: f64) -> GravityComponents {
+    let (s, c) = geocentric_latitude_rad.sin_cos();
+    j2_gravity_sc(radius_m, s, c)
+}
+
+/// [`j2_gravity`] from the sine and cosine of the geocentric latitude.
+#[inline]
+pub fn j2_gravity_sc(radius_m: f64, s: f64, c: f64) -> GravityComponents {
     let mu = EARTH_GM_M3_S2;
     let re = EARTH_EQUATORIAL_RADIUS_M;
-    let (s, c) = geocentric_latitude_rad.sin_cos();
     let r2 = radius_m * radius_m;
     let q = (re / radius_m) * (re / radius_m);
     GravityComponents {

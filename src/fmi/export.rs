@@ -460,11 +460,11 @@ macro_rules! setter {
                     let vrs = slice_in(vr, nvr, "vr[]")?;
                     let vals = slice_in(value, nvr, "value[]")?;
                     for (&$vr, &$x) in vrs.iter().zip(vals) {
-                        let v = inst.variable($vr, $kind)?;
-                        inst.check_settable(v)?;
-                        let name = v.name.clone();
+                        let i = inst.variable_index($vr, $kind)?;
+                        inst.check_settable(&inst.vars[i])?;
                         let $m = &mut inst.model;
-                        $set.map_err(|e| format!("{name} (vr {}): {e}", $vr))?;
+                        // The name is looked up only for the message: no copy per call.
+                        $set.map_err(|e| format!("{} (vr {}): {e}", inst.vars[i].name, $vr))?;
                     }
                     status_of(fmi2OK)
                 })

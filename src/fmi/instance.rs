@@ -8,7 +8,6 @@
 //! accepted (checklist 23; the spec would also allow the getters and
 //! `fmi2SetDebugLogging`, this layer is stricter on purpose). See [`Func::mask`].
 
-use std::collections::HashMap;
 use std::ffi::CString;
 use std::path::PathBuf;
 
@@ -256,13 +255,51 @@ pub(crate) struct Snapshot {
     pub model_bytes: Vec<u8>,
 }
 
+/// Value reference -> index in the variable table. Every getter and setter looks up each
+/// value reference it is given, so this is on the path of every coupling call: a direct
+/// table when the value references are dense enough (they are for both models: a few
+/// thousand), a sorted array searched by bisection otherwise. (A `HashMap` with the default
+/// SipHash cost about 200 instructions per lookup, a fifth of a whole FMU mission.)
+#[derive(Debug, Clone)]
+enum VrIndex {
+    Dense(Vec<u32>),
+    Sorted(Vec<(u32, u32)>),
+}
+
+impl VrIndex {
+    const NONE: u32 = u32::MAX;
+
+    fn new(vars: &[Variable]) -> VrIndex {
+        let max = vars.iter().map(|v| v.value_reference).max().unwrap_or(0) as usize;
+        if max < 1 << 16 {
+            let mut t = vec![Self::NONE; max + 1];
+            for (i, v) in vars.iter().enumerate() {
+                t[v.value_reference as usize] = i as u32;
+            }
+            VrIndex::Dense(t)
+        } else {
+            let mut t: Vec<(u32, u32)> = vars.iter().enumerate().map(|(i, v)| (v.value_reference, i as u32)).collect();
+            t.sort_unstable();
+            VrIndex::Sorted(t)
+        }
+    }
+
+    #[inline]
+    fn get(&self, vr: u32) -> Option<usize> {
+        match self {
+            VrIndex::Dense(t) => t.get(vr as usize).copied().filter(|&i| i != Self::NONE).map(|i| i as usize),
+            VrIndex::Sorted(t) => t.binary_search_by_key(&vr, |&(r, _)| r).ok().map(|k| t[k].1 as usize),
+        }
+    }
+}
+
 /// One FMU instance. Owned through the `fmi2Component` handle.
 pub struct Instance<M: FmiModel> {
     pub(crate) sink: LogSink,
     pub(crate) ctx: InstantiateContext,
     pub(crate) model: M,
     pub(crate) vars: Vec<Variable>,
-    index: HashMap<u32, usize>,
+    index: VrIndex,
     pub(crate) layer: LayerState,
     /// Strings handed out by the last `fmi2GetString`, valid until the next one.
     pub(crate) strings: Vec<CString>,
@@ -275,7 +312,7 @@ impl<M: FmiModel> Instance<M> {
     pub(crate) fn new(sink: LogSink, ctx: InstantiateContext) -> Result<Self, String> {
         let vars = M::variables();
         validate_variables(&vars).map_err(|e| format!("invalid variable table of {}: {e}", M::MODEL_NAME))?;
-        let index = vars.iter().enumerate().map(|(i, v)| (v.value_reference, i)).collect();
+        let index = VrIndex::new(&vars);
         let model = fresh_model::<M>(&ctx, &vars)?;
         Ok(Instance { sink, ctx, model, vars, index, layer: LayerState::fresh(), strings: Vec::new(), live_states: Vec::new() })
     }
@@ -298,15 +335,17 @@ impl<M: FmiModel> Instance<M> {
 
     /// The variable of a value reference, checked against the expected type.
     pub(crate) fn variable(&self, vr: u32, kind: VarKind) -> Result<&Variable, String> {
-        let v = self
-            .index
-            .get(&vr)
-            .map(|&i| &self.vars[i])
-            .ok_or_else(|| format!("unknown value reference {vr}"))?;
+        self.variable_index(vr, kind).map(|i| &self.vars[i])
+    }
+
+    /// The index in [`Instance::vars`] of a value reference, checked against the expected type.
+    pub(crate) fn variable_index(&self, vr: u32, kind: VarKind) -> Result<usize, String> {
+        let i = self.index.get(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
+        let v = &self.vars[i];
         if v.kind != kind {
             return Err(format!("value reference {vr} ({}) is a {:?} variable, not {:?}", v.name, v.kind, kind));
         }
-        Ok(v)
+        Ok(i)
     }
 
     /// Whether the variable may be set in the current state (checklist 17).
