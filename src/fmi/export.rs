@@ -389,6 +389,20 @@ pub unsafe fn fmi2_reset<M: FmiModel>(c: fmi2Component) -> fmi2Status {
 
 // ---- Getters and setters -----------------------------------------------------------------------
 
+/// The message of an unknown value reference or a wrong type (off the per-value path).
+#[cold]
+#[inline(never)]
+fn lookup_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, kind: VarKind) -> Fail {
+    Fail::Error(inst.variable_index(vr, kind).err().unwrap_or_default())
+}
+
+/// The message of a value the model refused, with the variable's name.
+#[cold]
+#[inline(never)]
+fn value_failure(vars: &[super::variables::Variable], i: usize, vr: u32, e: String) -> Fail {
+    Fail::Error(format!("{} (vr {vr}): {e}", vars[i].name))
+}
+
 macro_rules! getter {
     ($(#[$doc:meta])* $fn_name:ident, $func:expr, $kind:expr, $cty:ty, |$m:ident, $vr:ident| $get:expr) => {
         $(#[$doc])*
@@ -401,10 +415,17 @@ macro_rules! getter {
                 guarded::<M>(c, $func, |inst| {
                     let vrs = slice_in(vr, nvr, "vr[]")?;
                     let out = slice_out(value, nvr, "value[]")?;
+                    // The per-value path of every coupling call: one table lookup, one type
+                    // check and the model's dispatch; messages are made only on failure.
+                    let $m = &inst.model;
                     for (&$vr, o) in vrs.iter().zip(out.iter_mut()) {
-                        let v = inst.variable($vr, $kind)?;
-                        let $m = &inst.model;
-                        *o = $get.map_err(|e| format!("{} (vr {}): {e}", v.name, $vr))?;
+                        let Some(i) = inst.lookup($vr, $kind) else {
+                            return Err(lookup_failure(inst, $vr, $kind));
+                        };
+                        match $get {
+                            Ok(x) => *o = x,
+                            Err(e) => return Err(value_failure(&inst.vars, i, $vr, e)),
+                        }
                     }
                     status_of(fmi2OK)
                 })
@@ -460,11 +481,15 @@ macro_rules! setter {
                     let vrs = slice_in(vr, nvr, "vr[]")?;
                     let vals = slice_in(value, nvr, "value[]")?;
                     for (&$vr, &$x) in vrs.iter().zip(vals) {
-                        let i = inst.variable_index($vr, $kind)?;
+                        let Some(i) = inst.lookup($vr, $kind) else {
+                            return Err(lookup_failure(inst, $vr, $kind));
+                        };
                         inst.check_settable(&inst.vars[i])?;
                         let $m = &mut inst.model;
                         // The name is looked up only for the message: no copy per call.
-                        $set.map_err(|e| format!("{} (vr {}): {e}", inst.vars[i].name, $vr))?;
+                        if let Err(e) = $set {
+                            return Err(value_failure(&inst.vars, i, $vr, e));
+                        }
                     }
                     status_of(fmi2OK)
                 })

@@ -338,6 +338,13 @@ impl<M: FmiModel> Instance<M> {
         self.variable_index(vr, kind).map(|i| &self.vars[i])
     }
 
+    /// The index in [`Instance::vars`] of a value reference of the expected type (the
+    /// getters' and setters' per-value path; [`Instance::variable_index`] says what is wrong).
+    #[inline]
+    pub(crate) fn lookup(&self, vr: u32, kind: VarKind) -> Option<usize> {
+        self.index.get(vr).filter(|&i| self.vars[i].kind == kind)
+    }
+
     /// The index in [`Instance::vars`] of a value reference, checked against the expected type.
     pub(crate) fn variable_index(&self, vr: u32, kind: VarKind) -> Result<usize, String> {
         let i = self.index.get(vr).ok_or_else(|| format!("unknown value reference {vr}"))?;
@@ -349,6 +356,7 @@ impl<M: FmiModel> Instance<M> {
     }
 
     /// Whether the variable may be set in the current state (checklist 17).
+    #[inline]
     pub(crate) fn check_settable(&self, v: &Variable) -> Result<(), String> {
         let ok = match self.layer.state {
             State::Instantiated => v.settable_when_instantiated(),
