@@ -461,8 +461,26 @@ impl LauncherPlantFmu {
     }
 
     fn output(&self, i: usize) -> f64 {
-        let Some(plant) = &self.plant else {
-            return f64::NAN;
+        // Before the plant exists (Initialization Mode: every output is an InitialUnknown,
+        // and masters such as libcosim read them there to initialise the controller's
+        // inputs) the outputs are those of the plant the current parameters start at
+        // lift-off; NaN only if the parameters do not make a valid plant.
+        let provisional;
+        let plant = match &self.plant {
+            Some(p) => p,
+            None => {
+                let config = self.config();
+                if config.vehicle.validate().is_err() {
+                    return f64::NAN;
+                }
+                match Plant::new(config) {
+                    Ok(p) => {
+                        provisional = p;
+                        &provisional
+                    }
+                    Err(_) => return f64::NAN,
+                }
+            }
         };
         let o = plant.outputs();
         let s = &o.state;

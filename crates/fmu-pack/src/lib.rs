@@ -2,6 +2,8 @@
 //! `docs/interface/<Id>.md` (Markdown, for the README), written by `fmu-pack` next to
 //! `modelDescription/<Id>.xml` and checked by `tests/interface_docs.rs`.
 
+pub mod ssp;
+
 use microlauncher::fmi::model_description::fmt_real;
 use microlauncher::fmi::{Causality, FmiModel, Start, VarKind, Variable};
 use microlauncher::models::attitude_controller::AttitudeControllerFmu;

@@ -8,6 +8,10 @@
 //! - `resources/...` (the plant: `reference_vehicle.json`; the controller: `README.txt`),
 //! - `documentation/index.html` (generated from the variable table).
 //!
+//! Then `<out>/LauncherSystem.ssp` (SSP 1.0, [`fmu_pack::ssp`]): `SystemStructure.ssd`,
+//! `resources/<Id>.ssv` (the reference mission's parameter sets) and `resources/<Id>.fmu`
+//! (the two archives just packed), with the same entry rules.
+//!
 //! It also writes the Markdown interface tables `docs/interface/<Id>.md` for the README
 //! ([`fmu_pack::interface_docs`], checked by `crates/fmu-pack/tests/interface_docs.rs`).
 //!
@@ -202,12 +206,22 @@ fn pack<M: FmiModel>(opts: &Options, spec: &Spec) -> Result<PathBuf, String> {
         entries.push((format!("resources/{name}"), data.clone(), 0o644));
     }
 
-    fs::create_dir_all(&opts.out).map_err(|e| format!("{}: {e}", opts.out.display()))?;
     let fmu_path = opts.out.join(format!("{id}.fmu"));
-    let tmp_path = opts.out.join(format!("{id}.fmu.part"));
+    write_zip(&fmu_path, &entries)?;
+    Ok(fmu_path)
+}
+
+/// Writes a deterministic archive (fixed timestamps, deflated, no directory entries) through
+/// `<path>.part`, renamed when complete.
+fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), String> {
+    let dir = path.parent().unwrap_or(Path::new("."));
+    fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut tmp_path = path.as_os_str().to_owned();
+    tmp_path.push(".part");
+    let tmp_path = PathBuf::from(tmp_path);
     let file = fs::File::create(&tmp_path).map_err(|e| format!("{}: {e}", tmp_path.display()))?;
     let mut zip = ZipWriter::new(file);
-    for (name, data, mode) in &entries {
+    for (name, data, mode) in entries {
         check_entry_name(name)?;
         let options = SimpleFileOptions::default()
             .compression_method(CompressionMethod::Deflated)
@@ -218,8 +232,25 @@ fn pack<M: FmiModel>(opts: &Options, spec: &Spec) -> Result<PathBuf, String> {
         zip.write_all(data).map_err(|e| format!("{name}: {e}"))?;
     }
     zip.finish().map_err(|e| format!("{}: {e}", tmp_path.display()))?;
-    fs::rename(&tmp_path, &fmu_path).map_err(|e| format!("{}: {e}", fmu_path.display()))?;
-    Ok(fmu_path)
+    fs::rename(&tmp_path, path).map_err(|e| format!("{}: {e}", path.display()))?;
+    Ok(())
+}
+
+/// `<out>/LauncherSystem.ssp` around the two packed FMUs.
+fn pack_ssp(out: &Path, fmus: &[PathBuf]) -> Result<PathBuf, String> {
+    let mut entries: Vec<(String, Vec<u8>, u32)> =
+        vec![("SystemStructure.ssd".into(), fmu_pack::ssp::system_structure()?.into_bytes(), 0o644)];
+    for (name, xml) in fmu_pack::ssp::parameter_sets()? {
+        entries.push((name, xml.into_bytes(), 0o644));
+    }
+    for p in fmus {
+        let name = p.file_name().and_then(|n| n.to_str()).ok_or_else(|| format!("{}: no file name", p.display()))?;
+        let data = fs::read(p).map_err(|e| format!("{}: {e}", p.display()))?;
+        entries.push((format!("resources/{name}"), data, 0o644));
+    }
+    let path = out.join(format!("{}.ssp", fmu_pack::ssp::SYSTEM_NAME));
+    write_zip(&path, &entries)?;
+    Ok(path)
 }
 
 /// Writes `<docs_dir>/<Id>.md` for both FMUs (only files whose contents change).
@@ -261,7 +292,8 @@ See documentation/index.html for the variable list.\n"
     };
     let a = pack::<LauncherPlantFmu>(&opts, &plant)?;
     let b = pack::<AttitudeControllerFmu>(&opts, &controller)?;
-    for p in [a, b] {
+    let ssp = pack_ssp(&opts.out, &[a.clone(), b.clone()])?;
+    for p in [a, b, ssp] {
         let size = fs::metadata(&p).map(|m| m.len()).unwrap_or(0);
         println!("{} ({} bytes)", display_path(&p), size);
     }
