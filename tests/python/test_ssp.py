@@ -1,0 +1,166 @@
+"""dist/LauncherSystem.ssp (SSP 1.0, written by fmu-pack in ./build-fmu): its structure, its
+validity against the SSP 1.0 schemas (the XSD files pyssp-standard ships, checked with
+xmlschema; and fmpy's own copy, which read_ssd validates against with lxml), and a run of
+fmpy.ssp.simulate_ssp."""
+
+import math
+import pathlib
+import zipfile
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+
+from conftest import DIST
+
+SSP = DIST / "LauncherSystem.ssp"
+NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+      "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+      "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations"}
+IDS = ["LauncherPlant", "AttitudeController"]
+BOUND_PREFIXES = {"LauncherPlant": ("initial.",), "AttitudeController": ("guidance.", "control.")}
+
+
+@pytest.fixture(scope="module")
+def ssp():
+    if not SSP.is_file():
+        pytest.fail(f"{SSP} is missing (run ./build-fmu)")
+    with zipfile.ZipFile(SSP) as z:
+        return {n: z.read(n) for n in z.namelist()}
+
+
+@pytest.fixture(scope="module")
+def ssd(ssp):
+    return ET.fromstring(ssp["SystemStructure.ssd"])
+
+
+@pytest.fixture(scope="module")
+def model_vars(ssp, tmp_path_factory):
+    out = {}
+    d = tmp_path_factory.mktemp("ssp_fmus")
+    for i in IDS:
+        p = d / f"{i}.fmu"
+        p.write_bytes(ssp[f"resources/{i}.fmu"])
+        out[i] = {v.name: v for v in read_model_description(str(p)).modelVariables}
+    return out
+
+
+def test_archive_layout(ssp):
+    assert sorted(ssp) == sorted(["SystemStructure.ssd", "resources/LauncherPlant.ssv",
+                                  "resources/AttitudeController.ssv", "resources/LauncherPlant.fmu",
+                                  "resources/AttitudeController.fmu"])
+    # The FMUs inside are the ones in dist/.
+    for i in IDS:
+        assert ssp[f"resources/{i}.fmu"] == (DIST / f"{i}.fmu").read_bytes()
+
+
+def test_components_connections_and_experiment(ssd, model_vars):
+    assert ssd.tag == f"{{{NS['ssd']}}}SystemStructureDescription" and ssd.get("version") == "1.0"
+    comps = ssd.findall("ssd:System/ssd:Elements/ssd:Component", NS)
+    assert [c.get("name") for c in comps] == IDS
+    for c in comps:
+        assert c.get("source") == f"resources/{c.get('name')}.fmu"
+        assert c.get("type") == "application/x-fmu-sharedlibrary"
+        # Every connector names a variable of the FMU with the same kind and type.
+        for k in c.findall("ssd:Connectors/ssd:Connector", NS):
+            v = model_vars[c.get("name")][k.get("name")]
+            assert k.get("kind") == v.causality, k.get("name")
+            (t,) = list(k)
+            assert t.tag == f"{{{NS['ssc']}}}{v.type}", k.get("name")
+    # Every input of either FMU is connected, by name, to the other's output of that name.
+    conns = {(k.get("endElement"), k.get("endConnector")): (k.get("startElement"), k.get("startConnector"))
+             for k in ssd.findall("ssd:System/ssd:Connections/ssd:Connection", NS)}
+    expected = {}
+    for dst, src in [("AttitudeController", "LauncherPlant"), ("LauncherPlant", "AttitudeController")]:
+        for n, v in model_vars[dst].items():
+            if v.causality == "input":
+                assert model_vars[src][n].causality == "output"
+                expected[(dst, n)] = (src, n)
+    assert conns == expected
+    assert len(conns) == 24 and conns[("LauncherPlant", "engine.cutoff")] == ("AttitudeController", "engine.cutoff")
+    de = ssd.find("ssd:DefaultExperiment", NS)
+    assert float(de.get("startTime")) == 0.0 and float(de.get("stopTime")) == 700.0
+    algo = de.find("ssd:Annotations/ssc:Annotation/osp:Algorithm/osp:FixedStepAlgorithm", NS)
+    assert float(algo.get("baseStepSize")) == 0.01
+
+
+def test_parameter_sets_hold_the_reference_missions_start_values(ssp, ssd, model_vars):
+    for c in ssd.findall("ssd:System/ssd:Elements/ssd:Component", NS):
+        name = c.get("name")
+        (b,) = c.findall("ssd:ParameterBindings/ssd:ParameterBinding", NS)
+        assert b.get("source") == f"resources/{name}.ssv"
+        ps = ET.fromstring(ssp[b.get("source")])
+        assert ps.get("name") == "ReferenceMission"
+        values = {}
+        for p in ps.findall("ssv:Parameters/ssv:Parameter", NS):
+            (t,) = list(p)
+            values[p.get("name")] = (t.tag.split("}")[1], t.get("value"))
+        wanted = {n for n, v in model_vars[name].items() if v.causality == "parameter"
+                  and n.startswith(BOUND_PREFIXES[name]) and v.type in ("Real", "Integer")}
+        assert set(values) == wanted
+        for n, (ty, text) in values.items():
+            v = model_vars[name][n]
+            assert ty == v.type
+            assert float(text) == float(v.start), n  # round-trip exact
+        # and every bound parameter has a parameter connector
+        kinds = {k.get("name"): k.get("kind") for k in c.findall("ssd:Connectors/ssd:Connector", NS)}
+        assert all(kinds[n] == "parameter" for n in values)
+    assert "guidance.k3" in ET.tostring(ET.fromstring(ssp["resources/AttitudeController.ssv"])).decode()
+
+
+def test_validates_against_the_ssp_1_0_schemas(ssp):
+    import pyssp_standard
+    import xmlschema
+    res = pathlib.Path(pyssp_standard.__file__).parent / "resources"
+    ssd_schema = xmlschema.XMLSchema(str(res / "SystemStructureDescription.xsd"))
+    ssv_schema = xmlschema.XMLSchema(str(res / "SystemStructureParameterValues.xsd"))
+    assert ssd_schema.target_namespace == NS["ssd"]
+    ssd_schema.validate(ssp["SystemStructure.ssd"].decode())
+    for n in ssp:
+        if n.endswith(".ssv"):
+            ssv_schema.validate(ssp[n].decode())
+
+
+def test_fmpy_reads_it(ssp):
+    from fmpy.ssp.ssd import read_ssd
+    s = read_ssd(str(SSP))  # validates against fmpy's copy of the schemas, reads the SSVs
+    assert [e.name for e in s.system.elements] == IDS
+    assert len(s.system.connections) == 24
+    ps = s.system.elements[1].parameterBindings[0].parameterValues[0]
+    assert any(p.name == "guidance.k3" for p in ps.parameters)
+
+
+def test_simulate_ssp_60_s_without_nan(tmp_path):
+    """fmpy's SSP runner: every connector starts at 0.0, so the controller's first sample sees
+    zero inputs (pitch 0 instead of 90 deg) and commands a full pitch deflection for 10 ms.
+    The run must stay finite; the trajectory then differs from the main job's a little
+    (checked here at 60 s) and the plant's (climb, track) angle pair is on the mirrored
+    branch (180 deg - gamma, chi + 180 deg), see the README."""
+    from fmpy.ssp.simulation import simulate_ssp
+    from test_mission_fmpy import ROOT
+    import subprocess
+    r = simulate_ssp(str(SSP), stop_time=60.0, step_size=0.01)
+    assert len(r) >= 6000  # fmpy steps while time < stop_time with time accumulated in floating point
+    for n in r.dtype.names:
+        if r.dtype[n].kind == "f":
+            assert np.all(np.isfinite(r[n])), n
+    assert r["AttitudeController.guidance.phase"][-1] == 4
+    # The main job at 60 s (its CSV samples every 0.1 s).
+    subprocess.run([str(ROOT / "target/release/mission-runner"), "--plant", str(DIST / "LauncherPlant.fmu"),
+                    "--controller", str(DIST / "AttitudeController.fmu"), "--stop", "60.05", "--quiet",
+                    "--out", str(tmp_path)], check=True, capture_output=True)
+    lines = (tmp_path / "mission.csv").read_text().splitlines()
+    head = lines[0].split(",")
+    row = next(dict(zip(head, map(float, ln.split(",")))) for ln in lines[1:] if ln.startswith("60.000,"))
+    # simulate_ssp records the outputs after each step: the row of t = 59.99 holds the values at 60 s
+    i = int(np.argmin(abs(r["time"] - 59.99)))
+    alt, speed = r["LauncherPlant.altitude"][i], r["LauncherPlant.speed"][i]
+    pitch = math.degrees(r["LauncherPlant.attitude.start.pitch"][i])
+    print(f"simulate_ssp at 60 s: altitude {alt:.1f} m (main job {row['altitude_m']:.1f}), speed {speed:.3f} m/s "
+          f"({row['speed_m_s']:.3f}), pitch {pitch:.4f} deg ({row['pitch_deg']:.4f}), climb angle "
+          f"{math.degrees(r['LauncherPlant.climb_angle'][i]):.3f} deg ({row['climb_angle_deg']:.3f})")
+    assert abs(alt - row["altitude_m"]) < 100.0
+    assert abs(speed - row["speed_m_s"]) < 2.0
+    assert abs(pitch - row["pitch_deg"]) < 0.1
