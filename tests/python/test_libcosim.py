@@ -1,0 +1,108 @@
+"""The reference mission in libcosim (the Open Simulation Platform's co-simulation library,
+libcosimpy 0.0.6 from PyPI): once from dist/LauncherSystem.ssp (CosimExecution.from_ssp_file)
+and once from a script that adds the two FMUs and connects them by name. Both must reach the
+main job's orbit (target/release/mission-runner on the same FMUs) within 1 km and 0.05 deg.
+
+libcosimpy 0.0.6 notes: slave_variables() gives causality and type as ints (input 0,
+parameter 1, output 2; Real 0, Integer 1, String 2, Boolean 3); connect_integer_variables
+fails with AttributeError (it calls a private attribute that is spelled
+__connect_int_variables), so `connect_by_name` aliases it; Booleans connect with
+connect_boolean_variables (the controller's engine.cutoff drives the plant's)."""
+
+import math
+
+import pytest
+
+from conftest import DIST
+from test_mission_fmpy import main_job_orbit
+
+ORBIT = ["orbit.perigee_altitude", "orbit.apogee_altitude", "orbit.inclination", "orbit.eccentricity"]
+STEP_NS = 10_000_000  # 10 ms: libcosim times are integer nanoseconds
+
+
+def _quiet():
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    # FMI Library logs "Start attribute is required ..." for the independent variable `time`
+    # (a known FMIL bug, modelon-community/fmi-library#21) at error level: harmless.
+    log_output_level(CosimLogLevel.FATAL)
+
+
+def variables(execution, index):
+    return {v.name.decode(): v for v in execution.slave_variables(index)}
+
+
+def connect_by_name(execution, src, dst):
+    """Connects every input of slave `dst` to the output of the same name of slave `src`;
+    returns the number of connections."""
+    from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType
+    if not hasattr(execution, "_CosimExecution__connect_integer_variables"):  # libcosimpy 0.0.6 bug
+        execution._CosimExecution__connect_integer_variables = execution._CosimExecution__connect_int_variables
+    connect = {CosimVariableType.REAL.value: execution.connect_real_variables,
+               CosimVariableType.INTEGER.value: execution.connect_integer_variables,
+               CosimVariableType.BOOLEAN.value: execution.connect_boolean_variables}
+    sv, dv = variables(execution, src), variables(execution, dst)
+    n = 0
+    for name, i in dv.items():
+        if i.causality != CosimVariableCausality.INPUT.value:
+            continue
+        o = sv[name]
+        assert o.causality == CosimVariableCausality.OUTPUT.value and o.type == i.type, name
+        assert connect[i.type](src, o.reference, dst, i.reference) == 0, name
+        n += 1
+    return n
+
+
+def fly(execution, plant, ctrl, max_steps=75_000):
+    """Steps until the controller's guidance.phase is 8 (observed with a last-value
+    observer); returns (time [s], orbit dict)."""
+    from libcosimpy.CosimObserver import CosimObserver
+    obs = CosimObserver.create_last_value()
+    assert execution.add_observer(obs)
+    phase = [variables(execution, ctrl)["guidance.phase"].reference]
+    pv = variables(execution, plant)
+    orbit = [pv[n].reference for n in ORBIT]
+    for _ in range(max_steps):
+        if obs.last_integer_values(ctrl, phase)[0] == 8:
+            t = execution.status().current_time * 1e-9
+            return t, dict(zip(ORBIT, obs.last_real_values(plant, orbit)))
+        assert execution.step(1)
+    raise AssertionError("no end of mission")
+
+
+@pytest.fixture(scope="module")
+def main_job(fmu_paths, tmp_path_factory):
+    return main_job_orbit(fmu_paths, tmp_path_factory.mktemp("main_job"))
+
+
+def _compare(label, t, orbit, main_job):
+    t_ref, ref = main_job
+    d_per = orbit["orbit.perigee_altitude"] - ref["perigee_altitude_m"]
+    d_apo = orbit["orbit.apogee_altitude"] - ref["apogee_altitude_m"]
+    d_inc = math.degrees(orbit["orbit.inclination"]) - ref["inclination_deg"]
+    print(f"{label}: end of mission at {t:.2f} s (main job {t_ref:.2f} s); perigee {orbit['orbit.perigee_altitude']:.1f} m "
+          f"({d_per:+.1f}), apogee {orbit['orbit.apogee_altitude']:.1f} m ({d_apo:+.1f}), inclination "
+          f"{math.degrees(orbit['orbit.inclination']):.5f} deg ({d_inc:+.5f}), e {orbit['orbit.eccentricity']:.6f}")
+    assert abs(t - t_ref) < 0.05
+    assert abs(d_per) < 1e3 and abs(d_apo) < 1e3 and abs(d_inc) < 0.05
+
+
+def test_libcosim_from_the_ssp_package(main_job):
+    from libcosimpy.CosimExecution import CosimExecution
+    _quiet()
+    ex = CosimExecution.from_ssp_file(str(DIST / "LauncherSystem.ssp"))  # step size from the OSP annotation
+    idx = {s.name.decode(): s.index for s in ex.slave_infos()}
+    assert sorted(idx) == ["AttitudeController", "LauncherPlant"]
+    t, orbit = fly(ex, idx["LauncherPlant"], idx["AttitudeController"])
+    _compare("libcosim from_ssp_file", t, orbit, main_job)
+
+
+def test_libcosim_from_a_script_connected_by_name(fmu_paths, main_job):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimSlave import CosimLocalSlave
+    _quiet()
+    ex = CosimExecution.from_step_size(step_size=STEP_NS)
+    plant = ex.add_local_slave(CosimLocalSlave(fmu_path=str(fmu_paths["LauncherPlant"]), instance_name="plant"))
+    ctrl = ex.add_local_slave(CosimLocalSlave(fmu_path=str(fmu_paths["AttitudeController"]), instance_name="controller"))
+    assert connect_by_name(ex, plant, ctrl) + connect_by_name(ex, ctrl, plant) == 24
+    t, orbit = fly(ex, plant, ctrl)
+    _compare("libcosim script", t, orbit, main_job)
