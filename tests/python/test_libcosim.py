@@ -106,3 +106,27 @@ def test_libcosim_from_a_script_connected_by_name(fmu_paths, main_job):
     assert connect_by_name(ex, plant, ctrl) + connect_by_name(ex, ctrl, plant) == 24
     t, orbit = fly(ex, plant, ctrl)
     _compare("libcosim script", t, orbit, main_job)
+
+
+def test_plant_outputs_are_the_lift_off_state_in_initialization_mode(fmu_paths):
+    """libcosim reads every output in Initialization Mode (all are InitialUnknowns) and sets
+    the connected inputs from them: the plant must give finite values there, those of the
+    lift-off state its parameters define (the controller rejects NaN inputs)."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    md = read_model_description(str(fmu_paths["LauncherPlant"]))
+    d = extract(str(fmu_paths["LauncherPlant"]))
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="LauncherPlant", instanceName="p")
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    outs = [v for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    during = fmu.getReal([v.valueReference for v in outs])
+    assert all(math.isfinite(x) for x in during)
+    assert abs(fmu.getReal([vr["attitude.start.pitch"]])[0] - math.pi / 2) < 1e-12
+    fmu.exitInitializationMode()
+    after = fmu.getReal([v.valueReference for v in outs])
+    assert during == after
+    fmu.terminate()
+    fmu.freeInstance()
