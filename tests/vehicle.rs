@@ -571,7 +571,7 @@ fn aero_signs_and_static_margin_at_lift_off() {
     assert!(m.z / h0 > 0.0, "positive alpha pitches up about the CG");
     assert!(close(-(m.z / h0) / (f.y / f0), (3.5 - x_cg) / 0.8, 1e-6), "static margin in calibres");
     assert!(close(-(m.z / h0) / (f.y / f0), -5.080, 1e-3));
-    assert!(close(f.x / f0, -0.40, 1e-12)); // C_A(0.9) = 0.40
+    assert!(close(f.x / f0, -0.39, 1e-12)); // C_A(0.9) = 0.39 (monotone cubic between 0.30 at M 0.8 and 0.50 at M 1.0)
     let c = a.coefficients(0.9, 0.0, 3.0 * DEG, 0.0, 0.0, 0.0, true);
     let (f, m) = a.loads_about_cg(&c, q, x_cg);
     assert!(f.z < 0.0, "positive beta gives -z force");

@@ -16,7 +16,7 @@
 //! engine is **not** burning and `0` when it burns (the jet fills the base).
 //!
 //! Every coefficient is a function of Mach: one breakpoint vector [`AeroModel::mach`] and,
-//! per coefficient, a vector of values, piecewise linear in Mach and constant beyond the
+//! per coefficient, a vector of values, monotone piecewise-cubic in Mach (C1, see [`AeroModel::interpolate`]) and constant beyond the
 //! ends.
 //!
 //! Non-dimensional rates (computed by the caller): `p_hat = p L_ref / V`,
@@ -247,10 +247,31 @@ impl AeroModel {
     pub fn interpolate(&self, values: &[f64], mach: f64) -> f64 {
         let (i, k, w) = self.mach_weight(mach);
         if i == k {
-            values[i]
-        } else {
-            values[i] + w * (values[k] - values[i])
+            return values[i];
         }
+        // Monotone piecewise-cubic Hermite (Fritsch-Butland slopes, zero slope at the end
+        // points where the table is held constant): C1 in Mach, so that the right-hand side
+        // has no kinks at the breakpoints (a piecewise-linear table costs RK4 its fourth
+        // order at every breakpoint crossing), and no overshoot between the points.
+        let m = &self.mach;
+        let h = m[k] - m[i];
+        let slope = |j: usize| -> f64 {
+            if j == 0 || j + 1 >= m.len() {
+                return 0.0;
+            }
+            let (h0, h1) = (m[j] - m[j - 1], m[j + 1] - m[j]);
+            let (d0, d1) = ((values[j] - values[j - 1]) / h0, (values[j + 1] - values[j]) / h1);
+            if d0 * d1 <= 0.0 {
+                return 0.0;
+            }
+            let (w0, w1) = (2.0 * h1 + h0, h1 + 2.0 * h0);
+            (w0 + w1) / (w0 / d0 + w1 / d1)
+        };
+        let (t2, t3) = (w * w, w * w * w);
+        (2.0 * t3 - 3.0 * t2 + 1.0) * values[i]
+            + (t3 - 2.0 * t2 + w) * h * slope(i)
+            + (-2.0 * t3 + 3.0 * t2) * values[k]
+            + (t3 - t2) * h * slope(k)
     }
 
     /// Relation (10): coefficients at Mach `mach`, incidence `alpha_rad`, sideslip
@@ -268,8 +289,7 @@ impl AeroModel {
         r_hat: f64,
         engine_burning: bool,
     ) -> AeroCoefficients {
-        let (i, k, w) = self.mach_weight(mach);
-        let f = |v: &Vec<f64>| if i == k { v[i] } else { v[i] + w * (v[k] - v[i]) };
+        let f = |v: &Vec<f64>| self.interpolate(v, mach);
         let (a, b) = (alpha_rad, beta_rad);
         let (a2, b2) = (a * a, b * b);
         let s_base = if engine_burning { 0.0 } else { 1.0 };
@@ -381,9 +401,23 @@ mod tests {
         let m = AeroModel::reference();
         let cx = |mach: f64| m.coefficients(mach, 0.0, 0.0, 0.0, 0.0, 0.0, true).cx;
         assert_eq!(cx(0.5), -0.30);
-        assert!((cx(0.9) + 0.40).abs() < 1e-12);
-        assert!((cx(1.1) + 0.525).abs() < 1e-12);
-        assert!((cx(4.0) + 0.29).abs() < 1e-12);
+        // The table points themselves.
+        for (mach, ca) in [(0.8, 0.30), (1.0, 0.50), (1.2, 0.55), (2.0, 0.40), (5.0, 0.26)] {
+            assert!((cx(mach) + ca).abs() < 1e-12, "M {mach}");
+        }
+        // Between them, the monotone cubic by hand at M = 0.9: slopes 0 at M = 0.8 (flat on
+        // its left) and (w0 + w1) / (w0 / 1.0 + w1 / 0.25) = 0.4 at M = 1.0 (w0 = w1 = 0.6),
+        // so C_A = 0.5 (0.30) + 0.5 (0.50) - 0.125 (0.2) (0.4) = 0.39.
+        assert!((cx(0.9) + 0.39).abs() < 1e-12, "{}", cx(0.9));
+        // No overshoot: within the neighbouring values.
+        for mach in [1.1, 1.3, 2.5, 4.0, 7.0] {
+            let v = -cx(mach);
+            assert!(v > 0.24 - 1e-12 && v < 0.55 + 1e-12, "M {mach}: {v}");
+        }
+        // C1 at a breakpoint: the one-sided slopes agree.
+        let e = 1e-6;
+        let (left, right) = ((cx(1.0) - cx(1.0 - e)) / e, (cx(1.0 + e) - cx(1.0)) / e);
+        assert!((left - right).abs() < 1e-4, "{left} vs {right}");
         assert_eq!(cx(25.0), -0.24);
         assert_eq!(cx(-1.0), -0.30);
     }
