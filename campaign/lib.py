@@ -493,7 +493,6 @@ class Instance:
         self.dir = extract(str(path), unzipdir=tempfile.mkdtemp(prefix=f"camp-{name}-"))
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.messages = []
         self._logger = fmi2CallbackLoggerTYPE(self._log)
         cb = fmi2CallbackFunctions()
         cb.logger = self._logger
@@ -509,18 +508,18 @@ class Instance:
         self.fresh = True
         self.vars = {v.name: v for v in self.md.modelVariables}
 
-    def _log(self, env, name, status, category, message):
-        self.messages.append((status, (message or b"").decode("utf-8", "replace")))
-
-    def errors(self):
-        return [m for s, m in self.messages if s >= 2]
+    @staticmethod
+    def _log(env, name, status, category, message):
+        # fmpy's native logger proxy keeps one Python logger per process (the last one
+        # installed), so every instance's messages arrive here, named by instance.
+        _LOG.append(((name or b"").decode("utf-8", "replace"), status,
+                     (message or b"").decode("utf-8", "replace")))
 
     def prepare(self, values):
         s = self.slave
         if not self.fresh:
             s.reset()
         self.fresh = False
-        self.messages.clear()
         s.setupExperiment(startTime=0.0)
         s.enterInitializationMode()
         for n, x in values.items():
@@ -541,6 +540,7 @@ class Instance:
         shutil.rmtree(self.dir, ignore_errors=True)
 
 
+_LOG = []     # per process: (instance name, status, message) of the run being flown
 _CACHE = {}   # per process: (plant path, controller path) -> (plant Instance, controller Instance)
 
 
@@ -596,6 +596,7 @@ def fly(job):
     row.update(status="ok", message="", end="", phase=0)
     plant = ctrl = None
     t = 0.0
+    _LOG.clear()
     try:
         plant, ctrl = _instances(fmus)
         pv, cv = plant.vars, ctrl.vars
@@ -717,7 +718,7 @@ def fly(job):
         row["t_end"] = t
         if isinstance(e, FMICallException):
             row["status"] = STATUS_LABELS[e.status] if 0 <= e.status < 6 else f"status{e.status}"
-            msgs = (plant.errors() if plant else []) + (ctrl.errors() if ctrl else [])
+            msgs = [f"{n}: {m}" for n, st, m in _LOG if st >= 2]
             row["message"] = f"{e.function}: " + (" | ".join(msgs) if msgs else str(e))
         else:
             row["status"] = "exception"
@@ -824,7 +825,7 @@ def local_cluster(workers=2):
     from distributed import Client, LocalCluster
 
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None, silence_logs=40)
+                           dashboard_address=":0", silence_logs=40)
     client = Client(cluster)
     add_to_worker_path(client)
     return cluster, client
@@ -982,7 +983,10 @@ def plot(rows, outdir, title=""):
         fig, axes = plt.subplots(2, 3, figsize=(12, 6.5))
         for ax, (col, k, lab) in zip(axes.flat, hist):
             x = np.array([r[col] * k for r in ok])
-            ax.hist(x, bins=min(40, max(5, len(x) // 10)), color="C0", alpha=0.8)
+            try:
+                ax.hist(x, bins=min(40, max(5, len(x) // 10)), color="C0", alpha=0.8)
+            except ValueError:   # (nearly) constant data
+                ax.hist(x, bins=1, color="C0", alpha=0.8)
             m, s = x.mean(), x.std(ddof=1)
             for j in (-3, -1, 0, 1, 3):
                 ax.axvline(m + j * s, color="k" if j == 0 else "gray", ls="-" if j == 0 else "--", lw=0.8)
