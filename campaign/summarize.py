@@ -1,0 +1,44 @@
+#!/usr/bin/env python3
+"""Summary and plots of campaign rows already flown: a runs.csv, or the runs.partial.jsonl
+that run_campaign.py appends as runs finish (a campaign cut short).
+
+  .venv/bin/python campaign/summarize.py out/campaign/reference_dispersion/runs.partial.jsonl --out docs/campaign
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from campaign import lib  # noqa: E402
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("rows", help="runs.csv or runs.partial.jsonl")
+    ap.add_argument("--out", required=True, help="directory for summary.txt/json and the plots")
+    ap.add_argument("--title", default="")
+    a = ap.parse_args(argv)
+    p = Path(a.rows)
+    if p.suffix == ".jsonl":
+        rows = [json.loads(line) for line in p.read_text().splitlines() if line.strip()]
+    else:
+        rows = lib.read_table(p)
+    rows.sort(key=lambda r: r["index"])
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    s = lib.summary(rows)
+    s["indices"] = f"{len(rows)} runs, index {rows[0]['index']}..{rows[-1]['index']}" if rows else "none"
+    (out / "summary.json").write_text(json.dumps(s, indent=2) + "\n")
+    text = lib.format_summary(s)
+    (out / "summary.txt").write_text(text + "\n")
+    print(text)
+    for q in lib.plot(rows, out, title=a.title):
+        print(f"plot: {q}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
