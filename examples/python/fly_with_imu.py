@@ -4,7 +4,7 @@
 LauncherPlant and the AttitudeController, flown from fmpy by name.
 
     .venv/bin/python examples/python/fly_with_imu.py [--angle-noise-deg 0.01] [--rate-noise-deg-s 0.01]
-                                                    [--seed 1] [--tau 0.02] [--no-imu]
+                                                    [--seed 1] [--tau 0.005] [--no-imu]
 
 (needs dist/*.fmu from ./build-fmu and the project venv: fmpy, numpy, pythonfmu.)
 
@@ -157,7 +157,7 @@ def main():
     ap.add_argument("--rate-noise-deg-s", type=float, default=0.01)
     ap.add_argument("--angle-bias-deg", type=float, default=0.005)
     ap.add_argument("--rate-bias-deg-s", type=float, default=0.005)
-    ap.add_argument("--tau", type=float, default=0.02, help="IMU lag time constant [s]")
+    ap.add_argument("--tau", type=float, default=0.005, help="IMU lag time constant [s]")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--no-imu", action="store_true", help="fly without the IMU (the main job's loop)")
     ap.add_argument("--verbose", action="store_true", help="print the connection table")

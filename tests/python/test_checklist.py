@@ -700,7 +700,7 @@ def test_27_logging_on_and_set_debug_logging_honoured(raw, fmu_id):
     # ... and switching one model category on brings exactly that category.
     cat = b"logStep" if fmu_id == "LauncherPlant" else b"logPhases"
     assert raw.fmi2SetDebugLogging(c, 1, 1, (c_char_p * 1)(cat)) == OK
-    for k in range(60, 200):
+    for k in range(60, 160):  # to 8 s: uncontrolled, the plant tumbles (Discard) at about 10 s
         assert raw.fmi2DoStep(c, 0.05 * k, 0.05, 1) == OK
     assert raw.messages and {m["category"] for m in raw.messages} == {cat.decode()}
     raw.fmi2FreeInstance(c)

@@ -48,18 +48,16 @@ def test_plant_alone_reference_vehicle_vertical_until_8s(fmu_paths):
     assert np.all(np.abs(r["attitude.start.pitch"] - np.pi / 2) < 1e-6)
 
 
-def test_plant_alone_reference_vehicle_tumbles(fmu_paths):
-    """Uncontrolled, the statically unstable reference vehicle diverges: its pitch leaves the
-    vertical by more than 1 rad between 9 and 13 s. (Since the polynomial (10) is evaluated
-    with the angles held at +-20 deg the tumbling vehicle no longer produces the spurious
-    forces that ended the run with a Discard: it tumbles on, finite, to 20 s.)"""
+def test_plant_alone_reference_vehicle_tumbles_and_discards(fmu_paths):
+    """Uncontrolled, the statically unstable reference vehicle diverges; the plant declares
+    the loss of control (incidence beyond failure.tumbling_incidence under dynamic pressure)
+    with a Discard, and fmpy's simulate_fmu stops there (terminate=True), before 20 s."""
     r = simulate_fmu(str(fmu_paths["LauncherPlant"]), stop_time=20.0, step_size=0.01, output_interval=0.05,
-                     output=["altitude", "rates.q", "attitude.start.pitch"])
+                     output=["altitude", "rates.q", "aero.alpha", "aero.beta"])
     for name in r.dtype.names:
         assert np.all(np.isfinite(r[name])), name
-    off = np.abs(r["attitude.start.pitch"] - np.pi / 2) > 1.0
-    assert off.any()
-    assert 9.0 < r["time"][np.argmax(off)] < 13.0
+    assert 8.0 < r["time"][-1] < 13.0, r["time"][-1]
+    assert np.degrees(max(np.max(np.abs(r["aero.alpha"])), np.max(np.abs(r["aero.beta"])))) > 20.0
 
 
 def test_controller_alone_phases_1_2_3(fmu_paths):

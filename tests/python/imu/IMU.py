@@ -57,7 +57,7 @@ class IMU(Fmi2Slave):
         self.rate_noise = 0.01 * DEG       # [rad/s]
         self.angle_bias = 0.005 * DEG      # [rad]
         self.rate_bias = 0.005 * DEG       # [rad/s]
-        self.tau = 0.02                    # lag time constant [s]
+        self.tau = 0.005                   # lag time constant [s] (a 30 Hz sensor bandwidth)
         self._true = {n: 0.0 for n in ANGLES + RATES}
         self._lagged = None                # lag states, set on the first step
         self._rng = None
