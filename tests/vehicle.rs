@@ -152,6 +152,32 @@ fn json_invalid_values_are_rejected() {
     assert_eq!(e.path, "/nonexistent/vehicle.json");
 }
 
+/// Regression of the API fuzzer's findings (tests/python/test_fuzz_api.py): a device was
+/// read until the process ran out of memory, opening a FIFO blocked forever.
+#[test]
+fn json_file_refuses_devices_fifos_directories_and_huge_files() {
+    use std::path::Path;
+    for p in ["/dev/zero", "/dev/urandom", "/tmp"] {
+        let e = VehicleParams::from_json_file(Path::new(p)).unwrap_err();
+        assert_eq!(e.to_string(), format!("{p}: not a regular file"));
+    }
+    let dir = std::env::temp_dir().join(format!("vehicle_fifo_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("fifo");
+    let _ = std::fs::remove_file(&fifo);
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status().map(|s| s.success()).unwrap_or(false);
+    if made {
+        let e = VehicleParams::from_json_file(&fifo).unwrap_err();
+        assert!(e.reason.contains("not a regular file"), "{e}");
+    }
+    let big = dir.join("big.json");
+    let f = std::fs::File::create(&big).unwrap();
+    f.set_len(microlauncher::vehicle::MAX_VEHICLE_FILE_BYTES + 1).unwrap();
+    let e = VehicleParams::from_json_file(&big).unwrap_err();
+    assert!(e.reason.contains("larger than 16777216 bytes"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 // --- validation: one test per error class ---------------------------------------------
 
 #[test]

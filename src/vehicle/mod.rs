@@ -44,6 +44,9 @@ pub use tables::{LinearPiece, MassPoint, Outside, ThrustPoint};
 /// Largest allowed excess of a stage's burned propellant over its load (0.5 %).
 pub const PROPELLANT_TOLERANCE: f64 = 0.005;
 
+/// Largest vehicle JSON file read [bytes] (the reference vehicle is about 10 kB).
+pub const MAX_VEHICLE_FILE_BYTES: u64 = 16 << 20;
+
 /// Stage operations (stages numbered from 1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -587,9 +590,27 @@ impl VehicleParams {
     }
 
     /// Read, parse and validate a JSON file. Read errors have the file's path as `path`.
+    /// Only regular files of at most [`MAX_VEHICLE_FILE_BYTES`] are read: a device
+    /// (`/dev/zero`, `/dev/urandom`) would be read until the process runs out of memory and
+    /// opening a FIFO blocks forever, both inside the FMI master's process (found by the
+    /// API fuzzer, tests/python/test_fuzz_api.py).
     pub fn from_json_file(path: &Path) -> Result<Self, VehicleError> {
-        let s = std::fs::read_to_string(path)
-            .map_err(|e| VehicleError::new(path.display().to_string(), e.to_string()))?;
+        use std::io::Read;
+        let fail = |e: String| VehicleError::new(path.display().to_string(), e);
+        let meta = std::fs::metadata(path).map_err(|e| fail(e.to_string()))?;
+        if !meta.is_file() {
+            return Err(fail("not a regular file".to_string()));
+        }
+        let too_big = || fail(format!("larger than {MAX_VEHICLE_FILE_BYTES} bytes, not a vehicle file"));
+        if meta.len() > MAX_VEHICLE_FILE_BYTES {
+            return Err(too_big());
+        }
+        let file = std::fs::File::open(path).map_err(|e| fail(e.to_string()))?;
+        let mut s = String::new();
+        file.take(MAX_VEHICLE_FILE_BYTES + 1).read_to_string(&mut s).map_err(|e| fail(e.to_string()))?;
+        if s.len() as u64 > MAX_VEHICLE_FILE_BYTES {
+            return Err(too_big());
+        }
         Self::from_json_str(&s)
     }
 
