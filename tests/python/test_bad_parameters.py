@@ -59,3 +59,56 @@ def test_controller_t2_before_t1_rejected_at_exit_initialization(raws):
     assert raw.fmi2ExitInitializationMode(c) == ERROR
     assert "guidance.t2" in raw.errors()[-1]["msg"]
     raw.fmi2FreeInstance(c)
+
+
+# ---- The table of every class of bad parameter (README "Bad parameters") ---------------------
+
+from bad_parameter_cases import CASES  # noqa: E402
+
+
+def _case_id(case):
+    fmu, sets, call, _ = case
+    (name, value), = sets.items()
+    return f"{fmu[0]}-{name}={value}"
+
+
+@pytest.mark.parametrize("case", CASES, ids=[_case_id(c) for c in CASES])
+def test_bad_parameter_table(raws, case):
+    """The value is set in Initialization Mode; the expected call returns fmi2Error with
+    exactly one fmi2Error log line, the exact message of the table; every earlier call
+    returned OK. The instance is then in Error: fmi2Reset brings it back and the reference
+    parameters initialise again."""
+    fmu, sets, call, message = case
+    raw = raws[fmu]
+    raw.messages.clear()
+    c = raw.instantiate()
+    assert c
+    assert raw.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == OK
+    assert raw.fmi2EnterInitializationMode(c) == OK
+    rejected_at = None
+    for name, value in sets.items():
+        st = raw.set(c, name, value)
+        if st != OK:
+            assert st == ERROR
+            rejected_at = {"Real": "fmi2SetReal", "Integer": "fmi2SetInteger", "Boolean": "fmi2SetBoolean",
+                           "String": "fmi2SetString"}[raw.vars[name].type]
+            break
+    if rejected_at is None:
+        assert raw.fmi2ExitInitializationMode(c) == ERROR
+        rejected_at = "fmi2ExitInitializationMode"
+    assert rejected_at == call
+    errors = raw.errors()
+    assert [e["msg"] for e in errors] == [message]
+    assert errors[0]["status"] == ERROR and errors[0]["category"] == "logStatusError"
+    # Error state: a getter is refused; Reset recovers and the defaults are valid.
+    assert raw.fmi2Reset(c) == OK
+    raw.initialize(c)
+    raw.fmi2FreeInstance(c)
+
+
+def test_bad_parameter_table_is_in_the_readme():
+    """Every message of the table appears verbatim in the README's table."""
+    import pathlib
+    readme = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
+    missing = [m for *_, m in CASES if m.replace("|", "\\|") not in readme]
+    assert not missing, missing
