@@ -3,7 +3,8 @@ connected by matching names, as the main job couples them. Used by the failing-f
 concurrency and determinism tests."""
 
 import math
-from ctypes import c_double, c_int, c_uint
+import struct
+from ctypes import byref, c_double, c_int, c_size_t, c_uint, c_void_p, create_string_buffer
 
 from conftest import OK, WARNING
 
@@ -33,15 +34,24 @@ class Links:
 class Mission:
     """One plant instance and one controller instance stepped together from t = 0."""
 
-    def __init__(self, raws, plant_params=None, ctrl_params=None, name="m"):
+    def __init__(self, raws, plant_params=None, ctrl_params=None, name="m", states=None):
+        """Initialised with the parameters, or (states = (plant bytes, controller bytes, t))
+        restored from serialized FMU states into freshly instantiated instances."""
         self.p, self.c = raws["LauncherPlant"], raws["AttitudeController"]
         self.pc = self.p.instantiate(name=f"{name}-plant".encode())
         self.cc = self.c.instantiate(name=f"{name}-ctrl".encode())
         assert self.pc and self.cc
-        self.p.initialize(self.pc, plant_params)
-        self.c.initialize(self.cc, ctrl_params)
+        if states is None:
+            self.p.initialize(self.pc, plant_params)
+            self.c.initialize(self.cc, ctrl_params)
+        else:
+            for raw, comp, blob in ((self.p, self.pc, states[0]), (self.c, self.cc, states[1])):
+                st = c_void_p(None)
+                assert raw.lib.fmi2DeSerializeFMUstate(comp, blob, len(blob), byref(st)) == OK, raw.messages[-2:]
+                assert raw.lib.fmi2SetFMUstate(comp, st) == OK, raw.messages[-2:]
+                assert raw.lib.fmi2FreeFMUstate(comp, byref(st)) == OK
         self.p2c, self.c2p = Links(self.p, self.c), Links(self.c, self.p)
-        self.t = 0.0
+        self.t = 0.0 if states is None else states[2]
         self.force_cutoff = False
         cut_vr = self.p.vr("engine.cutoff")
 
@@ -50,6 +60,7 @@ class Mission:
                 if dvr[i] == cut_vr and self.force_cutoff:
                     buf[i] = 1
         self._override = {"Boolean": cutoff}
+        self._po, self._co = outputs(self.p, self.pc), outputs(self.c, self.cc)
 
     def step(self, h):
         """One Jacobi step; returns (plant status, controller status)."""
@@ -60,6 +71,23 @@ class Mission:
         if sp in (OK, WARNING) and sc in (OK, WARNING):
             self.t += h
         return sp, sc
+
+    def serialize(self):
+        """(plant bytes, controller bytes) of the current FMU states."""
+        out = []
+        for raw, comp in ((self.p, self.pc), (self.c, self.cc)):
+            st, size = c_void_p(None), c_size_t()
+            assert raw.lib.fmi2GetFMUstate(comp, byref(st)) == OK
+            assert raw.lib.fmi2SerializedFMUstateSize(comp, st, byref(size)) == OK
+            buf = create_string_buffer(size.value)
+            assert raw.lib.fmi2SerializeFMUstate(comp, st, buf, size.value) == OK
+            assert raw.lib.fmi2FreeFMUstate(comp, byref(st)) == OK
+            out.append(buf.raw)
+        return tuple(out)
+
+    def snapshot(self):
+        """Every Real output of both FMUs as bytes (bit-exact comparison)."""
+        return struct.pack(f"{len(self._po) + len(self._co)}d", *outputs(self.p, self.pc), *outputs(self.c, self.cc))
 
     def free(self):
         self.p.lib.fmi2FreeInstance(self.pc)
