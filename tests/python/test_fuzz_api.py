@@ -92,11 +92,13 @@ class Handle:
 
 class FmiFuzz(RuleBasedStateMachine):
     raws = None   # set by the test: {fmu_id: conftest.Raw}
-    blobs = {i: [] for i in IDS}   # serialized states seen, per FMU (shared across examples)
 
     def __init__(self):
         super().__init__()
         self.handles = []
+        # Serialized states seen in this example, per FMU (per example: hypothesis replays
+        # an example from its draws alone, so nothing may carry over between examples).
+        self.blobs = {i: [] for i in IDS}
         self.logger_given = False
         for r in self.raws.values():
             r.messages.clear()
@@ -356,12 +358,14 @@ class FmiFuzz(RuleBasedStateMachine):
 
     # ---- FMU states ---------------------------------------------------------------------------
 
-    def state_arg(self, data, h):
-        """An FMU-state pointer: one of this instance's, another's, a freed one, made up, NULL."""
+    def state_arg(self, data, h, allow_freed=True):
+        """An FMU-state pointer: one of this instance's, another's, a freed one, made up, NULL.
+        A freed address may be reused by a later snapshot (the allocator's choice, not the
+        draws'): where the outcome changes what the fuzzer tracks, freed ones are not drawn."""
         choices = ["null", "made-up"]
         if h is not None and h.states:
             choices += ["own"] * 4
-        if h is not None and h.freed_states:
+        if allow_freed and h is not None and h.freed_states:
             choices.append("freed")
         if any(o.states for o in self.handles if o is not h):
             choices.append("foreign")
@@ -387,7 +391,7 @@ class FmiFuzz(RuleBasedStateMachine):
             slot_kind = data.draw(st.sampled_from(["new", "new", "existing", "null-slot", "made-up"]), label="slot")
             slot = c_void_p(None)
             if slot_kind == "existing":
-                slot = c_void_p(self.state_arg(data, h))
+                slot = c_void_p(self.state_arg(data, h, allow_freed=False))
             elif slot_kind == "made-up":
                 slot = c_void_p(0xdeadbeef)
             fname = "fmi2GetFMUstate" if f == "get" else "fmi2FreeFMUstate"
@@ -407,7 +411,7 @@ class FmiFuzz(RuleBasedStateMachine):
             null = data.draw(st.integers(0, 4)) == 0
             self.call(fmu_id, "fmi2SerializedFMUstateSize", h, c, self.state_arg(data, h), None if null else byref(size))
         elif f == "serialize":
-            s = self.state_arg(data, h)
+            s = self.state_arg(data, h, allow_freed=False)
             size = c_size_t()
             declared = data.draw(st.sampled_from(["exact", "exact", "short", "zero"]), label="declared")
             n = 0
@@ -422,7 +426,7 @@ class FmiFuzz(RuleBasedStateMachine):
                 del blobs[:-8]
         else:
             blob = self.blob(data, fmu_id)
-            slot = c_void_p(None) if data.draw(st.booleans()) else c_void_p(self.state_arg(data, h))
+            slot = c_void_p(None) if data.draw(st.booleans()) else c_void_p(self.state_arg(data, h, allow_freed=False))
             declared = len(blob) if data.draw(st.integers(0, 3)) else data.draw(st.integers(0, len(blob)))
             null_bytes = data.draw(st.integers(0, 9)) == 0
             r = self.call(fmu_id, "fmi2DeSerializeFMUstate", h, c, None if null_bytes else blob, declared,
