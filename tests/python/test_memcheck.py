@@ -10,7 +10,8 @@ after dlclose). Asserted on the report:
   in one of our libraries (LauncherPlant.so, AttitudeController.so). The interpreter's own
   noise (uninitialised values inside libpython, its leaks at exit) is not ours and is
   counted, not asserted.
-MEMCHECK_CYCLES (default 100) sets the number of cycles."""
+MEMCHECK_CYCLES sets the number of cycles: 50 by default (about 80 s of CPU: valgrind
+retranslates both libraries after every dlopen, about 1.4 s a cycle), 100 for the full run."""
 
 import os
 import shutil
@@ -24,7 +25,7 @@ from fmpy import extract
 
 from conftest import IDS
 
-CYCLES = int(os.environ.get("MEMCHECK_CYCLES", "100"))
+CYCLES = int(os.environ.get("MEMCHECK_CYCLES", "50"))
 ANYWHERE = {"InvalidRead", "InvalidWrite", "InvalidFree", "MismatchedFree", "Overlap", "InvalidJump",
             "InvalidMemPool", "FishyValue"}
 OURS = ("LauncherPlant.so", "AttitudeController.so", "liblauncher_plant", "libattitude_controller")
