@@ -338,13 +338,7 @@ impl Plant {
             // The table piece of a sub-step is the one containing its midpoint: sub-steps
             // never cross a breakpoint, but one may start a rounding error before it.
             let segment = self.segment_at(0.5 * (ta + tb));
-            let ctx = RhsContext {
-                vehicle: &self.config.vehicle,
-                segment: &segment,
-                frames: &self.frames,
-                settings: &self.config.formulation,
-                commands: self.commands,
-            };
+            let ctx = self.rhs_context(&segment);
             let mut f = |t: f64, x: &StateVector| derivative(t, x, &ctx);
             let x_new = rk4_step(&mut f, ta, &x, tb - ta);
             if let Some(i) = x_new.iter().position(|v| !v.is_finite()) {
@@ -414,17 +408,21 @@ impl Plant {
         *x = s.to_vector();
     }
 
-    /// One evaluation of the right-hand side at the current state (for outputs and tests).
-    pub fn evaluate_now(&self) -> Evaluation {
-        let segment = self.segment_at(self.time_s);
-        let ctx = RhsContext {
+    /// What the right-hand side needs besides time and state, on a given table piece.
+    fn rhs_context<'a>(&'a self, segment: &'a VehicleSegment) -> RhsContext<'a> {
+        RhsContext {
             vehicle: &self.config.vehicle,
-            segment: &segment,
+            segment,
             frames: &self.frames,
             settings: &self.config.formulation,
             commands: self.commands,
-        };
-        evaluate(self.time_s, &self.state, &ctx)
+        }
+    }
+
+    /// One evaluation of the right-hand side at the current state (for outputs and tests).
+    pub fn evaluate_now(&self) -> Evaluation {
+        let segment = self.segment_at(self.time_s);
+        evaluate(self.time_s, &self.state, &self.rhs_context(&segment))
     }
 
     /// The loads at the current state: what the outputs need from the right-hand side
