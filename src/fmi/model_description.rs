@@ -30,17 +30,6 @@ pub fn fmt_real(x: f64) -> String {
     }
 }
 
-fn causality_str(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
 fn variability_str(v: Variability) -> &'static str {
     match v {
         Variability::Constant => "constant",
@@ -194,7 +183,7 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, String> {
         if !v.description.is_empty() {
             sv.push_attribute(("description", v.description.as_ref()));
         }
-        sv.push_attribute(("causality", causality_str(v.causality)));
+        sv.push_attribute(("causality", v.causality.name()));
         sv.push_attribute(("variability", variability_str(v.variability)));
         if let Some(init) = v.initial {
             sv.push_attribute(("initial", initial_str(init)));

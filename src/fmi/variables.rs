@@ -43,6 +43,34 @@ pub enum Causality {
     Independent,
 }
 
+impl Causality {
+    const ALL: [Causality; 6] = [
+        Causality::Parameter,
+        Causality::CalculatedParameter,
+        Causality::Input,
+        Causality::Output,
+        Causality::Local,
+        Causality::Independent,
+    ];
+
+    /// The attribute value in `modelDescription.xml`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+
+    /// The causality of an attribute value (the inverse of [`Causality::name`]).
+    pub fn parse(s: &str) -> Option<Causality> {
+        Self::ALL.into_iter().find(|c| c.name() == s)
+    }
+}
+
 /// `variability` (FMI 2.0 section 2.2.7). Always written to the XML (checklist 6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
@@ -503,6 +531,16 @@ pub fn validate_variables(vars: &[Variable]) -> Result<(), String> {
 
 #[cfg(test)]
 mod tests {
+
+    #[test]
+    fn causality_names_round_trip() {
+        for c in Causality::ALL {
+            assert_eq!(Causality::parse(c.name()), Some(c));
+        }
+        assert_eq!(Causality::parse("calculatedParameter"), Some(Causality::CalculatedParameter));
+        assert_eq!(Causality::parse("Input"), None);
+    }
+
     use super::*;
 
     fn good() -> Vec<Variable> {

@@ -83,39 +83,11 @@ impl fmt::Display for VarType {
     }
 }
 
-/// `causality` of a scalar variable.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
+/// `causality` of a scalar variable: the FMI layer's own type.
+pub use microlauncher::fmi::Causality;
 
-impl Causality {
-    fn parse(s: &str) -> Result<Causality, String> {
-        Ok(match s {
-            "parameter" => Causality::Parameter,
-            "calculatedParameter" => Causality::CalculatedParameter,
-            "input" => Causality::Input,
-            "output" => Causality::Output,
-            "local" => Causality::Local,
-            "independent" => Causality::Independent,
-            _ => return Err(format!("unknown causality {s:?}")),
-        })
-    }
-    pub fn name(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-            Causality::Independent => "independent",
-        }
-    }
+fn causality_of(s: &str) -> Result<Causality, String> {
+    Causality::parse(s).ok_or_else(|| format!("unknown causality {s:?}"))
 }
 
 /// One `ScalarVariable`.
@@ -213,7 +185,7 @@ impl ModelDescription {
                         .get("valueReference")
                         .and_then(|v| v.parse().ok())
                         .ok_or_else(|| format!("{var_name}: missing or bad valueReference"))?;
-                    let causality = Causality::parse(sv.get("causality").map_or("local", String::as_str))
+                    let causality = causality_of(sv.get("causality").map_or("local", String::as_str))
                         .map_err(|e| format!("{var_name}: {e}"))?;
                     md.variables.push(ScalarVariable {
                         name: var_name,
