@@ -1,5 +1,6 @@
 use microlauncher::controller::ControllerParams;
-use microlauncher::mission::fly;
+use microlauncher::mission::fly_with_command_bias;
+use microlauncher::vehicle::actuators::Commands;
 use microlauncher::plant::PlantConfig;
 use microlauncher::vehicle::VehicleParams;
 fn main() {
@@ -18,7 +19,9 @@ fn main() {
     let mut last_phase = 0;
     let (mut hmin, mut hmax, mut t8) = (f64::INFINITY, f64::NEG_INFINITY, f64::NAN);
     let h = args.get(6).copied().unwrap_or(0.01);
-    let f = fly(pc, cp, h, 6600.0, |x| {
+    let env = |k: &str| std::env::var(k).ok().map(|v| v.parse::<f64>().unwrap().to_radians()).unwrap_or(0.0);
+    let bias = Commands { u_l: 0.0, u_m: env("BIAS_M"), u_n: env("BIAS_N") };
+    let f = fly_with_command_bias(pc, cp, h, 6600.0, bias, |x| {
         if x.phase == 8 {
             if t8.is_nan() { t8 = x.time_s; }
             if x.time_s > t8 + 10.0 && x.time_s < t8 + 5800.0 { hmin = hmin.min(x.altitude_m); hmax = hmax.max(x.altitude_m); }

@@ -8,6 +8,7 @@
 use crate::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
 use crate::guidance::Phase;
 use crate::plant::{Plant, PlantConfig, PlantOutputs};
+use crate::vehicle::actuators::Commands;
 
 /// The plant outputs the controller reads (the controller FMU's inputs).
 pub fn controller_inputs(o: &PlantOutputs) -> ControllerInputs {
@@ -330,6 +331,20 @@ pub fn fly(
     controller_params: ControllerParams,
     h: f64,
     t_end: f64,
+    record: impl FnMut(&Sample),
+) -> Result<Flight, String> {
+    fly_with_command_bias(plant_config, controller_params, h, t_end, Commands::default(), record)
+}
+
+/// [`fly`] with a constant bias added to the commands on their way to the plant, the way
+/// the campaign master models a thrust misalignment (`master.bias.u_m`, `master.bias.u_n`
+/// in `campaign/`): a nozzle offset [rad] the controller does not know about.
+pub fn fly_with_command_bias(
+    plant_config: PlantConfig,
+    controller_params: ControllerParams,
+    h: f64,
+    t_end: f64,
+    bias: Commands,
     mut record: impl FnMut(&Sample),
 ) -> Result<Flight, String> {
     controller_params.validate()?;
@@ -349,7 +364,8 @@ pub fn fly(
         }
         // Jacobi coupling: the plant gets the commands the controller produced at the
         // previous point; the controller samples the plant outputs at this point.
-        plant.set_commands(held.commands);
+        let c = held.commands;
+        plant.set_commands(Commands { u_l: c.u_l + bias.u_l, u_m: c.u_m + bias.u_m, u_n: c.u_n + bias.u_n });
         if held.cut_off {
             plant.cut_off_engine();
         }

@@ -386,6 +386,7 @@ impl Plant {
     /// horizontal); the aerodynamic angles are re-initialised from the attitude and the
     /// velocity near beta* = +-90 deg (in a coast the body does not follow the velocity).
     fn sync_angle_sets(&self, x: &mut StateVector, t_s: f64) {
+        keep_climb_angle_on_principal_branch(x);
         let f = &self.config.formulation;
         let geographic_slaved = x[14].abs() > f.geographic_sync_above_pitch_rad;
         let start_singular = x[10].abs() > f.start_resync_above_yaw_rad;
@@ -560,5 +561,74 @@ pub fn paper_state_from_inertial(
         geographic: geographic_angles_from_matrix(&a_bg),
         aero: aero_angles_from_matrix(&a_bv),
         deflections: Deflections::default(),
+    }
+}
+
+/// Keeps the climb angle within [-90, 90] deg, where chi is the track angle the guidance
+/// reads. When the velocity passes through the vertical (a lateral push in the vertical
+/// rise, a velocity tipped backwards by a nozzle bias), relation (1)'s gamma equation
+/// integrates straight through 90 deg with chi held by the regularisation near the
+/// vertical: the state then describes the same velocity on the mirrored branch
+/// (gamma > 90 deg, chi 180 deg away from the direction of flight). The same velocity on
+/// the principal branch is gamma' = +-180 deg - gamma, chi' = chi + 180 deg; with
+/// `A_VG = R_z(gamma) R_y(chi)` that turns the quasi-velocity frame by 180 deg about the
+/// velocity, `A_V'G = R_x(pi) A_VG`, so `A_BV' = R_z(alpha) R_y(beta*) R_x(mu - pi)`:
+/// alpha and beta* are unchanged and the bank mu moves by 180 deg. Nothing physical changes.
+pub(crate) fn keep_climb_angle_on_principal_branch(x: &mut StateVector) {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let gamma = x[1];
+    if gamma.abs() <= FRAC_PI_2 || !gamma.is_finite() {
+        return;
+    }
+    let gamma = crate::guidance::wrap_pi(gamma);
+    if gamma.abs() > FRAC_PI_2 {
+        x[1] = PI.copysign(gamma) - gamma;
+        x[2] = crate::guidance::wrap_pi(x[2] + PI);
+        x[15] = crate::guidance::wrap_pi(x[15] - PI);
+    } else {
+        x[1] = gamma;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::frames::{body_from_velocity, velocity_from_geographic, AeroAngles};
+
+    /// The velocity in geographic axes and the body attitude relative to the geographic
+    /// frame, as the state (V, gamma, chi, mu, beta*, alpha) describes them.
+    fn velocity_and_attitude(x: &StateVector) -> (Vector3<f64>, nalgebra::Matrix3<f64>) {
+        let a_vg = velocity_from_geographic(x[1], x[2]);
+        let a_bv = body_from_velocity(&AeroAngles { bank_mu_rad: x[15], sideslip_beta_rad: x[16], incidence_alpha_rad: x[17] });
+        (a_vg.transpose() * Vector3::new(x[0], 0.0, 0.0), a_bv * a_vg)
+    }
+
+    #[test]
+    fn a_climb_angle_past_the_vertical_is_mapped_to_the_same_velocity_and_attitude() {
+        for (gamma_deg, chi_deg, mu_deg) in
+            [(90.5, 8.0, 0.0), (120.0, -30.0, 170.0), (179.0, 175.0, -100.0), (-95.0, 60.0, 45.0), (-170.0, -179.0, 3.0), (270.5, 8.0, 0.0)]
+        {
+            let mut x = StateVector::zeros();
+            x[0] = 123.4;
+            x[1] = f64::to_radians(gamma_deg);
+            x[2] = f64::to_radians(chi_deg);
+            x[15] = f64::to_radians(mu_deg);
+            x[16] = 0.02;
+            x[17] = -0.03;
+            let (v_before, a_before) = velocity_and_attitude(&x);
+            let mut y = x;
+            keep_climb_angle_on_principal_branch(&mut y);
+            let (v_after, a_after) = velocity_and_attitude(&y);
+            assert!(y[1].abs() <= std::f64::consts::FRAC_PI_2, "gamma {gamma_deg} -> {}", y[1].to_degrees());
+            assert!((v_after - v_before).norm() < 1e-12 * x[0], "velocity moved for gamma {gamma_deg}");
+            assert!((a_after - a_before).norm() < 1e-14, "attitude moved for gamma {gamma_deg}");
+            assert_eq!((y[16], y[17]), (x[16], x[17]), "alpha and beta* are unchanged");
+        }
+        // On the principal branch nothing is touched.
+        let mut x = StateVector::zeros();
+        x[1] = 1.2;
+        x[2] = 0.3;
+        let y = { let mut y = x; keep_climb_angle_on_principal_branch(&mut y); y };
+        assert_eq!(x, y);
     }
 }

@@ -164,3 +164,39 @@ fn without_its_attitude_loop_the_unstable_vehicle_diverges_in_the_pitch_over() {
     println!("open attitude loop: max incidence {worst_alpha:.1} deg, failure {:?}", flight.failure);
     assert!(worst_alpha > 20.0 || flight.failure.is_some());
 }
+
+/// A 0.1 deg thrust misalignment (a constant nozzle offset the controller does not know,
+/// as the dispersion campaign models it) in either channel and either sign: the mission
+/// still reaches a near-circular orbit close to the nominal one. Before the plant kept the
+/// climb angle on its principal branch, a positive pitch-channel offset tipped the
+/// velocity backwards through the vertical at lift-off, the state went on with
+/// gamma > 90 deg and chi 180 deg off the direction of flight, and the injection steering
+/// (34), which heads along chi, burned stage 3 backwards (a third of the campaign's runs).
+#[test]
+fn a_thrust_misalignment_in_either_channel_still_reaches_orbit() {
+    use microlauncher::mission::fly_with_command_bias;
+    use microlauncher::vehicle::actuators::Commands;
+    let b = 0.1f64.to_radians();
+    for (u_m, u_n) in [(0.0, b), (0.0, -b), (b, 0.0), (-b, 0.0)] {
+        let mut max_climb = f64::NEG_INFINITY;
+        let bias = Commands { u_l: 0.0, u_m, u_n };
+        let flight = fly_with_command_bias(PlantConfig::reference(), ControllerParams::default(), 0.01, 700.0, bias, |s| {
+            max_climb = max_climb.max(s.climb_angle_rad.abs());
+        })
+        .unwrap();
+        assert!(flight.failure.is_none(), "{bias:?}: {:?}", flight.failure);
+        let c = flight.summary.at_cut_off.expect("a cut-off");
+        println!(
+            "bias u_m {:+.2} u_n {:+.2} deg: {:.1} x {:.1} km, i {:.3} deg, max |gamma| {:.3} deg",
+            u_m.to_degrees(),
+            u_n.to_degrees(),
+            c.perigee_altitude_m / 1e3,
+            c.apogee_altitude_m / 1e3,
+            c.inclination_rad.to_degrees(),
+            max_climb.to_degrees()
+        );
+        assert!(max_climb <= std::f64::consts::FRAC_PI_2, "{bias:?}: climb angle {max_climb}");
+        assert!(c.perigee_altitude_m > 460e3 && c.apogee_altitude_m < 540e3, "{bias:?}: {c:?}");
+        assert!((c.inclination_rad.to_degrees() - 80.0).abs() <= 0.5, "{bias:?}");
+    }
+}
