@@ -205,94 +205,98 @@
       <Real unit="s" min="0" max="1000" start="5"/>
     </ScalarVariable>
     <!-- index 46 -->
+    <ScalarVariable name="guidance.pitch_over_incidence_gain_scale" valueReference="314" description="Factor on the incidence and sideslip gains k_alpha, k_beta during the pitch-over" causality="parameter" variability="fixed">
+      <Real min="0" max="1000" start="0.6"/>
+    </ScalarVariable>
+    <!-- index 47 -->
     <ScalarVariable name="control.ascent.k_roll" valueReference="400" description="Relation (26) roll-angle gain k_u^phi, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="8"/>
     </ScalarVariable>
-    <!-- index 47 -->
+    <!-- index 48 -->
     <ScalarVariable name="control.ascent.k_pitch" valueReference="401" description="Relation (26) pitch-angle gain k_u^theta, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="3"/>
     </ScalarVariable>
-    <!-- index 48 -->
+    <!-- index 49 -->
     <ScalarVariable name="control.ascent.k_yaw" valueReference="402" description="Relation (26) yaw-angle gain k_u^psi, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="3"/>
     </ScalarVariable>
-    <!-- index 49 -->
+    <!-- index 50 -->
     <ScalarVariable name="control.ascent.k_p" valueReference="403" description="Relation (26) roll-rate gain k_u^p [s], ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="4"/>
     </ScalarVariable>
-    <!-- index 50 -->
+    <!-- index 51 -->
     <ScalarVariable name="control.ascent.k_q" valueReference="404" description="Relation (26) yaw-rate gain k_u^q [s], ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0.6"/>
     </ScalarVariable>
-    <!-- index 51 -->
+    <!-- index 52 -->
     <ScalarVariable name="control.ascent.k_r" valueReference="405" description="Relation (26) pitch-rate gain k_u^r [s], ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0.6"/>
     </ScalarVariable>
-    <!-- index 52 -->
+    <!-- index 53 -->
     <ScalarVariable name="control.ascent.k_alpha" valueReference="406" description="Relation (26) incidence gain k_u^alpha, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0.35"/>
     </ScalarVariable>
-    <!-- index 53 -->
+    <!-- index 54 -->
     <ScalarVariable name="control.ascent.k_beta" valueReference="407" description="Relation (26) sideslip gain k_u^beta, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0.35"/>
     </ScalarVariable>
-    <!-- index 54 -->
+    <!-- index 55 -->
     <ScalarVariable name="control.ascent.k_delta_n" valueReference="408" description="Relation (26) pitch-deflection feedback k_u^delta_n, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <!-- index 55 -->
+    <!-- index 56 -->
     <ScalarVariable name="control.ascent.k_delta_m" valueReference="409" description="Relation (26) yaw-deflection feedback k_u^delta_m, ascent law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <!-- index 56 -->
+    <!-- index 57 -->
     <ScalarVariable name="control.injection.k_roll" valueReference="420" description="Relation (26) roll-angle gain k_u^phi, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="8"/>
     </ScalarVariable>
-    <!-- index 57 -->
+    <!-- index 58 -->
     <ScalarVariable name="control.injection.k_pitch" valueReference="421" description="Relation (26) pitch-angle gain k_u^theta, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="1.4"/>
     </ScalarVariable>
-    <!-- index 58 -->
+    <!-- index 59 -->
     <ScalarVariable name="control.injection.k_yaw" valueReference="422" description="Relation (26) yaw-angle gain k_u^psi, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="1.4"/>
     </ScalarVariable>
-    <!-- index 59 -->
+    <!-- index 60 -->
     <ScalarVariable name="control.injection.k_p" valueReference="423" description="Relation (26) roll-rate gain k_u^p [s], injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="4"/>
     </ScalarVariable>
-    <!-- index 60 -->
+    <!-- index 61 -->
     <ScalarVariable name="control.injection.k_q" valueReference="424" description="Relation (26) yaw-rate gain k_u^q [s], injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="1.05"/>
     </ScalarVariable>
-    <!-- index 61 -->
+    <!-- index 62 -->
     <ScalarVariable name="control.injection.k_r" valueReference="425" description="Relation (26) pitch-rate gain k_u^r [s], injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="1.05"/>
     </ScalarVariable>
-    <!-- index 62 -->
+    <!-- index 63 -->
     <ScalarVariable name="control.injection.k_alpha" valueReference="426" description="Relation (26) incidence gain k_u^alpha, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0.35"/>
     </ScalarVariable>
-    <!-- index 63 -->
+    <!-- index 64 -->
     <ScalarVariable name="control.injection.k_beta" valueReference="427" description="Relation (26) sideslip gain k_u^beta, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0.35"/>
     </ScalarVariable>
-    <!-- index 64 -->
+    <!-- index 65 -->
     <ScalarVariable name="control.injection.k_delta_n" valueReference="428" description="Relation (26) pitch-deflection feedback k_u^delta_n, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <!-- index 65 -->
+    <!-- index 66 -->
     <ScalarVariable name="control.injection.k_delta_m" valueReference="429" description="Relation (26) yaw-deflection feedback k_u^delta_m, injection law" causality="parameter" variability="fixed">
       <Real min="0" max="10000" start="0"/>
     </ScalarVariable>
-    <!-- index 66 -->
+    <!-- index 67 -->
     <ScalarVariable name="control.stage_gain_scale[1]" valueReference="440" description="Factor on the nozzle-channel gains while on stage 1 (gain schedule)" causality="parameter" variability="fixed">
       <Real min="0" max="1000" start="1"/>
     </ScalarVariable>
-    <!-- index 67 -->
+    <!-- index 68 -->
     <ScalarVariable name="control.stage_gain_scale[2]" valueReference="441" description="Factor on the nozzle-channel gains while on stage 2 (gain schedule)" causality="parameter" variability="fixed">
       <Real min="0" max="1000" start="0.15"/>
     </ScalarVariable>
-    <!-- index 68 -->
+    <!-- index 69 -->
     <ScalarVariable name="control.stage_gain_scale[3]" valueReference="442" description="Factor on the nozzle-channel gains while on stage 3 (gain schedule)" causality="parameter" variability="fixed">
       <Real min="0" max="1000" start="1"/>
     </ScalarVariable>
@@ -310,15 +314,15 @@
       <Unknown index="31" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="22" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
-      <Unknown index="23" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
-      <Unknown index="24" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
-      <Unknown index="25" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
-      <Unknown index="26" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
-      <Unknown index="27" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
-      <Unknown index="29" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
-      <Unknown index="30" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
-      <Unknown index="31" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68"/>
+      <Unknown index="22" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69"/>
+      <Unknown index="23" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69"/>
+      <Unknown index="24" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69"/>
+      <Unknown index="25" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69"/>
+      <Unknown index="26" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69"/>
+      <Unknown index="27" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69"/>
+      <Unknown index="29" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69"/>
+      <Unknown index="30" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69"/>
+      <Unknown index="31" dependencies="28 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -364,19 +364,19 @@
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="vehicle.mass_table[1].mass" valueReference="1001" description="Mass table row 1: mass (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="-1000000000" max="1000000000" start="6049.416698591403"/>
+      <Real unit="kg" min="-1000000000" max="1000000000" start="6158.491170752008"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="vehicle.mass_table[1].x_cg" valueReference="1002" description="Mass table row 1: centre of mass, distance from the nose (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-1000000000" max="1000000000" start="7.563774041028223"/>
+      <Real unit="m" min="-1000000000" max="1000000000" start="7.5157097566310815"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="vehicle.mass_table[1].roll_inertia" valueReference="1003" description="Mass table row 1: roll moment of inertia A (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="517.0830227887234"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="523.7638342085604"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="vehicle.mass_table[1].transverse_inertia" valueReference="1004" description="Mass table row 1: transverse moment of inertia B = C (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="42141.54939294043"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="43010.392165433004"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="vehicle.mass_table[2].time" valueReference="1005" description="Mass table row 2: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
@@ -384,19 +384,19 @@
     </ScalarVariable>
     <!-- index 85 -->
     <ScalarVariable name="vehicle.mass_table[2].mass" valueReference="1006" description="Mass table row 2: mass (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="-1000000000" max="1000000000" start="5219.923910070811"/>
+      <Real unit="kg" min="-1000000000" max="1000000000" start="5328.998382231417"/>
     </ScalarVariable>
     <!-- index 86 -->
     <ScalarVariable name="vehicle.mass_table[2].x_cg" valueReference="1007" description="Mass table row 2: centre of mass, distance from the nose (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-1000000000" max="1000000000" start="7.053373733625439"/>
+      <Real unit="m" min="-1000000000" max="1000000000" start="7.013378245791557"/>
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable name="vehicle.mass_table[2].roll_inertia" valueReference="1008" description="Mass table row 2: roll moment of inertia A (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="453.09357910284916"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="459.7743905226863"/>
     </ScalarVariable>
     <!-- index 88 -->
     <ScalarVariable name="vehicle.mass_table[2].transverse_inertia" valueReference="1009" description="Mass table row 2: transverse moment of inertia B = C (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="36495.80443611655"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="37209.15020542422"/>
     </ScalarVariable>
     <!-- index 89 -->
     <ScalarVariable name="vehicle.mass_table[3].time" valueReference="1010" description="Mass table row 3: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
@@ -404,19 +404,19 @@
     </ScalarVariable>
     <!-- index 90 -->
     <ScalarVariable name="vehicle.mass_table[3].mass" valueReference="1011" description="Mass table row 3: mass (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="-1000000000" max="1000000000" start="1849.4166985914026"/>
+      <Real unit="kg" min="-1000000000" max="1000000000" start="1958.4911707520073"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="vehicle.mass_table[3].x_cg" valueReference="1012" description="Mass table row 3: centre of mass, distance from the nose (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-1000000000" max="1000000000" start="4.979446219547135"/>
+      <Real unit="m" min="-1000000000" max="1000000000" start="4.972236956477101"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="vehicle.mass_table[3].roll_inertia" valueReference="1013" description="Mass table row 3: roll moment of inertia A (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="193.0830227887234"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="199.76383420856044"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="vehicle.mass_table[3].transverse_inertia" valueReference="1014" description="Mass table row 3: transverse moment of inertia B = C (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="13555.25045603092"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="13636.759785225693"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable name="vehicle.mass_table[4].time" valueReference="1015" description="Mass table row 4: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
@@ -424,19 +424,19 @@
     </ScalarVariable>
     <!-- index 95 -->
     <ScalarVariable name="vehicle.mass_table[4].mass" valueReference="1016" description="Mass table row 4: mass (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="-1000000000" max="1000000000" start="1349.4166985914026"/>
+      <Real unit="kg" min="-1000000000" max="1000000000" start="1458.4911707520073"/>
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="vehicle.mass_table[4].x_cg" valueReference="1017" description="Mass table row 4: centre of mass, distance from the nose (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-1000000000" max="1000000000" start="3.498378961143811"/>
+      <Real unit="m" min="-1000000000" max="1000000000" start="3.599461061831738"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable name="vehicle.mass_table[4].roll_inertia" valueReference="1018" description="Mass table row 4: roll moment of inertia A (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="113.08302278872341"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="119.76383420856045"/>
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="vehicle.mass_table[4].transverse_inertia" valueReference="1019" description="Mass table row 4: transverse moment of inertia B = C (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="858.448268220701"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="1122.5953432812196"/>
     </ScalarVariable>
     <!-- index 99 -->
     <ScalarVariable name="vehicle.mass_table[5].time" valueReference="1020" description="Mass table row 5: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
@@ -444,23 +444,23 @@
     </ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable name="vehicle.mass_table[5].mass" valueReference="1021" description="Mass table row 5: mass (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="-1000000000" max="1000000000" start="1349.4166985914026"/>
+      <Real unit="kg" min="-1000000000" max="1000000000" start="1458.4911707520073"/>
     </ScalarVariable>
     <!-- index 101 -->
     <ScalarVariable name="vehicle.mass_table[5].x_cg" valueReference="1022" description="Mass table row 5: centre of mass, distance from the nose (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="-1000000000" max="1000000000" start="3.498378961143811"/>
+      <Real unit="m" min="-1000000000" max="1000000000" start="3.599461061831738"/>
     </ScalarVariable>
     <!-- index 102 -->
     <ScalarVariable name="vehicle.mass_table[5].roll_inertia" valueReference="1023" description="Mass table row 5: roll moment of inertia A (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="113.08302278872341"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="119.76383420856045"/>
     </ScalarVariable>
     <!-- index 103 -->
     <ScalarVariable name="vehicle.mass_table[5].transverse_inertia" valueReference="1024" description="Mass table row 5: transverse moment of inertia B = C (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="858.448268220701"/>
+      <Real unit="kg.m2" min="-1000000000" max="1000000000" start="1122.5953432812196"/>
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable name="vehicle.mass_table[6].time" valueReference="1025" description="Mass table row 6: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="123"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="129"/>
     </ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable name="vehicle.mass_table[6].mass" valueReference="1026" description="Mass table row 6: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -480,7 +480,7 @@
     </ScalarVariable>
     <!-- index 109 -->
     <ScalarVariable name="vehicle.mass_table[7].time" valueReference="1030" description="Mass table row 7: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="123"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="129"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="vehicle.mass_table[7].mass" valueReference="1031" description="Mass table row 7: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -500,7 +500,7 @@
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="vehicle.mass_table[8].time" valueReference="1035" description="Mass table row 8: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="124"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="130"/>
     </ScalarVariable>
     <!-- index 115 -->
     <ScalarVariable name="vehicle.mass_table[8].mass" valueReference="1036" description="Mass table row 8: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -520,7 +520,7 @@
     </ScalarVariable>
     <!-- index 119 -->
     <ScalarVariable name="vehicle.mass_table[9].time" valueReference="1040" description="Mass table row 9: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="124"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="130"/>
     </ScalarVariable>
     <!-- index 120 -->
     <ScalarVariable name="vehicle.mass_table[9].mass" valueReference="1041" description="Mass table row 9: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -540,7 +540,7 @@
     </ScalarVariable>
     <!-- index 124 -->
     <ScalarVariable name="vehicle.mass_table[10].time" valueReference="1045" description="Mass table row 10: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="214.7"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="220.7"/>
     </ScalarVariable>
     <!-- index 125 -->
     <ScalarVariable name="vehicle.mass_table[10].mass" valueReference="1046" description="Mass table row 10: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -560,7 +560,7 @@
     </ScalarVariable>
     <!-- index 129 -->
     <ScalarVariable name="vehicle.mass_table[11].time" valueReference="1050" description="Mass table row 11: time since lift-off (Fig. 2)" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="649.5209175757575"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="669.1090712499999"/>
     </ScalarVariable>
     <!-- index 130 -->
     <ScalarVariable name="vehicle.mass_table[11].mass" valueReference="1051" description="Mass table row 11: mass (Fig. 2)" causality="parameter" variability="fixed">
@@ -768,7 +768,7 @@
     </ScalarVariable>
     <!-- index 181 -->
     <ScalarVariable name="vehicle.stage[2].thrust_table[2].time" valueReference="2102" description="Stage 2 thrust table row 2: time since lift-off" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="123"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="129"/>
     </ScalarVariable>
     <!-- index 182 -->
     <ScalarVariable name="vehicle.stage[2].thrust_table[2].thrust_vac" valueReference="2103" description="Stage 2 thrust table row 2: vacuum thrust (Fig. 3)" causality="parameter" variability="fixed">
@@ -776,7 +776,7 @@
     </ScalarVariable>
     <!-- index 183 -->
     <ScalarVariable name="vehicle.stage[2].thrust_table[3].time" valueReference="2104" description="Stage 2 thrust table row 3: time since lift-off" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="123"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="129"/>
     </ScalarVariable>
     <!-- index 184 -->
     <ScalarVariable name="vehicle.stage[2].thrust_table[3].thrust_vac" valueReference="2105" description="Stage 2 thrust table row 3: vacuum thrust (Fig. 3)" causality="parameter" variability="fixed">
@@ -832,7 +832,7 @@
     </ScalarVariable>
     <!-- index 197 -->
     <ScalarVariable name="vehicle.stage[2].propellant" valueReference="2192" description="Stage 2: loaded propellant" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0" max="10000000" start="856"/>
+      <Real unit="kg" min="0" max="10000000" start="965"/>
     </ScalarVariable>
     <!-- index 198 -->
     <ScalarVariable name="vehicle.stage[2].isp" valueReference="2193" description="Stage 2: vacuum specific impulse" causality="parameter" variability="fixed">
@@ -840,23 +840,23 @@
     </ScalarVariable>
     <!-- index 199 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[1].time" valueReference="2200" description="Stage 3 thrust table row 1: time since lift-off" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="214.7"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="220.7"/>
     </ScalarVariable>
     <!-- index 200 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[1].thrust_vac" valueReference="2201" description="Stage 3 thrust table row 1: vacuum thrust (Fig. 3)" causality="parameter" variability="fixed">
-      <Real unit="N" min="-1000000000" max="1000000000" start="1650"/>
+      <Real unit="N" min="-1000000000" max="1000000000" start="1600"/>
     </ScalarVariable>
     <!-- index 201 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[2].time" valueReference="2202" description="Stage 3 thrust table row 2: time since lift-off" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="649.5209175757575"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="669.1090712499999"/>
     </ScalarVariable>
     <!-- index 202 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[2].thrust_vac" valueReference="2203" description="Stage 3 thrust table row 2: vacuum thrust (Fig. 3)" causality="parameter" variability="fixed">
-      <Real unit="N" min="-1000000000" max="1000000000" start="1650"/>
+      <Real unit="N" min="-1000000000" max="1000000000" start="1600"/>
     </ScalarVariable>
     <!-- index 203 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[3].time" valueReference="2204" description="Stage 3 thrust table row 3: time since lift-off" causality="parameter" variability="fixed">
-      <Real unit="s" min="-1000000000" max="1000000000" start="649.5209175757575"/>
+      <Real unit="s" min="-1000000000" max="1000000000" start="669.1090712499999"/>
     </ScalarVariable>
     <!-- index 204 -->
     <ScalarVariable name="vehicle.stage[3].thrust_table[3].thrust_vac" valueReference="2205" description="Stage 3 thrust table row 3: vacuum thrust (Fig. 3)" causality="parameter" variability="fixed">
@@ -1208,39 +1208,39 @@
     </ScalarVariable>
     <!-- index 291 -->
     <ScalarVariable name="vehicle.aero.b1[1]" valueReference="3180" description="Relation (10) coefficient b1 at Mach breakpoint 1 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-2.965931"/>
+      <Real min="-1000000000" max="1000000000" start="-1.186372"/>
     </ScalarVariable>
     <!-- index 292 -->
     <ScalarVariable name="vehicle.aero.b1[2]" valueReference="3181" description="Relation (10) coefficient b1 at Mach breakpoint 2 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-2.965931"/>
+      <Real min="-1000000000" max="1000000000" start="-1.186372"/>
     </ScalarVariable>
     <!-- index 293 -->
     <ScalarVariable name="vehicle.aero.b1[3]" valueReference="3182" description="Relation (10) coefficient b1 at Mach breakpoint 3 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-2.965931"/>
+      <Real min="-1000000000" max="1000000000" start="-1.186372"/>
     </ScalarVariable>
     <!-- index 294 -->
     <ScalarVariable name="vehicle.aero.b1[4]" valueReference="3183" description="Relation (10) coefficient b1 at Mach breakpoint 4 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-2.965931"/>
+      <Real min="-1000000000" max="1000000000" start="-1.186372"/>
     </ScalarVariable>
     <!-- index 295 -->
     <ScalarVariable name="vehicle.aero.b1[5]" valueReference="3184" description="Relation (10) coefficient b1 at Mach breakpoint 5 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-2.965931"/>
+      <Real min="-1000000000" max="1000000000" start="-1.186372"/>
     </ScalarVariable>
     <!-- index 296 -->
     <ScalarVariable name="vehicle.aero.b1[6]" valueReference="3185" description="Relation (10) coefficient b1 at Mach breakpoint 6 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-2.965931"/>
+      <Real min="-1000000000" max="1000000000" start="-1.186372"/>
     </ScalarVariable>
     <!-- index 297 -->
     <ScalarVariable name="vehicle.aero.b1[7]" valueReference="3186" description="Relation (10) coefficient b1 at Mach breakpoint 7 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-2.965931"/>
+      <Real min="-1000000000" max="1000000000" start="-1.186372"/>
     </ScalarVariable>
     <!-- index 298 -->
     <ScalarVariable name="vehicle.aero.b1[8]" valueReference="3187" description="Relation (10) coefficient b1 at Mach breakpoint 8 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-2.965931"/>
+      <Real min="-1000000000" max="1000000000" start="-1.186372"/>
     </ScalarVariable>
     <!-- index 299 -->
     <ScalarVariable name="vehicle.aero.b1[9]" valueReference="3188" description="Relation (10) coefficient b1 at Mach breakpoint 9 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-2.965931"/>
+      <Real min="-1000000000" max="1000000000" start="-1.186372"/>
     </ScalarVariable>
     <!-- index 300 -->
     <ScalarVariable name="vehicle.aero.b1[10]" valueReference="3189" description="Relation (10) coefficient b1 at Mach breakpoint 10 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
@@ -1256,39 +1256,39 @@
     </ScalarVariable>
     <!-- index 303 -->
     <ScalarVariable name="vehicle.aero.b2[1]" valueReference="3196" description="Relation (10) coefficient b2 at Mach breakpoint 1 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 304 -->
     <ScalarVariable name="vehicle.aero.b2[2]" valueReference="3197" description="Relation (10) coefficient b2 at Mach breakpoint 2 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 305 -->
     <ScalarVariable name="vehicle.aero.b2[3]" valueReference="3198" description="Relation (10) coefficient b2 at Mach breakpoint 3 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 306 -->
     <ScalarVariable name="vehicle.aero.b2[4]" valueReference="3199" description="Relation (10) coefficient b2 at Mach breakpoint 4 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 307 -->
     <ScalarVariable name="vehicle.aero.b2[5]" valueReference="3200" description="Relation (10) coefficient b2 at Mach breakpoint 5 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 308 -->
     <ScalarVariable name="vehicle.aero.b2[6]" valueReference="3201" description="Relation (10) coefficient b2 at Mach breakpoint 6 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 309 -->
     <ScalarVariable name="vehicle.aero.b2[7]" valueReference="3202" description="Relation (10) coefficient b2 at Mach breakpoint 7 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 310 -->
     <ScalarVariable name="vehicle.aero.b2[8]" valueReference="3203" description="Relation (10) coefficient b2 at Mach breakpoint 8 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 311 -->
     <ScalarVariable name="vehicle.aero.b2[9]" valueReference="3204" description="Relation (10) coefficient b2 at Mach breakpoint 9 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 312 -->
     <ScalarVariable name="vehicle.aero.b2[10]" valueReference="3205" description="Relation (10) coefficient b2 at Mach breakpoint 10 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
@@ -1304,39 +1304,39 @@
     </ScalarVariable>
     <!-- index 315 -->
     <ScalarVariable name="vehicle.aero.b3[1]" valueReference="3212" description="Relation (10) coefficient b3 at Mach breakpoint 1 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 316 -->
     <ScalarVariable name="vehicle.aero.b3[2]" valueReference="3213" description="Relation (10) coefficient b3 at Mach breakpoint 2 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 317 -->
     <ScalarVariable name="vehicle.aero.b3[3]" valueReference="3214" description="Relation (10) coefficient b3 at Mach breakpoint 3 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 318 -->
     <ScalarVariable name="vehicle.aero.b3[4]" valueReference="3215" description="Relation (10) coefficient b3 at Mach breakpoint 4 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 319 -->
     <ScalarVariable name="vehicle.aero.b3[5]" valueReference="3216" description="Relation (10) coefficient b3 at Mach breakpoint 5 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 320 -->
     <ScalarVariable name="vehicle.aero.b3[6]" valueReference="3217" description="Relation (10) coefficient b3 at Mach breakpoint 6 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 321 -->
     <ScalarVariable name="vehicle.aero.b3[7]" valueReference="3218" description="Relation (10) coefficient b3 at Mach breakpoint 7 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 322 -->
     <ScalarVariable name="vehicle.aero.b3[8]" valueReference="3219" description="Relation (10) coefficient b3 at Mach breakpoint 8 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 323 -->
     <ScalarVariable name="vehicle.aero.b3[9]" valueReference="3220" description="Relation (10) coefficient b3 at Mach breakpoint 9 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-73.989144"/>
+      <Real min="-1000000000" max="1000000000" start="-29.595657"/>
     </ScalarVariable>
     <!-- index 324 -->
     <ScalarVariable name="vehicle.aero.b3[10]" valueReference="3221" description="Relation (10) coefficient b3 at Mach breakpoint 10 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
@@ -1592,39 +1592,39 @@
     </ScalarVariable>
     <!-- index 387 -->
     <ScalarVariable name="vehicle.aero.d1[1]" valueReference="3308" description="Relation (10) coefficient d1 at Mach breakpoint 1 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-12.975948"/>
+      <Real min="-1000000000" max="1000000000" start="-5.190378"/>
     </ScalarVariable>
     <!-- index 388 -->
     <ScalarVariable name="vehicle.aero.d1[2]" valueReference="3309" description="Relation (10) coefficient d1 at Mach breakpoint 2 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-12.975948"/>
+      <Real min="-1000000000" max="1000000000" start="-5.190378"/>
     </ScalarVariable>
     <!-- index 389 -->
     <ScalarVariable name="vehicle.aero.d1[3]" valueReference="3310" description="Relation (10) coefficient d1 at Mach breakpoint 3 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-12.975948"/>
+      <Real min="-1000000000" max="1000000000" start="-5.190378"/>
     </ScalarVariable>
     <!-- index 390 -->
     <ScalarVariable name="vehicle.aero.d1[4]" valueReference="3311" description="Relation (10) coefficient d1 at Mach breakpoint 4 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-12.975948"/>
+      <Real min="-1000000000" max="1000000000" start="-5.190378"/>
     </ScalarVariable>
     <!-- index 391 -->
     <ScalarVariable name="vehicle.aero.d1[5]" valueReference="3312" description="Relation (10) coefficient d1 at Mach breakpoint 5 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-12.975948"/>
+      <Real min="-1000000000" max="1000000000" start="-5.190378"/>
     </ScalarVariable>
     <!-- index 392 -->
     <ScalarVariable name="vehicle.aero.d1[6]" valueReference="3313" description="Relation (10) coefficient d1 at Mach breakpoint 6 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-12.975948"/>
+      <Real min="-1000000000" max="1000000000" start="-5.190378"/>
     </ScalarVariable>
     <!-- index 393 -->
     <ScalarVariable name="vehicle.aero.d1[7]" valueReference="3314" description="Relation (10) coefficient d1 at Mach breakpoint 7 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-12.975948"/>
+      <Real min="-1000000000" max="1000000000" start="-5.190378"/>
     </ScalarVariable>
     <!-- index 394 -->
     <ScalarVariable name="vehicle.aero.d1[8]" valueReference="3315" description="Relation (10) coefficient d1 at Mach breakpoint 8 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-12.975948"/>
+      <Real min="-1000000000" max="1000000000" start="-5.190378"/>
     </ScalarVariable>
     <!-- index 395 -->
     <ScalarVariable name="vehicle.aero.d1[9]" valueReference="3316" description="Relation (10) coefficient d1 at Mach breakpoint 9 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-12.975948"/>
+      <Real min="-1000000000" max="1000000000" start="-5.190378"/>
     </ScalarVariable>
     <!-- index 396 -->
     <ScalarVariable name="vehicle.aero.d1[10]" valueReference="3317" description="Relation (10) coefficient d1 at Mach breakpoint 10 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
@@ -1640,39 +1640,39 @@
     </ScalarVariable>
     <!-- index 399 -->
     <ScalarVariable name="vehicle.aero.d2[1]" valueReference="3324" description="Relation (10) coefficient d2 at Mach breakpoint 1 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 400 -->
     <ScalarVariable name="vehicle.aero.d2[2]" valueReference="3325" description="Relation (10) coefficient d2 at Mach breakpoint 2 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 401 -->
     <ScalarVariable name="vehicle.aero.d2[3]" valueReference="3326" description="Relation (10) coefficient d2 at Mach breakpoint 3 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 402 -->
     <ScalarVariable name="vehicle.aero.d2[4]" valueReference="3327" description="Relation (10) coefficient d2 at Mach breakpoint 4 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 403 -->
     <ScalarVariable name="vehicle.aero.d2[5]" valueReference="3328" description="Relation (10) coefficient d2 at Mach breakpoint 5 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 404 -->
     <ScalarVariable name="vehicle.aero.d2[6]" valueReference="3329" description="Relation (10) coefficient d2 at Mach breakpoint 6 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 405 -->
     <ScalarVariable name="vehicle.aero.d2[7]" valueReference="3330" description="Relation (10) coefficient d2 at Mach breakpoint 7 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 406 -->
     <ScalarVariable name="vehicle.aero.d2[8]" valueReference="3331" description="Relation (10) coefficient d2 at Mach breakpoint 8 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 407 -->
     <ScalarVariable name="vehicle.aero.d2[9]" valueReference="3332" description="Relation (10) coefficient d2 at Mach breakpoint 9 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 408 -->
     <ScalarVariable name="vehicle.aero.d2[10]" valueReference="3333" description="Relation (10) coefficient d2 at Mach breakpoint 10 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
@@ -1688,39 +1688,39 @@
     </ScalarVariable>
     <!-- index 411 -->
     <ScalarVariable name="vehicle.aero.d3[1]" valueReference="3340" description="Relation (10) coefficient d3 at Mach breakpoint 1 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 412 -->
     <ScalarVariable name="vehicle.aero.d3[2]" valueReference="3341" description="Relation (10) coefficient d3 at Mach breakpoint 2 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 413 -->
     <ScalarVariable name="vehicle.aero.d3[3]" valueReference="3342" description="Relation (10) coefficient d3 at Mach breakpoint 3 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 414 -->
     <ScalarVariable name="vehicle.aero.d3[4]" valueReference="3343" description="Relation (10) coefficient d3 at Mach breakpoint 4 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 415 -->
     <ScalarVariable name="vehicle.aero.d3[5]" valueReference="3344" description="Relation (10) coefficient d3 at Mach breakpoint 5 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 416 -->
     <ScalarVariable name="vehicle.aero.d3[6]" valueReference="3345" description="Relation (10) coefficient d3 at Mach breakpoint 6 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 417 -->
     <ScalarVariable name="vehicle.aero.d3[7]" valueReference="3346" description="Relation (10) coefficient d3 at Mach breakpoint 7 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 418 -->
     <ScalarVariable name="vehicle.aero.d3[8]" valueReference="3347" description="Relation (10) coefficient d3 at Mach breakpoint 8 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 419 -->
     <ScalarVariable name="vehicle.aero.d3[9]" valueReference="3348" description="Relation (10) coefficient d3 at Mach breakpoint 9 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-323.702505"/>
+      <Real min="-1000000000" max="1000000000" start="-129.480999"/>
     </ScalarVariable>
     <!-- index 420 -->
     <ScalarVariable name="vehicle.aero.d3[10]" valueReference="3349" description="Relation (10) coefficient d3 at Mach breakpoint 10 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
@@ -1736,39 +1736,39 @@
     </ScalarVariable>
     <!-- index 423 -->
     <ScalarVariable name="vehicle.aero.d4[1]" valueReference="3356" description="Relation (10) coefficient d4 at Mach breakpoint 1 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-50"/>
+      <Real min="-1000000000" max="1000000000" start="-20"/>
     </ScalarVariable>
     <!-- index 424 -->
     <ScalarVariable name="vehicle.aero.d4[2]" valueReference="3357" description="Relation (10) coefficient d4 at Mach breakpoint 2 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-50"/>
+      <Real min="-1000000000" max="1000000000" start="-20"/>
     </ScalarVariable>
     <!-- index 425 -->
     <ScalarVariable name="vehicle.aero.d4[3]" valueReference="3358" description="Relation (10) coefficient d4 at Mach breakpoint 3 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-50"/>
+      <Real min="-1000000000" max="1000000000" start="-20"/>
     </ScalarVariable>
     <!-- index 426 -->
     <ScalarVariable name="vehicle.aero.d4[4]" valueReference="3359" description="Relation (10) coefficient d4 at Mach breakpoint 4 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-50"/>
+      <Real min="-1000000000" max="1000000000" start="-20"/>
     </ScalarVariable>
     <!-- index 427 -->
     <ScalarVariable name="vehicle.aero.d4[5]" valueReference="3360" description="Relation (10) coefficient d4 at Mach breakpoint 5 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-50"/>
+      <Real min="-1000000000" max="1000000000" start="-20"/>
     </ScalarVariable>
     <!-- index 428 -->
     <ScalarVariable name="vehicle.aero.d4[6]" valueReference="3361" description="Relation (10) coefficient d4 at Mach breakpoint 6 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-50"/>
+      <Real min="-1000000000" max="1000000000" start="-20"/>
     </ScalarVariable>
     <!-- index 429 -->
     <ScalarVariable name="vehicle.aero.d4[7]" valueReference="3362" description="Relation (10) coefficient d4 at Mach breakpoint 7 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-50"/>
+      <Real min="-1000000000" max="1000000000" start="-20"/>
     </ScalarVariable>
     <!-- index 430 -->
     <ScalarVariable name="vehicle.aero.d4[8]" valueReference="3363" description="Relation (10) coefficient d4 at Mach breakpoint 8 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-50"/>
+      <Real min="-1000000000" max="1000000000" start="-20"/>
     </ScalarVariable>
     <!-- index 431 -->
     <ScalarVariable name="vehicle.aero.d4[9]" valueReference="3364" description="Relation (10) coefficient d4 at Mach breakpoint 9 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
-      <Real min="-1000000000" max="1000000000" start="-50"/>
+      <Real min="-1000000000" max="1000000000" start="-20"/>
     </ScalarVariable>
     <!-- index 432 -->
     <ScalarVariable name="vehicle.aero.d4[10]" valueReference="3365" description="Relation (10) coefficient d4 at Mach breakpoint 10 (body axes, about the moment reference point)" causality="parameter" variability="fixed">

@@ -166,7 +166,13 @@ impl Controller {
             desired_r_rad_s: feed_forward * cpsi * cphi,
         };
         let commands = match g.law {
-            LawKind::Ascending => ascending_law(&scaled(&p.ascent_gains, scale), &m.start, &g.desired, &loop_inputs),
+            LawKind::Ascending => {
+                // The phase's weight on the incidence feedback (the pitch-over's own factor).
+                let a = &p.ascent_gains;
+                let k = g.incidence_gain_scale;
+                let gains = Gains { k_alpha: a.k_alpha * k, k_beta: a.k_beta * k, ..*a };
+                ascending_law(&scaled(&gains, scale), &m.start, &g.desired, &loop_inputs)
+            }
             LawKind::Injection => injection_law(&scaled(&p.injection_gains, scale), &m.geographic, &g.desired, &loop_inputs),
             LawKind::RollOnlyStart => roll_only_law(&p.ascent_gains, m.start.roll_phi_rad, g.desired.roll_rad, m.p_rad_s),
             // After the cut-off the orbit is reached: the RCS only damps the roll rate (the
@@ -189,5 +195,49 @@ fn scaled(g: &Gains, scale: f64) -> Gains {
         k_alpha: g.k_alpha * scale,
         k_beta: g.k_beta * scale,
         ..*g
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pitch_over_inputs() -> ControllerInputs {
+        ControllerInputs {
+            time_s: 4.0,
+            start: StartAngles { roll_phi_rad: 0.001, yaw_psi_rad: 0.002, pitch_theta_rad: 78f64.to_radians() },
+            alpha_rad: -8f64.to_radians(),
+            beta_rad: 0.3f64.to_radians(),
+            q_rad_s: 0.01,
+            r_rad_s: -0.1,
+            thrust_n: 2e5,
+            stage: 1,
+            ..Default::default()
+        }
+    }
+
+    /// The pitch-over's factor on k_alpha, k_beta is the same as those gains multiplied by
+    /// it, and leaves the other phases alone.
+    #[test]
+    fn the_pitch_over_incidence_factor_scales_k_alpha_and_k_beta() {
+        let mut scaled_params = ControllerParams::default();
+        scaled_params.guidance.pitch_over_incidence_gain_scale = 0.3;
+        let mut by_gains = ControllerParams::default();
+        by_gains.guidance.pitch_over_incidence_gain_scale = 1.0;
+        by_gains.ascent_gains.k_alpha *= 0.3;
+        by_gains.ascent_gains.k_beta *= 0.3;
+        let m = pitch_over_inputs();
+        let a = Controller::new(scaled_params).sample(&m);
+        let b = Controller::new(by_gains).sample(&m);
+        assert_eq!(a.phase, Phase::PitchOver);
+        assert!((a.commands.u_n - b.commands.u_n).abs() < 1e-15 && (a.commands.u_m - b.commands.u_m).abs() < 1e-15);
+        let full = Controller::new(ControllerParams { guidance: GuidanceParams { pitch_over_incidence_gain_scale: 1.0, ..scaled_params.guidance }, ..scaled_params }).sample(&m);
+        assert!((full.commands.u_n - a.commands.u_n).abs() > 1e-3, "the factor changes the pitch command");
+        // In the constant-pitch phase the factor has no effect.
+        let m = ControllerInputs { time_s: 10.0, ..m };
+        let a = Controller::new(scaled_params).sample(&m);
+        let c = Controller::new(ControllerParams::default()).sample(&m);
+        assert_eq!(a.phase, Phase::ConstantPitch);
+        assert_eq!(a.commands, c.commands);
     }
 }

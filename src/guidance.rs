@@ -126,6 +126,11 @@ pub struct GuidanceParams {
     pub blend_time_s: f64,
     /// Bound on the in-plane injection angle delta_1 of (31)-(32) [rad] (see the module docs).
     pub max_injection_pitch_rad: f64,
+    /// Factor on the incidence and sideslip gains k_alpha, k_beta of the command law during
+    /// the pitch-over. The manoeuvre itself creates the incidence (the velocity lags the
+    /// turning body by 10-14 deg), and the full incidence feedback would hold the pitch
+    /// back from its ramp by about k_alpha alpha / k_theta; the other phases use 1.
+    pub pitch_over_incidence_gain_scale: f64,
 }
 
 impl Default for GuidanceParams {
@@ -146,6 +151,7 @@ impl Default for GuidanceParams {
             coast_thrust_threshold_n: 1.0,
             blend_time_s: 5.0,
             max_injection_pitch_rad: 90f64.to_radians(),
+            pitch_over_incidence_gain_scale: 0.6,
         }
     }
 }
@@ -169,6 +175,7 @@ impl GuidanceParams {
             ("guidance.coast_thrust_threshold", self.coast_thrust_threshold_n),
             ("guidance.blend_time", self.blend_time_s),
             ("guidance.max_injection_pitch", self.max_injection_pitch_rad),
+            ("guidance.pitch_over_incidence_gain_scale", self.pitch_over_incidence_gain_scale),
         ];
         for (name, v) in all {
             if !v.is_finite() {
@@ -210,6 +217,12 @@ impl GuidanceParams {
             return Err(format!(
                 "guidance.max_injection_pitch: must be in (0, 90] deg (got {} deg)",
                 self.max_injection_pitch_rad.to_degrees()
+            ));
+        }
+        if self.pitch_over_incidence_gain_scale < 0.0 {
+            return Err(format!(
+                "guidance.pitch_over_incidence_gain_scale: must not be negative (got {})",
+                self.pitch_over_incidence_gain_scale
             ));
         }
         if self.blend_time_s < 0.0 {
@@ -255,6 +268,9 @@ pub struct GuidanceOutput {
     /// Rate of the desired start-frame pitch [rad/s]: the slope of the pitch-over ramp in
     /// phase 2, zero in every other phase.
     pub desired_pitch_rate_rad_s: f64,
+    /// Factor on the incidence and sideslip gains in this phase
+    /// ([`GuidanceParams::pitch_over_incidence_gain_scale`] in the pitch-over, else 1).
+    pub incidence_gain_scale: f64,
     /// Command the main-engine cut-off.
     pub cut_off: bool,
 }
@@ -396,7 +412,15 @@ impl Guidance {
         };
         let desired_pitch_rate_rad_s =
             if self.phase == Phase::PitchOver { (p.theta1_rad - p.theta0_rad) / (p.t2_s - p.t1_s) } else { 0.0 };
-        GuidanceOutput { phase: self.phase, law, desired, desired_pitch_rate_rad_s, cut_off: self.phase == Phase::EndOfMission }
+        let incidence_gain_scale = if self.phase == Phase::PitchOver { p.pitch_over_incidence_gain_scale } else { 1.0 };
+        GuidanceOutput {
+            phase: self.phase,
+            law,
+            desired,
+            desired_pitch_rate_rad_s,
+            incidence_gain_scale,
+            cut_off: self.phase == Phase::EndOfMission,
+        }
     }
 
     fn next_phase(&mut self, p: &GuidanceParams, m: &GuidanceInputs, powered: bool) -> Phase {
@@ -485,6 +509,17 @@ mod tests {
 
     fn inputs(t: f64, thrust: f64, stage: i32) -> GuidanceInputs {
         GuidanceInputs { time_s: t, thrust_n: thrust, stage, start: StartAngles { pitch_theta_rad: deg(90.0), ..Default::default() }, ..Default::default() }
+    }
+
+    #[test]
+    fn the_incidence_gain_factor_applies_in_the_pitch_over_only() {
+        let p = GuidanceParams { pitch_over_incidence_gain_scale: 0.25, ..GuidanceParams::default() };
+        let mut g = Guidance::default();
+        for (t, want) in [(1.0, 1.0), (2.5, 0.25), (6.99, 0.25), (7.0, 1.0), (30.0, 1.0)] {
+            assert_eq!(g.update(&p, &inputs(t, 2e5, 1)).incidence_gain_scale, want, "t = {t}");
+        }
+        let bad = GuidanceParams { pitch_over_incidence_gain_scale: -0.1, ..GuidanceParams::default() };
+        assert_eq!(bad.validate().unwrap_err(), "guidance.pitch_over_incidence_gain_scale: must not be negative (got -0.1)");
     }
 
     #[test]

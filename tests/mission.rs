@@ -88,9 +88,8 @@ fn the_papers_observations_of_figures_5_to_7() {
             n_gt += 1;
         }
         if s.phase == 4 && s.dynamic_pressure_pa > 1e3 {
-            if since_phase_start(s) >= 0.5 {
-                worst_alpha_gt = worst_alpha_gt.max(s.alpha_rad.abs().to_degrees());
-            } else {
+            worst_alpha_gt = worst_alpha_gt.max(s.alpha_rad.abs().to_degrees());
+            if since_phase_start(s) < 0.5 {
                 worst_alpha_entry = worst_alpha_entry.max(s.alpha_rad.abs().to_degrees());
             }
         }
@@ -113,19 +112,18 @@ fn the_papers_observations_of_figures_5_to_7() {
     // (3 s), the pitch-over ramp included (rate feed-forward).
     assert!(worst_pitch[1] < 0.01 && worst_pitch[2] < 1.0 && worst_pitch[3] < 1.0 && worst_pitch[4] < 1.0, "{worst_pitch:?}");
     // Incidence below 2 deg in the gravity turn while the dynamic pressure exceeds 1 kPa,
-    // after the entry transient: the constant-pitch phase hands over about 2.6 deg, which
-    // the gravity-turn law removes within 0.3 s (the README reports it).
-    println!("incidence at the entry of the gravity turn {worst_alpha_entry:.3} deg");
+    // its entry included (the constant-pitch phase hands over about 1.7 deg, which the
+    // gravity-turn law removes within 0.3 s).
+    println!("incidence in the first 0.5 s of the gravity turn {worst_alpha_entry:.3} deg");
     assert!(worst_alpha_gt < 2.0, "{worst_alpha_gt}");
-    assert!(worst_alpha_entry < 3.0, "{worst_alpha_entry}");
     // TVC within its limits, and small once a constant-attitude phase has settled (the
     // pitch-over ramp needs a steady deflection).
     assert!(worst_tvc <= limit + 1e-12);
-    // (The largest settled value, about 3 deg, is the aerodynamic trim of the incidence
+    // (The largest settled value, about 1.5 deg, is the aerodynamic trim of the incidence
     // the pitch-over leaves at the start of the constant-pitch phase.)
     let gt_tvc_mean = gt_tvc_sum / n_gt as f64;
     println!("mean |TVC| in the gravity turn {gt_tvc_mean:.3} deg");
-    assert!(settled_tvc < 3.5, "{settled_tvc}");
+    assert!(settled_tvc < 2.5, "{settled_tvc}");
     assert!(gt_tvc_mean < 0.5, "{gt_tvc_mean}");
     // Roll within +-5 deg throughout the powered flight (start-frame roll in the ascent,
     // geographic roll in the injection).

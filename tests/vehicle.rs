@@ -23,40 +23,40 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 // --- the reference vehicle's documented construction ----------------------------------
 
 // The numbers in the comments and the literal expected values below are those of the
-// current tuning, REFERENCE_STAGE2_BURN_S = 47 s and REFERENCE_STAGE3_THRUST_N = 1650 N.
+// current tuning, REFERENCE_STAGE2_BURN_S = 53 s and REFERENCE_STAGE3_THRUST_N = 1600 N.
 
 /// Stage-2 ignition (75 s stage-1 burnout + 1 s separation coast), burnout after the
-/// REFERENCE_STAGE2_BURN_S burn (123 s, fairing jettison), separation 1 s later (124 s);
-/// stage-3 ignition after the 91.7 s coast (214.7 s) [s].
+/// REFERENCE_STAGE2_BURN_S burn (129 s, fairing jettison), separation 1 s later (130 s);
+/// stage-3 ignition after the 91.7 s coast (220.7 s) [s].
 const T_IGN2: f64 = 76.0;
 const T_BO2: f64 = T_IGN2 + REFERENCE_STAGE2_BURN_S;
 const T_SEP2: f64 = T_BO2 + 1.0;
 const T_IGN3: f64 = T_BO2 + 91.7;
 
 /// Stage-2 propellant burned: 51.7 kN at Isp 290 s for REFERENCE_STAGE2_BURN_S
-/// (854.42 kg) [kg].
+/// (963.49 kg) [kg].
 fn stage2_burned() -> f64 {
     51_700.0 / (290.0 * G0) * REFERENCE_STAGE2_BURN_S
 }
 
-/// The stage-2 propellant added over the 1000 kg of reference-vehicle.md (-145.58 kg:
-/// negative, i.e. removed, with the 47 s burn).
+/// The stage-2 propellant added over the 1000 kg of reference-vehicle.md (-36.51 kg:
+/// negative, i.e. removed, with the 53 s burn).
 fn stage2_extra() -> f64 {
     stage2_burned() - 1000.0
 }
 
-/// Stage-3 propellant flow: REFERENCE_STAGE3_THRUST_N (1.65 kN) at Isp 310 s
-/// (0.5428 kg/s) [kg/s].
+/// Stage-3 propellant flow: REFERENCE_STAGE3_THRUST_N (1.6 kN) at Isp 310 s
+/// (0.5263 kg/s) [kg/s].
 fn stage3_mdot() -> f64 {
     REFERENCE_STAGE3_THRUST_N / (310.0 * G0)
 }
 
-/// Stage-3 burn time until 236 kg are burned (434.8 s) [s].
+/// Stage-3 burn time until 236 kg are burned (448.4 s) [s].
 fn stage3_burn() -> f64 {
     236.0 / stage3_mdot()
 }
 
-/// Stage-3 burnout (649.5 s) [s].
+/// Stage-3 burnout (669.1 s) [s].
 fn t_bo3() -> f64 {
     T_IGN3 + stage3_burn()
 }
@@ -102,9 +102,9 @@ fn reference_validates() {
     assert_eq!(v.stages.len(), 3);
     assert_eq!(v.mass_table.len(), 11);
     assert_eq!(v.payload_kg, 50.0);
-    // Lift-off mass 6195 - 145.58 kg.
+    // Lift-off mass 6195 - 36.51 kg.
     let l = lift_off();
-    assert!(close(l.mass_kg, 6049.417, 0.001), "{}", l.mass_kg);
+    assert!(close(l.mass_kg, 6158.491, 0.001), "{}", l.mass_kg);
     assert_eq!(v.mass_table[0].mass_kg, 6195.0 + stage2_extra());
     // The 10 s row: lift-off minus 10 s of the stage-1 thrust/Isp flow; x_cg, A, B
     // linear in mass between lift-off and the stage-1 burnout.
@@ -112,7 +112,7 @@ fn reference_validates() {
     let m10 = l.mass_kg - 10.0 * 223_700.0 / (275.0 * G0);
     let f = (l.mass_kg - m10) / (l.mass_kg - b.mass_kg);
     let lerp = |p: f64, q: f64| p + f * (q - p);
-    assert!(close(m10, 5219.924, 0.001), "{m10}");
+    assert!(close(m10, 5328.998, 0.001), "{m10}");
     assert_eq!(v.mass_table[1].t_s, 10.0);
     assert_eq!(v.mass_table[1].mass_kg, m10);
     assert_eq!(v.mass_table[1].x_cg_from_nose_m, lerp(l.x_cg_from_nose_m, b.x_cg_from_nose_m));
@@ -315,15 +315,15 @@ fn error_propellant_overburn() {
         err(&v),
         (
             "stages[1].propellant_kg".into(),
-            "stage 'stage 2 (solid)' burns 854.42 kg over its thrust table but holds 840.00 kg (more than 0.5 % over)"
+            "stage 'stage 2 (solid)' burns 963.49 kg over its thrust table but holds 840.00 kg (more than 0.5 % over)"
                 .into()
         )
     );
-    // 850 kg is just outside the 0.5 % tolerance (850 * 1.005 = 854.25 < 854.42) ...
-    v.stages[1].propellant_kg = 850.0;
+    // 958 kg is just outside the 0.5 % tolerance (958 * 1.005 = 962.79 < 963.49) ...
+    v.stages[1].propellant_kg = 958.0;
     assert_eq!(err(&v).0, "stages[1].propellant_kg");
-    // ... 851 kg within it (855.26 kg).
-    v.stages[1].propellant_kg = 851.0;
+    // ... 959 kg within it (963.80 kg).
+    v.stages[1].propellant_kg = 959.0;
     assert_eq!(v.validate(), Ok(()));
 }
 
@@ -332,7 +332,7 @@ fn error_mass_increasing() {
     let mut v = reference();
     v.mass_table[4].mass_kg = 1700.0;
     let after = stage1_separated().mass_kg;
-    assert!(close(after, 1349.417, 0.001), "{after}");
+    assert!(close(after, 1458.491, 0.001), "{after}");
     assert_eq!(err(&v), ("mass_table[4].mass_kg".into(), format!("mass must never increase (1700.0 after {after:?})")));
 }
 
@@ -375,8 +375,8 @@ fn error_overlapping_burns() {
 
 #[test]
 fn breakpoints() {
-    assert_eq!((T_IGN2, T_BO2, T_SEP2, T_IGN3), (76.0, 123.0, 124.0, 214.7));
-    assert!(close(t_bo3(), 649.52, 0.01), "{}", t_bo3());
+    assert_eq!((T_IGN2, T_BO2, T_SEP2, T_IGN3), (76.0, 129.0, 130.0, 220.7));
+    assert!(close(t_bo3(), 669.11, 0.01), "{}", t_bo3());
     assert_eq!(
         reference().breakpoint_times(),
         vec![0.0, 10.0, 75.0, T_IGN2, T_BO2, T_SEP2, T_IGN3, t_bo3()]
@@ -386,13 +386,13 @@ fn breakpoints() {
 #[test]
 fn segments_at_jumps_give_left_and_right_values() {
     let v = reference();
-    // Stage-1 separation at 75 s: 1849.42 kg at the end of the previous segment, 1349.42
+    // Stage-1 separation at 75 s: 1958.49 kg at the end of the previous segment, 1458.49
     // after (1995 and 1495 plus the (negative) extra stage-2 propellant).
     let before = v.segment(60.0);
     assert_eq!(before.t_end_s, 75.0);
     let left = before.mass_properties(75.0);
     let expected = stage1_burnout();
-    assert!(close(expected.mass_kg, 1849.417, 0.001), "{}", expected.mass_kg);
+    assert!(close(expected.mass_kg, 1958.491, 0.001), "{}", expected.mass_kg);
     assert!(close(left.mass_kg, expected.mass_kg, 1e-9));
     assert!(close(left.x_cg_from_nose_m, expected.x_cg_from_nose_m, 1e-12));
     assert!(close(left.roll_inertia_kg_m2, expected.roll_inertia_kg_m2, 1e-9));
@@ -407,7 +407,7 @@ fn segments_at_jumps_give_left_and_right_values() {
     // Thrust step at 10 s.
     assert_eq!(v.segment(5.0).thrust_vac_n(10.0), 223_700.0);
     assert_eq!(v.segment(10.0).thrust_vac_n(10.0), 139_800.0);
-    // Fairing jettison at 123 s and stage-2 separation at 124 s (120 s: during the
+    // Fairing jettison at 129 s and stage-2 separation at 130 s (120 s: during the
     // stage-2 burn).
     assert!(T_IGN2 < 120.0 && 120.0 < T_BO2);
     let s = v.segment(120.0);
@@ -441,21 +441,21 @@ fn mass_properties_at_a_few_times() {
     let b = stage1_burnout();
     let f = (l.mass_kg - m.mass_kg) / 4200.0;
     assert!(close(m.x_cg_from_nose_m, l.x_cg_from_nose_m - f * (l.x_cg_from_nose_m - b.x_cg_from_nose_m), 1e-4));
-    // Half-way through the stage-2 burn (76 s to 123 s).
+    // Half-way through the stage-2 burn (76 s to 129 s).
     let sep = stage1_separated();
     let m = v.mass_properties(0.5 * (T_IGN2 + T_BO2));
     assert!(close(m.mass_kg, (sep.mass_kg + 495.0) / 2.0, 1e-9));
     assert!(close(m.x_cg_from_nose_m, (sep.x_cg_from_nose_m + 2.861) / 2.0, 1e-12));
     assert!(close(m.roll_inertia_kg_m2, (sep.roll_inertia_kg_m2 + 46.0) / 2.0, 1e-9));
     assert!(close(m.transverse_inertia_kg_m2, (sep.transverse_inertia_kg_m2 + 632.0) / 2.0, 1e-9));
-    // In the coast after the stage-2 separation (124 s to 214.7 s).
+    // In the coast after the stage-2 separation (130 s to 220.7 s).
     assert!(T_SEP2 < 200.0 && 200.0 < T_IGN3);
     let m = v.mass_properties(200.0);
     assert_eq!((m.mass_kg, m.x_cg_from_nose_m), (350.0, 2.45));
     let m = v.mass_properties(300.0);
     assert!(close(m.mass_kg, 350.0 - 236.0 * (300.0 - T_IGN3) / stage3_burn(), 1e-9));
     assert!(close(m.mass_kg, 350.0 - (300.0 - T_IGN3) * stage3_mdot(), 1e-9));
-    assert!(close(m.mass_kg, 303.70, 0.01));
+    assert!(close(m.mass_kg, 308.26, 0.01));
     assert!(800.0 > t_bo3());
     let m = v.mass_properties(800.0);
     assert_eq!(m, MassProperties { mass_kg: 114.0, x_cg_from_nose_m: 2.11, roll_inertia_kg_m2: 9.0, transverse_inertia_kg_m2: 59.0 });
@@ -497,18 +497,18 @@ fn sea_level_thrust_at_lift_off() {
     let s = v.segment(0.0);
     let t = thrust_n(s.thrust_vac_n(0.0), 101_325.0, s.nozzle_exit_area_m2());
     assert!(close(t, 203_435.0, 1e-6));
-    // Thrust-to-weight 3.771 in vacuum, 3.771 * (203435 / 223700) = 3.429 at sea level
-    // (lift-off mass 6049.42 kg).
+    // Thrust-to-weight 3.704 in vacuum, 3.704 * (203435 / 223700) = 3.368 at sea level
+    // (lift-off mass 6158.49 kg).
     let tw = t / (s.mass_start.mass_kg * G0);
-    assert!(close(tw, 3.429, 0.001), "{tw}");
+    assert!(close(tw, 3.368, 0.001), "{tw}");
 }
 
 #[test]
 fn burned_propellant_matches_mass_table() {
     let v = reference();
     let drops = [(0.0, 75.0), (T_IGN2, T_BO2), (T_IGN3, t_bo3())];
-    let expected_burn = [4199.01, 854.42, 236.00];
-    assert!(close(stage2_burned(), 854.417, 0.001));
+    let expected_burn = [4199.01, 963.49, 236.00];
+    assert!(close(stage2_burned(), 963.491, 0.001));
     for (i, ((t0, t1), eb)) in drops.iter().zip(expected_burn).enumerate() {
         let burned = v.stages[i].burned_propellant_kg();
         assert!(close(burned, eb, 0.01), "stage {}: {burned}", i + 1);
@@ -518,10 +518,10 @@ fn burned_propellant_matches_mass_table() {
         assert!((burned - drop).abs() / drop < 0.005, "stage {}: burned {burned}, table drop {drop}", i + 1);
         assert!(burned <= v.stages[i].propellant_kg * 1.005);
     }
-    // Stage 2 holds (854.42 + 1.5).round() = 856 kg (1.58 kg unburned); stage 3 keeps
+    // Stage 2 holds (963.49 + 1.5).round() = 965 kg (1.51 kg unburned); stage 3 keeps
     // 240 - 236 = 4 kg (the 4 kg unusable residual).
     assert_eq!(v.stages[1].propellant_kg, (stage2_burned() + 1.5).round());
-    assert_eq!(v.stages[1].propellant_kg, 856.0);
+    assert_eq!(v.stages[1].propellant_kg, 965.0);
     assert!(close(v.stages[2].propellant_kg - v.stages[2].burned_propellant_kg(), 4.0, 0.01));
 }
 
@@ -544,7 +544,7 @@ fn stage_number_follows_separations() {
 #[test]
 fn frozen_segment_after_cut_off() {
     let v = reference();
-    // Cut-off at 400 s, inside the stage-3 burn (214.7 s to 649.5 s).
+    // Cut-off at 400 s, inside the stage-3 burn (220.7 s to 669.1 s).
     assert!(T_IGN3 < 300.0 && 400.0 < t_bo3());
     let s = v.segment(300.0);
     let fz = s.frozen(400.0);
@@ -586,7 +586,7 @@ fn aero_signs_and_static_margin_at_lift_off() {
     let v = reference();
     let x_cg = v.mass_properties(0.0).x_cg_from_nose_m;
     assert_eq!(x_cg, lift_off().x_cg_from_nose_m);
-    assert!(close(x_cg, 7.5638, 1e-4), "{x_cg}");
+    assert!(close(x_cg, 7.5157, 1e-4), "{x_cg}");
     let a = &v.aero;
     let q = 50_000.0;
     let f0 = q * a.reference_area_m2;
@@ -596,17 +596,17 @@ fn aero_signs_and_static_margin_at_lift_off() {
     assert!(f.y > 0.0, "positive alpha gives +y force");
     assert!(m.z / h0 > 0.0, "positive alpha pitches up about the CG");
     assert!(close(-(m.z / h0) / (f.y / f0), (3.5 - x_cg) / 0.8, 1e-6), "static margin in calibres");
-    assert!(close(-(m.z / h0) / (f.y / f0), -5.080, 1e-3));
+    assert!(close(-(m.z / h0) / (f.y / f0), -5.020, 1e-3));
     assert!(close(f.x / f0, -0.39, 1e-12)); // C_A(0.9) = 0.39 (monotone cubic between 0.30 at M 0.8 and 0.50 at M 1.0)
     let c = a.coefficients(0.9, 0.0, 3.0 * DEG, 0.0, 0.0, 0.0, true);
     let (f, m) = a.loads_about_cg(&c, q, x_cg);
     assert!(f.z < 0.0, "positive beta gives -z force");
     assert!(m.y / h0 > 0.0, "positive beta gives positive C_m");
     assert!(close((m.y / h0) / (f.z / f0), (3.5 - x_cg) / 0.8, 1e-6));
-    // The margin shrinks as the CG moves forward: at stage-1 burnout x_cg = 4.98 m.
+    // The margin shrinks as the CG moves forward: at stage-1 burnout x_cg = 4.97 m.
     let x_bo = v.segment(60.0).mass_properties(75.0).x_cg_from_nose_m;
     assert!(close(x_bo, stage1_burnout().x_cg_from_nose_m, 1e-12));
-    assert!(close(x_bo, 4.9794, 1e-4), "{x_bo}");
+    assert!(close(x_bo, 4.9722, 1e-4), "{x_bo}");
     let c = a.coefficients(0.9, 3.0 * DEG, 0.0, 0.0, 0.0, 0.0, true);
     let (f, m) = a.loads_about_cg(&c, q, x_bo);
     assert!(close(-(m.z / h0) / (f.y / f0), (3.5 - x_bo) / 0.8, 1e-6));
@@ -618,7 +618,7 @@ fn thrust_loads_on_the_reference_vehicle() {
     let s = v.segment(0.0);
     let x_t = s.mass_start.x_cg_from_nose_m - s.nozzle_exit_from_nose_m();
     assert!(close(x_t, lift_off().x_cg_from_nose_m - 12.1, 1e-12));
-    assert!(close(x_t, -4.5362, 1e-4), "{x_t}");
+    assert!(close(x_t, -4.5843, 1e-4), "{x_t}");
     let t = 200_000.0;
     let d = 3.0 * DEG;
     let (f, m) = thrust_loads(t, 0.0, d, x_t, &v.rcs, 0.0);

@@ -72,7 +72,7 @@ pub const REAL_OUTPUTS: [(&str, &str, &str); 6] = [
 ];
 
 /// Guidance parameters: name, unit, description, min, max.
-pub const GUIDANCE_PARAMS: [(&str, &str, &str, f64, f64); 14] = [
+pub const GUIDANCE_PARAMS: [(&str, &str, &str, f64, f64); 15] = [
     ("guidance.t1", "s", "End of the vertical flight t1", 0.0, 1e4),
     ("guidance.t2", "s", "End of the pitch-over t2", 0.0, 1e4),
     ("guidance.theta0", "rad", "Start-frame pitch at lift-off theta_0", 0.0, std::f64::consts::FRAC_PI_2),
@@ -87,6 +87,7 @@ pub const GUIDANCE_PARAMS: [(&str, &str, &str, f64, f64); 14] = [
     ("guidance.cutoff_eccentricity", "1", "Cut-off when the eccentricity falls below this", 1e-9, 0.5),
     ("guidance.coast_thrust_threshold", "N", "Thrust below which the vehicle coasts (roll control only)", 0.0, 1e6),
     ("guidance.blend_time", "s", "Fade time of the bumpless-transfer offsets", 0.0, 1e3),
+    ("guidance.pitch_over_incidence_gain_scale", "1", "Factor on the incidence and sideslip gains k_alpha, k_beta during the pitch-over", 0.0, 1e3),
 ];
 
 /// Gain names (relation 26), in [`Gains`] field order.
@@ -103,10 +104,11 @@ pub const GAIN_NAMES: [(&str, &str); 10] = [
     ("k_delta_m", "yaw-deflection feedback k_u^delta_m"),
 ];
 
-fn guidance_values(g: &GuidanceParams) -> [f64; 14] {
+fn guidance_values(g: &GuidanceParams) -> [f64; 15] {
     [
         g.t1_s, g.t2_s, g.theta0_rad, g.theta1_rad, g.delta1_s, g.delta2_s, g.delta3_s, g.yaw_ascent_rad, g.roll_rad, g.k3,
         g.target_inclination_rad, g.cutoff_eccentricity, g.coast_thrust_threshold_n, g.blend_time_s,
+        g.pitch_over_incidence_gain_scale,
     ]
 }
 
@@ -125,7 +127,8 @@ fn guidance_field(g: &mut GuidanceParams, i: usize) -> &mut f64 {
         10 => &mut g.target_inclination_rad,
         11 => &mut g.cutoff_eccentricity,
         12 => &mut g.coast_thrust_threshold_n,
-        _ => &mut g.blend_time_s,
+        13 => &mut g.blend_time_s,
+        _ => &mut g.pitch_over_incidence_gain_scale,
     }
 }
 

@@ -116,13 +116,16 @@ pub const DEFAULT_CN_SLOPE: f64 = 2.0;
 pub const DEFAULT_CROSSFLOW_K: f64 = 1.1;
 /// Planform-to-reference area ratio A_p / S_ref of the default C_N.
 pub const DEFAULT_PLANFORM_RATIO: f64 = 16.1;
+/// Factor on the whole default normal force (and so on its moment): a tuning of the
+/// stand-in vehicle, not a result of the formula above (see [`AeroModel::reference`]).
+pub const DEFAULT_NORMAL_FORCE_FACTOR: f64 = 0.4;
 /// Incidence range of the cubic fit of the cross-flow term \[rad\] (10 deg).
 pub const DEFAULT_FIT_RANGE_RAD: f64 = 10.0 * std::f64::consts::PI / 180.0;
 /// Default centre of pressure, from the nose \[m\] (-5 calibres static margin at lift-off,
 /// x_cg = 7.50 m, L_ref = 0.8 m).
 pub const DEFAULT_X_CP_FROM_NOSE_M: f64 = 3.5;
 /// Default pitch/yaw damping d4.
-pub const DEFAULT_D4: f64 = -50.0;
+pub const DEFAULT_D4: f64 = -20.0;
 /// Default roll damping c3.
 pub const DEFAULT_C3: f64 = -5.0;
 
@@ -147,22 +150,37 @@ impl AeroModel {
     /// The reference vehicle's aerodynamics (reference-vehicle.md mapped onto (10)).
     ///
     /// - `a1 = -C_A(M)` from the table of reference-vehicle.md.
-    /// - Normal force `C_N = 2 alpha + K (A_p/S) alpha |alpha|`, `K = 1.1`, `A_p/S = 16.1`.
-    ///   The cross-flow term is fitted by [`crossflow_cubic_fit`] over `|alpha| <= 10 deg`:
-    ///   `C_N ~ (2 + 17.71 k1) alpha + 17.71 k3 alpha^3 = 2.965931 alpha + 73.989144 alpha^3`,
-    ///   so `b1 = -2.965931`, `b2 = -73.989144` (RMS error in C_N 0.010, largest 0.022 at
-    ///   10 deg where C_N = 0.889). Mach independent.
+    /// - Normal force `C_N = f (2 alpha + K (A_p/S) alpha |alpha|)`, `K = 1.1`, `A_p/S = 16.1`
+    ///   (reference-vehicle.md), times the tuning factor `f = 0.4`
+    ///   ([`DEFAULT_NORMAL_FORCE_FACTOR`]). The cross-flow term is fitted by
+    ///   [`crossflow_cubic_fit`] over `|alpha| <= 10 deg`:
+    ///   `C_N ~ f (2 + 17.71 k1) alpha + f 17.71 k3 alpha^3 = 1.186372 alpha + 29.595657 alpha^3`,
+    ///   so `b1 = -1.186372`, `b2 = -29.595657` (RMS error in C_N 0.004, largest 0.009 at
+    ///   10 deg where C_N = 0.356). Mach independent.
+    ///
+    ///   Why the factor: the paper's timeline holds the pitch at theta_1 = 58 deg for
+    ///   Delta1 = 10 s after the pitch-over, and its Fig. 5 shows the incidence small from
+    ///   then on. With the formula's full normal force the body lift turns the velocity
+    ///   onto the body axis within 6.5 s of the pitch-over and gravity then bends it 2.6 deg
+    ///   below the held pitch by the start of the gravity turn (issue 4 asks below 2 deg).
+    ///   With 0.4 of it the velocity reaches the body axis later and the constant-pitch
+    ///   phase hands over 1.6 deg. The centre of pressure (and so the static margin, -5
+    ///   calibres at lift-off) is unchanged; the destabilising moment scales with the
+    ///   force. This is a tuning of the stand-in vehicle to the paper's timeline (as the
+    ///   stage-2 burn and the stage-3 thrust of [`crate::vehicle::VehicleParams::reference`]
+    ///   are), not an aerodynamic result.
     /// - Cross terms: for an axisymmetric body C_N depends on the total incidence
     ///   `sigma = sqrt(alpha^2 + beta^2)` only and acts in the plane of incidence, so
     ///   `C_y = -(b1 + b2 sigma^2) alpha = -b1 alpha - b2 alpha^3 - b2 beta^2 alpha`:
     ///   the cubic polynomial makes `b3 = b2` and `d3 = d2` exact.
     /// - Moment reference point at the nose, centre of pressure 3.5 m from the nose, so
-    ///   `d1 = b1 x_cp / L_ref = -12.975948`, `d2 = b2 x_cp / L_ref = -323.702505`. At
+    ///   `d1 = b1 x_cp / L_ref = -5.190378`, `d2 = b2 x_cp / L_ref = -129.480999`. At
     ///   lift-off (`x_cg = 7.50 m`) the static margin `(x_cp - x_cg)/L_ref` is -5 calibres.
-    /// - `d4 = -50`: quasi-steady damping of the body lift: a pitch rate changes the local
+    /// - `d4 = -20`: quasi-steady damping of the body lift: a pitch rate changes the local
     ///   incidence at a lever `l` by `r_hat l / L_ref`, giving
-    ///   `Delta C_n ~ -C_N_alpha (l / L_ref)^2 r_hat`; with `C_N_alpha ~ 3` and a lever of
-    ///   about 4 calibres (the 12.1 m body is 15 calibres long) `d4 ~ -48`, rounded to -50.
+    ///   `Delta C_n ~ -C_N_alpha (l / L_ref)^2 r_hat`; with `C_N_alpha ~ 1.2` (the factored
+    ///   slope) and a lever of about 4 calibres (the 12.1 m body is 15 calibres long)
+    ///   `d4 ~ -19`, rounded to -20.
     ///   It is taken as a pure couple (`b4 = 0`), so the transfer to the centre of mass
     ///   does not change it.
     /// - `c3 = -5`: small roll damping (a finless body; the RCS dominates roll).
@@ -172,8 +190,9 @@ impl AeroModel {
         let n = DEFAULT_MACH.len();
         let (k1, k3) = crossflow_cubic_fit(DEFAULT_FIT_RANGE_RAD);
         let kc = DEFAULT_CROSSFLOW_K * DEFAULT_PLANFORM_RATIO;
-        let b1 = round_to(-(DEFAULT_CN_SLOPE + kc * k1), 6);
-        let b2 = round_to(-kc * k3, 6);
+        let f = DEFAULT_NORMAL_FORCE_FACTOR;
+        let b1 = round_to(-f * (DEFAULT_CN_SLOPE + kc * k1), 6);
+        let b2 = round_to(-f * kc * k3, 6);
         let l_ref = 0.8;
         let x_ref = 0.0;
         let arm = (DEFAULT_X_CP_FROM_NOSE_M - x_ref) / l_ref;
@@ -381,19 +400,19 @@ mod tests {
     #[test]
     fn reference_numbers() {
         let m = AeroModel::reference();
-        assert_eq!(m.b1[0], -2.965931);
-        assert_eq!(m.b2[0], -73.989144);
+        assert_eq!(m.b1[0], -1.186372);
+        assert_eq!(m.b2[0], -29.595657);
         assert_eq!(m.b3, m.b2);
-        assert_eq!(m.d1[0], -12.975948);
-        assert_eq!(m.d2[0], -323.702505);
+        assert!((m.d1[0] + 5.190378).abs() < 1e-6, "{}", m.d1[0]);
+        assert!((m.d2[0] + 129.480999).abs() < 1e-6, "{}", m.d2[0]);
         assert_eq!(m.d3, m.d2);
         assert!((m.centre_of_pressure_from_nose_m(0.5) - 3.5).abs() < 1e-6);
         assert_eq!(m.a1[2], -0.50);
-        // C_N at 10 deg against the exact cross-flow formula.
+        // C_N at 10 deg against the exact cross-flow formula (times the factor 0.4).
         let c = m.coefficients(0.5, 10.0 * DEG, 0.0, 0.0, 0.0, 0.0, true);
         let a = 10.0 * DEG;
-        let cn_exact = 2.0 * a + 1.1 * 16.1 * a * a;
-        assert!((c.cy - cn_exact).abs() < 0.023, "{} vs {}", c.cy, cn_exact);
+        let cn_exact = 0.4 * (2.0 * a + 1.1 * 16.1 * a * a);
+        assert!((c.cy - cn_exact).abs() < 0.4 * 0.023, "{} vs {}", c.cy, cn_exact);
     }
 
     #[test]
@@ -476,11 +495,11 @@ mod tests {
         let ca = m.coefficients(0.5, 2.0 * DEG, 0.0, 0.0, 0.0, 0.0, true);
         let (f, _) = m.loads_about_cg(&ca, 10_000.0, 7.5);
         assert!(f.y > 0.0 && f.z == 0.0 && f.x < 0.0);
-        assert!((f.y - 10_000.0 * 0.5027 * (2.965931 * 2.0 * DEG + 73.989144 * (2.0 * DEG).powi(3))).abs() < 1e-6);
+        assert!((f.y - 10_000.0 * 0.5027 * (1.186372 * 2.0 * DEG + 29.595657 * (2.0 * DEG).powi(3))).abs() < 1e-6);
         let cb = m.coefficients(0.5, 0.0, 2.0 * DEG, 0.0, 0.0, 0.0, true);
         let (f, _) = m.loads_about_cg(&cb, 10_000.0, 7.5);
         assert!(f.z < 0.0 && f.y == 0.0);
-        assert!((f.z + 10_000.0 * 0.5027 * (2.965931 * 2.0 * DEG + 73.989144 * (2.0 * DEG).powi(3))).abs() < 1e-6);
+        assert!((f.z + 10_000.0 * 0.5027 * (1.186372 * 2.0 * DEG + 29.595657 * (2.0 * DEG).powi(3))).abs() < 1e-6);
     }
 
     #[test]
@@ -505,6 +524,6 @@ mod tests {
         }
         // Damping opposes the rate.
         let c = m.coefficients(0.5, 0.0, 0.0, 0.1, 0.1, 0.1, true);
-        assert_eq!((c.cl, c.cm, c.cn), (-0.5, -5.0, -5.0));
+        assert_eq!((c.cl, c.cm, c.cn), (-0.5, -2.0, -2.0));
     }
 }

@@ -211,9 +211,9 @@ fn mp(t_s: f64, mass_kg: f64, x_cg: f64, a: f64, b: f64) -> MassPoint {
 pub const STAGE1_SEPARATION_COAST_S: f64 = 1.0;
 
 /// Stage-2 burn time of the reference vehicle [s].
-pub const REFERENCE_STAGE2_BURN_S: f64 = 47.0;
+pub const REFERENCE_STAGE2_BURN_S: f64 = 53.0;
 /// Stage-3 vacuum thrust of the reference vehicle [N].
-pub const REFERENCE_STAGE3_THRUST_N: f64 = 1_650.0;
+pub const REFERENCE_STAGE3_THRUST_N: f64 = 1_600.0;
 
 /// Centroid of the stage-2 propellant grain, distance from the nose [m].
 pub const STAGE2_GRAIN_CENTROID_M: f64 = 4.85;
@@ -293,56 +293,61 @@ fn check_times(table: &str, times: &[f64]) -> Result<(), VehicleError> {
 }
 
 impl VehicleParams {
-    /// The reference (stand-in) vehicle: reference-vehicle.md's proposal, with three changes
+    /// The reference (stand-in) vehicle: reference-vehicle.md's proposal, with four changes
     /// that make the paper's timeline (t1 = 2 s, t2 = 7 s, theta1 = 58 deg, Delta1 = 10 s,
     /// Delta2 = 91.7 s, Delta3 = 172.9 s) reach the paper's 496 km circular orbit with the
-    /// paper's injection steering (31)-(35) and the project's attitude loop (the tuning
-    /// study is in the README and `examples/tune.rs`):
+    /// paper's injection steering (31)-(35) and the project's attitude loop, with the
+    /// incidence below 2 deg in the gravity turn (the tuning study is in the README and
+    /// `examples/tune.rs`):
     ///
-    /// 1. **Stage 2 burns 47 s instead of 55 s** (854.42 kg instead of 1000 kg, same thrust
-    ///    and Isp; 856 kg loaded). The circularisation keeps the vehicle near the apogee
+    /// 1. **Stage 2 burns 53 s instead of 55 s** (963.49 kg instead of 1000 kg, same thrust
+    ///    and Isp; 965 kg loaded). The circularisation keeps the vehicle near the apogee
     ///    reached at the end of the fixed Delta3 raise, so the final altitude follows the
-    ///    ascent's energy; the stage-2 burn is the knob. The 145.58 kg less are removed from
-    ///    the rows before the stage-2 burnout as a cylinder of propellant centred 4.85 m from
-    ///    the nose (2.9 m long, 0.35 m radius) by the parallel-axis theorem ([`add_point_mass`]).
-    /// 2. **Stage 3 thrust 1.65 kN instead of 2.5 kN** (same Isp and propellant, so a 434.8 s
+    ///    ascent (about 8 km lower per second of stage-2 burn); the stage-2 burn is the
+    ///    knob. The 36.51 kg less are removed from the rows before the stage-2 burnout as a
+    ///    cylinder of propellant centred 4.85 m from the nose (2.9 m long, 0.35 m radius) by
+    ///    the parallel-axis theorem ([`add_point_mass`]).
+    /// 2. **Stage 3 thrust 1.6 kN instead of 2.5 kN** (same Isp and propellant, so a 448.4 s
     ///    burn). With 2.5 kN the raise of the fixed Delta3 put more energy into the orbit
     ///    than the circularisation could shape: the optimal direction of (32) turned towards
     ///    the vertical while the eccentricity was still 0.05.
     /// 3. **A 1 s stage-1/stage-2 separation coast instead of 3 s** (see
     ///    [`STAGE1_SEPARATION_COAST_S`]).
+    /// 4. **0.4 of the proposed normal force** ([`AeroModel::reference`],
+    ///    [`aerodynamics::DEFAULT_NORMAL_FORCE_FACTOR`]): with the full one the velocity
+    ///    falls 2.6 deg below the pitch held in the constant-pitch phase by its end.
     ///
     /// **Stages** (vacuum thrust, Isp, loaded propellant, nozzle exit area; nozzle exit
     /// positions from the nose are assumptions: the stage-1 nozzle at the aft end of the
     /// 12.1 m body, stage 2 at 6.5 m, stage 3 at 3.2 m):
     /// - stage 1 (solid): 223.7 kN for 0-10 s, then 139.8 kN to 75 s; Isp 275 s; 4200 kg;
     ///   0.20 m^2. Burns 829.49 + 3369.51 = 4199.01 kg.
-    /// - stage 2 (solid): 51.7 kN from 76 s to 123 s (1 s coast after separation);
-    ///   Isp 290 s; 856 kg loaded; 0.12 m^2. Burns 854.42 kg.
-    /// - stage 3 (liquid): 1.65 kN constant, Isp 310 s (0.5428 kg/s); 240 kg loaded of which
-    ///   4 kg are an unusable residual; ignition at 123 + 91.7 = 214.7 s (the paper's coast
-    ///   Delta2), burnout when 236 kg are burned, after 434.8 s, at 649.52 s; 0.02 m^2. (The
+    /// - stage 2 (solid): 51.7 kN from 76 s to 129 s (1 s coast after separation);
+    ///   Isp 290 s; 965 kg loaded; 0.12 m^2. Burns 963.49 kg.
+    /// - stage 3 (liquid): 1.6 kN constant, Isp 310 s (0.5263 kg/s); 240 kg loaded of which
+    ///   4 kg are an unusable residual; ignition at 129 + 91.7 = 220.7 s (the paper's coast
+    ///   Delta2), burnout when 236 kg are burned, after 448.4 s, at 669.11 s; 0.02 m^2. (The
     ///   guidance normally cuts it off earlier, see [`VehicleSegment::frozen`].)
     ///
-    /// **Mass table** (t, m, x_cg, A, B), linear between rows (rows before the 123 s burnout
+    /// **Mass table** (t, m, x_cg, A, B), linear between rows (rows before the 129 s burnout
     /// have the stage-2 propellant difference removed):
-    /// - 0 s: 6049.42 kg (6195 - 145.58), lift-off.
+    /// - 0 s: 6158.49 kg (6195 - 36.51), lift-off.
     /// - 10 s: lift-off minus 10 s x 82.949 kg/s (exactly the thrust/Isp flow); x_cg, A, B
     ///   interpolated linearly in mass between lift-off and stage-1 burnout, which keeps
     ///   them linear in time on both sides.
-    /// - 75 s: 1849.42 kg (stage-1 burnout); jump to 1349.42 kg (stage-1 separation, 500 kg dry).
-    /// - 76 s: 1349.42 kg (coast, constant), stage-2 ignition.
-    /// - 123 s: 495 kg, 2.861 m, 46, 632 (stage-2 burnout, fairing still on: the 25 kg
+    /// - 75 s: 1958.49 kg (stage-1 burnout); jump to 1458.49 kg (stage-1 separation, 500 kg dry).
+    /// - 76 s: 1458.49 kg (coast, constant), stage-2 ignition.
+    /// - 129 s: 495 kg, 2.861 m, 46, 632 (stage-2 burnout, fairing still on: the 25 kg
     ///   fairing is put at 1.0 m from the nose with its own A = 3 and B = 10 kg m^2, added
     ///   to the fairing-off state by the parallel-axis theorem), jump to 470 kg, 2.96, 43,
     ///   531 (fairing jettison).
-    /// - 124 s: jump from 470 kg to 350 kg, 2.45, 24, 95 (stage-2 separation, 120 kg dry;
-    ///   350 = 50 payload + 60 dry + 240 propellant), constant to 214.7 s.
-    /// - 649.52 s: 114 kg, 2.11, 9, 59 (stage-3 burnout: 50 + 60 + 4 residual), constant after.
+    /// - 130 s: jump from 470 kg to 350 kg, 2.45, 24, 95 (stage-2 separation, 120 kg dry;
+    ///   350 = 50 payload + 60 dry + 240 propellant), constant to 220.7 s.
+    /// - 669.11 s: 114 kg, 2.11, 9, 59 (stage-3 burnout: 50 + 60 + 4 residual), constant after.
     ///
     /// **Events**: Ignition 1 at 0; Burnout 1 and Separation 1 at 75; Ignition 2 at 76;
-    /// Burnout 2 and FairingJettison at 123; Separation 2 at 124; Ignition 3 at 214.7;
-    /// Burnout 3 at 649.52.
+    /// Burnout 2 and FairingJettison at 129; Separation 2 at 130; Ignition 3 at 220.7;
+    /// Burnout 3 at 669.11.
     ///
     /// Aerodynamics: [`AeroModel::reference`]; actuators: [`Actuators::reference`]; RCS:
     /// [`RollRcs::reference`]. Payload 50 kg.
@@ -357,7 +362,7 @@ impl VehicleParams {
     pub fn reference_family(stage2_burn_s: f64, stage3_thrust_n: f64) -> Self {
         let g0 = G0_M_S2;
         let (t1a, t1b, isp1) = (223_700.0, 139_800.0, 275.0);
-        // Stage 2: 51.7 kN for 47 s at Isp 290 s (854.4 kg, against the 1000 kg of
+        // Stage 2: 51.7 kN for 53 s at Isp 290 s (963.5 kg, against the 1000 kg of
         // reference-vehicle.md: see the docs above). The difference is added (here: removed) at every
         // row before the stage-2 burnout as a point mass with its own inertia.
         let (thrust2, isp2, t_ign2, burn2) = (51_700.0, 290.0, 75.0 + STAGE1_SEPARATION_COAST_S, stage2_burn_s);
@@ -381,7 +386,7 @@ impl VehicleParams {
         let fairing_off = mp(t_bo2, 470.0, 2.96, 43.0, 531.0);
         let t_sep2 = t_bo2 + 1.0;
         let stage3_full = mp(t_sep2, 350.0, 2.45, 24.0, 95.0);
-        // Stage 3: 1.65 kN at Isp 310 s, ignition after the paper's coast Delta2 = 91.7 s,
+        // Stage 3: 1.6 kN at Isp 310 s, ignition after the paper's coast Delta2 = 91.7 s,
         // burnout when 236 kg are burned.
         let (thrust3, isp3) = (stage3_thrust_n, 310.0);
         let t_ign3 = t_bo2 + 91.7;

@@ -67,7 +67,8 @@ def test_zero_controller_gains_tumbling(raws):
         assert g, text
         t_fail, alpha, beta, q = map(float, g.groups())
         assert m.t < t_fail <= m.t + h + 1e-3 and 5.0 < t_fail < 20.0
-        assert max(abs(alpha), abs(beta)) > 45.0 and q > 1.0
+        # (the message gives 0.1 deg: a value just past 45 deg prints as 45.0)
+        assert max(abs(alpha), abs(beta)) >= 45.0 and q > 1.0
         # The last good outputs: still below the limit at the last good time.
         assert max(abs(p.get(m.pc, "aero.alpha")), abs(p.get(m.pc, "aero.beta"))) <= math.radians(45.0)
         before = outputs(p, m.pc)
