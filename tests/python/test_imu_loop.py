@@ -6,8 +6,8 @@ uses) and flown from fmpy.
 
 - With noise, bias and lag zero the IMU is transparent: the main job's orbit, to 1 m.
 - With the default noise (0.01 deg, 0.01 deg/s, seed 1), bias (0.005 deg, 0.005 deg/s) and
-  lag (20 ms) the mission still ends in a near-circular orbit, e < 0.005. The outcome with
-  noise depends on the seed (see the README: seeds 2, 5 and 6 do not reach e < 0.005)."""
+  lag (5 ms) the mission still ends in a near-circular orbit, e < 0.005. The outcome with
+  noise depends on the seed (see the README: seed 5 does not reach e < 0.005)."""
 
 import importlib.util
 import math

@@ -132,24 +132,27 @@ def test_fmpy_reads_it(ssp):
     assert any(p.name == "guidance.k3" for p in ps.parameters)
 
 
-def test_simulate_ssp_60_s_without_nan(tmp_path):
+def test_simulate_ssp_flies_the_mission_to_the_main_jobs_orbit(tmp_path):
     """fmpy's SSP runner: every connector starts at 0.0, so the controller's first sample sees
-    zero inputs (pitch 0 instead of 90 deg) and commands a full pitch deflection for 10 ms.
-    The run must stay finite; the trajectory then differs from the main job's a little
-    (checked here at 60 s) and the plant's (climb, track) angle pair is on the mirrored
-    branch (180 deg - gamma, chi + 180 deg), see the README."""
+    zero inputs (pitch 0 instead of 90 deg) and commands a full pitch deflection for 10 ms,
+    which tips the velocity just past the vertical at lift-off. The run must stay finite,
+    the plant keeps its climb angle within +-90 deg (the same velocity on the principal
+    branch, so the track angle that the injection steering (34) reads is the direction of
+    flight), and the mission reaches the main job's orbit: at 60 s and at the end of
+    mission within 1 km and 0.05 deg (see the README)."""
     from fmpy.ssp.simulation import simulate_ssp
     from test_mission_fmpy import ROOT
+    import json
     import subprocess
-    r = simulate_ssp(str(SSP), stop_time=60.0, step_size=0.01)
-    assert len(r) >= 6000  # fmpy steps while time < stop_time with time accumulated in floating point
+    r = simulate_ssp(str(SSP), stop_time=660.0, step_size=0.01)
+    assert len(r) >= 66000  # fmpy steps while time < stop_time with time accumulated in floating point
     for n in r.dtype.names:
         if r.dtype[n].kind == "f":
             assert np.all(np.isfinite(r[n])), n
-    assert r["AttitudeController.guidance.phase"][-1] == 4
-    # The main job at 60 s (its CSV samples every 0.1 s).
+    assert np.all(np.abs(r["LauncherPlant.climb_angle"]) <= math.pi / 2)
+    # The main job to the end of mission (its CSV samples every 0.1 s).
     subprocess.run([str(ROOT / "target/release/mission-runner"), "--plant", str(DIST / "LauncherPlant.fmu"),
-                    "--controller", str(DIST / "AttitudeController.fmu"), "--stop", "60.05", "--quiet",
+                    "--controller", str(DIST / "AttitudeController.fmu"), "--coast", "0", "--quiet",
                     "--out", str(tmp_path)], check=True, capture_output=True)
     lines = (tmp_path / "mission.csv").read_text().splitlines()
     head = lines[0].split(",")
@@ -164,3 +167,17 @@ def test_simulate_ssp_60_s_without_nan(tmp_path):
     assert abs(alt - row["altitude_m"]) < 100.0
     assert abs(speed - row["speed_m_s"]) < 2.0
     assert abs(pitch - row["pitch_deg"]) < 0.1
+    assert abs(math.degrees(r["LauncherPlant.climb_angle"][i]) - row["climb_angle_deg"]) < 0.1
+    # The end of mission: the first row in phase 8 holds the orbit at the cut-off.
+    phase = r["AttitudeController.guidance.phase"]
+    assert phase[-1] == 8, f"phase {phase[-1]} at {r['time'][-1]:.2f} s"
+    k = int(np.argmax(phase == 8))
+    main = json.loads((tmp_path / "summary.json").read_text())["orbit_at_end_of_mission"]
+    got = {n: r["LauncherPlant.orbit." + n][k] for n in ("perigee_altitude", "apogee_altitude", "inclination")}
+    print(f"simulate_ssp end of mission at {r['time'][k]:.2f} s: {got['perigee_altitude'] / 1e3:.3f} x "
+          f"{got['apogee_altitude'] / 1e3:.3f} km, i {math.degrees(got['inclination']):.4f} deg; main job at "
+          f"{main['time_s']:.2f} s: {main['perigee_altitude_m'] / 1e3:.3f} x {main['apogee_altitude_m'] / 1e3:.3f} km, "
+          f"i {main['inclination_deg']:.4f} deg")
+    assert abs(got["perigee_altitude"] - main["perigee_altitude_m"]) < 1e3
+    assert abs(got["apogee_altitude"] - main["apogee_altitude_m"]) < 1e3
+    assert abs(math.degrees(got["inclination"]) - main["inclination_deg"]) < 0.05
