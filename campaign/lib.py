@@ -822,10 +822,16 @@ def run_dask(camp, client, indices=None, progress=False, retries=2, ship_fmus=Fa
 
 
 def local_cluster(workers=2):
+    """A local cluster of `workers` single-threaded worker processes. On a machine with as
+    many cores as workers, whatever else runs takes CPU from a mission, so the cluster runs
+    lean: no dashboard, and no statistical profiler in the workers (a thread that samples
+    every worker's stack every 10 ms under the GIL)."""
+    import dask
     from distributed import Client, LocalCluster
 
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=":0", silence_logs=40)
+    with dask.config.set({"distributed.worker.profile.enabled": False}):
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None, silence_logs=40)
     client = Client(cluster)
     add_to_worker_path(client)
     return cluster, client
