@@ -80,6 +80,18 @@ fn main() {
     // PLANT_BENCH_REPS=1 for a single pass (e.g. under callgrind, whose instruction counts
     // give the ratios without the noise: valgrind --tool=callgrind target/release/deps/plant-*).
     let reps: usize = std::env::var("PLANT_BENCH_REPS").ok().and_then(|v| v.parse().ok()).unwrap_or(7);
+    // PLANT_BENCH_PART=1 or 2 runs only that part (callgrind: PLANT_BENCH_PART=2 and
+    // --toggle-collect='*Master*run*' or '*mission*fly*' gives each side's instructions).
+    let part = std::env::var("PLANT_BENCH_PART").unwrap_or_default();
+    if part != "2" {
+        part_one(reps);
+    }
+    if part != "1" {
+        part_two(reps);
+    }
+}
+
+fn part_one(reps: usize) {
     // ---- 1. right-hand side, RK4 step, arithmetic floor --------------------------------
     // A representative state: 40 s into the reference ascent (near maximum dynamic pressure).
     let flight = fly(PlantConfig::reference(), ControllerParams::default(), 0.01, 40.0, |_| {}).unwrap();
@@ -90,6 +102,7 @@ fn main() {
     let segment = vehicle.segment(t);
     let ctx = RhsContext {
         vehicle: &vehicle,
+        aero: plant.aero_tables(),
         segment: &segment,
         frames: plant.frames(),
         settings: &plant.config().formulation,
@@ -140,6 +153,9 @@ fn main() {
     println!("   arithmetic floor               {floor_ns:10.1} ns (those calls and flops alone)");
     println!("   one right-hand-side evaluation {rhs_ns:10.1} ns   = {:.2} x the floor (goal <= 3)", rhs_ns / floor_ns);
     println!("   one RK4 step (4 evaluations)   {step_ns:10.1} ns   = {:.2} x one evaluation", step_ns / rhs_ns);
+}
+
+fn part_two(reps: usize) {
 
     // ---- 2. the mission through the FMUs' C API vs in-process ---------------------------
     let repo = Path::new(env!("CARGO_MANIFEST_DIR"));

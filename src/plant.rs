@@ -9,7 +9,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::loads::{body_loads, BodyLoads, LoadsInput};
+use crate::dynamics::loads::{body_loads_tabulated, AeroTables, BodyLoads, LoadsInput};
 use crate::dynamics::rhs::{derivative, evaluate, Evaluation};
 use crate::dynamics::{FormulationSettings, LaunchFrames, LaunchSite, PaperState, RhsContext, StateVector};
 use crate::environment::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_ROTATION_RATE_RAD_S};
@@ -209,6 +209,8 @@ pub struct PlantOutputs {
 pub struct Plant {
     config: PlantConfig,
     frames: LaunchFrames,
+    /// `config.vehicle.aero` prepared once for the right-hand side.
+    aero: AeroTables,
     breakpoints: Vec<f64>,
     /// The vehicle's table pieces between consecutive breakpoints (index i covers
     /// `[breakpoints[i-1], breakpoints[i]]`; 0 is before the first, the last after the last).
@@ -233,10 +235,12 @@ impl Plant {
         });
         let breakpoints = config.vehicle.breakpoint_times();
         let segments = piece_table(&config.vehicle, &breakpoints);
+        let aero = AeroTables::new(&config.vehicle.aero);
         let state = initial_state(&ic, &frames).to_vector();
         let mut plant = Plant {
             config,
             frames,
+            aero,
             breakpoints,
             segments,
             time_s: 0.0,
@@ -264,6 +268,10 @@ impl Plant {
     }
     pub fn frames(&self) -> &LaunchFrames {
         &self.frames
+    }
+    /// The vehicle's aerodynamic tables as the right-hand side evaluates them.
+    pub fn aero_tables(&self) -> &AeroTables {
+        &self.aero
     }
     pub fn time_s(&self) -> f64 {
         self.time_s
@@ -412,6 +420,7 @@ impl Plant {
     fn rhs_context<'a>(&'a self, segment: &'a VehicleSegment) -> RhsContext<'a> {
         RhsContext {
             vehicle: &self.config.vehicle,
+            aero: &self.aero,
             segment,
             frames: &self.frames,
             settings: &self.config.formulation,
@@ -430,8 +439,9 @@ impl Plant {
     fn loads_now(&self) -> BodyLoads {
         let segment = self.segment_at(self.time_s);
         let s = PaperState::from_vector(&self.state);
-        body_loads(
+        body_loads_tabulated(
             &self.config.vehicle,
+            &self.aero,
             &segment,
             &LoadsInput {
                 table_time_s: self.time_s,

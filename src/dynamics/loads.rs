@@ -15,7 +15,10 @@ use crate::environment::atmosphere::{us76, AtmosphereSample};
 use crate::environment::constants::EARTH_EQUATORIAL_RADIUS_M;
 use crate::vehicle::actuators::Deflections;
 use crate::vehicle::propulsion::{thrust_loads, thrust_n};
+use crate::vehicle::aerodynamics::AeroCoefficients;
 use crate::vehicle::{MassProperties, VehicleParams, VehicleSegment};
+
+pub use super::aero_tables::AeroTables;
 
 /// Below this Earth-relative speed the non-dimensional rates p_hat = p L / V are computed
 /// with this speed instead, so that they stay finite at lift-off (where q_dyn is ~0 anyway).
@@ -67,6 +70,20 @@ pub struct BodyLoads {
 
 /// Forces and moments in body axes about the current centre of mass.
 pub fn body_loads(vehicle: &VehicleParams, segment: &VehicleSegment, input: &LoadsInput) -> BodyLoads {
+    body_loads_with(vehicle, segment, input, |mach, a, b, p, q, r, burning| vehicle.aero.coefficients(mach, a, b, p, q, r, burning))
+}
+
+/// [`body_loads`] with relation (10) from tables prepared once ([`AeroTables`], made from
+/// `vehicle.aero`): the same result, bit for bit, at a fraction of the cost (the plant's path).
+pub fn body_loads_tabulated(vehicle: &VehicleParams, aero: &AeroTables, segment: &VehicleSegment, input: &LoadsInput) -> BodyLoads {
+    body_loads_with(vehicle, segment, input, |mach, a, b, p, q, r, burning| aero.coefficients(mach, a, b, p, q, r, burning))
+}
+
+#[inline(always)]
+fn body_loads_with<F>(vehicle: &VehicleParams, segment: &VehicleSegment, input: &LoadsInput, coefficients_at: F) -> BodyLoads
+where
+    F: Fn(f64, f64, f64, f64, f64, f64, bool) -> AeroCoefficients,
+{
     let t = input.table_time_s;
     let mass = segment.mass_properties(t);
     let altitude_m = input.radius_m - EARTH_EQUATORIAL_RADIUS_M;
@@ -81,7 +98,7 @@ pub fn body_loads(vehicle: &VehicleParams, segment: &VehicleSegment, input: &Loa
     let thrust_vac = segment.thrust_vac_n(t);
     let burning = thrust_vac > 0.0;
     let lim = AERO_POLYNOMIAL_ANGLE_LIMIT_RAD;
-    let coefficients = aero_model.coefficients(
+    let coefficients = coefficients_at(
         mach,
         input.alpha_rad.clamp(-lim, lim),
         input.beta_rad.clamp(-lim, lim),

@@ -61,7 +61,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::loads::{body_loads, body_rate_derivative, BodyLoads, LoadsInput};
+use super::loads::{body_loads_tabulated, body_rate_derivative, AeroTables, BodyLoads, LoadsInput};
 use super::state::{PaperState, StateVector};
 use crate::environment::constants::{EARTH_GM_M3_S2, EARTH_ROTATION_RATE_RAD_S};
 use crate::environment::gravity::{j2_gravity, j2_gravity_sc};
@@ -186,6 +186,8 @@ impl Default for FormulationSettings {
 #[derive(Clone, Copy)]
 pub struct RhsContext<'a> {
     pub vehicle: &'a VehicleParams,
+    /// `vehicle.aero` prepared for evaluation ([`AeroTables::new`]).
+    pub aero: &'a AeroTables,
     /// The vehicle's tables on the current sub-step (frozen after a cut-off).
     pub segment: &'a VehicleSegment,
     pub frames: &'a LaunchFrames,
@@ -231,8 +233,9 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let omega = EARTH_ROTATION_RATE_RAD_S;
 
     // Loads in body axes (relations 10-12).
-    let loads = body_loads(
+    let loads = body_loads_tabulated(
         ctx.vehicle,
+        ctx.aero,
         ctx.segment,
         &LoadsInput {
             table_time_s: t_s,
