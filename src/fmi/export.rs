@@ -13,7 +13,7 @@ use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::instance::{
-    deserialize_snapshot, free_instance_handle, instance_mut, into_instance_handle, resource_path, Func, Instance,
+    access, deserialize_snapshot, free_instance_handle, instance_mut, into_instance_handle, resource_path, Func, Instance,
     State,
 };
 use super::logging::{sanitized_cstring, LogSink};
@@ -396,11 +396,22 @@ fn lookup_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, kind: VarKind) -> Fa
     Fail::Error(inst.variable_index(vr, kind).err().unwrap_or_default())
 }
 
+/// The message of a variable that may not be set in the current state (off the path).
+#[cold]
+#[inline(never)]
+fn settable_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, kind: VarKind) -> Fail {
+    match inst.variable(vr, kind) {
+        Ok(v) => Fail::Error(inst.check_settable(v).err().unwrap_or_default()),
+        Err(e) => Fail::Error(e),
+    }
+}
+
 /// The message of a value the model refused, with the variable's name.
 #[cold]
 #[inline(never)]
-fn value_failure(vars: &[super::variables::Variable], i: usize, vr: u32, e: String) -> Fail {
-    Fail::Error(format!("{} (vr {vr}): {e}", vars[i].name))
+fn value_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, e: String) -> Fail {
+    let name = inst.index_of(vr).map_or("?", |i| inst.vars[i].name.as_ref());
+    Fail::Error(format!("{name} (vr {vr}): {e}"))
 }
 
 macro_rules! getter {
@@ -415,16 +426,18 @@ macro_rules! getter {
                 guarded::<M>(c, $func, |inst| {
                     let vrs = slice_in(vr, nvr, "vr[]")?;
                     let out = slice_out(value, nvr, "value[]")?;
-                    // The per-value path of every coupling call: one table lookup, one type
-                    // check and the model's dispatch; messages are made only on failure.
+                    // The per-value path of every coupling call: one access-byte load and
+                    // compare (known, of this type), then the model's dispatch; the messages
+                    // are made only on failure.
+                    let want = access::want($kind);
                     let $m = &inst.model;
                     for (&$vr, o) in vrs.iter().zip(out.iter_mut()) {
-                        let Some(i) = inst.lookup($vr, $kind) else {
+                        if inst.access($vr) & access::KIND_MASK != want {
                             return Err(lookup_failure(inst, $vr, $kind));
-                        };
+                        }
                         match $get {
                             Ok(x) => *o = x,
-                            Err(e) => return Err(value_failure(&inst.vars, i, $vr, e)),
+                            Err(e) => return Err(value_failure(inst, $vr, e)),
                         }
                     }
                     status_of(fmi2OK)
@@ -480,15 +493,21 @@ macro_rules! setter {
                 guarded::<M>(c, $func, |inst| {
                     let vrs = slice_in(vr, nvr, "vr[]")?;
                     let vals = slice_in(value, nvr, "value[]")?;
+                    // Per value: the access byte says the type and whether the variable may
+                    // be set in this state (checklist 17); messages only on failure.
+                    let want = access::want($kind);
+                    let settable = access::settable_bit(inst.state());
                     for (&$vr, &$x) in vrs.iter().zip(vals) {
-                        let Some(i) = inst.lookup($vr, $kind) else {
+                        let a = inst.access($vr);
+                        if a & access::KIND_MASK != want {
                             return Err(lookup_failure(inst, $vr, $kind));
-                        };
-                        inst.check_settable(&inst.vars[i])?;
+                        }
+                        if a & settable == 0 {
+                            return Err(settable_failure(inst, $vr, $kind));
+                        }
                         let $m = &mut inst.model;
-                        // The name is looked up only for the message: no copy per call.
                         if let Err(e) = $set {
-                            return Err(value_failure(&inst.vars, i, $vr, e));
+                            return Err(value_failure(inst, $vr, e));
                         }
                     }
                     status_of(fmi2OK)

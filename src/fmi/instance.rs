@@ -262,8 +262,55 @@ pub(crate) struct Snapshot {
 /// SipHash cost about 200 instructions per lookup, a fifth of a whole FMU mission.)
 #[derive(Debug, Clone)]
 enum VrIndex {
-    Dense(Vec<u32>),
-    Sorted(Vec<(u32, u32)>),
+    /// Indexed by value reference: the variable's index and its [`access`] byte.
+    Dense(Vec<u32>, Vec<u8>),
+    /// Sorted (value reference, variable index), and the [`access`] bytes by variable index.
+    Sorted(Vec<(u32, u32)>, Vec<u8>),
+}
+
+/// The access byte of a variable (built once per instance, checked per value by the
+/// getters and setters): its kind and in which states `fmi2Set*` may write it, so that the
+/// per-value path is one table load and a mask test; the messages of a refusal are built
+/// off that path from the variable table ([`Instance::variable_index`],
+/// [`Instance::check_settable`]).
+pub(crate) mod access {
+    use super::super::variables::{VarKind, Variable};
+    use super::State;
+
+    /// Set for every value reference of the table (0: unknown).
+    pub const KNOWN: u8 = 0x80;
+    const KIND_SHIFT: u32 = 4;
+    /// The bits [`KNOWN`] and the kind occupy.
+    pub const KIND_MASK: u8 = 0xF0;
+
+    /// What a getter or setter of `kind` requires of `byte & KIND_MASK`.
+    #[inline]
+    pub const fn want(kind: VarKind) -> u8 {
+        KNOWN | ((kind as u8) << KIND_SHIFT)
+    }
+
+    /// The bit of `byte` that says "settable in state `s`" (0 for states where nothing is).
+    #[inline]
+    pub const fn settable_bit(s: State) -> u8 {
+        match s {
+            State::Instantiated | State::InitializationMode | State::StepComplete => s.bit(),
+            _ => 0,
+        }
+    }
+
+    pub fn of(v: &Variable) -> u8 {
+        let mut b = want(v.kind);
+        if v.settable_when_instantiated() {
+            b |= State::Instantiated.bit();
+        }
+        if v.settable_in_initialization() {
+            b |= State::InitializationMode.bit();
+        }
+        if v.settable_at_step() {
+            b |= State::StepComplete.bit();
+        }
+        b
+    }
 }
 
 impl VrIndex {
@@ -273,22 +320,33 @@ impl VrIndex {
         let max = vars.iter().map(|v| v.value_reference).max().unwrap_or(0) as usize;
         if max < 1 << 16 {
             let mut t = vec![Self::NONE; max + 1];
+            let mut a = vec![0u8; max + 1];
             for (i, v) in vars.iter().enumerate() {
                 t[v.value_reference as usize] = i as u32;
+                a[v.value_reference as usize] = access::of(v);
             }
-            VrIndex::Dense(t)
+            VrIndex::Dense(t, a)
         } else {
             let mut t: Vec<(u32, u32)> = vars.iter().enumerate().map(|(i, v)| (v.value_reference, i as u32)).collect();
             t.sort_unstable();
-            VrIndex::Sorted(t)
+            VrIndex::Sorted(t, vars.iter().map(access::of).collect())
         }
     }
 
     #[inline]
     fn get(&self, vr: u32) -> Option<usize> {
         match self {
-            VrIndex::Dense(t) => t.get(vr as usize).copied().filter(|&i| i != Self::NONE).map(|i| i as usize),
-            VrIndex::Sorted(t) => t.binary_search_by_key(&vr, |&(r, _)| r).ok().map(|k| t[k].1 as usize),
+            VrIndex::Dense(t, _) => t.get(vr as usize).copied().filter(|&i| i != Self::NONE).map(|i| i as usize),
+            VrIndex::Sorted(t, _) => t.binary_search_by_key(&vr, |&(r, _)| r).ok().map(|k| t[k].1 as usize),
+        }
+    }
+
+    /// The [`access`] byte of a value reference (0 when unknown).
+    #[inline]
+    fn access(&self, vr: u32) -> u8 {
+        match self {
+            VrIndex::Dense(_, a) => a.get(vr as usize).copied().unwrap_or(0),
+            VrIndex::Sorted(_, a) => self.get(vr).map_or(0, |i| a[i]),
         }
     }
 }
@@ -338,11 +396,16 @@ impl<M: FmiModel> Instance<M> {
         self.variable_index(vr, kind).map(|i| &self.vars[i])
     }
 
-    /// The index in [`Instance::vars`] of a value reference of the expected type (the
-    /// getters' and setters' per-value path; [`Instance::variable_index`] says what is wrong).
+    /// The index in [`Instance::vars`] of a value reference of any type.
+    pub(crate) fn index_of(&self, vr: u32) -> Option<usize> {
+        self.index.get(vr)
+    }
+
+    /// The [`access`] byte of a value reference (0 when unknown): the getters' and setters'
+    /// per-value check.
     #[inline]
-    pub(crate) fn lookup(&self, vr: u32, kind: VarKind) -> Option<usize> {
-        self.index.get(vr).filter(|&i| self.vars[i].kind == kind)
+    pub(crate) fn access(&self, vr: u32) -> u8 {
+        self.index.access(vr)
     }
 
     /// The index in [`Instance::vars`] of a value reference, checked against the expected type.

@@ -305,14 +305,30 @@ impl AttitudeControllerFmu {
     }
 }
 
+#[inline]
 fn check(name: &str, v: f64, min: f64, max: f64) -> Result<f64, String> {
+    check_named(|| name.to_string(), v, min, max)
+}
+
+/// [`check`] with the name made only for the message (no allocation when the value is fine).
+#[inline]
+fn check_named(name: impl FnOnce() -> String, v: f64, min: f64, max: f64) -> Result<f64, String> {
+    if v.is_finite() && v >= min && v <= max {
+        Ok(v)
+    } else {
+        Err(range_message(&name(), v, min, max))
+    }
+}
+
+/// The message of a refused Real value (off the setters' path).
+#[cold]
+#[inline(never)]
+fn range_message(name: &str, v: f64, min: f64, max: f64) -> String {
     if !v.is_finite() {
-        return Err(format!("{name}: must be finite (got {v})"));
+        format!("{name}: must be finite (got {v})")
+    } else {
+        format!("{name}: {v} is outside its range [{min}, {max}]")
     }
-    if v < min || v > max {
-        return Err(format!("{name}: {v} is outside its range [{min}, {max}]"));
-    }
-    Ok(v)
 }
 
 impl FmiModel for AttitudeControllerFmu {
@@ -401,63 +417,28 @@ impl FmiModel for AttitudeControllerFmu {
         })
     }
 
+    #[inline]
     fn get_real(&self, r: u32) -> Result<f64, String> {
-        if r == vr::TIME {
-            return Ok(self.time_s);
+        // The coupling path: an output.
+        let i = r.wrapping_sub(vr::OUTPUT) as usize;
+        if i < REAL_OUTPUTS.len() {
+            return Ok(self.output_value(i));
         }
-        let n_in = REAL_INPUTS.len() as u32 + 1;
-        if (vr::INPUT..vr::INPUT + n_in).contains(&r) {
-            return Ok(self.input_value((r - vr::INPUT) as usize));
-        }
-        if (vr::OUTPUT..vr::OUTPUT + REAL_OUTPUTS.len() as u32).contains(&r) {
-            return Ok(self.output_value((r - vr::OUTPUT) as usize));
-        }
-        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
-            return Ok(guidance_values(&self.params.guidance)[(r - vr::GUIDANCE) as usize]);
-        }
-        if (vr::ASCENT_GAINS..vr::ASCENT_GAINS + 10).contains(&r) {
-            return Ok(gain_values(&self.params.ascent_gains)[(r - vr::ASCENT_GAINS) as usize]);
-        }
-        if (vr::INJECTION_GAINS..vr::INJECTION_GAINS + 10).contains(&r) {
-            return Ok(gain_values(&self.params.injection_gains)[(r - vr::INJECTION_GAINS) as usize]);
-        }
-        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
-            return Ok(self.params.stage_gain_scale[(r - vr::STAGE_SCALE) as usize]);
-        }
-        Err(format!("no Real variable {r}"))
+        self.get_real_other(r)
     }
 
+    #[inline]
     fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
-        let n_in = REAL_INPUTS.len() as u32 + 1;
-        if (vr::INPUT..vr::INPUT + n_in).contains(&r) {
-            let i = (r - vr::INPUT) as usize;
-            let name = REAL_INPUTS.get(i).map_or(THRUST_INPUT.0, |x| x.0);
-            *self.input_field(i) = check(name, value, f64::MIN, f64::MAX)?;
+        // The coupling path: an input (any finite value; the layer has refused the others).
+        let i = r.wrapping_sub(vr::INPUT) as usize;
+        if i <= REAL_INPUTS.len() {
+            *self.input_field(i) = check_named(|| input_name(i).to_string(), value, f64::MIN, f64::MAX)?;
             return Ok(());
         }
-        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
-            let i = (r - vr::GUIDANCE) as usize;
-            let (name, _, _, min, max) = GUIDANCE_PARAMS[i];
-            *guidance_field(&mut self.params.guidance, i) = check(name, value, min, max)?;
-            return Ok(());
-        }
-        for (base, set) in [(vr::ASCENT_GAINS, "ascent"), (vr::INJECTION_GAINS, "injection")] {
-            if (base..base + 10).contains(&r) {
-                let i = (r - base) as usize;
-                let gains = if set == "ascent" { &mut self.params.ascent_gains } else { &mut self.params.injection_gains };
-                let v = check(&format!("control.{set}.{}", GAIN_NAMES[i].0), value, 0.0, 1e4)?;
-                *gain_field(gains, i) = v;
-                return Ok(());
-            }
-        }
-        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
-            let k = (r - vr::STAGE_SCALE) as usize;
-            self.params.stage_gain_scale[k] = check(&format!("control.stage_gain_scale[{}]", k + 1), value, 0.0, 1e3)?;
-            return Ok(());
-        }
-        Err(format!("Real variable {r} cannot be set"))
+        self.set_real_other(r, value)
     }
 
+    #[inline]
     fn get_integer(&self, r: u32) -> Result<i32, String> {
         match r {
             vr::STAGE => Ok(self.inputs.stage),
@@ -470,6 +451,7 @@ impl FmiModel for AttitudeControllerFmu {
         }
     }
 
+    #[inline]
     fn set_integer(&mut self, r: u32, value: i32) -> Result<(), String> {
         match r {
             vr::STAGE => {
@@ -480,6 +462,7 @@ impl FmiModel for AttitudeControllerFmu {
         }
     }
 
+    #[inline]
     fn get_boolean(&self, r: u32) -> Result<bool, String> {
         match r {
             vr::CUTOFF => Ok(self.controller.outputs.cut_off),
@@ -488,6 +471,7 @@ impl FmiModel for AttitudeControllerFmu {
         }
     }
 
+    #[inline]
     fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), String> {
         match r {
             vr::FEED_FORWARD => {
@@ -583,3 +567,63 @@ impl FmiModel for AttitudeControllerFmu {
     }
 }
 
+/// The name of Real input `i` (0-based, the thrust last).
+fn input_name(i: usize) -> &'static str {
+    REAL_INPUTS.get(i).map_or(THRUST_INPUT.0, |x| x.0)
+}
+
+impl AttitudeControllerFmu {
+    /// `fmi2GetReal` of everything but the outputs.
+    #[inline(never)]
+    fn get_real_other(&self, r: u32) -> Result<f64, String> {
+        if r == vr::TIME {
+            return Ok(self.time_s);
+        }
+        let n_in = REAL_INPUTS.len() as u32 + 1;
+        if (vr::INPUT..vr::INPUT + n_in).contains(&r) {
+            return Ok(self.input_value((r - vr::INPUT) as usize));
+        }
+        if (vr::OUTPUT..vr::OUTPUT + REAL_OUTPUTS.len() as u32).contains(&r) {
+            return Ok(self.output_value((r - vr::OUTPUT) as usize));
+        }
+        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
+            return Ok(guidance_values(&self.params.guidance)[(r - vr::GUIDANCE) as usize]);
+        }
+        if (vr::ASCENT_GAINS..vr::ASCENT_GAINS + 10).contains(&r) {
+            return Ok(gain_values(&self.params.ascent_gains)[(r - vr::ASCENT_GAINS) as usize]);
+        }
+        if (vr::INJECTION_GAINS..vr::INJECTION_GAINS + 10).contains(&r) {
+            return Ok(gain_values(&self.params.injection_gains)[(r - vr::INJECTION_GAINS) as usize]);
+        }
+        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
+            return Ok(self.params.stage_gain_scale[(r - vr::STAGE_SCALE) as usize]);
+        }
+        Err(format!("no Real variable {r}"))
+    }
+
+    /// `fmi2SetReal` of everything but the inputs.
+    #[inline(never)]
+    fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
+        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
+            let i = (r - vr::GUIDANCE) as usize;
+            let (name, _, _, min, max) = GUIDANCE_PARAMS[i];
+            *guidance_field(&mut self.params.guidance, i) = check(name, value, min, max)?;
+            return Ok(());
+        }
+        for (base, set) in [(vr::ASCENT_GAINS, "ascent"), (vr::INJECTION_GAINS, "injection")] {
+            if (base..base + 10).contains(&r) {
+                let i = (r - base) as usize;
+                let gains = if set == "ascent" { &mut self.params.ascent_gains } else { &mut self.params.injection_gains };
+                let v = check_named(|| format!("control.{set}.{}", GAIN_NAMES[i].0), value, 0.0, 1e4)?;
+                *gain_field(gains, i) = v;
+                return Ok(());
+            }
+        }
+        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
+            let k = (r - vr::STAGE_SCALE) as usize;
+            self.params.stage_gain_scale[k] = check_named(|| format!("control.stage_gain_scale[{}]", k + 1), value, 0.0, 1e3)?;
+            return Ok(());
+        }
+        Err(format!("Real variable {r} cannot be set"))
+    }
+}

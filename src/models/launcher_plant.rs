@@ -152,6 +152,10 @@ pub struct LauncherPlantFmu {
     commands: Commands,
     cutoff_input: bool,
     plant: Option<Plant>,
+    /// The Real outputs of the running plant ([`OUTPUTS`] order), refreshed whenever the
+    /// plant changes (initialization, every step, a restored state): `fmi2GetReal` of an
+    /// output is one array load. `None` before the plant exists.
+    out: Option<[f64; OUTPUTS.len()]>,
     /// Start time of the experiment (the plant's mission time is relative to lift-off at 0).
     time_s: f64,
     failure: Option<String>,
@@ -222,14 +226,24 @@ fn gravity_from_index(i: i32) -> Option<GravityModel> {
     }
 }
 
+#[inline]
 fn check_real(name: &str, v: f64, min: f64, max: f64) -> Result<f64, String> {
+    if v.is_finite() && v >= min && v <= max {
+        Ok(v)
+    } else {
+        Err(range_message(name, v, min, max))
+    }
+}
+
+/// The message of a refused Real value (off the setters' path).
+#[cold]
+#[inline(never)]
+fn range_message(name: &str, v: f64, min: f64, max: f64) -> String {
     if !v.is_finite() {
-        return Err(format!("{name}: must be finite (got {v})"));
+        format!("{name}: must be finite (got {v})")
+    } else {
+        format!("{name}: {v} is outside its range [{min}, {max}]")
     }
-    if v < min || v > max {
-        return Err(format!("{name}: {v} is outside its range [{min}, {max}]"));
-    }
-    Ok(v)
 }
 
 /// A cell of the vehicle tables (0-based indices).
@@ -493,6 +507,18 @@ impl LauncherPlantFmu {
                 }
             }
         };
+        output_of(plant, i)
+    }
+
+    /// Recomputes [`LauncherPlantFmu::out`] from the plant (after every change of it).
+    fn refresh_out(&mut self) {
+        self.out = self.plant.as_ref().map(|p| std::array::from_fn(|i| output_of(p, i)));
+    }
+}
+
+/// Real output `i` ([`OUTPUTS`] order) of a plant.
+fn output_of(plant: &Plant, i: usize) -> f64 {
+    {
         let o = plant.outputs();
         let s = &o.state;
         match i {
@@ -538,7 +564,9 @@ impl LauncherPlantFmu {
             _ => f64::NAN,
         }
     }
+}
 
+impl LauncherPlantFmu {
     /// The value of a table cell.
     fn cell_value(&self, c: Cell) -> f64 {
         let b = &self.buffer;
@@ -710,67 +738,34 @@ impl FmiModel for LauncherPlantFmu {
         Ok(LauncherPlantFmu::fresh(ctx.resource_location.clone()))
     }
 
+    #[inline]
     fn get_real(&self, r: u32) -> Result<f64, String> {
-        if r == vr::TIME {
-            return Ok(self.time_s);
+        // The coupling path: an output of the running plant.
+        if let Some(out) = &self.out {
+            if let Some(v) = out.get(r.wrapping_sub(vr::OUTPUT) as usize) {
+                return Ok(*v);
+            }
         }
-        if (vr::OUTPUT..vr::OUTPUT + OUTPUTS.len() as u32).contains(&r) {
-            return Ok(self.output((r - vr::OUTPUT) as usize));
-        }
-        match r {
-            vr::U_L => return Ok(self.commands.u_l),
-            vr::U_M => return Ok(self.commands.u_m),
-            vr::U_N => return Ok(self.commands.u_n),
-            _ => {}
-        }
-        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
-            return Ok(self.real_params[(r - vr::REAL_PARAM) as usize]);
-        }
-        Cell::from_vr(r).map(|c| self.cell_value(c)).ok_or_else(|| format!("no Real variable {r}"))
+        self.get_real_other(r)
     }
 
+    #[inline]
     fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
+        // The coupling path: the commands (the layer has refused non-finite values).
         match r {
-            vr::U_L => {
-                self.commands.u_l = check_real("command.u_l", value, f64::MIN, f64::MAX)?;
-                return Ok(());
-            }
-            vr::U_M => {
-                self.commands.u_m = check_real("command.u_m", value, f64::MIN, f64::MAX)?;
-                return Ok(());
-            }
-            vr::U_N => {
-                self.commands.u_n = check_real("command.u_n", value, f64::MIN, f64::MAX)?;
-                return Ok(());
-            }
-            _ => {}
+            vr::U_L => self.commands.u_l = check_real("command.u_l", value, f64::MIN, f64::MAX)?,
+            vr::U_M => self.commands.u_m = check_real("command.u_m", value, f64::MIN, f64::MAX)?,
+            vr::U_N => self.commands.u_n = check_real("command.u_n", value, f64::MIN, f64::MAX)?,
+            _ => return self.set_real_other(r, value),
         }
-        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
-            let i = (r - vr::REAL_PARAM) as usize;
-            let (name, _, _, min, max) = REAL_PARAMS[i];
-            self.real_params[i] = check_real(name, value, min, max)?;
-            return Ok(());
-        }
-        match Cell::from_vr(r) {
-            Some(c) => {
-                let (name, _, _, min, max) = c.meta();
-                *self.cell_mut(c) = check_real(&name, value, min, max)?;
-                Ok(())
-            }
-            None => Err(format!("Real variable {r} cannot be set")),
-        }
+        Ok(())
     }
 
+    #[inline]
     fn get_integer(&self, r: u32) -> Result<i32, String> {
         match r {
             vr::STAGE => Ok(self.plant.as_ref().map_or(1, |p| p.outputs().stage as i32)),
-            vr::MASS_ROWS => Ok(self.buffer.mass_rows as i32),
-            vr::MACH_ROWS => Ok(self.buffer.mach_rows as i32),
-            vr::GRAVITY_MODEL => Ok(self.gravity_model),
-            _ if (vr::THRUST_ROWS..vr::THRUST_ROWS + MAX_STAGES as u32).contains(&r) => {
-                Ok(self.buffer.stages[(r - vr::THRUST_ROWS) as usize].thrust_rows as i32)
-            }
-            _ => Err(format!("no Integer variable {r}")),
+            _ => self.get_integer_other(r),
         }
     }
 
@@ -849,11 +844,31 @@ impl FmiModel for LauncherPlantFmu {
         plant.set_commands(self.commands);
         log.log("logEvents", &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n));
         self.plant = Some(plant);
+        self.refresh_out();
         self.failure = None;
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
+        let outcome = self.step_plant(t, h, log);
+        self.refresh_out();
+        outcome
+    }
+
+    fn serialize_state(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(serde_json::to_string(&self.snapshot()).expect("serialisable snapshot").as_bytes());
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        self.restore_state(bytes)?;
+        self.refresh_out();
+        Ok(())
+    }
+}
+
+impl LauncherPlantFmu {
+    /// [`FmiModel::do_step`] before the outputs are refreshed.
+    fn step_plant(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
         let Some(plant) = self.plant.as_mut() else {
             return StepOutcome::Error("the plant is not initialised".into());
         };
@@ -887,11 +902,8 @@ impl FmiModel for LauncherPlantFmu {
         }
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(serde_json::to_string(&self.snapshot()).expect("serialisable snapshot").as_bytes());
-    }
-
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+    /// [`FmiModel::deserialize_state`] before the outputs are refreshed.
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         let s: Snapshot = serde_json::from_slice(bytes).map_err(|e| format!("not a LauncherPlant state: {e}"))?;
         if s.real_params.len() != REAL_PARAMS.len() {
             return Err("LauncherPlant state of another version".into());
@@ -948,8 +960,81 @@ impl LauncherPlantFmu {
             commands: Commands::default(),
             cutoff_input: false,
             plant: None,
+            out: None,
             time_s: 0.0,
             failure: None,
+        }
+    }
+}
+
+impl LauncherPlantFmu {
+    /// `fmi2GetReal` of everything but a running plant's outputs.
+    #[inline(never)]
+    fn get_real_other(&self, r: u32) -> Result<f64, String> {
+        if r == vr::TIME {
+            return Ok(self.time_s);
+        }
+        if (vr::OUTPUT..vr::OUTPUT + OUTPUTS.len() as u32).contains(&r) {
+            return Ok(self.output((r - vr::OUTPUT) as usize));
+        }
+
+        match r {
+            vr::U_L => return Ok(self.commands.u_l),
+            vr::U_M => return Ok(self.commands.u_m),
+            vr::U_N => return Ok(self.commands.u_n),
+            _ => {}
+        }
+        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
+            return Ok(self.real_params[(r - vr::REAL_PARAM) as usize]);
+        }
+        Cell::from_vr(r).map(|c| self.cell_value(c)).ok_or_else(|| format!("no Real variable {r}"))
+    }
+
+    /// `fmi2SetReal` of everything but the commands.
+    #[inline(never)]
+    fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
+        match r {
+            vr::U_L => {
+                self.commands.u_l = check_real("command.u_l", value, f64::MIN, f64::MAX)?;
+                return Ok(());
+            }
+            vr::U_M => {
+                self.commands.u_m = check_real("command.u_m", value, f64::MIN, f64::MAX)?;
+                return Ok(());
+            }
+            vr::U_N => {
+                self.commands.u_n = check_real("command.u_n", value, f64::MIN, f64::MAX)?;
+                return Ok(());
+            }
+            _ => {}
+        }
+        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
+            let i = (r - vr::REAL_PARAM) as usize;
+            let (name, _, _, min, max) = REAL_PARAMS[i];
+            self.real_params[i] = check_real(name, value, min, max)?;
+            return Ok(());
+        }
+        match Cell::from_vr(r) {
+            Some(c) => {
+                let (name, _, _, min, max) = c.meta();
+                *self.cell_mut(c) = check_real(&name, value, min, max)?;
+                Ok(())
+            }
+            None => Err(format!("Real variable {r} cannot be set")),
+        }
+    }
+
+    #[inline(never)]
+    fn get_integer_other(&self, r: u32) -> Result<i32, String> {
+        match r {
+            vr::STAGE => Ok(self.plant.as_ref().map_or(1, |p| p.outputs().stage as i32)),
+            vr::MASS_ROWS => Ok(self.buffer.mass_rows as i32),
+            vr::MACH_ROWS => Ok(self.buffer.mach_rows as i32),
+            vr::GRAVITY_MODEL => Ok(self.gravity_model),
+            _ if (vr::THRUST_ROWS..vr::THRUST_ROWS + MAX_STAGES as u32).contains(&r) => {
+                Ok(self.buffer.stages[(r - vr::THRUST_ROWS) as usize].thrust_rows as i32)
+            }
+            _ => Err(format!("no Integer variable {r}")),
         }
     }
 }

@@ -90,7 +90,8 @@ pub fn connection_table(mds: &[&ModelDescription], connections: &[Connection]) -
     out
 }
 
-/// The output values of one FMU, read in one call per type.
+/// The output values of one FMU that the run uses (connected to an input or recorded in the
+/// [`Sample`]), read in one call per type.
 #[derive(Default)]
 struct Outputs {
     real_vrs: Vec<fmi2ValueReference>,
@@ -107,9 +108,9 @@ struct Outputs {
 }
 
 impl Outputs {
-    fn new(md: &ModelDescription) -> Outputs {
+    fn new(md: &ModelDescription, used: impl Fn(&str) -> bool) -> Outputs {
         let mut o = Outputs::default();
-        for v in md.with_causality(Causality::Output) {
+        for v in md.with_causality(Causality::Output).filter(|v| used(&v.name)) {
             let ty = if v.ty == VarType::Enumeration { VarType::Integer } else { v.ty };
             let vrs = match ty {
                 VarType::Real => &mut o.real_vrs,
@@ -219,51 +220,86 @@ impl Inputs {
     }
 }
 
-type RealField = fn(&mut Sample, f64);
-type IntField = fn(&mut Sample, i32);
+/// The FMU output behind each Real field of [`Sample`], in [`sample_from`]'s order (the
+/// time is the master's).
+pub const SAMPLE_REALS: [&str; 34] = [
+    "altitude",
+    "speed",
+    "mach",
+    "dynamic_pressure",
+    "mass",
+    "thrust",
+    "propellant_remaining",
+    "climb_angle",
+    "attitude.start.pitch",
+    "guidance.desired.pitch",
+    "aero.alpha",
+    "attitude.start.yaw",
+    "guidance.desired.yaw",
+    "aero.beta",
+    "track_angle",
+    "rates.p",
+    "attitude.start.roll",
+    "actuator.delta_l",
+    "actuator.delta_m",
+    "actuator.delta_n",
+    "attitude.geographic.pitch",
+    "attitude.geographic.yaw",
+    "attitude.geographic.roll",
+    "orbit.semi_major_axis",
+    "orbit.eccentricity",
+    "orbit.inclination",
+    "orbit.perigee_altitude",
+    "orbit.apogee_altitude",
+    "position_eci.x",
+    "position_eci.y",
+    "position_eci.z",
+    "velocity_eci.x",
+    "velocity_eci.y",
+    "velocity_eci.z",
+];
 
-/// The FMU output behind each field of [`Sample`] (the time is the master's).
-fn sample_real_fields() -> Vec<(&'static str, RealField)> {
-    vec![
-        ("altitude", |s, v| s.altitude_m = v),
-        ("speed", |s, v| s.speed_m_s = v),
-        ("mach", |s, v| s.mach = v),
-        ("dynamic_pressure", |s, v| s.dynamic_pressure_pa = v),
-        ("mass", |s, v| s.mass_kg = v),
-        ("thrust", |s, v| s.thrust_n = v),
-        ("propellant_remaining", |s, v| s.propellant_kg = v),
-        ("climb_angle", |s, v| s.climb_angle_rad = v),
-        ("attitude.start.pitch", |s, v| s.pitch_rad = v),
-        ("guidance.desired.pitch", |s, v| s.pitch_desired_rad = v),
-        ("aero.alpha", |s, v| s.alpha_rad = v),
-        ("attitude.start.yaw", |s, v| s.yaw_rad = v),
-        ("guidance.desired.yaw", |s, v| s.yaw_desired_rad = v),
-        ("aero.beta", |s, v| s.beta_rad = v),
-        ("track_angle", |s, v| s.track_angle_rad = v),
-        ("rates.p", |s, v| s.roll_rate_rad_s = v),
-        ("attitude.start.roll", |s, v| s.roll_rad = v),
-        ("actuator.delta_l", |s, v| s.delta_l = v),
-        ("actuator.delta_m", |s, v| s.delta_m_rad = v),
-        ("actuator.delta_n", |s, v| s.delta_n_rad = v),
-        ("attitude.geographic.pitch", |s, v| s.geographic_pitch_rad = v),
-        ("attitude.geographic.yaw", |s, v| s.geographic_yaw_rad = v),
-        ("attitude.geographic.roll", |s, v| s.geographic_roll_rad = v),
-        ("orbit.semi_major_axis", |s, v| s.semi_major_axis_m = v),
-        ("orbit.eccentricity", |s, v| s.eccentricity = v),
-        ("orbit.inclination", |s, v| s.inclination_rad = v),
-        ("orbit.perigee_altitude", |s, v| s.perigee_altitude_m = v),
-        ("orbit.apogee_altitude", |s, v| s.apogee_altitude_m = v),
-        ("position_eci.x", |s, v| s.position_eci_m[0] = v),
-        ("position_eci.y", |s, v| s.position_eci_m[1] = v),
-        ("position_eci.z", |s, v| s.position_eci_m[2] = v),
-        ("velocity_eci.x", |s, v| s.velocity_eci_m_s[0] = v),
-        ("velocity_eci.y", |s, v| s.velocity_eci_m_s[1] = v),
-        ("velocity_eci.z", |s, v| s.velocity_eci_m_s[2] = v),
-    ]
-}
+/// The FMU output behind each Integer field of [`Sample`], in [`sample_from`]'s order.
+pub const SAMPLE_INTEGERS: [&str; 3] = ["guidance.phase", "stage", "guidance.angle_set"];
 
-fn sample_int_fields() -> Vec<(&'static str, IntField)> {
-    vec![("guidance.phase", |s, v| s.phase = v), ("stage", |s, v| s.stage = v), ("guidance.angle_set", |s, v| s.angle_set = v)]
+/// The sample at time `t` from the values of [`SAMPLE_REALS`] and [`SAMPLE_INTEGERS`].
+fn sample_from(t: f64, r: &[f64; 34], i: &[i32; 3]) -> Sample {
+    Sample {
+        time_s: t,
+        phase: i[0],
+        stage: i[1],
+        altitude_m: r[0],
+        speed_m_s: r[1],
+        mach: r[2],
+        dynamic_pressure_pa: r[3],
+        mass_kg: r[4],
+        thrust_n: r[5],
+        propellant_kg: r[6],
+        climb_angle_rad: r[7],
+        pitch_rad: r[8],
+        pitch_desired_rad: r[9],
+        alpha_rad: r[10],
+        yaw_rad: r[11],
+        yaw_desired_rad: r[12],
+        beta_rad: r[13],
+        track_angle_rad: r[14],
+        roll_rate_rad_s: r[15],
+        roll_rad: r[16],
+        delta_l: r[17],
+        delta_m_rad: r[18],
+        delta_n_rad: r[19],
+        geographic_pitch_rad: r[20],
+        geographic_yaw_rad: r[21],
+        geographic_roll_rad: r[22],
+        angle_set: i[2],
+        semi_major_axis_m: r[23],
+        eccentricity: r[24],
+        inclination_rad: r[25],
+        perigee_altitude_m: r[26],
+        apogee_altitude_m: r[27],
+        position_eci_m: [r[28], r[29], r[30]],
+        velocity_eci_m_s: [r[31], r[32], r[33]],
+    }
 }
 
 /// The guidance phase of the end of the mission (cut-off).
@@ -346,8 +382,9 @@ pub struct Master {
     pub connections: Vec<Connection>,
     outputs: Vec<Outputs>,
     inputs: Vec<Inputs>,
-    real_fields: Vec<((usize, usize), RealField)>,
-    int_fields: Vec<((usize, usize), IntField)>,
+    /// (FMU, index in its output vector) of each [`SAMPLE_REALS`] and [`SAMPLE_INTEGERS`] entry.
+    real_src: [(usize, usize); 34],
+    int_src: [(usize, usize); 3],
     phase_src: (usize, usize),
 }
 
@@ -363,7 +400,19 @@ impl Master {
             let name = f.md.model_identifier.clone();
             instances.push(Instance::new(f, &name, false, opts.echo_events)?);
         }
-        let outputs: Vec<Outputs> = mds.iter().map(Outputs::new).collect();
+        // Only the outputs the run uses are read at each step: the connected ones and the
+        // ones the trajectory record holds.
+        let outputs: Vec<Outputs> = mds
+            .iter()
+            .enumerate()
+            .map(|(f, md)| {
+                Outputs::new(md, |name| {
+                    SAMPLE_REALS.contains(&name)
+                        || SAMPLE_INTEGERS.contains(&name)
+                        || connections.iter().any(|c| c.from == f && c.name == name)
+                })
+            })
+            .collect();
         let inputs = (0..mds.len()).map(|to| Inputs::new(to, &connections, &outputs)).collect();
         let find = |name: &str, want: VarType| -> Result<(usize, usize), String> {
             let hits: Vec<(usize, usize)> = outputs
@@ -377,10 +426,16 @@ impl Master {
                 _ => Err(format!("several FMUs have an output {name:?}")),
             }
         };
-        let real_fields = sample_real_fields().into_iter().map(|(n, f)| Ok((find(n, VarType::Real)?, f))).collect::<Result<_, String>>()?;
-        let int_fields = sample_int_fields().into_iter().map(|(n, f)| Ok((find(n, VarType::Integer)?, f))).collect::<Result<_, String>>()?;
+        let mut real_src = [(0, 0); 34];
+        for (slot, name) in real_src.iter_mut().zip(SAMPLE_REALS) {
+            *slot = find(name, VarType::Real)?;
+        }
+        let mut int_src = [(0, 0); 3];
+        for (slot, name) in int_src.iter_mut().zip(SAMPLE_INTEGERS) {
+            *slot = find(name, VarType::Integer)?;
+        }
         let phase_src = find("guidance.phase", VarType::Integer)?;
-        Ok(Master { instances, connections, outputs, inputs, real_fields, int_fields, phase_src })
+        Ok(Master { instances, connections, outputs, inputs, real_src, int_src, phase_src })
     }
 
     pub fn connection_table(&self) -> String {
@@ -447,13 +502,10 @@ impl Master {
     }
 
     fn sample(&self, t: f64) -> Sample {
-        let mut s = Sample { time_s: t, ..Default::default() };
-        for &((f, i), set) in &self.real_fields {
-            set(&mut s, self.outputs[f].real[i]);
-        }
-        for &((f, i), set) in &self.int_fields {
-            set(&mut s, self.outputs[f].int[i]);
-        }
+        let o = &self.outputs;
+        let r = self.real_src.map(|(f, i)| o[f].real[i]);
+        let n = self.int_src.map(|(f, i)| o[f].int[i]);
+        let mut s = sample_from(t, &r, &n);
         // The plant FMU reports the apogee of an open orbit as 1e30 (its documented
         // stand-in for infinity); the in-process record has +inf there.
         if s.apogee_altitude_m >= OPEN_ORBIT_APOGEE_M {
