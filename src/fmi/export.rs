@@ -447,8 +447,38 @@ macro_rules! getter {
     };
 }
 
-getter!(/// `fmi2GetReal`.
-    fmi2_get_real, Func::GetReal, VarKind::Real, fmi2Real, |m, r| m.get_real(r));
+/// `fmi2GetReal`: the model's output block ([`FmiModel::real_output_block`]) is one load
+/// per value; every other value goes through the checked path of the other getters.
+///
+/// # Safety
+/// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
+pub unsafe fn fmi2_get_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::GetReal, |inst| {
+            let vrs = slice_in(vr, nvr, "vr[]")?;
+            let out = slice_out(value, nvr, "value[]")?;
+            let want = access::want(VarKind::Real);
+            let m = &inst.model;
+            let block = m.real_output_block().unwrap_or(&[]);
+            let block = &block[..block.len().min(M::REAL_OUTPUT_BLOCK_LEN)];
+            for (&r, o) in vrs.iter().zip(out.iter_mut()) {
+                if let Some(&x) = block.get(r.wrapping_sub(M::REAL_OUTPUT_BLOCK_FIRST) as usize) {
+                    *o = x;
+                    continue;
+                }
+                if inst.access(r) & access::KIND_MASK != want {
+                    return Err(lookup_failure(inst, r, VarKind::Real));
+                }
+                match m.get_real(r) {
+                    Ok(x) => *o = x,
+                    Err(e) => return Err(value_failure(inst, r, e)),
+                }
+            }
+            status_of(fmi2OK)
+        })
+    }
+}
 getter!(/// `fmi2GetInteger`.
     fmi2_get_integer, Func::GetInteger, VarKind::Integer, fmi2Integer, |m, r| m.get_integer(r));
 getter!(/// `fmi2GetBoolean` (writes `fmi2True`/`fmi2False`).
@@ -517,9 +547,46 @@ macro_rules! setter {
     };
 }
 
-setter!(/// `fmi2SetReal`. Non-finite values are refused by the layer for every variable.
-    fmi2_set_real, Func::SetReal, VarKind::Real, fmi2Real,
-    |m, r, x| if x.is_finite() { m.set_real(r, x) } else { Err(format!("value {x} is not finite")) });
+/// `fmi2SetReal`. Non-finite values are refused by the layer for every variable. A finite
+/// value of the model's input block ([`FmiModel::real_input_block`]: inputs, settable in
+/// every state this function is allowed in, checked at instantiation) is one store; every
+/// other value goes through the checked path of the other setters (type, settable in this
+/// state, the model's own checks and messages).
+///
+/// # Safety
+/// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
+pub unsafe fn fmi2_set_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::SetReal, |inst| {
+            let vrs = slice_in(vr, nvr, "vr[]")?;
+            let vals = slice_in(value, nvr, "value[]")?;
+            let want = access::want(VarKind::Real);
+            let settable = access::settable_bit(inst.state());
+            for (&r, &x) in vrs.iter().zip(vals) {
+                let k = r.wrapping_sub(M::REAL_INPUT_BLOCK_FIRST) as usize;
+                if k < M::REAL_INPUT_BLOCK_LEN && x.is_finite() {
+                    if let Some(slot) = inst.model.real_input_block().get_mut(k) {
+                        *slot = x;
+                        continue;
+                    }
+                }
+                let a = inst.access(r);
+                if a & access::KIND_MASK != want {
+                    return Err(lookup_failure(inst, r, VarKind::Real));
+                }
+                if a & settable == 0 {
+                    return Err(settable_failure(inst, r, VarKind::Real));
+                }
+                let result = if x.is_finite() { inst.model.set_real(r, x) } else { Err(format!("value {x} is not finite")) };
+                if let Err(e) = result {
+                    return Err(value_failure(inst, r, e));
+                }
+            }
+            status_of(fmi2OK)
+        })
+    }
+}
 setter!(/// `fmi2SetInteger`.
     fmi2_set_integer, Func::SetInteger, VarKind::Integer, fmi2Integer, |m, r, x| m.set_integer(r, x));
 setter!(/// `fmi2SetBoolean` (any non-zero is true).

@@ -371,6 +371,7 @@ impl<M: FmiModel> Instance<M> {
         let vars = M::variables();
         validate_variables(&vars).map_err(|e| format!("invalid variable table of {}: {e}", M::MODEL_NAME))?;
         let index = VrIndex::new(&vars);
+        check_blocks::<M>(&index).map_err(|e| format!("invalid value-reference block of {}: {e}", M::MODEL_NAME))?;
         let model = fresh_model::<M>(&ctx, &vars)?;
         Ok(Instance { sink, ctx, model, vars, index, layer: LayerState::fresh(), strings: Vec::new(), live_states: Vec::new() })
     }
@@ -528,6 +529,27 @@ impl<M: FmiModel> Drop for Instance<M> {
             unsafe { free_state_handle(p) };
         }
     }
+}
+
+/// The model's fast-path blocks ([`FmiModel::REAL_OUTPUT_BLOCK_FIRST`],
+/// [`FmiModel::REAL_INPUT_BLOCK_FIRST`]) cover only Real variables, and the input block only
+/// inputs (settable in Instantiated, Initialization Mode and Step Complete).
+fn check_blocks<M: FmiModel>(index: &VrIndex) -> Result<(), String> {
+    let real = access::want(VarKind::Real);
+    let input = real | State::Instantiated.bit() | State::InitializationMode.bit() | State::StepComplete.bit();
+    for k in 0..M::REAL_OUTPUT_BLOCK_LEN as u32 {
+        let vr = M::REAL_OUTPUT_BLOCK_FIRST + k;
+        if index.access(vr) & access::KIND_MASK != real {
+            return Err(format!("output block: value reference {vr} is not a Real variable"));
+        }
+    }
+    for k in 0..M::REAL_INPUT_BLOCK_LEN as u32 {
+        let vr = M::REAL_INPUT_BLOCK_FIRST + k;
+        if index.access(vr) & input != input {
+            return Err(format!("input block: value reference {vr} is not a Real input"));
+        }
+    }
+    Ok(())
 }
 
 fn fresh_model<M: FmiModel>(ctx: &InstantiateContext, vars: &[Variable]) -> Result<M, String> {

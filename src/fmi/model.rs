@@ -71,6 +71,32 @@ pub trait FmiModel: Sized + Send + 'static {
     /// set before initialization through the setters below.
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String>;
 
+    /// The coupling fast path of `fmi2GetReal`: value references
+    /// `REAL_OUTPUT_BLOCK_FIRST + k` for `k < REAL_OUTPUT_BLOCK_LEN` are served from
+    /// `real_output_block()[k]` when it returns a slice (the model keeps those values in an
+    /// array, e.g. its outputs refreshed after each step), without a call of
+    /// [`FmiModel::get_real`], which must return the same values. The layer checks at
+    /// instantiation that every value reference of the block is a Real variable of the table.
+    const REAL_OUTPUT_BLOCK_FIRST: u32 = 0;
+    const REAL_OUTPUT_BLOCK_LEN: usize = 0;
+    /// See [`FmiModel::REAL_OUTPUT_BLOCK_FIRST`]; `None` (the default): no fast path now.
+    fn real_output_block(&self) -> Option<&[f64]> {
+        None
+    }
+    /// The coupling fast path of `fmi2SetReal`: value references `REAL_INPUT_BLOCK_FIRST + k`
+    /// for `k < REAL_INPUT_BLOCK_LEN` are inputs that accept any finite value, stored in
+    /// `real_input_block()[k]` (a slice of at least that length); the layer writes a finite
+    /// value there directly and hands every other value to [`FmiModel::set_real`] (which must
+    /// behave the same, and refuses the non-finite ones with its message). The layer checks at
+    /// instantiation that every value reference of the block is a Real input of the table
+    /// (settable in every state where `fmi2SetReal` is allowed).
+    const REAL_INPUT_BLOCK_FIRST: u32 = 0;
+    const REAL_INPUT_BLOCK_LEN: usize = 0;
+    /// See [`FmiModel::REAL_INPUT_BLOCK_FIRST`].
+    fn real_input_block(&mut self) -> &mut [f64] {
+        &mut []
+    }
+
     fn get_real(&self, vr: u32) -> Result<f64, String>;
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
     fn get_integer(&self, vr: u32) -> Result<i32, String>;

@@ -18,7 +18,8 @@ use crate::control::Gains;
 use crate::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
 use crate::fmi::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
 use crate::guidance::{Guidance, GuidanceParams, LawKind, Phase};
-use crate::vehicle::actuators::Commands;
+use crate::frames::{GeographicAngles, StartAngles};
+use crate::vehicle::actuators::{Commands, Deflections};
 
 /// Value references.
 pub mod vr {
@@ -152,8 +153,14 @@ fn gain_field(g: &mut Gains, i: usize) -> &mut f64 {
 #[derive(Clone, Debug)]
 pub struct AttitudeControllerFmu {
     params: ControllerParams,
-    inputs: ControllerInputs,
+    /// The Real inputs in [`REAL_INPUTS`] order, then the thrust (value references 100-118).
+    input_values: [f64; REAL_INPUTS.len() + 1],
+    /// The `stage` input.
+    stage: i32,
     controller: Controller,
+    /// The Real outputs in [`REAL_OUTPUTS`] order (value references 200-205), refreshed
+    /// whenever the controller changes.
+    out: [f64; REAL_OUTPUTS.len()],
     time_s: f64,
 }
 
@@ -209,53 +216,38 @@ fn law_from_code(c: u8) -> Result<LawKind, String> {
 
 impl AttitudeControllerFmu {
     fn input_value(&self, i: usize) -> f64 {
-        let m = &self.inputs;
-        match i {
-            0 => m.start.roll_phi_rad,
-            1 => m.start.yaw_psi_rad,
-            2 => m.start.pitch_theta_rad,
-            3 => m.geographic.roll_phi_g_rad,
-            4 => m.geographic.yaw_psi_g_rad,
-            5 => m.geographic.pitch_theta_g_rad,
-            6 => m.p_rad_s,
-            7 => m.q_rad_s,
-            8 => m.r_rad_s,
-            9 => m.alpha_rad,
-            10 => m.beta_rad,
-            11 => m.deflections.roll,
-            12 => m.deflections.yaw_m_rad,
-            13 => m.deflections.pitch_n_rad,
-            14 => m.eccentricity,
-            15 => m.inclination_rad,
-            16 => m.eccentric_anomaly_rad,
-            17 => m.track_chi_rad,
-            _ => m.thrust_n,
-        }
+        self.input_values[i]
     }
 
     fn input_field(&mut self, i: usize) -> &mut f64 {
-        let m = &mut self.inputs;
-        match i {
-            0 => &mut m.start.roll_phi_rad,
-            1 => &mut m.start.yaw_psi_rad,
-            2 => &mut m.start.pitch_theta_rad,
-            3 => &mut m.geographic.roll_phi_g_rad,
-            4 => &mut m.geographic.yaw_psi_g_rad,
-            5 => &mut m.geographic.pitch_theta_g_rad,
-            6 => &mut m.p_rad_s,
-            7 => &mut m.q_rad_s,
-            8 => &mut m.r_rad_s,
-            9 => &mut m.alpha_rad,
-            10 => &mut m.beta_rad,
-            11 => &mut m.deflections.roll,
-            12 => &mut m.deflections.yaw_m_rad,
-            13 => &mut m.deflections.pitch_n_rad,
-            14 => &mut m.eccentricity,
-            15 => &mut m.inclination_rad,
-            16 => &mut m.eccentric_anomaly_rad,
-            17 => &mut m.track_chi_rad,
-            _ => &mut m.thrust_n,
+        &mut self.input_values[i]
+    }
+
+    /// The controller's inputs at time `t` from the input variables.
+    fn controller_inputs(&self, t: f64) -> ControllerInputs {
+        let v = &self.input_values;
+        ControllerInputs {
+            time_s: t,
+            start: StartAngles { roll_phi_rad: v[0], yaw_psi_rad: v[1], pitch_theta_rad: v[2] },
+            geographic: GeographicAngles { roll_phi_g_rad: v[3], yaw_psi_g_rad: v[4], pitch_theta_g_rad: v[5] },
+            p_rad_s: v[6],
+            q_rad_s: v[7],
+            r_rad_s: v[8],
+            alpha_rad: v[9],
+            beta_rad: v[10],
+            deflections: Deflections { roll: v[11], yaw_m_rad: v[12], pitch_n_rad: v[13] },
+            eccentricity: v[14],
+            inclination_rad: v[15],
+            eccentric_anomaly_rad: v[16],
+            track_chi_rad: v[17],
+            thrust_n: v[18],
+            stage: self.stage,
         }
+    }
+
+    /// Recomputes [`AttitudeControllerFmu::out`] from the controller.
+    fn refresh_out(&mut self) {
+        self.out = std::array::from_fn(|i| self.output_value(i));
     }
 
     fn output_value(&self, i: usize) -> f64 {
@@ -285,7 +277,7 @@ impl AttitudeControllerFmu {
             scale: self.params.stage_gain_scale,
             feed_forward: self.params.pitch_rate_feed_forward,
             inputs: (0..=REAL_INPUTS.len()).map(|i| self.input_value(i)).collect(),
-            stage: self.inputs.stage,
+            stage: self.stage,
             time_s: self.time_s,
             machine: MachineSnapshot {
                 phase: g.phase.index(),
@@ -409,12 +401,29 @@ impl FmiModel for AttitudeControllerFmu {
 
     fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
         let params = ControllerParams::default();
-        Ok(AttitudeControllerFmu {
+        let mut m = AttitudeControllerFmu {
             params,
-            inputs: ControllerInputs { stage: 1, ..Default::default() },
+            input_values: [0.0; REAL_INPUTS.len() + 1],
+            stage: 1,
             controller: Controller::new(params),
+            out: [0.0; REAL_OUTPUTS.len()],
             time_s: 0.0,
-        })
+        };
+        m.refresh_out();
+        Ok(m)
+    }
+
+    const REAL_OUTPUT_BLOCK_FIRST: u32 = vr::OUTPUT;
+    const REAL_OUTPUT_BLOCK_LEN: usize = REAL_OUTPUTS.len();
+    #[inline]
+    fn real_output_block(&self) -> Option<&[f64]> {
+        Some(&self.out)
+    }
+    const REAL_INPUT_BLOCK_FIRST: u32 = vr::INPUT;
+    const REAL_INPUT_BLOCK_LEN: usize = REAL_INPUTS.len() + 1;
+    #[inline]
+    fn real_input_block(&mut self) -> &mut [f64] {
+        &mut self.input_values
     }
 
     #[inline]
@@ -441,7 +450,7 @@ impl FmiModel for AttitudeControllerFmu {
     #[inline]
     fn get_integer(&self, r: u32) -> Result<i32, String> {
         match r {
-            vr::STAGE => Ok(self.inputs.stage),
+            vr::STAGE => Ok(self.stage),
             vr::PHASE => Ok(self.controller.outputs.phase.index()),
             vr::ANGLE_SET => Ok(match self.controller.outputs.law {
                 LawKind::Injection | LawKind::RollOnlyGeographic => 2,
@@ -455,7 +464,7 @@ impl FmiModel for AttitudeControllerFmu {
     fn set_integer(&mut self, r: u32, value: i32) -> Result<(), String> {
         match r {
             vr::STAGE => {
-                self.inputs.stage = value;
+                self.stage = value;
                 Ok(())
             }
             _ => Err(format!("Integer variable {r} cannot be set")),
@@ -501,14 +510,15 @@ impl FmiModel for AttitudeControllerFmu {
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
         self.params.validate()?;
         self.controller = Controller::new(self.params);
+        self.refresh_out();
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
         let before = self.controller.outputs.phase;
-        let mut m = self.inputs;
-        m.time_s = t;
+        let m = self.controller_inputs(t);
         let out = self.controller.sample(&m);
+        self.refresh_out();
         if out.phase != before && log.enabled("logPhases") {
             log.log("logPhases", &format!("t = {t:.3} s: phase {} ({}){}", out.phase.index(), out.phase.name(), if out.cut_off { ", cut-off" } else { "" }));
         }
@@ -540,7 +550,7 @@ impl FmiModel for AttitudeControllerFmu {
         for (i, v) in s.inputs.iter().enumerate() {
             *model.input_field(i) = *v;
         }
-        model.inputs.stage = s.stage;
+        model.stage = s.stage;
         model.time_s = s.time_s;
         let mm = &s.machine;
         let phase = |i: i32| Phase::from_index(i).ok_or_else(|| format!("unknown phase {i}"));
@@ -562,6 +572,7 @@ impl FmiModel for AttitudeControllerFmu {
             desired: crate::guidance::DesiredAngles { roll_rad: s.outputs[3], yaw_rad: s.outputs[4], pitch_rad: s.outputs[5] },
         };
         model.controller = Controller { params: model.params, guidance, outputs };
+        model.refresh_out();
         *self = model;
         Ok(())
     }

@@ -149,7 +149,8 @@ pub struct LauncherPlantFmu {
     real_params: [f64; REAL_PARAMS.len()],
     gravity_model: i32,
     vehicle_file: String,
-    commands: Commands,
+    /// The command inputs u_l, u_m, u_n (value references 200-202, in that order).
+    commands: [f64; 3],
     cutoff_input: bool,
     plant: Option<Plant>,
     /// The Real outputs of the running plant ([`OUTPUTS`] order), refreshed whenever the
@@ -510,6 +511,11 @@ impl LauncherPlantFmu {
         output_of(plant, i)
     }
 
+    /// The command inputs.
+    fn commands(&self) -> Commands {
+        Commands { u_l: self.commands[0], u_m: self.commands[1], u_n: self.commands[2] }
+    }
+
     /// Recomputes [`LauncherPlantFmu::out`] from the plant (after every change of it).
     fn refresh_out(&mut self) {
         self.out = self.plant.as_ref().map(|p| std::array::from_fn(|i| output_of(p, i)));
@@ -627,7 +633,7 @@ impl LauncherPlantFmu {
             real_params: self.real_params.to_vec(),
             gravity_model: self.gravity_model,
             vehicle_file: self.vehicle_file.clone(),
-            commands: c(&self.commands),
+            commands: self.commands,
             cutoff_input: self.cutoff_input,
             time_s: self.time_s,
             plant: self.plant.as_ref().map(|p| PlantSnapshot {
@@ -738,6 +744,19 @@ impl FmiModel for LauncherPlantFmu {
         Ok(LauncherPlantFmu::fresh(ctx.resource_location.clone()))
     }
 
+    const REAL_OUTPUT_BLOCK_FIRST: u32 = vr::OUTPUT;
+    const REAL_OUTPUT_BLOCK_LEN: usize = OUTPUTS.len();
+    #[inline]
+    fn real_output_block(&self) -> Option<&[f64]> {
+        self.out.as_ref().map(|o| o.as_slice())
+    }
+    const REAL_INPUT_BLOCK_FIRST: u32 = vr::U_L;
+    const REAL_INPUT_BLOCK_LEN: usize = 3;
+    #[inline]
+    fn real_input_block(&mut self) -> &mut [f64] {
+        &mut self.commands
+    }
+
     #[inline]
     fn get_real(&self, r: u32) -> Result<f64, String> {
         // The coupling path: an output of the running plant.
@@ -753,9 +772,9 @@ impl FmiModel for LauncherPlantFmu {
     fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
         // The coupling path: the commands (the layer has refused non-finite values).
         match r {
-            vr::U_L => self.commands.u_l = check_real("command.u_l", value, f64::MIN, f64::MAX)?,
-            vr::U_M => self.commands.u_m = check_real("command.u_m", value, f64::MIN, f64::MAX)?,
-            vr::U_N => self.commands.u_n = check_real("command.u_n", value, f64::MIN, f64::MAX)?,
+            vr::U_L => self.commands[0] = check_real("command.u_l", value, f64::MIN, f64::MAX)?,
+            vr::U_M => self.commands[1] = check_real("command.u_m", value, f64::MIN, f64::MAX)?,
+            vr::U_N => self.commands[2] = check_real("command.u_n", value, f64::MIN, f64::MAX)?,
             _ => return self.set_real_other(r, value),
         }
         Ok(())
@@ -841,7 +860,7 @@ impl FmiModel for LauncherPlantFmu {
         let config = self.config();
         config.vehicle.validate().map_err(|e| format!("{}: {}", fmi_name_of_vehicle_path(&e.path), e.reason))?;
         let mut plant = Plant::new(config)?;
-        plant.set_commands(self.commands);
+        plant.set_commands(self.commands());
         log.log("logEvents", &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n));
         self.plant = Some(plant);
         self.refresh_out();
@@ -869,6 +888,7 @@ impl FmiModel for LauncherPlantFmu {
 impl LauncherPlantFmu {
     /// [`FmiModel::do_step`] before the outputs are refreshed.
     fn step_plant(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
+        let commands = self.commands();
         let Some(plant) = self.plant.as_mut() else {
             return StepOutcome::Error("the plant is not initialised".into());
         };
@@ -879,7 +899,7 @@ impl LauncherPlantFmu {
                 log.log("logEvents", &format!("main-engine cut-off at t = {t:.3} s"));
             }
         }
-        plant.set_commands(self.commands);
+        plant.set_commands(commands);
         let stage_before = plant.outputs().stage;
         match plant.step(h) {
             Ok(()) => {
@@ -913,7 +933,7 @@ impl LauncherPlantFmu {
         model.real_params.copy_from_slice(&s.real_params);
         model.gravity_model = s.gravity_model;
         model.vehicle_file = s.vehicle_file;
-        model.commands = Commands { u_l: s.commands[0], u_m: s.commands[1], u_n: s.commands[2] };
+        model.commands = s.commands;
         model.cutoff_input = s.cutoff_input;
         model.time_s = s.time_s;
         model.failure = s.failure;
@@ -957,7 +977,7 @@ impl LauncherPlantFmu {
             real_params: reference_real_params(),
             gravity_model: 2,
             vehicle_file: String::new(),
-            commands: Commands::default(),
+            commands: [0.0; 3],
             cutoff_input: false,
             plant: None,
             out: None,
@@ -979,9 +999,9 @@ impl LauncherPlantFmu {
         }
 
         match r {
-            vr::U_L => return Ok(self.commands.u_l),
-            vr::U_M => return Ok(self.commands.u_m),
-            vr::U_N => return Ok(self.commands.u_n),
+            vr::U_L => return Ok(self.commands[0]),
+            vr::U_M => return Ok(self.commands[1]),
+            vr::U_N => return Ok(self.commands[2]),
             _ => {}
         }
         if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
@@ -993,21 +1013,6 @@ impl LauncherPlantFmu {
     /// `fmi2SetReal` of everything but the commands.
     #[inline(never)]
     fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
-        match r {
-            vr::U_L => {
-                self.commands.u_l = check_real("command.u_l", value, f64::MIN, f64::MAX)?;
-                return Ok(());
-            }
-            vr::U_M => {
-                self.commands.u_m = check_real("command.u_m", value, f64::MIN, f64::MAX)?;
-                return Ok(());
-            }
-            vr::U_N => {
-                self.commands.u_n = check_real("command.u_n", value, f64::MIN, f64::MAX)?;
-                return Ok(());
-            }
-            _ => {}
-        }
         if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
             let i = (r - vr::REAL_PARAM) as usize;
             let (name, _, _, min, max) = REAL_PARAMS[i];

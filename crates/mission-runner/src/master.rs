@@ -95,49 +95,58 @@ pub fn connection_table(mds: &[&ModelDescription], connections: &[Connection]) -
 #[derive(Default)]
 struct Outputs {
     real_vrs: Vec<fmi2ValueReference>,
-    real: Vec<f64>,
     int_vrs: Vec<fmi2ValueReference>,
-    int: Vec<i32>,
     bool_vrs: Vec<fmi2ValueReference>,
-    boolean: Vec<fmi2Boolean>,
     string_vrs: Vec<fmi2ValueReference>,
     string: Vec<String>,
-    /// value reference and type -> index in the vectors above
+    /// Where this FMU's values start in [`Values`] (Real, Integer, Boolean).
+    at: (usize, usize, usize),
+    /// value reference and type -> index in [`Values`] (strings: in `string`)
     index: HashMap<(VarType, fmi2ValueReference), usize>,
     by_name: HashMap<String, (VarType, usize)>,
 }
 
+/// The values of every FMU's [`Outputs`], one flat vector per type (FMU after FMU), so that
+/// a connection or a sample field is one index.
+#[derive(Default)]
+struct Values {
+    real: Vec<f64>,
+    int: Vec<i32>,
+    boolean: Vec<fmi2Boolean>,
+}
+
 impl Outputs {
-    fn new(md: &ModelDescription, used: impl Fn(&str) -> bool) -> Outputs {
-        let mut o = Outputs::default();
+    /// The outputs of `md` that `used` accepts, placed in `values` after those already there.
+    fn new(md: &ModelDescription, used: impl Fn(&str) -> bool, values: &mut Values) -> Outputs {
+        let mut o = Outputs { at: (values.real.len(), values.int.len(), values.boolean.len()), ..Default::default() };
         for v in md.with_causality(Causality::Output).filter(|v| used(&v.name)) {
             let ty = if v.ty == VarType::Enumeration { VarType::Integer } else { v.ty };
-            let vrs = match ty {
-                VarType::Real => &mut o.real_vrs,
-                VarType::Integer | VarType::Enumeration => &mut o.int_vrs,
-                VarType::Boolean => &mut o.bool_vrs,
-                VarType::String => &mut o.string_vrs,
+            let (vrs, at) = match ty {
+                VarType::Real => (&mut o.real_vrs, o.at.0),
+                VarType::Integer | VarType::Enumeration => (&mut o.int_vrs, o.at.1),
+                VarType::Boolean => (&mut o.bool_vrs, o.at.2),
+                VarType::String => (&mut o.string_vrs, 0),
             };
-            let i = vrs.len();
+            let i = at + vrs.len();
             vrs.push(v.value_reference);
             o.index.insert((ty, v.value_reference), i);
             o.by_name.insert(v.name.clone(), (ty, i));
         }
-        o.real = vec![0.0; o.real_vrs.len()];
-        o.int = vec![0; o.int_vrs.len()];
-        o.boolean = vec![0; o.bool_vrs.len()];
+        values.real.resize(o.at.0 + o.real_vrs.len(), 0.0);
+        values.int.resize(o.at.1 + o.int_vrs.len(), 0);
+        values.boolean.resize(o.at.2 + o.bool_vrs.len(), 0);
         o
     }
 
-    fn read(&mut self, inst: &Instance) -> Result<(), CallError> {
+    fn read(&mut self, inst: &Instance, values: &mut Values) -> Result<(), CallError> {
         if !self.real_vrs.is_empty() {
-            inst.get_real(&self.real_vrs, &mut self.real)?;
+            inst.get_real(&self.real_vrs, &mut values.real[self.at.0..self.at.0 + self.real_vrs.len()])?;
         }
         if !self.int_vrs.is_empty() {
-            inst.get_integer(&self.int_vrs, &mut self.int)?;
+            inst.get_integer(&self.int_vrs, &mut values.int[self.at.1..self.at.1 + self.int_vrs.len()])?;
         }
         if !self.bool_vrs.is_empty() {
-            inst.get_boolean(&self.bool_vrs, &mut self.boolean)?;
+            inst.get_boolean(&self.bool_vrs, &mut values.boolean[self.at.2..self.at.2 + self.bool_vrs.len()])?;
         }
         if !self.string_vrs.is_empty() {
             self.string = inst.get_string(&self.string_vrs)?;
@@ -150,13 +159,13 @@ impl Outputs {
 #[derive(Default)]
 struct Inputs {
     real_vrs: Vec<fmi2ValueReference>,
-    real_src: Vec<(usize, usize)>,
+    real_src: Vec<usize>,
     real: Vec<f64>,
     int_vrs: Vec<fmi2ValueReference>,
-    int_src: Vec<(usize, usize)>,
+    int_src: Vec<usize>,
     int: Vec<i32>,
     bool_vrs: Vec<fmi2ValueReference>,
-    bool_src: Vec<(usize, usize)>,
+    bool_src: Vec<usize>,
     boolean: Vec<fmi2Boolean>,
     string_vrs: Vec<fmi2ValueReference>,
     string_src: Vec<(usize, usize)>,
@@ -167,7 +176,7 @@ impl Inputs {
         let mut i = Inputs::default();
         for c in connections.iter().filter(|c| c.to == to) {
             let ty = if c.ty == VarType::Enumeration { VarType::Integer } else { c.ty };
-            let src = (c.from, outputs[c.from].index[&(ty, c.from_vr)]);
+            let src = outputs[c.from].index[&(ty, c.from_vr)];
             match ty {
                 VarType::Real => {
                     i.real_vrs.push(c.to_vr);
@@ -183,7 +192,7 @@ impl Inputs {
                 }
                 VarType::String => {
                     i.string_vrs.push(c.to_vr);
-                    i.string_src.push(src);
+                    i.string_src.push((c.from, src));
                 }
             }
         }
@@ -193,22 +202,22 @@ impl Inputs {
         i
     }
 
-    fn write(&mut self, inst: &Instance, outputs: &[Outputs]) -> Result<(), CallError> {
+    fn write(&mut self, inst: &Instance, outputs: &[Outputs], values: &Values) -> Result<(), CallError> {
         if !self.real_vrs.is_empty() {
-            for (v, &(f, k)) in self.real.iter_mut().zip(&self.real_src) {
-                *v = outputs[f].real[k];
+            for (v, &k) in self.real.iter_mut().zip(&self.real_src) {
+                *v = values.real[k];
             }
             inst.set_real(&self.real_vrs, &self.real)?;
         }
         if !self.int_vrs.is_empty() {
-            for (v, &(f, k)) in self.int.iter_mut().zip(&self.int_src) {
-                *v = outputs[f].int[k];
+            for (v, &k) in self.int.iter_mut().zip(&self.int_src) {
+                *v = values.int[k];
             }
             inst.set_integer(&self.int_vrs, &self.int)?;
         }
         if !self.bool_vrs.is_empty() {
-            for (v, &(f, k)) in self.boolean.iter_mut().zip(&self.bool_src) {
-                *v = outputs[f].boolean[k];
+            for (v, &k) in self.boolean.iter_mut().zip(&self.bool_src) {
+                *v = values.boolean[k];
             }
             inst.set_boolean(&self.bool_vrs, &self.boolean)?;
         }
@@ -381,11 +390,12 @@ pub struct Master {
     pub instances: Vec<Instance>,
     pub connections: Vec<Connection>,
     outputs: Vec<Outputs>,
+    values: Values,
     inputs: Vec<Inputs>,
-    /// (FMU, index in its output vector) of each [`SAMPLE_REALS`] and [`SAMPLE_INTEGERS`] entry.
-    real_src: [(usize, usize); 34],
-    int_src: [(usize, usize); 3],
-    phase_src: (usize, usize),
+    /// Index in [`Values`] of each [`SAMPLE_REALS`] and [`SAMPLE_INTEGERS`] entry.
+    real_src: [usize; 34],
+    int_src: [usize; 3],
+    phase_src: usize,
 }
 
 impl Master {
@@ -402,40 +412,39 @@ impl Master {
         }
         // Only the outputs the run uses are read at each step: the connected ones and the
         // ones the trajectory record holds.
+        let mut values = Values::default();
         let outputs: Vec<Outputs> = mds
             .iter()
             .enumerate()
             .map(|(f, md)| {
-                Outputs::new(md, |name| {
+                let used = |name: &str| {
                     SAMPLE_REALS.contains(&name)
                         || SAMPLE_INTEGERS.contains(&name)
                         || connections.iter().any(|c| c.from == f && c.name == name)
-                })
+                };
+                Outputs::new(md, used, &mut values)
             })
             .collect();
         let inputs = (0..mds.len()).map(|to| Inputs::new(to, &connections, &outputs)).collect();
-        let find = |name: &str, want: VarType| -> Result<(usize, usize), String> {
-            let hits: Vec<(usize, usize)> = outputs
-                .iter()
-                .enumerate()
-                .filter_map(|(f, o)| o.by_name.get(name).filter(|(t, _)| *t == want).map(|(_, i)| (f, *i)))
-                .collect();
+        let find = |name: &str, want: VarType| -> Result<usize, String> {
+            let hits: Vec<usize> =
+                outputs.iter().filter_map(|o| o.by_name.get(name).filter(|(t, _)| *t == want).map(|(_, i)| *i)).collect();
             match hits.as_slice() {
                 [one] => Ok(*one),
                 [] => Err(format!("no FMU has a {want} output {name:?} (needed for the trajectory record)")),
                 _ => Err(format!("several FMUs have an output {name:?}")),
             }
         };
-        let mut real_src = [(0, 0); 34];
+        let mut real_src = [0; 34];
         for (slot, name) in real_src.iter_mut().zip(SAMPLE_REALS) {
             *slot = find(name, VarType::Real)?;
         }
-        let mut int_src = [(0, 0); 3];
+        let mut int_src = [0; 3];
         for (slot, name) in int_src.iter_mut().zip(SAMPLE_INTEGERS) {
             *slot = find(name, VarType::Integer)?;
         }
         let phase_src = find("guidance.phase", VarType::Integer)?;
-        Ok(Master { instances, connections, outputs, inputs, real_src, int_src, phase_src })
+        Ok(Master { instances, connections, outputs, values, inputs, real_src, int_src, phase_src })
     }
 
     pub fn connection_table(&self) -> String {
@@ -496,15 +505,15 @@ impl Master {
 
     fn read_outputs(&mut self) -> Result<(), CallError> {
         for (o, inst) in self.outputs.iter_mut().zip(&self.instances) {
-            o.read(inst)?;
+            o.read(inst, &mut self.values)?;
         }
         Ok(())
     }
 
     fn sample(&self, t: f64) -> Sample {
-        let o = &self.outputs;
-        let r = self.real_src.map(|(f, i)| o[f].real[i]);
-        let n = self.int_src.map(|(f, i)| o[f].int[i]);
+        let v = &self.values;
+        let r = self.real_src.map(|i| v.real[i]);
+        let n = self.int_src.map(|i| v.int[i]);
         let mut s = sample_from(t, &r, &n);
         // The plant FMU reports the apogee of an open orbit as 1e30 (its documented
         // stand-in for infinity); the in-process record has +inf there.
@@ -536,7 +545,7 @@ impl Master {
         loop {
             self.read_outputs().map_err(|e| e.to_string())?;
             let s = self.sample(t);
-            let phase = self.outputs[self.phase_src.0].int[self.phase_src.1];
+            let phase = self.values.int[self.phase_src];
             if phase == END_OF_MISSION_PHASE && at_end.is_none() {
                 at_end = Some(s);
                 if k + n_coast < end_k {
@@ -570,7 +579,7 @@ impl Master {
             }
             // Jacobi: every input from the outputs read at t, then every FMU steps.
             for (to, inst) in self.instances.iter().enumerate() {
-                self.inputs[to].write(inst, &self.outputs).map_err(|e| e.to_string())?;
+                self.inputs[to].write(inst, &self.outputs, &self.values).map_err(|e| e.to_string())?;
             }
             let mut failed = None;
             for inst in &self.instances {
