@@ -460,13 +460,19 @@ pub unsafe fn fmi2_get_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueR
             let out = slice_out(value, nvr, "value[]")?;
             let want = access::want(VarKind::Real);
             let m = &inst.model;
+            // A tight loop over the leading values that are in the block (typically all),
+            // then the checked path for the rest.
             let block = m.real_output_block().unwrap_or(&[]);
             let block = &block[..block.len().min(M::REAL_OUTPUT_BLOCK_LEN)];
+            let mut done = 0;
             for (&r, o) in vrs.iter().zip(out.iter_mut()) {
-                if let Some(&x) = block.get(r.wrapping_sub(M::REAL_OUTPUT_BLOCK_FIRST) as usize) {
-                    *o = x;
-                    continue;
+                match block.get(r.wrapping_sub(M::REAL_OUTPUT_BLOCK_FIRST) as usize) {
+                    Some(&x) => *o = x,
+                    None => break,
                 }
+                done += 1;
+            }
+            for (&r, o) in vrs[done..].iter().zip(out[done..].iter_mut()) {
                 if inst.access(r) & access::KIND_MASK != want {
                     return Err(lookup_failure(inst, r, VarKind::Real));
                 }
@@ -563,14 +569,22 @@ pub unsafe fn fmi2_set_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueR
             let vals = slice_in(value, nvr, "value[]")?;
             let want = access::want(VarKind::Real);
             let settable = access::settable_bit(inst.state());
-            for (&r, &x) in vrs.iter().zip(vals) {
-                let k = r.wrapping_sub(M::REAL_INPUT_BLOCK_FIRST) as usize;
-                if k < M::REAL_INPUT_BLOCK_LEN && x.is_finite() {
-                    if let Some(slot) = inst.model.real_input_block().get_mut(k) {
-                        *slot = x;
-                        continue;
+            // A tight loop over the leading values that are finite and in the block
+            // (typically all), then the checked path for the rest.
+            let mut done = 0;
+            {
+                let block = inst.model.real_input_block();
+                let n = block.len().min(M::REAL_INPUT_BLOCK_LEN);
+                let block = &mut block[..n];
+                for (&r, &x) in vrs.iter().zip(vals) {
+                    match block.get_mut(r.wrapping_sub(M::REAL_INPUT_BLOCK_FIRST) as usize) {
+                        Some(slot) if x.is_finite() => *slot = x,
+                        _ => break,
                     }
+                    done += 1;
                 }
+            }
+            for (&r, &x) in vrs[done..].iter().zip(&vals[done..]) {
                 let a = inst.access(r);
                 if a & access::KIND_MASK != want {
                     return Err(lookup_failure(inst, r, VarKind::Real));

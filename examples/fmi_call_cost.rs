@@ -1,0 +1,30 @@
+//! Instruction-count probe of single FMI calls through mission-runner's `Instance` (run
+//! under callgrind): N fmi2SetBoolean with one value, N fmi2SetReal with 19 values,
+//! N fmi2GetReal with 6 values on the two FMUs of dist/.
+use mission_runner::fmu::Fmu;
+use mission_runner::master::{Master, RunOptions};
+use std::hint::black_box;
+
+fn main() {
+    let n: usize = std::env::args().nth(1).map_or(100_000, |a| a.parse().unwrap());
+    let repo = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let opts = RunOptions::default();
+    let master = Master::new(vec![Fmu::open(&repo.join("dist/LauncherPlant.fmu")).unwrap(), Fmu::open(&repo.join("dist/AttitudeController.fmu")).unwrap()], &opts).unwrap();
+    master.initialise(&opts).unwrap();
+    let (plant, ctrl) = (&master.instances[0], &master.instances[1]);
+    let what = std::env::args().nth(2).unwrap_or_default();
+    let vr_in: Vec<u32> = (100..119).collect();
+    let vals = vec![0.1; 19];
+    let vr_out: Vec<u32> = (200..206).collect();
+    let mut out = vec![0.0; 6];
+    for _ in 0..n {
+        match what.as_str() {
+            "setbool" => plant.set_boolean(black_box(&[203]), &[0]).unwrap(),
+            "setreal" => ctrl.set_real(black_box(&vr_in), &vals).unwrap(),
+            "getreal" => ctrl.get_real(black_box(&vr_out), &mut out).unwrap(),
+            "getreal1" => ctrl.get_real(black_box(&vr_out[..1]), &mut out[..1]).unwrap(),
+            _ => {}
+        }
+    }
+    black_box(out);
+}
