@@ -1,7 +1,8 @@
 //! Flies the reference mission in-process to the cut-off (plus `T` seconds, first argument,
 //! default 0) and prints a fingerprint of every recorded sample's bits and the final state
 //! in hexadecimal: two builds that print the same lines fly bit-identical missions.
-//! `cargo run --release --example mission_fingerprint [-- 700]`
+//! `cargo run --release --example mission_fingerprint [-- 7000]` (long enough for a
+//! revolution after the cut-off, it also prints the orbit-averaged elements).
 use microlauncher::controller::ControllerParams;
 use microlauncher::mission::{fly, Sample};
 use microlauncher::plant::PlantConfig;
@@ -45,6 +46,10 @@ fn main() {
     println!("samples {n}, fingerprint {h:016x}");
     println!("cut-off t = {:.2} s: perigee {:.6} km, apogee {:.6} km, e {:.9}, i {:.9} deg", c.time_s,
         c.perigee_altitude_m / 1e3, c.apogee_altitude_m / 1e3, c.eccentricity, c.inclination_rad.to_degrees());
+    if let Some(m) = flight.summary.mean_elements {
+        println!("orbit averaged over the revolution after the cut-off: mean altitude {:.6} km, perigee {:.6} km, apogee {:.6} km, e {:.9}, i {:.9} deg",
+            m.mean_altitude_m / 1e3, m.perigee_altitude_m / 1e3, m.apogee_altitude_m / 1e3, m.eccentricity, m.inclination_rad.to_degrees());
+    }
     let x = flight.plant.state_vector();
     println!("final state (t = {}): {}", flight.plant.time_s(), x.iter().map(|v| format!("{:016x}", v.to_bits())).collect::<Vec<_>>().join(" "));
 }
