@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::dynamics::loads::{body_loads_tabulated, AeroTables, BodyLoads, LoadsInput};
 use crate::dynamics::rhs::{derivative, evaluate, Evaluation};
+use crate::dynamics::trig::sin_cos;
 use crate::dynamics::{FormulationSettings, LaunchFrames, LaunchSite, PaperState, RhsContext, StateVector};
 use crate::environment::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_ROTATION_RATE_RAD_S};
 use crate::frames::{
@@ -367,6 +368,12 @@ impl Plant {
             return Err(FlightFailure::GroundImpact { time_s: t_s });
         }
         let lim = &self.config.failure;
+        // Wrapping the angles (two fmod calls) cannot make them exceed the limit when they are
+        // already inside it by more than the wrap's rounding (the usual case: skip it).
+        let margin = 1e-9;
+        if x[17].abs().max(x[16].abs()) < lim.tumbling_incidence_rad - margin && lim.tumbling_incidence_rad < std::f64::consts::PI {
+            return self.check_decay(altitude_m, t_s);
+        }
         let (alpha, beta) = (crate::guidance::wrap_pi(x[17]), crate::guidance::wrap_pi(x[16]));
         if alpha.abs().max(beta.abs()) > lim.tumbling_incidence_rad {
             let q = 0.5 * crate::environment::atmosphere::us76(altitude_m).density_kg_m3 * x[0] * x[0];
@@ -374,7 +381,11 @@ impl Plant {
                 return Err(FlightFailure::Tumbling { time_s: t_s, incidence_rad: alpha, sideslip_rad: beta, dynamic_pressure_pa: q });
             }
         }
-        if self.cut_off_at_s.is_some() && altitude_m < lim.reentry_altitude_m {
+        self.check_decay(altitude_m, t_s)
+    }
+
+    fn check_decay(&self, altitude_m: f64, t_s: f64) -> Result<(), FlightFailure> {
+        if self.cut_off_at_s.is_some() && altitude_m < self.config.failure.reentry_altitude_m {
             return Err(FlightFailure::OrbitDecay { time_s: t_s, altitude_m });
         }
         Ok(())
@@ -521,14 +532,18 @@ pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames) -> PaperStat
 }
 
 /// Inertial (ECI) position and velocity of the paper's state at mission time `t_s`.
-pub fn inertial_state(s: &PaperState, frames: &LaunchFrames, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
-    let a_gi = frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, t_s);
-    let (sg, cg) = s.climb_gamma_rad.sin_cos();
-    let (sc, cc) = s.track_chi_rad.sin_cos();
+pub fn inertial_state(s: &PaperState, _frames: &LaunchFrames, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
+    // A_GI = geographic_from_ecef(latitude, longitude + Omega t) (LaunchFrames::geographic_from_eci),
+    // from the (sin, cos) pairs of dynamics::trig.
+    let (sl, cl) = sin_cos(s.latitude_rad);
+    let (so, co) = sin_cos(s.longitude_rad + EARTH_ROTATION_RATE_RAD_S * t_s);
+    let a_gi = nalgebra::Matrix3::new(-sl * co, -sl * so, cl, cl * co, cl * so, sl, -so, co, 0.0);
+    let (sg, cg) = sin_cos(s.climb_gamma_rad);
+    let (sc, cc) = sin_cos(s.track_chi_rad);
     let v = s.speed_m_s;
     let r = s.radius_m;
     let v_rel_g = Vector3::new(v * cg * cc, v * sg, -v * cg * sc);
-    let transport_g = Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S * r * s.latitude_rad.cos());
+    let transport_g = Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S * r * cl);
     let a_ig = a_gi.transpose();
     (a_ig * Vector3::new(0.0, r, 0.0), a_ig * (v_rel_g + transport_g))
 }

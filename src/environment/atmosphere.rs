@@ -231,6 +231,10 @@ struct Derived {
     ellipse_tc_k: f64,
     ellipse_amplitude_k: f64,
     ellipse_axis_km: f64,
+    /// `ln(rho_90 / rho_86)`: the 86-90 km density is `rho_86 exp(f ln(rho_90 / rho_86))`.
+    ln_ratio_86_90: f64,
+    /// `ln(rho_{i+1} / rho_i)` of each used Vallado segment (index of its lower row).
+    ln_ratio: [f64; VALLADO_TABLE.len()],
 }
 
 fn derived() -> &'static Derived {
@@ -263,7 +267,13 @@ fn derived() -> &'static Derived {
         let s = dt / (LK9_K_KM * d - dt);
         let amplitude = dt / (s - 1.0);
         let axis = -d / (1.0 - s * s).sqrt(); // negative, as printed
+        let mut ln_ratio = [0.0; VALLADO_TABLE.len()];
+        for i in 0..VALLADO_TABLE.len() - 1 {
+            ln_ratio[i] = (VALLADO_TABLE[i + 1].density_kg_m3 / VALLADO_TABLE[i].density_kg_m3).ln();
+        }
         Derived {
+            ln_ratio_86_90: (VALLADO_TABLE[VALLADO_FIRST_USED].density_kg_m3 / density_86).ln(),
+            ln_ratio,
             layers,
             ratio_86,
             density_86,
@@ -350,22 +360,23 @@ fn upper_temperature_k(z_km: f64, d: &Derived) -> f64 {
 
 /// Density \[kg/m^3\] at geometric altitude `z_km` >= 86 km (see the module docs).
 fn upper_density_kg_m3(z_km: f64, d: &Derived) -> f64 {
+    // Log-linear between the bases: rho_lo (rho_hi / rho_lo)^f, written as
+    // rho_lo exp(f ln(rho_hi / rho_lo)) with the logarithm computed once per segment
+    // (an exp instead of a pow per evaluation; the same function to rounding).
     let first = VALLADO_TABLE[VALLADO_FIRST_USED];
-    if z_km < first.base_km {
+    if !(z_km >= first.base_km) {
         let f = (z_km - 86.0) / (first.base_km - 86.0);
-        return d.density_86 * (first.density_kg_m3 / d.density_86).powf(f);
+        return d.density_86 * (f * d.ln_ratio_86_90).exp();
     }
     let last = VALLADO_TABLE[VALLADO_TABLE.len() - 1];
     if z_km >= last.base_km {
         return last.density_kg_m3 * (-(z_km - last.base_km) / last.scale_height_km).exp();
     }
-    let i = VALLADO_TABLE
-        .iter()
-        .rposition(|b| z_km >= b.base_km)
-        .unwrap_or(VALLADO_FIRST_USED);
+    // The segment containing z (bases increase): a bisection over the used rows.
+    let i = VALLADO_FIRST_USED + VALLADO_TABLE[VALLADO_FIRST_USED..].partition_point(|b| b.base_km <= z_km) - 1;
     let (lo, hi) = (VALLADO_TABLE[i], VALLADO_TABLE[i + 1]);
     let f = (z_km - lo.base_km) / (hi.base_km - lo.base_km);
-    lo.density_kg_m3 * (hi.density_kg_m3 / lo.density_kg_m3).powf(f)
+    lo.density_kg_m3 * (f * d.ln_ratio[i]).exp()
 }
 
 fn upper(z: f64) -> AtmosphereSample {
