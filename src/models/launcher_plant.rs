@@ -518,58 +518,61 @@ impl LauncherPlantFmu {
 
     /// Recomputes [`LauncherPlantFmu::out`] from the plant (after every change of it).
     fn refresh_out(&mut self) {
-        self.out = self.plant.as_ref().map(|p| std::array::from_fn(|i| output_of(p, i)));
+        self.out = self.plant.as_ref().map(outputs_of);
     }
 }
 
 /// Real output `i` ([`OUTPUTS`] order) of a plant.
+/// The Real outputs of a plant in [`OUTPUTS`] order.
+fn outputs_of(plant: &Plant) -> [f64; OUTPUTS.len()] {
+    let o = plant.outputs();
+    let s = &o.state;
+    [
+        o.altitude_m,
+        s.speed_m_s,
+        o.mach,
+        o.dynamic_pressure_pa,
+        o.mass_kg,
+        o.thrust_n,
+        s.climb_gamma_rad,
+        s.track_chi_rad,
+        s.start.roll_phi_rad,
+        s.start.yaw_psi_rad,
+        s.start.pitch_theta_rad,
+        s.geographic.roll_phi_g_rad,
+        s.geographic.yaw_psi_g_rad,
+        s.geographic.pitch_theta_g_rad,
+        s.aero.incidence_alpha_rad,
+        s.aero.sideslip_beta_rad,
+        s.aero.bank_mu_rad,
+        s.body_rate_rad_s.x,
+        s.body_rate_rad_s.y,
+        s.body_rate_rad_s.z,
+        s.deflections.roll,
+        s.deflections.yaw_m_rad,
+        s.deflections.pitch_n_rad,
+        o.orbit.semi_major_axis_m,
+        o.orbit.eccentricity,
+        o.orbit.inclination_rad,
+        o.orbit.perigee_altitude_m,
+        o.orbit.apogee_altitude_m.min(1e30),
+        o.orbit.eccentric_anomaly_rad,
+        s.latitude_rad,
+        s.longitude_rad,
+        plant.propellant_remaining_kg(),
+        o.axial_acceleration_m_s2,
+        o.position_eci_m.x,
+        o.position_eci_m.y,
+        o.position_eci_m.z,
+        o.velocity_eci_m_s.x,
+        o.velocity_eci_m_s.y,
+        o.velocity_eci_m_s.z,
+    ]
+}
+
+/// Real output `i` ([`OUTPUTS`] order) of a plant (NaN beyond the table).
 fn output_of(plant: &Plant, i: usize) -> f64 {
-    {
-        let o = plant.outputs();
-        let s = &o.state;
-        match i {
-            0 => o.altitude_m,
-            1 => s.speed_m_s,
-            2 => o.mach,
-            3 => o.dynamic_pressure_pa,
-            4 => o.mass_kg,
-            5 => o.thrust_n,
-            6 => s.climb_gamma_rad,
-            7 => s.track_chi_rad,
-            8 => s.start.roll_phi_rad,
-            9 => s.start.yaw_psi_rad,
-            10 => s.start.pitch_theta_rad,
-            11 => s.geographic.roll_phi_g_rad,
-            12 => s.geographic.yaw_psi_g_rad,
-            13 => s.geographic.pitch_theta_g_rad,
-            14 => s.aero.incidence_alpha_rad,
-            15 => s.aero.sideslip_beta_rad,
-            16 => s.aero.bank_mu_rad,
-            17 => s.body_rate_rad_s.x,
-            18 => s.body_rate_rad_s.y,
-            19 => s.body_rate_rad_s.z,
-            20 => s.deflections.roll,
-            21 => s.deflections.yaw_m_rad,
-            22 => s.deflections.pitch_n_rad,
-            23 => o.orbit.semi_major_axis_m,
-            24 => o.orbit.eccentricity,
-            25 => o.orbit.inclination_rad,
-            26 => o.orbit.perigee_altitude_m,
-            27 => o.orbit.apogee_altitude_m.min(1e30),
-            28 => o.orbit.eccentric_anomaly_rad,
-            29 => s.latitude_rad,
-            30 => s.longitude_rad,
-            31 => plant.propellant_remaining_kg(),
-            32 => o.axial_acceleration_m_s2,
-            33 => o.position_eci_m.x,
-            34 => o.position_eci_m.y,
-            35 => o.position_eci_m.z,
-            36 => o.velocity_eci_m_s.x,
-            37 => o.velocity_eci_m_s.y,
-            38 => o.velocity_eci_m_s.z,
-            _ => f64::NAN,
-        }
-    }
+    outputs_of(plant).get(i).copied().unwrap_or(f64::NAN)
 }
 
 impl LauncherPlantFmu {
@@ -810,6 +813,7 @@ impl FmiModel for LauncherPlantFmu {
         Ok(())
     }
 
+    #[inline]
     fn get_boolean(&self, r: u32) -> Result<bool, String> {
         match r {
             vr::CUTOFF => Ok(self.cutoff_input),
@@ -818,6 +822,7 @@ impl FmiModel for LauncherPlantFmu {
         }
     }
 
+    #[inline]
     fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), String> {
         match r {
             vr::CUTOFF => {
