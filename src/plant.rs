@@ -11,7 +11,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::dynamics::loads::{body_loads_tabulated, AeroTables, BodyLoads, LoadsInput};
 use crate::dynamics::rhs::{derivative, evaluate, Evaluation};
-use crate::dynamics::trig::sin_cos;
 use crate::dynamics::{FormulationSettings, LaunchFrames, LaunchSite, PaperState, RhsContext, StateVector};
 use crate::environment::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_ROTATION_RATE_RAD_S};
 use crate::frames::{
@@ -532,18 +531,14 @@ pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames) -> PaperStat
 }
 
 /// Inertial (ECI) position and velocity of the paper's state at mission time `t_s`.
-pub fn inertial_state(s: &PaperState, _frames: &LaunchFrames, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
-    // A_GI = geographic_from_ecef(latitude, longitude + Omega t) (LaunchFrames::geographic_from_eci),
-    // from the (sin, cos) pairs of dynamics::trig.
-    let (sl, cl) = sin_cos(s.latitude_rad);
-    let (so, co) = sin_cos(s.longitude_rad + EARTH_ROTATION_RATE_RAD_S * t_s);
-    let a_gi = nalgebra::Matrix3::new(-sl * co, -sl * so, cl, cl * co, cl * so, sl, -so, co, 0.0);
-    let (sg, cg) = sin_cos(s.climb_gamma_rad);
-    let (sc, cc) = sin_cos(s.track_chi_rad);
+pub fn inertial_state(s: &PaperState, frames: &LaunchFrames, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let a_gi = frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, t_s);
+    let (sg, cg) = s.climb_gamma_rad.sin_cos();
+    let (sc, cc) = s.track_chi_rad.sin_cos();
     let v = s.speed_m_s;
     let r = s.radius_m;
     let v_rel_g = Vector3::new(v * cg * cc, v * sg, -v * cg * sc);
-    let transport_g = Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S * r * cl);
+    let transport_g = Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S * r * s.latitude_rad.cos());
     let a_ig = a_gi.transpose();
     (a_ig * Vector3::new(0.0, r, 0.0), a_ig * (v_rel_g + transport_g))
 }

@@ -63,7 +63,6 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::loads::{body_loads_tabulated, body_rate_derivative, AeroTables, BodyLoads, LoadsInput};
 use super::state::{PaperState, StateVector};
-use super::trig::sin_cos;
 use crate::environment::constants::{EARTH_GM_M3_S2, EARTH_ROTATION_RATE_RAD_S};
 use crate::environment::gravity::{j2_gravity, j2_gravity_sc};
 use crate::frames::{
@@ -226,9 +225,9 @@ pub const SIN_COS_PER_EVALUATION: usize = 9 + 3 + 2;
 pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let s = PaperState::from_vector(x);
     let v = s.speed_m_s;
-    let (sg, cg) = sin_cos(s.climb_gamma_rad);
-    let (sc, cc) = sin_cos(s.track_chi_rad);
-    let (sp, cp) = sin_cos(s.latitude_rad);
+    let (sg, cg) = s.climb_gamma_rad.sin_cos();
+    let (sc, cc) = s.track_chi_rad.sin_cos();
+    let (sp, cp) = s.latitude_rad.sin_cos();
     let r = s.radius_m;
     let w = s.body_rate_rad_s;
     let omega = EARTH_ROTATION_RATE_RAD_S;
@@ -266,9 +265,9 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
         -2.0 * omega * (cp * v_g.y - sp * v_g.x),
     );
     let a_vg = velocity_from_geographic_sc((sg, cg), (sc, cc));
-    let (s_mu, c_mu) = sin_cos(s.aero.bank_mu_rad);
-    let (s_b, c_b) = sin_cos(s.aero.sideslip_beta_rad);
-    let (s_a, c_a) = sin_cos(s.aero.incidence_alpha_rad);
+    let (s_mu, c_mu) = s.aero.bank_mu_rad.sin_cos();
+    let (s_b, c_b) = s.aero.sideslip_beta_rad.sin_cos();
+    let (s_a, c_a) = s.aero.incidence_alpha_rad.sin_cos();
     let a_bv = body_from_velocity_sc((s_a, c_a), (s_b, c_b), (s_mu, c_mu));
     let a_v = a_bv.transpose() * (loads.force_body_n / m) + a_vg * (g_g + centrifugal_g + coriolis_g);
 
@@ -291,8 +290,8 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let rate_dot = body_rate_derivative(&loads.mass, &loads.moment_body_n_m, &w);
 
     // Start-frame 3-2-1 angles, relations (13)-(14).
-    let (s_phi, c_phi) = sin_cos(s.start.roll_phi_rad);
-    let (s_psi, c_psi) = sin_cos(s.start.yaw_psi_rad);
+    let (s_phi, c_phi) = s.start.roll_phi_rad.sin_cos();
+    let (s_psi, c_psi) = s.start.yaw_psi_rad.sin_cos();
     let t_psi = s_psi / c_psi;
     let roll_rate = w.x + s_phi * t_psi * w.y + c_phi * t_psi * w.z;
     let yaw_rate = c_phi * w.y - s_phi * w.z;
@@ -303,9 +302,9 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
         if s.geographic.pitch_theta_g_rad.abs() > ctx.settings.geographic_sync_above_pitch_rad {
             (0.0, 0.0, 0.0)
         } else {
-            let (s_phig, c_phig) = sin_cos(s.geographic.roll_phi_g_rad);
-            let (s_thg, c_thg) = sin_cos(s.geographic.pitch_theta_g_rad);
-            let psi_g = sin_cos(s.geographic.yaw_psi_g_rad);
+            let (s_phig, c_phig) = s.geographic.roll_phi_g_rad.sin_cos();
+            let (s_thg, c_thg) = s.geographic.pitch_theta_g_rad.sin_cos();
+            let psi_g = s.geographic.yaw_psi_g_rad.sin_cos();
             let lon_rate_inertial = lon_rate + omega; // relation (18)
             let omega_gi_g = Vector3::new(lon_rate_inertial * cp, lon_rate_inertial * sp, -lat_rate); // (17)
             let wb = w - body_from_geographic_sc((s_phig, c_phig), (s_thg, c_thg), psi_g) * omega_gi_g; // (16)
@@ -318,7 +317,7 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
         };
 
     // Aerodynamic angles, relations (23)-(25).
-    let a_bs = body_from_start_sc((s_phi, c_phi), (s_psi, c_psi), sin_cos(s.start.pitch_theta_rad));
+    let a_bs = body_from_start_sc((s_phi, c_phi), (s_psi, c_psi), s.start.pitch_theta_rad.sin_cos());
     let earth_rate_body = a_bs * ctx.frames.earth_rate_start_rad_s;
     let w_rel = w - earth_rate_body;
     let t_b = s_b / c_b;
