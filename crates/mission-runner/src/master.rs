@@ -1,7 +1,8 @@
 //! The co-simulation master: connects FMU instances by name and flies them with a fixed
-//! communication step and the Jacobi algorithm (at each communication point t: read all
-//! outputs of every FMU, set the connected inputs of every FMU, then `fmi2DoStep` every
-//! FMU from t to t + h). This is the coupling of [`microlauncher::mission::fly`].
+//! communication step and the Jacobi algorithm (at each communication point t: read the
+//! outputs of every FMU that are connected or recorded, set the connected inputs of every
+//! FMU (Integer and Boolean ones when their value changed), then `fmi2DoStep` every FMU
+//! from t to t + h). This is the coupling of [`microlauncher::mission::fly`].
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -169,6 +170,9 @@ struct Inputs {
     boolean: Vec<fmi2Boolean>,
     string_vrs: Vec<fmi2ValueReference>,
     string_src: Vec<(usize, usize)>,
+    /// The FMU holds `int` / `boolean` (set successfully since they last changed).
+    int_sent: bool,
+    bool_sent: bool,
 }
 
 impl Inputs {
@@ -209,17 +213,32 @@ impl Inputs {
             }
             inst.set_real(&self.real_vrs, &self.real)?;
         }
+        // Integer and Boolean inputs (the stage, the cut-off) change a few times per flight:
+        // they are set at the first step and then only when a value changed (an FMU keeps
+        // an input's value until it is set again), one C call saved per type and step.
         if !self.int_vrs.is_empty() {
+            let mut changed = !self.int_sent;
             for (v, &k) in self.int.iter_mut().zip(&self.int_src) {
+                changed |= *v != values.int[k];
                 *v = values.int[k];
             }
-            inst.set_integer(&self.int_vrs, &self.int)?;
+            if changed {
+                self.int_sent = false;
+                inst.set_integer(&self.int_vrs, &self.int)?;
+                self.int_sent = true;
+            }
         }
         if !self.bool_vrs.is_empty() {
+            let mut changed = !self.bool_sent;
             for (v, &k) in self.boolean.iter_mut().zip(&self.bool_src) {
+                changed |= *v != values.boolean[k];
                 *v = values.boolean[k];
             }
-            inst.set_boolean(&self.bool_vrs, &self.boolean)?;
+            if changed {
+                self.bool_sent = false;
+                inst.set_boolean(&self.bool_vrs, &self.boolean)?;
+                self.bool_sent = true;
+            }
         }
         if !self.string_vrs.is_empty() {
             let s: Vec<&str> = self.string_src.iter().map(|&(f, k)| outputs[f].string[k].as_str()).collect();
