@@ -13,7 +13,7 @@ use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::instance::{
-    deserialize_snapshot, free_instance_handle, instance_mut, into_instance_handle, resource_path, Func, Instance,
+    access, deserialize_snapshot, free_instance_handle, instance_mut, into_instance_handle, resource_path, Func, Instance,
     State,
 };
 use super::logging::{sanitized_cstring, LogSink};
@@ -396,11 +396,22 @@ fn lookup_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, kind: VarKind) -> Fa
     Fail::Error(inst.variable_index(vr, kind).err().unwrap_or_default())
 }
 
+/// The message of a variable that may not be set in the current state (off the path).
+#[cold]
+#[inline(never)]
+fn settable_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, kind: VarKind) -> Fail {
+    match inst.variable(vr, kind) {
+        Ok(v) => Fail::Error(inst.check_settable(v).err().unwrap_or_default()),
+        Err(e) => Fail::Error(e),
+    }
+}
+
 /// The message of a value the model refused, with the variable's name.
 #[cold]
 #[inline(never)]
-fn value_failure(vars: &[super::variables::Variable], i: usize, vr: u32, e: String) -> Fail {
-    Fail::Error(format!("{} (vr {vr}): {e}", vars[i].name))
+fn value_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, e: String) -> Fail {
+    let name = inst.index_of(vr).map_or("?", |i| inst.vars[i].name.as_ref());
+    Fail::Error(format!("{name} (vr {vr}): {e}"))
 }
 
 macro_rules! getter {
@@ -415,16 +426,18 @@ macro_rules! getter {
                 guarded::<M>(c, $func, |inst| {
                     let vrs = slice_in(vr, nvr, "vr[]")?;
                     let out = slice_out(value, nvr, "value[]")?;
-                    // The per-value path of every coupling call: one table lookup, one type
-                    // check and the model's dispatch; messages are made only on failure.
+                    // The per-value path of every coupling call: one access-byte load and
+                    // compare (known, of this type), then the model's dispatch; the messages
+                    // are made only on failure.
+                    let want = access::want($kind);
                     let $m = &inst.model;
                     for (&$vr, o) in vrs.iter().zip(out.iter_mut()) {
-                        let Some(i) = inst.lookup($vr, $kind) else {
+                        if inst.access($vr) & access::KIND_MASK != want {
                             return Err(lookup_failure(inst, $vr, $kind));
-                        };
+                        }
                         match $get {
                             Ok(x) => *o = x,
-                            Err(e) => return Err(value_failure(&inst.vars, i, $vr, e)),
+                            Err(e) => return Err(value_failure(inst, $vr, e)),
                         }
                     }
                     status_of(fmi2OK)
@@ -434,8 +447,44 @@ macro_rules! getter {
     };
 }
 
-getter!(/// `fmi2GetReal`.
-    fmi2_get_real, Func::GetReal, VarKind::Real, fmi2Real, |m, r| m.get_real(r));
+/// `fmi2GetReal`: the model's output block ([`FmiModel::real_output_block`]) is one load
+/// per value; every other value goes through the checked path of the other getters.
+///
+/// # Safety
+/// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
+pub unsafe fn fmi2_get_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::GetReal, |inst| {
+            let vrs = slice_in(vr, nvr, "vr[]")?;
+            let out = slice_out(value, nvr, "value[]")?;
+            let want = access::want(VarKind::Real);
+            let m = &inst.model;
+            // A tight loop over the leading values that are in the block (typically all),
+            // then the checked path for the rest.
+            let block = m.real_output_block().unwrap_or(&[]);
+            let block = &block[..block.len().min(M::REAL_OUTPUT_BLOCK_LEN)];
+            let mut done = 0;
+            for (&r, o) in vrs.iter().zip(out.iter_mut()) {
+                match block.get(r.wrapping_sub(M::REAL_OUTPUT_BLOCK_FIRST) as usize) {
+                    Some(&x) => *o = x,
+                    None => break,
+                }
+                done += 1;
+            }
+            for (&r, o) in vrs[done..].iter().zip(out[done..].iter_mut()) {
+                if inst.access(r) & access::KIND_MASK != want {
+                    return Err(lookup_failure(inst, r, VarKind::Real));
+                }
+                match m.get_real(r) {
+                    Ok(x) => *o = x,
+                    Err(e) => return Err(value_failure(inst, r, e)),
+                }
+            }
+            status_of(fmi2OK)
+        })
+    }
+}
 getter!(/// `fmi2GetInteger`.
     fmi2_get_integer, Func::GetInteger, VarKind::Integer, fmi2Integer, |m, r| m.get_integer(r));
 getter!(/// `fmi2GetBoolean` (writes `fmi2True`/`fmi2False`).
@@ -480,15 +529,21 @@ macro_rules! setter {
                 guarded::<M>(c, $func, |inst| {
                     let vrs = slice_in(vr, nvr, "vr[]")?;
                     let vals = slice_in(value, nvr, "value[]")?;
+                    // Per value: the access byte says the type and whether the variable may
+                    // be set in this state (checklist 17); messages only on failure.
+                    let want = access::want($kind);
+                    let settable = access::settable_bit(inst.state());
                     for (&$vr, &$x) in vrs.iter().zip(vals) {
-                        let Some(i) = inst.lookup($vr, $kind) else {
+                        let a = inst.access($vr);
+                        if a & access::KIND_MASK != want {
                             return Err(lookup_failure(inst, $vr, $kind));
-                        };
-                        inst.check_settable(&inst.vars[i])?;
+                        }
+                        if a & settable == 0 {
+                            return Err(settable_failure(inst, $vr, $kind));
+                        }
                         let $m = &mut inst.model;
-                        // The name is looked up only for the message: no copy per call.
                         if let Err(e) = $set {
-                            return Err(value_failure(&inst.vars, i, $vr, e));
+                            return Err(value_failure(inst, $vr, e));
                         }
                     }
                     status_of(fmi2OK)
@@ -498,9 +553,54 @@ macro_rules! setter {
     };
 }
 
-setter!(/// `fmi2SetReal`. Non-finite values are refused by the layer for every variable.
-    fmi2_set_real, Func::SetReal, VarKind::Real, fmi2Real,
-    |m, r, x| if x.is_finite() { m.set_real(r, x) } else { Err(format!("value {x} is not finite")) });
+/// `fmi2SetReal`. Non-finite values are refused by the layer for every variable. A finite
+/// value of the model's input block ([`FmiModel::real_input_block`]: inputs, settable in
+/// every state this function is allowed in, checked at instantiation) is one store; every
+/// other value goes through the checked path of the other setters (type, settable in this
+/// state, the model's own checks and messages).
+///
+/// # Safety
+/// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
+pub unsafe fn fmi2_set_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+    // SAFETY: per the contract.
+    unsafe {
+        guarded::<M>(c, Func::SetReal, |inst| {
+            let vrs = slice_in(vr, nvr, "vr[]")?;
+            let vals = slice_in(value, nvr, "value[]")?;
+            let want = access::want(VarKind::Real);
+            let settable = access::settable_bit(inst.state());
+            // A tight loop over the leading values that are finite and in the block
+            // (typically all), then the checked path for the rest.
+            let mut done = 0;
+            {
+                let block = inst.model.real_input_block();
+                let n = block.len().min(M::REAL_INPUT_BLOCK_LEN);
+                let block = &mut block[..n];
+                for (&r, &x) in vrs.iter().zip(vals) {
+                    match block.get_mut(r.wrapping_sub(M::REAL_INPUT_BLOCK_FIRST) as usize) {
+                        Some(slot) if x.is_finite() => *slot = x,
+                        _ => break,
+                    }
+                    done += 1;
+                }
+            }
+            for (&r, &x) in vrs[done..].iter().zip(&vals[done..]) {
+                let a = inst.access(r);
+                if a & access::KIND_MASK != want {
+                    return Err(lookup_failure(inst, r, VarKind::Real));
+                }
+                if a & settable == 0 {
+                    return Err(settable_failure(inst, r, VarKind::Real));
+                }
+                let result = if x.is_finite() { inst.model.set_real(r, x) } else { Err(format!("value {x} is not finite")) };
+                if let Err(e) = result {
+                    return Err(value_failure(inst, r, e));
+                }
+            }
+            status_of(fmi2OK)
+        })
+    }
+}
 setter!(/// `fmi2SetInteger`.
     fmi2_set_integer, Func::SetInteger, VarKind::Integer, fmi2Integer, |m, r, x| m.set_integer(r, x));
 setter!(/// `fmi2SetBoolean` (any non-zero is true).

@@ -18,7 +18,8 @@ use crate::control::Gains;
 use crate::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
 use crate::fmi::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
 use crate::guidance::{Guidance, GuidanceParams, LawKind, Phase};
-use crate::vehicle::actuators::Commands;
+use crate::frames::{GeographicAngles, StartAngles};
+use crate::vehicle::actuators::{Commands, Deflections};
 
 /// Value references.
 pub mod vr {
@@ -155,8 +156,14 @@ fn gain_field(g: &mut Gains, i: usize) -> &mut f64 {
 #[derive(Clone, Debug)]
 pub struct AttitudeControllerFmu {
     params: ControllerParams,
-    inputs: ControllerInputs,
+    /// The Real inputs in [`REAL_INPUTS`] order, then the thrust (value references 100-118).
+    input_values: [f64; REAL_INPUTS.len() + 1],
+    /// The `stage` input.
+    stage: i32,
     controller: Controller,
+    /// The Real outputs in [`REAL_OUTPUTS`] order (value references 200-205), refreshed
+    /// whenever the controller changes.
+    out: [f64; REAL_OUTPUTS.len()],
     time_s: f64,
 }
 
@@ -212,53 +219,38 @@ fn law_from_code(c: u8) -> Result<LawKind, String> {
 
 impl AttitudeControllerFmu {
     fn input_value(&self, i: usize) -> f64 {
-        let m = &self.inputs;
-        match i {
-            0 => m.start.roll_phi_rad,
-            1 => m.start.yaw_psi_rad,
-            2 => m.start.pitch_theta_rad,
-            3 => m.geographic.roll_phi_g_rad,
-            4 => m.geographic.yaw_psi_g_rad,
-            5 => m.geographic.pitch_theta_g_rad,
-            6 => m.p_rad_s,
-            7 => m.q_rad_s,
-            8 => m.r_rad_s,
-            9 => m.alpha_rad,
-            10 => m.beta_rad,
-            11 => m.deflections.roll,
-            12 => m.deflections.yaw_m_rad,
-            13 => m.deflections.pitch_n_rad,
-            14 => m.eccentricity,
-            15 => m.inclination_rad,
-            16 => m.eccentric_anomaly_rad,
-            17 => m.track_chi_rad,
-            _ => m.thrust_n,
-        }
+        self.input_values[i]
     }
 
     fn input_field(&mut self, i: usize) -> &mut f64 {
-        let m = &mut self.inputs;
-        match i {
-            0 => &mut m.start.roll_phi_rad,
-            1 => &mut m.start.yaw_psi_rad,
-            2 => &mut m.start.pitch_theta_rad,
-            3 => &mut m.geographic.roll_phi_g_rad,
-            4 => &mut m.geographic.yaw_psi_g_rad,
-            5 => &mut m.geographic.pitch_theta_g_rad,
-            6 => &mut m.p_rad_s,
-            7 => &mut m.q_rad_s,
-            8 => &mut m.r_rad_s,
-            9 => &mut m.alpha_rad,
-            10 => &mut m.beta_rad,
-            11 => &mut m.deflections.roll,
-            12 => &mut m.deflections.yaw_m_rad,
-            13 => &mut m.deflections.pitch_n_rad,
-            14 => &mut m.eccentricity,
-            15 => &mut m.inclination_rad,
-            16 => &mut m.eccentric_anomaly_rad,
-            17 => &mut m.track_chi_rad,
-            _ => &mut m.thrust_n,
+        &mut self.input_values[i]
+    }
+
+    /// The controller's inputs at time `t` from the input variables.
+    fn controller_inputs(&self, t: f64) -> ControllerInputs {
+        let v = &self.input_values;
+        ControllerInputs {
+            time_s: t,
+            start: StartAngles { roll_phi_rad: v[0], yaw_psi_rad: v[1], pitch_theta_rad: v[2] },
+            geographic: GeographicAngles { roll_phi_g_rad: v[3], yaw_psi_g_rad: v[4], pitch_theta_g_rad: v[5] },
+            p_rad_s: v[6],
+            q_rad_s: v[7],
+            r_rad_s: v[8],
+            alpha_rad: v[9],
+            beta_rad: v[10],
+            deflections: Deflections { roll: v[11], yaw_m_rad: v[12], pitch_n_rad: v[13] },
+            eccentricity: v[14],
+            inclination_rad: v[15],
+            eccentric_anomaly_rad: v[16],
+            track_chi_rad: v[17],
+            thrust_n: v[18],
+            stage: self.stage,
         }
+    }
+
+    /// Recomputes [`AttitudeControllerFmu::out`] from the controller.
+    fn refresh_out(&mut self) {
+        self.out = std::array::from_fn(|i| self.output_value(i));
     }
 
     fn output_value(&self, i: usize) -> f64 {
@@ -288,7 +280,7 @@ impl AttitudeControllerFmu {
             scale: self.params.stage_gain_scale,
             feed_forward: self.params.pitch_rate_feed_forward,
             inputs: (0..=REAL_INPUTS.len()).map(|i| self.input_value(i)).collect(),
-            stage: self.inputs.stage,
+            stage: self.stage,
             time_s: self.time_s,
             machine: MachineSnapshot {
                 phase: g.phase.index(),
@@ -308,14 +300,30 @@ impl AttitudeControllerFmu {
     }
 }
 
+#[inline]
 fn check(name: &str, v: f64, min: f64, max: f64) -> Result<f64, String> {
+    check_named(|| name.to_string(), v, min, max)
+}
+
+/// [`check`] with the name made only for the message (no allocation when the value is fine).
+#[inline]
+fn check_named(name: impl FnOnce() -> String, v: f64, min: f64, max: f64) -> Result<f64, String> {
+    if v.is_finite() && v >= min && v <= max {
+        Ok(v)
+    } else {
+        Err(range_message(&name(), v, min, max))
+    }
+}
+
+/// The message of a refused Real value (off the setters' path).
+#[cold]
+#[inline(never)]
+fn range_message(name: &str, v: f64, min: f64, max: f64) -> String {
     if !v.is_finite() {
-        return Err(format!("{name}: must be finite (got {v})"));
+        format!("{name}: must be finite (got {v})")
+    } else {
+        format!("{name}: {v} is outside its range [{min}, {max}]")
     }
-    if v < min || v > max {
-        return Err(format!("{name}: {v} is outside its range [{min}, {max}]"));
-    }
-    Ok(v)
 }
 
 impl FmiModel for AttitudeControllerFmu {
@@ -396,74 +404,56 @@ impl FmiModel for AttitudeControllerFmu {
 
     fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
         let params = ControllerParams::default();
-        Ok(AttitudeControllerFmu {
+        let mut m = AttitudeControllerFmu {
             params,
-            inputs: ControllerInputs { stage: 1, ..Default::default() },
+            input_values: [0.0; REAL_INPUTS.len() + 1],
+            stage: 1,
             controller: Controller::new(params),
+            out: [0.0; REAL_OUTPUTS.len()],
             time_s: 0.0,
-        })
+        };
+        m.refresh_out();
+        Ok(m)
     }
 
+    const REAL_OUTPUT_BLOCK_FIRST: u32 = vr::OUTPUT;
+    const REAL_OUTPUT_BLOCK_LEN: usize = REAL_OUTPUTS.len();
+    #[inline]
+    fn real_output_block(&self) -> Option<&[f64]> {
+        Some(&self.out)
+    }
+    const REAL_INPUT_BLOCK_FIRST: u32 = vr::INPUT;
+    const REAL_INPUT_BLOCK_LEN: usize = REAL_INPUTS.len() + 1;
+    #[inline]
+    fn real_input_block(&mut self) -> &mut [f64] {
+        &mut self.input_values
+    }
+
+    #[inline]
     fn get_real(&self, r: u32) -> Result<f64, String> {
-        if r == vr::TIME {
-            return Ok(self.time_s);
+        // The coupling path: an output.
+        let i = r.wrapping_sub(vr::OUTPUT) as usize;
+        if i < REAL_OUTPUTS.len() {
+            return Ok(self.output_value(i));
         }
-        let n_in = REAL_INPUTS.len() as u32 + 1;
-        if (vr::INPUT..vr::INPUT + n_in).contains(&r) {
-            return Ok(self.input_value((r - vr::INPUT) as usize));
-        }
-        if (vr::OUTPUT..vr::OUTPUT + REAL_OUTPUTS.len() as u32).contains(&r) {
-            return Ok(self.output_value((r - vr::OUTPUT) as usize));
-        }
-        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
-            return Ok(guidance_values(&self.params.guidance)[(r - vr::GUIDANCE) as usize]);
-        }
-        if (vr::ASCENT_GAINS..vr::ASCENT_GAINS + 10).contains(&r) {
-            return Ok(gain_values(&self.params.ascent_gains)[(r - vr::ASCENT_GAINS) as usize]);
-        }
-        if (vr::INJECTION_GAINS..vr::INJECTION_GAINS + 10).contains(&r) {
-            return Ok(gain_values(&self.params.injection_gains)[(r - vr::INJECTION_GAINS) as usize]);
-        }
-        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
-            return Ok(self.params.stage_gain_scale[(r - vr::STAGE_SCALE) as usize]);
-        }
-        Err(format!("no Real variable {r}"))
+        self.get_real_other(r)
     }
 
+    #[inline]
     fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
-        let n_in = REAL_INPUTS.len() as u32 + 1;
-        if (vr::INPUT..vr::INPUT + n_in).contains(&r) {
-            let i = (r - vr::INPUT) as usize;
-            let name = REAL_INPUTS.get(i).map_or(THRUST_INPUT.0, |x| x.0);
-            *self.input_field(i) = check(name, value, f64::MIN, f64::MAX)?;
+        // The coupling path: an input (any finite value; the layer has refused the others).
+        let i = r.wrapping_sub(vr::INPUT) as usize;
+        if i <= REAL_INPUTS.len() {
+            *self.input_field(i) = check_named(|| input_name(i).to_string(), value, f64::MIN, f64::MAX)?;
             return Ok(());
         }
-        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
-            let i = (r - vr::GUIDANCE) as usize;
-            let (name, _, _, min, max) = GUIDANCE_PARAMS[i];
-            *guidance_field(&mut self.params.guidance, i) = check(name, value, min, max)?;
-            return Ok(());
-        }
-        for (base, set) in [(vr::ASCENT_GAINS, "ascent"), (vr::INJECTION_GAINS, "injection")] {
-            if (base..base + 10).contains(&r) {
-                let i = (r - base) as usize;
-                let gains = if set == "ascent" { &mut self.params.ascent_gains } else { &mut self.params.injection_gains };
-                let v = check(&format!("control.{set}.{}", GAIN_NAMES[i].0), value, 0.0, 1e4)?;
-                *gain_field(gains, i) = v;
-                return Ok(());
-            }
-        }
-        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
-            let k = (r - vr::STAGE_SCALE) as usize;
-            self.params.stage_gain_scale[k] = check(&format!("control.stage_gain_scale[{}]", k + 1), value, 0.0, 1e3)?;
-            return Ok(());
-        }
-        Err(format!("Real variable {r} cannot be set"))
+        self.set_real_other(r, value)
     }
 
+    #[inline]
     fn get_integer(&self, r: u32) -> Result<i32, String> {
         match r {
-            vr::STAGE => Ok(self.inputs.stage),
+            vr::STAGE => Ok(self.stage),
             vr::PHASE => Ok(self.controller.outputs.phase.index()),
             vr::ANGLE_SET => Ok(match self.controller.outputs.law {
                 LawKind::Injection | LawKind::RollOnlyGeographic => 2,
@@ -473,16 +463,18 @@ impl FmiModel for AttitudeControllerFmu {
         }
     }
 
+    #[inline]
     fn set_integer(&mut self, r: u32, value: i32) -> Result<(), String> {
         match r {
             vr::STAGE => {
-                self.inputs.stage = value;
+                self.stage = value;
                 Ok(())
             }
             _ => Err(format!("Integer variable {r} cannot be set")),
         }
     }
 
+    #[inline]
     fn get_boolean(&self, r: u32) -> Result<bool, String> {
         match r {
             vr::CUTOFF => Ok(self.controller.outputs.cut_off),
@@ -491,6 +483,7 @@ impl FmiModel for AttitudeControllerFmu {
         }
     }
 
+    #[inline]
     fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), String> {
         match r {
             vr::FEED_FORWARD => {
@@ -520,14 +513,15 @@ impl FmiModel for AttitudeControllerFmu {
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
         self.params.validate()?;
         self.controller = Controller::new(self.params);
+        self.refresh_out();
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
         let before = self.controller.outputs.phase;
-        let mut m = self.inputs;
-        m.time_s = t;
+        let m = self.controller_inputs(t);
         let out = self.controller.sample(&m);
+        self.refresh_out();
         if out.phase != before && log.enabled("logPhases") {
             log.log("logPhases", &format!("t = {t:.3} s: phase {} ({}){}", out.phase.index(), out.phase.name(), if out.cut_off { ", cut-off" } else { "" }));
         }
@@ -559,7 +553,7 @@ impl FmiModel for AttitudeControllerFmu {
         for (i, v) in s.inputs.iter().enumerate() {
             *model.input_field(i) = *v;
         }
-        model.inputs.stage = s.stage;
+        model.stage = s.stage;
         model.time_s = s.time_s;
         let mm = &s.machine;
         let phase = |i: i32| Phase::from_index(i).ok_or_else(|| format!("unknown phase {i}"));
@@ -581,8 +575,69 @@ impl FmiModel for AttitudeControllerFmu {
             desired: crate::guidance::DesiredAngles { roll_rad: s.outputs[3], yaw_rad: s.outputs[4], pitch_rad: s.outputs[5] },
         };
         model.controller = Controller { params: model.params, guidance, outputs };
+        model.refresh_out();
         *self = model;
         Ok(())
     }
 }
 
+/// The name of Real input `i` (0-based, the thrust last).
+fn input_name(i: usize) -> &'static str {
+    REAL_INPUTS.get(i).map_or(THRUST_INPUT.0, |x| x.0)
+}
+
+impl AttitudeControllerFmu {
+    /// `fmi2GetReal` of everything but the outputs.
+    #[inline(never)]
+    fn get_real_other(&self, r: u32) -> Result<f64, String> {
+        if r == vr::TIME {
+            return Ok(self.time_s);
+        }
+        let n_in = REAL_INPUTS.len() as u32 + 1;
+        if (vr::INPUT..vr::INPUT + n_in).contains(&r) {
+            return Ok(self.input_value((r - vr::INPUT) as usize));
+        }
+        if (vr::OUTPUT..vr::OUTPUT + REAL_OUTPUTS.len() as u32).contains(&r) {
+            return Ok(self.output_value((r - vr::OUTPUT) as usize));
+        }
+        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
+            return Ok(guidance_values(&self.params.guidance)[(r - vr::GUIDANCE) as usize]);
+        }
+        if (vr::ASCENT_GAINS..vr::ASCENT_GAINS + 10).contains(&r) {
+            return Ok(gain_values(&self.params.ascent_gains)[(r - vr::ASCENT_GAINS) as usize]);
+        }
+        if (vr::INJECTION_GAINS..vr::INJECTION_GAINS + 10).contains(&r) {
+            return Ok(gain_values(&self.params.injection_gains)[(r - vr::INJECTION_GAINS) as usize]);
+        }
+        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
+            return Ok(self.params.stage_gain_scale[(r - vr::STAGE_SCALE) as usize]);
+        }
+        Err(format!("no Real variable {r}"))
+    }
+
+    /// `fmi2SetReal` of everything but the inputs.
+    #[inline(never)]
+    fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
+        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
+            let i = (r - vr::GUIDANCE) as usize;
+            let (name, _, _, min, max) = GUIDANCE_PARAMS[i];
+            *guidance_field(&mut self.params.guidance, i) = check(name, value, min, max)?;
+            return Ok(());
+        }
+        for (base, set) in [(vr::ASCENT_GAINS, "ascent"), (vr::INJECTION_GAINS, "injection")] {
+            if (base..base + 10).contains(&r) {
+                let i = (r - base) as usize;
+                let gains = if set == "ascent" { &mut self.params.ascent_gains } else { &mut self.params.injection_gains };
+                let v = check_named(|| format!("control.{set}.{}", GAIN_NAMES[i].0), value, 0.0, 1e4)?;
+                *gain_field(gains, i) = v;
+                return Ok(());
+            }
+        }
+        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
+            let k = (r - vr::STAGE_SCALE) as usize;
+            self.params.stage_gain_scale[k] = check_named(|| format!("control.stage_gain_scale[{}]", k + 1), value, 0.0, 1e3)?;
+            return Ok(());
+        }
+        Err(format!("Real variable {r} cannot be set"))
+    }
+}

@@ -149,9 +149,14 @@ pub struct LauncherPlantFmu {
     real_params: [f64; REAL_PARAMS.len()],
     gravity_model: i32,
     vehicle_file: String,
-    commands: Commands,
+    /// The command inputs u_l, u_m, u_n (value references 200-202, in that order).
+    commands: [f64; 3],
     cutoff_input: bool,
     plant: Option<Plant>,
+    /// The Real outputs of the running plant ([`OUTPUTS`] order), refreshed whenever the
+    /// plant changes (initialization, every step, a restored state): `fmi2GetReal` of an
+    /// output is one array load. `None` before the plant exists.
+    out: Option<[f64; OUTPUTS.len()]>,
     /// Start time of the experiment (the plant's mission time is relative to lift-off at 0).
     time_s: f64,
     failure: Option<String>,
@@ -222,14 +227,24 @@ fn gravity_from_index(i: i32) -> Option<GravityModel> {
     }
 }
 
+#[inline]
 fn check_real(name: &str, v: f64, min: f64, max: f64) -> Result<f64, String> {
+    if v.is_finite() && v >= min && v <= max {
+        Ok(v)
+    } else {
+        Err(range_message(name, v, min, max))
+    }
+}
+
+/// The message of a refused Real value (off the setters' path).
+#[cold]
+#[inline(never)]
+fn range_message(name: &str, v: f64, min: f64, max: f64) -> String {
     if !v.is_finite() {
-        return Err(format!("{name}: must be finite (got {v})"));
+        format!("{name}: must be finite (got {v})")
+    } else {
+        format!("{name}: {v} is outside its range [{min}, {max}]")
     }
-    if v < min || v > max {
-        return Err(format!("{name}: {v} is outside its range [{min}, {max}]"));
-    }
-    Ok(v)
 }
 
 /// A cell of the vehicle tables (0-based indices).
@@ -493,52 +508,74 @@ impl LauncherPlantFmu {
                 }
             }
         };
-        let o = plant.outputs();
-        let s = &o.state;
-        match i {
-            0 => o.altitude_m,
-            1 => s.speed_m_s,
-            2 => o.mach,
-            3 => o.dynamic_pressure_pa,
-            4 => o.mass_kg,
-            5 => o.thrust_n,
-            6 => s.climb_gamma_rad,
-            7 => s.track_chi_rad,
-            8 => s.start.roll_phi_rad,
-            9 => s.start.yaw_psi_rad,
-            10 => s.start.pitch_theta_rad,
-            11 => s.geographic.roll_phi_g_rad,
-            12 => s.geographic.yaw_psi_g_rad,
-            13 => s.geographic.pitch_theta_g_rad,
-            14 => s.aero.incidence_alpha_rad,
-            15 => s.aero.sideslip_beta_rad,
-            16 => s.aero.bank_mu_rad,
-            17 => s.body_rate_rad_s.x,
-            18 => s.body_rate_rad_s.y,
-            19 => s.body_rate_rad_s.z,
-            20 => s.deflections.roll,
-            21 => s.deflections.yaw_m_rad,
-            22 => s.deflections.pitch_n_rad,
-            23 => o.orbit.semi_major_axis_m,
-            24 => o.orbit.eccentricity,
-            25 => o.orbit.inclination_rad,
-            26 => o.orbit.perigee_altitude_m,
-            27 => o.orbit.apogee_altitude_m.min(1e30),
-            28 => o.orbit.eccentric_anomaly_rad,
-            29 => s.latitude_rad,
-            30 => s.longitude_rad,
-            31 => plant.propellant_remaining_kg(),
-            32 => o.axial_acceleration_m_s2,
-            33 => o.position_eci_m.x,
-            34 => o.position_eci_m.y,
-            35 => o.position_eci_m.z,
-            36 => o.velocity_eci_m_s.x,
-            37 => o.velocity_eci_m_s.y,
-            38 => o.velocity_eci_m_s.z,
-            _ => f64::NAN,
-        }
+        output_of(plant, i)
     }
 
+    /// The command inputs.
+    fn commands(&self) -> Commands {
+        Commands { u_l: self.commands[0], u_m: self.commands[1], u_n: self.commands[2] }
+    }
+
+    /// Recomputes [`LauncherPlantFmu::out`] from the plant (after every change of it).
+    fn refresh_out(&mut self) {
+        self.out = self.plant.as_ref().map(outputs_of);
+    }
+}
+
+/// Real output `i` ([`OUTPUTS`] order) of a plant.
+/// The Real outputs of a plant in [`OUTPUTS`] order.
+fn outputs_of(plant: &Plant) -> [f64; OUTPUTS.len()] {
+    let o = plant.outputs();
+    let s = &o.state;
+    [
+        o.altitude_m,
+        s.speed_m_s,
+        o.mach,
+        o.dynamic_pressure_pa,
+        o.mass_kg,
+        o.thrust_n,
+        s.climb_gamma_rad,
+        s.track_chi_rad,
+        s.start.roll_phi_rad,
+        s.start.yaw_psi_rad,
+        s.start.pitch_theta_rad,
+        s.geographic.roll_phi_g_rad,
+        s.geographic.yaw_psi_g_rad,
+        s.geographic.pitch_theta_g_rad,
+        s.aero.incidence_alpha_rad,
+        s.aero.sideslip_beta_rad,
+        s.aero.bank_mu_rad,
+        s.body_rate_rad_s.x,
+        s.body_rate_rad_s.y,
+        s.body_rate_rad_s.z,
+        s.deflections.roll,
+        s.deflections.yaw_m_rad,
+        s.deflections.pitch_n_rad,
+        o.orbit.semi_major_axis_m,
+        o.orbit.eccentricity,
+        o.orbit.inclination_rad,
+        o.orbit.perigee_altitude_m,
+        o.orbit.apogee_altitude_m.min(1e30),
+        o.orbit.eccentric_anomaly_rad,
+        s.latitude_rad,
+        s.longitude_rad,
+        plant.propellant_remaining_kg(),
+        o.axial_acceleration_m_s2,
+        o.position_eci_m.x,
+        o.position_eci_m.y,
+        o.position_eci_m.z,
+        o.velocity_eci_m_s.x,
+        o.velocity_eci_m_s.y,
+        o.velocity_eci_m_s.z,
+    ]
+}
+
+/// Real output `i` ([`OUTPUTS`] order) of a plant (NaN beyond the table).
+fn output_of(plant: &Plant, i: usize) -> f64 {
+    outputs_of(plant).get(i).copied().unwrap_or(f64::NAN)
+}
+
+impl LauncherPlantFmu {
     /// The value of a table cell.
     fn cell_value(&self, c: Cell) -> f64 {
         let b = &self.buffer;
@@ -599,7 +636,7 @@ impl LauncherPlantFmu {
             real_params: self.real_params.to_vec(),
             gravity_model: self.gravity_model,
             vehicle_file: self.vehicle_file.clone(),
-            commands: c(&self.commands),
+            commands: self.commands,
             cutoff_input: self.cutoff_input,
             time_s: self.time_s,
             plant: self.plant.as_ref().map(|p| PlantSnapshot {
@@ -710,67 +747,47 @@ impl FmiModel for LauncherPlantFmu {
         Ok(LauncherPlantFmu::fresh(ctx.resource_location.clone()))
     }
 
+    const REAL_OUTPUT_BLOCK_FIRST: u32 = vr::OUTPUT;
+    const REAL_OUTPUT_BLOCK_LEN: usize = OUTPUTS.len();
+    #[inline]
+    fn real_output_block(&self) -> Option<&[f64]> {
+        self.out.as_ref().map(|o| o.as_slice())
+    }
+    const REAL_INPUT_BLOCK_FIRST: u32 = vr::U_L;
+    const REAL_INPUT_BLOCK_LEN: usize = 3;
+    #[inline]
+    fn real_input_block(&mut self) -> &mut [f64] {
+        &mut self.commands
+    }
+
+    #[inline]
     fn get_real(&self, r: u32) -> Result<f64, String> {
-        if r == vr::TIME {
-            return Ok(self.time_s);
+        // The coupling path: an output of the running plant.
+        if let Some(out) = &self.out {
+            if let Some(v) = out.get(r.wrapping_sub(vr::OUTPUT) as usize) {
+                return Ok(*v);
+            }
         }
-        if (vr::OUTPUT..vr::OUTPUT + OUTPUTS.len() as u32).contains(&r) {
-            return Ok(self.output((r - vr::OUTPUT) as usize));
-        }
-        match r {
-            vr::U_L => return Ok(self.commands.u_l),
-            vr::U_M => return Ok(self.commands.u_m),
-            vr::U_N => return Ok(self.commands.u_n),
-            _ => {}
-        }
-        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
-            return Ok(self.real_params[(r - vr::REAL_PARAM) as usize]);
-        }
-        Cell::from_vr(r).map(|c| self.cell_value(c)).ok_or_else(|| format!("no Real variable {r}"))
+        self.get_real_other(r)
     }
 
+    #[inline]
     fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
+        // The coupling path: the commands (the layer has refused non-finite values).
         match r {
-            vr::U_L => {
-                self.commands.u_l = check_real("command.u_l", value, f64::MIN, f64::MAX)?;
-                return Ok(());
-            }
-            vr::U_M => {
-                self.commands.u_m = check_real("command.u_m", value, f64::MIN, f64::MAX)?;
-                return Ok(());
-            }
-            vr::U_N => {
-                self.commands.u_n = check_real("command.u_n", value, f64::MIN, f64::MAX)?;
-                return Ok(());
-            }
-            _ => {}
+            vr::U_L => self.commands[0] = check_real("command.u_l", value, f64::MIN, f64::MAX)?,
+            vr::U_M => self.commands[1] = check_real("command.u_m", value, f64::MIN, f64::MAX)?,
+            vr::U_N => self.commands[2] = check_real("command.u_n", value, f64::MIN, f64::MAX)?,
+            _ => return self.set_real_other(r, value),
         }
-        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
-            let i = (r - vr::REAL_PARAM) as usize;
-            let (name, _, _, min, max) = REAL_PARAMS[i];
-            self.real_params[i] = check_real(name, value, min, max)?;
-            return Ok(());
-        }
-        match Cell::from_vr(r) {
-            Some(c) => {
-                let (name, _, _, min, max) = c.meta();
-                *self.cell_mut(c) = check_real(&name, value, min, max)?;
-                Ok(())
-            }
-            None => Err(format!("Real variable {r} cannot be set")),
-        }
+        Ok(())
     }
 
+    #[inline]
     fn get_integer(&self, r: u32) -> Result<i32, String> {
         match r {
             vr::STAGE => Ok(self.plant.as_ref().map_or(1, |p| p.outputs().stage as i32)),
-            vr::MASS_ROWS => Ok(self.buffer.mass_rows as i32),
-            vr::MACH_ROWS => Ok(self.buffer.mach_rows as i32),
-            vr::GRAVITY_MODEL => Ok(self.gravity_model),
-            _ if (vr::THRUST_ROWS..vr::THRUST_ROWS + MAX_STAGES as u32).contains(&r) => {
-                Ok(self.buffer.stages[(r - vr::THRUST_ROWS) as usize].thrust_rows as i32)
-            }
-            _ => Err(format!("no Integer variable {r}")),
+            _ => self.get_integer_other(r),
         }
     }
 
@@ -796,6 +813,7 @@ impl FmiModel for LauncherPlantFmu {
         Ok(())
     }
 
+    #[inline]
     fn get_boolean(&self, r: u32) -> Result<bool, String> {
         match r {
             vr::CUTOFF => Ok(self.cutoff_input),
@@ -804,6 +822,7 @@ impl FmiModel for LauncherPlantFmu {
         }
     }
 
+    #[inline]
     fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), String> {
         match r {
             vr::CUTOFF => {
@@ -846,14 +865,35 @@ impl FmiModel for LauncherPlantFmu {
         let config = self.config();
         config.vehicle.validate().map_err(|e| format!("{}: {}", fmi_name_of_vehicle_path(&e.path), e.reason))?;
         let mut plant = Plant::new(config)?;
-        plant.set_commands(self.commands);
+        plant.set_commands(self.commands());
         log.log("logEvents", &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n));
         self.plant = Some(plant);
+        self.refresh_out();
         self.failure = None;
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
+        let outcome = self.step_plant(t, h, log);
+        self.refresh_out();
+        outcome
+    }
+
+    fn serialize_state(&self, out: &mut Vec<u8>) {
+        out.extend_from_slice(serde_json::to_string(&self.snapshot()).expect("serialisable snapshot").as_bytes());
+    }
+
+    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        self.restore_state(bytes)?;
+        self.refresh_out();
+        Ok(())
+    }
+}
+
+impl LauncherPlantFmu {
+    /// [`FmiModel::do_step`] before the outputs are refreshed.
+    fn step_plant(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
+        let commands = self.commands();
         let Some(plant) = self.plant.as_mut() else {
             return StepOutcome::Error("the plant is not initialised".into());
         };
@@ -864,7 +904,7 @@ impl FmiModel for LauncherPlantFmu {
                 log.log("logEvents", &format!("main-engine cut-off at t = {t:.3} s"));
             }
         }
-        plant.set_commands(self.commands);
+        plant.set_commands(commands);
         let stage_before = plant.outputs().stage;
         match plant.step(h) {
             Ok(()) => {
@@ -887,11 +927,8 @@ impl FmiModel for LauncherPlantFmu {
         }
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(serde_json::to_string(&self.snapshot()).expect("serialisable snapshot").as_bytes());
-    }
-
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+    /// [`FmiModel::deserialize_state`] before the outputs are refreshed.
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         let s: Snapshot = serde_json::from_slice(bytes).map_err(|e| format!("not a LauncherPlant state: {e}"))?;
         if s.real_params.len() != REAL_PARAMS.len() {
             return Err("LauncherPlant state of another version".into());
@@ -901,7 +938,7 @@ impl FmiModel for LauncherPlantFmu {
         model.real_params.copy_from_slice(&s.real_params);
         model.gravity_model = s.gravity_model;
         model.vehicle_file = s.vehicle_file;
-        model.commands = Commands { u_l: s.commands[0], u_m: s.commands[1], u_n: s.commands[2] };
+        model.commands = s.commands;
         model.cutoff_input = s.cutoff_input;
         model.time_s = s.time_s;
         model.failure = s.failure;
@@ -945,11 +982,69 @@ impl LauncherPlantFmu {
             real_params: reference_real_params(),
             gravity_model: 2,
             vehicle_file: String::new(),
-            commands: Commands::default(),
+            commands: [0.0; 3],
             cutoff_input: false,
             plant: None,
+            out: None,
             time_s: 0.0,
             failure: None,
+        }
+    }
+}
+
+impl LauncherPlantFmu {
+    /// `fmi2GetReal` of everything but a running plant's outputs.
+    #[inline(never)]
+    fn get_real_other(&self, r: u32) -> Result<f64, String> {
+        if r == vr::TIME {
+            return Ok(self.time_s);
+        }
+        if (vr::OUTPUT..vr::OUTPUT + OUTPUTS.len() as u32).contains(&r) {
+            return Ok(self.output((r - vr::OUTPUT) as usize));
+        }
+
+        match r {
+            vr::U_L => return Ok(self.commands[0]),
+            vr::U_M => return Ok(self.commands[1]),
+            vr::U_N => return Ok(self.commands[2]),
+            _ => {}
+        }
+        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
+            return Ok(self.real_params[(r - vr::REAL_PARAM) as usize]);
+        }
+        Cell::from_vr(r).map(|c| self.cell_value(c)).ok_or_else(|| format!("no Real variable {r}"))
+    }
+
+    /// `fmi2SetReal` of everything but the commands.
+    #[inline(never)]
+    fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
+        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
+            let i = (r - vr::REAL_PARAM) as usize;
+            let (name, _, _, min, max) = REAL_PARAMS[i];
+            self.real_params[i] = check_real(name, value, min, max)?;
+            return Ok(());
+        }
+        match Cell::from_vr(r) {
+            Some(c) => {
+                let (name, _, _, min, max) = c.meta();
+                *self.cell_mut(c) = check_real(&name, value, min, max)?;
+                Ok(())
+            }
+            None => Err(format!("Real variable {r} cannot be set")),
+        }
+    }
+
+    #[inline(never)]
+    fn get_integer_other(&self, r: u32) -> Result<i32, String> {
+        match r {
+            vr::STAGE => Ok(self.plant.as_ref().map_or(1, |p| p.outputs().stage as i32)),
+            vr::MASS_ROWS => Ok(self.buffer.mass_rows as i32),
+            vr::MACH_ROWS => Ok(self.buffer.mach_rows as i32),
+            vr::GRAVITY_MODEL => Ok(self.gravity_model),
+            _ if (vr::THRUST_ROWS..vr::THRUST_ROWS + MAX_STAGES as u32).contains(&r) => {
+                Ok(self.buffer.stages[(r - vr::THRUST_ROWS) as usize].thrust_rows as i32)
+            }
+            _ => Err(format!("no Integer variable {r}")),
         }
     }
 }

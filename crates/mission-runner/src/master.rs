@@ -1,7 +1,8 @@
 //! The co-simulation master: connects FMU instances by name and flies them with a fixed
-//! communication step and the Jacobi algorithm (at each communication point t: read all
-//! outputs of every FMU, set the connected inputs of every FMU, then `fmi2DoStep` every
-//! FMU from t to t + h). This is the coupling of [`microlauncher::mission::fly`].
+//! communication step and the Jacobi algorithm (at each communication point t: read the
+//! outputs of every FMU that are connected or recorded, set the connected inputs of every
+//! FMU (Integer and Boolean ones when their value changed), then `fmi2DoStep` every FMU
+//! from t to t + h). This is the coupling of [`microlauncher::mission::fly`].
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -90,53 +91,63 @@ pub fn connection_table(mds: &[&ModelDescription], connections: &[Connection]) -
     out
 }
 
-/// The output values of one FMU, read in one call per type.
+/// The output values of one FMU that the run uses (connected to an input or recorded in the
+/// [`Sample`]), read in one call per type.
 #[derive(Default)]
 struct Outputs {
     real_vrs: Vec<fmi2ValueReference>,
-    real: Vec<f64>,
     int_vrs: Vec<fmi2ValueReference>,
-    int: Vec<i32>,
     bool_vrs: Vec<fmi2ValueReference>,
-    boolean: Vec<fmi2Boolean>,
     string_vrs: Vec<fmi2ValueReference>,
     string: Vec<String>,
-    /// value reference and type -> index in the vectors above
+    /// Where this FMU's values start in [`Values`] (Real, Integer, Boolean).
+    at: (usize, usize, usize),
+    /// value reference and type -> index in [`Values`] (strings: in `string`)
     index: HashMap<(VarType, fmi2ValueReference), usize>,
     by_name: HashMap<String, (VarType, usize)>,
 }
 
+/// The values of every FMU's [`Outputs`], one flat vector per type (FMU after FMU), so that
+/// a connection or a sample field is one index.
+#[derive(Default)]
+struct Values {
+    real: Vec<f64>,
+    int: Vec<i32>,
+    boolean: Vec<fmi2Boolean>,
+}
+
 impl Outputs {
-    fn new(md: &ModelDescription) -> Outputs {
-        let mut o = Outputs::default();
-        for v in md.with_causality(Causality::Output) {
+    /// The outputs of `md` that `used` accepts, placed in `values` after those already there.
+    fn new(md: &ModelDescription, used: impl Fn(&str) -> bool, values: &mut Values) -> Outputs {
+        let mut o = Outputs { at: (values.real.len(), values.int.len(), values.boolean.len()), ..Default::default() };
+        for v in md.with_causality(Causality::Output).filter(|v| used(&v.name)) {
             let ty = if v.ty == VarType::Enumeration { VarType::Integer } else { v.ty };
-            let vrs = match ty {
-                VarType::Real => &mut o.real_vrs,
-                VarType::Integer | VarType::Enumeration => &mut o.int_vrs,
-                VarType::Boolean => &mut o.bool_vrs,
-                VarType::String => &mut o.string_vrs,
+            let (vrs, at) = match ty {
+                VarType::Real => (&mut o.real_vrs, o.at.0),
+                VarType::Integer | VarType::Enumeration => (&mut o.int_vrs, o.at.1),
+                VarType::Boolean => (&mut o.bool_vrs, o.at.2),
+                VarType::String => (&mut o.string_vrs, 0),
             };
-            let i = vrs.len();
+            let i = at + vrs.len();
             vrs.push(v.value_reference);
             o.index.insert((ty, v.value_reference), i);
             o.by_name.insert(v.name.clone(), (ty, i));
         }
-        o.real = vec![0.0; o.real_vrs.len()];
-        o.int = vec![0; o.int_vrs.len()];
-        o.boolean = vec![0; o.bool_vrs.len()];
+        values.real.resize(o.at.0 + o.real_vrs.len(), 0.0);
+        values.int.resize(o.at.1 + o.int_vrs.len(), 0);
+        values.boolean.resize(o.at.2 + o.bool_vrs.len(), 0);
         o
     }
 
-    fn read(&mut self, inst: &Instance) -> Result<(), CallError> {
+    fn read(&mut self, inst: &Instance, values: &mut Values) -> Result<(), CallError> {
         if !self.real_vrs.is_empty() {
-            inst.get_real(&self.real_vrs, &mut self.real)?;
+            inst.get_real(&self.real_vrs, &mut values.real[self.at.0..self.at.0 + self.real_vrs.len()])?;
         }
         if !self.int_vrs.is_empty() {
-            inst.get_integer(&self.int_vrs, &mut self.int)?;
+            inst.get_integer(&self.int_vrs, &mut values.int[self.at.1..self.at.1 + self.int_vrs.len()])?;
         }
         if !self.bool_vrs.is_empty() {
-            inst.get_boolean(&self.bool_vrs, &mut self.boolean)?;
+            inst.get_boolean(&self.bool_vrs, &mut values.boolean[self.at.2..self.at.2 + self.bool_vrs.len()])?;
         }
         if !self.string_vrs.is_empty() {
             self.string = inst.get_string(&self.string_vrs)?;
@@ -149,16 +160,19 @@ impl Outputs {
 #[derive(Default)]
 struct Inputs {
     real_vrs: Vec<fmi2ValueReference>,
-    real_src: Vec<(usize, usize)>,
+    real_src: Vec<usize>,
     real: Vec<f64>,
     int_vrs: Vec<fmi2ValueReference>,
-    int_src: Vec<(usize, usize)>,
+    int_src: Vec<usize>,
     int: Vec<i32>,
     bool_vrs: Vec<fmi2ValueReference>,
-    bool_src: Vec<(usize, usize)>,
+    bool_src: Vec<usize>,
     boolean: Vec<fmi2Boolean>,
     string_vrs: Vec<fmi2ValueReference>,
     string_src: Vec<(usize, usize)>,
+    /// The FMU holds `int` / `boolean` (set successfully since they last changed).
+    int_sent: bool,
+    bool_sent: bool,
 }
 
 impl Inputs {
@@ -166,7 +180,7 @@ impl Inputs {
         let mut i = Inputs::default();
         for c in connections.iter().filter(|c| c.to == to) {
             let ty = if c.ty == VarType::Enumeration { VarType::Integer } else { c.ty };
-            let src = (c.from, outputs[c.from].index[&(ty, c.from_vr)]);
+            let src = outputs[c.from].index[&(ty, c.from_vr)];
             match ty {
                 VarType::Real => {
                     i.real_vrs.push(c.to_vr);
@@ -182,7 +196,7 @@ impl Inputs {
                 }
                 VarType::String => {
                     i.string_vrs.push(c.to_vr);
-                    i.string_src.push(src);
+                    i.string_src.push((c.from, src));
                 }
             }
         }
@@ -192,24 +206,39 @@ impl Inputs {
         i
     }
 
-    fn write(&mut self, inst: &Instance, outputs: &[Outputs]) -> Result<(), CallError> {
+    fn write(&mut self, inst: &Instance, outputs: &[Outputs], values: &Values) -> Result<(), CallError> {
         if !self.real_vrs.is_empty() {
-            for (v, &(f, k)) in self.real.iter_mut().zip(&self.real_src) {
-                *v = outputs[f].real[k];
+            for (v, &k) in self.real.iter_mut().zip(&self.real_src) {
+                *v = values.real[k];
             }
             inst.set_real(&self.real_vrs, &self.real)?;
         }
+        // Integer and Boolean inputs (the stage, the cut-off) change a few times per flight:
+        // they are set at the first step and then only when a value changed (an FMU keeps
+        // an input's value until it is set again), one C call saved per type and step.
         if !self.int_vrs.is_empty() {
-            for (v, &(f, k)) in self.int.iter_mut().zip(&self.int_src) {
-                *v = outputs[f].int[k];
+            let mut changed = !self.int_sent;
+            for (v, &k) in self.int.iter_mut().zip(&self.int_src) {
+                changed |= *v != values.int[k];
+                *v = values.int[k];
             }
-            inst.set_integer(&self.int_vrs, &self.int)?;
+            if changed {
+                self.int_sent = false;
+                inst.set_integer(&self.int_vrs, &self.int)?;
+                self.int_sent = true;
+            }
         }
         if !self.bool_vrs.is_empty() {
-            for (v, &(f, k)) in self.boolean.iter_mut().zip(&self.bool_src) {
-                *v = outputs[f].boolean[k];
+            let mut changed = !self.bool_sent;
+            for (v, &k) in self.boolean.iter_mut().zip(&self.bool_src) {
+                changed |= *v != values.boolean[k];
+                *v = values.boolean[k];
             }
-            inst.set_boolean(&self.bool_vrs, &self.boolean)?;
+            if changed {
+                self.bool_sent = false;
+                inst.set_boolean(&self.bool_vrs, &self.boolean)?;
+                self.bool_sent = true;
+            }
         }
         if !self.string_vrs.is_empty() {
             let s: Vec<&str> = self.string_src.iter().map(|&(f, k)| outputs[f].string[k].as_str()).collect();
@@ -219,51 +248,86 @@ impl Inputs {
     }
 }
 
-type RealField = fn(&mut Sample, f64);
-type IntField = fn(&mut Sample, i32);
+/// The FMU output behind each Real field of [`Sample`], in [`sample_from`]'s order (the
+/// time is the master's).
+pub const SAMPLE_REALS: [&str; 34] = [
+    "altitude",
+    "speed",
+    "mach",
+    "dynamic_pressure",
+    "mass",
+    "thrust",
+    "propellant_remaining",
+    "climb_angle",
+    "attitude.start.pitch",
+    "guidance.desired.pitch",
+    "aero.alpha",
+    "attitude.start.yaw",
+    "guidance.desired.yaw",
+    "aero.beta",
+    "track_angle",
+    "rates.p",
+    "attitude.start.roll",
+    "actuator.delta_l",
+    "actuator.delta_m",
+    "actuator.delta_n",
+    "attitude.geographic.pitch",
+    "attitude.geographic.yaw",
+    "attitude.geographic.roll",
+    "orbit.semi_major_axis",
+    "orbit.eccentricity",
+    "orbit.inclination",
+    "orbit.perigee_altitude",
+    "orbit.apogee_altitude",
+    "position_eci.x",
+    "position_eci.y",
+    "position_eci.z",
+    "velocity_eci.x",
+    "velocity_eci.y",
+    "velocity_eci.z",
+];
 
-/// The FMU output behind each field of [`Sample`] (the time is the master's).
-fn sample_real_fields() -> Vec<(&'static str, RealField)> {
-    vec![
-        ("altitude", |s, v| s.altitude_m = v),
-        ("speed", |s, v| s.speed_m_s = v),
-        ("mach", |s, v| s.mach = v),
-        ("dynamic_pressure", |s, v| s.dynamic_pressure_pa = v),
-        ("mass", |s, v| s.mass_kg = v),
-        ("thrust", |s, v| s.thrust_n = v),
-        ("propellant_remaining", |s, v| s.propellant_kg = v),
-        ("climb_angle", |s, v| s.climb_angle_rad = v),
-        ("attitude.start.pitch", |s, v| s.pitch_rad = v),
-        ("guidance.desired.pitch", |s, v| s.pitch_desired_rad = v),
-        ("aero.alpha", |s, v| s.alpha_rad = v),
-        ("attitude.start.yaw", |s, v| s.yaw_rad = v),
-        ("guidance.desired.yaw", |s, v| s.yaw_desired_rad = v),
-        ("aero.beta", |s, v| s.beta_rad = v),
-        ("track_angle", |s, v| s.track_angle_rad = v),
-        ("rates.p", |s, v| s.roll_rate_rad_s = v),
-        ("attitude.start.roll", |s, v| s.roll_rad = v),
-        ("actuator.delta_l", |s, v| s.delta_l = v),
-        ("actuator.delta_m", |s, v| s.delta_m_rad = v),
-        ("actuator.delta_n", |s, v| s.delta_n_rad = v),
-        ("attitude.geographic.pitch", |s, v| s.geographic_pitch_rad = v),
-        ("attitude.geographic.yaw", |s, v| s.geographic_yaw_rad = v),
-        ("attitude.geographic.roll", |s, v| s.geographic_roll_rad = v),
-        ("orbit.semi_major_axis", |s, v| s.semi_major_axis_m = v),
-        ("orbit.eccentricity", |s, v| s.eccentricity = v),
-        ("orbit.inclination", |s, v| s.inclination_rad = v),
-        ("orbit.perigee_altitude", |s, v| s.perigee_altitude_m = v),
-        ("orbit.apogee_altitude", |s, v| s.apogee_altitude_m = v),
-        ("position_eci.x", |s, v| s.position_eci_m[0] = v),
-        ("position_eci.y", |s, v| s.position_eci_m[1] = v),
-        ("position_eci.z", |s, v| s.position_eci_m[2] = v),
-        ("velocity_eci.x", |s, v| s.velocity_eci_m_s[0] = v),
-        ("velocity_eci.y", |s, v| s.velocity_eci_m_s[1] = v),
-        ("velocity_eci.z", |s, v| s.velocity_eci_m_s[2] = v),
-    ]
-}
+/// The FMU output behind each Integer field of [`Sample`], in [`sample_from`]'s order.
+pub const SAMPLE_INTEGERS: [&str; 3] = ["guidance.phase", "stage", "guidance.angle_set"];
 
-fn sample_int_fields() -> Vec<(&'static str, IntField)> {
-    vec![("guidance.phase", |s, v| s.phase = v), ("stage", |s, v| s.stage = v), ("guidance.angle_set", |s, v| s.angle_set = v)]
+/// The sample at time `t` from the values of [`SAMPLE_REALS`] and [`SAMPLE_INTEGERS`].
+fn sample_from(t: f64, r: &[f64; 34], i: &[i32; 3]) -> Sample {
+    Sample {
+        time_s: t,
+        phase: i[0],
+        stage: i[1],
+        altitude_m: r[0],
+        speed_m_s: r[1],
+        mach: r[2],
+        dynamic_pressure_pa: r[3],
+        mass_kg: r[4],
+        thrust_n: r[5],
+        propellant_kg: r[6],
+        climb_angle_rad: r[7],
+        pitch_rad: r[8],
+        pitch_desired_rad: r[9],
+        alpha_rad: r[10],
+        yaw_rad: r[11],
+        yaw_desired_rad: r[12],
+        beta_rad: r[13],
+        track_angle_rad: r[14],
+        roll_rate_rad_s: r[15],
+        roll_rad: r[16],
+        delta_l: r[17],
+        delta_m_rad: r[18],
+        delta_n_rad: r[19],
+        geographic_pitch_rad: r[20],
+        geographic_yaw_rad: r[21],
+        geographic_roll_rad: r[22],
+        angle_set: i[2],
+        semi_major_axis_m: r[23],
+        eccentricity: r[24],
+        inclination_rad: r[25],
+        perigee_altitude_m: r[26],
+        apogee_altitude_m: r[27],
+        position_eci_m: [r[28], r[29], r[30]],
+        velocity_eci_m_s: [r[31], r[32], r[33]],
+    }
 }
 
 /// The guidance phase of the end of the mission (cut-off).
@@ -345,10 +409,12 @@ pub struct Master {
     pub instances: Vec<Instance>,
     pub connections: Vec<Connection>,
     outputs: Vec<Outputs>,
+    values: Values,
     inputs: Vec<Inputs>,
-    real_fields: Vec<((usize, usize), RealField)>,
-    int_fields: Vec<((usize, usize), IntField)>,
-    phase_src: (usize, usize),
+    /// Index in [`Values`] of each [`SAMPLE_REALS`] and [`SAMPLE_INTEGERS`] entry.
+    real_src: [usize; 34],
+    int_src: [usize; 3],
+    phase_src: usize,
 }
 
 impl Master {
@@ -363,24 +429,41 @@ impl Master {
             let name = f.md.model_identifier.clone();
             instances.push(Instance::new(f, &name, false, opts.echo_events)?);
         }
-        let outputs: Vec<Outputs> = mds.iter().map(Outputs::new).collect();
+        // Only the outputs the run uses are read at each step: the connected ones and the
+        // ones the trajectory record holds.
+        let mut values = Values::default();
+        let outputs: Vec<Outputs> = mds
+            .iter()
+            .enumerate()
+            .map(|(f, md)| {
+                let used = |name: &str| {
+                    SAMPLE_REALS.contains(&name)
+                        || SAMPLE_INTEGERS.contains(&name)
+                        || connections.iter().any(|c| c.from == f && c.name == name)
+                };
+                Outputs::new(md, used, &mut values)
+            })
+            .collect();
         let inputs = (0..mds.len()).map(|to| Inputs::new(to, &connections, &outputs)).collect();
-        let find = |name: &str, want: VarType| -> Result<(usize, usize), String> {
-            let hits: Vec<(usize, usize)> = outputs
-                .iter()
-                .enumerate()
-                .filter_map(|(f, o)| o.by_name.get(name).filter(|(t, _)| *t == want).map(|(_, i)| (f, *i)))
-                .collect();
+        let find = |name: &str, want: VarType| -> Result<usize, String> {
+            let hits: Vec<usize> =
+                outputs.iter().filter_map(|o| o.by_name.get(name).filter(|(t, _)| *t == want).map(|(_, i)| *i)).collect();
             match hits.as_slice() {
                 [one] => Ok(*one),
                 [] => Err(format!("no FMU has a {want} output {name:?} (needed for the trajectory record)")),
                 _ => Err(format!("several FMUs have an output {name:?}")),
             }
         };
-        let real_fields = sample_real_fields().into_iter().map(|(n, f)| Ok((find(n, VarType::Real)?, f))).collect::<Result<_, String>>()?;
-        let int_fields = sample_int_fields().into_iter().map(|(n, f)| Ok((find(n, VarType::Integer)?, f))).collect::<Result<_, String>>()?;
+        let mut real_src = [0; 34];
+        for (slot, name) in real_src.iter_mut().zip(SAMPLE_REALS) {
+            *slot = find(name, VarType::Real)?;
+        }
+        let mut int_src = [0; 3];
+        for (slot, name) in int_src.iter_mut().zip(SAMPLE_INTEGERS) {
+            *slot = find(name, VarType::Integer)?;
+        }
         let phase_src = find("guidance.phase", VarType::Integer)?;
-        Ok(Master { instances, connections, outputs, inputs, real_fields, int_fields, phase_src })
+        Ok(Master { instances, connections, outputs, values, inputs, real_src, int_src, phase_src })
     }
 
     pub fn connection_table(&self) -> String {
@@ -441,19 +524,16 @@ impl Master {
 
     fn read_outputs(&mut self) -> Result<(), CallError> {
         for (o, inst) in self.outputs.iter_mut().zip(&self.instances) {
-            o.read(inst)?;
+            o.read(inst, &mut self.values)?;
         }
         Ok(())
     }
 
     fn sample(&self, t: f64) -> Sample {
-        let mut s = Sample { time_s: t, ..Default::default() };
-        for &((f, i), set) in &self.real_fields {
-            set(&mut s, self.outputs[f].real[i]);
-        }
-        for &((f, i), set) in &self.int_fields {
-            set(&mut s, self.outputs[f].int[i]);
-        }
+        let v = &self.values;
+        let r = self.real_src.map(|i| v.real[i]);
+        let n = self.int_src.map(|i| v.int[i]);
+        let mut s = sample_from(t, &r, &n);
         // The plant FMU reports the apogee of an open orbit as 1e30 (its documented
         // stand-in for infinity); the in-process record has +inf there.
         if s.apogee_altitude_m >= OPEN_ORBIT_APOGEE_M {
@@ -484,7 +564,7 @@ impl Master {
         loop {
             self.read_outputs().map_err(|e| e.to_string())?;
             let s = self.sample(t);
-            let phase = self.outputs[self.phase_src.0].int[self.phase_src.1];
+            let phase = self.values.int[self.phase_src];
             if phase == END_OF_MISSION_PHASE && at_end.is_none() {
                 at_end = Some(s);
                 if k + n_coast < end_k {
@@ -518,7 +598,7 @@ impl Master {
             }
             // Jacobi: every input from the outputs read at t, then every FMU steps.
             for (to, inst) in self.instances.iter().enumerate() {
-                self.inputs[to].write(inst, &self.outputs).map_err(|e| e.to_string())?;
+                self.inputs[to].write(inst, &self.outputs, &self.values).map_err(|e| e.to_string())?;
             }
             let mut failed = None;
             for inst in &self.instances {
