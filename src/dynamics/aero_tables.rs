@@ -70,20 +70,10 @@ impl AeroTables {
         AeroTables { mach: m.clone(), values, slopes }
     }
 
-    /// Interval and weight at `mach` (constant beyond the ends): `AeroModel::mach_weight`.
+    /// Interval and weight at `mach` (constant beyond the ends), as `AeroModel` finds them.
     #[inline]
     fn mach_weight(&self, mach: f64) -> (usize, usize, f64) {
-        let m = &self.mach;
-        let n = m.len();
-        if n <= 1 || mach.is_nan() || mach <= m[0] {
-            return (0, 0, 0.0);
-        }
-        if mach >= m[n - 1] {
-            return (n - 1, n - 1, 0.0);
-        }
-        let k = m.partition_point(|&x| x <= mach); // 1..n-1
-        let i = k - 1;
-        (i, k, (mach - m[i]) / (m[k] - m[i]))
+        crate::vehicle::aerodynamics::mach_interval(&self.mach, mach)
     }
 
     /// The 17 vectors interpolated at `mach` (monotone piecewise-cubic Hermite, as

@@ -12,6 +12,7 @@
 //! `guidance.angle_set` 222; guidance parameters 300 + i ([`GUIDANCE_PARAMS`]); ascent
 //! gains 400 + i, injection gains 420 + i ([`GAIN_NAMES`]); stage gain scales 440 + i.
 
+use super::range_message;
 use serde::{Deserialize, Serialize};
 
 use crate::control::Gains;
@@ -315,16 +316,6 @@ fn check_named(name: impl FnOnce() -> String, v: f64, min: f64, max: f64) -> Res
     }
 }
 
-/// The message of a refused Real value (off the setters' path).
-#[cold]
-#[inline(never)]
-fn range_message(name: &str, v: f64, min: f64, max: f64) -> String {
-    if !v.is_finite() {
-        format!("{name}: must be finite (got {v})")
-    } else {
-        format!("{name}: {v} is outside its range [{min}, {max}]")
-    }
-}
 
 impl FmiModel for AttitudeControllerFmu {
     const MODEL_NAME: &'static str = "AttitudeController";

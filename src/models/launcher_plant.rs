@@ -18,6 +18,7 @@
 //! (0-based) 2000 + 100 k: thrust table + 2 row + column, scalars + 90 + j; aerodynamic
 //! Mach breakpoints 3000 + row, coefficient c at 3100 + 16 c + row.
 
+use super::range_message;
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
@@ -236,16 +237,6 @@ fn check_real(name: &str, v: f64, min: f64, max: f64) -> Result<f64, String> {
     }
 }
 
-/// The message of a refused Real value (off the setters' path).
-#[cold]
-#[inline(never)]
-fn range_message(name: &str, v: f64, min: f64, max: f64) -> String {
-    if !v.is_finite() {
-        format!("{name}: must be finite (got {v})")
-    } else {
-        format!("{name}: {v} is outside its range [{min}, {max}]")
-    }
-}
 
 /// A cell of the vehicle tables (0-based indices).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -141,6 +141,23 @@ pub fn crossflow_cubic_fit(range_rad: f64) -> (f64, f64) {
     (5.0 / 16.0 * range_rad, 35.0 / 48.0 / range_rad)
 }
 
+/// The interval `(i, k)` of the increasing breakpoints `m` that holds `mach` and the weight
+/// of `m[k]` in it; `i == k` (weight 0) below the first and above the last breakpoint,
+/// where the tables are held constant, and for NaN.
+#[inline]
+pub(crate) fn mach_interval(m: &[f64], mach: f64) -> (usize, usize, f64) {
+    let n = m.len();
+    if n <= 1 || mach.is_nan() || mach <= m[0] {
+        return (0, 0, 0.0);
+    }
+    if mach >= m[n - 1] {
+        return (n - 1, n - 1, 0.0);
+    }
+    let k = m.partition_point(|&x| x <= mach); // 1..n-1
+    let i = k - 1;
+    (i, k, (mach - m[i]) / (m[k] - m[i]))
+}
+
 fn round_to(x: f64, decimals: i32) -> f64 {
     let s = 10f64.powi(decimals);
     (x * s).round() / s
@@ -249,17 +266,7 @@ impl AeroModel {
 
     /// Interpolation index and weight at `mach` (constant beyond the ends).
     fn mach_weight(&self, mach: f64) -> (usize, usize, f64) {
-        let m = &self.mach;
-        let n = m.len();
-        if n <= 1 || mach.is_nan() || mach <= m[0] {
-            return (0, 0, 0.0);
-        }
-        if mach >= m[n - 1] {
-            return (n - 1, n - 1, 0.0);
-        }
-        let k = m.partition_point(|&x| x <= mach); // 1..n-1
-        let i = k - 1;
-        (i, k, (mach - m[i]) / (m[k] - m[i]))
+        mach_interval(&self.mach, mach)
     }
 
     /// One coefficient vector interpolated at `mach`.
