@@ -11,37 +11,7 @@
 //! a grid that includes the breakpoints, both ends and NaN. The model itself (the table,
 //! its interpolation and the polynomial) stays defined in [`crate::vehicle::aerodynamics`].
 
-use crate::vehicle::aerodynamics::{AeroCoefficients, AeroModel};
-
-/// Number of Mach-dependent coefficient vectors of relation (10).
-pub const AERO_VECTORS: usize = 17;
-
-// Index of each vector in a node's row.
-const A1: usize = 0;
-const A2: usize = 1;
-const A3: usize = 2;
-const A4: usize = 3;
-const A13: usize = 4;
-const B1: usize = 5;
-const B2: usize = 6;
-const B3: usize = 7;
-const B4: usize = 8;
-const C1: usize = 9;
-const C2: usize = 10;
-const C3: usize = 11;
-const C5: usize = 12;
-const D1: usize = 13;
-const D2: usize = 14;
-const D3: usize = 15;
-const D4: usize = 16;
-
-/// The vectors of `m` in row order.
-fn vectors(m: &AeroModel) -> [&[f64]; AERO_VECTORS] {
-    [
-        &m.a1, &m.a2, &m.a3, &m.a4, &m.a13, &m.b1, &m.b2, &m.b3, &m.b4, &m.c1, &m.c2, &m.c3, &m.c5, &m.d1, &m.d2,
-        &m.d3, &m.d4,
-    ]
-}
+use crate::vehicle::aerodynamics::{hermite_slope, mach_interval, relation_10, AeroCoefficients, AeroModel, AERO_VECTORS};
 
 /// An [`AeroModel`]'s Mach tables with the Hermite slopes precomputed, node-major (one row
 /// of 17 values and one of 17 slopes per Mach breakpoint).
@@ -58,7 +28,7 @@ impl AeroTables {
     pub fn new(model: &AeroModel) -> Self {
         let m = &model.mach;
         let n = m.len();
-        let vs = vectors(model);
+        let vs = model.coefficient_vectors().map(|(_, v)| v);
         let mut values = vec![[0.0; AERO_VECTORS]; n];
         let mut slopes = vec![[0.0; AERO_VECTORS]; n];
         for (c, v) in vs.iter().enumerate() {
@@ -73,7 +43,7 @@ impl AeroTables {
     /// Interval and weight at `mach` (constant beyond the ends), as `AeroModel` finds them.
     #[inline]
     fn mach_weight(&self, mach: f64) -> (usize, usize, f64) {
-        crate::vehicle::aerodynamics::mach_interval(&self.mach, mach)
+        mach_interval(&self.mach, mach)
     }
 
     /// The 17 vectors interpolated at `mach` (monotone piecewise-cubic Hermite, as
@@ -98,7 +68,8 @@ impl AeroTables {
         out
     }
 
-    /// Relation (10), exactly as [`AeroModel::coefficients`] (same arguments, same result).
+    /// Relation (10), exactly as [`AeroModel::coefficients`] (same arguments, same result,
+    /// the same polynomial: `vehicle::aerodynamics::relation_10`).
     #[allow(clippy::too_many_arguments)]
     #[inline]
     pub fn coefficients(
@@ -111,36 +82,8 @@ impl AeroTables {
         r_hat: f64,
         engine_burning: bool,
     ) -> AeroCoefficients {
-        let f = self.interpolate_all(mach);
-        let (a, b) = (alpha_rad, beta_rad);
-        let (a2, b2) = (a * a, b * b);
-        let s_base = if engine_burning { 0.0 } else { 1.0 };
-        let (cb1, cb2, cb3, cb4) = (f[B1], f[B2], f[B3], f[B4]);
-        let (cd1, cd2, cd3, cd4) = (f[D1], f[D2], f[D3], f[D4]);
-        AeroCoefficients {
-            cx: f[A1] + f[A2] * (a2 + b2) + f[A3] * (a2 * a2 + b2 * b2) + f[A4] * a2 * b2 + f[A13] * s_base,
-            cy: -cb1 * a - cb2 * a2 * a - cb3 * b2 * a - cb4 * r_hat,
-            cz: cb1 * b + cb2 * b2 * b + cb3 * a2 * b + cb4 * q_hat,
-            cl: f[C1] + f[C2] * (a2 + b2) * a * b + f[C3] * p_hat + f[C5] * (a * q_hat - b * r_hat),
-            cm: cd1 * b + cd2 * b2 * b + cd3 * b * a2 + cd4 * q_hat,
-            cn: cd1 * a + cd2 * a2 * a + cd3 * a * b2 + cd4 * r_hat,
-        }
+        relation_10(&self.interpolate_all(mach), alpha_rad, beta_rad, p_hat, q_hat, r_hat, engine_burning)
     }
-}
-
-/// The Fritsch-Butland slope of `values` at node `j` (zero at the end points and at local
-/// extrema): the expression of `AeroModel::interpolate`.
-fn hermite_slope(m: &[f64], values: &[f64], j: usize) -> f64 {
-    if j == 0 || j + 1 >= m.len() {
-        return 0.0;
-    }
-    let (h0, h1) = (m[j] - m[j - 1], m[j + 1] - m[j]);
-    let (d0, d1) = ((values[j] - values[j - 1]) / h0, (values[j + 1] - values[j]) / h1);
-    if d0 * d1 <= 0.0 {
-        return 0.0;
-    }
-    let (w0, w1) = (2.0 * h1 + h0, h1 + 2.0 * h0);
-    (w0 + w1) / (w0 / d0 + w1 / d1)
 }
 
 #[cfg(test)]

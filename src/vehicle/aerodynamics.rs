@@ -158,6 +158,73 @@ pub(crate) fn mach_interval(m: &[f64], mach: f64) -> (usize, usize, f64) {
     (i, k, (mach - m[i]) / (m[k] - m[i]))
 }
 
+/// Number of Mach-dependent coefficient vectors of relation (10).
+pub const AERO_VECTORS: usize = 17;
+
+// Index of each coefficient in the order of [`AeroModel::coefficient_vectors`].
+const A1: usize = 0;
+const A2: usize = 1;
+const A3: usize = 2;
+const A4: usize = 3;
+const A13: usize = 4;
+const B1: usize = 5;
+const B2: usize = 6;
+const B3: usize = 7;
+const B4: usize = 8;
+const C1: usize = 9;
+const C2: usize = 10;
+const C3: usize = 11;
+const C5: usize = 12;
+const D1: usize = 13;
+const D2: usize = 14;
+const D3: usize = 15;
+const D4: usize = 16;
+
+/// Relation (10) with the 17 coefficients already interpolated at the Mach number, in the
+/// order of [`AeroModel::coefficient_vectors`] (shared by [`AeroModel::coefficients`] and
+/// the right-hand side's prepared tables, `dynamics::aero_tables`).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn relation_10(
+    f: &[f64; AERO_VECTORS],
+    alpha_rad: f64,
+    beta_rad: f64,
+    p_hat: f64,
+    q_hat: f64,
+    r_hat: f64,
+    engine_burning: bool,
+) -> AeroCoefficients {
+    let (a, b) = (alpha_rad, beta_rad);
+    let (a2, b2) = (a * a, b * b);
+    let s_base = if engine_burning { 0.0 } else { 1.0 };
+    let (cb1, cb2, cb3, cb4) = (f[B1], f[B2], f[B3], f[B4]);
+    let (cd1, cd2, cd3, cd4) = (f[D1], f[D2], f[D3], f[D4]);
+    AeroCoefficients {
+        cx: f[A1] + f[A2] * (a2 + b2) + f[A3] * (a2 * a2 + b2 * b2) + f[A4] * a2 * b2 + f[A13] * s_base,
+        cy: -cb1 * a - cb2 * a2 * a - cb3 * b2 * a - cb4 * r_hat,
+        cz: cb1 * b + cb2 * b2 * b + cb3 * a2 * b + cb4 * q_hat,
+        cl: f[C1] + f[C2] * (a2 + b2) * a * b + f[C3] * p_hat + f[C5] * (a * q_hat - b * r_hat),
+        cm: cd1 * b + cd2 * b2 * b + cd3 * b * a2 + cd4 * q_hat,
+        cn: cd1 * a + cd2 * a2 * a + cd3 * a * b2 + cd4 * r_hat,
+    }
+}
+
+/// The Fritsch-Butland slope of `values` over the breakpoints `m` at node `j`: zero at the
+/// end points (where the table is held constant) and at local extrema, else the weighted
+/// harmonic mean of the two neighbouring secants (monotone, no overshoot).
+pub(crate) fn hermite_slope(m: &[f64], values: &[f64], j: usize) -> f64 {
+    if j == 0 || j + 1 >= m.len() {
+        return 0.0;
+    }
+    let (h0, h1) = (m[j] - m[j - 1], m[j + 1] - m[j]);
+    let (d0, d1) = ((values[j] - values[j - 1]) / h0, (values[j + 1] - values[j]) / h1);
+    if d0 * d1 <= 0.0 {
+        return 0.0;
+    }
+    let (w0, w1) = (2.0 * h1 + h0, h1 + 2.0 * h0);
+    (w0 + w1) / (w0 / d0 + w1 / d1)
+}
+
 fn round_to(x: f64, decimals: i32) -> f64 {
     let s = 10f64.powi(decimals);
     (x * s).round() / s
@@ -281,18 +348,7 @@ impl AeroModel {
         // order at every breakpoint crossing), and no overshoot between the points.
         let m = &self.mach;
         let h = m[k] - m[i];
-        let slope = |j: usize| -> f64 {
-            if j == 0 || j + 1 >= m.len() {
-                return 0.0;
-            }
-            let (h0, h1) = (m[j] - m[j - 1], m[j + 1] - m[j]);
-            let (d0, d1) = ((values[j] - values[j - 1]) / h0, (values[j + 1] - values[j]) / h1);
-            if d0 * d1 <= 0.0 {
-                return 0.0;
-            }
-            let (w0, w1) = (2.0 * h1 + h0, h1 + 2.0 * h0);
-            (w0 + w1) / (w0 / d0 + w1 / d1)
-        };
+        let slope = |j: usize| hermite_slope(m, values, j);
         let (t2, t3) = (w * w, w * w * w);
         (2.0 * t3 - 3.0 * t2 + 1.0) * values[i]
             + (t3 - 2.0 * t2 + w) * h * slope(i)
@@ -315,24 +371,8 @@ impl AeroModel {
         r_hat: f64,
         engine_burning: bool,
     ) -> AeroCoefficients {
-        let f = |v: &Vec<f64>| self.interpolate(v, mach);
-        let (a, b) = (alpha_rad, beta_rad);
-        let (a2, b2) = (a * a, b * b);
-        let s_base = if engine_burning { 0.0 } else { 1.0 };
-        let (cb1, cb2, cb3, cb4) = (f(&self.b1), f(&self.b2), f(&self.b3), f(&self.b4));
-        let (cd1, cd2, cd3, cd4) = (f(&self.d1), f(&self.d2), f(&self.d3), f(&self.d4));
-        AeroCoefficients {
-            cx: f(&self.a1)
-                + f(&self.a2) * (a2 + b2)
-                + f(&self.a3) * (a2 * a2 + b2 * b2)
-                + f(&self.a4) * a2 * b2
-                + f(&self.a13) * s_base,
-            cy: -cb1 * a - cb2 * a2 * a - cb3 * b2 * a - cb4 * r_hat,
-            cz: cb1 * b + cb2 * b2 * b + cb3 * a2 * b + cb4 * q_hat,
-            cl: f(&self.c1) + f(&self.c2) * (a2 + b2) * a * b + f(&self.c3) * p_hat + f(&self.c5) * (a * q_hat - b * r_hat),
-            cm: cd1 * b + cd2 * b2 * b + cd3 * b * a2 + cd4 * q_hat,
-            cn: cd1 * a + cd2 * a2 * a + cd3 * a * b2 + cd4 * r_hat,
-        }
+        let f = self.coefficient_vectors().map(|(_, v)| self.interpolate(v, mach));
+        relation_10(&f, alpha_rad, beta_rad, p_hat, q_hat, r_hat, engine_burning)
     }
 
     /// Force and moment in body axes, the moment about the centre of mass at
