@@ -86,19 +86,27 @@ def phase_panel(ax, d):
     ax.set_ylim(0.5, 8.5)
 
 
-def fig5(w, t_max, path):
+def angle_panel(ax, w, angle, sym):
+    """An attitude angle (`pitch` or `yaw`) in both angle sets with its desired value, each
+    desired curve shown only while the command law uses its set (start frame in the ascent,
+    geographic in the injection)."""
     start = w["angle_set"] == 1
     geo = w["angle_set"] == 2
+    desired = w[f"{angle}_desired_deg"]
+    ax.plot(w["time_s"], w[f"{angle}_deg"], lw=0.9, label=f"{angle} ${sym}$ (start frame)")
+    ax.plot(w["time_s"], masked(desired, start), "--", lw=0.9, label=f"desired {angle} ${sym}_d$ (start frame, ascent)")
+    ax.plot(w["time_s"], w[f"geographic_{angle}_deg"], lw=0.7, alpha=0.8, label=f"geographic {angle} ${sym}_g$")
+    ax.plot(w["time_s"], masked(desired, geo), "--", lw=0.9, label=f"desired {angle} ${sym}_{{gd}}$ (geographic, injection)")
+    ax.set_ylabel(f"{angle} [deg]")
+
+
+def fig5(w, t_max, path):
     fig, ax = plt.subplots(5, 1, figsize=(9, 12), sharex=True)
     ax[0].plot(w["time_s"], w["delta_n_deg"], lw=0.8)
     ax[0].set_ylabel("pitch thrust deflection\n$\\delta_n$ [deg]")
     ax[1].plot(w["time_s"], w["climb_angle_deg"], lw=0.8)
     ax[1].set_ylabel("climb angle $\\gamma$ [deg]")
-    ax[2].plot(w["time_s"], w["pitch_deg"], lw=0.9, label="pitch $\\theta$ (start frame)")
-    ax[2].plot(w["time_s"], masked(w["pitch_desired_deg"], start), "--", lw=0.9, label="desired pitch $\\theta_d$ (start frame, ascent)")
-    ax[2].plot(w["time_s"], w["geographic_pitch_deg"], lw=0.7, alpha=0.8, label="geographic pitch $\\theta_g$")
-    ax[2].plot(w["time_s"], masked(w["pitch_desired_deg"], geo), "--", lw=0.9, label="desired pitch $\\theta_{gd}$ (geographic, injection)")
-    ax[2].set_ylabel("pitch [deg]")
+    angle_panel(ax[2], w, "pitch", "\\theta")
     ax[3].plot(w["time_s"], w["alpha_deg"], lw=0.8)
     ax[3].set_ylabel("incidence $\\alpha$ [deg]")
     phase_panel(ax[4], w)
@@ -106,16 +114,10 @@ def fig5(w, t_max, path):
 
 
 def fig6(w, t_max, path):
-    start = w["angle_set"] == 1
-    geo = w["angle_set"] == 2
     fig, ax = plt.subplots(6, 1, figsize=(9, 14), sharex=True)
     ax[0].plot(w["time_s"], w["delta_m_deg"], lw=0.8)
     ax[0].set_ylabel("yaw thrust deflection\n$\\delta_m$ [deg]")
-    ax[1].plot(w["time_s"], w["yaw_deg"], lw=0.9, label="yaw $\\psi$ (start frame)")
-    ax[1].plot(w["time_s"], masked(w["yaw_desired_deg"], start), "--", lw=0.9, label="desired yaw $\\psi_d$ (start frame, ascent)")
-    ax[1].plot(w["time_s"], w["geographic_yaw_deg"], lw=0.7, alpha=0.8, label="geographic yaw $\\psi_g$")
-    ax[1].plot(w["time_s"], masked(w["yaw_desired_deg"], geo), "--", lw=0.9, label="desired yaw $\\psi_{gd}$ (geographic, injection)")
-    ax[1].set_ylabel("yaw [deg]")
+    angle_panel(ax[1], w, "yaw", "\\psi")
     ax[2].plot(w["time_s"], w["beta_deg"], lw=0.8)
     ax[2].set_ylabel("sideslip $\\beta$ [deg]")
     ax[3].plot(w["time_s"], w["track_angle_deg"], lw=0.8)
