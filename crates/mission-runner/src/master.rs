@@ -216,36 +216,42 @@ impl Inputs {
         // Integer and Boolean inputs (the stage, the cut-off) change a few times per flight:
         // they are set at the first step and then only when a value changed (an FMU keeps
         // an input's value until it is set again), one C call saved per type and step.
-        if !self.int_vrs.is_empty() {
-            let mut changed = !self.int_sent;
-            for (v, &k) in self.int.iter_mut().zip(&self.int_src) {
-                changed |= *v != values.int[k];
-                *v = values.int[k];
-            }
-            if changed {
-                self.int_sent = false;
-                inst.set_integer(&self.int_vrs, &self.int)?;
-                self.int_sent = true;
-            }
-        }
-        if !self.bool_vrs.is_empty() {
-            let mut changed = !self.bool_sent;
-            for (v, &k) in self.boolean.iter_mut().zip(&self.bool_src) {
-                changed |= *v != values.boolean[k];
-                *v = values.boolean[k];
-            }
-            if changed {
-                self.bool_sent = false;
-                inst.set_boolean(&self.bool_vrs, &self.boolean)?;
-                self.bool_sent = true;
-            }
-        }
+        let int_vrs = &self.int_vrs;
+        send_if_changed(&mut self.int, &self.int_src, &values.int, &mut self.int_sent, |v| inst.set_integer(int_vrs, v))?;
+        let bool_vrs = &self.bool_vrs;
+        send_if_changed(&mut self.boolean, &self.bool_src, &values.boolean, &mut self.bool_sent, |v| inst.set_boolean(bool_vrs, v))?;
         if !self.string_vrs.is_empty() {
             let s: Vec<&str> = self.string_src.iter().map(|&(f, k)| outputs[f].string[k].as_str()).collect();
             inst.set_string(&self.string_vrs, &s)?;
         }
         Ok(())
     }
+}
+
+/// Gathers `buf[i] = values[src[i]]` and passes `buf` to `set` when a value changed or it was
+/// never sent (`sent` stays false if `set` fails, so the next step retries): the Integer and
+/// Boolean inputs, which an FMU keeps until they are set again.
+fn send_if_changed<T: Copy + PartialEq>(
+    buf: &mut [T],
+    src: &[usize],
+    values: &[T],
+    sent: &mut bool,
+    set: impl FnOnce(&[T]) -> Result<(), CallError>,
+) -> Result<(), CallError> {
+    if buf.is_empty() {
+        return Ok(());
+    }
+    let mut changed = !*sent;
+    for (v, &k) in buf.iter_mut().zip(src) {
+        changed |= *v != values[k];
+        *v = values[k];
+    }
+    if changed {
+        *sent = false;
+        set(buf)?;
+        *sent = true;
+    }
+    Ok(())
 }
 
 /// The FMU output behind each Real field of [`Sample`], in [`sample_from`]'s order (the
