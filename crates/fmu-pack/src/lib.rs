@@ -9,6 +9,15 @@ use microlauncher::fmi::{Causality, FmiModel, Start, VarKind, Variable};
 use microlauncher::models::attitude_controller::AttitudeControllerFmu;
 use microlauncher::models::launcher_plant::LauncherPlantFmu;
 
+/// How the interface documents (the Markdown here, the FMU's `documentation/index.html`)
+/// group the variables: a title and the causalities under it.
+pub const VARIABLE_GROUPS: [(&str, &[Causality]); 4] = [
+    ("Inputs", &[Causality::Input]),
+    ("Outputs", &[Causality::Output]),
+    ("Parameters", &[Causality::Parameter, Causality::CalculatedParameter]),
+    ("Other variables", &[Causality::Independent, Causality::Local]),
+];
+
 /// The interface documents: (file name below `docs/interface/`, generated Markdown).
 pub fn interface_docs() -> Vec<(String, String)> {
     vec![
@@ -52,13 +61,7 @@ pub fn interface_markdown<M: FmiModel>(collapse_subscripts: bool) -> String {
              `x[i].y (i = 1..n)`; where the cells' start values or ranges differ the row says \"varies\".\n",
         );
     }
-    let groups: [(&str, &[Causality]); 4] = [
-        ("Inputs", &[Causality::Input]),
-        ("Outputs", &[Causality::Output]),
-        ("Parameters", &[Causality::Parameter, Causality::CalculatedParameter]),
-        ("Other variables", &[Causality::Independent, Causality::Local]),
-    ];
-    for (title, causalities) in groups {
+    for (title, causalities) in VARIABLE_GROUPS {
         let members: Vec<&Variable> = vars.iter().filter(|v| causalities.contains(&v.causality)).collect();
         if members.is_empty() {
             continue;

@@ -137,14 +137,7 @@ fn documentation<M: FmiModel>(summary: &str) -> String {
     h.push_str("<li>Capabilities: variable communication step size, get/set and serialize FMU state</li>\n");
     h.push_str(&format!("<li>Variables: {}</li>\n", vars.len()));
     h.push_str("</ul>\n");
-    use microlauncher::fmi::Causality as C;
-    let groups: [(&str, &[C]); 4] = [
-        ("Inputs", &[C::Input]),
-        ("Outputs", &[C::Output]),
-        ("Parameters", &[C::Parameter, C::CalculatedParameter]),
-        ("Other variables", &[C::Independent, C::Local]),
-    ];
-    for (title, causalities) in groups {
+    for (title, causalities) in fmu_pack::VARIABLE_GROUPS {
         let rows: Vec<&Variable> = vars.iter().filter(|v| causalities.contains(&v.causality)).collect();
         if rows.is_empty() {
             continue;
