@@ -11,7 +11,9 @@
 //! offsets [deg] (the campaign's misalignment); `CN_SCALE` a factor on the normal force
 //! and its moment; `ETA` a factor on the cross-flow part of the normal force only;
 //! `BOOST_S`, `BOOST_N` a stage-1 boost of that length and thrust with the sustain thrust
-//! set to burn the same propellant by 75 s; `KA`, `KP`, `KQ` the ascent k_alpha = k_beta,
+//! set to burn the same propellant by 75 s (the 10 s mass row moves to the end of the boost
+//! with its mass; its centre of mass and inertias are left as they were: a study
+//! approximation, not a vehicle to ship); `KA`, `KP`, `KQ` the ascent k_alpha = k_beta,
 //! k_theta = k_psi, k_q = k_r; `S2` the stage-2 gain scale; `DUMP` prints the injection
 //! every 5 s.
 
