@@ -3,6 +3,9 @@
 //! in hexadecimal: two builds that print the same lines fly bit-identical missions.
 //! `cargo run --release --example mission_fingerprint [-- 7000]` (long enough for a
 //! revolution after the cut-off, it also prints the orbit-averaged elements).
+//! `STEP=0.02` flies it with another communication step than the reference 10 ms (a
+//! step study: at 15 ms the orbit is 445 x 506 km, at 20 ms the ascent loop fails before
+//! the cut-off; the controller's gains are tuned for 100 Hz).
 use microlauncher::controller::ControllerParams;
 use microlauncher::mission::{fly, Sample};
 use microlauncher::plant::PlantConfig;
@@ -33,17 +36,18 @@ fn sample_bits(s: &Sample) -> Vec<u64> {
 
 fn main() {
     let t_end: f64 = std::env::args().nth(1).map_or(680.0, |a| a.parse().expect("seconds"));
-    let mut h = 0xcbf29ce484222325u64;
+    let mut hash = 0xcbf29ce484222325u64;
     let mut n = 0usize;
-    let flight = fly(PlantConfig::reference(), ControllerParams::default(), 0.01, t_end, |s| {
+    let h_step: f64 = std::env::var("STEP").map_or(0.01, |v| v.parse().expect("STEP in s"));
+    let flight = fly(PlantConfig::reference(), ControllerParams::default(), h_step, t_end, |s| {
         for x in sample_bits(s) {
-            mix(&mut h, x);
+            mix(&mut hash, x);
         }
         n += 1;
     })
     .expect("valid configuration");
     let c = flight.summary.at_cut_off.expect("the mission reaches the cut-off");
-    println!("samples {n}, fingerprint {h:016x}");
+    println!("samples {n}, fingerprint {hash:016x}");
     println!("cut-off t = {:.2} s: perigee {:.6} km, apogee {:.6} km, e {:.9}, i {:.9} deg", c.time_s,
         c.perigee_altitude_m / 1e3, c.apogee_altitude_m / 1e3, c.eccentricity, c.inclination_rad.to_degrees());
     if let Some(m) = flight.summary.mean_elements {
