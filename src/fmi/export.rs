@@ -56,8 +56,13 @@ fn panic_text(p: &(dyn Any + Send)) -> String {
 /// Runs `body` on the instance behind `c`, after the NULL check and the state mask, under
 /// `catch_unwind`. See the module documentation.
 ///
+/// Inlined into every exported function (so `f` is a constant there: the "unsupported" and
+/// state-mask tests fold to one mask test); everything after a failure is in
+/// [`guarded_failure`], off the path of the calls that succeed.
+///
 /// # Safety
 /// `c` must be NULL or a live handle of an `Instance<M>`.
+#[inline(always)]
 unsafe fn guarded<M: FmiModel>(c: fmi2Component, f: Func, body: impl FnOnce(&mut Instance<M>) -> Outcome) -> fmi2Status {
     // SAFETY: per the contract.
     let Some(inst) = (unsafe { instance_mut::<M>(c) }) else {
@@ -73,6 +78,22 @@ unsafe fn guarded<M: FmiModel>(c: fmi2Component, f: Func, body: impl FnOnce(&mut
         }
         body(inst)
     }));
+    match result {
+        Ok(Ok(status)) => status,
+        other => guarded_failure(inst, f, state_before, other),
+    }
+}
+
+/// What [`guarded`] does when the body failed or panicked: log, and move the instance to
+/// Error where the status says so.
+#[cold]
+#[inline(never)]
+fn guarded_failure<M: FmiModel>(
+    inst: &mut Instance<M>,
+    f: Func,
+    state_before: State,
+    result: std::thread::Result<Outcome>,
+) -> fmi2Status {
     match result {
         Ok(Ok(status)) => status,
         Ok(Err(Fail::Discard(msg))) => {
@@ -420,6 +441,7 @@ macro_rules! getter {
         ///
         /// # Safety
         /// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
+        #[inline]
         pub unsafe fn $fn_name<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut $cty) -> fmi2Status {
             // SAFETY: per the contract.
             unsafe {
@@ -447,43 +469,95 @@ macro_rules! getter {
     };
 }
 
-/// `fmi2GetReal`: the model's output block ([`FmiModel::real_output_block`]) is one load
-/// per value; every other value goes through the checked path of the other getters.
+/// `IDENTITY[k] == k`: a run of consecutive value references `v0 .. v0 + n` is recognised by
+/// comparing the caller's array with `IDENTITY[v0 .. v0 + n]` (one `memcmp`, a few
+/// instructions per value, instead of a check per value).
+static IDENTITY: [u32; 4096] = {
+    let mut a = [0u32; 4096];
+    let mut i = 0;
+    while i < a.len() {
+        a[i] = i as u32;
+        i += 1;
+    }
+    a
+};
+
+/// The coupling fast path of the Real getters and setters: when `vrs` are the consecutive
+/// value references `first + k .. first + k + vrs.len()` of a block of `len` values (as a
+/// master that reads or writes a block in one call passes them), `Some(k)`; `None` sends
+/// the call through the checked path, value by value. `n == 0` gives `Some(0)`.
+#[inline(always)]
+fn block_run(vrs: &[u32], first: u32, len: usize) -> Option<usize> {
+    let Some(&v0) = vrs.first() else { return Some(0) };
+    let k = v0.wrapping_sub(first) as usize;
+    let n = vrs.len();
+    let inside = k < len && n <= len - k;
+    let start = v0 as usize;
+    (inside && n <= IDENTITY.len() - start.min(IDENTITY.len()) && vrs == &IDENTITY[start..start + n]).then_some(k)
+}
+
+/// Whether every value is finite, by one branch-free pass (the exponent field all ones
+/// carries into the sign bit when 2^52 is added to it).
+#[inline(always)]
+fn all_finite(vals: &[f64]) -> bool {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    let carry = vals.iter().fold(0u64, |c, x| c | (x.to_bits() & EXPONENT).wrapping_add(1 << 52));
+    carry >> 63 == 0
+}
+
+/// `fmi2GetReal`: a run of consecutive value references of the model's output block
+/// ([`FmiModel::real_output_block`]) is one copy ([`block_run`]); any other call goes
+/// through the checked path (the block's values one load each, the others as the other
+/// getters do).
 ///
 /// # Safety
 /// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
+#[inline]
 pub unsafe fn fmi2_get_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::GetReal, |inst| {
             let vrs = slice_in(vr, nvr, "vr[]")?;
             let out = slice_out(value, nvr, "value[]")?;
-            let want = access::want(VarKind::Real);
-            let m = &inst.model;
-            // A tight loop over the leading values that are in the block (typically all),
-            // then the checked path for the rest.
-            let block = m.real_output_block().unwrap_or(&[]);
+            let block = inst.model.real_output_block().unwrap_or(&[]);
             let block = &block[..block.len().min(M::REAL_OUTPUT_BLOCK_LEN)];
-            let mut done = 0;
-            for (&r, o) in vrs.iter().zip(out.iter_mut()) {
-                match block.get(r.wrapping_sub(M::REAL_OUTPUT_BLOCK_FIRST) as usize) {
-                    Some(&x) => *o = x,
-                    None => break,
+            match block_run(vrs, M::REAL_OUTPUT_BLOCK_FIRST, block.len()) {
+                Some(k) => {
+                    out.copy_from_slice(&block[k..k + out.len()]);
+                    status_of(fmi2OK)
                 }
-                done += 1;
+                None => get_real_checked(inst, vrs, out),
             }
-            for (&r, o) in vrs[done..].iter().zip(out[done..].iter_mut()) {
-                if inst.access(r) & access::KIND_MASK != want {
-                    return Err(lookup_failure(inst, r, VarKind::Real));
-                }
-                match m.get_real(r) {
-                    Ok(x) => *o = x,
-                    Err(e) => return Err(value_failure(inst, r, e)),
-                }
-            }
-            status_of(fmi2OK)
         })
     }
+}
+
+/// [`fmi2_get_real`] of a call with a value outside the output block: the leading values
+/// in the block from it, then per value the access byte and the model's `get_real`.
+#[inline(never)]
+fn get_real_checked<M: FmiModel>(inst: &Instance<M>, vrs: &[u32], out: &mut [f64]) -> Outcome {
+    let want = access::want(VarKind::Real);
+    let m = &inst.model;
+    let block = m.real_output_block().unwrap_or(&[]);
+    let block = &block[..block.len().min(M::REAL_OUTPUT_BLOCK_LEN)];
+    let mut done = 0;
+    for (&r, o) in vrs.iter().zip(out.iter_mut()) {
+        match block.get(r.wrapping_sub(M::REAL_OUTPUT_BLOCK_FIRST) as usize) {
+            Some(&x) => *o = x,
+            None => break,
+        }
+        done += 1;
+    }
+    for (&r, o) in vrs[done..].iter().zip(out[done..].iter_mut()) {
+        if inst.access(r) & access::KIND_MASK != want {
+            return Err(lookup_failure(inst, r, VarKind::Real));
+        }
+        match m.get_real(r) {
+            Ok(x) => *o = x,
+            Err(e) => return Err(value_failure(inst, r, e)),
+        }
+    }
+    status_of(fmi2OK)
 }
 getter!(/// `fmi2GetInteger`.
     fmi2_get_integer, Func::GetInteger, VarKind::Integer, fmi2Integer, |m, r| m.get_integer(r));
@@ -523,6 +597,7 @@ macro_rules! setter {
         ///
         /// # Safety
         /// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
+        #[inline]
         pub unsafe fn $fn_name<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const $cty) -> fmi2Status {
             // SAFETY: per the contract.
             unsafe {
@@ -553,53 +628,71 @@ macro_rules! setter {
     };
 }
 
-/// `fmi2SetReal`. Non-finite values are refused by the layer for every variable. A finite
-/// value of the model's input block ([`FmiModel::real_input_block`]: inputs, settable in
-/// every state this function is allowed in, checked at instantiation) is one store; every
-/// other value goes through the checked path of the other setters (type, settable in this
-/// state, the model's own checks and messages).
+/// `fmi2SetReal`. Non-finite values are refused by the layer for every variable. When the value
+/// references are a run of consecutive ones of the model's input block
+/// ([`FmiModel::real_input_block`]: inputs, settable in every state this function is allowed
+/// in, checked at instantiation; see [`block_run`]) and every value is finite, they are one
+/// copy; any other call goes through the checked path (finite values of the block one store
+/// each, the others as the other setters do: type, settable in this state, the model's own
+/// checks and messages).
 ///
 /// # Safety
 /// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
+#[inline]
 pub unsafe fn fmi2_set_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::SetReal, |inst| {
             let vrs = slice_in(vr, nvr, "vr[]")?;
             let vals = slice_in(value, nvr, "value[]")?;
-            let want = access::want(VarKind::Real);
-            let settable = access::settable_bit(inst.state());
-            // A tight loop over the leading values that are finite and in the block
-            // (typically all), then the checked path for the rest.
-            let mut done = 0;
-            {
-                let block = inst.model.real_input_block();
-                let n = block.len().min(M::REAL_INPUT_BLOCK_LEN);
-                let block = &mut block[..n];
-                for (&r, &x) in vrs.iter().zip(vals) {
-                    match block.get_mut(r.wrapping_sub(M::REAL_INPUT_BLOCK_FIRST) as usize) {
-                        Some(slot) if x.is_finite() => *slot = x,
-                        _ => break,
-                    }
-                    done += 1;
+            let block = inst.model.real_input_block();
+            let n = block.len().min(M::REAL_INPUT_BLOCK_LEN);
+            let block = &mut block[..n];
+            match block_run(vrs, M::REAL_INPUT_BLOCK_FIRST, n) {
+                Some(k) if all_finite(vals) => {
+                    block[k..k + vals.len()].copy_from_slice(vals);
+                    status_of(fmi2OK)
                 }
+                _ => set_real_checked(inst, vrs, vals),
             }
-            for (&r, &x) in vrs[done..].iter().zip(&vals[done..]) {
-                let a = inst.access(r);
-                if a & access::KIND_MASK != want {
-                    return Err(lookup_failure(inst, r, VarKind::Real));
-                }
-                if a & settable == 0 {
-                    return Err(settable_failure(inst, r, VarKind::Real));
-                }
-                let result = if x.is_finite() { inst.model.set_real(r, x) } else { Err(format!("value {x} is not finite")) };
-                if let Err(e) = result {
-                    return Err(value_failure(inst, r, e));
-                }
-            }
-            status_of(fmi2OK)
         })
     }
+}
+
+/// [`fmi2_set_real`] of a call with a value outside the input block or not finite: the
+/// leading finite values in the block into it, then per value the access byte, the
+/// finiteness and the model's `set_real`.
+#[inline(never)]
+fn set_real_checked<M: FmiModel>(inst: &mut Instance<M>, vrs: &[u32], vals: &[f64]) -> Outcome {
+    let want = access::want(VarKind::Real);
+    let settable = access::settable_bit(inst.state());
+    let mut done = 0;
+    {
+        let block = inst.model.real_input_block();
+        let n = block.len().min(M::REAL_INPUT_BLOCK_LEN);
+        let block = &mut block[..n];
+        for (&r, &x) in vrs.iter().zip(vals) {
+            match block.get_mut(r.wrapping_sub(M::REAL_INPUT_BLOCK_FIRST) as usize) {
+                Some(slot) if x.is_finite() => *slot = x,
+                _ => break,
+            }
+            done += 1;
+        }
+    }
+    for (&r, &x) in vrs[done..].iter().zip(&vals[done..]) {
+        let a = inst.access(r);
+        if a & access::KIND_MASK != want {
+            return Err(lookup_failure(inst, r, VarKind::Real));
+        }
+        if a & settable == 0 {
+            return Err(settable_failure(inst, r, VarKind::Real));
+        }
+        let result = if x.is_finite() { inst.model.set_real(r, x) } else { Err(format!("value {x} is not finite")) };
+        if let Err(e) = result {
+            return Err(value_failure(inst, r, e));
+        }
+    }
+    status_of(fmi2OK)
 }
 setter!(/// `fmi2SetInteger`.
     fmi2_set_integer, Func::SetInteger, VarKind::Integer, fmi2Integer, |m, r, x| m.set_integer(r, x));
@@ -782,6 +875,7 @@ pub fn time_tolerance(t: f64) -> f64 {
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
+#[inline]
 pub unsafe fn fmi2_do_step<M: FmiModel>(c: fmi2Component, tc: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {

@@ -649,12 +649,20 @@ impl Instance {
         self.log.take()
     }
 
+    #[inline(always)]
     fn check(&self, call: impl FnOnce() -> String, status: fmi2Status) -> Result<fmi2Status, CallError> {
         if status == fmi2Status::fmi2OK {
             Ok(status)
         } else {
-            Err(CallError { call: format!("{}: {}", self.name, call()), status, log: self.log.take() })
+            Err(self.call_error(call, status))
         }
+    }
+
+    /// The error of a call that did not return `fmi2OK` (off the path of the calls that do).
+    #[cold]
+    #[inline(never)]
+    fn call_error(&self, call: impl FnOnce() -> String, status: fmi2Status) -> CallError {
+        CallError { call: format!("{}: {}", self.name, call()), status, log: self.log.take() }
     }
 
     /// `fmi2SetDebugLogging(on, categories)`.
@@ -691,12 +699,14 @@ impl Instance {
     }
 
     /// `fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = true)`.
+    #[inline]
     pub fn do_step(&self, t: f64, h: f64) -> Result<(), CallError> {
         // SAFETY: a live instance.
         let s = unsafe { (self.fmu.fns.do_step)(self.comp, t, h, fmi2True) };
         self.check(|| format!("fmi2DoStep(t = {t}, h = {h})"), s).map(|_| ())
     }
 
+    #[inline]
     pub fn get_real(&self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Result<(), CallError> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of the given length.
@@ -704,6 +714,7 @@ impl Instance {
         self.check(|| "fmi2GetReal".into(), s).map(|_| ())
     }
 
+    #[inline]
     pub fn get_integer(&self, vrs: &[fmi2ValueReference], out: &mut [i32]) -> Result<(), CallError> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of the given length.
@@ -711,6 +722,7 @@ impl Instance {
         self.check(|| "fmi2GetInteger".into(), s).map(|_| ())
     }
 
+    #[inline]
     pub fn get_boolean(&self, vrs: &[fmi2ValueReference], out: &mut [fmi2Boolean]) -> Result<(), CallError> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of the given length.
@@ -726,6 +738,7 @@ impl Instance {
         Ok(p.iter().map(|&q| c_str_or(q, "")).collect())
     }
 
+    #[inline]
     pub fn set_real(&self, vrs: &[fmi2ValueReference], v: &[f64]) -> Result<(), CallError> {
         assert_eq!(vrs.len(), v.len());
         // SAFETY: arrays of the given length.
@@ -733,6 +746,7 @@ impl Instance {
         self.check(|| "fmi2SetReal".into(), s).map(|_| ())
     }
 
+    #[inline]
     pub fn set_integer(&self, vrs: &[fmi2ValueReference], v: &[i32]) -> Result<(), CallError> {
         assert_eq!(vrs.len(), v.len());
         // SAFETY: arrays of the given length.
@@ -740,6 +754,7 @@ impl Instance {
         self.check(|| "fmi2SetInteger".into(), s).map(|_| ())
     }
 
+    #[inline]
     pub fn set_boolean(&self, vrs: &[fmi2ValueReference], v: &[fmi2Boolean]) -> Result<(), CallError> {
         assert_eq!(vrs.len(), v.len());
         // SAFETY: arrays of the given length.

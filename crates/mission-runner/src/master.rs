@@ -118,12 +118,22 @@ struct Values {
 
 impl Outputs {
     /// The outputs of `md` that `used` accepts, placed in `values` after those already there.
+    ///
+    /// The Real ones are read in value-reference order, and a gap of at most
+    /// [`MAX_READ_GAP`] value references between two of them is read too when every one of
+    /// them is a Real variable of `md` (the values are not used): an FMU can serve a call
+    /// with consecutive value references as one copy (this project's FMUs do, see
+    /// `fmi::export`), which costs less than skipping the few outputs the run does not use.
     fn new(md: &ModelDescription, used: impl Fn(&str) -> bool, values: &mut Values) -> Outputs {
         let mut o = Outputs { at: (values.real.len(), values.int.len(), values.boolean.len()), ..Default::default() };
+        let mut real: Vec<&crate::fmu::ScalarVariable> = Vec::new();
         for v in md.with_causality(Causality::Output).filter(|v| used(&v.name)) {
             let ty = if v.ty == VarType::Enumeration { VarType::Integer } else { v.ty };
             let (vrs, at) = match ty {
-                VarType::Real => (&mut o.real_vrs, o.at.0),
+                VarType::Real => {
+                    real.push(v);
+                    continue;
+                }
                 VarType::Integer | VarType::Enumeration => (&mut o.int_vrs, o.at.1),
                 VarType::Boolean => (&mut o.bool_vrs, o.at.2),
                 VarType::String => (&mut o.string_vrs, 0),
@@ -132,6 +142,26 @@ impl Outputs {
             vrs.push(v.value_reference);
             o.index.insert((ty, v.value_reference), i);
             o.by_name.insert(v.name.clone(), (ty, i));
+        }
+        real.sort_by_key(|v| v.value_reference);
+        let is_real = |vr: fmi2ValueReference| md.variables.iter().any(|v| v.value_reference == vr && v.ty == VarType::Real);
+        for v in real {
+            let r = v.value_reference;
+            if let Some(&last) = o.real_vrs.last() {
+                if r == last {
+                    // The same value reference under a second name (an alias).
+                    o.by_name.insert(v.name.clone(), (VarType::Real, o.at.0 + o.real_vrs.len() - 1));
+                    continue;
+                }
+                let gap = last + 1..r;
+                if gap.len() <= MAX_READ_GAP && gap.clone().all(is_real) {
+                    o.real_vrs.extend(gap);
+                }
+            }
+            let i = o.at.0 + o.real_vrs.len();
+            o.real_vrs.push(r);
+            o.index.insert((VarType::Real, r), i);
+            o.by_name.insert(v.name.clone(), (VarType::Real, i));
         }
         values.real.resize(o.at.0 + o.real_vrs.len(), 0.0);
         values.int.resize(o.at.1 + o.int_vrs.len(), 0);
@@ -155,6 +185,10 @@ impl Outputs {
         Ok(())
     }
 }
+
+/// The largest run of unused Real value references [`Outputs::new`] reads to keep a read
+/// in one run of consecutive value references.
+pub const MAX_READ_GAP: usize = 4;
 
 /// The inputs of one FMU with the output each one reads (FMU index, index in its vector).
 #[derive(Default)]
@@ -200,6 +234,10 @@ impl Inputs {
                 }
             }
         }
+        // Set in value-reference order (an FMU can take consecutive ones as one copy).
+        let mut real: Vec<(fmi2ValueReference, usize)> = i.real_vrs.iter().copied().zip(i.real_src.iter().copied()).collect();
+        real.sort_by_key(|&(vr, _)| vr);
+        (i.real_vrs, i.real_src) = real.into_iter().unzip();
         i.real = vec![0.0; i.real_vrs.len()];
         i.int = vec![0; i.int_vrs.len()];
         i.boolean = vec![0; i.bool_vrs.len()];
@@ -296,43 +334,45 @@ pub const SAMPLE_REALS: [&str; 34] = [
 /// The FMU output behind each Integer field of [`Sample`], in [`sample_from`]'s order.
 pub const SAMPLE_INTEGERS: [&str; 3] = ["guidance.phase", "stage", "guidance.angle_set"];
 
-/// The sample at time `t` from the values of [`SAMPLE_REALS`] and [`SAMPLE_INTEGERS`].
-fn sample_from(t: f64, r: &[f64; 34], i: &[i32; 3]) -> Sample {
+/// The sample at time `t` from the values of [`SAMPLE_REALS`] and [`SAMPLE_INTEGERS`]
+/// (`r(k)`, `i(k)`: the value of entry k).
+#[inline(always)]
+fn sample_from(t: f64, r: impl Fn(usize) -> f64, i: impl Fn(usize) -> i32) -> Sample {
     Sample {
         time_s: t,
-        phase: i[0],
-        stage: i[1],
-        altitude_m: r[0],
-        speed_m_s: r[1],
-        mach: r[2],
-        dynamic_pressure_pa: r[3],
-        mass_kg: r[4],
-        thrust_n: r[5],
-        propellant_kg: r[6],
-        climb_angle_rad: r[7],
-        pitch_rad: r[8],
-        pitch_desired_rad: r[9],
-        alpha_rad: r[10],
-        yaw_rad: r[11],
-        yaw_desired_rad: r[12],
-        beta_rad: r[13],
-        track_angle_rad: r[14],
-        roll_rate_rad_s: r[15],
-        roll_rad: r[16],
-        delta_l: r[17],
-        delta_m_rad: r[18],
-        delta_n_rad: r[19],
-        geographic_pitch_rad: r[20],
-        geographic_yaw_rad: r[21],
-        geographic_roll_rad: r[22],
-        angle_set: i[2],
-        semi_major_axis_m: r[23],
-        eccentricity: r[24],
-        inclination_rad: r[25],
-        perigee_altitude_m: r[26],
-        apogee_altitude_m: r[27],
-        position_eci_m: [r[28], r[29], r[30]],
-        velocity_eci_m_s: [r[31], r[32], r[33]],
+        phase: i(0),
+        stage: i(1),
+        altitude_m: r(0),
+        speed_m_s: r(1),
+        mach: r(2),
+        dynamic_pressure_pa: r(3),
+        mass_kg: r(4),
+        thrust_n: r(5),
+        propellant_kg: r(6),
+        climb_angle_rad: r(7),
+        pitch_rad: r(8),
+        pitch_desired_rad: r(9),
+        alpha_rad: r(10),
+        yaw_rad: r(11),
+        yaw_desired_rad: r(12),
+        beta_rad: r(13),
+        track_angle_rad: r(14),
+        roll_rate_rad_s: r(15),
+        roll_rad: r(16),
+        delta_l: r(17),
+        delta_m_rad: r(18),
+        delta_n_rad: r(19),
+        geographic_pitch_rad: r(20),
+        geographic_yaw_rad: r(21),
+        geographic_roll_rad: r(22),
+        angle_set: i(2),
+        semi_major_axis_m: r(23),
+        eccentricity: r(24),
+        inclination_rad: r(25),
+        perigee_altitude_m: r(26),
+        apogee_altitude_m: r(27),
+        position_eci_m: [r(28), r(29), r(30)],
+        velocity_eci_m_s: [r(31), r(32), r(33)],
     }
 }
 
@@ -536,10 +576,8 @@ impl Master {
     }
 
     fn sample(&self, t: f64) -> Sample {
-        let v = &self.values;
-        let r = self.real_src.map(|i| v.real[i]);
-        let n = self.int_src.map(|i| v.int[i]);
-        let mut s = sample_from(t, &r, &n);
+        let (real, int) = (&self.values.real[..], &self.values.int[..]);
+        let mut s = sample_from(t, |k| real[self.real_src[k]], |k| int[self.int_src[k]]);
         // The plant FMU reports the apogee of an open orbit as 1e30 (its documented
         // stand-in for infinity); the in-process record has +inf there.
         if s.apogee_altitude_m >= OPEN_ORBIT_APOGEE_M {
