@@ -116,6 +116,37 @@ fn main() -> ExitCode {
     }
 }
 
+/// Rows queued between the stepping loop and the CSV writer thread (a bounded queue: the
+/// loop waits when the writer is this far behind).
+const CSV_QUEUE_ROWS: usize = 4096;
+
+/// The CSV writer: a thread that formats the samples it receives ([`Sample::csv_row`], the
+/// header first) into `file` and flushes it when the sender is dropped. The stepping loop
+/// only copies each recorded sample into the queue; the formatting, which costs about as
+/// much as a quarter of the stepping, runs beside it.
+fn csv_writer(file: std::fs::File) -> (std::sync::mpsc::SyncSender<Sample>, std::thread::JoinHandle<std::io::Result<()>>) {
+    let (tx, rx) = std::sync::mpsc::sync_channel::<Sample>(CSV_QUEUE_ROWS);
+    let handle = std::thread::spawn(move || -> std::io::Result<()> {
+        let mut csv = std::io::BufWriter::new(file);
+        writeln!(csv, "{}", Sample::CSV_HEADER)?;
+        for s in rx {
+            writeln!(csv, "{}", s.csv_row())?;
+        }
+        csv.flush()
+    });
+    (tx, handle)
+}
+
+/// CPU time of the process so far (every thread, user and system) [s].
+fn process_cpu_s() -> f64 {
+    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    // SAFETY: a valid pointer to a timespec.
+    if unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut ts) } != 0 {
+        return f64::NAN;
+    }
+    ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
+}
+
 /// Progress on stderr: every 50 s of simulated time up to the end of mission, then every
 /// 10 % of the coast.
 struct Progress {
@@ -177,33 +208,43 @@ fn run(args: &Args) -> Result<bool, String> {
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
     let csv_path = args.out.join("mission.csv");
     let file = std::fs::File::create(&csv_path).map_err(|e| format!("{}: {e}", csv_path.display()))?;
-    let mut csv = std::io::BufWriter::new(file);
-    writeln!(csv, "{}", Sample::CSV_HEADER).map_err(|e| e.to_string())?;
     let stride = ((args.csv_every / h).round() as usize).max(1);
     let mut last_written = None;
-    let mut io_error = None;
     let mut progress = Progress { next_s: 0.0, coast_start: None, coast_s: args.opts.coast };
     if !args.quiet {
         eprintln!("flying (progress every 50 s, then every 10 % of the coast):");
     }
+    // The wall time reported covers the stepping loop and the CSV writer until it has
+    // written and flushed every row (joined below), so it stays the whole job's figure.
+    let wall = std::time::Instant::now();
+    let cpu0 = process_cpu_s();
+    let (rows, writer) = csv_writer(file);
+    let mut writer_gone = false;
+    let mut send = |s: &Sample| {
+        // A failed send means the writer stopped on an I/O error: it reports it at the join.
+        writer_gone |= !writer_gone && rows.send(*s).is_err();
+    };
     let result = master.run(&args.opts, |k, s| {
         if k % stride == 0 {
-            if let Err(e) = writeln!(csv, "{}", s.csv_row()) {
-                io_error.get_or_insert(e);
-            }
+            send(s);
             last_written = Some(k);
         }
         if !args.quiet {
             progress.observe(s, h);
         }
-    })?;
-    if last_written != Some(result.steps) {
-        writeln!(csv, "{}", result.summary.last.csv_row()).map_err(|e| e.to_string())?;
+    });
+    if let Ok(r) = &result {
+        if last_written != Some(r.steps) {
+            send(&r.summary.last);
+        }
     }
-    if let Some(e) = io_error {
-        return Err(format!("{}: {e}", csv_path.display()));
-    }
-    csv.flush().map_err(|e| format!("{}: {e}", csv_path.display()))?;
+    drop(send);
+    drop(rows);
+    let written = writer.join().map_err(|_| "the CSV writer thread panicked".to_string())?;
+    let mut result = result?;
+    result.wall_s = wall.elapsed().as_secs_f64();
+    let cpu_s = process_cpu_s() - cpu0;
+    written.map_err(|e| format!("{}: {e}", csv_path.display()))?;
     if !args.quiet {
         Progress::line(&result.summary.last);
     }
@@ -222,7 +263,12 @@ fn run(args: &Args) -> Result<bool, String> {
         },
         result.steps
     );
-    println!("Wall time {:.3} s, real-time factor {:.1} (simulated s per wall s)", result.wall_s, sim / result.wall_s.max(1e-12));
+    println!(
+        "Wall time {:.3} s, real-time factor {:.1} (simulated s per wall s); CPU time {:.3} s (stepping and CSV writer threads)",
+        result.wall_s,
+        sim / result.wall_s.max(1e-12),
+        cpu_s
+    );
     let ok = result.failure.is_none() && terminate_errors.is_empty();
     if let Some(f) = &result.failure {
         println!("FAILURE: {f}");
