@@ -247,7 +247,7 @@ impl Inputs {
     fn write(&mut self, inst: &Instance, outputs: &[Outputs], values: &Values) -> Result<(), CallError> {
         if !self.real_vrs.is_empty() {
             for (v, &k) in self.real.iter_mut().zip(&self.real_src) {
-                *v = values.real[k];
+                *v = at(&values.real, k);
             }
             inst.set_real(&self.real_vrs, &self.real)?;
         }
@@ -266,6 +266,18 @@ impl Inputs {
     }
 }
 
+/// `values[k]` for an index of the run's index tables ([`Inputs`]' `*_src`,
+/// [`Master`]'s `real_src` and `int_src`) without a bounds check: [`Master::new`] checks
+/// every index of those tables against the length of its [`Values`] vector, and the
+/// vectors keep their length from then on (only their elements are written). The
+/// gathers of every step (about 60 values) cost half as many instructions so.
+#[inline(always)]
+fn at<T: Copy>(values: &[T], k: usize) -> T {
+    debug_assert!(k < values.len());
+    // SAFETY: k < values.len(), see above.
+    unsafe { *values.get_unchecked(k) }
+}
+
 /// Gathers `buf[i] = values[src[i]]` and passes `buf` to `set` when a value changed or it was
 /// never sent (`sent` stays false if `set` fails, so the next step retries): the Integer and
 /// Boolean inputs, which an FMU keeps until they are set again.
@@ -281,8 +293,9 @@ fn send_if_changed<T: Copy + PartialEq>(
     }
     let mut changed = !*sent;
     for (v, &k) in buf.iter_mut().zip(src) {
-        changed |= *v != values[k];
-        *v = values[k];
+        let x = at(values, k);
+        changed |= *v != x;
+        *v = x;
     }
     if changed {
         *sent = false;
@@ -490,7 +503,7 @@ impl Master {
                 Outputs::new(md, used, &mut values)
             })
             .collect();
-        let inputs = (0..mds.len()).map(|to| Inputs::new(to, &connections, &outputs)).collect();
+        let inputs: Vec<Inputs> = (0..mds.len()).map(|to| Inputs::new(to, &connections, &outputs)).collect();
         let find = |name: &str, want: VarType| -> Result<usize, String> {
             let hits: Vec<usize> =
                 outputs.iter().filter_map(|o| o.by_name.get(name).filter(|(t, _)| *t == want).map(|(_, i)| *i)).collect();
@@ -509,6 +522,15 @@ impl Master {
             *slot = find(name, VarType::Integer)?;
         }
         let phase_src = find("guidance.phase", VarType::Integer)?;
+        // What makes `at` sound: every index of the tables is inside its vector (which keeps
+        // its length from here on).
+        let (nr, ni, nb) = (values.real.len(), values.int.len(), values.boolean.len());
+        let inputs_ok = inputs.iter().all(|i: &Inputs| {
+            i.real_src.iter().all(|&k| k < nr) && i.int_src.iter().all(|&k| k < ni) && i.bool_src.iter().all(|&k| k < nb)
+        });
+        if !(inputs_ok && real_src.iter().all(|&k| k < nr) && int_src.iter().all(|&k| k < ni) && phase_src < ni) {
+            return Err("internal error: an index of the connection or sample tables is out of range".into());
+        }
         Ok(Master { instances, connections, outputs, values, inputs, real_src, int_src, phase_src })
     }
 
@@ -577,7 +599,7 @@ impl Master {
 
     fn sample(&self, t: f64) -> Sample {
         let (real, int) = (&self.values.real[..], &self.values.int[..]);
-        let mut s = sample_from(t, |k| real[self.real_src[k]], |k| int[self.int_src[k]]);
+        let mut s = sample_from(t, |k| at(real, self.real_src[k]), |k| at(int, self.int_src[k]));
         // The plant FMU reports the apogee of an open orbit as 1e30 (its documented
         // stand-in for infinity); the in-process record has +inf there.
         if s.apogee_altitude_m >= OPEN_ORBIT_APOGEE_M {
