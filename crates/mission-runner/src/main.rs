@@ -116,21 +116,24 @@ fn main() -> ExitCode {
     }
 }
 
-/// Rows queued between the stepping loop and the CSV writer thread (a bounded queue: the
-/// loop waits when the writer is this far behind).
-const CSV_QUEUE_ROWS: usize = 4096;
+/// Rows handed to the CSV writer thread at a time (one wake-up of the writer per batch, not
+/// per row), and batches queued at most (the loop waits when the writer is that far behind).
+const CSV_BATCH_ROWS: usize = 512;
+const CSV_QUEUE_BATCHES: usize = 16;
 
 /// The CSV writer: a thread that formats the samples it receives ([`Sample::csv_row`], the
 /// header first) into `file` and flushes it when the sender is dropped. The stepping loop
 /// only copies each recorded sample into the queue; the formatting, which costs about as
 /// much as a quarter of the stepping, runs beside it.
-fn csv_writer(file: std::fs::File) -> (std::sync::mpsc::SyncSender<Sample>, std::thread::JoinHandle<std::io::Result<()>>) {
-    let (tx, rx) = std::sync::mpsc::sync_channel::<Sample>(CSV_QUEUE_ROWS);
+fn csv_writer(file: std::fs::File) -> (std::sync::mpsc::SyncSender<Vec<Sample>>, std::thread::JoinHandle<std::io::Result<()>>) {
+    let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Sample>>(CSV_QUEUE_BATCHES);
     let handle = std::thread::spawn(move || -> std::io::Result<()> {
         let mut csv = std::io::BufWriter::new(file);
         writeln!(csv, "{}", Sample::CSV_HEADER)?;
-        for s in rx {
-            writeln!(csv, "{}", s.csv_row())?;
+        for batch in rx {
+            for s in &batch {
+                writeln!(csv, "{}", s.csv_row())?;
+            }
         }
         csv.flush()
     });
@@ -219,14 +222,19 @@ fn run(args: &Args) -> Result<bool, String> {
     let wall = std::time::Instant::now();
     let cpu0 = process_cpu_s();
     let (rows, writer) = csv_writer(file);
-    let mut writer_gone = false;
-    let mut send = |s: &Sample| {
-        // A failed send means the writer stopped on an I/O error: it reports it at the join.
-        writer_gone |= !writer_gone && rows.send(*s).is_err();
+    let mut batch: Vec<Sample> = Vec::with_capacity(CSV_BATCH_ROWS);
+    let mut send = |s: Option<&Sample>| {
+        if let Some(s) = s {
+            batch.push(*s);
+        }
+        if batch.len() >= CSV_BATCH_ROWS || (s.is_none() && !batch.is_empty()) {
+            // A failed send means the writer stopped on an I/O error: it reports it at the join.
+            let _ = rows.send(std::mem::replace(&mut batch, Vec::with_capacity(CSV_BATCH_ROWS)));
+        }
     };
     let result = master.run(&args.opts, |k, s| {
         if k % stride == 0 {
-            send(s);
+            send(Some(s));
             last_written = Some(k);
         }
         if !args.quiet {
@@ -235,9 +243,10 @@ fn run(args: &Args) -> Result<bool, String> {
     });
     if let Ok(r) = &result {
         if last_written != Some(r.steps) {
-            send(&r.summary.last);
+            send(Some(&r.summary.last));
         }
     }
+    send(None);
     drop(send);
     drop(rows);
     let written = writer.join().map_err(|_| "the CSV writer thread panicked".to_string())?;
