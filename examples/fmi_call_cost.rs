@@ -1,6 +1,7 @@
 //! Instruction-count probe of single FMI calls through mission-runner's `Instance` (run
 //! under callgrind): N fmi2SetBoolean with one value, N fmi2SetReal with 19 values,
-//! N fmi2GetReal with 6 values on the two FMUs of dist/.
+//! N fmi2GetReal with 6 values, N fmi2GetInteger (the controller's 2 or the plant's 1), N
+//! fmi2GetBoolean (the controller's cut-off) on the two FMUs of dist/.
 use mission_runner::fmu::Fmu;
 use mission_runner::master::{Master, RunOptions};
 use std::hint::black_box;
@@ -17,14 +18,19 @@ fn main() {
     let vals = vec![0.1; 19];
     let vr_out: Vec<u32> = (200..206).collect();
     let mut out = vec![0.0; 6];
+    let mut ints = [0i32; 2];
+    let mut bools = [0i32; 1];
     for _ in 0..n {
         match what.as_str() {
             "setbool" => plant.set_boolean(black_box(&[203]), &[0]).unwrap(),
             "setreal" => ctrl.set_real(black_box(&vr_in), &vals).unwrap(),
             "getreal" => ctrl.get_real(black_box(&vr_out), &mut out).unwrap(),
             "getreal1" => ctrl.get_real(black_box(&vr_out[..1]), &mut out[..1]).unwrap(),
+            "getint" => ctrl.get_integer(black_box(&[221, 222]), &mut ints).unwrap(),
+            "getint1" => plant.get_integer(black_box(&[190]), &mut ints[..1]).unwrap(),
+            "getbool" => ctrl.get_boolean(black_box(&[220]), &mut bools).unwrap(),
             _ => {}
         }
     }
-    black_box(out);
+    black_box((out, ints, bools));
 }

@@ -287,15 +287,12 @@ pub unsafe fn fmi2_set_debug_logging<M: FmiModel>(
             let on = logging_on != 0;
             let cats = slice_in(categories, n_categories, "categories")?;
             if cats.is_empty() {
-                inst.sink.categories.iter_mut().for_each(|(_, e)| *e = on);
+                inst.sink.set_all(on);
                 return status_of(fmi2OK);
             }
             for &p in cats {
                 let name = str_in(p, "a category")?;
-                match inst.sink.categories.iter_mut().find(|(c, _)| c == name) {
-                    Some((_, e)) => *e = on,
-                    None => return Err(format!("unknown log category {name:?}").into()),
-                }
+                inst.sink.set(name, on)?;
             }
             status_of(fmi2OK)
         })

@@ -47,8 +47,12 @@ pub struct LogSink {
     pub(crate) logger: Option<fmi2CallbackLogger>,
     pub(crate) env: fmi2ComponentEnvironment,
     pub(crate) name: CString,
-    /// (category, enabled); the standard categories first, then the model's.
-    pub(crate) categories: Vec<(String, bool)>,
+    /// (category, enabled); the standard categories first, then the model's. Changed only
+    /// through [`LogSink::set_all`] and [`LogSink::set`], which keep `any_enabled` true.
+    categories: Vec<(String, bool)>,
+    /// Whether any category is enabled: [`LogSink::enabled`]'s answer without the walk
+    /// over the categories when none is (the usual case of a stepping loop).
+    any_enabled: bool,
 }
 
 impl LogSink {
@@ -64,12 +68,29 @@ impl LogSink {
             .chain(model_categories.iter())
             .map(|(c, _)| (c.to_string(), logging_on))
             .collect();
-        LogSink { logger, env, name, categories }
+        LogSink { logger, env, name, categories, any_enabled: logging_on }
+    }
+
+    /// Turns every category on or off (`fmi2SetDebugLogging` without categories).
+    pub(crate) fn set_all(&mut self, on: bool) {
+        self.categories.iter_mut().for_each(|(_, e)| *e = on);
+        self.any_enabled = on && !self.categories.is_empty();
+    }
+
+    /// Turns one category on or off; `Err` with the message when it is unknown.
+    pub(crate) fn set(&mut self, category: &str, on: bool) -> Result<(), String> {
+        match self.categories.iter_mut().find(|(c, _)| c == category) {
+            Some((_, e)) => *e = on,
+            None => return Err(format!("unknown log category {category:?}")),
+        }
+        self.any_enabled = self.categories.iter().any(|&(_, e)| e);
+        Ok(())
     }
 
     /// Whether an OK-level message of `category` would reach the logger.
     pub fn enabled(&self, category: &str) -> bool {
-        self.logger.is_some()
+        self.any_enabled
+            && self.logger.is_some()
             && self.categories.iter().any(|(c, on)| *on && (c == category || c == "logAll"))
     }
 
