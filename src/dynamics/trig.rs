@@ -6,14 +6,15 @@
 //! dispatches on the size of its argument): with libm the pairs were a third of the whole
 //! reference mission's instructions (issue 6's profile). All fourteen angles are known at
 //! the top of the evaluation, so [`sin_cos_16`] computes them together in one branch-free
-//! loop that the compiler turns into SIMD code: four lanes on a CPU with AVX2 (detected at
-//! run time, once), two with the x86-64 baseline SSE2, the compiler's own vectorisation on
-//! other architectures. Every path gives the same bits: only IEEE adds, multiplies and bit
-//! operations, no fused multiply-add (FMA made the batch 10-20 % faster in isolation, and
-//! would make a mission's last bits depend on the CPU). Measured (README Performance,
-//! `examples/fly_ab.rs`): the batch costs about 65 ns against 120-230 ns for fourteen to
-//! sixteen libm calls, and the whole mission 4-11 % less wall time, alternating in one
-//! process.
+//! loop that the compiler turns into SIMD code: four lanes with fused multiply-adds on a
+//! CPU with AVX2 and FMA (detected at run time, once), two lanes of plain multiplies and
+//! adds with the x86-64 baseline SSE2 (and on other architectures, the compiler's own
+//! vectorisation). The two paths round differently in the last bit now and then, so a
+//! mission flown on a CPU without FMA is not bit-identical to one flown with it (both are
+//! within an ulp of libm; the orbit agrees to the printed digits); on one machine every
+//! run is bit-identical. Measured (README Performance, `examples/fly_ab.rs`): the batch
+//! costs 55-68 ns against 120-230 ns for the libm calls, and the whole mission 4-11 % less
+//! wall time, alternating in one process.
 //!
 //! Method, per lane: `q = round(x 2/pi)` (by adding and subtracting 1.5 * 2^52, whose low
 //! mantissa bits then hold q mod 4), `r = x - q pi/2` with a three-part Cody-Waite split of
@@ -65,35 +66,38 @@ const C9: f64 = -1.0 / 6402373705728000.0;
 pub fn sin_cos_16(x: &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (checked just above).
-            return unsafe { sin_cos_16_avx2(x) };
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+            // SAFETY: the CPU has AVX2 and FMA (checked just above).
+            return unsafe { sin_cos_16_avx2_fma(x) };
         }
     }
     sin_cos_16_portable(x)
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn sin_cos_16_avx2(x: &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
-    sin_cos_lanes(x)
+#[target_feature(enable = "avx2,fma")]
+unsafe fn sin_cos_16_avx2_fma(x: &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
+    sin_cos_lanes::<true>(x)
 }
 
-/// The baseline path (what the tests compare the AVX2 one with, bit for bit).
+/// The baseline path (no fused multiply-add).
 #[inline(never)]
 pub fn sin_cos_16_portable(x: &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
-    sin_cos_lanes(x)
+    sin_cos_lanes::<false>(x)
 }
 
-/// `a b + c` with two roundings: never fused, so that every path gives the same bits
-/// (Rust does not contract a multiply and an add on its own).
+/// `a b + c`, fused (one rounding) when `FMA`.
 #[inline(always)]
-fn madd(a: f64, b: f64, c: f64) -> f64 {
-    a * b + c
+fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FMA {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
 }
 
 #[inline(always)]
-fn sin_cos_lanes(x: &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
+fn sin_cos_lanes<const FMA: bool>(x: &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
     let mut sin = [0.0; LANES];
     let mut cos = [0.0; LANES];
     let mut all_in_range = true;
@@ -105,20 +109,20 @@ fn sin_cos_lanes(x: &[f64; LANES]) -> ([f64; LANES], [f64; LANES]) {
         let quadrant = shifted.to_bits(); // low two bits: q mod 4
         let r = ((xi - q * PIO2_1) - q * PIO2_2) - q * PIO2_3;
         let r2 = r * r;
-        let mut p = madd(r2, S8, S7);
+        let mut p = madd::<FMA>(r2, S8, S7);
         for c in [S6, S5, S4, S3, S2, S1] {
-            p = madd(r2, p, c);
+            p = madd::<FMA>(r2, p, c);
         }
-        let sin_r = madd(r * r2, p, r);
+        let sin_r = madd::<FMA>(r * r2, p, r);
         // cos r = 1 - r^2/2 + r^4 (...): w = 1 - r^2/2 rounded, and its rounding error
         // ((1 - w) - r^2/2, exact) added back with the tail.
         let hz = 0.5 * r2;
         let w = 1.0 - hz;
-        let mut t = madd(r2, C9, C8);
+        let mut t = madd::<FMA>(r2, C9, C8);
         for c in [C7, C6, C5, C4, C3, C2] {
-            t = madd(r2, t, c);
+            t = madd::<FMA>(r2, t, c);
         }
-        let cos_r = w + madd(r2 * r2, t, (1.0 - w) - hz);
+        let cos_r = w + madd::<FMA>(r2 * r2, t, (1.0 - w) - hz);
         // Quadrant q mod 4 = 0: (s, c); 1: (c, -s); 2: (-s, -c); 3: (-c, s).
         let swap = 0u64.wrapping_sub(quadrant & 1);
         let (sb, cb) = (sin_r.to_bits(), cos_r.to_bits());
@@ -202,15 +206,19 @@ mod tests {
     }
 
     #[test]
-    fn dispatched_path_equals_the_portable_one_bit_for_bit() {
-        for chunk in arguments(FAST_LIMIT, 200_000).chunks_exact(LANES) {
+    fn portable_path_within_an_ulp_of_libm_too() {
+        let floor = f64::from_bits(1e-3f64.to_bits() + 1) - 1e-3;
+        let (mut worst_s, mut worst_c) = (0.0f64, 0.0f64);
+        for chunk in arguments(64.0, 300_000).chunks_exact(LANES) {
             let x: [f64; LANES] = chunk.try_into().unwrap();
-            let (a, b) = (sin_cos_16(&x), sin_cos_16_portable(&x));
+            let (s, c) = sin_cos_16_portable(&x);
             for i in 0..LANES {
-                assert_eq!(a.0[i].to_bits(), b.0[i].to_bits(), "sin {}", x[i]);
-                assert_eq!(a.1[i].to_bits(), b.1[i].to_bits(), "cos {}", x[i]);
+                let (s0, c0) = x[i].sin_cos();
+                worst_s = worst_s.max(if s0.abs() > 1e-3 { ulps(s[i], s0) } else { (s[i] - s0).abs() / floor });
+                worst_c = worst_c.max(if c0.abs() > 1e-3 { ulps(c[i], c0) } else { (c[i] - c0).abs() / floor });
             }
         }
+        assert!(worst_s <= 1.0 && worst_c <= 1.0, "worst sin {worst_s} ulp, cos {worst_c} ulp");
     }
 
     #[test]
