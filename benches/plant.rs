@@ -4,9 +4,8 @@
 //! a ratio are measured alternately, and nothing here asserts a time.
 //!
 //! 1. one right-hand-side evaluation of the plant and one RK4 step, next to the arithmetic
-//!    floor: the same transcendental work (one batch of the fourteen sin/cos pairs, pow,
-//!    sqrt) and the same number of floating-point operations, timed in a loop of their
-//!    own; and the evaluation with its pairs from fourteen libm calls instead;
+//!    floor: the same number of libm calls (sincos, pow, sqrt) and of floating-point
+//!    operations, timed in a loop of their own;
 //! 2. the reference mission to the cut-off through the two FMUs' C API (the main job's
 //!    master, `mission_runner::master::Master`, on `dist/*.fmu`) against the same mission
 //!    with the library called in-process (`microlauncher::mission::fly`): the FMI
@@ -17,9 +16,8 @@ use std::path::Path;
 use std::time::Instant;
 
 use microlauncher::controller::ControllerParams;
-use microlauncher::dynamics::rhs::{derivative, FormulationSettings, SIN_COS_PER_EVALUATION};
-use microlauncher::dynamics::trig::{sin_cos_16, LANES};
-use microlauncher::dynamics::{RhsContext, SinCosMethod};
+use microlauncher::dynamics::rhs::{derivative, SIN_COS_PER_EVALUATION};
+use microlauncher::dynamics::RhsContext;
 use microlauncher::integration::rk4_step;
 use microlauncher::mission::fly;
 use microlauncher::plant::{Plant, PlantConfig};
@@ -42,21 +40,16 @@ const DIVISIONS_PER_EVALUATION: usize = 25;
 const POW_PER_EVALUATION: usize = 1;
 const SQRT_PER_EVALUATION: usize = 1;
 
-/// The arithmetic floor of one evaluation: one [`sin_cos_16`] batch of the
-/// `SIN_COS_PER_EVALUATION` pairs, one powf, one sqrt, the divisions and the other flops,
-/// on values the compiler cannot precompute.
+/// The arithmetic floor of one evaluation: `SIN_COS_PER_EVALUATION` sincos, one powf, one
+/// sqrt, the divisions and the other flops, on values the compiler cannot precompute.
 /// The flops run as 8 independent dependency chains (the right-hand side has at least that
 /// much instruction-level parallelism), so this is a floor, not a model of the RHS.
 #[inline(never)]
 fn arithmetic_floor(x: f64) -> f64 {
     let mut acc = 0.0;
-    let mut angles = [0.0; LANES];
-    for (k, a) in angles.iter_mut().take(SIN_COS_PER_EVALUATION).enumerate() {
-        *a = x + k as f64 * 0.1;
-    }
-    let (s, c) = sin_cos_16(&angles);
     for k in 0..SIN_COS_PER_EVALUATION {
-        acc += s[k] * c[k];
+        let (s, c) = (x + k as f64 * 0.1).sin_cos();
+        acc += s * c;
     }
     for _ in 0..POW_PER_EVALUATION {
         acc += (1.0 + x * 1e-3).powf(5.2559);
@@ -115,21 +108,17 @@ fn part_one(reps: usize) {
         settings: &plant.config().formulation,
         commands: plant.commands(),
     };
-    let libm_settings = FormulationSettings { sin_cos: SinCosMethod::Libm, ..plant.config().formulation };
-    let ctx_libm = RhsContext { settings: &libm_settings, ..ctx };
     let n = 200_000;
-    let (mut rhs_ns, mut rhs_libm_ns, mut floor_ns) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    let (mut rhs_ns, mut floor_ns) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..reps {
-        for (c, best) in [(&ctx, &mut rhs_ns), (&ctx_libm, &mut rhs_libm_ns)] {
-            let t0 = Instant::now();
-            let mut acc = 0.0;
-            for i in 0..n {
-                let d = derivative(black_box(t + i as f64 * 1e-9), black_box(&x), c);
-                acc += d[0];
-            }
-            black_box(acc);
-            *best = best.min(t0.elapsed().as_secs_f64() * 1e9 / n as f64);
+        let t0 = Instant::now();
+        let mut acc = 0.0;
+        for i in 0..n {
+            let d = derivative(black_box(t + i as f64 * 1e-9), black_box(&x), &ctx);
+            acc += d[0];
         }
+        black_box(acc);
+        rhs_ns = rhs_ns.min(t0.elapsed().as_secs_f64() * 1e9 / n as f64);
         let t0 = Instant::now();
         let mut acc = 0.0;
         for i in 0..n {
@@ -158,28 +147,12 @@ fn part_one(reps: usize) {
         black_box(acc);
         t0.elapsed().as_secs_f64() * 1e9 / n as f64
     });
-    let batch_ns = best_of(reps.min(5), || {
-        let t0 = Instant::now();
-        let mut acc = 0.0;
-        let mut angles = [0.0; LANES];
-        for i in 0..n {
-            for (k, a) in angles.iter_mut().take(SIN_COS_PER_EVALUATION).enumerate() {
-                *a = 0.3 + k as f64 * 0.1 + i as f64 * 1e-9;
-            }
-            let (s, c) = sin_cos_16(black_box(&angles));
-            acc += s[3] + c[7];
-        }
-        black_box(acc);
-        t0.elapsed().as_secs_f64() * 1e9 / n as f64
-    });
     println!("1. Right-hand side (state 40 s into the ascent)");
-    println!("   transcendental work            {SIN_COS_PER_EVALUATION} sin/cos pairs (one batch), {POW_PER_EVALUATION} powf, {SQRT_PER_EVALUATION} sqrt; about {FLOPS_PER_EVALUATION} other flops ({DIVISIONS_PER_EVALUATION} divisions)");
-    println!("   one libm sin_cos               {sincos_ns:10.1} ns   (x {SIN_COS_PER_EVALUATION} = {:.1} ns)", sincos_ns * SIN_COS_PER_EVALUATION as f64);
-    println!("   one sin_cos_16 batch           {batch_ns:10.1} ns");
+    println!("   libm calls per evaluation      {SIN_COS_PER_EVALUATION} sin_cos, {POW_PER_EVALUATION} powf, {SQRT_PER_EVALUATION} sqrt; about {FLOPS_PER_EVALUATION} other flops ({DIVISIONS_PER_EVALUATION} divisions)");
+    println!("   one sin_cos                    {sincos_ns:10.1} ns");
     println!("   arithmetic floor               {floor_ns:10.1} ns (those calls and flops alone)");
     println!("   one right-hand-side evaluation {rhs_ns:10.1} ns   = {:.2} x the floor (goal <= 3)", rhs_ns / floor_ns);
     println!("   one RK4 step (4 evaluations)   {step_ns:10.1} ns   = {:.2} x one evaluation", step_ns / rhs_ns);
-    println!("   the evaluation with libm pairs {rhs_libm_ns:10.1} ns   = {:.2} x the batched one (SinCosMethod::Libm)", rhs_libm_ns / rhs_ns);
 }
 
 fn part_two(reps: usize) {

@@ -5,9 +5,7 @@
 //! revolution after the cut-off, it also prints the orbit-averaged elements).
 //! `STEP=0.02` flies it with another communication step than the reference 10 ms (a
 //! step study: at 15 ms the orbit is 445 x 506 km, at 20 ms the ascent loop fails before
-//! the cut-off; the controller's gains are tuned for 100 Hz). `SIN_COS=libm` flies it with
-//! the right-hand side's (sin, cos) pairs from libm instead of the SIMD batch (the
-//! project's results before the batch, bit for bit).
+//! the cut-off; the controller's gains are tuned for 100 Hz).
 use microlauncher::controller::ControllerParams;
 use microlauncher::mission::{fly, Sample};
 use microlauncher::plant::PlantConfig;
@@ -41,11 +39,7 @@ fn main() {
     let mut hash = 0xcbf29ce484222325u64;
     let mut n = 0usize;
     let h_step: f64 = std::env::var("STEP").map_or(0.01, |v| v.parse().expect("STEP in s"));
-    let mut config = PlantConfig::reference();
-    if std::env::var("SIN_COS").is_ok_and(|v| v == "libm") {
-        config.formulation.sin_cos = microlauncher::dynamics::SinCosMethod::Libm;
-    }
-    let flight = fly(config, ControllerParams::default(), h_step, t_end, |s| {
+    let flight = fly(PlantConfig::reference(), ControllerParams::default(), h_step, t_end, |s| {
         for x in sample_bits(s) {
             mix(&mut hash, x);
         }

@@ -14,7 +14,7 @@ use nalgebra::Vector3;
 use crate::environment::atmosphere::{us76, AtmosphereSample};
 use crate::environment::constants::EARTH_EQUATORIAL_RADIUS_M;
 use crate::vehicle::actuators::Deflections;
-use crate::vehicle::propulsion::{thrust_loads_sc, thrust_n};
+use crate::vehicle::propulsion::{thrust_loads, thrust_n};
 use crate::vehicle::aerodynamics::AeroCoefficients;
 use crate::vehicle::{MassProperties, VehicleParams, VehicleSegment};
 
@@ -70,44 +70,17 @@ pub struct BodyLoads {
 
 /// Forces and moments in body axes about the current centre of mass.
 pub fn body_loads(vehicle: &VehicleParams, segment: &VehicleSegment, input: &LoadsInput) -> BodyLoads {
-    let tvc = deflection_sin_cos(&input.deflections);
-    body_loads_with(vehicle, segment, input, tvc, |mach, a, b, p, q, r, burning| vehicle.aero.coefficients(mach, a, b, p, q, r, burning))
-}
-
-/// `(sin, cos)` of the TVC deflections delta_m and delta_n, by libm.
-pub fn deflection_sin_cos(d: &Deflections) -> [(f64, f64); 2] {
-    [d.yaw_m_rad.sin_cos(), d.pitch_n_rad.sin_cos()]
+    body_loads_with(vehicle, segment, input, |mach, a, b, p, q, r, burning| vehicle.aero.coefficients(mach, a, b, p, q, r, burning))
 }
 
 /// [`body_loads`] with relation (10) from tables prepared once ([`AeroTables`], made from
 /// `vehicle.aero`): the same result, bit for bit, at a fraction of the cost (the plant's path).
 pub fn body_loads_tabulated(vehicle: &VehicleParams, aero: &AeroTables, segment: &VehicleSegment, input: &LoadsInput) -> BodyLoads {
-    body_loads_tabulated_sc(vehicle, aero, segment, input, deflection_sin_cos(&input.deflections))
-}
-
-/// [`body_loads_tabulated`] with the `(sin, cos)` of delta_m and delta_n given (the
-/// right-hand side computes them with its other angles, [`super::trig::sin_cos_16`]).
-#[inline]
-pub fn body_loads_tabulated_sc(
-    vehicle: &VehicleParams,
-    aero: &AeroTables,
-    segment: &VehicleSegment,
-    input: &LoadsInput,
-    deflection_sin_cos: [(f64, f64); 2],
-) -> BodyLoads {
-    body_loads_with(vehicle, segment, input, deflection_sin_cos, |mach, a, b, p, q, r, burning| {
-        aero.coefficients(mach, a, b, p, q, r, burning)
-    })
+    body_loads_with(vehicle, segment, input, |mach, a, b, p, q, r, burning| aero.coefficients(mach, a, b, p, q, r, burning))
 }
 
 #[inline(always)]
-fn body_loads_with<F>(
-    vehicle: &VehicleParams,
-    segment: &VehicleSegment,
-    input: &LoadsInput,
-    deflection_sin_cos: [(f64, f64); 2],
-    coefficients_at: F,
-) -> BodyLoads
+fn body_loads_with<F>(vehicle: &VehicleParams, segment: &VehicleSegment, input: &LoadsInput, coefficients_at: F) -> BodyLoads
 where
     F: Fn(f64, f64, f64, f64, f64, f64, bool) -> AeroCoefficients,
 {
@@ -145,8 +118,8 @@ where
     // x_T: body x-coordinate of the nozzle exit relative to the centre of mass (negative).
     let x_thrust_body_m = mass.x_cg_from_nose_m - segment.nozzle_exit_from_nose_m();
     let d = input.deflections;
-    let [sc_m, sc_n] = deflection_sin_cos;
-    let (thrust_force, thrust_moment) = thrust_loads_sc(thrust, sc_m, sc_n, x_thrust_body_m, &vehicle.rcs, d.roll);
+    let (thrust_force, thrust_moment) =
+        thrust_loads(thrust, d.yaw_m_rad, d.pitch_n_rad, x_thrust_body_m, &vehicle.rcs, d.roll);
 
     BodyLoads {
         force_body_n: aero_force_body_n + thrust_force,

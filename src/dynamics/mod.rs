@@ -7,7 +7,6 @@
 //!   (the right-hand side's path; the same numbers as the vehicle's own interpolation).
 //! - [`loads`]: forces and moments in body axes (relations (10)-(12)) and rotational
 //!   dynamics (9), shared with the independent oracle.
-//! - [`trig`]: the right-hand side's fourteen (sin, cos) pairs as one SIMD batch.
 //! - [`rhs`]: the right-hand side: the derived translational equations, kinematics (4),
 //!   Euler kinematics (13)-(20), aerodynamic angles (21)-(25), actuators (36).
 //!
@@ -17,7 +16,6 @@ pub mod aero_tables;
 pub mod loads;
 pub mod rhs;
 pub mod state;
-pub mod trig;
 
-pub use rhs::{evaluate, Evaluation, FormulationSettings, GravityModel, LaunchFrames, LaunchSite, RhsContext, SinCosMethod};
+pub use rhs::{evaluate, Evaluation, FormulationSettings, GravityModel, LaunchFrames, LaunchSite, RhsContext};
 pub use state::{PaperState, StateVector, STATE_LEN};

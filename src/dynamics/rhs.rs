@@ -61,8 +61,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::loads::{body_loads_tabulated_sc, body_rate_derivative, AeroTables, BodyLoads, LoadsInput};
-use super::trig::{sin_cos_16, LANES};
+use super::loads::{body_loads_tabulated, body_rate_derivative, AeroTables, BodyLoads, LoadsInput};
 use super::state::{PaperState, StateVector};
 use crate::environment::constants::{EARTH_GM_M3_S2, EARTH_ROTATION_RATE_RAD_S};
 use crate::environment::gravity::{j2_gravity, j2_gravity_sc};
@@ -169,20 +168,6 @@ pub struct FormulationSettings {
     pub start_resync_above_yaw_rad: f64,
     /// Re-initialise the aerodynamic angles from the attitude when |beta*| exceeds this [rad].
     pub aero_resync_above_sideslip_rad: f64,
-    /// How the evaluation's (sin, cos) pairs are computed.
-    pub sin_cos: SinCosMethod,
-}
-
-/// How [`evaluate`] computes its fourteen (sin, cos) pairs.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum SinCosMethod {
-    /// One SIMD batch ([`sin_cos_16`]; within an ulp of libm): the default, 5-10 % less
-    /// wall time for the whole mission.
-    #[default]
-    Batch,
-    /// Fourteen calls of libm's `sincos` (the results of the project before issue 6's
-    /// batch, bit for bit; and the other side of the benchmark `examples/fly_ab.rs`).
-    Libm,
 }
 
 impl Default for FormulationSettings {
@@ -193,7 +178,6 @@ impl Default for FormulationSettings {
             geographic_sync_above_pitch_rad: 80f64.to_radians(),
             start_resync_above_yaw_rad: 80f64.to_radians(),
             aero_resync_above_sideslip_rad: 80f64.to_radians(),
-            sin_cos: SinCosMethod::Batch,
         }
     }
 }
@@ -226,59 +210,30 @@ pub struct Evaluation {
     pub body_rate_rel_earth_rad_s: Vector3<f64>,
 }
 
-/// Transcendental calls of one [`evaluate`] (reported by `cargo bench --bench plant`):
-/// fourteen (sin, cos) pairs, all of angles of the state, computed together by one
-/// [`sin_cos_16`] (a SIMD batch; fourteen calls of libm's `sincos` with
-/// [`SinCosMethod::Libm`]): gamma, chi,
-/// latitude; mu, beta*, alpha; phi, psi, theta; phi_g, theta_g, psi_g (used only below
-/// |theta_g| = 80 deg, i.e. everywhere but the vertical rise); delta_m, delta_n (thrust
-/// loads). The atmosphere adds one `powf` (or `exp` in its isothermal layers; `exp` above
-/// 86 km) and one `sqrt`. Every matrix is built from these pairs (`frames::*_sc`): none
-/// re-evaluates a sine.
-pub const SIN_COS_PER_EVALUATION: usize = 14;
+/// Transcendental calls of one [`evaluate`] (counted in the code, reported by
+/// `cargo bench --bench plant`; every `sin_cos` is one call of libm's `sincos`):
+/// 9 `sin_cos` here (gamma, chi, latitude; phi, psi, theta; alpha, beta*, mu), 3 more
+/// (phi_g, theta_g, psi_g) when the geographic angles are integrated (below
+/// |theta_g| = 80 deg, i.e. everywhere but the vertical rise), 2 in the thrust loads
+/// (delta_m, delta_n); the atmosphere adds one `powf` (or `exp` in its isothermal
+/// layers; `exp` and `powf` above 86 km) and one `sqrt`. Every matrix is built from these
+/// pairs (`frames::*_sc`): none re-evaluates a sine (before issue 6 the matrices
+/// recomputed 9 of them, and the J2 gravity the latitude's).
+pub const SIN_COS_PER_EVALUATION: usize = 9 + 3 + 2;
 
 /// The paper's right-hand side at mission time `t_s`.
 pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let s = PaperState::from_vector(x);
     let v = s.speed_m_s;
-    // Every (sin, cos) pair of the evaluation in one batch (see `super::trig`).
-    let mut angles = [0.0; LANES];
-    angles[..SIN_COS_PER_EVALUATION].copy_from_slice(&[
-        s.climb_gamma_rad,
-        s.track_chi_rad,
-        s.latitude_rad,
-        s.aero.bank_mu_rad,
-        s.aero.sideslip_beta_rad,
-        s.aero.incidence_alpha_rad,
-        s.start.roll_phi_rad,
-        s.start.yaw_psi_rad,
-        s.start.pitch_theta_rad,
-        s.geographic.roll_phi_g_rad,
-        s.geographic.pitch_theta_g_rad,
-        s.geographic.yaw_psi_g_rad,
-        s.deflections.yaw_m_rad,
-        s.deflections.pitch_n_rad,
-    ]);
-    let (sin, cos) = match ctx.settings.sin_cos {
-        SinCosMethod::Batch => sin_cos_16(&angles),
-        SinCosMethod::Libm => {
-            let (mut sin, mut cos) = ([0.0; LANES], [0.0; LANES]);
-            for i in 0..SIN_COS_PER_EVALUATION {
-                (sin[i], cos[i]) = angles[i].sin_cos();
-            }
-            (sin, cos)
-        }
-    };
-    let pair = |i: usize| (sin[i], cos[i]);
-    let (sg, cg) = pair(0);
-    let (sc, cc) = pair(1);
-    let (sp, cp) = pair(2);
+    let (sg, cg) = s.climb_gamma_rad.sin_cos();
+    let (sc, cc) = s.track_chi_rad.sin_cos();
+    let (sp, cp) = s.latitude_rad.sin_cos();
     let r = s.radius_m;
     let w = s.body_rate_rad_s;
     let omega = EARTH_ROTATION_RATE_RAD_S;
 
     // Loads in body axes (relations 10-12).
-    let loads = body_loads_tabulated_sc(
+    let loads = body_loads_tabulated(
         ctx.vehicle,
         ctx.aero,
         ctx.segment,
@@ -291,7 +246,6 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
             body_rate_rad_s: w,
             deflections: s.deflections,
         },
-        [pair(12), pair(13)],
     );
     let m = loads.mass.mass_kg;
 
@@ -311,9 +265,9 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
         -2.0 * omega * (cp * v_g.y - sp * v_g.x),
     );
     let a_vg = velocity_from_geographic_sc((sg, cg), (sc, cc));
-    let (s_mu, c_mu) = pair(3);
-    let (s_b, c_b) = pair(4);
-    let (s_a, c_a) = pair(5);
+    let (s_mu, c_mu) = s.aero.bank_mu_rad.sin_cos();
+    let (s_b, c_b) = s.aero.sideslip_beta_rad.sin_cos();
+    let (s_a, c_a) = s.aero.incidence_alpha_rad.sin_cos();
     let a_bv = body_from_velocity_sc((s_a, c_a), (s_b, c_b), (s_mu, c_mu));
     let a_v = a_bv.transpose() * (loads.force_body_n / m) + a_vg * (g_g + centrifugal_g + coriolis_g);
 
@@ -336,8 +290,8 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let rate_dot = body_rate_derivative(&loads.mass, &loads.moment_body_n_m, &w);
 
     // Start-frame 3-2-1 angles, relations (13)-(14).
-    let (s_phi, c_phi) = pair(6);
-    let (s_psi, c_psi) = pair(7);
+    let (s_phi, c_phi) = s.start.roll_phi_rad.sin_cos();
+    let (s_psi, c_psi) = s.start.yaw_psi_rad.sin_cos();
     let t_psi = s_psi / c_psi;
     let roll_rate = w.x + s_phi * t_psi * w.y + c_phi * t_psi * w.z;
     let yaw_rate = c_phi * w.y - s_phi * w.z;
@@ -348,9 +302,9 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
         if s.geographic.pitch_theta_g_rad.abs() > ctx.settings.geographic_sync_above_pitch_rad {
             (0.0, 0.0, 0.0)
         } else {
-            let (s_phig, c_phig) = pair(9);
-            let (s_thg, c_thg) = pair(10);
-            let psi_g = pair(11);
+            let (s_phig, c_phig) = s.geographic.roll_phi_g_rad.sin_cos();
+            let (s_thg, c_thg) = s.geographic.pitch_theta_g_rad.sin_cos();
+            let psi_g = s.geographic.yaw_psi_g_rad.sin_cos();
             let lon_rate_inertial = lon_rate + omega; // relation (18)
             let omega_gi_g = Vector3::new(lon_rate_inertial * cp, lon_rate_inertial * sp, -lat_rate); // (17)
             let wb = w - body_from_geographic_sc((s_phig, c_phig), (s_thg, c_thg), psi_g) * omega_gi_g; // (16)
@@ -363,7 +317,7 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
         };
 
     // Aerodynamic angles, relations (23)-(25).
-    let a_bs = body_from_start_sc((s_phi, c_phi), (s_psi, c_psi), pair(8));
+    let a_bs = body_from_start_sc((s_phi, c_phi), (s_psi, c_psi), s.start.pitch_theta_rad.sin_cos());
     let earth_rate_body = a_bs * ctx.frames.earth_rate_start_rad_s;
     let w_rel = w - earth_rate_body;
     let t_b = s_b / c_b;
@@ -403,42 +357,4 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
 #[inline]
 pub fn derivative(t_s: f64, x: &StateVector, ctx: &RhsContext) -> StateVector {
     evaluate(t_s, x, ctx).derivative
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::plant::PlantConfig;
-
-    /// The batched (sin, cos) pairs change the derivative only by roundoff: at six points
-    /// of the reference mission (lift-off to the circularisation), every component agrees
-    /// with the libm evaluation to 1e-12 of its magnitude.
-    #[test]
-    fn batched_and_libm_sin_cos_give_the_same_derivative_to_roundoff() {
-        let libm = FormulationSettings { sin_cos: SinCosMethod::Libm, ..Default::default() };
-        let mut worst = 0.0f64;
-        for t_end in [0.0, 10.0, 40.0, 120.0, 300.0, 600.0] {
-            let plant = crate::mission::fly(PlantConfig::reference(), crate::controller::ControllerParams::default(), 0.01, t_end, |_| {})
-                .unwrap()
-                .plant;
-            let t = plant.time_s();
-            let segment = plant.config().vehicle.segment(t);
-            let ctx = RhsContext {
-                vehicle: &plant.config().vehicle,
-                aero: plant.aero_tables(),
-                segment: &segment,
-                frames: plant.frames(),
-                settings: &plant.config().formulation,
-                commands: plant.commands(),
-            };
-            assert_eq!(ctx.settings.sin_cos, SinCosMethod::Batch);
-            let a = derivative(t, plant.state_vector(), &ctx);
-            let b = derivative(t, plant.state_vector(), &RhsContext { settings: &libm, ..ctx });
-            for i in 0..a.len() {
-                let scale = a[i].abs().max(b[i].abs()).max(1e-300);
-                worst = worst.max((a[i] - b[i]).abs() / scale);
-            }
-        }
-        assert!(worst < 1e-12, "largest relative difference {worst:e}");
-    }
 }

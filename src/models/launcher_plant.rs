@@ -434,7 +434,6 @@ impl LauncherPlantFmu {
                 geographic_sync_above_pitch_rad: p[8],
                 start_resync_above_yaw_rad: p[20],
                 aero_resync_above_sideslip_rad: p[21],
-                sin_cos: Default::default(),
             },
             failure: crate::plant::FailureLimits {
                 tumbling_incidence_rad: p[22],

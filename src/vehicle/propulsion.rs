@@ -145,19 +145,8 @@ pub fn thrust_loads(
     rcs: &RollRcs,
     delta_l: f64,
 ) -> (Vector3<f64>, Vector3<f64>) {
-    thrust_loads_sc(thrust_n, delta_m_rad.sin_cos(), delta_n_rad.sin_cos(), x_thrust_body_m, rcs, delta_l)
-}
-
-/// [`thrust_loads`] from the `(sin, cos)` pairs of delta_m and delta_n.
-#[inline]
-pub fn thrust_loads_sc(
-    thrust_n: f64,
-    (sm, cm): (f64, f64),
-    (sn, cn): (f64, f64),
-    x_thrust_body_m: f64,
-    rcs: &RollRcs,
-    delta_l: f64,
-) -> (Vector3<f64>, Vector3<f64>) {
+    let (sm, cm) = delta_m_rad.sin_cos();
+    let (sn, cn) = delta_n_rad.sin_cos();
     let x = thrust_n * cm * cn;
     let y = -thrust_n * cm * sn;
     let z = thrust_n * sm;
