@@ -995,3 +995,45 @@ pub unsafe fn fmi2_get_string_status<M: FmiModel>(c: fmi2Component, kind: fmi2St
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn all_finite_refuses_exactly_nan_and_the_infinities() {
+        let finite = [0.0, -0.0, 1.0, -1.0, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 5e-324, -5e-324, 1e308, -1e-308];
+        assert!(all_finite(&finite));
+        assert!(all_finite(&[]));
+        let nan_payload = f64::from_bits(0x7ff0_0000_0000_0001);
+        let negative_nan = f64::from_bits(0xfff8_0000_0000_0000);
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, nan_payload, negative_nan] {
+            for at in 0..finite.len() {
+                let mut v = finite.to_vec();
+                v[at] = bad;
+                assert!(!all_finite(&v), "{bad} at {at}");
+                assert_eq!(all_finite(&v), v.iter().all(|x| x.is_finite()));
+            }
+        }
+    }
+
+    #[test]
+    fn block_run_accepts_exactly_consecutive_references_inside_the_block() {
+        // A block of 10 at 100.
+        assert_eq!(block_run(&[], 100, 10), Some(0));
+        assert_eq!(block_run(&[100, 101, 102], 100, 10), Some(0));
+        assert_eq!(block_run(&[104, 105, 106, 107, 108, 109], 100, 10), Some(4));
+        assert_eq!(block_run(&[109], 100, 10), Some(9));
+        assert_eq!(block_run(&[108, 109, 110], 100, 10), None, "runs off the end");
+        assert_eq!(block_run(&[99, 100], 100, 10), None, "starts before");
+        assert_eq!(block_run(&[110], 100, 10), None);
+        assert_eq!(block_run(&[101, 100], 100, 10), None, "reversed");
+        assert_eq!(block_run(&[100, 100], 100, 10), None, "repeated");
+        assert_eq!(block_run(&[100, 102], 100, 10), None, "gap");
+        // Value references past the identity table (4096) are never a run: the checked path.
+        assert_eq!(block_run(&[5000, 5001], 5000, 10), None);
+        assert_eq!(block_run(&[4095], 4095, 1), Some(0));
+        assert_eq!(block_run(&[4095, 4096], 4095, 2), None);
+        assert_eq!(block_run(&[u32::MAX], u32::MAX, 1), None);
+    }
+}

@@ -1,0 +1,239 @@
+//! The Real getters' and setters' fast path (issue 6): a call whose value references are a
+//! run of consecutive ones inside a model's Real output or input block is served as one
+//! copy (`fmi::export::block_run`); every other call goes value by value. Whatever the
+//! path, a call must give what the same values read or written one at a time give, and
+//! refuse what they refuse with the same message.
+//!
+//! Both FMUs are driven through the layer's C-ABI entry points
+//! (`microlauncher::fmi::export::fmi2_*::<Model>`), as in `tests/alloc_free_stepping.rs`.
+
+use std::cell::RefCell;
+use std::ffi::{c_char, c_void, CStr, CString};
+
+use microlauncher::fmi::export as e;
+use microlauncher::fmi::types::fmi2Status::*;
+use microlauncher::fmi::types::*;
+use microlauncher::fmi::variables::{Causality, VarKind};
+use microlauncher::fmi::FmiModel;
+use microlauncher::models::attitude_controller::AttitudeControllerFmu as Ctrl;
+use microlauncher::models::launcher_plant::LauncherPlantFmu as Plant;
+
+thread_local! {
+    static MESSAGES: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+}
+
+extern "C" fn logger(_env: *mut c_void, _name: *const c_char, _status: i32, _cat: *const c_char, _fmt: *const c_char, msg: *const c_char) {
+    let text = unsafe { CStr::from_ptr(msg) }.to_string_lossy().into_owned();
+    MESSAGES.with(|m| m.borrow_mut().push(text));
+}
+type LogFn = extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char, *const c_char);
+
+fn callbacks() -> fmi2CallbackFunctions {
+    fmi2CallbackFunctions {
+        // SAFETY: the layer always calls the logger as (env, name, status, category, "%s", msg);
+        // on x86_64 System V and AArch64 Linux this fixed-shape variadic call puts the
+        // arguments where a six-argument function reads them (as in the layer's own tests).
+        logger: Some(unsafe { std::mem::transmute::<LogFn, fmi2CallbackLogger>(logger as LogFn) }),
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    }
+}
+
+fn last_message() -> String {
+    MESSAGES.with(|m| m.borrow().last().cloned().unwrap_or_default())
+}
+
+/// An initialised instance (in Step Complete).
+fn instantiate<M: FmiModel>(cb: &fmi2CallbackFunctions) -> fmi2Component {
+    let name = CString::new(M::MODEL_IDENTIFIER).unwrap();
+    let guid = CString::new(M::GUID).unwrap();
+    let res = CString::new(format!("file://{}/resources", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    // SAFETY: valid strings and callbacks that outlive the instance.
+    let c = unsafe { e::fmi2_instantiate::<M>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), cb, 0, 0) };
+    assert!(!c.is_null());
+    unsafe {
+        assert_eq!(e::fmi2_setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(e::fmi2_enter_initialization_mode::<M>(c), fmi2OK);
+        assert_eq!(e::fmi2_exit_initialization_mode::<M>(c), fmi2OK);
+    }
+    c
+}
+
+fn get<M: FmiModel>(c: fmi2Component, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
+    let mut out = vec![f64::NAN; vrs.len()];
+    // SAFETY: arrays of the given length.
+    let s = unsafe { e::fmi2_get_real::<M>(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+    (s, out)
+}
+
+fn set<M: FmiModel>(c: fmi2Component, vrs: &[u32], vals: &[f64]) -> fmi2Status {
+    assert_eq!(vrs.len(), vals.len());
+    // SAFETY: arrays of the given length.
+    unsafe { e::fmi2_set_real::<M>(c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
+}
+
+fn real_vrs<M: FmiModel>(causality: Causality) -> Vec<u32> {
+    let mut v: Vec<u32> = M::variables().into_iter().filter(|v| v.causality == causality && v.kind == VarKind::Real).map(|v| v.value_reference).collect();
+    v.sort_unstable();
+    v
+}
+
+fn free<M: FmiModel>(c: fmi2Component) {
+    unsafe { e::fmi2_free_instance::<M>(c) }
+}
+
+/// Every call shape a master may use on the output block gives the one-value-at-a-time
+/// values: the whole block, every sub-run, reversed, with repeats, and runs that start or
+/// end outside the block (a parameter after it, the time before it).
+fn reads_match_one_at_a_time<M: FmiModel>(c: fmi2Component) {
+    let outputs = real_vrs::<M>(Causality::Output);
+    let (first, last) = (*outputs.first().unwrap(), *outputs.last().unwrap());
+    assert_eq!(first, M::REAL_OUTPUT_BLOCK_FIRST);
+    assert_eq!((last - first + 1) as usize, M::REAL_OUTPUT_BLOCK_LEN, "the outputs are the block, without gaps");
+    let parameter = real_vrs::<M>(Causality::Parameter)[0];
+    let one = |r: u32| {
+        let (s, v) = get::<M>(c, &[r]);
+        assert_eq!(s, fmi2OK, "vr {r}");
+        v[0]
+    };
+    let reference: Vec<f64> = outputs.iter().map(|&r| one(r)).collect();
+    let value_of = |r: u32| if r == parameter { one(parameter) } else { reference[(r - first) as usize] };
+    assert!(reference.iter().any(|&x| x != 0.0), "the outputs carry values");
+    let check = |vrs: &[u32]| {
+        let (s, v) = get::<M>(c, vrs);
+        assert_eq!(s, fmi2OK, "{vrs:?}");
+        for (k, &r) in vrs.iter().enumerate() {
+            assert_eq!(v[k].to_bits(), value_of(r).to_bits(), "vr {r} in the call {vrs:?}");
+        }
+    };
+    check(&outputs);
+    for a in 0..outputs.len() {
+        for b in a + 1..=outputs.len() {
+            check(&outputs[a..b]);
+        }
+    }
+    let reversed: Vec<u32> = outputs.iter().rev().copied().collect();
+    check(&reversed);
+    check(&[first, first, first + 1, first + 1]);
+    check(&[first, first + 2, first + 4]);
+    let mut with_parameter = outputs.clone();
+    with_parameter.push(parameter);
+    check(&with_parameter);
+    let mut parameter_first = vec![parameter];
+    parameter_first.extend(&outputs[..3]);
+    check(&parameter_first);
+    check(&[]);
+}
+
+#[test]
+fn output_block_reads_equal_one_value_at_a_time_reads() {
+    let cb = callbacks();
+    let plant = instantiate::<Plant>(&cb);
+    let ctrl = instantiate::<Ctrl>(&cb);
+    // Some flight, so that the outputs are not start values.
+    for k in 0..300 {
+        let t = k as f64 * 0.01;
+        assert_eq!(set::<Plant>(plant, &[Plant::REAL_INPUT_BLOCK_FIRST + 1], &[0.002]), fmi2OK);
+        unsafe {
+            assert_eq!(e::fmi2_do_step::<Plant>(plant, t, 0.01, 1), fmi2OK);
+            assert_eq!(e::fmi2_do_step::<Ctrl>(ctrl, t, 0.01, 1), fmi2OK);
+        }
+    }
+    reads_match_one_at_a_time::<Plant>(plant);
+    reads_match_one_at_a_time::<Ctrl>(ctrl);
+    free::<Plant>(plant);
+    free::<Ctrl>(ctrl);
+}
+
+/// A block write of every shape reads back as the values written one at a time.
+#[test]
+fn input_block_writes_equal_one_value_at_a_time_writes() {
+    let cb = callbacks();
+    let ctrl = instantiate::<Ctrl>(&cb);
+    let inputs = real_vrs::<Ctrl>(Causality::Input);
+    assert_eq!(inputs[0], Ctrl::REAL_INPUT_BLOCK_FIRST);
+    let n = inputs.len();
+    let pattern = |seed: f64| -> Vec<f64> { (0..n).map(|k| seed + 0.01 * k as f64).collect() };
+    let read_back = || {
+        let (s, v) = get::<Ctrl>(ctrl, &inputs);
+        assert_eq!(s, fmi2OK);
+        v
+    };
+    // Whole block, then every sub-run over it.
+    let mut expected = pattern(0.1);
+    assert_eq!(set::<Ctrl>(ctrl, &inputs, &expected), fmi2OK);
+    assert_eq!(read_back(), expected);
+    for a in 0..n {
+        for b in a + 1..=n {
+            let vals: Vec<f64> = (a..b).map(|k| 0.2 + 0.001 * (a * n + k) as f64).collect();
+            assert_eq!(set::<Ctrl>(ctrl, &inputs[a..b], &vals), fmi2OK);
+            expected[a..b].copy_from_slice(&vals);
+            assert_eq!(read_back(), expected, "after setting {:?}", &inputs[a..b]);
+        }
+    }
+    // Reversed and repeated value references: the last write of a reference wins.
+    let reversed: Vec<u32> = inputs.iter().rev().copied().collect();
+    let vals = pattern(0.3);
+    assert_eq!(set::<Ctrl>(ctrl, &reversed, &vals), fmi2OK);
+    let expected: Vec<f64> = vals.iter().rev().copied().collect();
+    assert_eq!(read_back(), expected);
+    assert_eq!(set::<Ctrl>(ctrl, &[inputs[0], inputs[0]], &[0.5, 0.6]), fmi2OK);
+    assert_eq!(get::<Ctrl>(ctrl, &inputs[..1]).1, vec![0.6]);
+    free::<Ctrl>(ctrl);
+}
+
+/// Refusals are those of the one-value path: a non-finite value in a run of the input
+/// block, a run that leaves the output block for an unknown value reference, a run that
+/// leaves the input block for a variable of another type (Error, with the message of that
+/// value alone).
+#[test]
+fn block_calls_refuse_what_the_checked_path_refuses_with_its_messages() {
+    let cb = callbacks();
+    let inputs = real_vrs::<Ctrl>(Causality::Input);
+    let outputs = real_vrs::<Plant>(Causality::Output);
+    let after_outputs = *outputs.last().unwrap() + 1;
+    assert!(!Plant::variables().iter().any(|v| v.value_reference == after_outputs), "vr {after_outputs} is unknown");
+
+    // The message of a NaN set alone, and inside a consecutive run at the same place.
+    let alone = instantiate::<Ctrl>(&cb);
+    assert_eq!(set::<Ctrl>(alone, &[inputs[3]], &[f64::NAN]), fmi2Error);
+    let alone_message = last_message();
+    let run = instantiate::<Ctrl>(&cb);
+    let mut vals = vec![0.1; inputs.len()];
+    vals[3] = f64::NAN;
+    assert_eq!(set::<Ctrl>(run, &inputs, &vals), fmi2Error);
+    assert_eq!(last_message(), alone_message);
+    assert!(alone_message.contains("not finite"), "{alone_message}");
+    free::<Ctrl>(alone);
+    free::<Ctrl>(run);
+
+    // A read that runs off the end of the output block.
+    let alone = instantiate::<Plant>(&cb);
+    assert_eq!(get::<Plant>(alone, &[after_outputs]).0, fmi2Error);
+    let alone_message = last_message();
+    let run = instantiate::<Plant>(&cb);
+    let mut vrs: Vec<u32> = outputs[outputs.len() - 3..].to_vec();
+    vrs.push(after_outputs);
+    assert_eq!(get::<Plant>(run, &vrs).0, fmi2Error);
+    assert_eq!(last_message(), alone_message);
+    free::<Plant>(alone);
+    free::<Plant>(run);
+
+    // A write that runs from the plant's commands into the next value reference, its
+    // Boolean cut-off input.
+    let inputs = real_vrs::<Plant>(Causality::Input);
+    let next = *inputs.last().unwrap() + 1;
+    assert!(Plant::variables().iter().any(|v| v.value_reference == next && v.kind == VarKind::Boolean));
+    let alone = instantiate::<Plant>(&cb);
+    assert_eq!(set::<Plant>(alone, &[next], &[1.0]), fmi2Error);
+    let alone_message = last_message();
+    let run = instantiate::<Plant>(&cb);
+    let mut vrs = inputs.clone();
+    vrs.push(next);
+    assert_eq!(set::<Plant>(run, &vrs, &vec![0.001; vrs.len()]), fmi2Error);
+    assert_eq!(last_message(), alone_message);
+    free::<Plant>(alone);
+    free::<Plant>(run);
+}
