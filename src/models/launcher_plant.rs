@@ -963,6 +963,47 @@ mod tests {
         assert_eq!(name("actuators.tau_pitch_s"), "actuator.tau_pitch");
         assert_eq!(name("events[2].kind"), "vehicle file field 'events[2].kind'");
     }
+
+    /// The hand-written map stays in step with the vehicle's fields and the FMU's variable
+    /// table: every leaf of the reference vehicle's JSON (and every table's row count) maps
+    /// to a declared FMI variable, except the fields that have none (names, events, the
+    /// payload mass, which the mass table already contains), which are reported as fields of
+    /// the vehicle file. A renamed field or variable fails here.
+    #[test]
+    fn every_vehicle_field_maps_to_a_declared_variable_or_to_the_file() {
+        use crate::fmi::FmiModel;
+        fn leaves(v: &serde_json::Value, path: String, out: &mut Vec<String>) {
+            match v {
+                serde_json::Value::Object(m) => {
+                    for (k, x) in m {
+                        leaves(x, if path.is_empty() { k.clone() } else { format!("{path}.{k}") }, out);
+                    }
+                }
+                serde_json::Value::Array(a) => {
+                    for (i, x) in a.iter().enumerate() {
+                        leaves(x, format!("{path}[{i}]"), out);
+                    }
+                }
+                _ => out.push(path),
+            }
+        }
+        let json = serde_json::to_value(crate::vehicle::VehicleParams::reference()).unwrap();
+        let mut paths = Vec::new();
+        leaves(&json, String::new(), &mut paths);
+        paths.extend(["mass_table".to_string(), "aero.mach".to_string(), "stages[0].thrust_table".to_string()]);
+        assert!(paths.len() > 250, "{} paths", paths.len());
+        let declared: std::collections::HashSet<String> =
+            super::LauncherPlantFmu::variables().into_iter().map(|v| v.name.to_string()).collect();
+        let file_only = |p: &str| p == "name" || p == "payload_kg" || p.starts_with("events[") || p.ends_with(".name");
+        for p in &paths {
+            let n = name(p);
+            if file_only(p) {
+                assert_eq!(n, format!("vehicle file field '{p}'"), "{p}");
+            } else {
+                assert!(declared.contains(&n), "{p} maps to {n}, which the FMU does not declare");
+            }
+        }
+    }
 }
 
 impl LauncherPlantFmu {
