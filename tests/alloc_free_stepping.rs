@@ -20,8 +20,10 @@
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::ffi::{c_char, c_void, CString};
+use std::ffi::{c_char, c_void};
 
+mod common;
+use common::fmi::{callbacks, instantiate};
 use microlauncher::fmi::export as e;
 use microlauncher::fmi::types::fmi2Status::*;
 use microlauncher::fmi::types::*;
@@ -80,35 +82,7 @@ extern "C" fn logger(_env: *mut c_void, _name: *const c_char, status: i32, _cat:
     let text = unsafe { std::ffi::CStr::from_ptr(msg) }.to_string_lossy();
     panic!("unexpected log message (status {status}): {text}");
 }
-type LogFn = extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char, *const c_char);
 
-fn callbacks() -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        // SAFETY: the layer always calls the logger as (env, name, status, category, "%s", msg);
-        // on x86_64 System V and AArch64 Linux this fixed-shape variadic call puts the
-        // arguments where a six-argument function reads them (as in the layer's own tests).
-        logger: Some(unsafe { std::mem::transmute::<LogFn, fmi2CallbackLogger>(logger as LogFn) }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    }
-}
-
-fn instantiate<M: FmiModel>(cb: &fmi2CallbackFunctions) -> fmi2Component {
-    let name = CString::new(M::MODEL_IDENTIFIER).unwrap();
-    let guid = CString::new(M::GUID).unwrap();
-    let res = CString::new(format!("file://{}/resources", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    // SAFETY: valid strings and callbacks that outlive the instance.
-    let c = unsafe { e::fmi2_instantiate::<M>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), cb, 0, 0) };
-    assert!(!c.is_null());
-    unsafe {
-        assert_eq!(e::fmi2_setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(e::fmi2_enter_initialization_mode::<M>(c), fmi2OK);
-        assert_eq!(e::fmi2_exit_initialization_mode::<M>(c), fmi2OK);
-    }
-    c
-}
 
 /// One direction of the coupling, per type: (output vrs of `from`, input vrs of `to`).
 #[derive(Default)]
@@ -176,7 +150,7 @@ impl Transfer {
 
 #[test]
 fn stepping_getting_and_setting_allocate_nothing_after_initialisation() {
-    let cb = callbacks();
+    let cb = callbacks(logger);
     let plant = instantiate::<Plant>(&cb);
     let ctrl = instantiate::<Ctrl>(&cb);
     let to_ctrl = links::<Plant, Ctrl>();

@@ -8,8 +8,10 @@
 //! (`microlauncher::fmi::export::fmi2_*::<Model>`), as in `tests/alloc_free_stepping.rs`.
 
 use std::cell::RefCell;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, c_void, CStr};
 
+mod common;
+use common::fmi::{callbacks, instantiate};
 use microlauncher::fmi::export as e;
 use microlauncher::fmi::types::fmi2Status::*;
 use microlauncher::fmi::types::*;
@@ -26,40 +28,11 @@ extern "C" fn logger(_env: *mut c_void, _name: *const c_char, _status: i32, _cat
     let text = unsafe { CStr::from_ptr(msg) }.to_string_lossy().into_owned();
     MESSAGES.with(|m| m.borrow_mut().push(text));
 }
-type LogFn = extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char, *const c_char);
-
-fn callbacks() -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        // SAFETY: the layer always calls the logger as (env, name, status, category, "%s", msg);
-        // on x86_64 System V and AArch64 Linux this fixed-shape variadic call puts the
-        // arguments where a six-argument function reads them (as in the layer's own tests).
-        logger: Some(unsafe { std::mem::transmute::<LogFn, fmi2CallbackLogger>(logger as LogFn) }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    }
-}
 
 fn last_message() -> String {
     MESSAGES.with(|m| m.borrow().last().cloned().unwrap_or_default())
 }
 
-/// An initialised instance (in Step Complete).
-fn instantiate<M: FmiModel>(cb: &fmi2CallbackFunctions) -> fmi2Component {
-    let name = CString::new(M::MODEL_IDENTIFIER).unwrap();
-    let guid = CString::new(M::GUID).unwrap();
-    let res = CString::new(format!("file://{}/resources", env!("CARGO_MANIFEST_DIR"))).unwrap();
-    // SAFETY: valid strings and callbacks that outlive the instance.
-    let c = unsafe { e::fmi2_instantiate::<M>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), cb, 0, 0) };
-    assert!(!c.is_null());
-    unsafe {
-        assert_eq!(e::fmi2_setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-        assert_eq!(e::fmi2_enter_initialization_mode::<M>(c), fmi2OK);
-        assert_eq!(e::fmi2_exit_initialization_mode::<M>(c), fmi2OK);
-    }
-    c
-}
 
 fn get<M: FmiModel>(c: fmi2Component, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
     let mut out = vec![f64::NAN; vrs.len()];
@@ -129,7 +102,7 @@ fn reads_match_one_at_a_time<M: FmiModel>(c: fmi2Component) {
 
 #[test]
 fn output_block_reads_equal_one_value_at_a_time_reads() {
-    let cb = callbacks();
+    let cb = callbacks(logger);
     let plant = instantiate::<Plant>(&cb);
     let ctrl = instantiate::<Ctrl>(&cb);
     // Some flight, so that the outputs are not start values.
@@ -150,7 +123,7 @@ fn output_block_reads_equal_one_value_at_a_time_reads() {
 /// A block write of every shape reads back as the values written one at a time.
 #[test]
 fn input_block_writes_equal_one_value_at_a_time_writes() {
-    let cb = callbacks();
+    let cb = callbacks(logger);
     let ctrl = instantiate::<Ctrl>(&cb);
     let inputs = real_vrs::<Ctrl>(Causality::Input);
     assert_eq!(inputs[0], Ctrl::REAL_INPUT_BLOCK_FIRST);
@@ -190,7 +163,7 @@ fn input_block_writes_equal_one_value_at_a_time_writes() {
 /// value alone).
 #[test]
 fn block_calls_refuse_what_the_checked_path_refuses_with_its_messages() {
-    let cb = callbacks();
+    let cb = callbacks(logger);
     let inputs = real_vrs::<Ctrl>(Causality::Input);
     let outputs = real_vrs::<Plant>(Causality::Output);
     let after_outputs = *outputs.last().unwrap() + 1;
