@@ -21,8 +21,18 @@ pub fn rk4_step<const N: usize, F>(f: &mut F, t: f64, x: &SVector<f64, N>, h: f6
 where
     F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
 {
-    let half = 0.5 * h;
     let k1 = f(t, x);
+    rk4_step_from_first_stage(f, t, x, h, k1)
+}
+
+/// [`rk4_step`] with its first stage `k1 = f(t, x)` given (the caller evaluated it
+/// already); the same operations in the same order, so the same bits.
+#[inline]
+pub fn rk4_step_from_first_stage<const N: usize, F>(f: &mut F, t: f64, x: &SVector<f64, N>, h: f64, k1: SVector<f64, N>) -> SVector<f64, N>
+where
+    F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
+{
+    let half = 0.5 * h;
     let k2 = f(t + half, &(x + k1 * half));
     let k3 = f(t + half, &(x + k2 * half));
     let k4 = f(t + h, &(x + k3 * h));

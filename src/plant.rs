@@ -9,7 +9,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::loads::{body_loads_tabulated, AeroTables, BodyLoads, LoadsInput};
+use crate::dynamics::loads::AeroTables;
 use crate::dynamics::rhs::{derivative, evaluate, Evaluation};
 use crate::dynamics::{FormulationSettings, LaunchFrames, LaunchSite, PaperState, RhsContext, StateVector};
 use crate::environment::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_ROTATION_RATE_RAD_S};
@@ -17,7 +17,7 @@ use crate::frames::{
     aero_angles_from_matrix, body_from_geographic, body_from_start, start_angles_from_matrix, velocity_from_geographic,
     StartAngles,
 };
-use crate::integration::{rk4_step, substeps};
+use crate::integration::{rk4_step_from_first_stage, substeps};
 use crate::orbit::{elements_from_state, OrbitalElements};
 use crate::vehicle::actuators::{Commands, Deflections};
 use crate::vehicle::{VehicleParams, VehicleSegment};
@@ -220,6 +220,28 @@ pub struct Plant {
     commands: Commands,
     cut_off_at_s: Option<f64>,
     outputs: PlantOutputs,
+    /// The right-hand side at the current time and state, made with the outputs (which
+    /// need its loads anyway): the next step's first RK4 stage when its first sub-step uses
+    /// the same table piece ([`FirstStage`]).
+    first_stage: Option<FirstStage>,
+}
+
+/// A right-hand-side evaluation kept for the next step's first stage, with what it was
+/// made on besides the time and state (both of which only change through
+/// [`Plant::accept`] and the other callers of [`Plant::refresh_outputs`], which replace it):
+/// the table piece. The commands enter only the actuator rates, which are recomputed.
+#[derive(Clone, Copy, Debug)]
+struct FirstStage {
+    piece: PieceKey,
+    derivative: StateVector,
+}
+
+/// Which table piece [`Plant::segment_at`] gives: the index of the piece and the cut-off
+/// time that freezes it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct PieceKey {
+    index: usize,
+    cut_off_at_s: Option<f64>,
 }
 
 impl Plant {
@@ -248,6 +270,7 @@ impl Plant {
             commands: Commands::default(),
             cut_off_at_s: None,
             outputs: PlantOutputs::default(),
+            first_stage: None,
         };
         plant.refresh_outputs();
         Ok(plant)
@@ -324,7 +347,16 @@ impl Plant {
     }
 
     fn piece(&self, t_s: f64) -> VehicleSegment {
-        self.segments[self.breakpoints.partition_point(|&b| b <= t_s)]
+        self.segments[self.piece_index(t_s)]
+    }
+
+    fn piece_index(&self, t_s: f64) -> usize {
+        self.breakpoints.partition_point(|&b| b <= t_s)
+    }
+
+    /// The key of [`Plant::segment_at`]`(t_s)`.
+    fn piece_key(&self, t_s: f64) -> PieceKey {
+        PieceKey { index: self.piece_index(self.cut_off_at_s.unwrap_or(t_s)), cut_off_at_s: self.cut_off_at_s }
     }
 
     /// Propellant left in the stage the vehicle is on [kg] (loaded minus burned, from the
@@ -342,13 +374,23 @@ impl Plant {
         let t0 = self.time_s;
         let t1 = t0 + h;
         let mut x = self.state;
+        let mut kept = self.first_stage.take();
         for (ta, tb) in substeps(t0, t1, self.config.max_step_s, &self.breakpoints) {
             // The table piece of a sub-step is the one containing its midpoint: sub-steps
             // never cross a breakpoint, but one may start a rounding error before it.
-            let segment = self.segment_at(0.5 * (ta + tb));
+            let t_mid = 0.5 * (ta + tb);
+            let segment = self.segment_at(t_mid);
             let ctx = self.rhs_context(&segment);
             let mut f = |t: f64, x: &StateVector| derivative(t, x, &ctx);
-            let x_new = rk4_step(&mut f, ta, &x, tb - ta);
+            // The first stage of the first sub-step is the evaluation made with the outputs
+            // at (t0, state) when it was made on this sub-step's table piece (all but a
+            // sub-step that starts a rounding error before a breakpoint); only its actuator
+            // rates depend on the commands set since.
+            let k1 = match kept.take() {
+                Some(k) if k.piece == self.piece_key(t_mid) => with_actuator_rates(k.derivative, &x, &ctx),
+                _ => f(ta, &x),
+            };
+            let x_new = rk4_step_from_first_stage(&mut f, ta, &x, tb - ta, k1);
             if let Some(i) = x_new.iter().position(|v| !v.is_finite()) {
                 return Err(FlightFailure::NonFiniteState { time_s: tb, component: PaperState::NAMES[i] });
             }
@@ -445,31 +487,14 @@ impl Plant {
         evaluate(self.time_s, &self.state, &self.rhs_context(&segment))
     }
 
-    /// The loads at the current state: what the outputs need from the right-hand side
-    /// (the same call [`evaluate`] makes, so the values are those of [`Plant::evaluate_now`]).
-    fn loads_now(&self) -> BodyLoads {
-        let segment = self.segment_at(self.time_s);
-        let s = PaperState::from_vector(&self.state);
-        body_loads_tabulated(
-            &self.config.vehicle,
-            &self.aero,
-            &segment,
-            &LoadsInput {
-                table_time_s: self.time_s,
-                radius_m: s.radius_m,
-                airspeed_m_s: s.speed_m_s,
-                alpha_rad: s.aero.incidence_alpha_rad,
-                beta_rad: s.aero.sideslip_beta_rad,
-                body_rate_rad_s: s.body_rate_rad_s,
-                deflections: s.deflections,
-            },
-        )
-    }
-
     fn refresh_outputs(&mut self) {
-        // Only the loads: the rest of a right-hand-side evaluation (frames, rates of every
-        // angle set) would be a fifth RHS evaluation per step for nothing the outputs use.
-        let loads = self.loads_now();
+        // The outputs need the loads; the whole evaluation they come from is kept as the
+        // next step's first RK4 stage (see `FirstStage`), so a step costs four
+        // right-hand-side evaluations in all.
+        let segment = self.segment_at(self.time_s);
+        let evaluation = evaluate(self.time_s, &self.state, &self.rhs_context(&segment));
+        self.first_stage = Some(FirstStage { piece: self.piece_key(self.time_s), derivative: evaluation.derivative });
+        let loads = evaluation.loads;
         let s = PaperState::from_vector(&self.state);
         let (position_eci_m, velocity_eci_m_s) = inertial_state(&s, &self.frames, self.time_s);
         self.outputs = PlantOutputs {
@@ -488,6 +513,15 @@ impl Plant {
             axial_acceleration_m_s2: loads.force_body_n.x / loads.mass.mass_kg,
         };
     }
+}
+
+/// `derivative` (made at state `x` with other commands) with the actuator rates of
+/// relation (36) for `ctx`'s commands: the only part of the right-hand side that depends
+/// on them.
+fn with_actuator_rates(derivative: StateVector, x: &StateVector, ctx: &RhsContext) -> StateVector {
+    let mut d = PaperState::from_vector(&derivative);
+    d.deflections = ctx.vehicle.actuators.rates(&PaperState::from_vector(x).deflections, &ctx.commands);
+    d.to_vector()
 }
 
 /// The table pieces for every interval between breakpoints (see [`Plant::segment_at`]).
@@ -614,6 +648,61 @@ pub(crate) fn keep_climb_angle_on_principal_branch(x: &mut StateVector) {
 mod tests {
     use super::*;
     use crate::frames::{body_from_velocity, velocity_from_geographic, AeroAngles};
+
+    /// Reusing the outputs' evaluation as the next step's first stage changes no bit: a
+    /// plant that re-evaluates every first stage flies the same states, under the reference
+    /// controller with a wobble added (commands that change every step), through both
+    /// stage events of the first 140 s (sub-steps that end on a breakpoint, communication
+    /// times a rounding error off it), a commanded cut-off at 90 s, with steps of two
+    /// sizes. And the kept evaluation is there before every step.
+    #[test]
+    fn the_kept_first_stage_gives_the_same_bits_as_a_fresh_one() {
+        let mut config = PlantConfig::reference();
+        config.failure.reentry_altitude_m = 0.0; // the early cut-off would end the flight
+        let mut kept = Plant::new(config).unwrap();
+        let mut fresh = kept.clone();
+        let mut controller = crate::controller::Controller::new(crate::controller::ControllerParams::default());
+        let mut t = 0.0;
+        let mut k = 0usize;
+        while t < 140.0 {
+            // The reference controller's commands plus a wobble, so that they change every step.
+            let c = controller.sample(&crate::mission::controller_inputs(kept.outputs())).commands;
+            let u = 1e-4 * (k as f64 * 0.37).sin();
+            let commands = Commands { u_l: c.u_l + u, u_m: c.u_m + u, u_n: c.u_n - u };
+            for p in [&mut kept, &mut fresh] {
+                p.set_commands(commands);
+            }
+            if k == 9000 {
+                kept.cut_off_engine();
+                fresh.cut_off_engine();
+            }
+            assert!(kept.first_stage.is_some(), "no kept first stage at step {k}");
+            fresh.first_stage = None;
+            let h = if k % 7 == 3 { 0.013 } else { 0.01 };
+            kept.step(h).unwrap();
+            fresh.step(h).unwrap();
+            assert_eq!(kept.time_s().to_bits(), fresh.time_s().to_bits());
+            for i in 0..crate::dynamics::STATE_LEN {
+                assert_eq!(kept.state_vector()[i].to_bits(), fresh.state_vector()[i].to_bits(), "component {i} at step {k}");
+            }
+            t = kept.time_s();
+            k += 1;
+        }
+        assert!(kept.cut_off_time_s().is_some());
+
+        // A plant a rounding error before a breakpoint: the kept evaluation was made on the
+        // piece before it, the step's first sub-step is on the piece after it, so the
+        // evaluation must not be used (and the step equals a fresh one).
+        let b = kept.breakpoints[0];
+        let state = PaperState::from_vector(fresh.state_vector());
+        let mut kept = Plant::with_state(PlantConfig::reference(), b - 1e-13, state).unwrap();
+        assert_ne!(kept.first_stage.unwrap().piece, kept.piece_key(b + 0.005), "the test needs two pieces");
+        let mut fresh = kept.clone();
+        fresh.first_stage = None;
+        kept.step(0.01).unwrap();
+        fresh.step(0.01).unwrap();
+        assert_eq!(kept.state_vector().map(f64::to_bits), fresh.state_vector().map(f64::to_bits));
+    }
 
     /// The velocity in geographic axes and the body attitude relative to the geographic
     /// frame, as the state (V, gamma, chi, mu, beta*, alpha) describes them.
