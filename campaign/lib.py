@@ -41,7 +41,11 @@ BIAS_NAMES = ("master.bias.u_m", "master.bias.u_n")
 
 TOP_KEYS = {"campaign", "fmus", "fixed", "parameter", "sweep", "misalignment", "test"}
 CAMPAIGN_KEYS = {"name", "runs", "seed", "step", "stop_time", "max_time", "outputs", "description",
-                 "min_perigee_altitude"}
+                 "min_perigee_altitude", "engine"}
+# How a run is flown: "fmpy" (fly(): the Python loop over fmpy) or "rust" (fly_rust(): the
+# mission-runner binary, target/release/mission-runner, about 10x faster, same rows).
+ENGINES = ("fmpy", "rust")
+RUNNER = Path("target") / "release" / "mission-runner"   # relative to the project root
 DISTS = {
     "normal": ({"std"}, {"mean"}),
     "uniform": ({"low", "high"}, set()),
@@ -168,6 +172,7 @@ class Campaign:
     sweeps: list              # [(name, [values])]
     misalignment: dict | None
     test: dict
+    engine: str = "fmpy"
     runs_per_point: int = 1
     source: str = ""
     models: Models = field(default=None, repr=False)
@@ -246,6 +251,10 @@ def from_dict(data, root=ROOT, source="<dict>", base=None):
     max_time = need_num(c, "max_time", "[campaign]", required=False, positive=True) or 900.0
     outputs = c.get("outputs", [])
     min_perigee = need_num(c, "min_perigee_altitude", "[campaign]", required=False)
+    engine = c.get("engine", "fmpy")
+    if engine not in ENGINES:
+        err(f"[campaign]: engine must be one of {', '.join(ENGINES)}, not {engine!r}")
+        engine = "fmpy"
 
     # The FMUs: relative paths are relative to the project root.
     f = data.get("fmus", {})
@@ -422,7 +431,7 @@ def from_dict(data, root=ROOT, source="<dict>", base=None):
     total = grid * per_point if sweeps else runs
     return Campaign(name=c.get("name", Path(source).stem), runs=total, seed=seed, step=step,
                     stop_time=stop_time, max_time=max_time, min_perigee=min_perigee, outputs=outputs, fmus=fmus, fixed=fixed,
-                    specs=specs, sweeps=sweeps, misalignment=mis, test=test, runs_per_point=per_point,
+                    specs=specs, sweeps=sweeps, misalignment=mis, test=test, engine=engine, runs_per_point=per_point,
                     source=source, models=models)
 
 
@@ -591,6 +600,8 @@ def fly(job):
         if not marker.exists():
             marker.write_text(f"crashed worker pid {os.getpid()} on run {run['index']}\n")
             os._exit(13)   # the worker process dies: dask must retry the run elsewhere
+    if job.get("engine", "fmpy") == "rust":
+        return fly_rust(job, t_wall)
     row = {"index": run["index"], "point": run["point"], **run["inputs"]}
     row.update({k: math.nan for k in RESULT_COLUMNS})
     row.update(status="ok", message="", end="", phase=0)
@@ -738,10 +749,142 @@ def fly(job):
     return row
 
 
+# The runner names its instances by model identifier; fly() names them plant and controller.
+_INSTANCE = {PLANT: "plant", CONTROLLER: "controller"}
+_FMI_STATUS = {f"fmi2{s.capitalize()}": s for s in STATUS_LABELS}
+
+
+def _text(x):
+    """A parameter value as mission-runner's --set reads it (floats: repr, exact)."""
+    if isinstance(x, bool):
+        return "true" if x else "false"
+    if isinstance(x, float):
+        return repr(x)
+    return str(x)
+
+
+def _failure_message(call, log):
+    """fly()'s message for a failed FMI call: "<function>: <instance>: <message> | ..." over
+    the log lines of status Discard or worse (the runner's `call` is "<instance>: <function>")."""
+    fn = re.sub(r"\(.*\)$", "", call.split(": ", 1)[-1])   # "fmi2DoStep(t = .., h = ..)" -> fmi2DoStep
+    msgs = [f"{_INSTANCE.get(l['instance'], l['instance'])}: {l['message']}" for l in log
+            if l["status"] in ("fmi2Discard", "fmi2Error", "fmi2Fatal")]
+    return f"{fn}: " + (" | ".join(msgs) if msgs else f"{call} returned a failure")
+
+
+def _failure_from_stderr(text):
+    """(status, message) from the runner's stderr when it stopped before flying (a failed
+    initialisation: no summary.json). The error is "mission-runner: <inst>: <fn> returned
+    <status>" and its instance's log lines "    [<inst>] <status> <category>: <message>"."""
+    lines = text.strip().splitlines()
+    for i, ln in enumerate(lines):
+        m = re.match(r"mission-runner: (?:.*?: )?(\w+): (fmi2\w+) returned (fmi2\w+)\s*$", ln)
+        if m:
+            log = []
+            for l2 in lines[i + 1:]:
+                g = re.match(r"\s+\[([^\]]*)\] (fmi2\w+) (\S*): (.*)$", l2)
+                if g:
+                    log.append({"instance": g[1], "status": g[2], "message": g[4]})
+                elif log:
+                    log[-1]["message"] += "\n" + l2
+            return _FMI_STATUS.get(m[3], m[3]), _failure_message(f"{m[1]}: {m[2]}", log)
+    return "error", "mission-runner: " + " | ".join(lines)[-2000:]
+
+
+def runner_path():
+    return ROOT / RUNNER
+
+
+def fly_rust(job, t_wall=None):
+    """Flies one run with the mission-runner binary (the "rust" engine); returns the same
+    row as fly(). Never raises for a failing run: the status says it."""
+    import json
+    import subprocess
+
+    t_wall = time.perf_counter() if t_wall is None else t_wall
+    run, fmus = job["run"], job["fmus"]
+    row = {"index": run["index"], "point": run["point"], **run["inputs"]}
+    row.update({k: math.nan for k in RESULT_COLUMNS})
+    row.update(status="ok", message="", end="", phase=0)
+    exe = runner_path()
+    if not exe.is_file():
+        row.update(status="exception", message=f"the rust engine needs {exe}: build it with "
+                   "cargo build --release -p mission-runner")
+        row["wall_time"] = time.perf_counter() - t_wall
+        return row
+    step, stop = job["step"], job["stop_time"]
+    tmax = stop if stop is not None else job["max_time"]
+    b_m, b_n = run["bias"]
+    stages = run.get("bias_stages", (1, 2, 3))
+    out = tempfile.mkdtemp(prefix="camp-rust-")
+    cmd = [str(exe), "--plant", str(fmus[PLANT]), "--controller", str(fmus[CONTROLLER]),
+           "--step", repr(float(step)), "--stop", repr(float(tmax)), "--coast", "0",
+           "--index-time",   # fly()'s communication points t = k * step
+           # the fmpy loop adds the bias at every step, zero or not (x + 0.0: -0.0 -> +0.0)
+           "--bias-u-m", repr(float(b_m)), "--bias-u-n", repr(float(b_n)),
+           "--bias-stages", ",".join(str(int(x)) for x in stages),
+           "--no-csv", "--quiet", "--out", out]
+    for fmu in (PLANT, CONTROLLER):
+        for n, x in run["values"].get(fmu, {}).items():
+            cmd += ["--set", f"{n}={_text(x)}"]
+    extra = list(job.get("outputs", []))
+    for n in extra:
+        cmd += ["--final-output", n]
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        sj = Path(out) / "summary.json"
+        if not sj.is_file():   # it stopped before flying (initialisation, a bad --set)
+            row["t_end"] = 0.0
+            row["status"], row["message"] = _failure_from_stderr(p.stderr)
+            return row
+        s = json.loads(sj.read_text())
+        k = s["steps"]
+        t = k * step   # fly()'s clock (the runner's accumulates t + h)
+        row["t_end"] = t
+        fin = {n: (math.nan if v is None else v) for n, v in s["final_outputs"].items()}
+        if s["failure"] is not None:
+            d = s["failure_detail"]
+            row["status"] = _FMI_STATUS.get(d["status"], d["status"])
+            row["message"] = _failure_message(d["call"], d["log"])
+            if row["status"] == "discard":   # fly() reads the orbit after a Discard only
+                for n in ORBIT:
+                    row[n] = fin[n]
+            return row
+        if p.returncode != 0:
+            row.update(status="error", message="mission-runner: " + " | ".join(p.stderr.strip().splitlines()))
+            return row
+        if s["stop_reason"] == "end_of_mission_coast" or s["final_phase"] == 8:
+            row["end"], row["t_cutoff"] = "end_of_mission", t
+        elif stop is not None:
+            row["end"] = "stop_time"
+        else:
+            row.update(status="no_end_of_mission", end="max_time",
+                       message=f"no end of mission (guidance.phase 8) by t = {tmax:g} s")
+        row["phase"] = s["final_phase"]
+        for n in ORBIT:
+            row[n] = fin[n]
+        for n in extra:
+            row[f"out:{n}"] = fin[n]
+        row.update(max_dynamic_pressure=s["max_dynamic_pressure"]["pa"], max_abs_alpha=s["max_abs_alpha"],
+                   max_abs_beta=s["max_abs_beta"])
+        mp = job.get("min_perigee")
+        if mp is not None and row["end"] == "end_of_mission" and not row["orbit.perigee_altitude"] >= mp:
+            row.update(status="low_perigee", message=f"end of mission with the perigee at "
+                       f"{row['orbit.perigee_altitude'] / 1e3:.1f} km, below {mp / 1e3:g} km")
+    except Exception as e:   # a failing run is data
+        row["status"] = "exception"
+        row["message"] = f"{type(e).__name__}: {e}"
+    finally:
+        shutil.rmtree(out, ignore_errors=True)
+        row["wall_time"] = time.perf_counter() - t_wall
+    return row
+
+
 def job_of(camp: Campaign, index: int):
     return {"run": sample(camp, index), "fmus": {k: str(v) for k, v in camp.fmus.items()},
             "step": camp.step, "stop_time": camp.stop_time, "max_time": camp.max_time,
-            "outputs": camp.outputs, "test": camp.test, "min_perigee": camp.min_perigee}
+            "outputs": camp.outputs, "test": camp.test, "min_perigee": camp.min_perigee,
+            "engine": camp.engine}
 
 
 # --------------------------------------------------------------------------------------

@@ -6,6 +6,7 @@
   ... --scheduler tcp://host:8786      any running dask scheduler (FMUs and code are shipped)
   ... --serial                         in this process, no dask
   ... --runs 20 --out out/campaign/x   override the run count; where the table, summary and plots go
+  ... --engine rust                    fly the runs with target/release/mission-runner (~10x faster)
 """
 
 import argparse
@@ -29,6 +30,8 @@ def main(argv=None):
     ap.add_argument("--runs", type=int, help="override [campaign] runs")
     ap.add_argument("--seed", type=int, help="override [campaign] seed")
     ap.add_argument("--stop-time", type=float, help="override [campaign] stop_time (s)")
+    ap.add_argument("--engine", help="override [campaign] engine: fmpy (default) or rust "
+                    "(target/release/mission-runner; build it with cargo build --release -p mission-runner)")
     ap.add_argument("--out", help="output directory (default out/campaign/<name>)")
     ap.add_argument("--format", choices=["csv", "parquet"], default="csv", help="table format (parquet needs pyarrow)")
     ap.add_argument("--retries", type=int, default=2, help="dask retries of a run whose task raised")
@@ -36,7 +39,8 @@ def main(argv=None):
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
 
-    over = {k: v for k, v in (("runs", a.runs), ("seed", a.seed), ("stop_time", a.stop_time)) if v is not None}
+    over = {k: v for k, v in (("runs", a.runs), ("seed", a.seed), ("stop_time", a.stop_time),
+                                                ("engine", a.engine)) if v is not None}
     try:
         camp = lib.load(a.campaign, overrides={"campaign": over} if over else None)
     except lib.CampaignError as e:
@@ -45,7 +49,11 @@ def main(argv=None):
     out = Path(a.out) if a.out else lib.ROOT / "out" / "campaign" / camp.name
     out.mkdir(parents=True, exist_ok=True)
     mode = "serial" if a.serial else (f"scheduler {a.scheduler}" if a.scheduler else f"local cluster, {a.workers} workers")
-    print(f"campaign {camp.name}: {camp.runs} runs, seed {camp.seed}, {mode}", file=sys.stderr)
+    if camp.engine == "rust" and not lib.runner_path().is_file():
+        print(f"run_campaign: the rust engine needs {lib.runner_path()}: build it with "
+              "cargo build --release -p mission-runner", file=sys.stderr)
+        return 2
+    print(f"campaign {camp.name}: {camp.runs} runs, seed {camp.seed}, {mode}, engine {camp.engine}", file=sys.stderr)
 
     t0 = time.perf_counter()
     progress = not a.no_progress
@@ -80,12 +88,12 @@ def main(argv=None):
 
     table = lib.write_table(camp, rows, out / f"runs.{a.format}")
     s = lib.summary(rows)
-    s.update(campaign=camp.name, source=camp.source, seed=camp.seed, mode=mode, workers=workers,
+    s.update(campaign=camp.name, source=camp.source, seed=camp.seed, mode=mode, workers=workers, engine=camp.engine,
              wall_time_s=wall, missions_per_s=len(rows) / wall,
              mean_run_time_s=sum(r["wall_time"] for r in rows) / len(rows))
     (out / "summary.json").write_text(json.dumps(s, indent=2) + "\n")
     text = lib.format_summary(s)
-    text += f"\nwall time {wall:.1f} s, {s['missions_per_s']:.3f} missions/s ({mode}), mean run {s['mean_run_time_s']:.2f} s"
+    text += f"\nwall time {wall:.1f} s, {s['missions_per_s']:.3f} missions/s ({mode}, engine {camp.engine}), mean run {s['mean_run_time_s']:.2f} s"
     (out / "summary.txt").write_text(text + "\n")
     print(text)
     print(f"table: {table}", file=sys.stderr)

@@ -1,7 +1,8 @@
 """The campaign tool (campaign/): a small dispersion campaign on a two-worker local dask
 cluster equals the same campaign run serially (and in another order); failing runs (FMU
 Discard and Error) are rows with their status and message, a worker that dies is retried and
-the campaign completes; the campaign file is validated with clear errors.
+the campaign completes; the campaign file is validated with clear errors; the rust engine
+(mission-runner) gives the fmpy engine's rows, bit for bit, failing runs included.
 
 Short missions (stop_time) keep this under a minute."""
 
@@ -223,6 +224,7 @@ def errors_of(d):
     (lambda d: d.update(sweep=[{"name": "guidance.k3"}]), "give values = [...] or start, stop, num"),
     (lambda d: d.update(fixed={"guidance.k4": 1.0}), "[fixed]: unknown parameter 'guidance.k4'"),
     (lambda d: d.update(misalignment={"unit": "deg"}), "give angle"),
+    (lambda d: d["campaign"].update(engine="julia"), "[campaign]: engine must be one of fmpy, rust, not 'julia'"),
 ])
 def test_validation_errors(fmu_paths, change, message):
     d = dispersion()
@@ -250,3 +252,78 @@ def test_validation_reports_every_error_and_files(fmu_paths, tmp_path):
     assert sw.runs == 18
     assert [lib.sample(sw, i)["inputs"]["guidance.k3"] for i in (0, 3, 6, 17)] == [10.0, 10.0, 20.0, 30.0]
     assert [lib.sample(sw, i)["inputs"]["guidance.t1"] for i in (0, 3, 6, 17)] == [1.5, 2.5, 1.5, 2.5]
+
+
+# --------------------------------------------------------------------------------------
+# The rust engine (target/release/mission-runner)
+
+
+@pytest.fixture(scope="module")
+def runner(fmu_paths):
+    exe = lib.runner_path()
+    if not exe.is_file():   # the FMU build does not build the runner
+        subprocess.run(["cargo", "build", "--release", "-p", "mission-runner"], cwd=ROOT, check=True)
+    return exe
+
+
+def assert_same_result_columns(a, b):
+    """Every column of the rows but the wall time, NaN equal to NaN, floats bit for bit."""
+    assert_same_rows(a, b)
+    for x, y in zip(a, b):
+        for k, v in x.items():
+            if isinstance(v, float) and k != "wall_time":
+                assert type(y[k]) is float and (v == y[k] or math.isnan(v) and math.isnan(y[k])), (x["index"], k)
+            else:
+                assert type(v) is type(y[k]), (x["index"], k, v, y[k])
+
+
+def test_rust_engine_equals_fmpy_on_the_reference_dispersion(runner):
+    # the shipped example: end of mission, misalignment bias, min_perigee, extra outputs
+    camp = lib.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml", overrides={"campaign": {"runs": 4}})
+    rust = lib.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml",
+                    overrides={"campaign": {"runs": 4, "engine": "rust"}})
+    assert camp.engine == "fmpy" and rust.engine == "rust"
+    a, b = lib.run_serial(camp), lib.run_serial(rust)
+    assert all(r["end"] == "end_of_mission" for r in a), [(r["status"], r["message"]) for r in a]
+    assert all(r["misalignment.angle"] > 0 for r in a)
+    assert_same_result_columns(a, b)
+    assert {"out:stage", "out:speed", "out:guidance.phase"} <= set(b[0])
+
+
+def test_rust_engine_failing_runs_and_stop_time_equal_fmpy(runner):
+    # Discard (tumbling), Error at the exit of initialization, stop_time; a misalignment
+    # bias only in stage 1
+    d = {"campaign": {"name": "failing", "seed": 1, "stop_time": 40.0, "outputs": ["altitude"]},
+         "sweep": [{"name": "control.ascent.k_pitch", "values": [0.0, 1.4]},
+                   {"name": "control.ascent.k_r", "values": [0.0, 1.05]},
+                   {"name": "vehicle.mass_table[2].mass", "values": [5556.236865899342, 7000.0]}],
+         "misalignment": {"angle": 0.2, "unit": "deg", "stages": [1]}}
+    a = lib.run_serial(lib.from_dict(d))
+    d["campaign"]["engine"] = "rust"
+    b = lib.run_serial(lib.from_dict(d))
+    assert {r["status"] for r in a} == {"ok", "discard", "error"}
+    assert_same_result_columns(a, b)
+    # a zero bias changes nothing either (both engines add it at every step)
+    d.pop("misalignment")
+    a0 = lib.run_serial(lib.from_dict({**d, "campaign": {**d["campaign"], "engine": "fmpy"}}))
+    assert_same_result_columns(a0, lib.run_serial(lib.from_dict(d)))
+    assert a0[2]["orbit.perigee_altitude"] != a[2]["orbit.perigee_altitude"]   # the bias did act
+
+
+def test_rust_engine_command_line_and_missing_binary(runner, tmp_path, monkeypatch):
+    f = tmp_path / "c.toml"
+    f.write_text('[campaign]\nruns = 2\nseed = 3\nstop_time = 5.0\n\n[[parameter]]\nname = "initial.azimuth"\n'
+                 'distribution = "normal"\nstd = 0.001\n')
+    tool = ROOT / "campaign" / "run_campaign.py"
+    r = subprocess.run([sys.executable, str(tool), str(f), "--serial", "--engine", "rust", "--out", str(tmp_path / "o"),
+                        "--no-plots"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "runs 2, ok 2, failed 0" in r.stdout and "engine rust" in r.stdout
+    assert json.loads((tmp_path / "o" / "summary.json").read_text())["engine"] == "rust"
+    r = subprocess.run([sys.executable, str(tool), str(f), "--serial", "--engine", "c"], capture_output=True, text=True)
+    assert r.returncode == 2 and "engine must be one of fmpy, rust, not 'c'" in r.stderr
+    # without the binary a run is a row with a status, not an exception
+    monkeypatch.setattr(lib, "RUNNER", Path("no") / "such-runner")
+    camp = lib.from_dict({"campaign": {"runs": 1, "seed": 1, "stop_time": 1.0, "engine": "rust"}})
+    row = lib.run_serial(camp)[0]
+    assert row["status"] == "exception" and "cargo build --release -p mission-runner" in row["message"]

@@ -8,8 +8,9 @@ use std::process::ExitCode;
 
 use microlauncher::mission::Sample;
 use mission_runner::fmu::Fmu;
-use mission_runner::master::{Master, RunOptions, StopReason, END_OF_MISSION_PHASE};
-use mission_runner::report::{extremes_text, summary_json, RunInfo};
+use mission_runner::fmu::{Causality, Value};
+use mission_runner::master::{CommandBias, Master, RunOptions, StopReason, END_OF_MISSION_PHASE};
+use mission_runner::report::{extremes_text, summary_json, RunInfo, FINAL_OUTPUTS};
 
 const USAGE: &str = "\
 Usage: mission-runner [OPTIONS]
@@ -27,6 +28,16 @@ Options:
   --out DIR           output directory for mission.csv and summary.json [out]
   --set NAME=VALUE    set a parameter of either FMU before initialisation (repeatable);
                       the value is read by the variable's type (Real, Integer, Boolean, String)
+  --bias-u-m RAD      add a constant bias to the plant's command.u_m input (from the
+                      controller's output) [none]; with --bias-u-n: a thrust misalignment
+  --bias-u-n RAD      the same for command.u_n [none]
+  --bias-stages LIST  apply the bias only while the plant's stage output is in LIST,
+                      e.g. 1,2,3 [all stages]
+  --final-output NAME also report the final value of this output (repeatable; the plant's
+                      if it has it, else the controller's) in summary.json's final_outputs
+  --no-csv            do not write mission.csv
+  --index-time        communication points t = k h (k the step index; the campaign's fmpy
+                      loop) instead of t accumulated as t + h (the in-process mission's)
   --verbose           print the connection table and echo the FMUs' event messages
   --quiet             no progress lines on stderr
   -h, --help          this text
@@ -40,6 +51,8 @@ struct Args {
     out: PathBuf,
     verbose: bool,
     quiet: bool,
+    no_csv: bool,
+    final_outputs: Vec<String>,
 }
 
 fn parse_args() -> Result<Option<Args>, String> {
@@ -51,6 +64,17 @@ fn parse_args() -> Result<Option<Args>, String> {
         out: PathBuf::from("out"),
         verbose: false,
         quiet: false,
+        no_csv: false,
+        final_outputs: Vec::new(),
+    };
+    let (mut bias_m, mut bias_n, mut bias_stages): (Option<f64>, Option<f64>, Option<Vec<i32>>) = (None, None, None);
+    let signed = |flag: &str, v: Option<String>| -> Result<f64, String> {
+        let v = v.ok_or_else(|| format!("{flag} needs a value"))?;
+        let x: f64 = v.trim().parse().map_err(|_| format!("{flag}: {v:?} is not a number"))?;
+        if !x.is_finite() {
+            return Err(format!("{flag}: {v} must be finite"));
+        }
+        Ok(x)
     };
     let mut it = std::env::args().skip(1);
     let number = |flag: &str, v: Option<String>| -> Result<f64, String> {
@@ -85,6 +109,16 @@ fn parse_args() -> Result<Option<Args>, String> {
                 let (n, x) = v.split_once('=').ok_or_else(|| format!("--set {v:?}: expected NAME=VALUE"))?;
                 a.opts.sets.push((n.trim().to_string(), x.to_string()));
             }
+            "--bias-u-m" => bias_m = Some(signed("--bias-u-m", value())?),
+            "--bias-u-n" => bias_n = Some(signed("--bias-u-n", value())?),
+            "--bias-stages" => {
+                let v = value().ok_or("--bias-stages needs a list of stages, e.g. 1,2,3")?;
+                let stages: Result<Vec<i32>, _> = v.split(',').map(|x| x.trim().parse::<i32>()).collect();
+                bias_stages = Some(stages.map_err(|_| format!("--bias-stages: {v:?} is not a comma-separated list of stage numbers"))?);
+            }
+            "--final-output" => a.final_outputs.push(value().ok_or("--final-output needs a variable name")?),
+            "--no-csv" => a.no_csv = true,
+            "--index-time" => a.opts.index_time = true,
             "--verbose" | "-v" => a.verbose = true,
             "--quiet" | "-q" => a.quiet = true,
             other => return Err(format!("unknown argument {other:?} (see --help)")),
@@ -94,6 +128,11 @@ fn parse_args() -> Result<Option<Args>, String> {
         return Err("--step must be positive".into());
     }
     a.opts.echo_events = a.verbose;
+    if bias_m.is_some() || bias_n.is_some() {
+        a.opts.bias = Some(CommandBias { u_m: bias_m.unwrap_or(0.0), u_n: bias_n.unwrap_or(0.0), stages: bias_stages });
+    } else if bias_stages.is_some() {
+        return Err("--bias-stages needs --bias-u-m and/or --bias-u-n".into());
+    }
     Ok(Some(a))
 }
 
@@ -206,11 +245,20 @@ fn run(args: &Args) -> Result<bool, String> {
     } else {
         println!("{} connections (every input connected; --verbose lists them)", master.connections.len());
     }
+    for n in &args.final_outputs {
+        if !master.instances.iter().any(|i| i.md().variable(n).is_some_and(|v| v.causality == Causality::Output)) {
+            return Err(format!("--final-output {n}: no FMU has an output of that name"));
+        }
+    }
     master.initialise(&args.opts)?;
 
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
     let csv_path = args.out.join("mission.csv");
-    let file = std::fs::File::create(&csv_path).map_err(|e| format!("{}: {e}", csv_path.display()))?;
+    let file = if args.no_csv {
+        None
+    } else {
+        Some(std::fs::File::create(&csv_path).map_err(|e| format!("{}: {e}", csv_path.display()))?)
+    };
     let stride = ((args.csv_every / h).round() as usize).max(1);
     let mut last_written = None;
     let mut progress = Progress { next_s: 0.0, coast_start: None, coast_s: args.opts.coast };
@@ -221,9 +269,16 @@ fn run(args: &Args) -> Result<bool, String> {
     // written and flushed every row (joined below), so it stays the whole job's figure.
     let wall = std::time::Instant::now();
     let cpu0 = process_cpu_s();
-    let (rows, writer) = csv_writer(file);
+    let (rows, writer) = match file {
+        Some(f) => {
+            let (rows, writer) = csv_writer(f);
+            (Some(rows), Some(writer))
+        }
+        None => (None, None),
+    };
     let mut batch: Vec<Sample> = Vec::with_capacity(CSV_BATCH_ROWS);
     let mut send = |s: Option<&Sample>| {
+        let Some(rows) = &rows else { return };
         if let Some(s) = s {
             batch.push(*s);
         }
@@ -249,7 +304,10 @@ fn run(args: &Args) -> Result<bool, String> {
     send(None);
     drop(send);
     drop(rows);
-    let written = writer.join().map_err(|_| "the CSV writer thread panicked".to_string())?;
+    let written = match writer {
+        Some(w) => w.join().map_err(|_| "the CSV writer thread panicked".to_string())?,
+        None => Ok(()),
+    };
     let mut result = result?;
     result.wall_s = wall.elapsed().as_secs_f64();
     let cpu_s = process_cpu_s() - cpu0;
@@ -257,6 +315,21 @@ fn run(args: &Args) -> Result<bool, String> {
     if !args.quiet {
         Progress::line(&result.summary.last);
     }
+    // The final values of the reported outputs (after a failed DoStep: as the FMU has them
+    // then), read before fmi2Terminate.
+    let mut names: Vec<String> = FINAL_OUTPUTS.iter().map(|s| s.to_string()).collect();
+    for n in &args.final_outputs {
+        if !names.contains(n) {
+            names.push(n.clone());
+        }
+    }
+    let final_outputs: Vec<(String, Option<Value>)> = names
+        .iter()
+        .map(|n| {
+            let inst = master.instances.iter().find(|i| i.md().variable(n).is_some_and(|v| v.causality == Causality::Output));
+            (n.clone(), inst.and_then(|i| i.get(n).ok()))
+        })
+        .collect();
     let terminate_errors = if result.failure.is_none() { master.terminate() } else { Vec::new() };
 
     println!();
@@ -293,9 +366,14 @@ fn run(args: &Args) -> Result<bool, String> {
         sets: &args.opts.sets,
         plant_fmu: &args.plant.display().to_string(),
         controller_fmu: &args.controller.display().to_string(),
+        final_outputs: &final_outputs,
     };
     let json_path = args.out.join("summary.json");
     std::fs::write(&json_path, summary_json(&result, &info)).map_err(|e| format!("{}: {e}", json_path.display()))?;
-    println!("Wrote {} and {}", csv_path.display(), json_path.display());
+    if args.no_csv {
+        println!("Wrote {}", json_path.display());
+    } else {
+        println!("Wrote {} and {}", csv_path.display(), json_path.display());
+    }
     Ok(ok)
 }

@@ -207,6 +207,10 @@ struct Inputs {
     /// The FMU holds `int` / `boolean` (set successfully since they last changed).
     int_sent: bool,
     bool_sent: bool,
+    /// (index in `real`, bias) added to those Real inputs after the gather while
+    /// `bias_on` ([`CommandBias`]; empty without one).
+    bias: Vec<(usize, f64)>,
+    bias_on: bool,
 }
 
 impl Inputs {
@@ -248,6 +252,11 @@ impl Inputs {
         if !self.real_vrs.is_empty() {
             for (v, &k) in self.real.iter_mut().zip(&self.real_src) {
                 *v = at(&values.real, k);
+            }
+            if self.bias_on {
+                for &(i, b) in &self.bias {
+                    self.real[i] += b;
+                }
             }
             inst.set_real(&self.real_vrs, &self.real)?;
         }
@@ -409,13 +418,39 @@ pub struct RunOptions {
     /// Enable the models' event log categories (stage events, phase changes) and echo
     /// every FMU message to stderr as it arrives.
     pub echo_events: bool,
+    /// A constant bias on the nozzle commands on their way to the plant (none by default).
+    pub bias: Option<CommandBias>,
+    /// Communication points t_k = k h (as campaign/lib.py's fmpy loop computes them)
+    /// instead of the default t accumulated as t + h (the plant's and the in-process
+    /// mission's clock). The FMUs take the time they are given: the two clocks differ by
+    /// rounding errors (75.00000000000146 s against 75 s at step 7500), enough to move an
+    /// event by a step.
+    pub index_time: bool,
 }
 
 impl Default for RunOptions {
     fn default() -> Self {
-        RunOptions { step: 0.01, stop: 7000.0, coast: 5700.0, sets: Vec::new(), echo_events: false }
+        RunOptions { step: 0.01, stop: 7000.0, coast: 5700.0, sets: Vec::new(), echo_events: false, bias: None, index_time: false }
     }
 }
+
+/// A constant bias the master adds to the `command.u_m` / `command.u_n` inputs (of the FMU
+/// that has them, the plant) after copying them from the controller's outputs, at every
+/// communication point where the `stage` output (the plant's) read at that point is in
+/// `stages` (any stage if `None`): a thrust misalignment, as campaign/lib.py's fmpy loop applies it. With a bias
+/// the addition is done even when it is zero (x + 0.0 turns -0.0 into +0.0, as the fmpy
+/// loop does); without one ([`RunOptions::bias`] `None`) the inputs are copied untouched.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CommandBias {
+    pub u_m: f64,
+    pub u_n: f64,
+    /// The stages during which it applies; `None`: every stage.
+    pub stages: Option<Vec<i32>>,
+}
+
+/// The dynamic pressure from which the incidence maxima of [`RunResult`] are taken [Pa]
+/// (campaign/lib.py's QMIN_INCIDENCE: near lift-off the aerodynamic angles mean nothing).
+pub const QMIN_INCIDENCE_PA: f64 = 1000.0;
 
 /// Why the run ended.
 #[derive(Clone, Debug, PartialEq)]
@@ -461,6 +496,10 @@ pub struct RunResult {
     pub at_end_of_mission: Option<Sample>,
     pub steps: usize,
     pub wall_s: f64,
+    /// max |aero.alpha|, max |aero.beta| over the communication points with thrust > 0 and
+    /// dynamic pressure >= [`QMIN_INCIDENCE_PA`] (0 when there is none) [rad].
+    pub max_abs_alpha_rad: f64,
+    pub max_abs_beta_rad: f64,
 }
 
 /// The two instances, their connections and the per-step buffers.
@@ -474,6 +513,9 @@ pub struct Master {
     real_src: [usize; 34],
     int_src: [usize; 3],
     phase_src: usize,
+    /// With a [`CommandBias`]: (FMU index whose inputs it biases, index of the `stage`
+    /// output in [`Values`], the stages).
+    bias: Option<(usize, usize, Option<Vec<i32>>)>,
 }
 
 impl Master {
@@ -522,16 +564,38 @@ impl Master {
             *slot = find(name, VarType::Integer)?;
         }
         let phase_src = find("guidance.phase", VarType::Integer)?;
+        let mut inputs = inputs;
+        let mut bias = None;
+        if let Some(b) = &opts.bias {
+            let to_of = |name: &str| connections.iter().find(|c| c.name == name && c.ty == VarType::Real).map(|c| (c.to, c.to_vr));
+            let (Some((to, vr_m)), Some((to_n, vr_n))) = (to_of("command.u_m"), to_of("command.u_n")) else {
+                return Err("a command bias needs the connected Real inputs command.u_m and command.u_n".into());
+            };
+            if to != to_n {
+                return Err("command.u_m and command.u_n are inputs of different FMUs".into());
+            }
+            let slot = |vr| inputs[to].real_vrs.iter().position(|&v| v == vr).expect("a connected input");
+            let (i_m, i_n) = (slot(vr_m), slot(vr_n));
+            let stage_src = outputs[to]
+                .by_name
+                .get("stage")
+                .filter(|(t, _)| *t == VarType::Integer)
+                .map(|(_, i)| *i)
+                .ok_or("a command bias needs the Integer output stage of the FMU with command.u_m")?;
+            inputs[to].bias = vec![(i_m, b.u_m), (i_n, b.u_n)];
+            bias = Some((to, stage_src, b.stages.clone()));
+        }
         // What makes `at` sound: every index of the tables is inside its vector (which keeps
         // its length from here on).
         let (nr, ni, nb) = (values.real.len(), values.int.len(), values.boolean.len());
         let inputs_ok = inputs.iter().all(|i: &Inputs| {
             i.real_src.iter().all(|&k| k < nr) && i.int_src.iter().all(|&k| k < ni) && i.bool_src.iter().all(|&k| k < nb)
         });
-        if !(inputs_ok && real_src.iter().all(|&k| k < nr) && int_src.iter().all(|&k| k < ni) && phase_src < ni) {
+        let bias_ok = bias.as_ref().map_or(true, |(_, k, _)| *k < ni);
+        if !(inputs_ok && bias_ok && real_src.iter().all(|&k| k < nr) && int_src.iter().all(|&k| k < ni) && phase_src < ni) {
             return Err("internal error: an index of the connection or sample tables is out of range".into());
         }
-        Ok(Master { instances, connections, outputs, values, inputs, real_src, int_src, phase_src })
+        Ok(Master { instances, connections, outputs, values, inputs, real_src, int_src, phase_src, bias })
     }
 
     pub fn connection_table(&self) -> String {
@@ -627,9 +691,19 @@ impl Master {
         let mut at_end: Option<Sample> = None;
         let mut t = 0.0_f64;
         let mut k = 0usize;
+        let (mut max_alpha, mut max_beta) = (0.0_f64, 0.0_f64);
         loop {
             self.read_outputs().map_err(|e| e.to_string())?;
             let s = self.sample(t);
+            if s.thrust_n > 0.0 && s.dynamic_pressure_pa >= QMIN_INCIDENCE_PA {
+                let (a, b) = (s.alpha_rad.abs(), s.beta_rad.abs());
+                if a > max_alpha {
+                    max_alpha = a;
+                }
+                if b > max_beta {
+                    max_beta = b;
+                }
+            }
             let phase = self.values.int[self.phase_src];
             if phase == END_OF_MISSION_PHASE && at_end.is_none() {
                 at_end = Some(s);
@@ -663,6 +737,9 @@ impl Master {
                 break;
             }
             // Jacobi: every input from the outputs read at t, then every FMU steps.
+            if let Some((to, stage_src, stages)) = &self.bias {
+                self.inputs[*to].bias_on = stages.as_ref().map_or(true, |s| s.contains(&self.values.int[*stage_src]));
+            }
             for (to, inst) in self.instances.iter().enumerate() {
                 self.inputs[to].write(inst, &self.outputs, &self.values).map_err(|e| e.to_string())?;
             }
@@ -678,10 +755,19 @@ impl Master {
                 failure = Some(e);
                 break;
             }
-            t += h;
-            k += 1;
+            if opts.index_time {
+                k += 1;
+                t = k as f64 * h;
+            } else {
+                t += h;
+                k += 1;
+            }
         }
-        Ok(RunResult { summary, stop_reason, failure, extremes, at_end_of_mission: at_end, steps: k, wall_s: wall.elapsed().as_secs_f64() })
+        Ok(RunResult { summary, stop_reason, failure, extremes, at_end_of_mission: at_end, steps: k,
+            wall_s: wall.elapsed().as_secs_f64(),
+            max_abs_alpha_rad: max_alpha,
+            max_abs_beta_rad: max_beta,
+        })
     }
 
     /// `fmi2Terminate` on every instance (they are freed when the master is dropped).

@@ -6,7 +6,20 @@ use std::fmt::Write as _;
 use microlauncher::guidance::Phase;
 use microlauncher::mission::Sample;
 
+use crate::fmu::{status_name, Value};
 use crate::master::{RunResult, StopReason};
+
+/// The outputs whose final values `summary.json` always reports (`final_outputs`): the
+/// orbit and masses of campaign/lib.py's ORBIT list.
+pub const FINAL_OUTPUTS: [&str; 7] = [
+    "orbit.perigee_altitude",
+    "orbit.apogee_altitude",
+    "orbit.inclination",
+    "orbit.eccentricity",
+    "orbit.semi_major_axis",
+    "propellant_remaining",
+    "mass",
+];
 
 /// The altitude extremes over the coast after the end of mission, as printed.
 pub fn extremes_text(r: &RunResult) -> String {
@@ -78,6 +91,18 @@ pub struct RunInfo<'a> {
     pub sets: &'a [(String, String)],
     pub plant_fmu: &'a str,
     pub controller_fmu: &'a str,
+    /// The final value of each reported output (`None`: could not be read).
+    pub final_outputs: &'a [(String, Option<Value>)],
+}
+
+fn value(v: &Option<Value>) -> String {
+    match v {
+        Some(Value::Real(x)) => num(*x),
+        Some(Value::Integer(i)) => i.to_string(),
+        Some(Value::Boolean(b)) => b.to_string(),
+        Some(Value::String(s)) => string(s),
+        None => "null".into(),
+    }
 }
 
 /// `summary.json`.
@@ -96,6 +121,19 @@ pub fn summary_json(r: &RunResult, info: &RunInfo) -> String {
     };
     let _ = writeln!(o, "  \"stop_reason\": {},", string(reason));
     let _ = writeln!(o, "  \"failure\": {},", r.failure.as_ref().map_or("null".into(), |f| string(&f.to_string())));
+    // The failing call, its status and its instance's log, for a program to read.
+    let _ = writeln!(
+        o,
+        "  \"failure_detail\": {},",
+        r.failure.as_ref().map_or("null".into(), |f| {
+            let log: Vec<String> = f
+                .log
+                .iter()
+                .map(|l| format!("{{\"instance\": {}, \"status\": {}, \"category\": {}, \"message\": {}}}", string(&l.instance), string(l.status), string(&l.category), string(&l.message)))
+                .collect();
+            format!("{{\"call\": {}, \"status\": {}, \"log\": [{}]}}", string(&f.call), string(status_name(f.status)), log.join(", "))
+        })
+    );
     let _ = writeln!(o, "  \"end_time_s\": {},", num(sim));
     let _ = writeln!(o, "  \"steps\": {},", r.steps);
     let _ = writeln!(o, "  \"samples\": {},", s.samples);
@@ -120,6 +158,11 @@ pub fn summary_json(r: &RunResult, info: &RunInfo) -> String {
     let _ = writeln!(o, "  \"propellant_left_kg\": {},", num(l.propellant_kg));
     let _ = writeln!(o, "  \"final_stage\": {},", l.stage);
     let _ = writeln!(o, "  \"final_mass_kg\": {},", num(l.mass_kg));
+    let _ = writeln!(o, "  \"final_phase\": {},", l.phase);
+    let _ = writeln!(o, "  \"max_abs_alpha\": {},", num(r.max_abs_alpha_rad));
+    let _ = writeln!(o, "  \"max_abs_beta\": {},", num(r.max_abs_beta_rad));
+    let fo: Vec<String> = info.final_outputs.iter().map(|(n, v)| format!("{}: {}", string(n), value(v))).collect();
+    let _ = writeln!(o, "  \"final_outputs\": {{{}}},", fo.join(", "));
     let ext = r.extremes.map_or("null".into(), |e| {
         format!(
             "{{\"from_s\": {}, \"to_s\": {}, \"min_altitude_m\": {}, \"min_time_s\": {}, \"max_altitude_m\": {}, \"max_time_s\": {}, \"mean_altitude_m\": {}, \"spread_m\": {}}}",
