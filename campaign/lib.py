@@ -795,6 +795,29 @@ def runner_path():
     return ROOT / RUNNER
 
 
+_UNZIPPED = {}   # per process: (FMU path, size, mtime) -> its extracted directory
+
+
+def _unzipped(path):
+    """The FMU extracted once per process (mission-runner takes a directory as well as an
+    archive; extracting the two archives at every run costs about a third of a run)."""
+    import zipfile
+
+    st = os.stat(path)
+    key = (str(path), st.st_size, st.st_mtime_ns)
+    d = _UNZIPPED.get(key)
+    if d is None or not Path(d).is_dir():
+        if not _UNZIPPED:
+            import atexit
+
+            atexit.register(lambda: [shutil.rmtree(x, ignore_errors=True) for x in _UNZIPPED.values()])
+        d = tempfile.mkdtemp(prefix="camp-rust-fmu-")
+        with zipfile.ZipFile(path) as z:
+            z.extractall(d)
+        _UNZIPPED[key] = d
+    return d
+
+
 def fly_rust(job, t_wall=None):
     """Flies one run with the mission-runner binary (the "rust" engine); returns the same
     row as fly(). Never raises for a failing run: the status says it."""
@@ -817,7 +840,12 @@ def fly_rust(job, t_wall=None):
     b_m, b_n = run["bias"]
     stages = run.get("bias_stages", (1, 2, 3))
     out = tempfile.mkdtemp(prefix="camp-rust-")
-    cmd = [str(exe), "--plant", str(fmus[PLANT]), "--controller", str(fmus[CONTROLLER]),
+    try:
+        dirs = {k: _unzipped(fmus[k]) if Path(fmus[k]).is_file() else str(fmus[k]) for k in (PLANT, CONTROLLER)}
+    except Exception as e:
+        row.update(status="exception", message=f"{type(e).__name__}: {e}", wall_time=time.perf_counter() - t_wall)
+        return row
+    cmd = [str(exe), "--plant", dirs[PLANT], "--controller", dirs[CONTROLLER],
            "--step", repr(float(step)), "--stop", repr(float(tmax)), "--coast", "0",
            "--index-time",   # fly()'s communication points t = k * step
            # the fmpy loop adds the bias at every step, zero or not (x + 0.0: -0.0 -> +0.0)
