@@ -15,7 +15,7 @@ use microlauncher::controller::ControllerParams;
 use microlauncher::mission::{fly, Sample};
 use microlauncher::plant::PlantConfig;
 use mission_runner::fmu::{Fmu, TempDir};
-use mission_runner::master::{connect, Master, RunOptions};
+use mission_runner::master::{connect, CommandBias, Master, RunOptions};
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap()
@@ -80,7 +80,11 @@ fn fields(s: &Sample) -> Vec<(&'static str, f64)> {
 }
 
 fn run_fmus(plant: &Path, controller: &Path, stop: f64) -> (Vec<Sample>, mission_runner::master::RunResult) {
-    let opts = RunOptions { stop, ..RunOptions::default() };
+    run_fmus_with(plant, controller, &RunOptions { stop, ..RunOptions::default() })
+}
+
+fn run_fmus_with(plant: &Path, controller: &Path, opts: &RunOptions) -> (Vec<Sample>, mission_runner::master::RunResult) {
+    let opts = opts.clone();
     let mut master = Master::new(vec![Fmu::open(plant).unwrap(), Fmu::open(controller).unwrap()], &opts).unwrap();
     master.initialise(&opts).unwrap();
     let mut samples = Vec::new();
@@ -200,4 +204,42 @@ fn the_whole_default_mission_is_identical_up_to_its_end() {
     assert_eq!(r.failure.is_some(), flight.failure.is_some());
     reference.truncate(fmu.len());
     compare(&fmu, &reference);
+}
+
+#[test]
+fn a_command_bias_acts_only_in_its_stages_and_a_zero_one_changes_nothing() {
+    let tmp = TempDir::new("mission-runner-test").unwrap();
+    let plant = fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant");
+    let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
+    let base = RunOptions { stop: 80.0, ..RunOptions::default() };
+    let with = |u_m: f64, u_n: f64, stages: Option<Vec<i32>>| RunOptions { bias: Some(CommandBias { u_m, u_n, stages }), ..base.clone() };
+    let (none, r) = run_fmus_with(&plant, &controller, &base);
+    // the nominal commands are never -0.0 here, so x + 0.0 is x: bit-identical
+    let (zero, _) = run_fmus_with(&plant, &controller, &with(0.0, 0.0, None));
+    compare(&zero, &none);
+    let bits = |v: &[Sample]| v.iter().flat_map(|s| fields(s).into_iter().map(|(_, x)| x.to_bits())).collect::<Vec<_>>();
+    assert_eq!(bits(&zero), bits(&none));
+    // a stage-2 bias: nothing changes before the stage-1 separation at 75 s, then it acts
+    let (late, _) = run_fmus_with(&plant, &controller, &with(1e-3, -1e-3, Some(vec![2])));
+    let split = none.iter().position(|s| s.stage == 2).unwrap();
+    assert_eq!(bits(&late[..split]), bits(&none[..split]));
+    assert_ne!(bits(&late[split..]), bits(&none[split..]));
+    // in every stage it acts from the start
+    let (all, _) = run_fmus_with(&plant, &controller, &with(1e-3, 0.0, None));
+    assert_ne!(bits(&all[..split]), bits(&none[..split]));
+    // the incidence maxima: powered, q >= 1 kPa
+    let want = none.iter().filter(|s| s.thrust_n > 0.0 && s.dynamic_pressure_pa >= 1000.0).fold(0.0_f64, |m, s| m.max(s.alpha_rad.abs()));
+    assert!(want > 0.0 && r.max_abs_alpha_rad == want);
+}
+
+#[test]
+fn index_time_passes_k_h_as_the_communication_points() {
+    let tmp = TempDir::new("mission-runner-test").unwrap();
+    let plant = fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant");
+    let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
+    let (v, _) = run_fmus_with(&plant, &controller, &RunOptions { stop: 10.0, index_time: true, ..RunOptions::default() });
+    assert_eq!(v.len(), 1001);
+    for (k, s) in v.iter().enumerate() {
+        assert_eq!(s.time_s.to_bits(), (k as f64 * 0.01).to_bits());
+    }
 }
