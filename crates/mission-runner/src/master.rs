@@ -591,7 +591,7 @@ impl Master {
         let inputs_ok = inputs.iter().all(|i: &Inputs| {
             i.real_src.iter().all(|&k| k < nr) && i.int_src.iter().all(|&k| k < ni) && i.bool_src.iter().all(|&k| k < nb)
         });
-        let bias_ok = bias.as_ref().map_or(true, |(_, k, _)| *k < ni);
+        let bias_ok = bias.as_ref().is_none_or(|(_, k, _)| *k < ni);
         if !(inputs_ok && bias_ok && real_src.iter().all(|&k| k < nr) && int_src.iter().all(|&k| k < ni) && phase_src < ni) {
             return Err("internal error: an index of the connection or sample tables is out of range".into());
         }
@@ -738,7 +738,7 @@ impl Master {
             }
             // Jacobi: every input from the outputs read at t, then every FMU steps.
             if let Some((to, stage_src, stages)) = &self.bias {
-                self.inputs[*to].bias_on = stages.as_ref().map_or(true, |s| s.contains(&self.values.int[*stage_src]));
+                self.inputs[*to].bias_on = stages.as_ref().is_none_or(|s| s.contains(&self.values.int[*stage_src]));
             }
             for (to, inst) in self.instances.iter().enumerate() {
                 self.inputs[to].write(inst, &self.outputs, &self.values).map_err(|e| e.to_string())?;
