@@ -173,6 +173,10 @@ struct MeanAccumulator {
     done: bool,
 }
 
+/// The dynamic pressure from which [`Summary`]'s incidence maxima are taken [Pa]
+/// (campaign/lib.py's QMIN_INCIDENCE: near lift-off the aerodynamic angles mean nothing).
+pub const QMIN_INCIDENCE_PA: f64 = 1000.0;
+
 /// The summary of a flight, built sample by sample.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Summary {
@@ -185,6 +189,10 @@ pub struct Summary {
     pub mach_one_s: Option<f64>,
     /// Maximum dynamic pressure [Pa], its time [s], altitude [m] and Mach.
     pub max_dynamic_pressure: (f64, f64, f64, f64),
+    /// max |alpha| and max |beta*| over the samples with thrust and a dynamic pressure of
+    /// at least [`QMIN_INCIDENCE_PA`] (0 when there is none) [rad].
+    pub max_abs_alpha_rad: f64,
+    pub max_abs_beta_rad: f64,
     pub last: Sample,
     pub samples: usize,
     /// Time of the cut-off (first sample in phase 8).
@@ -214,6 +222,10 @@ impl Summary {
         }
         if s.dynamic_pressure_pa > self.max_dynamic_pressure.0 {
             self.max_dynamic_pressure = (s.dynamic_pressure_pa, s.time_s, s.altitude_m, s.mach);
+        }
+        if s.thrust_n > 0.0 && s.dynamic_pressure_pa >= QMIN_INCIDENCE_PA {
+            self.max_abs_alpha_rad = self.max_abs_alpha_rad.max(s.alpha_rad.abs());
+            self.max_abs_beta_rad = self.max_abs_beta_rad.max(s.beta_rad.abs());
         }
         if s.phase == Phase::EndOfMission.index() && self.cut_off_s.is_none() {
             self.cut_off_s = Some(s.time_s);

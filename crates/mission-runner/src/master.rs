@@ -448,9 +448,8 @@ pub struct CommandBias {
     pub stages: Option<Vec<i32>>,
 }
 
-/// The dynamic pressure from which the incidence maxima of [`RunResult`] are taken [Pa]
-/// (campaign/lib.py's QMIN_INCIDENCE: near lift-off the aerodynamic angles mean nothing).
-pub const QMIN_INCIDENCE_PA: f64 = 1000.0;
+/// The dynamic pressure from which the incidence maxima of the [`Summary`] are taken [Pa].
+pub use microlauncher::mission::QMIN_INCIDENCE_PA;
 
 /// Why the run ended.
 #[derive(Clone, Debug, PartialEq)]
@@ -496,10 +495,6 @@ pub struct RunResult {
     pub at_end_of_mission: Option<Sample>,
     pub steps: usize,
     pub wall_s: f64,
-    /// max |aero.alpha|, max |aero.beta| over the communication points with thrust > 0 and
-    /// dynamic pressure >= [`QMIN_INCIDENCE_PA`] (0 when there is none) [rad].
-    pub max_abs_alpha_rad: f64,
-    pub max_abs_beta_rad: f64,
 }
 
 /// The two instances, their connections and the per-step buffers.
@@ -691,19 +686,9 @@ impl Master {
         let mut at_end: Option<Sample> = None;
         let mut t = 0.0_f64;
         let mut k = 0usize;
-        let (mut max_alpha, mut max_beta) = (0.0_f64, 0.0_f64);
         loop {
             self.read_outputs().map_err(|e| e.to_string())?;
             let s = self.sample(t);
-            if s.thrust_n > 0.0 && s.dynamic_pressure_pa >= QMIN_INCIDENCE_PA {
-                let (a, b) = (s.alpha_rad.abs(), s.beta_rad.abs());
-                if a > max_alpha {
-                    max_alpha = a;
-                }
-                if b > max_beta {
-                    max_beta = b;
-                }
-            }
             let phase = self.values.int[self.phase_src];
             if phase == END_OF_MISSION_PHASE && at_end.is_none() {
                 at_end = Some(s);
@@ -763,11 +748,7 @@ impl Master {
                 k += 1;
             }
         }
-        Ok(RunResult { summary, stop_reason, failure, extremes, at_end_of_mission: at_end, steps: k,
-            wall_s: wall.elapsed().as_secs_f64(),
-            max_abs_alpha_rad: max_alpha,
-            max_abs_beta_rad: max_beta,
-        })
+        Ok(RunResult { summary, stop_reason, failure, extremes, at_end_of_mission: at_end, steps: k, wall_s: wall.elapsed().as_secs_f64() })
     }
 
     /// `fmi2Terminate` on every instance (they are freed when the master is dropped).

@@ -159,8 +159,8 @@ pub fn summary_json(r: &RunResult, info: &RunInfo) -> String {
     let _ = writeln!(o, "  \"final_stage\": {},", l.stage);
     let _ = writeln!(o, "  \"final_mass_kg\": {},", num(l.mass_kg));
     let _ = writeln!(o, "  \"final_phase\": {},", l.phase);
-    let _ = writeln!(o, "  \"max_abs_alpha\": {},", num(r.max_abs_alpha_rad));
-    let _ = writeln!(o, "  \"max_abs_beta\": {},", num(r.max_abs_beta_rad));
+    let _ = writeln!(o, "  \"max_abs_alpha\": {},", num(r.summary.max_abs_alpha_rad));
+    let _ = writeln!(o, "  \"max_abs_beta\": {},", num(r.summary.max_abs_beta_rad));
     let fo: Vec<String> = info.final_outputs.iter().map(|(n, v)| format!("{}: {}", string(n), value(v))).collect();
     let _ = writeln!(o, "  \"final_outputs\": {{{}}},", fo.join(", "));
     let ext = r.extremes.map_or("null".into(), |e| {

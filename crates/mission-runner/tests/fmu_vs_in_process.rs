@@ -229,7 +229,7 @@ fn a_command_bias_acts_only_in_its_stages_and_a_zero_one_changes_nothing() {
     assert_ne!(bits(&all[..split]), bits(&none[..split]));
     // the incidence maxima: powered, q >= 1 kPa
     let want = none.iter().filter(|s| s.thrust_n > 0.0 && s.dynamic_pressure_pa >= 1000.0).fold(0.0_f64, |m, s| m.max(s.alpha_rad.abs()));
-    assert!(want > 0.0 && r.max_abs_alpha_rad == want);
+    assert!(want > 0.0 && r.summary.max_abs_alpha_rad == want);
 }
 
 #[test]
