@@ -502,25 +502,28 @@ class Instance:
         self.dir = extract(str(path), unzipdir=tempfile.mkdtemp(prefix=f"camp-{name}-"))
         self.slave = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
                                modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self._logger = fmi2CallbackLoggerTYPE(self._log)
+        # The logger as a six-argument function (env, name, status, category, format, text):
+        # this project's FMUs always log as logger(..., "%s", text), and on x86-64 and AArch64
+        # Linux the one variadic pointer arrives where a sixth fixed argument is read. Not
+        # fmpy.logging.addLoggerProxy: its native proxy keeps ONE Python logger per process in
+        # a global, so an Instance's logger would stay installed for every FMU the process
+        # loads afterwards (fmpy's own defaults included) and dangle once the Instance is
+        # freed: a later simulate_fmu in the same process then crashed in fmpy's logMessage.
+        self._logger6 = _LOGGER6_TYPE(self._log6)
         cb = fmi2CallbackFunctions()
-        cb.logger = self._logger
+        cb.logger = ctypes.cast(self._logger6, fmi2CallbackLoggerTYPE)
         cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
         cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-        try:
-            from fmpy.logging import addLoggerProxy   # formats the variadic message natively
-            addLoggerProxy(ctypes.byref(cb))
-        except Exception:
-            pass
         self.callbacks = cb
         self.slave.instantiate(callbacks=cb, loggingOn=False)
         self.fresh = True
         self.vars = {v.name: v for v in self.md.modelVariables}
 
     @staticmethod
-    def _log(env, name, status, category, message):
-        # fmpy's native logger proxy keeps one Python logger per process (the last one
-        # installed), so every instance's messages arrive here, named by instance.
+    def _log6(env, name, status, category, fmt, text):
+        # Every instance's messages arrive here, named by instance (one recorder per worker
+        # process, cleared at the start of each run).
+        message = text if fmt == b"%s" else fmt
         _LOG.append(((name or b"").decode("utf-8", "replace"), status,
                      (message or b"").decode("utf-8", "replace")))
 
@@ -550,6 +553,9 @@ class Instance:
 
 
 _LOG = []     # per process: (instance name, status, message) of the run being flown
+# fmi2CallbackLogger read as six fixed arguments (see Instance.__init__).
+_LOGGER6_TYPE = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_char_p, ctypes.c_int, ctypes.c_char_p,
+                                 ctypes.c_char_p, ctypes.c_char_p)
 _CACHE = {}   # per process: (plant path, controller path) -> (plant Instance, controller Instance)
 
 

@@ -327,3 +327,27 @@ def test_rust_engine_command_line_and_missing_binary(runner, tmp_path, monkeypat
     camp = lib.from_dict({"campaign": {"runs": 1, "seed": 1, "stop_time": 1.0, "engine": "rust"}})
     row = lib.run_serial(camp)[0]
     assert row["status"] == "exception" and "cargo build --release -p mission-runner" in row["message"]
+
+
+def test_a_freed_campaign_instance_leaves_fmpys_logging_working(fmu_paths):
+    """Regression: the campaign's instances used fmpy.logging.addLoggerProxy, whose native
+    proxy keeps one Python logger per process in a global; once the instance was freed, the
+    next FMU that logged through fmpy's default callbacks (here simulate_fmu of the plant
+    alone, which tumbles and logs its Discard) called a dangling pointer and the process
+    died with a segmentation fault. In a child process, so that a regression fails this
+    test instead of killing the test run."""
+    script = f"""
+import gc, sys
+sys.path.insert(0, {str(ROOT)!r})
+from campaign.lib import Instance
+from fmpy import simulate_fmu
+inst = Instance({str(fmu_paths["LauncherPlant"])!r}, "plant")
+inst.close()
+del inst
+gc.collect()
+r = simulate_fmu({str(fmu_paths["LauncherPlant"])!r}, stop_time=20.0, step_size=0.01, output=["altitude"])
+print("stopped at", r["time"][-1])
+"""
+    p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, f"exit {p.returncode}: {p.stderr[-2000:]}"
+    assert "stopped at" in p.stdout
