@@ -595,6 +595,22 @@ ORBIT = ["orbit.perigee_altitude", "orbit.apogee_altitude", "orbit.inclination",
          "orbit.semi_major_axis", "propellant_remaining", "mass"]
 
 
+def _new_row(run):
+    """A run's row before it is flown: its inputs, every result NaN, status ok (both engines)."""
+    row = {"index": run["index"], "point": run["point"], **run["inputs"]}
+    row.update({k: math.nan for k in RESULT_COLUMNS})
+    row.update(status="ok", message="", end="", phase=0)
+    return row
+
+
+def _check_min_perigee(row, job):
+    """An end of mission below the campaign's min_perigee_altitude is a low_perigee row."""
+    mp = job.get("min_perigee")
+    if mp is not None and row["end"] == "end_of_mission" and not row["orbit.perigee_altitude"] >= mp:
+        row.update(status="low_perigee", message=f"end of mission with the perigee at "
+                   f"{row['orbit.perigee_altitude'] / 1e3:.1f} km, below {mp / 1e3:g} km")
+
+
 def fly(job):
     """Flies one run; returns its row. `job` = {'run': sample(...), 'fmus', 'step', 'stop_time',
     'max_time', 'outputs', 'test'}. Never raises for a failing run: the status says it."""
@@ -608,9 +624,7 @@ def fly(job):
             os._exit(13)   # the worker process dies: dask must retry the run elsewhere
     if job.get("engine", "fmpy") == "rust":
         return fly_rust(job, t_wall)
-    row = {"index": run["index"], "point": run["point"], **run["inputs"]}
-    row.update({k: math.nan for k in RESULT_COLUMNS})
-    row.update(status="ok", message="", end="", phase=0)
+    row = _new_row(run)
     plant = ctrl = None
     t = 0.0
     _LOG.clear()
@@ -725,10 +739,7 @@ def fly(job):
             v = inst.vars[n]
             row[f"out:{n}"] = getattr(inst.slave, get.get(v.type, "getReal"))([v.valueReference])[0]
         row.update(max_dynamic_pressure=qmax, max_abs_alpha=amax, max_abs_beta=bmax)
-        mp = job.get("min_perigee")
-        if mp is not None and row["end"] == "end_of_mission" and not row["orbit.perigee_altitude"] >= mp:
-            row.update(status="low_perigee", message=f"end of mission with the perigee at "
-                       f"{row['orbit.perigee_altitude'] / 1e3:.1f} km, below {mp / 1e3:g} km")
+        _check_min_perigee(row, job)
     except Exception as e:   # a failing run is data
         from fmpy.fmi1 import FMICallException
 
@@ -832,9 +843,7 @@ def fly_rust(job, t_wall=None):
 
     t_wall = time.perf_counter() if t_wall is None else t_wall
     run, fmus = job["run"], job["fmus"]
-    row = {"index": run["index"], "point": run["point"], **run["inputs"]}
-    row.update({k: math.nan for k in RESULT_COLUMNS})
-    row.update(status="ok", message="", end="", phase=0)
+    row = _new_row(run)
     exe = runner_path()
     if not exe.is_file():
         row.update(status="exception", message=f"the rust engine needs {exe}: build it with "
@@ -901,10 +910,7 @@ def fly_rust(job, t_wall=None):
             row[f"out:{n}"] = fin[n]
         row.update(max_dynamic_pressure=s["max_dynamic_pressure"]["pa"], max_abs_alpha=s["max_abs_alpha"],
                    max_abs_beta=s["max_abs_beta"])
-        mp = job.get("min_perigee")
-        if mp is not None and row["end"] == "end_of_mission" and not row["orbit.perigee_altitude"] >= mp:
-            row.update(status="low_perigee", message=f"end of mission with the perigee at "
-                       f"{row['orbit.perigee_altitude'] / 1e3:.1f} km, below {mp / 1e3:g} km")
+        _check_min_perigee(row, job)
     except Exception as e:   # a failing run is data
         row["status"] = "exception"
         row["message"] = f"{type(e).__name__}: {e}"
