@@ -502,6 +502,23 @@ fn all_finite(vals: &[f64]) -> bool {
     carry >> 63 == 0
 }
 
+/// The model's Real output block as the layer serves it: at most `REAL_OUTPUT_BLOCK_LEN`
+/// values from `REAL_OUTPUT_BLOCK_FIRST` (empty while the model has none).
+#[inline(always)]
+fn output_block<M: FmiModel>(m: &M) -> &[f64] {
+    let block = m.real_output_block().unwrap_or(&[]);
+    &block[..block.len().min(M::REAL_OUTPUT_BLOCK_LEN)]
+}
+
+/// The model's Real input block as the layer writes it: at most `REAL_INPUT_BLOCK_LEN`
+/// values from `REAL_INPUT_BLOCK_FIRST`.
+#[inline(always)]
+fn input_block<M: FmiModel>(m: &mut M) -> &mut [f64] {
+    let block = m.real_input_block();
+    let n = block.len().min(M::REAL_INPUT_BLOCK_LEN);
+    &mut block[..n]
+}
+
 /// `fmi2GetReal`: a run of consecutive value references of the model's output block
 /// ([`FmiModel::real_output_block`]) is one copy ([`block_run`]); any other call goes
 /// through the checked path (the block's values one load each, the others as the other
@@ -516,8 +533,7 @@ pub unsafe fn fmi2_get_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueR
         guarded::<M>(c, Func::GetReal, |inst| {
             let vrs = slice_in(vr, nvr, "vr[]")?;
             let out = slice_out(value, nvr, "value[]")?;
-            let block = inst.model.real_output_block().unwrap_or(&[]);
-            let block = &block[..block.len().min(M::REAL_OUTPUT_BLOCK_LEN)];
+            let block = output_block(&inst.model);
             match block_run(vrs, M::REAL_OUTPUT_BLOCK_FIRST, block.len()) {
                 Some(k) => {
                     out.copy_from_slice(&block[k..k + out.len()]);
@@ -535,8 +551,7 @@ pub unsafe fn fmi2_get_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueR
 fn get_real_checked<M: FmiModel>(inst: &Instance<M>, vrs: &[u32], out: &mut [f64]) -> Outcome {
     let want = access::want(VarKind::Real);
     let m = &inst.model;
-    let block = m.real_output_block().unwrap_or(&[]);
-    let block = &block[..block.len().min(M::REAL_OUTPUT_BLOCK_LEN)];
+    let block = output_block(m);
     let mut done = 0;
     for (&r, o) in vrs.iter().zip(out.iter_mut()) {
         match block.get(r.wrapping_sub(M::REAL_OUTPUT_BLOCK_FIRST) as usize) {
@@ -642,10 +657,8 @@ pub unsafe fn fmi2_set_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueR
         guarded::<M>(c, Func::SetReal, |inst| {
             let vrs = slice_in(vr, nvr, "vr[]")?;
             let vals = slice_in(value, nvr, "value[]")?;
-            let block = inst.model.real_input_block();
-            let n = block.len().min(M::REAL_INPUT_BLOCK_LEN);
-            let block = &mut block[..n];
-            match block_run(vrs, M::REAL_INPUT_BLOCK_FIRST, n) {
+            let block = input_block(&mut inst.model);
+            match block_run(vrs, M::REAL_INPUT_BLOCK_FIRST, block.len()) {
                 Some(k) if all_finite(vals) => {
                     block[k..k + vals.len()].copy_from_slice(vals);
                     status_of(fmi2OK)
@@ -665,9 +678,7 @@ fn set_real_checked<M: FmiModel>(inst: &mut Instance<M>, vrs: &[u32], vals: &[f6
     let settable = access::settable_bit(inst.state());
     let mut done = 0;
     {
-        let block = inst.model.real_input_block();
-        let n = block.len().min(M::REAL_INPUT_BLOCK_LEN);
-        let block = &mut block[..n];
+        let block = input_block(&mut inst.model);
         for (&r, &x) in vrs.iter().zip(vals) {
             match block.get_mut(r.wrapping_sub(M::REAL_INPUT_BLOCK_FIRST) as usize) {
                 Some(slot) if x.is_finite() => *slot = x,
