@@ -8,7 +8,7 @@ use std::process::ExitCode;
 
 use microlauncher::mission::Sample;
 use mission_runner::fmu::Fmu;
-use mission_runner::fmu::{Causality, Value};
+use mission_runner::fmu::{Causality, Instance, Value};
 use mission_runner::master::{CommandBias, Master, RunOptions, StopReason, END_OF_MISSION_PHASE};
 use mission_runner::report::{extremes_text, summary_json, RunInfo, FINAL_OUTPUTS};
 
@@ -179,6 +179,11 @@ fn csv_writer(file: std::fs::File) -> (std::sync::mpsc::SyncSender<Vec<Sample>>,
     (tx, handle)
 }
 
+/// The first FMU (plant, then controller) with an output named `name`.
+fn output_owner<'a>(master: &'a Master, name: &str) -> Option<&'a Instance> {
+    master.instances.iter().find(|i| i.md().variable(name).is_some_and(|v| v.causality == Causality::Output))
+}
+
 /// CPU time of the process so far (every thread, user and system) [s].
 fn process_cpu_s() -> f64 {
     let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
@@ -246,7 +251,7 @@ fn run(args: &Args) -> Result<bool, String> {
         println!("{} connections (every input connected; --verbose lists them)", master.connections.len());
     }
     for n in &args.final_outputs {
-        if !master.instances.iter().any(|i| i.md().variable(n).is_some_and(|v| v.causality == Causality::Output)) {
+        if output_owner(&master, n).is_none() {
             return Err(format!("--final-output {n}: no FMU has an output of that name"));
         }
     }
@@ -326,7 +331,7 @@ fn run(args: &Args) -> Result<bool, String> {
     let final_outputs: Vec<(String, Option<Value>)> = names
         .iter()
         .map(|n| {
-            let inst = master.instances.iter().find(|i| i.md().variable(n).is_some_and(|v| v.causality == Causality::Output));
+            let inst = output_owner(&master, n);
             (n.clone(), inst.and_then(|i| i.get(n).ok()))
         })
         .collect();
