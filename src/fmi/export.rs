@@ -804,7 +804,7 @@ pub unsafe fn fmi2_serialize_fmu_state<M: FmiModel>(c: fmi2Component, state: fmi
                 return Err(format!("buffer of {size} bytes, {} needed", data.len()).into());
             }
             let out = slice_out(bytes as *mut u8, data.len(), "serializedState")?;
-            out.copy_from_slice(&data);
+            out.copy_from_slice(data);
             status_of(fmi2OK)
         })
     }

@@ -249,10 +249,20 @@ impl LayerState {
     }
 }
 
-/// What an `fmi2FMUstate` points to.
-pub(crate) struct Snapshot {
+/// What an `fmi2FMUstate` points to: the layer's part and the model's
+/// [`FmiModel::State`], kept as it is; its bytes are made when first asked for
+/// (`fmi2SerializedFMUstateSize` and `fmi2SerializeFMUstate` ask one after the other) and
+/// kept with it.
+pub(crate) struct Snapshot<S> {
     pub layer: LayerState,
-    pub model_bytes: Vec<u8>,
+    pub model: S,
+    encoded: std::cell::OnceCell<Vec<u8>>,
+}
+
+impl<S> Snapshot<S> {
+    pub(crate) fn new(layer: LayerState, model: S) -> Self {
+        Snapshot { layer, model, encoded: std::cell::OnceCell::new() }
+    }
 }
 
 /// Value reference -> index in the variable table. Every getter and setter looks up each
@@ -362,7 +372,7 @@ pub struct Instance<M: FmiModel> {
     /// Strings handed out by the last `fmi2GetString`, valid until the next one.
     pub(crate) strings: Vec<CString>,
     /// The FMU states allocated for this instance and not yet freed; freed with it.
-    live_states: Vec<*mut Snapshot>,
+    live_states: Vec<*mut Snapshot<M::State>>,
 }
 
 impl<M: FmiModel> Instance<M> {
@@ -445,19 +455,17 @@ impl<M: FmiModel> Instance<M> {
 
     // ---- FMU states -------------------------------------------------------------------
 
-    fn snapshot_now(&self) -> Snapshot {
-        let mut model_bytes = Vec::new();
-        self.model.serialize_state(&mut model_bytes);
-        Snapshot { layer: self.layer, model_bytes }
+    fn snapshot_now(&self) -> Snapshot<M::State> {
+        Snapshot::new(self.layer, self.model.save_state())
     }
 
-    fn owns(&self, p: *mut Snapshot) -> bool {
+    fn owns(&self, p: *mut Snapshot<M::State>) -> bool {
         !p.is_null() && self.live_states.contains(&p)
     }
 
     /// Registers a new snapshot or overwrites the one `*slot` points to.
-    pub(crate) fn store_state(&mut self, slot: &mut fmi2FMUstate, snap: Snapshot) -> Result<(), String> {
-        let p = *slot as *mut Snapshot;
+    pub(crate) fn store_state(&mut self, slot: &mut fmi2FMUstate, snap: Snapshot<M::State>) -> Result<(), String> {
+        let p = *slot as *mut Snapshot<M::State>;
         if p.is_null() {
             let raw = into_state_handle(Box::new(snap));
             self.live_states.push(raw);
@@ -477,33 +485,38 @@ impl<M: FmiModel> Instance<M> {
         self.store_state(slot, snap)
     }
 
-    fn snapshot_ref(&self, s: fmi2FMUstate) -> Result<&Snapshot, String> {
-        let p = s as *mut Snapshot;
+    /// One of this instance's live snapshots.
+    fn snapshot_ptr(&self, s: fmi2FMUstate) -> Result<*mut Snapshot<M::State>, String> {
+        let p = s as *mut Snapshot<M::State>;
         if p.is_null() {
             return Err("the FMU state is NULL".into());
         }
         if !self.owns(p) {
             return Err("the FMU state is not one of this instance's states".into());
         }
+        Ok(p)
+    }
+
+    fn snapshot_ref(&self, s: fmi2FMUstate) -> Result<&Snapshot<M::State>, String> {
+        let p = self.snapshot_ptr(s)?;
         // SAFETY: p is one of this instance's live snapshots.
         Ok(unsafe { &*p })
     }
 
     pub(crate) fn set_state_from(&mut self, s: fmi2FMUstate) -> Result<(), String> {
-        let p = s as *mut Snapshot;
-        let (layer, bytes) = {
-            let snap = self.snapshot_ref(s)?;
-            (snap.layer, snap.model_bytes.clone())
-        };
-        debug_assert!(self.owns(p));
-        self.model.deserialize_state(&bytes)?;
-        self.layer = layer;
+        let p = self.snapshot_ptr(s)?;
+        // SAFETY: p is one of this instance's live snapshots: a heap allocation of its own
+        // (not part of `self`), freed only by `free_state` or the instance's drop, neither
+        // of which can run during this call; so borrowing it beside `&mut self.model` is sound.
+        let snap = unsafe { &*p };
+        self.model.load_state(&snap.model)?;
+        self.layer = snap.layer;
         self.strings.clear();
         Ok(())
     }
 
     pub(crate) fn free_state(&mut self, slot: &mut fmi2FMUstate) -> Result<(), String> {
-        let p = *slot as *mut Snapshot;
+        let p = *slot as *mut Snapshot<M::State>;
         if p.is_null() {
             return Ok(());
         }
@@ -517,8 +530,10 @@ impl<M: FmiModel> Instance<M> {
         Ok(())
     }
 
-    pub(crate) fn serialize_state(&self, s: fmi2FMUstate) -> Result<Vec<u8>, String> {
-        Ok(serialize_snapshot::<M>(self.snapshot_ref(s)?))
+    /// The serialized bytes of one of this instance's states (made once per state).
+    pub(crate) fn serialize_state(&self, s: fmi2FMUstate) -> Result<&[u8], String> {
+        let snap = self.snapshot_ref(s)?;
+        Ok(snap.encoded.get_or_init(|| serialize_snapshot::<M>(snap)))
     }
 }
 
@@ -593,7 +608,7 @@ pub(crate) unsafe fn free_instance_handle<M: FmiModel>(c: fmi2Component) {
 }
 
 /// The only `Box::into_raw` of a snapshot.
-fn into_state_handle(b: Box<Snapshot>) -> *mut Snapshot {
+fn into_state_handle<S>(b: Box<Snapshot<S>>) -> *mut Snapshot<S> {
     Box::into_raw(b)
 }
 
@@ -601,7 +616,7 @@ fn into_state_handle(b: Box<Snapshot>) -> *mut Snapshot {
 ///
 /// # Safety
 /// `p` must come from [`into_state_handle`] and be freed only once.
-unsafe fn free_state_handle(p: *mut Snapshot) {
+unsafe fn free_state_handle<S>(p: *mut Snapshot<S>) {
     // SAFETY: per the contract.
     drop(unsafe { Box::from_raw(p) });
 }
@@ -620,8 +635,8 @@ pub fn guid_hash(guid: &str) -> u64 {
     guid.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
 }
 
-pub(crate) fn serialize_snapshot<M: FmiModel>(s: &Snapshot) -> Vec<u8> {
-    let mut payload = Vec::with_capacity(48 + s.model_bytes.len());
+pub(crate) fn serialize_snapshot<M: FmiModel>(s: &Snapshot<M::State>) -> Vec<u8> {
+    let mut payload = Vec::with_capacity(64);
     let l = &s.layer;
     payload.push(l.state.code());
     payload.extend_from_slice(&l.time.to_le_bytes());
@@ -630,7 +645,7 @@ pub(crate) fn serialize_snapshot<M: FmiModel>(s: &Snapshot) -> Vec<u8> {
     payload.extend_from_slice(&l.stop_time.unwrap_or(0.0).to_le_bytes());
     payload.extend_from_slice(&l.last_successful_time.to_le_bytes());
     payload.push(l.discarded as u8);
-    payload.extend_from_slice(&s.model_bytes);
+    M::encode_state(&s.model, &mut payload);
     let mut out = Vec::with_capacity(STATE_HEADER_LEN + payload.len());
     out.extend_from_slice(&STATE_MAGIC);
     out.extend_from_slice(&STATE_VERSION.to_le_bytes());
@@ -640,7 +655,7 @@ pub(crate) fn serialize_snapshot<M: FmiModel>(s: &Snapshot) -> Vec<u8> {
     out
 }
 
-pub(crate) fn deserialize_snapshot<M: FmiModel>(bytes: &[u8]) -> Result<Snapshot, String> {
+pub(crate) fn deserialize_snapshot<M: FmiModel>(bytes: &[u8]) -> Result<Snapshot<M::State>, String> {
     fn take<'b>(b: &mut &'b [u8], n: usize) -> Result<&'b [u8], String> {
         if b.len() < n {
             return Err("serialized FMU state is truncated".into());
@@ -679,10 +694,10 @@ pub(crate) fn deserialize_snapshot<M: FmiModel>(bytes: &[u8]) -> Result<Snapshot
     let stop = f64_of(&mut p)?;
     let last_successful_time = f64_of(&mut p)?;
     let discarded = take(&mut p, 1)?[0] != 0;
-    Ok(Snapshot {
-        layer: LayerState { state, time, start_time, stop_time: has_stop.then_some(stop), last_successful_time, discarded },
-        model_bytes: p.to_vec(),
-    })
+    Ok(Snapshot::new(
+        LayerState { state, time, start_time, stop_time: has_stop.then_some(stop), last_successful_time, discarded },
+        M::decode_state(p)?,
+    ))
 }
 
 // ---- Resource location --------------------------------------------------------------------

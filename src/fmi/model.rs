@@ -119,8 +119,20 @@ pub trait FmiModel: Sized + Send + 'static {
         Ok(())
     }
 
-    /// Append the complete model state (everything that influences later outputs).
-    fn serialize_state(&self, out: &mut Vec<u8>);
-    /// Restore a state written by [`FmiModel::serialize_state`] of the same model.
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String>;
+    /// What an FMU state holds of the model: everything that influences later outputs.
+    /// `fmi2GetFMUstate`/`fmi2SetFMUstate` keep it in memory as it is
+    /// ([`FmiModel::save_state`], [`FmiModel::load_state`]); only `fmi2SerializeFMUstate`
+    /// and `fmi2DeSerializeFMUstate` turn it into bytes and back. (A model whose state is
+    /// naturally bytes uses `Vec<u8>`.)
+    type State: Clone;
+    /// The model's state now (`fmi2GetFMUstate`).
+    fn save_state(&self) -> Self::State;
+    /// Restores a state made by [`FmiModel::save_state`] or [`FmiModel::decode_state`] of
+    /// this model (`fmi2SetFMUstate`).
+    fn load_state(&mut self, state: &Self::State) -> Result<(), String>;
+    /// Appends the bytes of a state (`fmi2SerializeFMUstate`).
+    fn encode_state(state: &Self::State, out: &mut Vec<u8>);
+    /// The state of bytes written by [`FmiModel::encode_state`] of the same model
+    /// (`fmi2DeSerializeFMUstate`); may refuse bytes it cannot read.
+    fn decode_state(bytes: &[u8]) -> Result<Self::State, String>;
 }

@@ -168,8 +168,9 @@ pub struct AttitudeControllerFmu {
     time_s: f64,
 }
 
-#[derive(Serialize, Deserialize)]
-struct Snapshot {
+/// What an AttitudeController FMU state holds.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct Snapshot {
     guidance: Vec<f64>,
     ascent: Vec<f64>,
     injection: Vec<f64>,
@@ -185,7 +186,7 @@ struct Snapshot {
     outputs_law: u8,
 }
 
-#[derive(Serialize, Deserialize)]
+#[derive(Clone, Serialize, Deserialize)]
 struct MachineSnapshot {
     phase: i32,
     stage2_burnout_s: Option<f64>,
@@ -520,12 +521,22 @@ impl FmiModel for AttitudeControllerFmu {
         StepOutcome::Ok
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(serde_json::to_string(&self.snapshot()).expect("serialisable snapshot").as_bytes());
+    /// Kept as the struct (`fmi2GetFMUstate`/`fmi2SetFMUstate`); JSON when serialized.
+    type State = Snapshot;
+
+    fn save_state(&self) -> Snapshot {
+        self.snapshot()
     }
 
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let s: Snapshot = serde_json::from_slice(bytes).map_err(|e| format!("not an AttitudeController state: {e}"))?;
+    fn encode_state(state: &Snapshot, out: &mut Vec<u8>) {
+        serde_json::to_writer(out, state).expect("serialisable snapshot");
+    }
+
+    fn decode_state(bytes: &[u8]) -> Result<Snapshot, String> {
+        serde_json::from_slice(bytes).map_err(|e| format!("not an AttitudeController state: {e}"))
+    }
+
+    fn load_state(&mut self, s: &Snapshot) -> Result<(), String> {
         if s.guidance.len() != GUIDANCE_PARAMS.len() || s.ascent.len() != 10 || s.injection.len() != 10 || s.inputs.len() != REAL_INPUTS.len() + 1 || s.outputs.len() != REAL_OUTPUTS.len() {
             return Err("AttitudeController state of another version".into());
         }

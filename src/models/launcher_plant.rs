@@ -163,9 +163,9 @@ pub struct LauncherPlantFmu {
     failure: Option<String>,
 }
 
-/// What a serialised plant FMU state holds.
-#[derive(Serialize, Deserialize)]
-struct Snapshot {
+/// What a plant FMU state holds (serialised as JSON).
+#[derive(Clone, Serialize, Deserialize)]
+pub struct Snapshot {
     vehicle: VehicleParams,
     real_params: Vec<f64>,
     gravity_model: i32,
@@ -177,7 +177,7 @@ struct Snapshot {
     failure: Option<String>,
 }
 
-#[derive(Serialize, Deserialize)]
+#[derive(Clone, Serialize, Deserialize)]
 struct PlantSnapshot {
     time_s: f64,
     state: Vec<f64>,
@@ -870,12 +870,24 @@ impl FmiModel for LauncherPlantFmu {
         outcome
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
-        out.extend_from_slice(serde_json::to_string(&self.snapshot()).expect("serialisable snapshot").as_bytes());
+    /// Kept as the struct (`fmi2GetFMUstate`/`fmi2SetFMUstate` cost a copy of it, not a
+    /// JSON round trip); JSON when serialized, the same bytes as before.
+    type State = Snapshot;
+
+    fn save_state(&self) -> Snapshot {
+        self.snapshot()
     }
 
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        self.restore_state(bytes)?;
+    fn encode_state(state: &Snapshot, out: &mut Vec<u8>) {
+        serde_json::to_writer(out, state).expect("serialisable snapshot");
+    }
+
+    fn decode_state(bytes: &[u8]) -> Result<Snapshot, String> {
+        serde_json::from_slice(bytes).map_err(|e| format!("not a LauncherPlant state: {e}"))
+    }
+
+    fn load_state(&mut self, state: &Snapshot) -> Result<(), String> {
+        self.restore_state(state)?;
         self.refresh_out();
         Ok(())
     }
@@ -919,8 +931,7 @@ impl LauncherPlantFmu {
     }
 
     /// [`FmiModel::deserialize_state`] before the outputs are refreshed.
-    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        let s: Snapshot = serde_json::from_slice(bytes).map_err(|e| format!("not a LauncherPlant state: {e}"))?;
+    fn restore_state(&mut self, s: &Snapshot) -> Result<(), String> {
         if s.real_params.len() != REAL_PARAMS.len() {
             return Err("LauncherPlant state of another version".into());
         }
@@ -928,16 +939,23 @@ impl LauncherPlantFmu {
         let mut model = LauncherPlantFmu { resources: self.resources.clone(), buffer, ..LauncherPlantFmu::fresh(None) };
         model.real_params.copy_from_slice(&s.real_params);
         model.gravity_model = s.gravity_model;
-        model.vehicle_file = s.vehicle_file;
+        model.vehicle_file = s.vehicle_file.clone();
         model.commands = s.commands;
         model.cutoff_input = s.cutoff_input;
         model.time_s = s.time_s;
-        model.failure = s.failure;
-        if let Some(p) = s.plant {
+        model.failure = s.failure.clone();
+        if let Some(p) = &s.plant {
             if p.state.len() != STATE_LEN {
                 return Err("LauncherPlant state of another version".into());
             }
-            let mut plant = Plant::new(model.config())?;
+            // A plant is its configuration plus time, state, commands and cut-off (its
+            // frames, tables and pieces are made from the configuration alone): when the
+            // running plant was made from this very configuration (a master rolling its
+            // instance back) it is kept and only those four are restored, the same plant bit
+            // for bit as a new one (`Plant::new` costs about 45 us; tests/python/test_fmu_state.py).
+            let config = model.config();
+            let keep = matches!(&self.plant, Some(running) if running.config() == &config);
+            let mut plant = if keep { self.plant.take().expect("checked above") } else { Plant::new(config)? };
             let state = StateVector::from_iterator(p.state.iter().copied());
             plant.restore(p.time_s, state, Commands { u_l: p.commands[0], u_m: p.commands[1], u_n: p.commands[2] }, p.cut_off_at_s);
             model.plant = Some(plant);

@@ -262,7 +262,26 @@ impl FmiModel for TestModel {
         StepOutcome::Ok
     }
 
-    fn serialize_state(&self, out: &mut Vec<u8>) {
+    /// Bytes (the layer keeps them as they are).
+    type State = Vec<u8>;
+    fn save_state(&self) -> Vec<u8> {
+        let mut out = Vec::new();
+        self.write_state(&mut out);
+        out
+    }
+    fn load_state(&mut self, state: &Vec<u8>) -> Result<(), String> {
+        self.read_state(state)
+    }
+    fn encode_state(state: &Vec<u8>, out: &mut Vec<u8>) {
+        out.extend_from_slice(state);
+    }
+    fn decode_state(bytes: &[u8]) -> Result<Vec<u8>, String> {
+        Ok(bytes.to_vec())
+    }
+}
+
+impl TestModel {
+    fn write_state(&self, out: &mut Vec<u8>) {
         for x in [self.t_s, self.k_n_m, self.c_n_s_m, self.m_kg, self.x0_m, self.v0_m_s, self.f_n, self.x_m, self.v_m_s] {
             out.extend_from_slice(&x.to_le_bytes());
         }
@@ -274,7 +293,7 @@ impl FmiModel for TestModel {
         out.extend_from_slice(self.label.as_bytes());
     }
 
-    fn deserialize_state(&mut self, b: &[u8]) -> Result<(), String> {
+    fn read_state(&mut self, b: &[u8]) -> Result<(), String> {
         const FIXED: usize = 9 * 8 + 4 + 4 + 2 + 8;
         if b.len() < FIXED {
             return Err(format!("state of {} bytes, at least {FIXED} expected", b.len()));

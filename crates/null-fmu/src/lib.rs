@@ -104,12 +104,31 @@ impl FmiModel for NullFmu {
     fn do_step(&mut self, _t: f64, _h: f64, _log: &mut Logger) -> StepOutcome {
         StepOutcome::Ok
     }
-    fn serialize_state(&self, out: &mut Vec<u8>) {
+    /// Bytes (the layer keeps them as they are).
+    type State = Vec<u8>;
+    fn save_state(&self) -> Vec<u8> {
+        let mut out = Vec::new();
+        self.write_state(&mut out);
+        out
+    }
+    fn load_state(&mut self, state: &Vec<u8>) -> Result<(), String> {
+        self.read_state(state)
+    }
+    fn encode_state(state: &Vec<u8>, out: &mut Vec<u8>) {
+        out.extend_from_slice(state);
+    }
+    fn decode_state(bytes: &[u8]) -> Result<Vec<u8>, String> {
+        Ok(bytes.to_vec())
+    }
+}
+
+impl NullFmu {
+    fn write_state(&self, out: &mut Vec<u8>) {
         for x in &self.real {
             out.extend_from_slice(&x.to_le_bytes());
         }
     }
-    fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+    fn read_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         if bytes.len() != 8 * N_REAL as usize {
             return Err("not a NullFmu state".into());
         }
