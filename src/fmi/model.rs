@@ -136,3 +136,48 @@ pub trait FmiModel: Sized + Send + 'static {
     /// (`fmi2DeSerializeFMUstate`); may refuse bytes it cannot read.
     fn decode_state(bytes: &[u8]) -> Result<Self::State, String>;
 }
+
+/// The [`FmiModel`] state items of a model whose state is plain bytes, written and read by
+/// its own `fn write_state(&self, out: &mut Vec<u8>)` and
+/// `fn read_state(&mut self, bytes: &[u8]) -> Result<(), String>`: the layer keeps the bytes
+/// as they are. Use inside `impl FmiModel for ...`.
+#[macro_export]
+macro_rules! fmi_state_as_bytes {
+    () => {
+        type State = Vec<u8>;
+        fn save_state(&self) -> Vec<u8> {
+            let mut out = Vec::new();
+            self.write_state(&mut out);
+            out
+        }
+        fn load_state(&mut self, state: &Vec<u8>) -> Result<(), String> {
+            self.read_state(state)
+        }
+        fn encode_state(state: &Vec<u8>, out: &mut Vec<u8>) {
+            out.extend_from_slice(state);
+        }
+        fn decode_state(bytes: &[u8]) -> Result<Vec<u8>, String> {
+            Ok(bytes.to_vec())
+        }
+    };
+}
+
+/// The [`FmiModel`] state items of a model whose state is a serde struct `$snapshot` made by
+/// its own `fn snapshot(&self) -> $snapshot`: kept as the struct in memory, JSON when
+/// serialized; `$what` names the model in the message of unreadable bytes. The model writes
+/// `load_state` itself. Use inside `impl FmiModel for ...`.
+macro_rules! fmi_state_as_json {
+    ($snapshot:ty, $what:literal) => {
+        type State = $snapshot;
+        fn save_state(&self) -> $snapshot {
+            self.snapshot()
+        }
+        fn encode_state(state: &$snapshot, out: &mut Vec<u8>) {
+            serde_json::to_writer(out, state).expect("serialisable snapshot");
+        }
+        fn decode_state(bytes: &[u8]) -> Result<$snapshot, String> {
+            serde_json::from_slice(bytes).map_err(|e| format!(concat!("not ", $what, " state: {}"), e))
+        }
+    };
+}
+pub(crate) use fmi_state_as_json;

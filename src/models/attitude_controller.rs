@@ -521,20 +521,9 @@ impl FmiModel for AttitudeControllerFmu {
         StepOutcome::Ok
     }
 
-    /// Kept as the struct (`fmi2GetFMUstate`/`fmi2SetFMUstate`); JSON when serialized.
-    type State = Snapshot;
-
-    fn save_state(&self) -> Snapshot {
-        self.snapshot()
-    }
-
-    fn encode_state(state: &Snapshot, out: &mut Vec<u8>) {
-        serde_json::to_writer(out, state).expect("serialisable snapshot");
-    }
-
-    fn decode_state(bytes: &[u8]) -> Result<Snapshot, String> {
-        serde_json::from_slice(bytes).map_err(|e| format!("not an AttitudeController state: {e}"))
-    }
+    // Kept as the struct in memory (fmi2GetFMUstate/fmi2SetFMUstate cost a copy of it,
+    // not a JSON round trip); JSON when serialized, the same bytes as before.
+    crate::fmi::model::fmi_state_as_json!(Snapshot, "an AttitudeController");
 
     fn load_state(&mut self, s: &Snapshot) -> Result<(), String> {
         if s.guidance.len() != GUIDANCE_PARAMS.len() || s.ascent.len() != 10 || s.injection.len() != 10 || s.inputs.len() != REAL_INPUTS.len() + 1 || s.outputs.len() != REAL_OUTPUTS.len() {

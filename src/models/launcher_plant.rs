@@ -870,21 +870,9 @@ impl FmiModel for LauncherPlantFmu {
         outcome
     }
 
-    /// Kept as the struct (`fmi2GetFMUstate`/`fmi2SetFMUstate` cost a copy of it, not a
-    /// JSON round trip); JSON when serialized, the same bytes as before.
-    type State = Snapshot;
-
-    fn save_state(&self) -> Snapshot {
-        self.snapshot()
-    }
-
-    fn encode_state(state: &Snapshot, out: &mut Vec<u8>) {
-        serde_json::to_writer(out, state).expect("serialisable snapshot");
-    }
-
-    fn decode_state(bytes: &[u8]) -> Result<Snapshot, String> {
-        serde_json::from_slice(bytes).map_err(|e| format!("not a LauncherPlant state: {e}"))
-    }
+    // Kept as the struct in memory (fmi2GetFMUstate/fmi2SetFMUstate cost a copy of it,
+    // not a JSON round trip); JSON when serialized, the same bytes as before.
+    crate::fmi::model::fmi_state_as_json!(Snapshot, "a LauncherPlant");
 
     fn load_state(&mut self, state: &Snapshot) -> Result<(), String> {
         self.restore_state(state)?;

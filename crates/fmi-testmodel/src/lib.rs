@@ -262,22 +262,7 @@ impl FmiModel for TestModel {
         StepOutcome::Ok
     }
 
-    /// Bytes (the layer keeps them as they are).
-    type State = Vec<u8>;
-    fn save_state(&self) -> Vec<u8> {
-        let mut out = Vec::new();
-        self.write_state(&mut out);
-        out
-    }
-    fn load_state(&mut self, state: &Vec<u8>) -> Result<(), String> {
-        self.read_state(state)
-    }
-    fn encode_state(state: &Vec<u8>, out: &mut Vec<u8>) {
-        out.extend_from_slice(state);
-    }
-    fn decode_state(bytes: &[u8]) -> Result<Vec<u8>, String> {
-        Ok(bytes.to_vec())
-    }
+    microlauncher::fmi_state_as_bytes!();
 }
 
 impl TestModel {
