@@ -923,15 +923,22 @@ impl LauncherPlantFmu {
         if s.real_params.len() != REAL_PARAMS.len() {
             return Err("LauncherPlant state of another version".into());
         }
-        let buffer = VehicleBuffer::from_params(&s.vehicle).map_err(|e| e.to_string())?;
-        let mut model = LauncherPlantFmu { resources: self.resources.clone(), buffer, ..LauncherPlantFmu::fresh(None) };
+        // Every field named (a field added later must say what a restore does with it); no
+        // `..Self::fresh()`, which would build the reference vehicle twice for nothing.
+        let mut model = LauncherPlantFmu {
+            resources: self.resources.clone(),
+            buffer: VehicleBuffer::from_params(&s.vehicle).map_err(|e| e.to_string())?,
+            real_params: [0.0; REAL_PARAMS.len()],
+            gravity_model: s.gravity_model,
+            vehicle_file: s.vehicle_file.clone(),
+            commands: s.commands,
+            cutoff_input: s.cutoff_input,
+            plant: None,
+            out: None,
+            time_s: s.time_s,
+            failure: s.failure.clone(),
+        };
         model.real_params.copy_from_slice(&s.real_params);
-        model.gravity_model = s.gravity_model;
-        model.vehicle_file = s.vehicle_file.clone();
-        model.commands = s.commands;
-        model.cutoff_input = s.cutoff_input;
-        model.time_s = s.time_s;
-        model.failure = s.failure.clone();
         if let Some(p) = &s.plant {
             if p.state.len() != STATE_LEN {
                 return Err("LauncherPlant state of another version".into());
