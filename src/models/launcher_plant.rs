@@ -161,6 +161,15 @@ pub struct LauncherPlantFmu {
     /// Start time of the experiment (the plant's mission time is relative to lift-off at 0).
     time_s: f64,
     failure: Option<String>,
+    /// Which plant `plant` is ([`next_plant_generation`], 0 while there is none): a restored
+    /// state taken from this very plant keeps it (see `restore_state`).
+    plant_generation: u64,
+}
+
+/// A number no other plant of this process has had (from 1).
+fn next_plant_generation() -> u64 {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
 /// What a plant FMU state holds (serialised as JSON).
@@ -175,6 +184,9 @@ pub struct Snapshot {
     time_s: f64,
     plant: Option<PlantSnapshot>,
     failure: Option<String>,
+    /// The plant it was taken from; not serialised (0 after a deserialisation).
+    #[serde(skip)]
+    plant_generation: u64,
 }
 
 #[derive(Clone, Serialize, Deserialize)]
@@ -637,6 +649,7 @@ impl LauncherPlantFmu {
                 cut_off_at_s: p.cut_off_time_s(),
             }),
             failure: self.failure.clone(),
+            plant_generation: self.plant_generation,
         }
     }
 }
@@ -859,6 +872,7 @@ impl FmiModel for LauncherPlantFmu {
         plant.set_commands(self.commands());
         log.log("logEvents", &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n));
         self.plant = Some(plant);
+        self.plant_generation = next_plant_generation();
         self.refresh_out();
         self.failure = None;
         Ok(())
@@ -937,6 +951,7 @@ impl LauncherPlantFmu {
             out: None,
             time_s: s.time_s,
             failure: s.failure.clone(),
+            plant_generation: 0,
         };
         model.real_params.copy_from_slice(&s.real_params);
         if let Some(p) = &s.plant {
@@ -944,13 +959,21 @@ impl LauncherPlantFmu {
                 return Err("LauncherPlant state of another version".into());
             }
             // A plant is its configuration plus time, state, commands and cut-off (its
-            // frames, tables and pieces are made from the configuration alone): when the
-            // running plant was made from this very configuration (a master rolling its
-            // instance back) it is kept and only those four are restored, the same plant bit
-            // for bit as a new one (`Plant::new` costs about 45 us; tests/python/test_fmu_state.py).
-            let config = model.config();
-            let keep = matches!(&self.plant, Some(running) if running.config() == &config);
-            let mut plant = if keep { self.plant.take().expect("checked above") } else { Plant::new(config)? };
+            // frames, tables and pieces are made from the configuration alone, which does
+            // not change once it runs): a state taken from the running plant itself (a
+            // master rolling its instance back) keeps it and restores only those four, the
+            // same plant bit for bit as a new one; any other state (deserialised, or from
+            // before a reset) gets a new plant (`Plant::new` costs about 45 us;
+            // tests/python/test_fmu_state.py compares the two).
+            let keep = s.plant_generation != 0 && s.plant_generation == self.plant_generation && self.plant.is_some();
+            let mut plant = if keep {
+                debug_assert!(self.plant.as_ref().is_some_and(|running| running.config() == &model.config()));
+                model.plant_generation = self.plant_generation;
+                self.plant.take().expect("checked above")
+            } else {
+                model.plant_generation = next_plant_generation();
+                Plant::new(model.config())?
+            };
             let state = StateVector::from_iterator(p.state.iter().copied());
             plant.restore(p.time_s, state, Commands { u_l: p.commands[0], u_m: p.commands[1], u_n: p.commands[2] }, p.cut_off_at_s);
             model.plant = Some(plant);
@@ -963,6 +986,49 @@ impl LauncherPlantFmu {
 #[cfg(test)]
 mod tests {
     use super::fmi_name_of_vehicle_path as name;
+
+    /// fmi2SetFMUstate of a state taken from the running plant keeps that plant (the same
+    /// tables in memory); a deserialised state gets a new plant; both continue bit for bit.
+    #[test]
+    fn a_state_of_the_running_plant_keeps_it_and_a_deserialised_one_gets_a_new_one() {
+        use crate::fmi::logging::LogSink;
+        use crate::fmi::{FmiModel, Logger, StepOutcome};
+        let sink = LogSink::new(None, std::ptr::null_mut(), std::ffi::CString::new("test").unwrap(), &[], false);
+        let mut log = Logger::new(&sink);
+        let mut m = super::LauncherPlantFmu::fresh(None);
+        m.enter_initialization(0.0, None, &mut log).unwrap();
+        m.exit_initialization(&mut log).unwrap();
+        let step = |m: &mut super::LauncherPlantFmu, log: &mut Logger, k: usize| {
+            assert!(matches!(m.do_step(k as f64 * 0.01, 0.01, log), StepOutcome::Ok));
+        };
+        for k in 0..50 {
+            step(&mut m, &mut log, k);
+        }
+        let tables = |m: &super::LauncherPlantFmu| m.plant.as_ref().unwrap().config().vehicle.mass_table.as_ptr();
+        let (first_tables, first_generation) = (tables(&m), m.plant_generation);
+        let saved = m.save_state();
+        for k in 50..80 {
+            step(&mut m, &mut log, k);
+        }
+        let after = m.out.unwrap();
+
+        m.load_state(&saved).unwrap();
+        assert_eq!((tables(&m), m.plant_generation), (first_tables, first_generation), "the running plant was not kept");
+        for k in 50..80 {
+            step(&mut m, &mut log, k);
+        }
+        assert_eq!(m.out.unwrap().map(f64::to_bits), after.map(f64::to_bits));
+
+        let mut bytes = Vec::new();
+        super::LauncherPlantFmu::encode_state(&saved, &mut bytes);
+        let decoded = super::LauncherPlantFmu::decode_state(&bytes).unwrap();
+        m.load_state(&decoded).unwrap();
+        assert_ne!(m.plant_generation, first_generation, "a deserialised state must not keep the plant");
+        for k in 50..80 {
+            step(&mut m, &mut log, k);
+        }
+        assert_eq!(m.out.unwrap().map(f64::to_bits), after.map(f64::to_bits));
+    }
 
     #[test]
     fn vehicle_error_paths_become_fmi_variable_names() {
@@ -1033,6 +1099,7 @@ impl LauncherPlantFmu {
             out: None,
             time_s: 0.0,
             failure: None,
+            plant_generation: 0,
         }
     }
 }

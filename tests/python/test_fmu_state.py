@@ -2,9 +2,10 @@
 again reproduces the numbers bit for bit, also in a new instance and in one initialised
 with other parameters.
 
-The plant keeps its running plant when a restored state has the configuration it was made
-from (the usual rollback), and builds a new one otherwise: the three tests here go through
-both paths (same instance; fresh instance; other parameters) and compare the results."""
+The plant keeps its running plant when a restored state was taken from it (the usual
+rollback) and builds a new one for any other (deserialised) state: the three tests here go
+through both paths (same instance; through bytes, into a fresh instance and into one with
+other parameters) and compare the results."""
 
 import pytest
 
