@@ -932,7 +932,7 @@ impl LauncherPlantFmu {
         }
     }
 
-    /// [`FmiModel::deserialize_state`] before the outputs are refreshed.
+    /// [`FmiModel::load_state`] before the outputs are refreshed.
     fn restore_state(&mut self, s: &Snapshot) -> Result<(), String> {
         if s.real_params.len() != REAL_PARAMS.len() {
             return Err("LauncherPlant state of another version".into());
