@@ -48,7 +48,7 @@ pub struct LogSink {
     pub(crate) env: fmi2ComponentEnvironment,
     pub(crate) name: CString,
     /// (category, enabled); the standard categories first, then the model's. Changed only
-    /// through [`LogSink::set_all`] and [`LogSink::set`], which keep `any_enabled` true.
+    /// through [`LogSink::set_all`] and [`LogSink::set`], which keep `any_enabled` in step with it.
     categories: Vec<(String, bool)>,
     /// Whether any category is enabled: [`LogSink::enabled`]'s answer without the walk
     /// over the categories when none is (the usual case of a stepping loop).
