@@ -215,6 +215,9 @@ pub struct Plant {
     /// The vehicle's table pieces between consecutive breakpoints (index i covers
     /// `[breakpoints[i-1], breakpoints[i]]`; 0 is before the first, the last after the last).
     segments: Vec<VehicleSegment>,
+    /// [`VehicleParams::stage_number`] on each of those pieces (separations are
+    /// breakpoints, so it is constant on a piece): looked up instead of walking the events.
+    piece_stages: Vec<u32>,
     time_s: f64,
     state: StateVector,
     commands: Commands,
@@ -256,7 +259,7 @@ impl Plant {
             azimuth_rad: ic.azimuth_rad,
         });
         let breakpoints = config.vehicle.breakpoint_times();
-        let segments = piece_table(&config.vehicle, &breakpoints);
+        let (segments, piece_stages) = piece_table(&config.vehicle, &breakpoints);
         let aero = AeroTables::new(&config.vehicle.aero);
         let state = initial_state(&ic, &frames).to_vector();
         let mut plant = Plant {
@@ -265,6 +268,7 @@ impl Plant {
             aero,
             breakpoints,
             segments,
+            piece_stages,
             time_s: 0.0,
             state,
             commands: Commands::default(),
@@ -354,6 +358,16 @@ impl Plant {
         self.breakpoints.partition_point(|&b| b <= t_s)
     }
 
+    /// The stage the vehicle is on now ([`VehicleParams::stage_number`] of the current
+    /// time; not frozen by a cut-off).
+    fn stage(&self) -> u32 {
+        self.stage_at(self.time_s)
+    }
+
+    fn stage_at(&self, t_s: f64) -> u32 {
+        self.piece_stages[self.piece_index(t_s)]
+    }
+
     /// The key of [`Plant::segment_at`]`(t_s)`.
     fn piece_key(&self, t_s: f64) -> PieceKey {
         PieceKey { index: self.piece_index(self.cut_off_at_s.unwrap_or(t_s)), cut_off_at_s: self.cut_off_at_s }
@@ -362,7 +376,7 @@ impl Plant {
     /// Propellant left in the stage the vehicle is on [kg] (loaded minus burned, from the
     /// thrust table and the specific impulse, up to the cut-off if one was commanded).
     pub fn propellant_remaining_kg(&self) -> f64 {
-        let stage = self.config.vehicle.stage_number(self.time_s) as usize;
+        let stage = self.stage() as usize;
         let t_table = self.cut_off_at_s.unwrap_or(self.time_s);
         self.config.vehicle.stages.get(stage.wrapping_sub(1)).map_or(0.0, |s| s.propellant_kg - s.burned_propellant_until_kg(t_table))
     }
@@ -505,7 +519,7 @@ impl Plant {
             dynamic_pressure_pa: loads.dynamic_pressure_pa,
             mass_kg: loads.mass.mass_kg,
             thrust_n: loads.thrust_n,
-            stage: self.config.vehicle.stage_number(self.time_s),
+            stage: self.stage(),
             engine_cut_off: self.cut_off_at_s.is_some(),
             orbit: elements_from_state(&position_eci_m, &velocity_eci_m_s),
             position_eci_m,
@@ -524,8 +538,9 @@ fn with_actuator_rates(derivative: StateVector, x: &StateVector, ctx: &RhsContex
     d.to_vector()
 }
 
-/// The table pieces for every interval between breakpoints (see [`Plant::segment_at`]).
-fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> Vec<VehicleSegment> {
+/// The table pieces for every interval between breakpoints (see [`Plant::segment_at`]),
+/// and the stage the vehicle is on during each.
+fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> (Vec<VehicleSegment>, Vec<u32>) {
     let mut probes = Vec::with_capacity(breakpoints.len() + 1);
     match breakpoints.first() {
         Some(&b) => probes.push(b - 1.0),
@@ -535,7 +550,7 @@ fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> Vec<VehicleSegme
     if let Some(&b) = breakpoints.last() {
         probes.push(b + 1.0);
     }
-    probes.into_iter().map(|t| vehicle.segment(t)).collect()
+    probes.iter().map(|&t| (vehicle.segment(t), vehicle.stage_number(t))).unzip()
 }
 
 /// The paper's state at lift-off from the initial conditions: start-frame attitude
@@ -648,6 +663,35 @@ pub(crate) fn keep_climb_angle_on_principal_branch(x: &mut StateVector) {
 mod tests {
     use super::*;
     use crate::frames::{body_from_velocity, velocity_from_geographic, AeroAngles};
+
+    /// The per-piece stage table gives `VehicleParams::stage_number` at every time: on and
+    /// one ulp either side of every breakpoint (separations among them), between them, and
+    /// before the first and after the last; for the reference vehicle and for one whose
+    /// stage-1 separation is moved off its burnout.
+    #[test]
+    fn the_stage_looked_up_per_piece_is_stage_number() {
+        let mut moved = PlantConfig::reference();
+        for e in moved.vehicle.events.iter_mut() {
+            if matches!(e.kind, crate::vehicle::EventKind::Separation { stage: 1 }) {
+                e.t_s += 0.37;
+            }
+        }
+        for config in [PlantConfig::reference(), moved] {
+            let plant = Plant::new(config).expect("valid configuration");
+            let v = &plant.config.vehicle;
+            let mut times = vec![-1.0, 0.0, 1e9];
+            for w in plant.breakpoints.windows(2) {
+                times.push(0.5 * (w[0] + w[1]));
+            }
+            for &b in &plant.breakpoints {
+                times.extend([b, b.next_down(), b.next_up()]);
+            }
+            assert!(v.events.iter().any(|e| matches!(e.kind, crate::vehicle::EventKind::Separation { .. })));
+            for t in times {
+                assert_eq!(plant.stage_at(t), v.stage_number(t), "t = {t:e}");
+            }
+        }
+    }
 
     /// Reusing the outputs' evaluation as the next step's first stage changes no bit: a
     /// plant that re-evaluates every first stage flies the same states, under the reference
