@@ -636,22 +636,26 @@ pub fn guid_hash(guid: &str) -> u64 {
 }
 
 pub(crate) fn serialize_snapshot<M: FmiModel>(s: &Snapshot<M::State>) -> Vec<u8> {
-    let mut payload = Vec::with_capacity(64);
-    let l = &s.layer;
-    payload.push(l.state.code());
-    payload.extend_from_slice(&l.time.to_le_bytes());
-    payload.extend_from_slice(&l.start_time.to_le_bytes());
-    payload.push(l.stop_time.is_some() as u8);
-    payload.extend_from_slice(&l.stop_time.unwrap_or(0.0).to_le_bytes());
-    payload.extend_from_slice(&l.last_successful_time.to_le_bytes());
-    payload.push(l.discarded as u8);
-    M::encode_state(&s.model, &mut payload);
-    let mut out = Vec::with_capacity(STATE_HEADER_LEN + payload.len());
+    // Header (magic, version, GUID hash, payload length), then the payload written in place
+    // behind it; the length field is filled in once the payload's size is known.
+    let mut out = Vec::with_capacity(STATE_HEADER_LEN + 64);
     out.extend_from_slice(&STATE_MAGIC);
     out.extend_from_slice(&STATE_VERSION.to_le_bytes());
     out.extend_from_slice(&guid_hash(M::GUID).to_le_bytes());
-    out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
-    out.extend_from_slice(&payload);
+    let length_at = out.len();
+    out.extend_from_slice(&0u64.to_le_bytes());
+    debug_assert_eq!(out.len(), STATE_HEADER_LEN);
+    let l = &s.layer;
+    out.push(l.state.code());
+    out.extend_from_slice(&l.time.to_le_bytes());
+    out.extend_from_slice(&l.start_time.to_le_bytes());
+    out.push(l.stop_time.is_some() as u8);
+    out.extend_from_slice(&l.stop_time.unwrap_or(0.0).to_le_bytes());
+    out.extend_from_slice(&l.last_successful_time.to_le_bytes());
+    out.push(l.discarded as u8);
+    M::encode_state(&s.model, &mut out);
+    let payload_len = (out.len() - STATE_HEADER_LEN) as u64;
+    out[length_at..STATE_HEADER_LEN].copy_from_slice(&payload_len.to_le_bytes());
     out
 }
 
