@@ -4,7 +4,11 @@
 //! Archive layout of each FMU:
 //! - `modelDescription.xml` (from [`write_model_description`], identical to the committed
 //!   `modelDescription/<Id>.xml` that `tests/model_descriptions.rs` checks),
-//! - `binaries/linux64/<Id>.so` (cargo's `lib<crate>.so`, renamed),
+//! - `binaries/linux64/<Id>.so` (cargo's `lib<crate>.so`, renamed, its debug information
+//!   removed by binutils' `strip --strip-debug`: the code and the symbol table stay, the
+//!   library goes from about 8.6 MB to 1.1 MB and the FMU from 2.4 MB to 0.5 MB, which a
+//!   master that extracts the archive at every load (fmpy) pays for; `--keep-debug-info`
+//!   packs it as built, for profiling with source lines),
 //! - `resources/...` (the plant: `reference_vehicle.json`; the controller: `README.txt`),
 //! - `documentation/index.html` (generated from the variable table).
 //!
@@ -20,8 +24,8 @@
 //! give the same bytes.
 //!
 //! Usage: `fmu-pack [--out DIR] [--lib-dir DIR] [--root DIR] [--model-descriptions DIR]
-//! [--interface-docs DIR]` (defaults: `dist`, `<root>/target/release`, the current
-//! directory, `<root>/modelDescription`, `<root>/docs/interface`).
+//! [--interface-docs DIR] [--keep-debug-info]` (defaults: `dist`, `<root>/target/release`,
+//! the current directory, `<root>/modelDescription`, `<root>/docs/interface`).
 
 use std::fs;
 use std::io::Write;
@@ -50,11 +54,14 @@ struct Options {
     lib_dir: PathBuf,
     md_dir: PathBuf,
     docs_dir: PathBuf,
+    /// Pack the libraries as cargo built them, debug information included.
+    keep_debug_info: bool,
 }
 
 fn usage() -> &'static str {
-    "usage: fmu-pack [--out DIR] [--lib-dir DIR] [--root DIR] [--model-descriptions DIR] [--interface-docs DIR]\n\
+    "usage: fmu-pack [--out DIR] [--lib-dir DIR] [--root DIR] [--model-descriptions DIR] [--interface-docs DIR] [--keep-debug-info]\n\
      Writes <model-descriptions>/<Id>.xml, <interface-docs>/<Id>.md and <out>/<Id>.fmu for LauncherPlant and AttitudeController.\n\
+     The libraries are packed without their debug information (strip --strip-debug) unless --keep-debug-info.\n\
      Defaults: --root . --out <root>/dist --lib-dir <root>/target/release --model-descriptions <root>/modelDescription\n\
      --interface-docs <root>/docs/interface"
 }
@@ -62,6 +69,7 @@ fn usage() -> &'static str {
 fn parse_args() -> Result<Options, String> {
     let mut root = PathBuf::from(".");
     let (mut out, mut lib_dir, mut md_dir, mut docs_dir) = (None, None, None, None);
+    let mut keep_debug_info = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = |name: &str| args.next().ok_or_else(|| format!("{name} needs a value\n{}", usage()));
@@ -71,6 +79,7 @@ fn parse_args() -> Result<Options, String> {
             "--root" => root = PathBuf::from(value("--root")?),
             "--model-descriptions" => md_dir = Some(PathBuf::from(value("--model-descriptions")?)),
             "--interface-docs" => docs_dir = Some(PathBuf::from(value("--interface-docs")?)),
+            "--keep-debug-info" => keep_debug_info = true,
             "-h" | "--help" => {
                 println!("{}", usage());
                 std::process::exit(0);
@@ -83,6 +92,7 @@ fn parse_args() -> Result<Options, String> {
         lib_dir: lib_dir.unwrap_or_else(|| root.join("target").join("release")),
         md_dir: md_dir.unwrap_or_else(|| root.join("modelDescription")),
         docs_dir: docs_dir.unwrap_or_else(|| root.join("docs").join("interface")),
+        keep_debug_info,
         root,
     })
 }
@@ -186,9 +196,14 @@ fn pack<M: FmiModel>(opts: &Options, spec: &Spec) -> Result<PathBuf, String> {
     }
 
     let lib_path = opts.lib_dir.join(format!("lib{}.so", spec.cargo_lib));
-    let lib = fs::read(&lib_path).map_err(|e| {
-        format!("{}: {e} (build it first: cargo build --release -p {})", lib_path.display(), spec.cargo_lib.replace('_', "-"))
-    })?;
+    if !lib_path.is_file() {
+        return Err(format!(
+            "{}: not found (build it first: cargo build --release -p {})",
+            lib_path.display(),
+            spec.cargo_lib.replace('_', "-")
+        ));
+    }
+    let lib = if opts.keep_debug_info { fs::read(&lib_path).map_err(|e| format!("{}: {e}", lib_path.display()))? } else { without_debug_info(&lib_path)? };
 
     let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
         ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
@@ -202,6 +217,36 @@ fn pack<M: FmiModel>(opts: &Options, spec: &Spec) -> Result<PathBuf, String> {
     let fmu_path = opts.out.join(format!("{id}.fmu"));
     write_zip(&fmu_path, &entries)?;
     Ok(fmu_path)
+}
+
+/// The library at `path` without its debug sections, by binutils' `strip --strip-debug`
+/// into a temporary file (the machine code and the symbol table are unchanged). Without a
+/// runnable `strip` the library is packed as it is, with a warning.
+fn without_debug_info(path: &Path) -> Result<Vec<u8>, String> {
+    let tmp = std::env::temp_dir().join(format!(
+        "fmu-pack-{}-{}",
+        std::process::id(),
+        path.file_name().map_or_else(|| "lib.so".into(), |n| n.to_string_lossy().into_owned())
+    ));
+    let run = std::process::Command::new("strip").arg("--strip-debug").arg("-o").arg(&tmp).arg(path).output();
+    let result = match run {
+        Ok(o) if o.status.success() => fs::read(&tmp).map_err(|e| format!("{}: {e}", tmp.display())),
+        Ok(o) => Err(format!(
+            "strip --strip-debug {} failed ({}): {}",
+            path.display(),
+            o.status,
+            String::from_utf8_lossy(&o.stderr).trim()
+        )),
+        Err(e) => {
+            eprintln!(
+                "fmu-pack: warning: cannot run strip ({e}; it comes with binutils): packing {} with its debug information",
+                path.display()
+            );
+            fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
+        }
+    };
+    let _ = fs::remove_file(&tmp);
+    result
 }
 
 /// Writes a deterministic archive (fixed timestamps, deflated, no directory entries) through
