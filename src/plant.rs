@@ -259,7 +259,12 @@ impl Plant {
             azimuth_rad: ic.azimuth_rad,
         });
         let breakpoints = config.vehicle.breakpoint_times();
-        let (segments, piece_stages) = piece_table(&config.vehicle, &breakpoints);
+        let segments = piece_table(&config.vehicle, &breakpoints);
+        // The stage is right-continuous, so a piece's is the one at the breakpoint it starts at.
+        let piece_stages = std::iter::once(f64::NEG_INFINITY)
+            .chain(breakpoints.iter().copied())
+            .map(|t| config.vehicle.stage_number(t))
+            .collect();
         let aero = AeroTables::new(&config.vehicle.aero);
         let state = initial_state(&ic, &frames).to_vector();
         let mut plant = Plant {
@@ -538,9 +543,8 @@ fn with_actuator_rates(derivative: StateVector, x: &StateVector, ctx: &RhsContex
     d.to_vector()
 }
 
-/// The table pieces for every interval between breakpoints (see [`Plant::segment_at`]),
-/// and the stage the vehicle is on during each.
-fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> (Vec<VehicleSegment>, Vec<u32>) {
+/// The table pieces for every interval between breakpoints (see [`Plant::segment_at`]).
+fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> Vec<VehicleSegment> {
     let mut probes = Vec::with_capacity(breakpoints.len() + 1);
     match breakpoints.first() {
         Some(&b) => probes.push(b - 1.0),
@@ -550,7 +554,7 @@ fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> (Vec<VehicleSegm
     if let Some(&b) = breakpoints.last() {
         probes.push(b + 1.0);
     }
-    probes.iter().map(|&t| (vehicle.segment(t), vehicle.stage_number(t))).unzip()
+    probes.into_iter().map(|t| vehicle.segment(t)).collect()
 }
 
 /// The paper's state at lift-off from the initial conditions: start-frame attitude
@@ -666,17 +670,30 @@ mod tests {
 
     /// The per-piece stage table gives `VehicleParams::stage_number` at every time: on and
     /// one ulp either side of every breakpoint (separations among them), between them, and
-    /// before the first and after the last; for the reference vehicle and for one whose
-    /// stage-1 separation is moved off its burnout.
+    /// before the first and after the last; for the reference vehicle and for two whose
+    /// stage-1 events are moved: the separation 0.37 s after the burnout, and the burnout
+    /// one ulp after 75 s with the separation one ulp after it (three breakpoints one ulp
+    /// apart: the midpoint of the piece between the last two rounds to its end, so a
+    /// stage probed there would be the upper one).
     #[test]
     fn the_stage_looked_up_per_piece_is_stage_number() {
-        let mut moved = PlantConfig::reference();
-        for e in moved.vehicle.events.iter_mut() {
-            if matches!(e.kind, crate::vehicle::EventKind::Separation { stage: 1 }) {
-                e.t_s += 0.37;
+        use crate::vehicle::EventKind;
+        let moved = |burnout: fn(f64) -> f64, separation: fn(f64) -> f64| {
+            let mut c = PlantConfig::reference();
+            for e in c.vehicle.events.iter_mut() {
+                match e.kind {
+                    EventKind::Burnout { stage: 1 } => e.t_s = burnout(e.t_s),
+                    EventKind::Separation { stage: 1 } => e.t_s = separation(e.t_s),
+                    _ => {}
+                }
             }
-        }
-        for config in [PlantConfig::reference(), moved] {
+            c
+        };
+        let one_ulp = moved(f64::next_up, |t| t.next_up().next_up());
+        let b = &Plant::new(one_ulp.clone()).expect("valid configuration").breakpoints;
+        assert!(b.contains(&75.0) && b.contains(&75f64.next_up()) && b.contains(&75f64.next_up().next_up()));
+        assert_eq!(0.5 * (75f64.next_up() + 75f64.next_up().next_up()), 75f64.next_up().next_up());
+        for config in [PlantConfig::reference(), moved(|t| t, |t| t + 0.37), one_ulp] {
             let plant = Plant::new(config).expect("valid configuration");
             let v = &plant.config.vehicle;
             let mut times = vec![-1.0, 0.0, 1e9];
