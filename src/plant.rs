@@ -550,7 +550,12 @@ fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> Vec<VehicleSegme
         Some(&b) => probes.push(b - 1.0),
         None => probes.push(0.0),
     }
-    probes.extend(breakpoints.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+    // Each interior piece at its midpoint, or at its start when the midpoint rounds to its
+    // end (breakpoints one ulp apart); `segment` takes the piece after a breakpoint.
+    probes.extend(breakpoints.windows(2).map(|w| {
+        let mid = 0.5 * (w[0] + w[1]);
+        if mid < w[1] { mid } else { w[0] }
+    }));
     if let Some(&b) = breakpoints.last() {
         probes.push(b + 1.0);
     }
@@ -706,6 +711,10 @@ mod tests {
             assert!(v.events.iter().any(|e| matches!(e.kind, crate::vehicle::EventKind::Separation { .. })));
             for t in times {
                 assert_eq!(plant.stage_at(t), v.stage_number(t), "t = {t:e}");
+            }
+            // And every interior piece's tables are the ones that end at the piece's end.
+            for (i, &b) in plant.breakpoints.iter().enumerate() {
+                assert_eq!(plant.segments[i].t_end_s, b, "piece {i}");
             }
         }
     }
