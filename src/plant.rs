@@ -679,7 +679,8 @@ mod tests {
     /// stage-1 events are moved: the separation 0.37 s after the burnout, and the burnout
     /// one ulp after 75 s with the separation one ulp after it (three breakpoints one ulp
     /// apart: the midpoint of the piece between the last two rounds to its end, so a
-    /// stage probed there would be the upper one).
+    /// stage probed there would be the upper one). And every piece's tables end at the
+    /// piece's end (`piece_table` probes such a piece at its start).
     #[test]
     fn the_stage_looked_up_per_piece_is_stage_number() {
         use crate::vehicle::EventKind;
@@ -695,7 +696,7 @@ mod tests {
             c
         };
         let one_ulp = moved(f64::next_up, |t| t.next_up().next_up());
-        let b = &Plant::new(one_ulp.clone()).expect("valid configuration").breakpoints;
+        let b = one_ulp.vehicle.breakpoint_times();
         assert!(b.contains(&75.0) && b.contains(&75f64.next_up()) && b.contains(&75f64.next_up().next_up()));
         assert_eq!(0.5 * (75f64.next_up() + 75f64.next_up().next_up()), 75f64.next_up().next_up());
         for config in [PlantConfig::reference(), moved(|t| t, |t| t + 0.37), one_ulp] {
@@ -708,7 +709,7 @@ mod tests {
             for &b in &plant.breakpoints {
                 times.extend([b, b.next_down(), b.next_up()]);
             }
-            assert!(v.events.iter().any(|e| matches!(e.kind, crate::vehicle::EventKind::Separation { .. })));
+            assert!(v.events.iter().any(|e| matches!(e.kind, EventKind::Separation { .. })));
             for t in times {
                 assert_eq!(plant.stage_at(t), v.stage_number(t), "t = {t:e}");
             }
