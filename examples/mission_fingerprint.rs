@@ -38,7 +38,7 @@ fn main() {
     let t_end: f64 = std::env::args().nth(1).map_or(680.0, |a| a.parse().expect("seconds"));
     let mut hash = 0xcbf29ce484222325u64;
     let mut n = 0usize;
-    let h_step: f64 = std::env::var("STEP").map_or(0.01, |v| v.parse().expect("STEP in s"));
+    let h_step: f64 = std::env::var("STEP").map_or(microlauncher::mission::REFERENCE_STEP_S, |v| v.parse().expect("STEP in s"));
     let flight = fly(PlantConfig::reference(), ControllerParams::default(), h_step, t_end, |s| {
         for x in sample_bits(s) {
             mix(&mut hash, x);

@@ -44,7 +44,7 @@
     <Category name="logEvents" description="Stage events, cut-off and flight failures"/>
     <Category name="logStep" description="Every communication step (verbose)"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="700" stepSize="0.01"/>
+  <DefaultExperiment startTime="0" stopTime="700" stepSize="0.02"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="time" valueReference="0" description="Mission time since lift-off" causality="independent" variability="continuous">
@@ -256,7 +256,7 @@
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="integration.max_step" valueReference="306" description="Largest internal RK4 step" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.00001" max="1" start="0.01"/>
+      <Real unit="s" min="0.00001" max="1" start="0.02"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="integration.track_regularisation_speed" valueReference="307" description="Horizontal-speed scale of the track-angle regularisation at the vertical" causality="parameter" variability="fixed">

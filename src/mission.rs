@@ -1,14 +1,54 @@
 //! The reference mission: the plant and the controller coupled at a fixed communication
-//! step, in-process, with exactly the coupling a co-simulation master uses on the two FMUs
-//! (Jacobi: at each communication point both read the other's outputs, then both step;
-//! the controller's commands computed from the measurements at t are applied by the plant
-//! from t + h). Also the per-sample record of the figures' quantities and the summary of a
-//! flight, shared with the FMU runner so that both report the same way.
+//! step ([`REFERENCE_STEP_S`]), in-process, with exactly the coupling a co-simulation master
+//! uses on the two FMUs ([`Coupling`]: by default Gauss-Seidel, where the controller's
+//! command sampled from the measurements at t drives the plant from t; or Jacobi, where the
+//! plant applies it from t + h). Also the per-sample record of the figures' quantities and
+//! the summary of a flight, shared with the FMU runner so that both report the same way.
 
 use crate::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
 use crate::guidance::Phase;
 use crate::plant::{Plant, PlantConfig, PlantOutputs};
 use crate::vehicle::actuators::Commands;
+
+/// The communication step of the reference mission [s]: the controller samples at 50 Hz.
+///
+/// With the Gauss-Seidel coupling the loop's delay is the zero-order hold's h/2 = 10 ms; the
+/// final orbit and the figures' quantities agree with those at 10, 5 and 2.5 ms to within
+/// what the injection itself varies (README, "Sampling rate"). With the Jacobi coupling
+/// the command is one step late (a delay of 1.5 h): that loop needs h = 10 ms (at 20 ms the
+/// vehicle tumbles at the end of the stage-1 burn).
+pub const REFERENCE_STEP_S: f64 = 0.02;
+
+/// How the controller's command reaches the plant at each communication point t.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Coupling {
+    /// The controller samples the plant's outputs at t and its command drives the plant over
+    /// [t, t + h] (the order of the FMUs' dependencies: plant outputs, controller inputs,
+    /// controller outputs, plant inputs, then both step).
+    #[default]
+    GaussSeidel,
+    /// Every input from the outputs read at t, then both step: the plant applies over
+    /// [t, t + h] the command sampled at t - h (lift-off values over the first step).
+    Jacobi,
+}
+
+impl Coupling {
+    /// The name the runner's `--coupling` option and the campaign's `coupling` key take.
+    pub fn name(self) -> &'static str {
+        match self {
+            Coupling::GaussSeidel => "gauss-seidel",
+            Coupling::Jacobi => "jacobi",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Coupling> {
+        match name {
+            "gauss-seidel" => Some(Coupling::GaussSeidel),
+            "jacobi" => Some(Coupling::Jacobi),
+            _ => None,
+        }
+    }
+}
 
 /// The plant outputs the controller reads (the controller FMU's inputs).
 pub fn controller_inputs(o: &PlantOutputs) -> ControllerInputs {
@@ -336,8 +376,8 @@ pub struct Flight {
     pub controller: Controller,
 }
 
-/// Flies the mission in-process with communication step `h` until `t_end` or until the
-/// plant fails, calling `record` with every sample (including t = 0).
+/// Flies the mission in-process with communication step `h` (Gauss-Seidel coupling) until
+/// `t_end` or until the plant fails, calling `record` with every sample (including t = 0).
 pub fn fly(
     plant_config: PlantConfig,
     controller_params: ControllerParams,
@@ -345,7 +385,7 @@ pub fn fly(
     t_end: f64,
     record: impl FnMut(&Sample),
 ) -> Result<Flight, String> {
-    fly_with_command_bias(plant_config, controller_params, h, t_end, Commands::default(), record)
+    fly_coupled(plant_config, controller_params, h, Coupling::GaussSeidel, t_end, Commands::default(), record)
 }
 
 /// [`fly`] with a constant bias added to the commands on their way to the plant, the way
@@ -355,6 +395,19 @@ pub fn fly_with_command_bias(
     plant_config: PlantConfig,
     controller_params: ControllerParams,
     h: f64,
+    t_end: f64,
+    bias: Commands,
+    record: impl FnMut(&Sample),
+) -> Result<Flight, String> {
+    fly_coupled(plant_config, controller_params, h, Coupling::GaussSeidel, t_end, bias, record)
+}
+
+/// [`fly_with_command_bias`] with the given [`Coupling`].
+pub fn fly_coupled(
+    plant_config: PlantConfig,
+    controller_params: ControllerParams,
+    h: f64,
+    coupling: Coupling,
     t_end: f64,
     bias: Commands,
     mut record: impl FnMut(&Sample),
@@ -368,20 +421,26 @@ pub fn fly_with_command_bias(
     let mut failure = None;
     for k in 0..=n {
         let o = *plant.outputs();
+        // Gauss-Seidel: the controller's sample of this point, before the record (which
+        // holds the command of the point, as the FMU runner reads it).
+        let gauss_seidel = coupling == Coupling::GaussSeidel;
+        if gauss_seidel {
+            held = controller.sample(&controller_inputs(&o));
+        }
         let sample = Sample::from_parts(&o, plant.propellant_remaining_kg(), &held);
         summary.push(&sample);
         record(&sample);
         if k == n {
             break;
         }
-        // Jacobi coupling: the plant gets the commands the controller produced at the
-        // previous point; the controller samples the plant outputs at this point.
+        // Jacobi: the plant gets the commands the controller produced at the previous
+        // point, and the controller samples the plant outputs at this point.
         let c = held.commands;
         plant.set_commands(Commands { u_l: c.u_l + bias.u_l, u_m: c.u_m + bias.u_m, u_n: c.u_n + bias.u_n });
         if held.cut_off {
             plant.cut_off_engine();
         }
-        let next = controller.sample(&controller_inputs(&o));
+        let next = if gauss_seidel { held } else { controller.sample(&controller_inputs(&o)) };
         if let Err(e) = plant.step(h) {
             failure = Some(e.to_string());
             break;

@@ -98,7 +98,7 @@ impl PlantConfig {
         PlantConfig {
             vehicle: VehicleParams::reference(),
             initial: InitialConditions::default(),
-            max_step_s: 0.01,
+            max_step_s: 0.02,
             formulation: FormulationSettings::default(),
             failure: FailureLimits::default(),
         }

@@ -5,7 +5,7 @@
 
 use microlauncher::controller::ControllerParams;
 use microlauncher::guidance::Phase;
-use microlauncher::mission::{fly, Flight, Sample};
+use microlauncher::mission::{fly, Flight, Sample, REFERENCE_STEP_S};
 use microlauncher::plant::PlantConfig;
 
 fn reference_flight(h: f64, t_end: f64, samples: Option<&mut Vec<Sample>>) -> Flight {
@@ -20,15 +20,21 @@ fn reference_flight(h: f64, t_end: f64, samples: Option<&mut Vec<Sample>>) -> Fl
 
 #[test]
 fn reference_mission_reaches_the_papers_orbit_and_halving_the_step_changes_it_by_less_than_1_km() {
-    let flight = reference_flight(0.01, 6500.0, None);
+    let flight = reference_flight(REFERENCE_STEP_S, 6500.0, None);
     assert!(flight.failure.is_none(), "{:?}", flight.failure);
     let s = &flight.summary;
     println!("{}", s.report());
-    // The paper's timeline is kept.
+    // The paper's timeline is kept (with the Gauss-Seidel coupling a phase's first command
+    // is that of the point where the guidance enters it).
     let phase_start = |p: Phase| s.phase_changes.iter().find(|c| c.1 == p.index()).map(|c| c.0).unwrap();
-    assert!((phase_start(Phase::PitchOver) - 2.01).abs() < 1e-6);
-    assert!((phase_start(Phase::ConstantPitch) - 7.01).abs() < 0.02);
-    assert!((phase_start(Phase::GravityTurn) - 17.01).abs() < 0.02);
+    // The clock is accumulated as t + h, so a phase time can fall one step late.
+    let within_a_step_from = |p: Phase, t: f64| {
+        let at = phase_start(p);
+        assert!(at >= t - 1e-9 && at <= t + REFERENCE_STEP_S + 1e-9, "{p:?} starts at {at} s, not within a step from {t} s");
+    };
+    within_a_step_from(Phase::PitchOver, 2.0);
+    within_a_step_from(Phase::ConstantPitch, 7.0);
+    within_a_step_from(Phase::GravityTurn, 17.0);
     let inj = phase_start(Phase::RaiseSemiMajorAxis);
     assert!((phase_start(Phase::Circularisation) - inj - 172.9).abs() < 0.02);
     // Osculating orbit at the cut-off: the osculating eccentricity of a circular orbit
@@ -46,17 +52,17 @@ fn reference_mission_reaches_the_papers_orbit_and_halving_the_step_changes_it_by
     assert!((m.inclination_rad.to_degrees() - 80.0).abs() <= 0.5, "{m:?}");
     assert!(c.propellant_kg > 0.0 && c.propellant_kg < 240.0);
 
-    let half = reference_flight(0.005, 6500.0, None);
+    let half = reference_flight(REFERENCE_STEP_S / 2.0, 6500.0, None);
     let mh = half.summary.mean_elements.expect("a revolution after the cut-off");
     let shift = (mh.mean_altitude_m - m.mean_altitude_m).abs();
-    println!("5 ms step: mean altitude {:.3} km (10 ms: {:.3} km), shift {:.3} km", mh.mean_altitude_m / 1e3, m.mean_altitude_m / 1e3, shift / 1e3);
+    println!("10 ms step: mean altitude {:.3} km (20 ms: {:.3} km), shift {:.3} km", mh.mean_altitude_m / 1e3, m.mean_altitude_m / 1e3, shift / 1e3);
     assert!(shift < 1e3, "halving the step moved the mean altitude by {shift} m");
 }
 
 #[test]
 fn the_papers_observations_of_figures_5_to_7() {
     let mut samples = Vec::new();
-    let flight = reference_flight(0.01, 700.0, Some(&mut samples));
+    let flight = reference_flight(REFERENCE_STEP_S, 700.0, Some(&mut samples));
     assert!(flight.failure.is_none());
     let limit = PlantConfig::reference().vehicle.actuators.pitch_limit_rad;
     // Phase start times.
@@ -138,7 +144,7 @@ fn the_papers_observations_of_figures_5_to_7() {
 fn the_target_inclination_parameter_moves_the_final_inclination() {
     let mut params = ControllerParams::default();
     params.guidance.target_inclination_rad = 85f64.to_radians();
-    let flight = fly(PlantConfig::reference(), params, 0.01, 800.0, |_| {}).unwrap();
+    let flight = fly(PlantConfig::reference(), params, REFERENCE_STEP_S, 800.0, |_| {}).unwrap();
     let c = flight.summary.at_cut_off.unwrap_or(flight.summary.last);
     println!("target 85 deg: inclination {:.3} deg, {:.1} x {:.1} km, propellant left {:.1} kg", c.inclination_rad.to_degrees(), c.perigee_altitude_m / 1e3, c.apogee_altitude_m / 1e3, c.propellant_kg);
     assert!((c.inclination_rad.to_degrees() - 85.0).abs() < 0.5, "{}", c.inclination_rad.to_degrees());
@@ -158,7 +164,7 @@ fn without_its_attitude_loop_the_unstable_vehicle_diverges_in_the_pitch_over() {
         g.k_beta = 0.0;
     }
     let mut worst_alpha = 0.0f64;
-    let flight = fly(PlantConfig::reference(), params, 0.01, 60.0, |s| worst_alpha = worst_alpha.max(s.alpha_rad.abs().to_degrees())).unwrap();
+    let flight = fly(PlantConfig::reference(), params, REFERENCE_STEP_S, 60.0, |s| worst_alpha = worst_alpha.max(s.alpha_rad.abs().to_degrees())).unwrap();
     println!("open attitude loop: max incidence {worst_alpha:.1} deg, failure {:?}", flight.failure);
     assert!(worst_alpha > 20.0 || flight.failure.is_some());
 }
@@ -178,7 +184,7 @@ fn a_thrust_misalignment_in_either_channel_still_reaches_orbit() {
     for (u_m, u_n) in [(0.0, b), (0.0, -b), (b, 0.0), (-b, 0.0)] {
         let mut max_climb = f64::NEG_INFINITY;
         let bias = Commands { u_l: 0.0, u_m, u_n };
-        let flight = fly_with_command_bias(PlantConfig::reference(), ControllerParams::default(), 0.01, 700.0, bias, |s| {
+        let flight = fly_with_command_bias(PlantConfig::reference(), ControllerParams::default(), REFERENCE_STEP_S, 700.0, bias, |s| {
             max_climb = max_climb.max(s.climb_angle_rad.abs());
         })
         .unwrap();

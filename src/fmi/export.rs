@@ -449,6 +449,7 @@ macro_rules! getter {
                     // compare (known, of this type), then the model's dispatch; the messages
                     // are made only on failure.
                     let want = access::want($kind);
+                    inst.model.update_outputs();
                     let $m = &inst.model;
                     for (&$vr, o) in vrs.iter().zip(out.iter_mut()) {
                         if inst.access($vr) & access::KIND_MASK != want {
@@ -533,6 +534,7 @@ pub unsafe fn fmi2_get_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueR
         guarded::<M>(c, Func::GetReal, |inst| {
             let vrs = slice_in(vr, nvr, "vr[]")?;
             let out = slice_out(value, nvr, "value[]")?;
+            inst.model.update_outputs();
             let block = output_block(&inst.model);
             match block_run(vrs, M::REAL_OUTPUT_BLOCK_FIRST, block.len()) {
                 Some(k) => {
@@ -588,6 +590,7 @@ pub unsafe fn fmi2_get_string<M: FmiModel>(c: fmi2Component, vr: *const fmi2Valu
         guarded::<M>(c, Func::GetString, |inst| {
             let vrs = slice_in(vr, nvr, "vr[]")?;
             let out = slice_out(value, nvr, "value[]")?;
+            inst.model.update_outputs();
             let mut strings = Vec::with_capacity(nvr);
             for &r in vrs {
                 let v = inst.variable(r, VarKind::String)?;
@@ -661,6 +664,7 @@ pub unsafe fn fmi2_set_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueR
             match block_run(vrs, M::REAL_INPUT_BLOCK_FIRST, block.len()) {
                 Some(k) if all_finite(vals) => {
                     block[k..k + vals.len()].copy_from_slice(vals);
+                    inst.model.input_block_written();
                     status_of(fmi2OK)
                 }
                 _ => set_real_checked(inst, vrs, vals),
@@ -686,6 +690,9 @@ fn set_real_checked<M: FmiModel>(inst: &mut Instance<M>, vrs: &[u32], vals: &[f6
             }
             done += 1;
         }
+    }
+    if done > 0 {
+        inst.model.input_block_written();
     }
     for (&r, &x) in vrs[done..].iter().zip(&vals[done..]) {
         let a = inst.access(r);

@@ -97,6 +97,19 @@ pub trait FmiModel: Sized + Send + 'static {
         &mut []
     }
 
+    /// Direct feedthrough: called by the layer at the start of every `fmi2GetReal`,
+    /// `fmi2GetInteger`, `fmi2GetBoolean` and `fmi2GetString` (after the state check), so that
+    /// a model whose outputs depend on its inputs at the same communication point can bring
+    /// them up to date with the inputs set since it last did (nothing by default: outputs
+    /// that depend on no input are up to date after each step). The getters then read.
+    #[inline(always)]
+    fn update_outputs(&mut self) {}
+    /// Called by the layer after it wrote finite values into [`FmiModel::real_input_block`]
+    /// (the inputs' fast path); the model's own setters see every other write. Nothing by
+    /// default.
+    #[inline(always)]
+    fn input_block_written(&mut self) {}
+
     fn get_real(&self, vr: u32) -> Result<f64, String>;
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
     fn get_integer(&self, vr: u32) -> Result<i32, String>;

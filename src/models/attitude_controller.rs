@@ -1,11 +1,23 @@
 //! `AttitudeController`: guidance and control ([`crate::controller::Controller`]) as an FMI
 //! 2.0 Co-Simulation model.
 //!
-//! A sampled controller: in the step from t to t + h it reads its inputs (the plant's
-//! outputs at t, same names) and produces the commands that its outputs hold from then
-//! on. The outputs therefore depend on no input at the same communication point
-//! (`dependencies=""`): the plant-controller loop is not algebraic. Before the first step
-//! the outputs are the lift-off values (no command, phase 1).
+//! A sampled controller with direct feedthrough: the sample of communication point t reads
+//! the inputs (the plant's outputs at t, same names) and produces the commands that the
+//! outputs hold over the step from t to t + h. Its outputs therefore depend on its inputs at
+//! the same point (ModelStructure lists every input), and a master that orders the
+//! evaluation by those dependencies (plant outputs, controller inputs, controller outputs,
+//! plant inputs, then both steps: Gauss-Seidel, the runner's default) feeds the plant the
+//! command of the same point, with no delay. The plant's outputs depend on none of its
+//! inputs, so the loop is not algebraic.
+//!
+//! When the sample is taken: at the first getter call (`fmi2GetReal`, `...Integer`,
+//! `...Boolean`, `...String`) after an input was set in the step mode, at the instance's
+//! time, and `fmi2DoStep` commits it; if no getter asked (or an input changed again after
+//! it did) `fmi2DoStep` takes the sample itself at its `currentCommunicationPoint`. So a
+//! master that sets the inputs and steps without reading between (Jacobi) gets, after the
+//! step, the command sampled at t, which its plant then uses from t + h: the one-step delay
+//! of that algorithm. Before the first sample the outputs are the lift-off values (no
+//! command, phase 1): inputs set before `fmi2ExitInitializationMode` do not trigger one.
 //!
 //! Value references: time 0; inputs 100 + i ([`REAL_INPUTS`]), `stage` 150; Real outputs
 //! 200 + i ([`REAL_OUTPUTS`]), `engine.cutoff` 220, `guidance.phase` 221,
@@ -166,6 +178,13 @@ pub struct AttitudeControllerFmu {
     /// whenever the controller changes.
     out: [f64; REAL_OUTPUTS.len()],
     time_s: f64,
+    /// In the step mode (after `fmi2ExitInitializationMode`): the getters take samples.
+    stepping: bool,
+    /// An input was set since the last sample.
+    inputs_changed: bool,
+    /// A sample taken by a getter and not yet committed by `fmi2DoStep`: the guidance state
+    /// and outputs from before it, restored if the inputs change again before the step.
+    uncommitted: Option<(Guidance, ControllerOutputs)>,
 }
 
 /// What an AttitudeController FMU state holds.
@@ -184,6 +203,10 @@ pub struct Snapshot {
     outputs_cut_off: bool,
     outputs_phase: i32,
     outputs_law: u8,
+    /// An input was set since the last sample (absent in states saved before the
+    /// controller had direct feedthrough: false).
+    #[serde(default)]
+    inputs_changed: bool,
 }
 
 #[derive(Clone, Serialize, Deserialize)]
@@ -272,7 +295,33 @@ impl AttitudeControllerFmu {
         &self.controller
     }
 
+    /// Takes the sample of the current point (see the module doc) at time `t`.
+    fn take_sample(&mut self, t: f64) {
+        let m = self.controller_inputs(t);
+        self.controller.sample(&m);
+        self.refresh_out();
+        self.inputs_changed = false;
+    }
+
+    /// Drops a sample a getter took and `fmi2DoStep` has not committed: the guidance state
+    /// and outputs from before it.
+    fn undo_uncommitted(&mut self) {
+        if let Some((guidance, outputs)) = self.uncommitted.take() {
+            self.controller.guidance = guidance;
+            self.controller.outputs = outputs;
+            self.refresh_out();
+        }
+    }
+
     fn snapshot(&self) -> Snapshot {
+        // The committed state: a getter's sample not yet committed is left out and
+        // retaken after a restore (with the same inputs, the same sample).
+        if self.uncommitted.is_some() {
+            let mut committed = self.clone();
+            committed.undo_uncommitted();
+            committed.inputs_changed = true;
+            return committed.snapshot();
+        }
         let g = &self.controller.guidance;
         let o = &self.controller.outputs;
         Snapshot {
@@ -298,6 +347,7 @@ impl AttitudeControllerFmu {
             outputs_cut_off: o.cut_off,
             outputs_phase: o.phase.index(),
             outputs_law: law_code(o.law),
+            inputs_changed: self.inputs_changed,
         }
     }
 }
@@ -336,8 +386,10 @@ impl FmiModel for AttitudeControllerFmu {
             v.push(var);
         }
         v.push(Variable::integer("stage", vr::STAGE).input().start_integer(1).description("Stage the vehicle is on"));
+        // Direct feedthrough (module doc): every output depends on every input.
+        let all_inputs: Vec<u32> = (0..=REAL_INPUTS.len() as u32).map(|i| vr::INPUT + i).chain([vr::STAGE]).collect();
         for (i, (name, unit, desc)) in REAL_OUTPUTS.iter().enumerate() {
-            let mut var = Variable::real(*name, vr::OUTPUT + i as u32).output(&[]).description(*desc);
+            let mut var = Variable::real(*name, vr::OUTPUT + i as u32).output(&all_inputs).description(*desc);
             if *unit != "1" {
                 var = var.unit(unit);
             }
@@ -349,9 +401,9 @@ impl FmiModel for AttitudeControllerFmu {
                 .start_boolean(p.pitch_rate_feed_forward)
                 .description("Feed the desired pitch rate of the pitch-over forward into the rate signals u_q, u_r (false: exactly relation (26))"),
         );
-        v.push(Variable::boolean("engine.cutoff", vr::CUTOFF).output(&[]).description("Main-engine cut-off command (end of mission)"));
-        v.push(Variable::integer("guidance.phase", vr::PHASE).output(&[]).description("Guidance phase: 1 vertical, 2 pitch-over, 3 constant pitch, 4 gravity turn, 5 coast, 6 semi-major-axis raise, 7 circularisation, 8 end of mission"));
-        v.push(Variable::integer("guidance.angle_set", vr::ANGLE_SET).output(&[]).description("Angle set of the command law: 1 start frame (27), 2 geographic (29)"));
+        v.push(Variable::boolean("engine.cutoff", vr::CUTOFF).output(&all_inputs).description("Main-engine cut-off command (end of mission)"));
+        v.push(Variable::integer("guidance.phase", vr::PHASE).output(&all_inputs).description("Guidance phase: 1 vertical, 2 pitch-over, 3 constant pitch, 4 gravity turn, 5 coast, 6 semi-major-axis raise, 7 circularisation, 8 end of mission"));
+        v.push(Variable::integer("guidance.angle_set", vr::ANGLE_SET).output(&all_inputs).description("Angle set of the command law: 1 start frame (27), 2 geographic (29)"));
         let gv = guidance_values(&p.guidance);
         for (i, (name, unit, desc, min, max)) in GUIDANCE_PARAMS.iter().enumerate() {
             let mut var = Variable::real(*name, vr::GUIDANCE + i as u32).parameter().start_real(gv[i]).min(*min).max(*max).description(*desc);
@@ -387,7 +439,7 @@ impl FmiModel for AttitudeControllerFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        DefaultExperiment { start_time: 0.0, stop_time: 700.0, step_size: 0.01, tolerance: None }
+        DefaultExperiment { start_time: 0.0, stop_time: 700.0, step_size: crate::mission::REFERENCE_STEP_S, tolerance: None }
     }
 
     fn log_categories() -> &'static [(&'static str, &'static str)] {
@@ -403,6 +455,9 @@ impl FmiModel for AttitudeControllerFmu {
             controller: Controller::new(params),
             out: [0.0; REAL_OUTPUTS.len()],
             time_s: 0.0,
+            stepping: false,
+            inputs_changed: false,
+            uncommitted: None,
         };
         m.refresh_out();
         Ok(m)
@@ -419,6 +474,20 @@ impl FmiModel for AttitudeControllerFmu {
     #[inline]
     fn real_input_block(&mut self) -> &mut [f64] {
         &mut self.input_values
+    }
+    #[inline]
+    fn input_block_written(&mut self) {
+        self.inputs_changed = true;
+    }
+    /// The sample of the current point when an input changed since the last one (see the
+    /// module doc).
+    #[inline]
+    fn update_outputs(&mut self) {
+        if self.stepping && self.inputs_changed {
+            self.undo_uncommitted();
+            self.uncommitted = Some((self.controller.guidance, self.controller.outputs));
+            self.take_sample(self.time_s);
+        }
     }
 
     #[inline]
@@ -437,6 +506,7 @@ impl FmiModel for AttitudeControllerFmu {
         let i = r.wrapping_sub(vr::INPUT) as usize;
         if i <= REAL_INPUTS.len() {
             *self.input_field(i) = check_named(|| input_name(i).to_string(), value, f64::MIN, f64::MAX)?;
+            self.inputs_changed = true;
             return Ok(());
         }
         self.set_real_other(r, value)
@@ -460,6 +530,7 @@ impl FmiModel for AttitudeControllerFmu {
         match r {
             vr::STAGE => {
                 self.stage = value;
+                self.inputs_changed = true;
                 Ok(())
             }
             _ => Err(format!("Integer variable {r} cannot be set")),
@@ -506,14 +577,23 @@ impl FmiModel for AttitudeControllerFmu {
         self.params.validate()?;
         self.controller = Controller::new(self.params);
         self.refresh_out();
+        // The lift-off outputs stand until an input is set in the step mode (the values
+        // written before, start values included, are the inputs of the first sample).
+        self.stepping = true;
+        self.inputs_changed = false;
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome {
-        let before = self.controller.outputs.phase;
-        let m = self.controller_inputs(t);
-        let out = self.controller.sample(&m);
-        self.refresh_out();
+        // Commit the getter's sample of this point if the inputs are still those it read,
+        // else take the sample now.
+        let before = self.uncommitted.map_or(self.controller.outputs.phase, |(_, o)| o.phase);
+        if self.uncommitted.is_none() || self.inputs_changed {
+            self.undo_uncommitted();
+            self.take_sample(t);
+        }
+        self.uncommitted = None;
+        let out = self.controller.outputs;
         if out.phase != before && log.enabled("logPhases") {
             log.log("logPhases", &format!("t = {t:.3} s: phase {} ({}){}", out.phase.index(), out.phase.name(), if out.cut_off { ", cut-off" } else { "" }));
         }
@@ -567,6 +647,8 @@ impl FmiModel for AttitudeControllerFmu {
         };
         model.controller = Controller { params: model.params, guidance, outputs };
         model.refresh_out();
+        model.inputs_changed = s.inputs_changed;
+        model.uncommitted = None;
         *self = model;
         Ok(())
     }

@@ -740,7 +740,7 @@ impl FmiModel for LauncherPlantFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        DefaultExperiment { start_time: 0.0, stop_time: 700.0, step_size: 0.01, tolerance: None }
+        DefaultExperiment { start_time: 0.0, stop_time: 700.0, step_size: crate::mission::REFERENCE_STEP_S, tolerance: None }
     }
 
     fn log_categories() -> &'static [(&'static str, &'static str)] {

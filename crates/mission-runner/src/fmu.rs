@@ -113,6 +113,10 @@ pub struct ModelDescription {
     pub log_categories: Vec<String>,
     pub default_step: Option<f64>,
     pub variables: Vec<ScalarVariable>,
+    /// Some output depends on an input at the same communication point (direct
+    /// feedthrough): `ModelStructure/Outputs/Unknown` lists an input in `dependencies`, or
+    /// has no `dependencies` attribute (depends on all knowns) while the FMU has inputs.
+    pub feedthrough: bool,
     by_name: HashMap<String, usize>,
 }
 
@@ -134,6 +138,9 @@ impl ModelDescription {
         let mut path: Vec<String> = Vec::new();
         // The ScalarVariable being read (its attributes) until its type element arrives.
         let mut pending: Option<HashMap<String, String>> = None;
+        // ModelStructure/Outputs: each output's `dependencies` (1-based variable indices;
+        // `None`: the attribute is absent).
+        let mut output_dependencies: Vec<Option<Vec<usize>>> = Vec::new();
         loop {
             let ev = r.read_event().map_err(|e| format!("XML error at byte {}: {e}", r.buffer_position()))?;
             let (e, empty) = match &ev {
@@ -164,6 +171,17 @@ impl ModelDescription {
                 }
                 ("LogCategories", "Category") => md.log_categories.extend(a.get("name").cloned()),
                 ("fmiModelDescription", "DefaultExperiment") => md.default_step = a.get("stepSize").and_then(|s| s.parse().ok()),
+                ("Outputs", "Unknown") if path.iter().rev().nth(1).map(String::as_str) == Some("ModelStructure") => {
+                    let deps = match a.get("dependencies") {
+                        None => None,
+                        Some(text) => Some(
+                            text.split_whitespace()
+                                .map(|i| i.parse::<usize>().map_err(|_| format!("ModelStructure: bad dependency index {i:?}")))
+                                .collect::<Result<Vec<_>, _>>()?,
+                        ),
+                    };
+                    output_dependencies.push(deps);
+                }
                 ("ModelVariables", "ScalarVariable") => {
                     if empty {
                         return Err(format!("ScalarVariable {:?} has no type element", a.get("name")));
@@ -214,6 +232,12 @@ impl ModelDescription {
                 return Err(format!("variable {:?} is declared twice", v.name));
             }
         }
+        let has_inputs = md.with_causality(Causality::Input).next().is_some();
+        let is_input = |i: &usize| md.variables.get(i.wrapping_sub(1)).is_some_and(|v| v.causality == Causality::Input);
+        md.feedthrough = output_dependencies.iter().any(|d| match d {
+            None => has_inputs,
+            Some(list) => list.iter().any(is_input),
+        });
         Ok(md)
     }
 

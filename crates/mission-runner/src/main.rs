@@ -9,19 +9,23 @@ use std::process::ExitCode;
 use microlauncher::mission::Sample;
 use mission_runner::fmu::Fmu;
 use mission_runner::fmu::{Causality, Instance, Value};
-use mission_runner::master::{CommandBias, Master, RunOptions, StopReason, END_OF_MISSION_PHASE};
+use mission_runner::master::{CommandBias, Coupling, Master, RunOptions, StopReason, END_OF_MISSION_PHASE};
 use mission_runner::report::{extremes_text, summary_json, RunInfo, FINAL_OUTPUTS};
 
 const USAGE: &str = "\
 Usage: mission-runner [OPTIONS]
 
 Flies the reference mission: couples the LauncherPlant and AttitudeController FMUs
-(FMI 2.0 Co-Simulation, through their C API) with a fixed-step Jacobi master.
+(FMI 2.0 Co-Simulation, through their C API) with a fixed-step master.
 
 Options:
   --plant PATH        LauncherPlant FMU (.fmu file or extracted directory) [dist/LauncherPlant.fmu]
   --controller PATH   AttitudeController FMU [dist/AttitudeController.fmu]
-  --step H            communication step [s] [0.01]
+  --step H            communication step [s] [0.02]
+  --coupling ALG      gauss-seidel: at each point the controller's command of that point
+                      drives the plant (the FMUs' dependency order) [default];
+                      jacobi: every FMU's inputs from the outputs read at the point, so the
+                      plant applies the previous point's command (needs --step 0.01)
   --stop T            stop time [s] [7000]
   --coast T           coast after the end of mission (phase 8) [s] [5700, one orbital period]
   --csv-every T       CSV sample interval [s] [0.1]
@@ -101,6 +105,10 @@ fn parse_args() -> Result<Option<Args>, String> {
             "--controller" => a.controller = value().ok_or("--controller needs a path")?.into(),
             "--out" => a.out = value().ok_or("--out needs a directory")?.into(),
             "--step" => a.opts.step = number("--step", value())?,
+            "--coupling" => {
+                let v = value().ok_or("--coupling needs gauss-seidel or jacobi")?;
+                a.opts.coupling = Coupling::from_name(&v).ok_or_else(|| format!("--coupling {v:?}: expected gauss-seidel or jacobi"))?;
+            }
             "--stop" => a.opts.stop = number("--stop", value())?,
             "--coast" => a.opts.coast = number("--coast", value())?,
             "--csv-every" => a.csv_every = number("--csv-every", value())?,
@@ -236,11 +244,12 @@ fn run(args: &Args) -> Result<bool, String> {
     let plant = Fmu::open(&args.plant).map_err(|e| format!("cannot open the plant FMU: {e}"))?;
     let controller = Fmu::open(&args.controller).map_err(|e| format!("cannot open the controller FMU: {e}"))?;
     println!(
-        "mission-runner: {} ({}) + {} ({}), Jacobi, h = {h} s, stop {} s, coast after the end of mission {} s",
+        "mission-runner: {} ({}) + {} ({}), {}, h = {h} s, stop {} s, coast after the end of mission {} s",
         plant.md.model_identifier,
         args.plant.display(),
         controller.md.model_identifier,
         args.controller.display(),
+        args.opts.coupling.name(),
         args.opts.stop,
         args.opts.coast
     );
@@ -366,6 +375,7 @@ fn run(args: &Args) -> Result<bool, String> {
 
     let info = RunInfo {
         step_s: h,
+        coupling: args.opts.coupling.name(),
         stop_s: args.opts.stop,
         coast_s: args.opts.coast,
         sets: &args.opts.sets,

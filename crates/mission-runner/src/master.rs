@@ -1,13 +1,24 @@
 //! The co-simulation master: connects FMU instances by name and flies them with a fixed
-//! communication step and the Jacobi algorithm (at each communication point t: read the
-//! outputs of every FMU that are connected or recorded, set the connected inputs of every
-//! FMU (Integer and Boolean ones when their value changed), then `fmi2DoStep` every FMU
-//! from t to t + h). This is the coupling of [`microlauncher::mission::fly`].
+//! communication step and one of two algorithms ([`Coupling`]), the couplings of
+//! [`microlauncher::mission::fly_coupled`]:
+//!
+//! - Gauss-Seidel (the default): at each communication point t, read the outputs (the
+//!   connected or recorded ones) of every FMU without direct feedthrough (the plant); then,
+//!   for each FMU whose outputs depend on its inputs (`ModelStructure`; the controller), in
+//!   the order of their connections, set its inputs and read its outputs; then set the
+//!   inputs of the others; then `fmi2DoStep` every FMU from t to t + h. The controller's
+//!   command of point t so drives the plant from t.
+//! - Jacobi: read the outputs of every FMU, set the inputs of every FMU, step every FMU:
+//!   an FMU's inputs over [t, t + h] are the outputs the others had at t before their own
+//!   inputs of t were set (for the controller, the command of t - h).
+//!
+//! Integer and Boolean inputs are set only when their value changed.
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
 use microlauncher::fmi::types::*;
+pub use microlauncher::mission::{Coupling, REFERENCE_STEP_S};
 use microlauncher::mission::{Sample, Summary};
 
 use crate::fmu::{CallError, Causality, Fmu, Instance, ModelDescription, VarType};
@@ -409,6 +420,8 @@ pub const OPEN_ORBIT_APOGEE_M: f64 = 1e30;
 pub struct RunOptions {
     /// Communication step h [s].
     pub step: f64,
+    /// The algorithm (module doc).
+    pub coupling: Coupling,
     /// Stop time [s].
     pub stop: f64,
     /// Coast after the end of mission (phase 8) [s].
@@ -430,7 +443,7 @@ pub struct RunOptions {
 
 impl Default for RunOptions {
     fn default() -> Self {
-        RunOptions { step: 0.01, stop: 7000.0, coast: 5700.0, sets: Vec::new(), echo_events: false, bias: None, index_time: false }
+        RunOptions { step: REFERENCE_STEP_S, coupling: Coupling::GaussSeidel, stop: 7000.0, coast: 5700.0, sets: Vec::new(), echo_events: false, bias: None, index_time: false }
     }
 }
 
@@ -511,6 +524,30 @@ pub struct Master {
     /// With a [`CommandBias`]: (FMU index whose inputs it biases, index of the `stage`
     /// output in [`Values`], the stages).
     bias: Option<(usize, usize, Option<Vec<i32>>)>,
+    /// The Gauss-Seidel order: the FMUs without direct feedthrough, and those with it in
+    /// the order of their connections (an FMU after the ones its inputs come from); `Err`
+    /// when the feedthrough FMUs' connections form a loop (an algebraic loop).
+    order: Result<(Vec<usize>, Vec<usize>), String>,
+}
+
+/// The Gauss-Seidel order of [`Master::order`].
+fn gauss_seidel_order(mds: &[&ModelDescription], connections: &[Connection]) -> Result<(Vec<usize>, Vec<usize>), String> {
+    let direct: Vec<usize> = (0..mds.len()).filter(|&i| !mds[i].feedthrough).collect();
+    let mut left: Vec<usize> = (0..mds.len()).filter(|&i| mds[i].feedthrough).collect();
+    let mut ordered = Vec::new();
+    while !left.is_empty() {
+        // The next one: no input from a feedthrough FMU not yet ordered.
+        let ready = left.iter().position(|&f| !connections.iter().any(|c| c.to == f && c.from != f && left.contains(&c.from)));
+        let Some(k) = ready else {
+            let names: Vec<&str> = left.iter().map(|&i| mds[i].model_identifier.as_str()).collect();
+            return Err(format!(
+                "the outputs of {} depend on their inputs and feed each other (an algebraic loop): the Gauss-Seidel coupling cannot order them; use the Jacobi coupling",
+                names.join(", ")
+            ));
+        };
+        ordered.push(left.remove(k));
+    }
+    Ok((direct, ordered))
 }
 
 impl Master {
@@ -590,7 +627,8 @@ impl Master {
         if !(inputs_ok && bias_ok && real_src.iter().all(|&k| k < nr) && int_src.iter().all(|&k| k < ni) && phase_src < ni) {
             return Err("internal error: an index of the connection or sample tables is out of range".into());
         }
-        Ok(Master { instances, connections, outputs, values, inputs, real_src, int_src, phase_src, bias })
+        let order = gauss_seidel_order(&refs, &connections);
+        Ok(Master { instances, connections, outputs, values, inputs, real_src, int_src, phase_src, bias, order })
     }
 
     pub fn connection_table(&self) -> String {
@@ -649,11 +687,18 @@ impl Master {
         Ok(())
     }
 
-    fn read_outputs(&mut self) -> Result<(), CallError> {
-        for (o, inst) in self.outputs.iter_mut().zip(&self.instances) {
-            o.read(inst, &mut self.values)?;
+    fn read_outputs(&mut self, of: impl Fn(usize) -> bool) -> Result<(), CallError> {
+        for (i, (o, inst)) in self.outputs.iter_mut().zip(&self.instances).enumerate() {
+            if of(i) {
+                o.read(inst, &mut self.values)?;
+            }
         }
         Ok(())
+    }
+
+    /// Sets the inputs of FMU `to` from the values read.
+    fn write_inputs(&mut self, to: usize) -> Result<(), CallError> {
+        self.inputs[to].write(&self.instances[to], &self.outputs, &self.values)
     }
 
     fn sample(&self, t: f64) -> Sample {
@@ -667,13 +712,24 @@ impl Master {
         s
     }
 
-    /// Flies from t = 0 (after [`Master::initialise`]): Jacobi steps of `opts.step` until
-    /// the end of mission plus the coast, the stop time or a failed DoStep. Calls `record`
-    /// with every sample (index k, t = k h accumulated as t + h like the plant's clock).
+    /// Flies from t = 0 (after [`Master::initialise`]): steps of `opts.step` with
+    /// `opts.coupling` until the end of mission plus the coast, the stop time or a failed
+    /// DoStep. Calls `record` with every sample (index k, t = k h accumulated as t + h like
+    /// the plant's clock), which holds the outputs of every FMU at t as the algorithm reads
+    /// them (with Gauss-Seidel the controller's command of t).
     pub fn run(&mut self, opts: &RunOptions, mut record: impl FnMut(usize, &Sample)) -> Result<RunResult, String> {
         let h = opts.step;
         if !(h > 0.0 && h.is_finite()) {
             return Err(format!("the communication step must be positive (got {h})"));
+        }
+        // (FMUs read first and set last, FMUs set then read in order.)
+        let (direct, fed) = match opts.coupling {
+            Coupling::GaussSeidel => self.order.clone()?,
+            Coupling::Jacobi => ((0..self.instances.len()).collect(), Vec::new()),
+        };
+        let mut is_direct = vec![false; self.instances.len()];
+        for &i in &direct {
+            is_direct[i] = true;
         }
         let wall = std::time::Instant::now();
         let n_stop = (opts.stop / h).round() as usize;
@@ -687,7 +743,11 @@ impl Master {
         let mut t = 0.0_f64;
         let mut k = 0usize;
         loop {
-            self.read_outputs().map_err(|e| e.to_string())?;
+            self.read_outputs(|i| is_direct[i]).map_err(|e| e.to_string())?;
+            for &f in &fed {
+                self.write_inputs(f).map_err(|e| e.to_string())?;
+                self.outputs[f].read(&self.instances[f], &mut self.values).map_err(|e| e.to_string())?;
+            }
             let s = self.sample(t);
             let phase = self.values.int[self.phase_src];
             if phase == END_OF_MISSION_PHASE && at_end.is_none() {
@@ -721,12 +781,12 @@ impl Master {
             if k >= end_k {
                 break;
             }
-            // Jacobi: every input from the outputs read at t, then every FMU steps.
+            // The inputs not set yet, from the outputs read at t, then every FMU steps.
             if let Some((to, stage_src, stages)) = &self.bias {
                 self.inputs[*to].bias_on = stages.as_ref().is_none_or(|s| s.contains(&self.values.int[*stage_src]));
             }
-            for (to, inst) in self.instances.iter().enumerate() {
-                self.inputs[to].write(inst, &self.outputs, &self.values).map_err(|e| e.to_string())?;
+            for &to in &direct {
+                self.write_inputs(to).map_err(|e| e.to_string())?;
             }
             let mut failed = None;
             for inst in &self.instances {

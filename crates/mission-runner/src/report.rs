@@ -86,6 +86,8 @@ fn orbit(s: &Sample) -> String {
 /// What the run asked for, for the record.
 pub struct RunInfo<'a> {
     pub step_s: f64,
+    /// [`crate::master::Coupling::name`].
+    pub coupling: &'a str,
     pub stop_s: f64,
     pub coast_s: f64,
     pub sets: &'a [(String, String)],
@@ -113,7 +115,15 @@ pub fn summary_json(r: &RunResult, info: &RunInfo) -> String {
     let sim = l.time_s;
     let _ = writeln!(o, "  \"fmus\": {{\"plant\": {}, \"controller\": {}}},", string(info.plant_fmu), string(info.controller_fmu));
     let sets: Vec<String> = info.sets.iter().map(|(n, v)| format!("{}: {}", string(n), string(v))).collect();
-    let _ = writeln!(o, "  \"options\": {{\"step_s\": {}, \"stop_s\": {}, \"coast_s\": {}, \"set\": {{{}}}}},", num(info.step_s), num(info.stop_s), num(info.coast_s), sets.join(", "));
+    let _ = writeln!(
+        o,
+        "  \"options\": {{\"step_s\": {}, \"coupling\": {}, \"stop_s\": {}, \"coast_s\": {}, \"set\": {{{}}}}},",
+        num(info.step_s),
+        string(info.coupling),
+        num(info.stop_s),
+        num(info.coast_s),
+        sets.join(", ")
+    );
     let (reason, eom) = match &r.stop_reason {
         StopReason::EndOfMissionCoast { end_of_mission_s } => ("end_of_mission_coast", Some(*end_of_mission_s)),
         StopReason::StopTime => ("stop_time", None),

@@ -1,5 +1,6 @@
 //! The runner's coupling on the FMUs against the in-process reference mission
-//! (`microlauncher::mission::fly`, the same Jacobi coupling on the same models): the first
+//! (`microlauncher::mission::fly_coupled`, the same coupling on the same models: Gauss-Seidel
+//! at the reference step, and Jacobi at 10 ms in its own test): the first
 //! 30 s of the mission must agree to 1e-9 relative in every recorded quantity (in fact they
 //! are bit-identical: same code, same operations, same order).
 //!
@@ -12,10 +13,11 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use microlauncher::controller::ControllerParams;
-use microlauncher::mission::{fly, Sample};
+use microlauncher::mission::{fly, fly_coupled, Coupling, Sample, REFERENCE_STEP_S};
 use microlauncher::plant::PlantConfig;
 use mission_runner::fmu::{Fmu, TempDir};
 use mission_runner::master::{connect, CommandBias, Master, RunOptions};
+use microlauncher::vehicle::actuators::Commands;
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap()
@@ -120,7 +122,7 @@ fn compare(fmu: &[Sample], reference: &[Sample]) {
 
 fn reference(stop: f64) -> (Vec<Sample>, microlauncher::mission::Summary) {
     let mut samples = Vec::new();
-    let flight = fly(PlantConfig::reference(), ControllerParams::default(), 0.01, stop, |s| samples.push(*s)).unwrap();
+    let flight = fly(PlantConfig::reference(), ControllerParams::default(), REFERENCE_STEP_S, stop, |s| samples.push(*s)).unwrap();
     assert!(flight.failure.is_none());
     (samples, flight.summary)
 }
@@ -132,12 +134,36 @@ fn fmu_coupling_equals_the_in_process_mission_over_the_first_30_s() {
     let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
     let (fmu, r) = run_fmus(&plant, &controller, 30.0);
     let (reference, summary) = reference(30.0);
-    assert_eq!(fmu.len(), 3001);
+    assert_eq!(fmu.len(), 1501);
     assert_eq!(fmu.last().unwrap().time_s, reference.last().unwrap().time_s);
     // The phases the first 30 s go through: vertical, pitch-over, constant pitch, gravity turn.
     assert_eq!(r.summary.phase_changes.iter().map(|p| p.1).collect::<Vec<_>>(), vec![1, 2, 3, 4]);
     compare(&fmu, &reference);
     assert_eq!(r.summary, summary, "the summaries differ");
+}
+
+/// The Jacobi coupling at 10 ms (the libcosim and fmpy-SSP order): the runner's equals the
+/// in-process one, bit for bit, over the first 30 s, and the plant applies each command
+/// one step after the controller produced it.
+#[test]
+fn the_jacobi_coupling_equals_the_in_process_one_too() {
+    let tmp = TempDir::new("mission-runner-jacobi").unwrap();
+    let plant = fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant");
+    let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
+    let opts = RunOptions { stop: 30.0, step: 0.01, coupling: Coupling::Jacobi, ..RunOptions::default() };
+    let (fmu, r) = run_fmus_with(&plant, &controller, &opts);
+    let mut reference = Vec::new();
+    let flight = fly_coupled(PlantConfig::reference(), ControllerParams::default(), 0.01, Coupling::Jacobi, 30.0, Commands::default(), |s| reference.push(*s)).unwrap();
+    assert_eq!(fmu.len(), 3001);
+    compare(&fmu, &reference);
+    assert_eq!(r.summary, flight.summary, "the summaries differ");
+    // Jacobi: the pitch-over's first command (sampled at 2.00 s) is recorded at 2.01 s;
+    // Gauss-Seidel records it at 2.00 s.
+    let pitch_over = |s: &microlauncher::mission::Summary| s.phase_changes.iter().find(|p| p.1 == 2).unwrap().0;
+    assert!((pitch_over(&flight.summary) - 2.01).abs() < 1e-9, "{}", pitch_over(&flight.summary));
+    let mut gauss_seidel = Vec::new();
+    let gs = fly_coupled(PlantConfig::reference(), ControllerParams::default(), 0.01, Coupling::GaussSeidel, 3.0, Commands::default(), |s| gauss_seidel.push(*s)).unwrap();
+    assert!((pitch_over(&gs.summary) - 2.0).abs() < 1e-9, "{}", pitch_over(&gs.summary));
 }
 
 #[test]
@@ -198,7 +224,7 @@ fn the_whole_default_mission_is_identical_up_to_its_end() {
     let r = master.run(&opts, |_, s| fmu.push(*s)).unwrap();
     let mut reference = Vec::new();
     let t_end = r.summary.last.time_s;
-    let flight = fly(PlantConfig::reference(), ControllerParams::default(), 0.01, opts.stop, |s| reference.push(*s)).unwrap();
+    let flight = fly(PlantConfig::reference(), ControllerParams::default(), opts.step, opts.stop, |s| reference.push(*s)).unwrap();
     // Both end at the same sample: the end of the coast, or the same failure.
     println!("FMU run ended at t = {t_end} s ({:?}); in-process: {:?}", r.stop_reason, flight.failure);
     assert_eq!(r.failure.is_some(), flight.failure.is_some());
@@ -238,8 +264,8 @@ fn index_time_passes_k_h_as_the_communication_points() {
     let plant = fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant");
     let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
     let (v, _) = run_fmus_with(&plant, &controller, &RunOptions { stop: 10.0, index_time: true, ..RunOptions::default() });
-    assert_eq!(v.len(), 1001);
+    assert_eq!(v.len(), 501);
     for (k, s) in v.iter().enumerate() {
-        assert_eq!(s.time_s.to_bits(), (k as f64 * 0.01).to_bits());
+        assert_eq!(s.time_s.to_bits(), (k as f64 * REFERENCE_STEP_S).to_bits());
     }
 }
