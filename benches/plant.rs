@@ -94,7 +94,7 @@ fn main() {
 fn part_one(reps: usize) {
     // ---- 1. right-hand side, RK4 step, arithmetic floor --------------------------------
     // A representative state: 40 s into the reference ascent (near maximum dynamic pressure).
-    let flight = fly(PlantConfig::reference(), ControllerParams::default(), 0.01, 40.0, |_| {}).unwrap();
+    let flight = fly(PlantConfig::reference(), ControllerParams::default(), microlauncher::mission::REFERENCE_STEP_S, 40.0, |_| {}).unwrap();
     let plant: Plant = flight.plant;
     let x = *plant.state_vector();
     let t = plant.time_s();
@@ -182,7 +182,7 @@ fn part_two(reps: usize) {
     let (_, t_cut, steps) = run_fmus();
     let run_in_process = || -> f64 {
         let t0 = Instant::now();
-        let f = fly(PlantConfig::reference(), ControllerParams::default(), 0.01, t_cut, |s| {
+        let f = fly(PlantConfig::reference(), ControllerParams::default(), opts.step, t_cut, |s| {
             black_box(s);
         })
         .unwrap();

@@ -2,7 +2,8 @@
 
 Every run flies the two FMUs (LauncherPlant, AttitudeController) with fmpy exactly as
 tests/python/test_mission_fmpy.py does (one FMU2Slave per FMU, variables connected by name,
-fixed-step Jacobi coupling) until the controller's end of mission (guidance.phase == 8) or
+fixed-step Gauss-Seidel coupling: the controller's command of a point drives the plant from
+it) until the controller's end of mission (guidance.phase == 8) or
 the campaign's stop_time. Runs go serially in this process or on dask.distributed (a local
 cluster or any scheduler); each worker process keeps one pair of FMU instances and resets
 them between runs.
@@ -246,7 +247,7 @@ def from_dict(data, root=ROOT, source="<dict>", base=None):
     sweeps_raw = data.get("sweep", [])
     runs = need_int(c, "runs", "[campaign]", minimum=1, required=not sweeps_raw)
     seed = need_int(c, "seed", "[campaign]", minimum=0)
-    step = need_num(c, "step", "[campaign]", required=False, positive=True) or 0.01
+    step = need_num(c, "step", "[campaign]", required=False, positive=True) or 0.02
     stop_time = need_num(c, "stop_time", "[campaign]", required=False, positive=True)
     max_time = need_num(c, "max_time", "[campaign]", required=False, positive=True) or 900.0
     outputs = c.get("outputs", [])

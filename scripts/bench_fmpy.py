@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Issue 6 benchmarks on the Python side, measured side by side in one run:
 
-3. the reference mission driven from fmpy (the Jacobi loop of tests/python/test_mission_fmpy.py):
+3. the reference mission driven from fmpy (the Gauss-Seidel loop of tests/python/test_mission_fmpy.py):
    the share of wall time spent inside the FMUs (every FMI C function call timed by a wrapper
    around fmpy's ctypes function pointers; the rest is the master: fmpy's Python wrappers,
    ctypes marshalling, the loop), and the same loop, same calls and same array lengths, over
@@ -103,11 +103,14 @@ def coupling(pmd, cmd):
     return by_type(pmd, p2c), by_type(cmd, p2c), by_type(cmd, c2p), by_type(pmd, c2p)
 
 
+# The main job's communication step [s] (microlauncher::mission::REFERENCE_STEP_S).
+STEP = 0.02
+
 GET = {"Real": "getReal", "Integer": "getInteger", "Boolean": "getBoolean"}
 PUT = {"Real": "setReal", "Integer": "setInteger", "Boolean": "setBoolean"}
 
 
-def jacobi(plant, ctrl, p_out, c_in, c_out, p_in, phase_vr, h, n_max):
+def gauss_seidel(plant, ctrl, p_out, c_in, c_out, p_in, phase_vr, h, n_max):
     """The loop of tests/python/test_mission_fmpy.py; stops at guidance phase 8 (or after n_max steps)."""
     t, k = 0.0, 0
     while k < n_max:
@@ -126,7 +129,7 @@ def jacobi(plant, ctrl, p_out, c_in, c_out, p_in, phase_vr, h, n_max):
     return t, k
 
 
-def fly_mission(plant_fmu, ctrl_fmu, timed, h=0.01):
+def fly_mission(plant_fmu, ctrl_fmu, timed, h=STEP):
     clock = [0]
     pmd, pdir, plant = slave(plant_fmu, "plant", clock if timed else None)
     cmd, cdir, ctrl = slave(ctrl_fmu, "controller", clock if timed else None)
@@ -134,7 +137,7 @@ def fly_mission(plant_fmu, ctrl_fmu, timed, h=0.01):
     phase_vr = next(v.valueReference for v in cmd.modelVariables if v.name == "guidance.phase")
     clock[0] = 0
     w0, c0 = time.perf_counter(), time.process_time()
-    t, k = jacobi(plant, ctrl, p_out, c_in, c_out, p_in, phase_vr, h, 10**7)
+    t, k = gauss_seidel(plant, ctrl, p_out, c_in, c_out, p_in, phase_vr, h, 10**7)
     wall, cpu = time.perf_counter() - w0, time.process_time() - c0
     inside = clock[0] * 1e-9
     for f, d in ((plant, pdir), (ctrl, cdir)):
@@ -145,7 +148,7 @@ def fly_mission(plant_fmu, ctrl_fmu, timed, h=0.01):
     return dict(t=t, steps=k, wall=wall, cpu=cpu, inside=inside, shape=shape)
 
 
-def fly_null(null_dir, shape, steps, timed, h=0.01):
+def fly_null(null_dir, shape, steps, timed, h=STEP):
     """The same calls, same array lengths and the same number of steps, over two NullFmu instances."""
     clock = [0]
     md, _, a = slave(null_dir, "null-plant", clock if timed else None)
@@ -158,7 +161,7 @@ def fly_null(null_dir, shape, steps, timed, h=0.01):
     phase_vr = vr["out.int[4]"]
     clock[0] = 0
     w0 = time.perf_counter()
-    t, k = jacobi(a, b, p_out, c_in, c_out, p_in, phase_vr, h, steps)
+    t, k = gauss_seidel(a, b, p_out, c_in, c_out, p_in, phase_vr, h, steps)
     wall = time.perf_counter() - w0
     inside = clock[0] * 1e-9
     for f in (a, b):
@@ -249,7 +252,7 @@ def main():
 
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
     print(f"machine: {cpu}, {os.cpu_count()} cores; Python {sys.version.split()[0]}; best of {args.reps} alternating runs")
-    print(f"reference mission to the cut-off: {t_sim:.2f} s simulated, {steps} Jacobi steps of 10 ms")
+    print(f"reference mission to the cut-off: {t_sim:.2f} s simulated, {steps} Gauss-Seidel steps of {STEP * 1e3:g} ms")
     print()
     print("3. fmpy master loop (tests/python/test_mission_fmpy.py's coupling)")
     print(f"   wall time, the two mission FMUs          {m['wall']:8.3f} s  ({m['wall'] / steps * 1e6:6.1f} us per step)")

@@ -18,11 +18,13 @@ How a model is coupled by name (the rule `links` implements):
 Your own model needs nothing else: name its outputs after the inputs it replaces and its
 inputs `true.<output it reads>`, and add it to the list of slaves.
 
-The master is the main job's fixed-step Jacobi loop at 10 ms (every input set from the
-outputs at t, then every slave steps from t to t + h); the exchange runs in slave order so
-that the IMU's inputs are set before its outputs are read (they matter only at t = 0, when
-the IMU passes its inputs through). The mission ends when the controller's guidance.phase
-is 8; the script prints the plant's orbit then.
+The master is the main job's fixed-step Gauss-Seidel loop at 20 ms: at each point t the
+inputs of a slave are set just before its outputs are read, in the order inserted models
+(the IMU, whose outputs depend on its inputs), then the controller (likewise), then the
+plant (whose outputs depend on none of its inputs); then every slave steps from t to t + h.
+So the controller reads the IMU's measurement of t and its command of t drives the plant
+from t. The mission ends when the controller's guidance.phase is 8; the script prints the
+plant's orbit then.
 """
 
 import argparse
@@ -107,15 +109,17 @@ def links(slaves):
     return out
 
 
-def fly(slaves, step=0.01, stop=900.0):
-    """Jacobi loop until the controller's guidance.phase is 8. Returns (t, orbit dict)."""
+def fly(slaves, step=0.02, stop=900.0):
+    """Gauss-Seidel loop until the controller's guidance.phase is 8. Returns (t, orbit dict)."""
     plant = next(s for s in slaves if "orbit.eccentricity" in s.outputs())
     ctrl = next(s for s in slaves if "guidance.phase" in s.outputs())
     coupling = links(slaves)
-    # Group the transfers by source slave, in slave order, one vectorised get/set per type.
+    # The transfers grouped by destination slave in the evaluation order (module doc), one
+    # vectorised get/set per source and type.
+    order = [s for s in slaves if s is not plant and s is not ctrl] + [ctrl, plant]
     plan = []
-    for src in slaves:
-        for dst in slaves:
+    for dst in order:
+        for src in slaves:
             for ty in ("Real", "Integer", "Boolean"):
                 pairs = [(o.valueReference, i.valueReference) for s, o, d, i in coupling
                          if s is src and d is dst and o.type == ty]
@@ -135,7 +139,7 @@ def fly(slaves, step=0.01, stop=900.0):
     raise RuntimeError(f"no end of mission by t = {stop} s")
 
 
-def fly_mission(dist, imu_fmu=None, imu_parameters=None, step=0.01):
+def fly_mission(dist, imu_fmu=None, imu_parameters=None, step=0.02):
     """Plant + controller (+ the IMU when given); returns (t_end, orbit, links as text)."""
     dist = pathlib.Path(dist)
     slaves = [Slave(dist / "LauncherPlant.fmu", "plant"), Slave(dist / "AttitudeController.fmu", "controller")]

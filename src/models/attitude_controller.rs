@@ -207,6 +207,10 @@ pub struct Snapshot {
     /// controller had direct feedthrough: false).
     #[serde(default)]
     inputs_changed: bool,
+    /// Taken in the step mode: a restored instance takes its samples at the getters too
+    /// (absent in older states: false).
+    #[serde(default)]
+    stepping: bool,
 }
 
 #[derive(Clone, Serialize, Deserialize)]
@@ -348,6 +352,7 @@ impl AttitudeControllerFmu {
             outputs_phase: o.phase.index(),
             outputs_law: law_code(o.law),
             inputs_changed: self.inputs_changed,
+            stepping: self.stepping,
         }
     }
 }
@@ -648,6 +653,7 @@ impl FmiModel for AttitudeControllerFmu {
         model.controller = Controller { params: model.params, guidance, outputs };
         model.refresh_out();
         model.inputs_changed = s.inputs_changed;
+        model.stepping = s.stepping;
         model.uncommitted = None;
         *self = model;
         Ok(())

@@ -1,6 +1,7 @@
-"""A minimal Jacobi master over the raw ctypes binding (conftest.Raw): plant and controller
-connected by matching names, as the main job couples them. Used by the failing-flight,
-concurrency and determinism tests."""
+"""A minimal Gauss-Seidel master over the raw ctypes binding (conftest.Raw): plant and
+controller connected by matching names, as the main job couples them (plant outputs to the
+controller's inputs, the controller's outputs, which depend on them, to the plant's inputs,
+then both step). Used by the failing-flight, concurrency and determinism tests."""
 
 import math
 import struct
@@ -63,7 +64,7 @@ class Mission:
         self._po, self._co = outputs(self.p, self.pc), outputs(self.c, self.cc)
 
     def step(self, h):
-        """One Jacobi step; returns (plant status, controller status)."""
+        """One Gauss-Seidel step; returns (plant status, controller status)."""
         self.p2c.transfer(self.p, self.pc, self.c, self.cc)
         self.c2p.transfer(self.c, self.cc, self.p, self.pc, self._override)
         sc = self.c.lib.fmi2DoStep(self.cc, self.t, h, 1)

@@ -180,12 +180,35 @@ def test_08_model_structure_outputs_and_initial_unknowns(xml_roots, fmu_id):
 
 
 @ids_param()
-def test_09_dependencies_empty_on_every_output(xml_roots, fmu_id):
-    ms = xml_roots[fmu_id].find("ModelStructure")
+def test_09_dependencies_written_on_purpose(xml_roots, fmu_id):
+    """Every output declares its dependencies: the plant's outputs come from its state alone
+    (`dependencies=""`); the controller's are the sample of the current point, so each lists
+    every input (direct feedthrough, its module doc). With only one side fed through, the
+    plant-controller loop is not algebraic (test_09_no_algebraic_loop)."""
+    root = xml_roots[fmu_id]
+    svs = root.find("ModelVariables").findall("ScalarVariable")
+    inputs = [i + 1 for i, sv in enumerate(svs) if sv.get("causality") == "input"]
+    ms = root.find("ModelStructure")
     unknowns = ms.find("Outputs").findall("Unknown")
     assert unknowns
     for u in unknowns:
-        assert u.get("dependencies") == "", f"output index {u.get('index')}"
+        deps = u.get("dependencies")
+        assert deps is not None, f"output index {u.get('index')}: no dependencies attribute"
+        want = "" if fmu_id == "LauncherPlant" else " ".join(map(str, inputs))
+        assert deps == want, f"output index {u.get('index')}"
+        assert u.get("dependenciesKind") is None or fmu_id != "LauncherPlant"
+
+
+def test_09_no_algebraic_loop(xml_roots):
+    """Connected by name, an output of one FMU that depends on an input fed by the other's
+    output that depends on an input fed back would be an algebraic loop: the plant's
+    outputs depend on none of its inputs, so there is none."""
+    fed_through = {}
+    for fmu_id, root in xml_roots.items():
+        svs = root.find("ModelVariables").findall("ScalarVariable")
+        deps = [u.get("dependencies") for u in root.find("ModelStructure").find("Outputs").findall("Unknown")]
+        fed_through[fmu_id] = any(d is None or d.strip() for d in deps)
+    assert fed_through == {"LauncherPlant": False, "AttitudeController": True}
 
 
 NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\[[0-9]+(,[0-9]+)*\])?(\.[A-Za-z_][A-Za-z0-9_]*(\[[0-9]+(,[0-9]+)*\])?)*")

@@ -23,17 +23,18 @@ def run_main_job(fmu_paths, out, *extra):
 
 
 def test_csv_has_every_row_in_order_and_ends_with_the_last_step(fmu_paths, tmp_path):
-    r = run_main_job(fmu_paths, tmp_path, "--stop", "30", "--csv-every", "0.05")
+    r = run_main_job(fmu_paths, tmp_path, "--stop", "30", "--csv-every", "0.04")
     assert r.returncode == 0, r.stdout + r.stderr
     with open(tmp_path / "mission.csv") as f:
         rows = list(csv.DictReader(f))
     times = [float(row["time_s"]) for row in rows]
-    # 0, 0.05, ..., 30: 601 rows, none lost or repeated by the writer thread.
-    assert len(times) == 601, len(times)
+    # 0, 0.04, ..., 30 (every second 20 ms step): 751 rows, none lost or repeated by the
+    # writer thread.
+    assert len(times) == 751, len(times)
     assert times[0] == 0.0 and abs(times[-1] - 30.0) < 1e-9
-    assert all(abs((b - a) - 0.05) < 1e-9 for a, b in zip(times, times[1:]))
+    assert all(abs((b - a) - 0.04) < 1e-9 for a, b in zip(times, times[1:]))
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert summary["steps"] == 3000 and abs(summary["end_time_s"] - 30.0) < 1e-9
+    assert summary["steps"] == 1500 and abs(summary["end_time_s"] - 30.0) < 1e-9
     assert abs(float(rows[-1]["mass_kg"]) - summary["final_mass_kg"]) < 1e-4
     assert int(rows[-1]["stage"]) == summary["final_stage"]
     wall = next(line for line in r.stdout.splitlines() if line.startswith("Wall time"))

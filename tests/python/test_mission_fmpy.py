@@ -1,7 +1,8 @@
 """The reference mission driven from Python with fmpy: one FMU2Slave per FMU, variables
-connected by matching names, a fixed-step Jacobi loop at 10 ms (the coupling of the main
-job). The orbit at the cut-off must equal the main job's (the Rust runner on the same
-FMUs) within 1 km and 0.05 deg."""
+connected by matching names, a fixed-step Gauss-Seidel loop at 20 ms (the coupling of the
+main job: the plant's outputs to the controller, the controller's outputs, which depend on
+them, to the plant, then both step). The orbit at the cut-off must equal the main job's
+(the Rust runner on the same FMUs) within 1 km and 0.05 deg."""
 
 import json
 import shutil
@@ -48,7 +49,7 @@ def _connections(src_md, dst_md):
     return inputs
 
 
-def fly_with_fmpy(fmu_paths, step=0.01, stop=900.0):
+def fly_with_fmpy(fmu_paths, step=0.02, stop=900.0):
     pmd, pdir, plant = _slave(fmu_paths["LauncherPlant"], "plant")
     cmd, cdir, ctrl = _slave(fmu_paths["AttitudeController"], "controller")
     try:
@@ -65,7 +66,8 @@ def fly_with_fmpy(fmu_paths, step=0.01, stop=900.0):
         put = {"Real": "setReal", "Integer": "setInteger", "Boolean": "setBoolean"}
         t, k = 0.0, 0
         while t < stop:
-            # Jacobi: read every output, set every input, then step both.
+            # Gauss-Seidel: plant outputs -> controller inputs, controller outputs (the
+            # command of this point) -> plant inputs, then step both.
             for ty, (names, vrs) in p_out.items():
                 if vrs:
                     getattr(ctrl, put[ty])(c_in[ty][1], getattr(plant, get[ty])(vrs))

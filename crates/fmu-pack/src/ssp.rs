@@ -37,7 +37,10 @@ pub const PARAMETER_SET_NAME: &str = "ReferenceMission";
 /// Default experiment of the system: the end of mission is near 673 s.
 pub const START_TIME: f64 = 0.0;
 pub const STOP_TIME: f64 = 700.0;
-/// The communication step of the main job.
+/// The communication step the SSP asks for (`baseStepSize`, the OSP annotation): 10 ms, since
+/// the SSP runners it is made for step Jacobi (libcosim's fixed-step algorithm, fmpy's
+/// `simulate_ssp`), where the controller's command is one step late; the main job's
+/// Gauss-Seidel coupling flies at 20 ms (`microlauncher::mission::REFERENCE_STEP_S`).
 pub const STEP_SIZE: f64 = 0.01;
 
 /// One connection `start.connector -> end.connector`.
