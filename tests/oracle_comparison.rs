@@ -207,3 +207,51 @@ fn step_halving_converges_at_fourth_order() {
     assert!(halving.0 < doubling.0 / 10.0, "position: {halving:?} vs {doubling:?}");
     assert!(halving.1 < doubling.1 / 10.0, "velocity: {halving:?} vs {doubling:?}");
 }
+
+/// A sustained vertical rise (no aerodynamics, zero commands: the body stays fixed in the
+/// inertial start frame) tilts away from the local vertical as the Earth turns under it:
+/// the climb angle's departure from 90 deg (Earth-relative) is 0.7 mrad at 10 s and 4.2 mrad
+/// at 70 s in the oracle. The paper's formulation follows it at 20 ms steps for launch
+/// azimuths that are not due north (1, 8, 45 deg): within 0.2 mrad from 10 s on (the
+/// regularised track-angle rate of `dynamics::rhs` lags while the horizontal speed is a few
+/// eps) and within 0.05 mrad at 70 s. Due north from the equator is degenerate: the Coriolis
+/// and Earth-turn accelerations are exactly across the track angle, whose rate the
+/// regularisation holds at zero while the horizontal speed is exactly zero, so the plant
+/// stays on the vertical until rounding errors tip it (after 15-20 s at 10-20 ms steps) and
+/// then joins the oracle; it never tilts more than the oracle does.
+#[test]
+fn a_vertical_rise_tilts_with_the_earths_rotation_as_in_the_oracle() {
+    let h = 0.02;
+    for azimuth_deg in [1.0, 8.0, 45.0, 0.0] {
+        let mut config = PlantConfig::reference();
+        config.vehicle = without_aerodynamics(VehicleParams::reference());
+        config.initial.azimuth_rad = f64::to_radians(azimuth_deg);
+        config.max_step_s = h;
+        let mut plant = Plant::new(config).unwrap();
+        let frames = *plant.frames();
+        let vehicle = plant.config().vehicle.clone();
+        let mut oracle = Oracle::new(vehicle, GravityModel::J2, h, 0.0, OracleState::from_paper(&plant.state(), &frames, 0.0));
+        for k in 1..=3500 {
+            plant.step(h).unwrap();
+            oracle.step(h);
+            if k % 500 != 0 {
+                continue;
+            }
+            let t = k as f64 * h;
+            let o = oracle.state();
+            let v = o.velocity_rel_earth_eci_m_s();
+            let tilt_oracle = std::f64::consts::FRAC_PI_2 - (o.position_eci_m.dot(&v) / (o.position_eci_m.norm() * v.norm())).asin();
+            let tilt_plant = std::f64::consts::FRAC_PI_2 - plant.state().climb_gamma_rad;
+            let d = (tilt_plant - tilt_oracle).abs();
+            println!("azimuth {azimuth_deg} deg, t = {t:.0} s: tilt {tilt_plant:.3e} rad, oracle {tilt_oracle:.3e} rad");
+            assert!(tilt_oracle > 5e-4, "the oracle's tilt at {t} s: {tilt_oracle}");
+            assert!(tilt_plant <= tilt_oracle + 1e-4, "azimuth {azimuth_deg}: the plant tilts more than the oracle at {t} s");
+            if azimuth_deg != 0.0 {
+                assert!(d <= 2e-4, "azimuth {azimuth_deg} deg at {t} s: {tilt_plant} against {tilt_oracle}");
+                if k == 3500 {
+                    assert!(d <= 5e-5, "azimuth {azimuth_deg} deg at 70 s: {tilt_plant} against {tilt_oracle}");
+                }
+            }
+        }
+    }
+}
