@@ -14,6 +14,7 @@
 //!   aerodynamic angles (21)-(25).
 //! - [`integration`]: fixed-step RK4 with sub-steps that land on stage events.
 //! - [`orbit`]: osculating orbital elements.
+//! - [`decimal`]: fixed-precision decimal text of floats (the trajectory CSV).
 //! - [`verification`]: an independent inertial Cartesian/quaternion formulation (oracle).
 //! - [`fmi`]: the generic FMI 2.0 Co-Simulation layer (all unsafe code lives there).
 
@@ -27,6 +28,7 @@ pub mod plant;
 pub mod guidance;
 pub mod control;
 pub mod controller;
+pub mod decimal;
 pub mod mission;
 pub mod verification;
 pub mod fmi;

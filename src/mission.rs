@@ -120,17 +120,67 @@ impl Sample {
 
     /// One CSV line (angles in degrees).
     pub fn csv_row(&self) -> String {
+        let mut row = String::with_capacity(320);
+        self.write_csv_row(&mut row);
+        row
+    }
+
+    /// Appends [`Sample::csv_row`] (no newline) to `out`: every Real with its fixed number of
+    /// decimals ([`crate::decimal::push_fixed`], the characters of `{:.p}`), angles in deg.
+    pub fn write_csv_row(&self, out: &mut String) {
+        use crate::decimal::push_fixed;
         let d = f64::to_degrees;
-        format!(
-            "{:.3},{},{},{:.3},{:.4},{:.5},{:.3},{:.4},{:.2},{:.4},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.6},{:.5},{:.5},{:.5},{:.5},{:.5},{},{:.3},{:.7},{:.6},{:.3},{:.3}",
-            self.time_s, self.phase, self.stage, self.altitude_m, self.speed_m_s, self.mach, self.dynamic_pressure_pa,
-            self.mass_kg, self.thrust_n, self.propellant_kg, d(self.climb_angle_rad), d(self.pitch_rad),
-            d(self.pitch_desired_rad), d(self.alpha_rad), d(self.yaw_rad), d(self.yaw_desired_rad), d(self.beta_rad),
-            d(self.track_angle_rad), d(self.roll_rate_rad_s), d(self.roll_rad), self.delta_l, d(self.delta_m_rad),
-            d(self.delta_n_rad), d(self.geographic_pitch_rad), d(self.geographic_yaw_rad), d(self.geographic_roll_rad),
-            self.angle_set, self.semi_major_axis_m, self.eccentricity, d(self.inclination_rad), self.perigee_altitude_m,
-            self.apogee_altitude_m.min(1e12),
-        )
+        let push_int = |out: &mut String, i: i32| {
+            use std::fmt::Write as _;
+            let _ = write!(out, "{i}");
+        };
+        push_fixed(out, self.time_s, 3);
+        out.push(',');
+        push_int(out, self.phase);
+        out.push(',');
+        push_int(out, self.stage);
+        let reals_1: [(f64, usize); 23] = [
+            (self.altitude_m, 3),
+            (self.speed_m_s, 4),
+            (self.mach, 5),
+            (self.dynamic_pressure_pa, 3),
+            (self.mass_kg, 4),
+            (self.thrust_n, 2),
+            (self.propellant_kg, 4),
+            (d(self.climb_angle_rad), 5),
+            (d(self.pitch_rad), 5),
+            (d(self.pitch_desired_rad), 5),
+            (d(self.alpha_rad), 5),
+            (d(self.yaw_rad), 5),
+            (d(self.yaw_desired_rad), 5),
+            (d(self.beta_rad), 5),
+            (d(self.track_angle_rad), 5),
+            (d(self.roll_rate_rad_s), 5),
+            (d(self.roll_rad), 5),
+            (self.delta_l, 6),
+            (d(self.delta_m_rad), 5),
+            (d(self.delta_n_rad), 5),
+            (d(self.geographic_pitch_rad), 5),
+            (d(self.geographic_yaw_rad), 5),
+            (d(self.geographic_roll_rad), 5),
+        ];
+        for (x, p) in reals_1 {
+            out.push(',');
+            push_fixed(out, x, p);
+        }
+        out.push(',');
+        push_int(out, self.angle_set);
+        let reals_2: [(f64, usize); 5] = [
+            (self.semi_major_axis_m, 3),
+            (self.eccentricity, 7),
+            (d(self.inclination_rad), 6),
+            (self.perigee_altitude_m, 3),
+            (self.apogee_altitude_m.min(1e12), 3),
+        ];
+        for (x, p) in reals_2 {
+            out.push(',');
+            push_fixed(out, x, p);
+        }
     }
 
     /// The sample from the plant's outputs and the controller's decision in force.

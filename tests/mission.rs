@@ -204,3 +204,32 @@ fn a_thrust_misalignment_in_either_channel_still_reaches_orbit() {
         assert!((c.inclination_rad.to_degrees() - 80.0).abs() <= 0.5, "{bias:?}");
     }
 }
+
+/// The trajectory CSV's rows (`Sample::csv_row`, through `decimal::push_fixed`) are the
+/// characters the standard formatter writes for the same fixed precisions, on every sample
+/// of the reference flight and on samples with non-finite and negative-zero values and an
+/// open orbit (apogee at the 1e12 cap).
+#[test]
+fn the_csv_rows_are_the_standard_formatters_text() {
+    fn by_format(s: &Sample) -> String {
+        let d = f64::to_degrees;
+        format!(
+            "{:.3},{},{},{:.3},{:.4},{:.5},{:.3},{:.4},{:.2},{:.4},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.5},{:.6},{:.5},{:.5},{:.5},{:.5},{:.5},{},{:.3},{:.7},{:.6},{:.3},{:.3}",
+            s.time_s, s.phase, s.stage, s.altitude_m, s.speed_m_s, s.mach, s.dynamic_pressure_pa,
+            s.mass_kg, s.thrust_n, s.propellant_kg, d(s.climb_angle_rad), d(s.pitch_rad),
+            d(s.pitch_desired_rad), d(s.alpha_rad), d(s.yaw_rad), d(s.yaw_desired_rad), d(s.beta_rad),
+            d(s.track_angle_rad), d(s.roll_rate_rad_s), d(s.roll_rad), s.delta_l, d(s.delta_m_rad),
+            d(s.delta_n_rad), d(s.geographic_pitch_rad), d(s.geographic_yaw_rad), d(s.geographic_roll_rad),
+            s.angle_set, s.semi_major_axis_m, s.eccentricity, d(s.inclination_rad), s.perigee_altitude_m,
+            s.apogee_altitude_m.min(1e12),
+        )
+    }
+    let mut samples = Vec::new();
+    reference_flight(REFERENCE_STEP_S, 700.0, Some(&mut samples));
+    let odd = Sample { altitude_m: f64::NAN, speed_m_s: f64::INFINITY, mach: -0.0, thrust_n: f64::NEG_INFINITY, eccentricity: -1e-9, ..samples[100] };
+    let open_orbit = Sample { apogee_altitude_m: f64::INFINITY, ..samples[200] };
+    samples.extend([odd, open_orbit]);
+    for s in &samples {
+        assert_eq!(s.csv_row(), by_format(s), "t = {}", s.time_s);
+    }
+}

@@ -168,7 +168,7 @@ fn main() -> ExitCode {
 const CSV_BATCH_ROWS: usize = 512;
 const CSV_QUEUE_BATCHES: usize = 16;
 
-/// The CSV writer: a thread that formats the samples it receives ([`Sample::csv_row`], the
+/// The CSV writer: a thread that formats the samples it receives ([`Sample::write_csv_row`], the
 /// header first) into `file` and flushes it when the sender is dropped. The stepping loop
 /// only copies each recorded sample into the queue; the formatting, which costs about as
 /// much as a quarter of the stepping, runs beside it.
@@ -177,10 +177,15 @@ fn csv_writer(file: std::fs::File) -> (std::sync::mpsc::SyncSender<Vec<Sample>>,
     let handle = std::thread::spawn(move || -> std::io::Result<()> {
         let mut csv = std::io::BufWriter::new(file);
         writeln!(csv, "{}", Sample::CSV_HEADER)?;
+        // One text buffer for a whole batch, reused.
+        let mut text = String::with_capacity(CSV_BATCH_ROWS * 320);
         for batch in rx {
+            text.clear();
             for s in &batch {
-                writeln!(csv, "{}", s.csv_row())?;
+                s.write_csv_row(&mut text);
+                text.push('\n');
             }
+            csv.write_all(text.as_bytes())?;
         }
         csv.flush()
     });
