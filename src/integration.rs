@@ -39,9 +39,17 @@ where
     x + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0)
 }
 
+/// Relative slack on `max_step` in [`substeps`]: the rounding error of a communication step
+/// computed as the difference of two clock readings is below 2^-52 of the clock, far below
+/// this for any step above 1e-6 of the time (a 20 ms step at 1e4 s has a relative error of
+/// about 1e-10), so a step of exactly `max_step` is not split in two.
+pub const MAX_STEP_SLACK_REL: f64 = 1e-6;
+
 /// The sub-steps `(t_a, t_b)` covering `[t0, t1]`: cut at every breakpoint strictly inside,
-/// then each piece into the fewest equal steps no longer than `max_step`. The last `t_b` is
-/// exactly `t1`. `breakpoints` must be sorted. Allocation-free.
+/// then each piece into the fewest equal steps no longer than `max_step` (a piece longer
+/// than `max_step` only by the clock's rounding, as `(t + h) - t` is for `h = max_step`, by
+/// at most [`MAX_STEP_SLACK_REL`] of it, is one step). The last `t_b` is exactly `t1`.
+/// `breakpoints` must be sorted. Allocation-free.
 pub fn substeps(t0: f64, t1: f64, max_step: f64, breakpoints: &[f64]) -> Substeps<'_> {
     debug_assert!(max_step > 0.0 && t1 >= t0);
     let eps = TIME_EPSILON_REL * t1.abs().max(1.0);
@@ -76,7 +84,7 @@ impl Substeps<'_> {
         };
         self.piece_start = a;
         self.piece_end = b;
-        self.n = ((b - a) / self.max_step).ceil().max(1.0) as usize;
+        self.n = ((b - a) / (self.max_step * (1.0 + MAX_STEP_SLACK_REL))).ceil().max(1.0) as usize;
         self.h = (b - a) / self.n as f64;
         self.i = 0;
     }
@@ -118,6 +126,17 @@ mod tests {
         for &(a, b) in &s {
             assert!(b - a <= 0.1 + 1e-15 && b > a);
         }
+        // A step of max_step whose length carries the clock's rounding error is one sub-step
+        // (it was two half steps when the error made it longer than max_step).
+        let mut t = 0.0_f64;
+        let mut split = 0;
+        for _ in 0..100_000 {
+            let t1 = t + 0.02;
+            split += usize::from(substeps(t, t1, 0.02, &[]).count() != 1);
+            t = t1;
+        }
+        assert_eq!(split, 0);
+        assert_eq!(substeps(1.0, 1.02 + 1e-7, 0.02, &[]).count(), 2, "a step longer by more than the slack is split");
         // A breakpoint at the interval start is not a cut.
         let s: Vec<_> = substeps(0.35, 0.45, 1.0, &bps).collect();
         assert_eq!(s, vec![(0.35, 0.45)]);

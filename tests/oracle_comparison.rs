@@ -175,7 +175,11 @@ fn step_halving_converges_at_fourth_order() {
     // regularisation of the vertical rise, whose millisecond transient no practical step
     // resolves) through the thrust change at 10 s, burnout, separation and ignition at
     // 75 s and 78 s, burnout and separation at 133 s and 134 s. Commands are sampled every
-    // 20 ms (the same sampled loop for all three runs); internal steps of 20, 10 and 5 ms.
+    // 20 ms (the same sampled loop for every run); internal steps of 10, 5 and 2.5 ms for
+    // the order (the changes from 10 to 5 and from 5 to 2.5 ms: 2.8e-5 and 1.7e-6 m), and
+    // 20 ms, the reference's step, against 10 ms: 0.14 mm after 200 s and 600 km, a fifth of
+    // the change from 10 to 5 ms rather than a sixteenth, so 20 ms is at the edge of the
+    // asymptotic range (below 2.5 ms the changes stop shrinking, at about 1e-6 m).
     let mut config = PlantConfig::reference();
     config.max_step_s = 0.001;
     let mut start = Plant::new(config).unwrap();
@@ -195,9 +199,10 @@ fn step_halving_converges_at_fourth_order() {
         }
         inertial_state(&plant.state(), plant.frames(), plant.time_s())
     };
-    let (r1, v1) = run(0.02);
-    let (r2, v2) = run(0.01);
-    let (r3, v3) = run(0.005);
+    let (r0, v0) = run(0.02);
+    let (r1, v1) = run(0.01);
+    let (r2, v2) = run(0.005);
+    let (r3, v3) = run(0.0025);
     let doubling = ((r1 - r2).norm(), (v1 - v2).norm());
     let halving = ((r3 - r2).norm(), (v3 - v2).norm());
     println!(
@@ -206,6 +211,9 @@ fn step_halving_converges_at_fourth_order() {
     );
     assert!(halving.0 < doubling.0 / 10.0, "position: {halving:?} vs {doubling:?}");
     assert!(halving.1 < doubling.1 / 10.0, "velocity: {halving:?} vs {doubling:?}");
+    let reference_step = ((r0 - r1).norm(), (v0 - v1).norm());
+    println!("20 ms against 10 ms: {:.3e} m, {:.3e} m/s", reference_step.0, reference_step.1);
+    assert!(reference_step.0 < 1e-3 && reference_step.1 < 1e-5, "{reference_step:?}");
 }
 
 /// A sustained vertical rise (no aerodynamics, zero commands: the body stays fixed in the
