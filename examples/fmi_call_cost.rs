@@ -1,7 +1,8 @@
 //! Instruction-count probe of single FMI calls through mission-runner's `Instance` (run
 //! under callgrind): N fmi2SetBoolean with one value, N fmi2SetReal with 19 values,
 //! N fmi2GetReal with 6 values, N fmi2GetInteger (the controller's 2 or the plant's 1), N
-//! fmi2GetBoolean (the controller's cut-off) on the two FMUs of dist/.
+//! fmi2GetBoolean (the controller's cut-off), N fmi2GetInteger of no value (the fixed cost
+//! of a call) or N fmi2DoStep of the controller (1 ms each) on the two FMUs of dist/.
 use mission_runner::fmu::Fmu;
 use mission_runner::master::{Master, RunOptions};
 use std::hint::black_box;
@@ -20,6 +21,7 @@ fn main() {
     let mut out = vec![0.0; 6];
     let mut ints = [0i32; 2];
     let mut bools = [0i32; 1];
+    let mut t = 0.0;
     for _ in 0..n {
         match what.as_str() {
             "setbool" => plant.set_boolean(black_box(&[203]), &[0]).unwrap(),
@@ -29,6 +31,11 @@ fn main() {
             "getint" => ctrl.get_integer(black_box(&[221, 222]), &mut ints).unwrap(),
             "getint1" => plant.get_integer(black_box(&[190]), &mut ints[..1]).unwrap(),
             "getbool" => ctrl.get_boolean(black_box(&[220]), &mut bools).unwrap(),
+            "getint0" => ctrl.get_integer(black_box(&[]), &mut ints[..0]).unwrap(),
+            "dostep" => {
+                ctrl.do_step(t, 1e-3).unwrap();
+                t += 1e-3;
+            }
             _ => {}
         }
     }
