@@ -816,3 +816,61 @@ impl Master {
         self.instances.iter().filter_map(|i| i.terminate().err().map(|e| e.to_string())).collect()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A model description with Real inputs `ins`, Real outputs `outs` and, per output, its
+    /// `dependencies` attribute (`None`: absent).
+    fn md(id: &str, ins: &[&str], outs: &[(&str, Option<&str>)]) -> ModelDescription {
+        let mut vars = String::new();
+        let mut index = 0;
+        let mut unknowns = String::new();
+        for (k, n) in ins.iter().enumerate() {
+            vars += &format!(r#"<ScalarVariable name="{n}" valueReference="{k}" causality="input"><Real start="0"/></ScalarVariable>"#);
+            index += 1;
+        }
+        for (k, (n, deps)) in outs.iter().enumerate() {
+            vars += &format!(r#"<ScalarVariable name="{n}" valueReference="{}" causality="output"><Real/></ScalarVariable>"#, 100 + k);
+            index += 1;
+            unknowns += &match deps {
+                Some(d) => format!(r#"<Unknown index="{index}" dependencies="{d}"/>"#),
+                None => format!(r#"<Unknown index="{index}"/>"#),
+            };
+        }
+        let xml = format!(
+            r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="2.0" modelName="{id}" guid="g"><CoSimulation modelIdentifier="{id}"/><ModelVariables>{vars}</ModelVariables><ModelStructure><Outputs>{unknowns}</Outputs></ModelStructure></fmiModelDescription>"#
+        );
+        ModelDescription::parse(&xml).unwrap()
+    }
+
+    #[test]
+    fn feedthrough_is_read_from_the_output_dependencies() {
+        assert!(!md("P", &["u"], &[("y", Some(""))]).feedthrough, "depends on no input");
+        assert!(md("C", &["y"], &[("u", Some("1"))]).feedthrough, "lists the input");
+        assert!(md("C", &["y"], &[("u", None)]).feedthrough, "no attribute: depends on every known");
+        assert!(!md("S", &[], &[("u", None)]).feedthrough, "no attribute but no input");
+        // A dependency on another output (index 3 is the second output) is not feedthrough.
+        assert!(!md("Q", &["a"], &[("x", Some("")), ("z", Some("2"))]).feedthrough);
+    }
+
+    #[test]
+    fn the_gauss_seidel_order_puts_feedthrough_fmus_after_their_sources_and_refuses_a_loop() {
+        let plant = md("P", &["u"], &[("y", Some(""))]);
+        let ctrl = md("C", &["w"], &[("u", Some("1"))]);
+        let filter = md("F", &["y"], &[("w", Some("1"))]);
+        // plant y -> filter -> w -> controller -> u -> plant: the filter before the controller,
+        // whatever their places in the list.
+        let mds = [&plant, &ctrl, &filter];
+        let connections = connect(&mds).unwrap();
+        assert_eq!(gauss_seidel_order(&mds, &connections).unwrap(), (vec![0], vec![2, 1]));
+        // Two feedthrough FMUs feeding each other: an algebraic loop.
+        let a = md("A", &["x"], &[("y", Some("1"))]);
+        let b = md("B", &["y"], &[("x", Some("1"))]);
+        let mds = [&a, &b];
+        let connections = connect(&mds).unwrap();
+        let e = gauss_seidel_order(&mds, &connections).unwrap_err();
+        assert!(e.contains("algebraic loop") && e.contains("A, B"), "{e}");
+    }
+}
