@@ -1,4 +1,4 @@
-"""The replay experiment behind README's "Why the RocketPy goal is not met" (issue 6) is kept
+"""The replay experiment behind README's "How the RocketPy goal was reached" (issue 6) is kept
 as a patch, benches/replay-experiment.patch, so that its figures can be reproduced: it must
 still apply to the tree (when the RHS, the loads or the thrust code change, refresh it from
 branch experiment/replay)."""
