@@ -436,7 +436,7 @@ pub struct RunOptions {
     /// Communication points t_k = k h (as campaign/lib.py's fmpy loop computes them)
     /// instead of the default t accumulated as t + h (the plant's and the in-process
     /// mission's clock). The FMUs take the time they are given: the two clocks differ by
-    /// rounding errors (75.00000000000146 s against 75 s at step 7500), enough to move an
+    /// rounding errors (75.00000000000146 s against 75 s at step 7500 of 10 ms), enough to move an
     /// event by a step.
     pub index_time: bool,
 }
