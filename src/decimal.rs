@@ -29,7 +29,11 @@ pub fn push_fixed(out: &mut String, x: f64, decimals: usize) {
     let frac = scaled - floor;
     let guard = scaled * 4.0 * f64::EPSILON + 1e-300;
     // (Near an integer the scaled value may fall on either side of it, but both round to it.)
-    if !(scaled < MAX_SCALED) || (frac - 0.5).abs() <= guard {
+    // `!(scaled < MAX_SCALED)` on purpose: NaN fails the comparison and goes to the standard
+    // formatter with the infinities and the large values.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let exact_needed = !(scaled < MAX_SCALED) || (frac - 0.5).abs() <= guard;
+    if exact_needed {
         let _ = write!(out, "{x:.decimals$}");
         return;
     }
