@@ -33,7 +33,7 @@ pub enum Coupling {
 }
 
 impl Coupling {
-    /// The name the runner's `--coupling` option and the campaign's `coupling` key take.
+    /// The name the runner's `--coupling` option takes (and its summary.json records).
     pub fn name(self) -> &'static str {
         match self {
             Coupling::GaussSeidel => "gauss-seidel",
