@@ -74,6 +74,7 @@ fn push_u64(out: &mut String, mut n: u64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_rng::Rng;
 
     fn check(x: f64, p: usize) {
         let mut ours = String::new();
@@ -82,19 +83,6 @@ mod tests {
         assert_eq!(ours, std, "x = {x:e} ({:#x}), {p} decimals", x.to_bits());
     }
 
-    /// A small deterministic generator (xorshift64*), so the test needs no crate.
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-        }
-        fn unit(&mut self) -> f64 {
-            (self.next() >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
 
     #[test]
     fn equals_the_standard_formatter_on_random_values_of_every_magnitude() {
@@ -102,7 +90,7 @@ mod tests {
         for _ in 0..2_000_000 {
             let exponent = (r.unit() * 40.0 - 20.0).round() as i32;
             let x = (r.unit() * 2.0 - 1.0) * 10f64.powi(exponent);
-            check(x, (r.next() % 10) as usize);
+            check(x, (r.next_u64() % 10) as usize);
         }
     }
 
@@ -110,9 +98,9 @@ mod tests {
     fn equals_the_standard_formatter_at_and_next_to_rounding_boundaries() {
         let mut r = Rng(42);
         for _ in 0..300_000 {
-            let p = (r.next() % 8) as usize;
+            let p = (r.next_u64() % 8) as usize;
             // k + 1/2 in units of the last digit, and its neighbours a few ulps away.
-            let k = (r.next() % 10_000_000) as f64;
+            let k = (r.next_u64() % 10_000_000) as f64;
             let x = (k + 0.5) / POW10[p];
             let mut y = x;
             for _ in 0..4 {

@@ -18,6 +18,8 @@
 //! - [`verification`]: an independent inertial Cartesian/quaternion formulation (oracle).
 //! - [`fmi`]: the generic FMI 2.0 Co-Simulation layer (all unsafe code lives there).
 
+#[cfg(test)]
+mod test_rng;
 pub mod environment;
 pub mod vehicle;
 pub mod frames;

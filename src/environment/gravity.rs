@@ -101,17 +101,7 @@ pub fn earth_rotation_vector_rad_s() -> Vector3<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// A small deterministic generator (xorshift64*), uniform in [0, 1).
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use crate::test_rng::Rng;
 
     /// 20 positions from the surface to 3000 km, all latitudes and longitudes:
     /// (r, geocentric latitude, longitude).
@@ -119,9 +109,9 @@ mod tests {
         let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
         (0..20)
             .map(|_| {
-                let r = EARTH_EQUATORIAL_RADIUS_M - 30_000.0 + 3.0e6 * rng.next();
-                let lat = (rng.next() - 0.5) * std::f64::consts::PI;
-                let lon = (rng.next() - 0.5) * 2.0 * std::f64::consts::PI;
+                let r = EARTH_EQUATORIAL_RADIUS_M - 30_000.0 + 3.0e6 * rng.unit();
+                let lat = (rng.unit() - 0.5) * std::f64::consts::PI;
+                let lon = (rng.unit() - 0.5) * 2.0 * std::f64::consts::PI;
                 (r, lat, lon)
             })
             .collect()
