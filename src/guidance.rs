@@ -93,6 +93,17 @@ pub enum LawKind {
     RollOnlyGeographic,
 }
 
+impl LawKind {
+    /// The angle set the law's desired angles are in: 1 start frame (27), 2 geographic (29)
+    /// (the controller FMU's `guidance.angle_set`, the record's `angle_set`).
+    pub fn angle_set(self) -> i32 {
+        match self {
+            LawKind::Injection | LawKind::RollOnlyGeographic => 2,
+            LawKind::Ascending | LawKind::RollOnlyStart => 1,
+        }
+    }
+}
+
 /// Phase times, angles and switching criteria (all FMU parameters).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GuidanceParams {

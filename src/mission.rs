@@ -186,7 +186,6 @@ impl Sample {
     /// The sample from the plant's outputs and the controller's decision in force.
     pub fn from_parts(o: &PlantOutputs, propellant_kg: f64, c: &ControllerOutputs) -> Self {
         let s = &o.state;
-        let geographic = matches!(c.law, crate::guidance::LawKind::Injection | crate::guidance::LawKind::RollOnlyGeographic);
         Sample {
             time_s: o.time_s,
             phase: c.phase.index(),
@@ -214,7 +213,7 @@ impl Sample {
             geographic_pitch_rad: s.geographic.pitch_theta_g_rad,
             geographic_yaw_rad: s.geographic.yaw_psi_g_rad,
             geographic_roll_rad: s.geographic.roll_phi_g_rad,
-            angle_set: if geographic { 2 } else { 1 },
+            angle_set: c.law.angle_set(),
             semi_major_axis_m: o.orbit.semi_major_axis_m,
             eccentricity: o.orbit.eccentricity,
             inclination_rad: o.orbit.inclination_rad,

@@ -522,10 +522,7 @@ impl FmiModel for AttitudeControllerFmu {
         match r {
             vr::STAGE => Ok(self.stage),
             vr::PHASE => Ok(self.controller.outputs.phase.index()),
-            vr::ANGLE_SET => Ok(match self.controller.outputs.law {
-                LawKind::Injection | LawKind::RollOnlyGeographic => 2,
-                _ => 1,
-            }),
+            vr::ANGLE_SET => Ok(self.controller.outputs.law.angle_set()),
             _ => Err(format!("no Integer variable {r}")),
         }
     }
