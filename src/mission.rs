@@ -467,12 +467,12 @@ pub fn fly_coupled(
     let mut summary = Summary::default();
     let mut held = ControllerOutputs::default();
     let n = (t_end / h).round() as usize;
+    let gauss_seidel = coupling == Coupling::GaussSeidel;
     let mut failure = None;
     for k in 0..=n {
         let o = *plant.outputs();
         // Gauss-Seidel: the controller's sample of this point, before the record (which
         // holds the command of the point, as the FMU runner reads it).
-        let gauss_seidel = coupling == Coupling::GaussSeidel;
         if gauss_seidel {
             held = controller.sample(&controller_inputs(&o));
         }
