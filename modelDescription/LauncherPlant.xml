@@ -17,14 +17,14 @@
     <Unit name="kg">
       <BaseUnit kg="1"/>
     </Unit>
-    <Unit name="N">
-      <BaseUnit kg="1" m="1" s="-2"/>
-    </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
@@ -71,100 +71,100 @@
       <Real unit="kg"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="thrust" valueReference="105" description="Main-engine thrust after the ambient-pressure correction" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="climb_angle" valueReference="105" description="Climb angle gamma (Fig. 5 &apos;ga&apos;)" causality="output" variability="continuous">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="climb_angle" valueReference="106" description="Climb angle gamma (Fig. 5 &apos;ga&apos;)" causality="output" variability="continuous">
+    <ScalarVariable name="attitude.start.roll" valueReference="106" description="Start-frame roll phi, relation (13) (Fig. 7 &apos;fi&apos;)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="track_angle" valueReference="107" description="Track angle chi, positive from north towards west (Fig. 6 &apos;hi&apos;)" causality="output" variability="continuous">
+    <ScalarVariable name="attitude.start.yaw" valueReference="107" description="Start-frame yaw psi, relation (13) (Fig. 6 &apos;ps&apos;)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="attitude.start.roll" valueReference="108" description="Start-frame roll phi, relation (13) (Fig. 7 &apos;fi&apos;)" causality="output" variability="continuous">
+    <ScalarVariable name="attitude.start.pitch" valueReference="108" description="Start-frame pitch theta, relation (13) (Fig. 5 &apos;Te&apos;)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="attitude.start.yaw" valueReference="109" description="Start-frame yaw psi, relation (13) (Fig. 6 &apos;ps&apos;)" causality="output" variability="continuous">
+    <ScalarVariable name="attitude.geographic.roll" valueReference="109" description="Geographic roll phi_g, relation (19)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="attitude.start.pitch" valueReference="110" description="Start-frame pitch theta, relation (13) (Fig. 5 &apos;Te&apos;)" causality="output" variability="continuous">
+    <ScalarVariable name="attitude.geographic.yaw" valueReference="110" description="Geographic yaw (heading) psi_g, positive towards west, relation (19)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="attitude.geographic.roll" valueReference="111" description="Geographic roll phi_g, relation (19)" causality="output" variability="continuous">
+    <ScalarVariable name="attitude.geographic.pitch" valueReference="111" description="Geographic pitch theta_g above the horizon, relation (19)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="attitude.geographic.yaw" valueReference="112" description="Geographic yaw (heading) psi_g, positive towards west, relation (19)" causality="output" variability="continuous">
-      <Real unit="rad"/>
+    <ScalarVariable name="rates.p" valueReference="112" description="Roll rate p (inertial, body axes) (Fig. 7 &apos;p&apos;)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="attitude.geographic.pitch" valueReference="113" description="Geographic pitch theta_g above the horizon, relation (19)" causality="output" variability="continuous">
-      <Real unit="rad"/>
+    <ScalarVariable name="rates.q" valueReference="113" description="Body rate q about y (yaw channel)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="aero.alpha" valueReference="114" description="Incidence alpha, relation (24) (Fig. 5 &apos;alfa&apos;)" causality="output" variability="continuous">
-      <Real unit="rad"/>
+    <ScalarVariable name="rates.r" valueReference="114" description="Body rate r about z (pitch channel)" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="aero.beta" valueReference="115" description="Sideslip beta*, relation (24) (Fig. 6 &apos;beta&apos;)" causality="output" variability="continuous">
+    <ScalarVariable name="aero.alpha" valueReference="115" description="Incidence alpha, relation (24) (Fig. 5 &apos;alfa&apos;)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="aero.bank" valueReference="116" description="Aerodynamic bank angle mu, relation (24)" causality="output" variability="continuous">
+    <ScalarVariable name="aero.beta" valueReference="116" description="Sideslip beta*, relation (24) (Fig. 6 &apos;beta&apos;)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="rates.p" valueReference="117" description="Roll rate p (inertial, body axes) (Fig. 7 &apos;p&apos;)" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="actuator.delta_l" valueReference="117" description="Equivalent roll RCS deflection delta_l (Fig. 7 &apos;dl&apos;)" causality="output" variability="continuous">
+      <Real/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="rates.q" valueReference="118" description="Body rate q about y (yaw channel)" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="actuator.delta_m" valueReference="118" description="Yaw-channel thrust deflection delta_m (Fig. 6 &apos;dm&apos;)" causality="output" variability="continuous">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="rates.r" valueReference="119" description="Body rate r about z (pitch channel)" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="actuator.delta_n" valueReference="119" description="Pitch-channel thrust deflection delta_n (Fig. 5 &apos;dn&apos;)" causality="output" variability="continuous">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="actuator.delta_l" valueReference="120" description="Equivalent roll RCS deflection delta_l (Fig. 7 &apos;dl&apos;)" causality="output" variability="continuous">
+    <ScalarVariable name="orbit.eccentricity" valueReference="120" description="Osculating eccentricity" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="actuator.delta_m" valueReference="121" description="Yaw-channel thrust deflection delta_m (Fig. 6 &apos;dm&apos;)" causality="output" variability="continuous">
+    <ScalarVariable name="orbit.inclination" valueReference="121" description="Osculating inclination" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="actuator.delta_n" valueReference="122" description="Pitch-channel thrust deflection delta_n (Fig. 5 &apos;dn&apos;)" causality="output" variability="continuous">
+    <ScalarVariable name="orbit.eccentric_anomaly" valueReference="122" description="Osculating eccentric anomaly (psi of relations 31-32)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="orbit.semi_major_axis" valueReference="123" description="Osculating semi-major axis" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="track_angle" valueReference="123" description="Track angle chi, positive from north towards west (Fig. 6 &apos;hi&apos;)" causality="output" variability="continuous">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="orbit.eccentricity" valueReference="124" description="Osculating eccentricity" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="thrust" valueReference="124" description="Main-engine thrust after the ambient-pressure correction" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="orbit.inclination" valueReference="125" description="Osculating inclination" causality="output" variability="continuous">
+    <ScalarVariable name="aero.bank" valueReference="125" description="Aerodynamic bank angle mu, relation (24)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="orbit.perigee_altitude" valueReference="126" description="Osculating perigee altitude above the equatorial radius" causality="output" variability="continuous">
+    <ScalarVariable name="orbit.semi_major_axis" valueReference="126" description="Osculating semi-major axis" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="orbit.apogee_altitude" valueReference="127" description="Osculating apogee altitude above the equatorial radius (1e30 for an open orbit)" causality="output" variability="continuous">
+    <ScalarVariable name="orbit.perigee_altitude" valueReference="127" description="Osculating perigee altitude above the equatorial radius" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="orbit.eccentric_anomaly" valueReference="128" description="Osculating eccentric anomaly (psi of relations 31-32)" causality="output" variability="continuous">
-      <Real unit="rad"/>
+    <ScalarVariable name="orbit.apogee_altitude" valueReference="128" description="Osculating apogee altitude above the equatorial radius (1e30 for an open orbit)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="latitude" valueReference="129" description="Geocentric latitude" causality="output" variability="continuous">

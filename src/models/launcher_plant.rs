@@ -60,30 +60,33 @@ pub const OUTPUTS: [(&str, &str, &str); 39] = [
     ("mach", "1", "Mach number"),
     ("dynamic_pressure", "Pa", "Dynamic pressure"),
     ("mass", "kg", "Vehicle mass"),
-    ("thrust", "N", "Main-engine thrust after the ambient-pressure correction"),
     ("climb_angle", "rad", "Climb angle gamma (Fig. 5 'ga')"),
-    ("track_angle", "rad", "Track angle chi, positive from north towards west (Fig. 6 'hi')"),
+    // The 19 values the AttitudeController reads, in the order of its inputs (vr 106-124):
+    // a master passes them to the controller as one consecutive block, as read.
     ("attitude.start.roll", "rad", "Start-frame roll phi, relation (13) (Fig. 7 'fi')"),
     ("attitude.start.yaw", "rad", "Start-frame yaw psi, relation (13) (Fig. 6 'ps')"),
     ("attitude.start.pitch", "rad", "Start-frame pitch theta, relation (13) (Fig. 5 'Te')"),
     ("attitude.geographic.roll", "rad", "Geographic roll phi_g, relation (19)"),
     ("attitude.geographic.yaw", "rad", "Geographic yaw (heading) psi_g, positive towards west, relation (19)"),
     ("attitude.geographic.pitch", "rad", "Geographic pitch theta_g above the horizon, relation (19)"),
-    ("aero.alpha", "rad", "Incidence alpha, relation (24) (Fig. 5 'alfa')"),
-    ("aero.beta", "rad", "Sideslip beta*, relation (24) (Fig. 6 'beta')"),
-    ("aero.bank", "rad", "Aerodynamic bank angle mu, relation (24)"),
     ("rates.p", "rad/s", "Roll rate p (inertial, body axes) (Fig. 7 'p')"),
     ("rates.q", "rad/s", "Body rate q about y (yaw channel)"),
     ("rates.r", "rad/s", "Body rate r about z (pitch channel)"),
+    ("aero.alpha", "rad", "Incidence alpha, relation (24) (Fig. 5 'alfa')"),
+    ("aero.beta", "rad", "Sideslip beta*, relation (24) (Fig. 6 'beta')"),
     ("actuator.delta_l", "1", "Equivalent roll RCS deflection delta_l (Fig. 7 'dl')"),
     ("actuator.delta_m", "rad", "Yaw-channel thrust deflection delta_m (Fig. 6 'dm')"),
     ("actuator.delta_n", "rad", "Pitch-channel thrust deflection delta_n (Fig. 5 'dn')"),
-    ("orbit.semi_major_axis", "m", "Osculating semi-major axis"),
     ("orbit.eccentricity", "1", "Osculating eccentricity"),
     ("orbit.inclination", "rad", "Osculating inclination"),
+    ("orbit.eccentric_anomaly", "rad", "Osculating eccentric anomaly (psi of relations 31-32)"),
+    ("track_angle", "rad", "Track angle chi, positive from north towards west (Fig. 6 'hi')"),
+    ("thrust", "N", "Main-engine thrust after the ambient-pressure correction"),
+    // The others.
+    ("aero.bank", "rad", "Aerodynamic bank angle mu, relation (24)"),
+    ("orbit.semi_major_axis", "m", "Osculating semi-major axis"),
     ("orbit.perigee_altitude", "m", "Osculating perigee altitude above the equatorial radius"),
     ("orbit.apogee_altitude", "m", "Osculating apogee altitude above the equatorial radius (1e30 for an open orbit)"),
-    ("orbit.eccentric_anomaly", "rad", "Osculating eccentric anomaly (psi of relations 31-32)"),
     ("latitude", "rad", "Geocentric latitude"),
     ("longitude", "rad", "Earth-fixed longitude"),
     ("propellant_remaining", "kg", "Propellant left in the stage the vehicle is on"),
@@ -521,56 +524,65 @@ impl LauncherPlantFmu {
 
     /// Recomputes [`LauncherPlantFmu::out`] from the plant (after every change of it).
     fn refresh_out(&mut self) {
-        self.out = self.plant.as_ref().map(outputs_of);
+        // In place, value by value (building the array and moving it in costs a copy).
+        match &self.plant {
+            Some(plant) => write_outputs(plant, self.out.get_or_insert([0.0; OUTPUTS.len()])),
+            None => self.out = None,
+        }
     }
 }
 
-/// Real output `i` ([`OUTPUTS`] order) of a plant.
 /// The Real outputs of a plant in [`OUTPUTS`] order.
 fn outputs_of(plant: &Plant) -> [f64; OUTPUTS.len()] {
+    let mut out = [0.0; OUTPUTS.len()];
+    write_outputs(plant, &mut out);
+    out
+}
+
+/// Writes the Real outputs of a plant into `out` in [`OUTPUTS`] order.
+#[inline]
+fn write_outputs(plant: &Plant, out: &mut [f64; OUTPUTS.len()]) {
     let o = plant.outputs();
     let s = &o.state;
-    [
-        o.altitude_m,
-        s.speed_m_s,
-        o.mach,
-        o.dynamic_pressure_pa,
-        o.mass_kg,
-        o.thrust_n,
-        s.climb_gamma_rad,
-        s.track_chi_rad,
-        s.start.roll_phi_rad,
-        s.start.yaw_psi_rad,
-        s.start.pitch_theta_rad,
-        s.geographic.roll_phi_g_rad,
-        s.geographic.yaw_psi_g_rad,
-        s.geographic.pitch_theta_g_rad,
-        s.aero.incidence_alpha_rad,
-        s.aero.sideslip_beta_rad,
-        s.aero.bank_mu_rad,
-        s.body_rate_rad_s.x,
-        s.body_rate_rad_s.y,
-        s.body_rate_rad_s.z,
-        s.deflections.roll,
-        s.deflections.yaw_m_rad,
-        s.deflections.pitch_n_rad,
-        o.orbit.semi_major_axis_m,
-        o.orbit.eccentricity,
-        o.orbit.inclination_rad,
-        o.orbit.perigee_altitude_m,
-        o.orbit.apogee_altitude_m.min(1e30),
-        o.orbit.eccentric_anomaly_rad,
-        s.latitude_rad,
-        s.longitude_rad,
-        plant.propellant_remaining_kg(),
-        o.axial_acceleration_m_s2,
-        o.position_eci_m.x,
-        o.position_eci_m.y,
-        o.position_eci_m.z,
-        o.velocity_eci_m_s.x,
-        o.velocity_eci_m_s.y,
-        o.velocity_eci_m_s.z,
-    ]
+    out[0] = o.altitude_m;
+    out[1] = s.speed_m_s;
+    out[2] = o.mach;
+    out[3] = o.dynamic_pressure_pa;
+    out[4] = o.mass_kg;
+    out[5] = s.climb_gamma_rad;
+    out[6] = s.start.roll_phi_rad;
+    out[7] = s.start.yaw_psi_rad;
+    out[8] = s.start.pitch_theta_rad;
+    out[9] = s.geographic.roll_phi_g_rad;
+    out[10] = s.geographic.yaw_psi_g_rad;
+    out[11] = s.geographic.pitch_theta_g_rad;
+    out[12] = s.body_rate_rad_s.x;
+    out[13] = s.body_rate_rad_s.y;
+    out[14] = s.body_rate_rad_s.z;
+    out[15] = s.aero.incidence_alpha_rad;
+    out[16] = s.aero.sideslip_beta_rad;
+    out[17] = s.deflections.roll;
+    out[18] = s.deflections.yaw_m_rad;
+    out[19] = s.deflections.pitch_n_rad;
+    out[20] = o.orbit.eccentricity;
+    out[21] = o.orbit.inclination_rad;
+    out[22] = o.orbit.eccentric_anomaly_rad;
+    out[23] = s.track_chi_rad;
+    out[24] = o.thrust_n;
+    out[25] = s.aero.bank_mu_rad;
+    out[26] = o.orbit.semi_major_axis_m;
+    out[27] = o.orbit.perigee_altitude_m;
+    out[28] = o.orbit.apogee_altitude_m.min(1e30);
+    out[29] = s.latitude_rad;
+    out[30] = s.longitude_rad;
+    out[31] = plant.propellant_remaining_kg();
+    out[32] = o.axial_acceleration_m_s2;
+    out[33] = o.position_eci_m.x;
+    out[34] = o.position_eci_m.y;
+    out[35] = o.position_eci_m.z;
+    out[36] = o.velocity_eci_m_s.x;
+    out[37] = o.velocity_eci_m_s.y;
+    out[38] = o.velocity_eci_m_s.z;
 }
 
 /// Real output `i` ([`OUTPUTS`] order) of a plant (NaN beyond the table).
