@@ -674,7 +674,7 @@ impl Instance {
     }
 
     #[inline(always)]
-    fn check(&self, call: impl FnOnce() -> String, status: fmi2Status) -> Result<fmi2Status, CallError> {
+    fn check(&self, call: impl FnOnce() -> String, status: fmi2Status) -> Result<fmi2Status, Box<CallError>> {
         if status == fmi2Status::fmi2OK {
             Ok(status)
         } else {
@@ -685,12 +685,14 @@ impl Instance {
     /// The error of a call that did not return `fmi2OK` (off the path of the calls that do).
     #[cold]
     #[inline(never)]
-    fn call_error(&self, call: impl FnOnce() -> String, status: fmi2Status) -> CallError {
-        CallError { call: format!("{}: {}", self.name, call()), status, log: self.log.take() }
+    fn call_error(&self, call: impl FnOnce() -> String, status: fmi2Status) -> Box<CallError> {
+        // Boxed: a `Result<(), Box<CallError>>` is one register, which the calls of every
+        // step return and test.
+        Box::new(CallError { call: format!("{}: {}", self.name, call()), status, log: self.log.take() })
     }
 
     /// `fmi2SetDebugLogging(on, categories)`.
-    pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Result<(), CallError> {
+    pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Result<(), Box<CallError>> {
         let c: Vec<CString> = categories.iter().map(|s| CString::new(*s).expect("category without NUL")).collect();
         let p: Vec<fmi2String> = c.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: a live instance and an array of valid strings.
@@ -698,25 +700,25 @@ impl Instance {
         self.check(|| "fmi2SetDebugLogging".into(), s).map(|_| ())
     }
 
-    pub fn setup_experiment(&self, start: f64, stop: Option<f64>) -> Result<(), CallError> {
+    pub fn setup_experiment(&self, start: f64, stop: Option<f64>) -> Result<(), Box<CallError>> {
         // SAFETY: a live instance.
         let s = unsafe { (self.fmu.fns.setup_experiment)(self.comp, fmi2False, 0.0, start, stop.is_some() as fmi2Boolean, stop.unwrap_or(0.0)) };
         self.check(|| "fmi2SetupExperiment".into(), s).map(|_| ())
     }
 
-    pub fn enter_initialization_mode(&self) -> Result<(), CallError> {
+    pub fn enter_initialization_mode(&self) -> Result<(), Box<CallError>> {
         // SAFETY: a live instance.
         let s = unsafe { (self.fmu.fns.enter_initialization_mode)(self.comp) };
         self.check(|| "fmi2EnterInitializationMode".into(), s).map(|_| ())
     }
 
-    pub fn exit_initialization_mode(&self) -> Result<(), CallError> {
+    pub fn exit_initialization_mode(&self) -> Result<(), Box<CallError>> {
         // SAFETY: a live instance.
         let s = unsafe { (self.fmu.fns.exit_initialization_mode)(self.comp) };
         self.check(|| "fmi2ExitInitializationMode".into(), s).map(|_| ())
     }
 
-    pub fn terminate(&self) -> Result<(), CallError> {
+    pub fn terminate(&self) -> Result<(), Box<CallError>> {
         // SAFETY: a live instance.
         let s = unsafe { (self.fmu.fns.terminate)(self.comp) };
         self.check(|| "fmi2Terminate".into(), s).map(|_| ())
@@ -724,14 +726,14 @@ impl Instance {
 
     /// `fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = true)`.
     #[inline]
-    pub fn do_step(&self, t: f64, h: f64) -> Result<(), CallError> {
+    pub fn do_step(&self, t: f64, h: f64) -> Result<(), Box<CallError>> {
         // SAFETY: a live instance.
         let s = unsafe { (self.fmu.fns.do_step)(self.comp, t, h, fmi2True) };
         self.check(|| format!("fmi2DoStep(t = {t}, h = {h})"), s).map(|_| ())
     }
 
     #[inline]
-    pub fn get_real(&self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Result<(), CallError> {
+    pub fn get_real(&self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of the given length.
         let s = unsafe { (self.fmu.fns.get_real)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
@@ -739,7 +741,7 @@ impl Instance {
     }
 
     #[inline]
-    pub fn get_integer(&self, vrs: &[fmi2ValueReference], out: &mut [i32]) -> Result<(), CallError> {
+    pub fn get_integer(&self, vrs: &[fmi2ValueReference], out: &mut [i32]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of the given length.
         let s = unsafe { (self.fmu.fns.get_integer)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
@@ -747,14 +749,14 @@ impl Instance {
     }
 
     #[inline]
-    pub fn get_boolean(&self, vrs: &[fmi2ValueReference], out: &mut [fmi2Boolean]) -> Result<(), CallError> {
+    pub fn get_boolean(&self, vrs: &[fmi2ValueReference], out: &mut [fmi2Boolean]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of the given length.
         let s = unsafe { (self.fmu.fns.get_boolean)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check(|| "fmi2GetBoolean".into(), s).map(|_| ())
     }
 
-    pub fn get_string(&self, vrs: &[fmi2ValueReference]) -> Result<Vec<String>, CallError> {
+    pub fn get_string(&self, vrs: &[fmi2ValueReference]) -> Result<Vec<String>, Box<CallError>> {
         let mut p: Vec<fmi2String> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: arrays of the given length; the strings are copied right away.
         let s = unsafe { (self.fmu.fns.get_string)(self.comp, vrs.as_ptr(), vrs.len(), p.as_mut_ptr()) };
@@ -763,7 +765,7 @@ impl Instance {
     }
 
     #[inline]
-    pub fn set_real(&self, vrs: &[fmi2ValueReference], v: &[f64]) -> Result<(), CallError> {
+    pub fn set_real(&self, vrs: &[fmi2ValueReference], v: &[f64]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), v.len());
         // SAFETY: arrays of the given length.
         let s = unsafe { (self.fmu.fns.set_real)(self.comp, vrs.as_ptr(), vrs.len(), v.as_ptr()) };
@@ -771,7 +773,7 @@ impl Instance {
     }
 
     #[inline]
-    pub fn set_integer(&self, vrs: &[fmi2ValueReference], v: &[i32]) -> Result<(), CallError> {
+    pub fn set_integer(&self, vrs: &[fmi2ValueReference], v: &[i32]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), v.len());
         // SAFETY: arrays of the given length.
         let s = unsafe { (self.fmu.fns.set_integer)(self.comp, vrs.as_ptr(), vrs.len(), v.as_ptr()) };
@@ -779,14 +781,14 @@ impl Instance {
     }
 
     #[inline]
-    pub fn set_boolean(&self, vrs: &[fmi2ValueReference], v: &[fmi2Boolean]) -> Result<(), CallError> {
+    pub fn set_boolean(&self, vrs: &[fmi2ValueReference], v: &[fmi2Boolean]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), v.len());
         // SAFETY: arrays of the given length.
         let s = unsafe { (self.fmu.fns.set_boolean)(self.comp, vrs.as_ptr(), vrs.len(), v.as_ptr()) };
         self.check(|| "fmi2SetBoolean".into(), s).map(|_| ())
     }
 
-    pub fn set_string(&self, vrs: &[fmi2ValueReference], v: &[&str]) -> Result<(), CallError> {
+    pub fn set_string(&self, vrs: &[fmi2ValueReference], v: &[&str]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), v.len());
         let c: Vec<CString> = v.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
         let p: Vec<fmi2String> = c.iter().map(|s| s.as_ptr()).collect();

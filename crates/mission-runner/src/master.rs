@@ -180,7 +180,8 @@ impl Outputs {
         o
     }
 
-    fn read(&mut self, inst: &Instance, values: &mut Values) -> Result<(), CallError> {
+    #[inline(always)]
+    fn read(&mut self, inst: &Instance, values: &mut Values) -> Result<(), Box<CallError>> {
         if !self.real_vrs.is_empty() {
             inst.get_real(&self.real_vrs, &mut values.real[self.at.0..self.at.0 + self.real_vrs.len()])?;
         }
@@ -222,6 +223,10 @@ struct Inputs {
     /// `bias_on` ([`CommandBias`]; empty without one).
     bias: Vec<(usize, f64)>,
     bias_on: bool,
+    /// `Some(k)` when the Real inputs' sources are the consecutive values `k ..` of
+    /// [`Values::real`] (in the inputs' value-reference order): they are set from there,
+    /// without the gather into `real` (see [`Inputs::write`]).
+    real_run: Option<usize>,
 }
 
 impl Inputs {
@@ -254,13 +259,20 @@ impl Inputs {
         real.sort_by_key(|&(vr, _)| vr);
         (i.real_vrs, i.real_src) = real.into_iter().unzip();
         i.real = vec![0.0; i.real_vrs.len()];
+        i.real_run = consecutive_run(&i.real_src);
         i.int = vec![0; i.int_vrs.len()];
         i.boolean = vec![0; i.bool_vrs.len()];
         i
     }
 
-    fn write(&mut self, inst: &Instance, outputs: &[Outputs], values: &Values) -> Result<(), CallError> {
-        if !self.real_vrs.is_empty() {
+    #[inline(always)]
+    fn write(&mut self, inst: &Instance, outputs: &[Outputs], values: &Values) -> Result<(), Box<CallError>> {
+        if let (Some(k), false) = (self.real_run, self.bias_on) {
+            // The sources are one run of the values read: set from there (the FMUs' own
+            // layout: the plant reads the controller's commands this way, the controller
+            // the plant's 19 feedback values, see the value references of the plant).
+            inst.set_real(&self.real_vrs, &values.real[k..k + self.real_vrs.len()])?;
+        } else if !self.real_vrs.is_empty() {
             for (v, &k) in self.real.iter_mut().zip(&self.real_src) {
                 *v = at(&values.real, k);
             }
@@ -286,6 +298,12 @@ impl Inputs {
     }
 }
 
+/// `Some(src[0])` when `src` is a non-empty run of consecutive indices `src[0], src[0] + 1, ..`.
+fn consecutive_run(src: &[usize]) -> Option<usize> {
+    let &k = src.first()?;
+    src.iter().enumerate().all(|(i, &s)| s == k + i).then_some(k)
+}
+
 /// `values[k]` for an index of the run's index tables ([`Inputs`]' `*_src`,
 /// [`Master`]'s `real_src` and `int_src`) without a bounds check: [`Master::new`] checks
 /// every index of those tables against the length of its [`Values`] vector, and the
@@ -306,8 +324,8 @@ fn send_if_changed<T: Copy + PartialEq>(
     src: &[usize],
     values: &[T],
     sent: &mut bool,
-    set: impl FnOnce(&[T]) -> Result<(), CallError>,
-) -> Result<(), CallError> {
+    set: impl FnOnce(&[T]) -> Result<(), Box<CallError>>,
+) -> Result<(), Box<CallError>> {
     if buf.is_empty() {
         return Ok(());
     }
@@ -325,7 +343,7 @@ fn send_if_changed<T: Copy + PartialEq>(
     Ok(())
 }
 
-/// The FMU output behind each Real field of [`Sample`], in [`sample_from`]'s order (the
+/// The FMU output behind each Real field of [`Sample`], in [`fill_sample`]'s order (the
 /// time is the master's).
 pub const SAMPLE_REALS: [&str; 34] = [
     "altitude",
@@ -364,49 +382,56 @@ pub const SAMPLE_REALS: [&str; 34] = [
     "velocity_eci.z",
 ];
 
-/// The FMU output behind each Integer field of [`Sample`], in [`sample_from`]'s order.
+/// The FMU output behind each Integer field of [`Sample`], in [`fill_sample`]'s order.
 pub const SAMPLE_INTEGERS: [&str; 3] = ["guidance.phase", "stage", "guidance.angle_set"];
 
-/// The sample at time `t` from the values of [`SAMPLE_REALS`] and [`SAMPLE_INTEGERS`]
-/// (`r(k)`, `i(k)`: the value of entry k).
+/// Writes the sample at time `t` from the values of [`SAMPLE_REALS`] and
+/// [`SAMPLE_INTEGERS`] (`r(k)`, `i(k)`: the value of entry k) into `s`, field by field:
+/// each value goes from the read values to its field with no copy in between (a `Sample {
+/// .. }` literal of 37 gathered values has the compiler keep them on the stack first).
 #[inline(always)]
-fn sample_from(t: f64, r: impl Fn(usize) -> f64, i: impl Fn(usize) -> i32) -> Sample {
-    Sample {
-        time_s: t,
-        phase: i(0),
-        stage: i(1),
-        altitude_m: r(0),
-        speed_m_s: r(1),
-        mach: r(2),
-        dynamic_pressure_pa: r(3),
-        mass_kg: r(4),
-        thrust_n: r(5),
-        propellant_kg: r(6),
-        climb_angle_rad: r(7),
-        pitch_rad: r(8),
-        pitch_desired_rad: r(9),
-        alpha_rad: r(10),
-        yaw_rad: r(11),
-        yaw_desired_rad: r(12),
-        beta_rad: r(13),
-        track_angle_rad: r(14),
-        roll_rate_rad_s: r(15),
-        roll_rad: r(16),
-        delta_l: r(17),
-        delta_m_rad: r(18),
-        delta_n_rad: r(19),
-        geographic_pitch_rad: r(20),
-        geographic_yaw_rad: r(21),
-        geographic_roll_rad: r(22),
-        angle_set: i(2),
-        semi_major_axis_m: r(23),
-        eccentricity: r(24),
-        inclination_rad: r(25),
-        perigee_altitude_m: r(26),
-        apogee_altitude_m: r(27),
-        position_eci_m: [r(28), r(29), r(30)],
-        velocity_eci_m_s: [r(31), r(32), r(33)],
-    }
+fn fill_sample(s: &mut Sample, t: f64, r: impl Fn(usize) -> f64, i: impl Fn(usize) -> i32) {
+    s.time_s = t;
+    s.phase = i(0);
+    s.stage = i(1);
+    s.altitude_m = r(0);
+    s.speed_m_s = r(1);
+    s.mach = r(2);
+    s.dynamic_pressure_pa = r(3);
+    s.mass_kg = r(4);
+    s.thrust_n = r(5);
+    s.propellant_kg = r(6);
+    s.climb_angle_rad = r(7);
+    s.pitch_rad = r(8);
+    s.pitch_desired_rad = r(9);
+    s.alpha_rad = r(10);
+    s.yaw_rad = r(11);
+    s.yaw_desired_rad = r(12);
+    s.beta_rad = r(13);
+    s.track_angle_rad = r(14);
+    s.roll_rate_rad_s = r(15);
+    s.roll_rad = r(16);
+    s.delta_l = r(17);
+    s.delta_m_rad = r(18);
+    s.delta_n_rad = r(19);
+    s.geographic_pitch_rad = r(20);
+    s.geographic_yaw_rad = r(21);
+    s.geographic_roll_rad = r(22);
+    s.angle_set = i(2);
+    s.semi_major_axis_m = r(23);
+    s.eccentricity = r(24);
+    s.inclination_rad = r(25);
+    s.perigee_altitude_m = r(26);
+    s.apogee_altitude_m = r(27);
+    s.position_eci_m[0] = r(28);
+    s.position_eci_m[1] = r(29);
+    s.position_eci_m[2] = r(30);
+    s.velocity_eci_m_s[0] = r(31);
+    s.velocity_eci_m_s[1] = r(32);
+    s.velocity_eci_m_s[2] = r(33);
+    // Every field of Sample is named here (no `..`): a field added to Sample fails to
+    // compile until it is filled above.
+    let Sample { time_s: _, phase: _, stage: _, altitude_m: _, speed_m_s: _, mach: _, dynamic_pressure_pa: _, mass_kg: _, thrust_n: _, propellant_kg: _, climb_angle_rad: _, pitch_rad: _, pitch_desired_rad: _, alpha_rad: _, yaw_rad: _, yaw_desired_rad: _, beta_rad: _, track_angle_rad: _, roll_rate_rad_s: _, roll_rad: _, delta_l: _, delta_m_rad: _, delta_n_rad: _, geographic_pitch_rad: _, geographic_yaw_rad: _, geographic_roll_rad: _, angle_set: _, semi_major_axis_m: _, eccentricity: _, inclination_rad: _, perigee_altitude_m: _, apogee_altitude_m: _, position_eci_m: _, velocity_eci_m_s: _ } = s;
 }
 
 /// The guidance phase of the end of the mission (cut-off).
@@ -687,29 +712,22 @@ impl Master {
         Ok(())
     }
 
-    fn read_outputs(&mut self, of: impl Fn(usize) -> bool) -> Result<(), CallError> {
-        for (i, (o, inst)) in self.outputs.iter_mut().zip(&self.instances).enumerate() {
-            if of(i) {
-                o.read(inst, &mut self.values)?;
-            }
-        }
-        Ok(())
-    }
-
     /// Sets the inputs of FMU `to` from the values read.
-    fn write_inputs(&mut self, to: usize) -> Result<(), CallError> {
+    #[inline(always)]
+    fn write_inputs(&mut self, to: usize) -> Result<(), Box<CallError>> {
         self.inputs[to].write(&self.instances[to], &self.outputs, &self.values)
     }
 
-    fn sample(&self, t: f64) -> Sample {
+    /// Writes the sample of the values read at `t` into `s`.
+    #[inline(always)]
+    fn sample(&self, s: &mut Sample, t: f64) {
         let (real, int) = (&self.values.real[..], &self.values.int[..]);
-        let mut s = sample_from(t, |k| at(real, self.real_src[k]), |k| at(int, self.int_src[k]));
+        fill_sample(s, t, |k| at(real, self.real_src[k]), |k| at(int, self.int_src[k]));
         // The plant FMU reports the apogee of an open orbit as 1e30 (its documented
         // stand-in for infinity); the in-process record has +inf there.
         if s.apogee_altitude_m >= OPEN_ORBIT_APOGEE_M {
             s.apogee_altitude_m = f64::INFINITY;
         }
-        s
     }
 
     /// Flies from t = 0 (after [`Master::initialise`]): steps of `opts.step` with
@@ -727,10 +745,6 @@ impl Master {
             Coupling::GaussSeidel => self.order.clone()?,
             Coupling::Jacobi => ((0..self.instances.len()).collect(), Vec::new()),
         };
-        let mut is_direct = vec![false; self.instances.len()];
-        for &i in &direct {
-            is_direct[i] = true;
-        }
         let wall = std::time::Instant::now();
         let n_stop = (opts.stop / h).round() as usize;
         let n_coast = (opts.coast.max(0.0) / h).round() as usize;
@@ -742,13 +756,16 @@ impl Master {
         let mut at_end: Option<Sample> = None;
         let mut t = 0.0_f64;
         let mut k = 0usize;
+        let mut s = Sample::default();
         loop {
-            self.read_outputs(|i| is_direct[i]).map_err(|e| e.to_string())?;
+            for &f in &direct {
+                self.outputs[f].read(&self.instances[f], &mut self.values).map_err(|e| e.to_string())?;
+            }
             for &f in &fed {
                 self.write_inputs(f).map_err(|e| e.to_string())?;
                 self.outputs[f].read(&self.instances[f], &mut self.values).map_err(|e| e.to_string())?;
             }
-            let s = self.sample(t);
+            self.sample(&mut s, t);
             let phase = self.values.int[self.phase_src];
             if phase == END_OF_MISSION_PHASE && at_end.is_none() {
                 at_end = Some(s);
@@ -797,7 +814,7 @@ impl Master {
             }
             if let Some(e) = failed {
                 stop_reason = StopReason::StepFailed;
-                failure = Some(e);
+                failure = Some(*e);
                 break;
             }
             if opts.index_time {
