@@ -200,7 +200,7 @@ fn part_two(reps: usize) {
         fmu_s = fmu_s.min(b);
     }
     ratios.sort_by(f64::total_cmp);
-    println!("2. Reference mission to the cut-off ({t_cut:.2} s simulated, {steps} communication steps of 10 ms)");
+    println!("2. Reference mission to the cut-off ({t_cut:.2} s simulated, {steps} communication steps of {:.0} ms)", opts.step * 1e3);
     println!("   in-process (mission::fly)      {:10.1} ms   {:8.0} x real time   {:6.1} us per simulated second", in_s * 1e3, t_cut / in_s, in_s * 1e6 / t_cut);
     println!("   two FMUs through the C API     {:10.1} ms   {:8.0} x real time   {:6.1} us per simulated second", fmu_s * 1e3, t_cut / fmu_s, fmu_s * 1e6 / t_cut);
     println!(

@@ -22,22 +22,26 @@ fn main() {
     let mut ints = [0i32; 2];
     let mut bools = [0i32; 1];
     let mut t = 0.0;
+    // The mode is chosen once: a `match` on the mode string inside the loop cost about 30
+    // instructions per call, which the figures of this probe included before.
+    let mut call: Box<dyn FnMut()> = match what.as_str() {
+        "setbool" => Box::new(|| plant.set_boolean(black_box(&[203]), &[0]).unwrap()),
+        "setreal" => Box::new(|| ctrl.set_real(black_box(&vr_in), &vals).unwrap()),
+        "getreal" => Box::new(|| ctrl.get_real(black_box(&vr_out), &mut out).unwrap()),
+        "getreal1" => Box::new(|| ctrl.get_real(black_box(&vr_out[..1]), &mut out[..1]).unwrap()),
+        "getint" => Box::new(|| ctrl.get_integer(black_box(&[221, 222]), &mut ints).unwrap()),
+        "getint1" => Box::new(|| plant.get_integer(black_box(&[190]), &mut ints[..1]).unwrap()),
+        "getbool" => Box::new(|| ctrl.get_boolean(black_box(&[220]), &mut bools).unwrap()),
+        "getint0" => Box::new(|| ctrl.get_integer(black_box(&[]), &mut ints[..0]).unwrap()),
+        "dostep" => Box::new(|| {
+            ctrl.do_step(t, 1e-3).unwrap();
+            t += 1e-3;
+        }),
+        _ => Box::new(|| {}),
+    };
     for _ in 0..n {
-        match what.as_str() {
-            "setbool" => plant.set_boolean(black_box(&[203]), &[0]).unwrap(),
-            "setreal" => ctrl.set_real(black_box(&vr_in), &vals).unwrap(),
-            "getreal" => ctrl.get_real(black_box(&vr_out), &mut out).unwrap(),
-            "getreal1" => ctrl.get_real(black_box(&vr_out[..1]), &mut out[..1]).unwrap(),
-            "getint" => ctrl.get_integer(black_box(&[221, 222]), &mut ints).unwrap(),
-            "getint1" => plant.get_integer(black_box(&[190]), &mut ints[..1]).unwrap(),
-            "getbool" => ctrl.get_boolean(black_box(&[220]), &mut bools).unwrap(),
-            "getint0" => ctrl.get_integer(black_box(&[]), &mut ints[..0]).unwrap(),
-            "dostep" => {
-                ctrl.do_step(t, 1e-3).unwrap();
-                t += 1e-3;
-            }
-            _ => {}
-        }
+        call();
     }
+    drop(call);
     black_box((out, ints, bools));
 }
