@@ -210,3 +210,98 @@ fn block_calls_refuse_what_the_checked_path_refuses_with_its_messages() {
     free::<Plant>(alone);
     free::<Plant>(run);
 }
+
+fn get_ints<M: FmiModel>(c: fmi2Component, vrs: &[u32]) -> Vec<i32> {
+    let mut out = vec![-7; vrs.len()];
+    // SAFETY: arrays of the given length.
+    assert_eq!(unsafe { e::fmi2_get_integer::<M>(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, fmi2OK, "{vrs:?}");
+    out
+}
+
+fn get_bools<M: FmiModel>(c: fmi2Component, vrs: &[u32]) -> Vec<i32> {
+    let mut out = vec![-7; vrs.len()];
+    // SAFETY: arrays of the given length.
+    assert_eq!(unsafe { e::fmi2_get_boolean::<M>(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }, fmi2OK, "{vrs:?}");
+    out
+}
+
+/// The Integer and Boolean output blocks of `M` against the per-value path: a call with a
+/// value reference outside the block in front goes through the model's getters for every
+/// value; the block's value references alone, one by one and reversed, through the block.
+/// Returns the block values.
+fn discrete_blocks_match<M: FmiModel>(c: fmi2Component) -> (Vec<i32>, Vec<i32>) {
+    let other = |kind: VarKind, first: u32, len: usize| {
+        M::variables().into_iter().find(|v| v.kind == kind && !(first..first + len as u32).contains(&v.value_reference)).unwrap().value_reference
+    };
+    let int_block: Vec<u32> = (0..M::INTEGER_OUTPUT_BLOCK_LEN as u32).map(|k| M::INTEGER_OUTPUT_BLOCK_FIRST + k).collect();
+    let bool_block: Vec<u32> = (0..M::BOOLEAN_OUTPUT_BLOCK_LEN as u32).map(|k| M::BOOLEAN_OUTPUT_BLOCK_FIRST + k).collect();
+    let mut results = Vec::new();
+    for (block, outside, get) in [
+        (&int_block, other(VarKind::Integer, M::INTEGER_OUTPUT_BLOCK_FIRST, int_block.len()), get_ints::<M> as fn(fmi2Component, &[u32]) -> Vec<i32>),
+        (&bool_block, other(VarKind::Boolean, M::BOOLEAN_OUTPUT_BLOCK_FIRST, bool_block.len()), get_bools::<M>),
+    ] {
+        assert!(!block.is_empty());
+        let mut slow = vec![outside];
+        slow.extend(block.iter());
+        let reference = get(c, &slow)[1..].to_vec();
+        assert_eq!(get(c, block), reference, "block {block:?}");
+        for (k, &r) in block.iter().enumerate() {
+            assert_eq!(get(c, &[r]), [reference[k]], "vr {r}");
+        }
+        let reversed: Vec<u32> = block.iter().rev().copied().collect();
+        let mut want = reference.clone();
+        want.reverse();
+        assert_eq!(get(c, &reversed), want);
+        results.push(reference);
+    }
+    let bools = results.pop().unwrap();
+    (results.pop().unwrap(), bools)
+}
+
+/// The Integer and Boolean output blocks (the plant's stage and engine.is_cut_off, the
+/// controller's phase, angle set and cut-off) give what the models' getters give, over a
+/// whole coupled flight (every stage, every phase, both angle sets, the cut-off), checked
+/// at every change and every 10 s.
+#[test]
+fn discrete_output_blocks_equal_the_per_value_path() {
+    let cb = callbacks(logger);
+    let plant = instantiate::<Plant>(&cb);
+    let ctrl = instantiate::<Ctrl>(&cb);
+    let feedback = real_vrs::<Ctrl>(Causality::Input);
+    let feedback_src: Vec<u32> = (0..feedback.len() as u32).map(|k| 106 + k).collect();
+    let (h, mut t) = (0.02, 0.0);
+    let mut seen = std::collections::BTreeSet::new();
+    let mut last = None;
+    for k in 0..33_000 {
+        // Gauss-Seidel: plant outputs -> controller -> plant inputs, as mission-runner.
+        let (s, y) = get::<Plant>(plant, &feedback_src);
+        assert_eq!(s, fmi2OK);
+        assert_eq!(set::<Ctrl>(ctrl, &feedback, &y), fmi2OK);
+        let stage = get_ints::<Plant>(plant, &[190]);
+        unsafe { assert_eq!(e::fmi2_set_integer::<Ctrl>(ctrl, [150].as_ptr(), 1, stage.as_ptr()), fmi2OK) };
+        let (s, u) = get::<Ctrl>(ctrl, &[200, 201, 202]);
+        assert_eq!(s, fmi2OK);
+        let cut = get_bools::<Ctrl>(ctrl, &[220]);
+        assert_eq!(set::<Plant>(plant, &[200, 201, 202], &u), fmi2OK);
+        unsafe { assert_eq!(e::fmi2_set_boolean::<Plant>(plant, [203].as_ptr(), 1, cut.as_ptr()), fmi2OK) };
+        let now = (discrete_blocks_match::<Plant>(plant), discrete_blocks_match::<Ctrl>(ctrl));
+        if last.as_ref() != Some(&now) || k % 500 == 0 {
+            seen.insert(now.clone());
+            last = Some(now);
+        }
+        unsafe {
+            assert_eq!(e::fmi2_do_step::<Ctrl>(ctrl, t, h, 1), fmi2OK);
+            assert_eq!(e::fmi2_do_step::<Plant>(plant, t, h, 1), fmi2OK);
+        }
+        t += h;
+    }
+    let stages: std::collections::BTreeSet<i32> = seen.iter().map(|((i, _), _)| i[0]).collect();
+    let phases: std::collections::BTreeSet<i32> = seen.iter().map(|(_, (i, _))| i[0]).collect();
+    let angle_sets: std::collections::BTreeSet<i32> = seen.iter().map(|(_, (i, _))| i[1]).collect();
+    assert_eq!(stages.into_iter().collect::<Vec<_>>(), [1, 2, 3]);
+    assert_eq!(phases.into_iter().collect::<Vec<_>>(), [1, 2, 3, 4, 5, 6, 7, 8]);
+    assert_eq!(angle_sets.into_iter().collect::<Vec<_>>(), [1, 2]);
+    assert!(seen.iter().any(|((_, plant_cut), (_, ctrl_cut))| plant_cut[0] == fmi2True && ctrl_cut[0] == fmi2True), "the cut-off seen by both");
+    free::<Plant>(plant);
+    free::<Ctrl>(ctrl);
+}

@@ -433,7 +433,7 @@ fn value_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, e: String) -> Fail {
 }
 
 macro_rules! getter {
-    ($(#[$doc:meta])* $fn_name:ident, $func:expr, $kind:expr, $cty:ty, |$m:ident, $vr:ident| $get:expr) => {
+    ($(#[$doc:meta])* $fn_name:ident, $func:expr, $kind:expr, $cty:ty, $block:ident, $first:ident, $len:ident, |$m:ident, $vr:ident| $get:expr) => {
         $(#[$doc])*
         ///
         /// # Safety
@@ -450,6 +450,14 @@ macro_rules! getter {
                     // are made only on failure.
                     let want = access::want($kind);
                     inst.model.update_outputs();
+                    // The model's output block ([`FmiModel::integer_output_block`]): when
+                    // every value reference is in it, one load each; else the per-value
+                    // path below, from the first value.
+                    let block = inst.model.$block();
+                    let block = &block[..block.len().min(M::$len)];
+                    if !block.is_empty() && discrete_block_get(block, M::$first, vrs, out) {
+                        return status_of(fmi2OK);
+                    }
                     let $m = &inst.model;
                     for (&$vr, o) in vrs.iter().zip(out.iter_mut()) {
                         if inst.access($vr) & access::KIND_MASK != want {
@@ -574,10 +582,26 @@ fn get_real_checked<M: FmiModel>(inst: &Instance<M>, vrs: &[u32], out: &mut [f64
     status_of(fmi2OK)
 }
 getter!(/// `fmi2GetInteger`.
-    fmi2_get_integer, Func::GetInteger, VarKind::Integer, fmi2Integer, |m, r| m.get_integer(r));
+    fmi2_get_integer, Func::GetInteger, VarKind::Integer, fmi2Integer,
+    integer_output_block, INTEGER_OUTPUT_BLOCK_FIRST, INTEGER_OUTPUT_BLOCK_LEN, |m, r| m.get_integer(r));
 getter!(/// `fmi2GetBoolean` (writes `fmi2True`/`fmi2False`).
     fmi2_get_boolean, Func::GetBoolean, VarKind::Boolean, fmi2Boolean,
+    boolean_output_block, BOOLEAN_OUTPUT_BLOCK_FIRST, BOOLEAN_OUTPUT_BLOCK_LEN,
     |m, r| m.get_boolean(r).map(|b| if b { fmi2True } else { fmi2False }));
+
+/// The Integer/Boolean getters' fast path: `out[i] = block[vrs[i] - first]` for every value
+/// reference inside the block (true), or false at the first outside it (`out` then holds
+/// some of the values, which the per-value path writes again).
+#[inline(always)]
+fn discrete_block_get(block: &[i32], first: u32, vrs: &[u32], out: &mut [i32]) -> bool {
+    for (&r, o) in vrs.iter().zip(out.iter_mut()) {
+        match block.get(r.wrapping_sub(first) as usize) {
+            Some(&x) => *o = x,
+            None => return false,
+        }
+    }
+    true
+}
 
 /// `fmi2GetString`: the pointers stay valid until the next `fmi2GetString` on this
 /// instance (or its freeing); the instance owns the strings.

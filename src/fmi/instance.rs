@@ -558,6 +558,16 @@ fn check_blocks<M: FmiModel>(index: &VrIndex) -> Result<(), String> {
             return Err(format!("output block: value reference {vr} is not a Real variable"));
         }
     }
+    for (first, len, kind, what) in [
+        (M::INTEGER_OUTPUT_BLOCK_FIRST, M::INTEGER_OUTPUT_BLOCK_LEN, VarKind::Integer, "Integer"),
+        (M::BOOLEAN_OUTPUT_BLOCK_FIRST, M::BOOLEAN_OUTPUT_BLOCK_LEN, VarKind::Boolean, "Boolean"),
+    ] {
+        for vr in (0..len as u32).map(|k| first + k) {
+            if index.access(vr) & access::KIND_MASK != access::want(kind) {
+                return Err(format!("{what} output block: value reference {vr} is not a {what} variable"));
+            }
+        }
+    }
     for k in 0..M::REAL_INPUT_BLOCK_LEN as u32 {
         let vr = M::REAL_INPUT_BLOCK_FIRST + k;
         if index.access(vr) & input != input {

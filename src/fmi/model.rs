@@ -97,6 +97,29 @@ pub trait FmiModel: Sized + Send + 'static {
         &mut []
     }
 
+    /// The same fast path for `fmi2GetInteger` and `fmi2GetBoolean`: value references
+    /// `INTEGER_OUTPUT_BLOCK_FIRST + k` for `k < INTEGER_OUTPUT_BLOCK_LEN` are served from
+    /// `integer_output_block()[k]` (and the Boolean ones from `boolean_output_block()`, as
+    /// `fmi2True`/`fmi2False`) without a call of [`FmiModel::get_integer`] /
+    /// [`FmiModel::get_boolean`], which must return the same values. A call with a value
+    /// reference outside the block goes through those. The layer checks at instantiation
+    /// that every value reference of a block is a variable of that type.
+    const INTEGER_OUTPUT_BLOCK_FIRST: u32 = 0;
+    const INTEGER_OUTPUT_BLOCK_LEN: usize = 0;
+    /// See [`FmiModel::INTEGER_OUTPUT_BLOCK_FIRST`]; empty (the default): no fast path.
+    #[inline(always)]
+    fn integer_output_block(&self) -> &[i32] {
+        &[]
+    }
+    /// See [`FmiModel::INTEGER_OUTPUT_BLOCK_FIRST`].
+    const BOOLEAN_OUTPUT_BLOCK_FIRST: u32 = 0;
+    const BOOLEAN_OUTPUT_BLOCK_LEN: usize = 0;
+    /// See [`FmiModel::INTEGER_OUTPUT_BLOCK_FIRST`]: `fmi2True` (1) or `fmi2False` (0) each.
+    #[inline(always)]
+    fn boolean_output_block(&self) -> &[i32] {
+        &[]
+    }
+
     /// Direct feedthrough: called by the layer at the start of every `fmi2GetReal`,
     /// `fmi2GetInteger`, `fmi2GetBoolean` and `fmi2GetString` (after the state check), so that
     /// a model whose outputs depend on its inputs at the same communication point can bring

@@ -29,6 +29,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::Gains;
 use crate::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
+use crate::fmi::types::{fmi2False, fmi2True};
 use crate::fmi::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
 use crate::guidance::{Guidance, GuidanceParams, LawKind, Phase};
 use crate::frames::{GeographicAngles, StartAngles};
@@ -177,6 +178,10 @@ pub struct AttitudeControllerFmu {
     /// The Real outputs in [`REAL_OUTPUTS`] order (value references 200-205), refreshed
     /// whenever the controller changes.
     out: [f64; REAL_OUTPUTS.len()],
+    /// `guidance.phase`, `guidance.angle_set` (vr 221, 222) and `engine.cutoff` (220) as
+    /// the layer's Integer and Boolean output blocks serve them, refreshed with `out`.
+    int_out: [i32; 2],
+    bool_out: [i32; 1],
     time_s: f64,
     /// In the step mode (after `fmi2ExitInitializationMode`): the getters take samples.
     stepping: bool,
@@ -280,6 +285,9 @@ impl AttitudeControllerFmu {
     /// Recomputes [`AttitudeControllerFmu::out`] from the controller.
     fn refresh_out(&mut self) {
         self.out = std::array::from_fn(|i| self.output_value(i));
+        let o = &self.controller.outputs;
+        self.int_out = [o.phase.index(), o.law.angle_set()];
+        self.bool_out = [if o.cut_off { fmi2True } else { fmi2False }];
     }
 
     fn output_value(&self, i: usize) -> f64 {
@@ -459,6 +467,8 @@ impl FmiModel for AttitudeControllerFmu {
             stage: 1,
             controller: Controller::new(params),
             out: [0.0; REAL_OUTPUTS.len()],
+            int_out: [0; 2],
+            bool_out: [0; 1],
             time_s: 0.0,
             stepping: false,
             inputs_changed: false,
@@ -473,6 +483,18 @@ impl FmiModel for AttitudeControllerFmu {
     #[inline]
     fn real_output_block(&self) -> Option<&[f64]> {
         Some(&self.out)
+    }
+    const INTEGER_OUTPUT_BLOCK_FIRST: u32 = vr::PHASE;
+    const INTEGER_OUTPUT_BLOCK_LEN: usize = 2;
+    #[inline]
+    fn integer_output_block(&self) -> &[i32] {
+        &self.int_out
+    }
+    const BOOLEAN_OUTPUT_BLOCK_FIRST: u32 = vr::CUTOFF;
+    const BOOLEAN_OUTPUT_BLOCK_LEN: usize = 1;
+    #[inline]
+    fn boolean_output_block(&self) -> &[i32] {
+        &self.bool_out
     }
     const REAL_INPUT_BLOCK_FIRST: u32 = vr::INPUT;
     const REAL_INPUT_BLOCK_LEN: usize = REAL_INPUTS.len() + 1;

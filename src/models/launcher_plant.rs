@@ -25,6 +25,7 @@ use serde::{Deserialize, Serialize};
 
 use super::vehicle_buffer::{VehicleBuffer, AERO_COEFFICIENTS, MAX_MACH_ROWS, MAX_MASS_ROWS, MAX_STAGES, MAX_THRUST_ROWS};
 use crate::dynamics::{FormulationSettings, GravityModel, StateVector, STATE_LEN};
+use crate::fmi::types::{fmi2False, fmi2True};
 use crate::fmi::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
 use crate::plant::{InitialConditions, Plant, PlantConfig};
 use crate::vehicle::actuators::Commands;
@@ -161,6 +162,10 @@ pub struct LauncherPlantFmu {
     /// plant changes (initialization, every step, a restored state): `fmi2GetReal` of an
     /// output is one array load. `None` before the plant exists.
     out: Option<[f64; OUTPUTS.len()]>,
+    /// `stage` (vr 190) and `engine.is_cut_off` (191, `fmi2True`/`fmi2False`) as the layer's
+    /// Integer and Boolean output blocks serve them, refreshed with `out` and served while
+    /// `out` is (without a plant the getters answer).
+    discrete_out: [i32; 2],
     /// Start time of the experiment (the plant's mission time is relative to lift-off at 0).
     time_s: f64,
     failure: Option<String>,
@@ -526,7 +531,10 @@ impl LauncherPlantFmu {
     fn refresh_out(&mut self) {
         // In place, value by value (building the array and moving it in costs a copy).
         match &self.plant {
-            Some(plant) => write_outputs(plant, self.out.get_or_insert([0.0; OUTPUTS.len()])),
+            Some(plant) => {
+                write_outputs(plant, self.out.get_or_insert([0.0; OUTPUTS.len()]));
+                self.discrete_out = [plant.outputs().stage as i32, if plant.cut_off_time_s().is_some() { fmi2True } else { fmi2False }];
+            }
             None => self.out = None,
         }
     }
@@ -769,6 +777,18 @@ impl FmiModel for LauncherPlantFmu {
     fn real_output_block(&self) -> Option<&[f64]> {
         self.out.as_ref().map(|o| o.as_slice())
     }
+    const INTEGER_OUTPUT_BLOCK_FIRST: u32 = vr::STAGE;
+    const INTEGER_OUTPUT_BLOCK_LEN: usize = 1;
+    #[inline]
+    fn integer_output_block(&self) -> &[i32] {
+        if self.out.is_some() { &self.discrete_out[..1] } else { &[] }
+    }
+    const BOOLEAN_OUTPUT_BLOCK_FIRST: u32 = vr::IS_CUT_OFF;
+    const BOOLEAN_OUTPUT_BLOCK_LEN: usize = 1;
+    #[inline]
+    fn boolean_output_block(&self) -> &[i32] {
+        if self.out.is_some() { &self.discrete_out[1..] } else { &[] }
+    }
     const REAL_INPUT_BLOCK_FIRST: u32 = vr::U_L;
     const REAL_INPUT_BLOCK_LEN: usize = 3;
     #[inline]
@@ -961,6 +981,7 @@ impl LauncherPlantFmu {
             cutoff_input: s.cutoff_input,
             plant: None,
             out: None,
+            discrete_out: [1, fmi2False],
             time_s: s.time_s,
             failure: s.failure.clone(),
             plant_generation: 0,
@@ -1109,6 +1130,7 @@ impl LauncherPlantFmu {
             cutoff_input: false,
             plant: None,
             out: None,
+            discrete_out: [1, fmi2False],
             time_s: 0.0,
             failure: None,
             plant_generation: 0,
