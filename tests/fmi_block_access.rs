@@ -2,7 +2,8 @@
 //! run of consecutive ones inside a model's Real output or input block is served as one
 //! copy (`fmi::export::block_run`); every other call goes value by value. Whatever the
 //! path, a call must give what the same values read or written one at a time give, and
-//! refuse what they refuse with the same message.
+//! refuse what they refuse with the same message. The Integer and Boolean getters' output
+//! blocks (one load per value) must give what the models' own getters give.
 //!
 //! Both FMUs are driven through the layer's C-ABI entry points
 //! (`microlauncher::fmi::export::fmi2_*::<Model>`), as in `tests/alloc_free_stepping.rs`.
