@@ -1020,6 +1020,80 @@ impl LauncherPlantFmu {
 mod tests {
     use super::fmi_name_of_vehicle_path as name;
 
+    /// Every Real output's value is the plant quantity its name says: the block
+    /// (`write_outputs`, by index) against a lookup by name written separately here, after
+    /// some flight with a cut-off (the table's order is the value references' order, and
+    /// the block was reordered once).
+    #[test]
+    fn every_real_output_carries_the_quantity_of_its_name() {
+        use crate::fmi::logging::LogSink;
+        use crate::fmi::{FmiModel, Logger};
+        let sink = LogSink::new(None, std::ptr::null_mut(), std::ffi::CString::new("test").unwrap(), &[], false);
+        let mut log = Logger::new(&sink);
+        let mut m = super::LauncherPlantFmu::fresh(None);
+        m.enter_initialization(0.0, None, &mut log).unwrap();
+        m.exit_initialization(&mut log).unwrap();
+        m.commands = [0.01, -0.002, 0.003];
+        for k in 0..1500 {
+            let _ = m.do_step(k as f64 * 0.02, 0.02, &mut log);
+        }
+        let plant = m.plant.as_ref().unwrap();
+        let o = plant.outputs();
+        let s = &o.state;
+        let by_name = |name: &str| -> f64 {
+            match name {
+                "altitude" => o.altitude_m,
+                "speed" => s.speed_m_s,
+                "mach" => o.mach,
+                "dynamic_pressure" => o.dynamic_pressure_pa,
+                "mass" => o.mass_kg,
+                "thrust" => o.thrust_n,
+                "climb_angle" => s.climb_gamma_rad,
+                "track_angle" => s.track_chi_rad,
+                "attitude.start.roll" => s.start.roll_phi_rad,
+                "attitude.start.yaw" => s.start.yaw_psi_rad,
+                "attitude.start.pitch" => s.start.pitch_theta_rad,
+                "attitude.geographic.roll" => s.geographic.roll_phi_g_rad,
+                "attitude.geographic.yaw" => s.geographic.yaw_psi_g_rad,
+                "attitude.geographic.pitch" => s.geographic.pitch_theta_g_rad,
+                "aero.alpha" => s.aero.incidence_alpha_rad,
+                "aero.beta" => s.aero.sideslip_beta_rad,
+                "aero.bank" => s.aero.bank_mu_rad,
+                "rates.p" => s.body_rate_rad_s.x,
+                "rates.q" => s.body_rate_rad_s.y,
+                "rates.r" => s.body_rate_rad_s.z,
+                "actuator.delta_l" => s.deflections.roll,
+                "actuator.delta_m" => s.deflections.yaw_m_rad,
+                "actuator.delta_n" => s.deflections.pitch_n_rad,
+                "orbit.semi_major_axis" => o.orbit.semi_major_axis_m,
+                "orbit.eccentricity" => o.orbit.eccentricity,
+                "orbit.inclination" => o.orbit.inclination_rad,
+                "orbit.perigee_altitude" => o.orbit.perigee_altitude_m,
+                "orbit.apogee_altitude" => o.orbit.apogee_altitude_m.min(1e30),
+                "orbit.eccentric_anomaly" => o.orbit.eccentric_anomaly_rad,
+                "latitude" => s.latitude_rad,
+                "longitude" => s.longitude_rad,
+                "propellant_remaining" => plant.propellant_remaining_kg(),
+                "axial_acceleration" => o.axial_acceleration_m_s2,
+                "position_eci.x" => o.position_eci_m.x,
+                "position_eci.y" => o.position_eci_m.y,
+                "position_eci.z" => o.position_eci_m.z,
+                "velocity_eci.x" => o.velocity_eci_m_s.x,
+                "velocity_eci.y" => o.velocity_eci_m_s.y,
+                "velocity_eci.z" => o.velocity_eci_m_s.z,
+                other => panic!("no quantity for the output {other}"),
+            }
+        };
+        let block = m.out.unwrap();
+        let mut distinct = std::collections::BTreeSet::new();
+        for (i, (name, _, _)) in super::OUTPUTS.iter().enumerate() {
+            assert_eq!(block[i].to_bits(), by_name(name).to_bits(), "output {i} {name}");
+            assert_eq!(m.get_real(super::vr::OUTPUT + i as u32).unwrap().to_bits(), block[i].to_bits(), "{name}");
+            distinct.insert(block[i].to_bits());
+        }
+        assert!(distinct.len() >= 36, "the values tell the outputs apart ({} distinct)", distinct.len());
+    }
+
     /// fmi2SetFMUstate of a state taken from the running plant keeps that plant (the same
     /// tables in memory); a deserialised state gets a new plant; both continue bit for bit.
     #[test]
