@@ -676,14 +676,11 @@ mod tests {
 
     #[test]
     fn parameters_are_validated_with_their_names() {
-        let mut p = GuidanceParams::default();
-        p.t2_s = 1.0;
+        let p = GuidanceParams { t2_s: 1.0, ..GuidanceParams::default() };
         assert!(p.validate().unwrap_err().starts_with("guidance.t2:"));
-        let mut p = GuidanceParams::default();
-        p.k3 = f64::NAN;
+        let p = GuidanceParams { k3: f64::NAN, ..GuidanceParams::default() };
         assert!(p.validate().unwrap_err().starts_with("guidance.k3: must be finite"));
-        let mut p = GuidanceParams::default();
-        p.cutoff_eccentricity = 0.0;
+        let p = GuidanceParams { cutoff_eccentricity: 0.0, ..GuidanceParams::default() };
         assert!(p.validate().unwrap_err().starts_with("guidance.cutoff_eccentricity"));
         assert!(GuidanceParams::default().validate().is_ok());
     }

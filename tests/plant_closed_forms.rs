@@ -134,10 +134,10 @@ fn vacuum_burn_without_gravity_gives_tsiolkovsky_speed() {
 fn torque_free_body_keeps_its_angular_momentum() {
     // Constant mass properties, no loads: J w in inertial axes is constant.
     let mut vehicle = without_thrust(without_aerodynamics(VehicleParams::reference()));
-    let first = vehicle.mass_table[0].clone();
+    let first = vehicle.mass_table[0];
     for row in &mut vehicle.mass_table {
         let t = row.t_s;
-        *row = first.clone();
+        *row = first;
         row.t_s = t;
     }
     let mut config = PlantConfig::reference();

@@ -409,7 +409,7 @@ fn segments_at_jumps_give_left_and_right_values() {
     assert_eq!(v.segment(10.0).thrust_vac_n(10.0), 139_800.0);
     // Fairing jettison at 129 s and stage-2 separation at 130 s (120 s: during the
     // stage-2 burn).
-    assert!(T_IGN2 < 120.0 && 120.0 < T_BO2);
+    const { assert!(T_IGN2 < 120.0 && 120.0 < T_BO2) };
     let s = v.segment(120.0);
     assert!(close(s.mass_properties(T_BO2).mass_kg, 495.0, 1e-9));
     assert_eq!(s.thrust_vac_n(T_BO2), 51_700.0);
@@ -449,7 +449,7 @@ fn mass_properties_at_a_few_times() {
     assert!(close(m.roll_inertia_kg_m2, (sep.roll_inertia_kg_m2 + 46.0) / 2.0, 1e-9));
     assert!(close(m.transverse_inertia_kg_m2, (sep.transverse_inertia_kg_m2 + 632.0) / 2.0, 1e-9));
     // In the coast after the stage-2 separation (130 s to 220.7 s).
-    assert!(T_SEP2 < 200.0 && 200.0 < T_IGN3);
+    const { assert!(T_SEP2 < 200.0 && 200.0 < T_IGN3) };
     let m = v.mass_properties(200.0);
     assert_eq!((m.mass_kg, m.x_cg_from_nose_m), (350.0, 2.45));
     let m = v.mass_properties(300.0);
@@ -487,7 +487,7 @@ fn thrust_at_a_few_times() {
     }
     assert_eq!(v.thrust_vac_n(75.5), 0.0);
     assert!(T_IGN2 < 100.0 && 100.0 < T_BO2 && T_IGN3 < 300.0 && 300.0 < t_bo3() && 800.0 > t_bo3());
-    assert!(T_SEP2 < 180.0 && 180.0 < T_IGN3);
+    const { assert!(T_SEP2 < 180.0 && 180.0 < T_IGN3) };
     assert_eq!(v.thrust_vac_n(180.0), 0.0);
 }
 
@@ -537,7 +537,7 @@ fn stage_number_follows_separations() {
     assert_eq!(v.stage_number(1e4), 3);
     // In the coast after separation the nozzle data are those of the current stage.
     assert_eq!(v.segment(75.5).nozzle_exit_from_nose_m(), 6.5);
-    assert!(T_SEP2 < 180.0 && 180.0 < T_IGN3);
+    const { assert!(T_SEP2 < 180.0 && 180.0 < T_IGN3) };
     assert_eq!(v.segment(180.0).nozzle_exit_from_nose_m(), 3.2);
 }
 

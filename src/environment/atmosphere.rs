@@ -359,6 +359,8 @@ fn upper_temperature_k(z_km: f64, d: &Derived) -> f64 {
 }
 
 /// Density \[kg/m^3\] at geometric altitude `z_km` >= 86 km (see the module docs).
+// `!(z >= base)` rather than `z < base`: a NaN altitude takes the first branch.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 fn upper_density_kg_m3(z_km: f64, d: &Derived) -> f64 {
     // Log-linear between the bases: rho_lo (rho_hi / rho_lo)^f, written as
     // rho_lo exp(f ln(rho_hi / rho_lo)) with the logarithm computed once per segment

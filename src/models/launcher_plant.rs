@@ -1016,6 +1016,83 @@ impl LauncherPlantFmu {
     }
 }
 
+impl LauncherPlantFmu {
+    fn fresh(resources: Option<PathBuf>) -> Self {
+        LauncherPlantFmu {
+            resources,
+            buffer: VehicleBuffer::from_params(&VehicleParams::reference()).expect("reference vehicle fits"),
+            real_params: reference_real_params(),
+            gravity_model: 2,
+            vehicle_file: String::new(),
+            commands: [0.0; 3],
+            cutoff_input: false,
+            plant: None,
+            out: None,
+            discrete_out: [1, fmi2False],
+            time_s: 0.0,
+            failure: None,
+            plant_generation: 0,
+        }
+    }
+}
+
+impl LauncherPlantFmu {
+    /// `fmi2GetReal` of everything but a running plant's outputs.
+    #[inline(never)]
+    fn get_real_other(&self, r: u32) -> Result<f64, String> {
+        if r == vr::TIME {
+            return Ok(self.time_s);
+        }
+        if (vr::OUTPUT..vr::OUTPUT + OUTPUTS.len() as u32).contains(&r) {
+            return Ok(self.output((r - vr::OUTPUT) as usize));
+        }
+
+        match r {
+            vr::U_L => return Ok(self.commands[0]),
+            vr::U_M => return Ok(self.commands[1]),
+            vr::U_N => return Ok(self.commands[2]),
+            _ => {}
+        }
+        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
+            return Ok(self.real_params[(r - vr::REAL_PARAM) as usize]);
+        }
+        Cell::from_vr(r).map(|c| self.cell_value(c)).ok_or_else(|| format!("no Real variable {r}"))
+    }
+
+    /// `fmi2SetReal` of everything but the commands.
+    #[inline(never)]
+    fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
+        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
+            let i = (r - vr::REAL_PARAM) as usize;
+            let (name, _, _, min, max) = REAL_PARAMS[i];
+            self.real_params[i] = check_real(name, value, min, max)?;
+            return Ok(());
+        }
+        match Cell::from_vr(r) {
+            Some(c) => {
+                let (name, _, _, min, max) = c.meta();
+                *self.cell_mut(c) = check_real(&name, value, min, max)?;
+                Ok(())
+            }
+            None => Err(format!("Real variable {r} cannot be set")),
+        }
+    }
+
+    #[inline(never)]
+    fn get_integer_other(&self, r: u32) -> Result<i32, String> {
+        match r {
+            vr::STAGE => Ok(self.plant.as_ref().map_or(1, |p| p.outputs().stage as i32)),
+            vr::MASS_ROWS => Ok(self.buffer.mass_rows as i32),
+            vr::MACH_ROWS => Ok(self.buffer.mach_rows as i32),
+            vr::GRAVITY_MODEL => Ok(self.gravity_model),
+            _ if (vr::THRUST_ROWS..vr::THRUST_ROWS + MAX_STAGES as u32).contains(&r) => {
+                Ok(self.buffer.stages[(r - vr::THRUST_ROWS) as usize].thrust_rows as i32)
+            }
+            _ => Err(format!("no Integer variable {r}")),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::fmi_name_of_vehicle_path as name;
@@ -1188,83 +1265,6 @@ mod tests {
             } else {
                 assert!(declared.contains(&n), "{p} maps to {n}, which the FMU does not declare");
             }
-        }
-    }
-}
-
-impl LauncherPlantFmu {
-    fn fresh(resources: Option<PathBuf>) -> Self {
-        LauncherPlantFmu {
-            resources,
-            buffer: VehicleBuffer::from_params(&VehicleParams::reference()).expect("reference vehicle fits"),
-            real_params: reference_real_params(),
-            gravity_model: 2,
-            vehicle_file: String::new(),
-            commands: [0.0; 3],
-            cutoff_input: false,
-            plant: None,
-            out: None,
-            discrete_out: [1, fmi2False],
-            time_s: 0.0,
-            failure: None,
-            plant_generation: 0,
-        }
-    }
-}
-
-impl LauncherPlantFmu {
-    /// `fmi2GetReal` of everything but a running plant's outputs.
-    #[inline(never)]
-    fn get_real_other(&self, r: u32) -> Result<f64, String> {
-        if r == vr::TIME {
-            return Ok(self.time_s);
-        }
-        if (vr::OUTPUT..vr::OUTPUT + OUTPUTS.len() as u32).contains(&r) {
-            return Ok(self.output((r - vr::OUTPUT) as usize));
-        }
-
-        match r {
-            vr::U_L => return Ok(self.commands[0]),
-            vr::U_M => return Ok(self.commands[1]),
-            vr::U_N => return Ok(self.commands[2]),
-            _ => {}
-        }
-        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
-            return Ok(self.real_params[(r - vr::REAL_PARAM) as usize]);
-        }
-        Cell::from_vr(r).map(|c| self.cell_value(c)).ok_or_else(|| format!("no Real variable {r}"))
-    }
-
-    /// `fmi2SetReal` of everything but the commands.
-    #[inline(never)]
-    fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
-        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
-            let i = (r - vr::REAL_PARAM) as usize;
-            let (name, _, _, min, max) = REAL_PARAMS[i];
-            self.real_params[i] = check_real(name, value, min, max)?;
-            return Ok(());
-        }
-        match Cell::from_vr(r) {
-            Some(c) => {
-                let (name, _, _, min, max) = c.meta();
-                *self.cell_mut(c) = check_real(&name, value, min, max)?;
-                Ok(())
-            }
-            None => Err(format!("Real variable {r} cannot be set")),
-        }
-    }
-
-    #[inline(never)]
-    fn get_integer_other(&self, r: u32) -> Result<i32, String> {
-        match r {
-            vr::STAGE => Ok(self.plant.as_ref().map_or(1, |p| p.outputs().stage as i32)),
-            vr::MASS_ROWS => Ok(self.buffer.mass_rows as i32),
-            vr::MACH_ROWS => Ok(self.buffer.mach_rows as i32),
-            vr::GRAVITY_MODEL => Ok(self.gravity_model),
-            _ if (vr::THRUST_ROWS..vr::THRUST_ROWS + MAX_STAGES as u32).contains(&r) => {
-                Ok(self.buffer.stages[(r - vr::THRUST_ROWS) as usize].thrust_rows as i32)
-            }
-            _ => Err(format!("no Integer variable {r}")),
         }
     }
 }

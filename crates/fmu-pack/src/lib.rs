@@ -163,7 +163,9 @@ fn split_subscripts(name: &str) -> (Vec<String>, Vec<u64>) {
 /// without subscripts stay single rows.
 fn collapsed_rows(members: &[&Variable]) -> Vec<Row> {
     // (pattern parts, variables with their indices)
-    let mut groups: Vec<(Vec<String>, Vec<(&Variable, Vec<u64>)>)> = Vec::new();
+    // (pattern parts, the variables of the pattern with their subscripts)
+    type Group<'a> = (Vec<String>, Vec<(&'a Variable, Vec<u64>)>);
+    let mut groups: Vec<Group> = Vec::new();
     let mut rows_order: Vec<Result<usize, &Variable>> = Vec::new();
     for v in members {
         let (parts, indices) = split_subscripts(&v.name);

@@ -321,7 +321,6 @@ fn run(args: &Args) -> Result<bool, String> {
         }
     }
     send(None);
-    drop(send);
     drop(rows);
     let written = match writer {
         Some(w) => w.join().map_err(|_| "the CSV writer thread panicked".to_string())?,
