@@ -863,6 +863,16 @@ mod tests {
     }
 
     #[test]
+    fn a_consecutive_run_of_sources_is_recognised_and_nothing_else() {
+        assert_eq!(consecutive_run(&[5, 6, 7]), Some(5));
+        assert_eq!(consecutive_run(&[0]), Some(0));
+        assert_eq!(consecutive_run(&[]), None);
+        assert_eq!(consecutive_run(&[5, 7, 8]), None, "a gap");
+        assert_eq!(consecutive_run(&[6, 5]), None, "reversed");
+        assert_eq!(consecutive_run(&[5, 5]), None, "a repeat");
+    }
+
+    #[test]
     fn feedthrough_is_read_from_the_output_dependencies() {
         assert!(!md("P", &["u"], &[("y", Some(""))]).feedthrough, "depends on no input");
         assert!(md("C", &["y"], &[("u", Some("1"))]).feedthrough, "lists the input");
