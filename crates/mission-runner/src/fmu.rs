@@ -433,6 +433,15 @@ fn dl_error() -> String {
 
 // ---- Logger ---------------------------------------------------------------------------
 
+/// Whether a call with this status did what it was asked: `fmi2OK` and `fmi2Warning` (FMI 2.0
+/// section 2.1.3: a warning says something is not quite right but the computation can go on;
+/// its message has gone to the logger, which prints it, see [`LogBuffer`]). The others stop the
+/// run with a [`CallError`].
+#[inline(always)]
+pub fn call_succeeded(status: fmi2Status) -> bool {
+    matches!(status, fmi2Status::fmi2OK | fmi2Status::fmi2Warning)
+}
+
 /// Name of an `fmi2Status` value.
 pub fn status_name(s: fmi2Status) -> &'static str {
     match s {
@@ -473,8 +482,8 @@ impl fmt::Display for LogLine {
 }
 
 /// Where the logger callback puts the messages of one instance (its component
-/// environment). Keeps the last [`LogBuffer::KEEP`] lines; optionally echoes every line
-/// to stderr as it arrives.
+/// environment). Keeps the last [`LogBuffer::KEEP`] lines; echoes every line to stderr
+/// as it arrives with `echo` (`--verbose`), and every warning always.
 #[derive(Default)]
 pub struct LogBuffer {
     lines: Mutex<std::collections::VecDeque<LogLine>>,
@@ -488,7 +497,9 @@ impl LogBuffer {
         self.lines.lock().map(|mut l| l.drain(..).collect()).unwrap_or_default()
     }
     fn push(&self, line: LogLine) {
-        if self.echo {
+        // Warnings are printed whatever `echo` says: the call that logged one succeeds
+        // ([`call_succeeded`]), so no error report would show it.
+        if self.echo || line.status == "fmi2Warning" {
             eprintln!("{line}");
         }
         if let Ok(mut l) = self.lines.lock() {
@@ -675,7 +686,7 @@ impl Instance {
 
     #[inline(always)]
     fn check(&self, call: impl FnOnce() -> String, status: fmi2Status) -> Result<fmi2Status, Box<CallError>> {
-        if status == fmi2Status::fmi2OK {
+        if call_succeeded(status) {
             Ok(status)
         } else {
             Err(self.call_error(call, status))
@@ -853,5 +864,19 @@ impl Drop for Instance {
         // SAFETY: the component is live and freed exactly once; the library (in self.fmu)
         // is closed only after this (fields drop after the body).
         unsafe { (self.fmu.fns.free_instance)(self.comp) };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ok_and_warning_are_success_and_the_other_statuses_stop_the_run() {
+        assert!(call_succeeded(fmi2Status::fmi2OK));
+        assert!(call_succeeded(fmi2Status::fmi2Warning));
+        for s in [fmi2Status::fmi2Discard, fmi2Status::fmi2Error, fmi2Status::fmi2Fatal, fmi2Status::fmi2Pending] {
+            assert!(!call_succeeded(s), "{}", status_name(s));
+        }
     }
 }
