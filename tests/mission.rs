@@ -68,7 +68,7 @@ fn the_papers_observations_of_figures_5_to_7() {
     // Phase start times.
     let mut starts: Vec<(i32, f64)> = Vec::new();
     for s in &samples {
-        if starts.last().map_or(true, |l| l.0 != s.phase) {
+        if starts.last().is_none_or(|l| l.0 != s.phase) {
             starts.push((s.phase, s.time_s));
         }
     }
