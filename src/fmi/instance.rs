@@ -547,18 +547,14 @@ impl<M: FmiModel> Drop for Instance<M> {
 }
 
 /// The model's fast-path blocks ([`FmiModel::REAL_OUTPUT_BLOCK_FIRST`],
-/// [`FmiModel::REAL_INPUT_BLOCK_FIRST`]) cover only Real variables, and the input block only
-/// inputs (settable in Instantiated, Initialization Mode and Step Complete).
+/// [`FmiModel::INTEGER_OUTPUT_BLOCK_FIRST`], [`FmiModel::REAL_INPUT_BLOCK_FIRST`]) cover only
+/// variables of their type, and the input block only Real inputs (settable in Instantiated,
+/// Initialization Mode and Step Complete).
 fn check_blocks<M: FmiModel>(index: &VrIndex) -> Result<(), String> {
     let real = access::want(VarKind::Real);
     let input = real | State::Instantiated.bit() | State::InitializationMode.bit() | State::StepComplete.bit();
-    for k in 0..M::REAL_OUTPUT_BLOCK_LEN as u32 {
-        let vr = M::REAL_OUTPUT_BLOCK_FIRST + k;
-        if index.access(vr) & access::KIND_MASK != real {
-            return Err(format!("output block: value reference {vr} is not a Real variable"));
-        }
-    }
     for (first, len, kind, what) in [
+        (M::REAL_OUTPUT_BLOCK_FIRST, M::REAL_OUTPUT_BLOCK_LEN, VarKind::Real, "Real"),
         (M::INTEGER_OUTPUT_BLOCK_FIRST, M::INTEGER_OUTPUT_BLOCK_LEN, VarKind::Integer, "Integer"),
         (M::BOOLEAN_OUTPUT_BLOCK_FIRST, M::BOOLEAN_OUTPUT_BLOCK_LEN, VarKind::Boolean, "Boolean"),
     ] {
