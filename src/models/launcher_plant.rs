@@ -1097,22 +1097,36 @@ impl LauncherPlantFmu {
 mod tests {
     use super::fmi_name_of_vehicle_path as name;
 
+    use crate::fmi::logging::LogSink;
+    use crate::fmi::{FmiModel, Logger, StepOutcome};
+
+    /// A log sink without a master callback, for a [`Logger`] of the model's calls.
+    fn quiet_sink() -> LogSink {
+        LogSink::new(None, std::ptr::null_mut(), std::ffi::CString::new("test").unwrap(), &[], false)
+    }
+
+    /// The model of a fresh instance taken through initialization (start time 0).
+    fn initialised_model(log: &mut Logger) -> super::LauncherPlantFmu {
+        let mut m = super::LauncherPlantFmu::fresh(None);
+        m.enter_initialization(0.0, None, log).unwrap();
+        m.exit_initialization(log).unwrap();
+        m
+    }
+
     /// Every Real output's value is the plant quantity its name says: the block
     /// (`write_outputs`, by index) against a lookup by name written separately here, after
-    /// some flight with a cut-off (the table's order is the value references' order, and
-    /// the block was reordered once).
+    /// 4 s of commanded flight (the table's order is the value references' order, and the
+    /// block was reordered once).
     #[test]
     fn every_real_output_carries_the_quantity_of_its_name() {
-        use crate::fmi::logging::LogSink;
-        use crate::fmi::{FmiModel, Logger};
-        let sink = LogSink::new(None, std::ptr::null_mut(), std::ffi::CString::new("test").unwrap(), &[], false);
+        let sink = quiet_sink();
         let mut log = Logger::new(&sink);
-        let mut m = super::LauncherPlantFmu::fresh(None);
-        m.enter_initialization(0.0, None, &mut log).unwrap();
-        m.exit_initialization(&mut log).unwrap();
+        let mut m = initialised_model(&mut log);
+        // Open loop: these commands tumble the vehicle at 4.6 s.
         m.commands = [0.01, -0.002, 0.003];
-        for k in 0..1500 {
-            let _ = m.do_step(k as f64 * 0.02, 0.02, &mut log);
+        for k in 0..200 {
+            let o = m.do_step(k as f64 * 0.02, 0.02, &mut log);
+            assert!(matches!(o, StepOutcome::Ok), "step {k}: {:?}", m.failure);
         }
         let plant = m.plant.as_ref().unwrap();
         let o = plant.outputs();
@@ -1175,13 +1189,9 @@ mod tests {
     /// tables in memory); a deserialised state gets a new plant; both continue bit for bit.
     #[test]
     fn a_state_of_the_running_plant_keeps_it_and_a_deserialised_one_gets_a_new_one() {
-        use crate::fmi::logging::LogSink;
-        use crate::fmi::{FmiModel, Logger, StepOutcome};
-        let sink = LogSink::new(None, std::ptr::null_mut(), std::ffi::CString::new("test").unwrap(), &[], false);
+        let sink = quiet_sink();
         let mut log = Logger::new(&sink);
-        let mut m = super::LauncherPlantFmu::fresh(None);
-        m.enter_initialization(0.0, None, &mut log).unwrap();
-        m.exit_initialization(&mut log).unwrap();
+        let mut m = initialised_model(&mut log);
         let step = |m: &mut super::LauncherPlantFmu, log: &mut Logger, k: usize| {
             assert!(matches!(m.do_step(k as f64 * 0.01, 0.01, log), StepOutcome::Ok));
         };
