@@ -268,8 +268,15 @@ fn discrete_output_blocks_equal_the_per_value_path() {
     let cb = callbacks(logger);
     let plant = instantiate::<Plant>(&cb);
     let ctrl = instantiate::<Ctrl>(&cb);
+    use microlauncher::models::attitude_controller::vr as cvr;
+    use microlauncher::models::launcher_plant::vr as pvr;
     let feedback = real_vrs::<Ctrl>(Causality::Input);
-    let feedback_src: Vec<u32> = (0..feedback.len() as u32).map(|k| 106 + k).collect();
+    // The plant output of each controller input, by name.
+    let name_of = |r: u32| Ctrl::variables().into_iter().find(|v| v.value_reference == r).unwrap().name;
+    let feedback_src: Vec<u32> =
+        feedback.iter().map(|&r| Plant::variables().into_iter().find(|v| v.name == name_of(r)).unwrap().value_reference).collect();
+    let commands_out = [cvr::OUTPUT, cvr::OUTPUT + 1, cvr::OUTPUT + 2];
+    let commands_in = [pvr::U_L, pvr::U_L + 1, pvr::U_L + 2];
     let (h, mut t) = (0.02, 0.0);
     let mut seen = std::collections::BTreeSet::new();
     let mut last = None;
@@ -278,13 +285,13 @@ fn discrete_output_blocks_equal_the_per_value_path() {
         let (s, y) = get::<Plant>(plant, &feedback_src);
         assert_eq!(s, fmi2OK);
         assert_eq!(set::<Ctrl>(ctrl, &feedback, &y), fmi2OK);
-        let stage = get_ints::<Plant>(plant, &[190]);
-        unsafe { assert_eq!(e::fmi2_set_integer::<Ctrl>(ctrl, [150].as_ptr(), 1, stage.as_ptr()), fmi2OK) };
-        let (s, u) = get::<Ctrl>(ctrl, &[200, 201, 202]);
+        let stage = get_ints::<Plant>(plant, &[pvr::STAGE]);
+        unsafe { assert_eq!(e::fmi2_set_integer::<Ctrl>(ctrl, [cvr::STAGE].as_ptr(), 1, stage.as_ptr()), fmi2OK) };
+        let (s, u) = get::<Ctrl>(ctrl, &commands_out);
         assert_eq!(s, fmi2OK);
-        let cut = get_bools::<Ctrl>(ctrl, &[220]);
-        assert_eq!(set::<Plant>(plant, &[200, 201, 202], &u), fmi2OK);
-        unsafe { assert_eq!(e::fmi2_set_boolean::<Plant>(plant, [203].as_ptr(), 1, cut.as_ptr()), fmi2OK) };
+        let cut = get_bools::<Ctrl>(ctrl, &[cvr::CUTOFF]);
+        assert_eq!(set::<Plant>(plant, &commands_in, &u), fmi2OK);
+        unsafe { assert_eq!(e::fmi2_set_boolean::<Plant>(plant, [pvr::CUTOFF].as_ptr(), 1, cut.as_ptr()), fmi2OK) };
         let now = (discrete_blocks_match::<Plant>(plant), discrete_blocks_match::<Ctrl>(ctrl));
         if last.as_ref() != Some(&now) || k % 500 == 0 {
             seen.insert(now.clone());
