@@ -15,9 +15,7 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from campaign import lib  # noqa: E402
+from campaign import config, engine_rust, plots, provenance, results, running
 
 
 def main(argv=None):
@@ -42,15 +40,15 @@ def main(argv=None):
     over = {k: v for k, v in (("runs", a.runs), ("seed", a.seed), ("stop_time", a.stop_time),
                                                 ("engine", a.engine)) if v is not None}
     try:
-        camp = lib.load(a.campaign, overrides={"campaign": over} if over else None)
-    except lib.CampaignError as e:
+        camp = config.load(a.campaign, overrides={"campaign": over} if over else None)
+    except config.CampaignError as e:
         print(f"run_campaign: {e}", file=sys.stderr)
         return 2
-    out = Path(a.out) if a.out else lib.ROOT / "out" / "campaign" / camp.name
+    out = Path(a.out) if a.out else config.ROOT / "out" / "campaign" / camp.name
     out.mkdir(parents=True, exist_ok=True)
     mode = "serial" if a.serial else (f"scheduler {a.scheduler}" if a.scheduler else f"local cluster, {a.workers} workers")
-    if camp.engine == "rust" and not lib.runner_path().is_file():
-        print(f"run_campaign: the rust engine needs {lib.runner_path()}: build it with "
+    if camp.engine == "rust" and not engine_rust.runner_path().is_file():
+        print(f"run_campaign: the rust engine needs {engine_rust.runner_path()}: build it with "
               "cargo build --release -p mission-runner", file=sys.stderr)
         return 2
     print(f"campaign {camp.name}: {camp.runs} runs, seed {camp.seed}, {mode}, engine {camp.engine}", file=sys.stderr)
@@ -65,7 +63,7 @@ def main(argv=None):
         partial.flush()
 
     if a.serial:
-        rows = lib.run_serial(camp, progress=progress, on_row=on_row)
+        rows = running.run_serial(camp, progress=progress, on_row=on_row)
         workers = 1
     else:
         from distributed import Client
@@ -73,12 +71,12 @@ def main(argv=None):
         cluster = None
         if a.scheduler:
             client = Client(a.scheduler)
-            lib.add_to_worker_path(client, upload=True)
+            running.upload_packages(client)
         else:
-            cluster, client = lib.local_cluster(a.workers)
+            cluster, client = running.local_cluster(a.workers)
         try:
             workers = len(client.scheduler_info()["workers"])
-            rows = lib.run_dask(camp, client, progress=progress, retries=a.retries, ship_fmus=bool(a.scheduler), on_row=on_row)
+            rows = running.run_dask(camp, client, progress=progress, retries=a.retries, ship_fmus=bool(a.scheduler), on_row=on_row)
         finally:
             client.close()
             if cluster is not None:
@@ -86,20 +84,20 @@ def main(argv=None):
     wall = time.perf_counter() - t0
     partial.close()
 
-    table = lib.write_table(camp, rows, out / f"runs.{a.format}")
-    s = lib.summary(rows)
+    table = results.write_table(camp, rows, out / f"runs.{a.format}")
+    s = results.summary(rows)
     s.update(campaign=camp.name, source=camp.source, seed=camp.seed, mode=mode, workers=workers, engine=camp.engine,
              wall_time_s=wall, missions_per_s=len(rows) / wall,
-             mean_run_time_s=sum(r["wall_time"] for r in rows) / len(rows))
+             mean_run_time_s=sum(r["wall_time"] for r in rows) / len(rows), provenance=provenance.record(camp, over))
     (out / "summary.json").write_text(json.dumps(s, indent=2) + "\n")
-    text = lib.format_summary(s)
+    text = results.format_summary(s)
     text += f"\nwall time {wall:.1f} s, {s['missions_per_s']:.3f} missions/s ({mode}, engine {camp.engine}), mean run {s['mean_run_time_s']:.2f} s"
     (out / "summary.txt").write_text(text + "\n")
     print(text)
     print(f"table: {table}", file=sys.stderr)
     if not a.no_plots:
         try:
-            for p in lib.plot(rows, out, title=camp.name):
+            for p in plots.plot(rows, out, title=camp.name):
                 print(f"plot: {p}", file=sys.stderr)
         except ImportError as e:
             print(f"run_campaign: no plots ({e})", file=sys.stderr)

@@ -10,9 +10,7 @@ import json
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from campaign import lib  # noqa: E402
+from campaign import plots, results
 
 
 def main(argv=None):
@@ -25,17 +23,17 @@ def main(argv=None):
     if p.suffix == ".jsonl":
         rows = [json.loads(line) for line in p.read_text().splitlines() if line.strip()]
     else:
-        rows = lib.read_table(p)
+        rows = results.read_table(p)
     rows.sort(key=lambda r: r["index"])
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    s = lib.summary(rows)
+    s = results.summary(rows)
     s["indices"] = f"{len(rows)} runs, index {rows[0]['index']}..{rows[-1]['index']}" if rows else "none"
     (out / "summary.json").write_text(json.dumps(s, indent=2) + "\n")
-    text = lib.format_summary(s)
+    text = results.format_summary(s)
     (out / "summary.txt").write_text(text + "\n")
     print(text)
-    for q in lib.plot(rows, out, title=a.title):
+    for q in plots.plot(rows, out, title=a.title):
         print(f"plot: {q}", file=sys.stderr)
     return 0
 

@@ -1,19 +1,22 @@
 #!/usr/bin/env python3
 """Issue 6 benchmarks on the Python side, measured side by side in one run:
 
-3. the reference mission driven from fmpy (the Gauss-Seidel loop of tests/python/test_mission_fmpy.py):
+3. the reference mission driven from fmpy by cosim's Gauss-Seidel master (as
+   tests/python/test_mission_fmpy.py flies it; the timed loop is the master itself, so its
+   figures are the master's overhead as the campaign and the tests have it):
    the share of wall time spent inside the FMUs (every FMI C function call timed by a wrapper
    around fmpy's ctypes function pointers; the rest is the master: fmpy's Python wrappers,
    ctypes marshalling, the loop), and the same loop, same calls and same array lengths, over
    a do-nothing FMU built on the same FMI layer (crates/null-fmu): the floor any FMU has in fmpy;
 4. the real-time factor of the whole mission (fmpy loop, and the main job: the Rust master
    target/release/mission-runner on the same FMUs) and the same figure for RocketPy
-   (PyPI, pinned in tests/python/requirements-bench.txt) flying its example rocket (Calisto:
+   (PyPI, pinned in pyproject.toml's bench extra) flying its example rocket (Calisto:
    thrust curve and drag given inline) on the same machine in the same script.
 
-Usage: python3 scripts/bench_fmpy.py [--reps N]
-Creates .venv-bench (fmpy, numpy, rocketpy; about a minute, once) and re-runs itself in it;
-needs dist/*.fmu (./build-fmu is run when they are missing) and builds crates/null-fmu.
+Usage: .venv/bin/python scripts/bench_fmpy.py [--reps N]
+Needs the project venv with the bench extra (installed into it when RocketPy is missing:
+pip install -e '.[bench]', about a minute, once), dist/*.fmu (./build-fmu is run when they
+are missing), and builds crates/null-fmu.
 Prints figures and ratios; asserts no timing.
 """
 
@@ -26,20 +29,23 @@ import tempfile
 import time
 from pathlib import Path
 
+from cosim import FmpySlave, Link
+from cosim.mission import REFERENCE_STEP_S, EndOfMission, pair
+
 ROOT = Path(__file__).resolve().parents[1]
-VENV = ROOT / ".venv-bench"
-REQS = ROOT / "tests" / "python" / "requirements-bench.txt"
+STEP = REFERENCE_STEP_S
 
 
-def ensure_venv():
-    py = VENV / "bin" / "python"
-    if Path(sys.prefix).resolve() == VENV.resolve():
-        return
-    if not py.exists():
-        print(f"creating {VENV} (fmpy, numpy, rocketpy from {REQS.relative_to(ROOT)})", file=sys.stderr)
-        subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
-        subprocess.run([str(py), "-m", "pip", "install", "-q", "-r", str(REQS)], check=True)
-    os.execv(str(py), [str(py), __file__, *sys.argv[1:]])
+def ensure_rocketpy():
+    """RocketPy in this interpreter: installed from pyproject.toml's bench extra when missing."""
+    try:
+        import rocketpy  # noqa: F401
+    except ImportError:
+        if Path(sys.prefix).resolve() != (ROOT / ".venv").resolve():
+            sys.exit(f"bench_fmpy: RocketPy is missing; run it with the project venv: {ROOT / '.venv/bin/python'} {__file__}")
+        print("installing pyproject.toml's bench extra (rocketpy) into .venv", file=sys.stderr)
+        subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--disable-pip-version-check", "-e",
+                        f"{ROOT}[bench]"], check=True)
 
 
 def ensure_fmus():
@@ -69,105 +75,54 @@ class Timed:
 
 
 def slave(path, name, clock=None):
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    md = read_model_description(str(path))
-    unzipdir = extract(str(path)) if Path(path).is_file() else str(path)
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    """An initialised FmpySlave; with `clock`, every FMI call from now on is timed into it."""
+    s = FmpySlave(path, name)
     if clock is not None:
-        fmu._functions = {k: Timed(f, clock) for k, f in fmu._functions.items()}
-    fmu.instantiate()
-    fmu.setupExperiment(startTime=0.0)
-    fmu.enterInitializationMode()
-    fmu.exitInitializationMode()
-    return md, unzipdir, fmu
-
-
-def by_type(md, names):
-    out = {"Real": [], "Integer": [], "Boolean": []}
-    v = {x.name: x for x in md.modelVariables}
-    for n in names:
-        out[v[n].type].append(v[n].valueReference)
-    return out
-
-
-def coupling(pmd, cmd):
-    """(plant outputs, controller inputs, controller outputs, plant inputs) by type, as the test's loop."""
-    def links(src, dst):
-        outputs = {v.name for v in src.modelVariables if v.causality == "output"}
-        names = [v.name for v in dst.modelVariables if v.causality == "input"]
-        assert all(n in outputs for n in names)
-        return names
-    p2c, c2p = links(pmd, cmd), links(cmd, pmd)
-    return by_type(pmd, p2c), by_type(cmd, p2c), by_type(cmd, c2p), by_type(pmd, c2p)
-
-
-# The main job's communication step [s] (microlauncher::mission::REFERENCE_STEP_S).
-STEP = 0.02
-
-GET = {"Real": "getReal", "Integer": "getInteger", "Boolean": "getBoolean"}
-PUT = {"Real": "setReal", "Integer": "setInteger", "Boolean": "setBoolean"}
-
-
-def gauss_seidel(plant, ctrl, p_out, c_in, c_out, p_in, phase_vr, h, n_max):
-    """The loop of tests/python/test_mission_fmpy.py; stops at guidance phase 8 (or after n_max steps)."""
-    t, k = 0.0, 0
-    while k < n_max:
-        for ty, vrs in p_out.items():
-            if vrs:
-                getattr(ctrl, PUT[ty])(c_in[ty], getattr(plant, GET[ty])(vrs))
-        for ty, vrs in c_out.items():
-            if vrs:
-                getattr(plant, PUT[ty])(p_in[ty], getattr(ctrl, GET[ty])(vrs))
-        if ctrl.getInteger([phase_vr])[0] == 8:
-            break
-        plant.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        ctrl.doStep(currentCommunicationPoint=t, communicationStepSize=h)
-        t += h
-        k += 1
-    return t, k
+        s.fmu._functions = {k: Timed(f, clock) for k, f in s.fmu._functions.items()}
+    s.initialize()
+    return s
 
 
 def fly_mission(plant_fmu, ctrl_fmu, timed, h=STEP):
     clock = [0]
-    pmd, pdir, plant = slave(plant_fmu, "plant", clock if timed else None)
-    cmd, cdir, ctrl = slave(ctrl_fmu, "controller", clock if timed else None)
-    p_out, c_in, c_out, p_in = coupling(pmd, cmd)
-    phase_vr = next(v.valueReference for v in cmd.modelVariables if v.name == "guidance.phase")
+    plant = slave(plant_fmu, "plant", clock if timed else None)
+    ctrl = slave(ctrl_fmu, "controller", clock if timed else None)
+    master = pair(plant, ctrl)
+    until = EndOfMission(master, ctrl)
     clock[0] = 0
     w0, c0 = time.perf_counter(), time.process_time()
-    t, k = gauss_seidel(plant, ctrl, p_out, c_in, c_out, p_in, phase_vr, h, 10**7)
+    end = master.run(h, max_steps=10**7, until=until)
     wall, cpu = time.perf_counter() - w0, time.process_time() - c0
     inside = clock[0] * 1e-9
-    for f, d in ((plant, pdir), (ctrl, cdir)):
-        f.terminate()
-        f.freeInstance()
-        shutil.rmtree(d, ignore_errors=True)
-    shape = {name: {ty: len(v) for ty, v in m.items()} for name, m in (("p_out", p_out), ("c_out", c_out))}
-    return dict(t=t, steps=k, wall=wall, cpu=cpu, inside=inside, shape=shape)
+    # the transfers' shape, for the same loop over the do-nothing FMU
+    shape = [(tr.src is plant, tr.type, tr.n) for tr in master.transfers]
+    for s in (plant, ctrl):
+        s.free()
+    return dict(t=end.t, steps=end.steps, wall=wall, cpu=cpu, inside=inside, shape=shape)
 
 
 def fly_null(null_dir, shape, steps, timed, h=STEP):
-    """The same calls, same array lengths and the same number of steps, over two NullFmu instances."""
+    """The same master, the same transfers (same types and lengths), the same probe and the
+    same number of steps, over two NullFmu instances (out.<type>[i] -> in.<type>[i])."""
     clock = [0]
-    md, _, a = slave(null_dir, "null-plant", clock if timed else None)
-    _, _, b = slave(null_dir, "null-controller", clock if timed else None)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
+    a = slave(null_dir, "null-plant", clock if timed else None)
+    b = slave(null_dir, "null-controller", clock if timed else None)
     prefix = {"Real": "real", "Integer": "int", "Boolean": "bool"}
-    outs = lambda m: {ty: [vr[f"out.{prefix[ty]}[{i + 1}]"] for i in range(n)] for ty, n in m.items()}
-    ins = lambda m: {ty: [vr[f"in.{prefix[ty]}[{i + 1}]"] for i in range(n)] for ty, n in m.items()}
-    p_out, c_in, c_out, p_in = outs(shape["p_out"]), ins(shape["p_out"]), outs(shape["c_out"]), ins(shape["c_out"])
-    phase_vr = vr["out.int[4]"]
+    links = []
+    for from_plant, ty, n in shape:
+        src, dst = (a, b) if from_plant else (b, a)
+        links += [Link(src, src.variables[f"out.{prefix[ty]}[{i + 1}]"], dst, dst.variables[f"in.{prefix[ty]}[{i + 1}]"])
+                  for i in range(n)]
+    master = pair(a, b, links=links)
+    until = EndOfMission(master, b, variable="out.int[4]")
     clock[0] = 0
     w0 = time.perf_counter()
-    t, k = gauss_seidel(a, b, p_out, c_in, c_out, p_in, phase_vr, h, steps)
+    end = master.run(h, max_steps=steps, until=until)
     wall = time.perf_counter() - w0
     inside = clock[0] * 1e-9
-    for f in (a, b):
-        f.terminate()
-        f.freeInstance()
-    return dict(t=t, steps=k, wall=wall, inside=inside)
+    for s in (a, b):
+        s.free()
+    return dict(t=end.t, steps=end.steps, wall=wall, inside=inside)
 
 
 def main_job(plant_fmu, ctrl_fmu):
@@ -175,12 +130,11 @@ def main_job(plant_fmu, ctrl_fmu):
     import resource
     out = Path(tempfile.mkdtemp(prefix="bench-runner-"))
     ru0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    w0 = time.perf_counter()
     r = subprocess.run([str(ROOT / "target" / "release" / "mission-runner"), "--plant", str(plant_fmu), "--controller", str(ctrl_fmu),
                         "--coast", "0", "--quiet", "--out", str(out)], check=True, capture_output=True, text=True)
     ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     process_cpu = (ru1.ru_utime - ru0.ru_utime) + (ru1.ru_stime - ru0.ru_stime)
-    line = next(l for l in r.stdout.splitlines() if l.startswith("Wall time"))
+    line = next(ln for ln in r.stdout.splitlines() if ln.startswith("Wall time"))
     wall = float(line.split()[2])
     shutil.rmtree(out, ignore_errors=True)
     return wall, process_cpu
@@ -220,7 +174,7 @@ def best(runs, key):
 
 
 def main():
-    ensure_venv()
+    ensure_rocketpy()
     ap = argparse.ArgumentParser()
     ap.add_argument("--reps", type=int, default=3)
     args = ap.parse_args()
@@ -250,11 +204,12 @@ def main():
     fmpy_cost = m["wall"] / t_sim
     runner_cost = runner_wall / t_sim
 
-    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
+    with open("/proc/cpuinfo") as f:
+        cpu = next((ln.split(":", 1)[1].strip() for ln in f if ln.startswith("model name")), "?")
     print(f"machine: {cpu}, {os.cpu_count()} cores; Python {sys.version.split()[0]}; best of {args.reps} alternating runs")
     print(f"reference mission to the cut-off: {t_sim:.2f} s simulated, {steps} Gauss-Seidel steps of {STEP * 1e3:g} ms")
     print()
-    print("3. fmpy master loop (tests/python/test_mission_fmpy.py's coupling)")
+    print("3. fmpy master loop (cosim's Gauss-Seidel master, as tests/python/test_mission_fmpy.py flies it)")
     print(f"   wall time, the two mission FMUs          {m['wall']:8.3f} s  ({m['wall'] / steps * 1e6:6.1f} us per step)")
     print(f"   with every FMI call timed                {mt['wall']:8.3f} s, of which inside the FMUs {mt['inside']:.3f} s")
     print(f"   share of wall time inside the FMUs       {share * 100:8.1f} %   (goal < 20 %)")

@@ -17,7 +17,7 @@ start-frame angles (1) in the ascent, geographic angles (2) in the injection. Ea
 plotted against the measured angle of its own set.
 
 Usage: plot_mission.py [--csv out/mission.csv] [--out out] [--t-max SECONDS]
-Dependencies: matplotlib, numpy (tests/python/requirements-plot.txt).
+Dependencies: matplotlib, numpy (pyproject.toml, extra plot; ./fly-mission runs it in .venv).
 """
 
 import argparse

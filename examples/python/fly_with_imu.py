@@ -8,7 +8,7 @@ LauncherPlant and the AttitudeController, flown from fmpy by name.
 
 (needs dist/*.fmu from ./build-fmu and the project venv: fmpy, numpy, pythonfmu.)
 
-How a model is coupled by name (the rule `links` implements):
+How a model is coupled by name (the rule of cosim.connection.connect_by_name):
 - an input named X is fed by the output named X of another slave; when more than one slave
   has an output X (the plant and the IMU both output `attitude.start.pitch`), the slave
   inserted last wins, so inserting a model that outputs some of the controller's input
@@ -18,7 +18,7 @@ How a model is coupled by name (the rule `links` implements):
 Your own model needs nothing else: name its outputs after the inputs it replaces and its
 inputs `true.<output it reads>`, and add it to the list of slaves.
 
-The master is the main job's fixed-step Gauss-Seidel loop at 20 ms: at each point t the
+The master is cosim's fixed-step Gauss-Seidel master at 20 ms (the main job's): at each point t the
 inputs of a slave are set just before its outputs are read, in the order inserted models
 (the IMU, whose outputs depend on its inputs), then the controller (likewise), then the
 plant (whose outputs depend on none of its inputs); then every slave steps from t to t + h.
@@ -30,21 +30,15 @@ plant's orbit then.
 import argparse
 import math
 import pathlib
-import shutil
 import subprocess
 import sys
 import tempfile
 
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from cosim import FmpySlave, GaussSeidel, connect_by_name
+from cosim.mission import END_OF_MISSION_PHASE, ORBIT, REFERENCE_STEP_S, EndOfMission
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 IMU_SOURCE = ROOT / "tests" / "python" / "imu" / "IMU.py"
-TRUE_PREFIX = "true."
-ORBIT = ["orbit.perigee_altitude", "orbit.apogee_altitude", "orbit.inclination", "orbit.eccentricity",
-         "orbit.semi_major_axis"]
-GET = {"Real": "getReal", "Integer": "getInteger", "Boolean": "getBoolean"}
-SET = {"Real": "setReal", "Integer": "setInteger", "Boolean": "setBoolean"}
 
 
 def build_imu(dest):
@@ -57,96 +51,34 @@ def build_imu(dest):
     return dest / "IMU.fmu"
 
 
-class Slave:
-    """One FMU instance: model description, variables by name, FMU2Slave."""
-
-    def __init__(self, path, name, parameters=None):
-        self.name = name
-        self.md = read_model_description(str(path), validate=False)  # pythonfmu FMUs fail fmpy's validation
-        self.vars = {v.name: v for v in self.md.modelVariables}
-        self.unzipdir = extract(str(path))
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        for n, value in (parameters or {}).items():
-            v = self.vars[n]
-            getattr(self.fmu, SET[v.type])([v.valueReference], [value])
-        self.fmu.exitInitializationMode()
-
-    def outputs(self):
-        return {n: v for n, v in self.vars.items() if v.causality == "output"}
-
-    def inputs(self):
-        return {n: v for n, v in self.vars.items() if v.causality == "input"}
-
-    def get(self, names):
-        return [getattr(self.fmu, GET[self.vars[n].type])([self.vars[n].valueReference])[0] for n in names]
-
-    def free(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
-        shutil.rmtree(self.unzipdir, ignore_errors=True)
+def slave(path, name, parameters=None):
+    """One initialised instance (pythonfmu's FMUs fail fmpy's validation: not validated)."""
+    s = FmpySlave(path, name, validate=False)
+    s.initialize(parameters)
+    return s
 
 
-def links(slaves):
-    """The coupling by name: [(source slave, output variable, destination slave, input variable)].
-    Raises if an input has no source."""
-    out, missing = [], []
-    for dst in slaves:
-        for n, i in dst.inputs().items():
-            wanted = n[len(TRUE_PREFIX):] if n.startswith(TRUE_PREFIX) else n
-            before = slaves[:slaves.index(dst)] if n.startswith(TRUE_PREFIX) else slaves
-            sources = [s for s in before if s is not dst and wanted in s.outputs()]
-            if not sources:
-                missing.append(f"{dst.name}.{n}")
-                continue
-            src = sources[-1]  # the slave inserted last wins
-            out.append((src, src.vars[wanted], dst, i))
-    if missing:
-        raise ValueError(f"unconnected inputs: {missing}")
-    return out
-
-
-def fly(slaves, step=0.02, stop=900.0):
-    """Gauss-Seidel loop until the controller's guidance.phase is 8. Returns (t, orbit dict)."""
-    plant = next(s for s in slaves if "orbit.eccentricity" in s.outputs())
-    ctrl = next(s for s in slaves if "guidance.phase" in s.outputs())
-    coupling = links(slaves)
-    # The transfers grouped by destination slave in the evaluation order (module doc), one
-    # vectorised get/set per source and type.
+def fly(slaves, step=REFERENCE_STEP_S, stop=900.0):
+    """Gauss-Seidel until the controller's guidance.phase is 8. Returns (t, orbit dict)."""
+    plant = next(s for s in slaves if "orbit.eccentricity" in s.variables)
+    ctrl = next(s for s in slaves if "guidance.phase" in s.variables)
+    # the evaluation order of the module doc: inserted models, the controller, the plant
     order = [s for s in slaves if s is not plant and s is not ctrl] + [ctrl, plant]
-    plan = []
-    for dst in order:
-        for src in slaves:
-            for ty in ("Real", "Integer", "Boolean"):
-                pairs = [(o.valueReference, i.valueReference) for s, o, d, i in coupling
-                         if s is src and d is dst and o.type == ty]
-                if pairs:
-                    plan.append((getattr(src.fmu, GET[ty]), getattr(dst.fmu, SET[ty]),
-                                 [p[0] for p in pairs], [p[1] for p in pairs]))
-    phase_vr = [ctrl.vars["guidance.phase"].valueReference]
-    t = 0.0
-    while t < stop:
-        for get, put, ovrs, ivrs in plan:
-            put(ivrs, get(ovrs))
-        if ctrl.fmu.getInteger(phase_vr)[0] == 8:
-            return t, dict(zip(ORBIT, plant.get(ORBIT)))
-        for s in slaves:
-            s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-        t += step
-    raise RuntimeError(f"no end of mission by t = {stop} s")
+    master = GaussSeidel(slaves, order=order)
+    end = master.run(step, stop_time=stop, until=EndOfMission(master, ctrl))
+    if end.reason != "until":
+        raise RuntimeError(f"no end of mission (guidance.phase {END_OF_MISSION_PHASE}) by t = {stop} s")
+    return end.t, dict(zip(ORBIT, plant.get(ORBIT), strict=True))
 
 
-def fly_mission(dist, imu_fmu=None, imu_parameters=None, step=0.02):
+def fly_mission(dist, imu_fmu=None, imu_parameters=None, step=REFERENCE_STEP_S):
     """Plant + controller (+ the IMU when given); returns (t_end, orbit, links as text)."""
     dist = pathlib.Path(dist)
-    slaves = [Slave(dist / "LauncherPlant.fmu", "plant"), Slave(dist / "AttitudeController.fmu", "controller")]
-    if imu_fmu is not None:
-        slaves.append(Slave(imu_fmu, "imu", imu_parameters))
+    slaves = [slave(dist / "LauncherPlant.fmu", "plant"), slave(dist / "AttitudeController.fmu", "controller")]
     try:
-        table = [f"{s.name}.{o.name} -> {d.name}.{i.name}" for s, o, d, i in links(slaves)]
+        if imu_fmu is not None:
+            slaves.append(slave(imu_fmu, "imu", imu_parameters))
+        table = [str(link) for link in connect_by_name(slaves)]
         t, orbit = fly(slaves, step=step)
         return t, orbit, table
     finally:

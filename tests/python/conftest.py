@@ -7,8 +7,7 @@ import os
 import pathlib
 import shutil
 import xml.etree.ElementTree as ET
-from ctypes import (CFUNCTYPE, POINTER, Structure, byref, c_char_p, c_double, c_int,
-                    c_size_t, c_uint, c_void_p)
+from ctypes import CFUNCTYPE, POINTER, Structure, byref, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p
 
 import pytest
 from fmpy import extract, read_model_description

@@ -1,35 +1,26 @@
-"""A minimal Gauss-Seidel master over the raw ctypes binding (conftest.Raw): plant and
-controller connected by matching names, as the main job couples them (plant outputs to the
-controller's inputs, the controller's outputs, which depend on them, to the plant's inputs,
-then both step). Used by the failing-flight, concurrency and determinism tests."""
+"""The reference pair over the raw ctypes binding (conftest.Raw), coupled by cosim's
+Gauss-Seidel master: plant and controller connected by matching names, as the main job
+couples them (plant outputs to the controller's inputs, the controller's outputs, which depend
+on them, to the plant's inputs, then both step). Used by the failing-flight, concurrency and
+determinism tests, which step it one step at a time and read the statuses."""
 
 import math
 import struct
-from ctypes import byref, c_double, c_int, c_size_t, c_uint, c_void_p, create_string_buffer
+from ctypes import byref, c_double, c_size_t, c_uint, c_void_p, create_string_buffer
 
-from conftest import OK, WARNING
+from conftest import OK
+from cosim.mission import CONTROLLER, PLANT, pair
 
 
-class Links:
-    """Value-reference arrays of the outputs of `src` feeding the inputs of `dst` (same names)."""
+class RawSlave:
+    """One instance of a conftest.Raw library as a cosim slave (its functions return the status)."""
 
-    def __init__(self, src, dst):
-        outs = {v.name: v for v in src.md.modelVariables if v.causality == "output"}
-        ins = [v for v in dst.md.modelVariables if v.causality == "input"]
-        self.groups = []
-        for t, ct in (("Real", c_double), ("Integer", c_int), ("Boolean", c_int)):
-            pairs = [(outs[v.name].valueReference, v.valueReference) for v in ins if v.type == t]
-            if pairs:
-                n = len(pairs)
-                self.groups.append((t, n, (c_uint * n)(*[a for a, _ in pairs]), (c_uint * n)(*[b for _, b in pairs]),
-                                    (ct * n)()))
+    def __init__(self, raw, component, name):
+        self.raw, self.component, self.name = raw, component, name
+        self.variables = raw.vars
 
-    def transfer(self, src, cs, dst, cd, override=None):
-        for t, n, svr, dvr, buf in self.groups:
-            assert getattr(src.lib, f"fmi2Get{t}")(cs, svr, n, buf) == OK
-            if override and t in override:
-                override[t](dvr, buf)
-            assert getattr(dst.lib, f"fmi2Set{t}")(cd, dvr, n, buf) == OK
+    def function(self, fmi2_name):
+        return getattr(self.raw.lib, fmi2_name)
 
 
 class Mission:
@@ -38,7 +29,7 @@ class Mission:
     def __init__(self, raws, plant_params=None, ctrl_params=None, name="m", states=None):
         """Initialised with the parameters, or (states = (plant bytes, controller bytes, t))
         restored from serialized FMU states into freshly instantiated instances."""
-        self.p, self.c = raws["LauncherPlant"], raws["AttitudeController"]
+        self.p, self.c = raws[PLANT], raws[CONTROLLER]
         self.pc = self.p.instantiate(name=f"{name}-plant".encode())
         self.cc = self.c.instantiate(name=f"{name}-ctrl".encode())
         assert self.pc and self.cc
@@ -51,27 +42,29 @@ class Mission:
                 assert raw.lib.fmi2DeSerializeFMUstate(comp, blob, len(blob), byref(st)) == OK, raw.messages[-2:]
                 assert raw.lib.fmi2SetFMUstate(comp, st) == OK, raw.messages[-2:]
                 assert raw.lib.fmi2FreeFMUstate(comp, byref(st)) == OK
-        self.p2c, self.c2p = Links(self.p, self.c), Links(self.c, self.p)
-        self.t = 0.0 if states is None else states[2]
+        plant, ctrl = RawSlave(self.p, self.pc, "plant"), RawSlave(self.c, self.cc, "controller")
+        # every fmi2Get/fmi2Set of the coupling must return OK
+        self.master = pair(plant, ctrl, t0=0.0 if states is None else states[2], transfer_ok=OK)
         self.force_cutoff = False
-        cut_vr = self.p.vr("engine.cutoff")
+        cutoff = self.master.transfer(ctrl, plant, "Boolean")
+        i_cutoff = cutoff.index("engine.cutoff")
 
-        def cutoff(dvr, buf):
-            for i in range(len(buf)):
-                if dvr[i] == cut_vr and self.force_cutoff:
-                    buf[i] = 1
-        self._override = {"Boolean": cutoff}
+        def force(tr):
+            if self.force_cutoff:
+                tr.buf[i_cutoff] = 1
+
+        cutoff.hooks.append(force)
         self._po, self._co = outputs(self.p, self.pc), outputs(self.c, self.cc)
 
+    @property
+    def t(self):
+        return self.master.t
+
     def step(self, h):
-        """One Gauss-Seidel step; returns (plant status, controller status)."""
-        self.p2c.transfer(self.p, self.pc, self.c, self.cc)
-        self.c2p.transfer(self.c, self.cc, self.p, self.pc, self._override)
-        sc = self.c.lib.fmi2DoStep(self.cc, self.t, h, 1)
-        sp = self.p.lib.fmi2DoStep(self.pc, self.t, h, 1)
-        if sp in (OK, WARNING) and sc in (OK, WARNING):
-            self.t += h
-        return sp, sc
+        """One Gauss-Seidel step; returns (plant status, controller status). The time
+        advances when both are OK or Warning."""
+        self.master.communicate()
+        return self.master.step(h)
 
     def serialize(self):
         """(plant bytes, controller bytes) of the current FMU states."""

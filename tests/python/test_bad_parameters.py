@@ -5,7 +5,7 @@ from ctypes import c_double, c_uint
 
 import pytest
 
-from conftest import ERROR, IDS, OK
+from conftest import ERROR, OK
 
 
 def test_mass_table_time_not_increasing_rejected_at_exit_initialization(raws):

@@ -19,7 +19,7 @@ def run(script, *args):
 def test_bench_fmu_load_prints_every_part_for_both_fmus():
     out = run("bench_fmu_load.py", "--reps", "2")
     for fmu in ("LauncherPlant", "AttitudeController"):
-        line = next(l for l in out.splitlines() if f"{fmu}.fmu" in l)
+        line = next(ln for ln in out.splitlines() if f"{fmu}.fmu" in ln)
         sizes = re.findall(r"(\d+\.\d+)MB", line)
         times = re.findall(r"(\d+\.\d+) / +(\d+\.\d+)", line)
         assert len(sizes) == 2 and len(times) == 4, line
@@ -30,6 +30,6 @@ def test_bench_fmu_load_prints_every_part_for_both_fmus():
 def test_bench_fmu_state_prints_both_fmus():
     out = run("bench_fmu_state.py", "--n", "20", "--reps", "1")
     for fmu in ("LauncherPlant", "AttitudeController"):
-        line = next(l for l in out.splitlines() if l.startswith(fmu))
+        line = next(ln for ln in out.splitlines() if ln.startswith(fmu))
         values = [float(x) for x in line.split()[1:]]
         assert len(values) == 5 and all(v > 0 for v in values), line

@@ -1,31 +1,33 @@
 """The campaign tool (campaign/): a small dispersion campaign on a two-worker local dask
 cluster equals the same campaign run serially (and in another order); failing runs (FMU
 Discard and Error) are rows with their status and message, a worker that dies is retried and
-the campaign completes; the campaign file is validated with clear errors; the rust engine
+the campaign completes (the test kills it: campaign files have no test hooks); the campaign
+file is validated with clear errors; the rust engine
 (mission-runner) gives the fmpy engine's rows, bit for bit, failing runs included.
 
 Short missions (stop_time) keep this under a minute."""
 
 import json
 import math
+import os
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT))
+from campaign import config, engine_fmpy, engine_rust, plots, results, running, sampling
 
-from campaign import lib  # noqa: E402
+ROOT = Path(__file__).resolve().parents[2]
 
 DEG = math.pi / 180
 
 
 def dispersion(runs=24, stop_time=30.0, seed=7):
-    third = lambda x: x / 3
-    scale = lambda pat, x, label: {"pattern": pat, "kind": "scale", "distribution": "truncnormal",
-                                   "std": third(x), "low": 1 - x, "high": 1 + x, "label": label}
+    def scale(pat, x, label):
+        return {"pattern": pat, "kind": "scale", "distribution": "truncnormal", "std": x / 3, "low": 1 - x,
+                "high": 1 + x, "label": label}
+
     return {
         "campaign": {"name": "small", "runs": runs, "seed": seed, "stop_time": stop_time,
                      "outputs": ["altitude", "stage"]},
@@ -44,31 +46,33 @@ def dispersion(runs=24, stop_time=30.0, seed=7):
 
 def strip(rows):
     """rows without their wall time, NaN (the quantities a run did not reach) made comparable."""
-    nan = lambda v: "NaN" if isinstance(v, float) and math.isnan(v) else v
+    def nan(v):
+        return "NaN" if isinstance(v, float) and math.isnan(v) else v
+
     return [{k: nan(v) for k, v in r.items() if k != "wall_time"} for r in rows]
 
 
 def assert_same_rows(a, b):
     a, b = strip(a), strip(b)
     assert len(a) == len(b)
-    diff = [(x["index"], k, x.get(k), y.get(k)) for x, y in zip(a, b) for k in set(x) | set(y) if x.get(k) != y.get(k)]
+    diff = [(x["index"], k, x.get(k), y.get(k)) for x, y in zip(a, b, strict=True) for k in set(x) | set(y) if x.get(k) != y.get(k)]
     assert not diff, diff[:10]
 
 
 @pytest.fixture(scope="module")
 def client(fmu_paths):
-    cluster, client = lib.local_cluster(2)
+    cluster, client = running.local_cluster(2)
     yield client
     client.close()
     cluster.close()
 
 
 def test_two_workers_equal_serial_in_any_order(client):
-    camp = lib.from_dict(dispersion())
+    camp = config.from_dict(dispersion())
     assert camp.runs == 24
-    serial = lib.run_serial(camp)
-    backwards = lib.run_serial(camp, indices=reversed(range(camp.runs)))
-    distributed = lib.run_dask(camp, client)
+    serial = running.run_serial(camp)
+    backwards = running.run_serial(camp, indices=reversed(range(camp.runs)))
+    distributed = running.run_dask(camp, client)
     assert len(client.scheduler_info()["workers"]) == 2
     assert [r["index"] for r in distributed] == list(range(24))
     assert all(r["status"] == "ok" and r["end"] == "stop_time" for r in serial), [r["message"] for r in serial]
@@ -78,15 +82,15 @@ def test_two_workers_equal_serial_in_any_order(client):
     assert len({r["out:altitude"] for r in serial}) == 24
     assert len({r["thrust1"] for r in serial}) == 24
     # ... and a run depends on (seed, index) only: a campaign of 30 runs starts with the same 24
-    more = lib.from_dict(dispersion(runs=30))
-    assert [lib.sample(more, i) for i in range(24)] == [lib.sample(camp, i) for i in range(24)]
-    other_seed = lib.from_dict(dispersion(seed=8))
-    assert lib.sample(other_seed, 0)["inputs"] != lib.sample(camp, 0)["inputs"]
+    more = config.from_dict(dispersion(runs=30))
+    assert [sampling.sample(more, i) for i in range(24)] == [sampling.sample(camp, i) for i in range(24)]
+    other_seed = config.from_dict(dispersion(seed=8))
+    assert sampling.sample(other_seed, 0)["inputs"] != sampling.sample(camp, 0)["inputs"]
 
 
 def test_sampling_applies_groups_consistently(fmu_paths):
-    camp = lib.from_dict(dispersion())
-    run = lib.sample(camp, 3)
+    camp = config.from_dict(dispersion())
+    run = sampling.sample(camp, 3)
     p = run["values"]["LauncherPlant"]
     f = run["inputs"]["thrust1"]
     assert 0.99 <= f <= 1.01
@@ -106,19 +110,34 @@ def test_sampling_applies_groups_consistently(fmu_paths):
     assert "guidance.theta1" in run["values"]["AttitudeController"]
 
 
+def _arm_crash(run_index, marker):
+    """In a dask worker: its fmpy engine kills the worker process when it is given run
+    `run_index`, the first time (the marker file says it happened), and flies as usual after."""
+    fly = engine_fmpy.__dict__.setdefault("_fly_unarmed", engine_fmpy.fly)
+
+    def crashing(job, t_wall=None):
+        if job["run"]["index"] == run_index and not Path(marker).exists():
+            Path(marker).write_text(f"crashed worker pid {os.getpid()} on run {run_index}\n")
+            os._exit(13)  # the worker process dies: dask must retry the run elsewhere
+        return fly(job, t_wall)
+
+    engine_fmpy.fly = crashing
+
+
 def test_failing_runs_are_rows_and_a_dead_worker_is_retried(client, tmp_path):
     marker = tmp_path / "crashed"
-    camp = lib.from_dict({
+    client.run(_arm_crash, 3, str(marker))
+    d = {
         "campaign": {"name": "failing", "seed": 1, "stop_time": 40.0},
         # (0, 0): the unstable vehicle tumbles, the plant returns Discard
         "sweep": [{"name": "control.ascent.k_pitch", "values": [0.0, 1.4]},
                   {"name": "control.ascent.k_r", "values": [0.0, 1.05]},
                   # a mass table whose mass increases: Error at the exit of initialization
                   {"name": "vehicle.mass_table[2].mass", "values": [5556.236865899342, 7000.0]}],
-        "test": {"crash_run": 3, "crash_marker": str(marker)},
-    })
+    }
+    camp = config.from_dict(d)
     assert camp.runs == 8
-    rows = lib.run_dask(camp, client)
+    rows = running.run_dask(camp, client)
     assert marker.exists(), "the test run did not kill its worker"
     assert [r["index"] for r in rows] == list(range(8))
     by = {(r["control.ascent.k_pitch"], r["control.ascent.k_r"], r["vehicle.mass_table[2].mass"]): r for r in rows}
@@ -133,33 +152,28 @@ def test_failing_runs_are_rows_and_a_dead_worker_is_retried(client, tmp_path):
     assert good["status"] == "ok" and good["end"] == "stop_time"
     assert rows[3]["status"] in ("ok", "discard", "error")   # the crashed run was flown again
     # after an Error or a Discard the worker's instances fly the next run correctly
-    assert_same_rows(rows, lib.run_serial(lib.from_dict(camp_dict_without_test(camp))))
-    s = lib.summary(rows)
+    assert_same_rows(rows, running.run_serial(config.from_dict(d)))
+    s = results.summary(rows)
     assert s["runs"] == 8 and s["failed"] == sum(r["status"] != "ok" for r in rows) >= 5
     assert s["failures"]["error"] == 4
 
 
-def camp_dict_without_test(camp):
-    return {"campaign": {"name": "failing", "seed": 1, "stop_time": 40.0},
-            "sweep": [{"name": n, "values": v} for n, v in camp.sweeps]}
-
-
 def test_summary_table_and_plots(tmp_path, fmu_paths):
-    camp = lib.from_dict(dispersion(runs=6, stop_time=20.0))
-    rows = lib.run_serial(camp)
+    camp = config.from_dict(dispersion(runs=6, stop_time=20.0))
+    rows = running.run_serial(camp)
     rows[5] = {**rows[5], "status": "discard", "message": "made up"}
-    path = lib.write_table(camp, rows, tmp_path / "runs.csv")
-    back = lib.read_table(path)
+    path = results.write_table(camp, rows, tmp_path / "runs.csv")
+    back = results.read_table(path)
     assert [r["index"] for r in back] == list(range(6))
     assert back[0]["orbit.apogee_altitude"] == rows[0]["orbit.apogee_altitude"]   # repr: exact floats
     assert back[5]["status"] == "discard" and back[5]["message"] == "made up"
-    s = lib.summary(rows)
+    s = results.summary(rows)
     assert s["failure_rate"] == pytest.approx(1 / 6)
     q = s["quantities"]["apogee_km"]
     assert q["1sigma"][0] <= q["mean"] <= q["1sigma"][1] and q["3sigma"][0] <= q["2sigma"][0]
-    assert "failure rate 16.67 %" in lib.format_summary(s)
+    assert "failure rate 16.67 %" in results.format_summary(s)
     pytest.importorskip("matplotlib")
-    paths = lib.plot(rows, tmp_path, title="test")
+    paths = plots.plot(rows, tmp_path, title="test")
     assert [p.name for p in paths] == ["perigee_apogee.png", "histograms.png"]
     assert all(p.stat().st_size > 10000 for p in paths)
 
@@ -183,8 +197,8 @@ def test_command_line(tmp_path, fmu_paths):
 
 
 def errors_of(d):
-    with pytest.raises(lib.CampaignError) as e:
-        lib.from_dict(d)
+    with pytest.raises(config.CampaignError) as e:
+        config.from_dict(d)
     return str(e.value)
 
 
@@ -238,20 +252,20 @@ def test_validation_reports_every_error_and_files(fmu_paths, tmp_path):
     assert "missing section [campaign]" in errors_of({"parameter": []})
     bad = tmp_path / "bad.toml"
     bad.write_text("[campaign\nruns = 1\n")
-    with pytest.raises(lib.CampaignError, match="not valid TOML"):
-        lib.load(bad)
-    with pytest.raises(lib.CampaignError, match="no such campaign file"):
-        lib.load(tmp_path / "missing.toml")
+    with pytest.raises(config.CampaignError, match="not valid TOML"):
+        config.load(bad)
+    with pytest.raises(config.CampaignError, match="no such campaign file"):
+        config.load(tmp_path / "missing.toml")
     # the shipped example is valid
-    ex = lib.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml")
+    ex = config.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml")
     assert ex.runs == 1000 and len(ex.specs) == 8 and ex.misalignment["angle"] == pytest.approx(0.1 * DEG)
     # a sweep grid: runs are runs per grid point
-    sw = lib.from_dict({"campaign": {"seed": 1, "runs": 3},
+    sw = config.from_dict({"campaign": {"seed": 1, "runs": 3},
                         "sweep": [{"name": "guidance.k3", "start": 10, "stop": 30, "num": 3},
                                   {"name": "guidance.t1", "values": [1.5, 2.5]}]})
     assert sw.runs == 18
-    assert [lib.sample(sw, i)["inputs"]["guidance.k3"] for i in (0, 3, 6, 17)] == [10.0, 10.0, 20.0, 30.0]
-    assert [lib.sample(sw, i)["inputs"]["guidance.t1"] for i in (0, 3, 6, 17)] == [1.5, 2.5, 1.5, 2.5]
+    assert [sampling.sample(sw, i)["inputs"]["guidance.k3"] for i in (0, 3, 6, 17)] == [10.0, 10.0, 20.0, 30.0]
+    assert [sampling.sample(sw, i)["inputs"]["guidance.t1"] for i in (0, 3, 6, 17)] == [1.5, 2.5, 1.5, 2.5]
 
 
 # --------------------------------------------------------------------------------------
@@ -260,7 +274,7 @@ def test_validation_reports_every_error_and_files(fmu_paths, tmp_path):
 
 @pytest.fixture(scope="module")
 def runner(fmu_paths):
-    exe = lib.runner_path()
+    exe = engine_rust.runner_path()
     if not exe.is_file():   # the FMU build does not build the runner
         subprocess.run(["cargo", "build", "--release", "-p", "mission-runner"], cwd=ROOT, check=True)
     return exe
@@ -269,7 +283,7 @@ def runner(fmu_paths):
 def assert_same_result_columns(a, b):
     """Every column of the rows but the wall time, NaN equal to NaN, floats bit for bit."""
     assert_same_rows(a, b)
-    for x, y in zip(a, b):
+    for x, y in zip(a, b, strict=True):
         for k, v in x.items():
             if isinstance(v, float) and k != "wall_time":
                 assert type(y[k]) is float and (v == y[k] or math.isnan(v) and math.isnan(y[k])), (x["index"], k)
@@ -279,11 +293,11 @@ def assert_same_result_columns(a, b):
 
 def test_rust_engine_equals_fmpy_on_the_reference_dispersion(runner):
     # the shipped example: end of mission, misalignment bias, min_perigee, extra outputs
-    camp = lib.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml", overrides={"campaign": {"runs": 4}})
-    rust = lib.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml",
+    camp = config.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml", overrides={"campaign": {"runs": 4}})
+    rust = config.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml",
                     overrides={"campaign": {"runs": 4, "engine": "rust"}})
     assert camp.engine == "fmpy" and rust.engine == "rust"
-    a, b = lib.run_serial(camp), lib.run_serial(rust)
+    a, b = running.run_serial(camp), running.run_serial(rust)
     assert all(r["end"] == "end_of_mission" for r in a), [(r["status"], r["message"]) for r in a]
     assert all(r["misalignment.angle"] > 0 for r in a)
     assert_same_result_columns(a, b)
@@ -298,15 +312,15 @@ def test_rust_engine_failing_runs_and_stop_time_equal_fmpy(runner):
                    {"name": "control.ascent.k_r", "values": [0.0, 1.05]},
                    {"name": "vehicle.mass_table[2].mass", "values": [5556.236865899342, 7000.0]}],
          "misalignment": {"angle": 0.2, "unit": "deg", "stages": [1]}}
-    a = lib.run_serial(lib.from_dict(d))
+    a = running.run_serial(config.from_dict(d))
     d["campaign"]["engine"] = "rust"
-    b = lib.run_serial(lib.from_dict(d))
+    b = running.run_serial(config.from_dict(d))
     assert {r["status"] for r in a} == {"ok", "discard", "error"}
     assert_same_result_columns(a, b)
     # a zero bias changes nothing either (both engines add it at every step)
     d.pop("misalignment")
-    a0 = lib.run_serial(lib.from_dict({**d, "campaign": {**d["campaign"], "engine": "fmpy"}}))
-    assert_same_result_columns(a0, lib.run_serial(lib.from_dict(d)))
+    a0 = running.run_serial(config.from_dict({**d, "campaign": {**d["campaign"], "engine": "fmpy"}}))
+    assert_same_result_columns(a0, running.run_serial(config.from_dict(d)))
     assert a0[2]["orbit.perigee_altitude"] != a[2]["orbit.perigee_altitude"]   # the bias did act
 
 
@@ -323,9 +337,9 @@ def test_rust_engine_command_line_and_missing_binary(runner, tmp_path, monkeypat
     r = subprocess.run([sys.executable, str(tool), str(f), "--serial", "--engine", "c"], capture_output=True, text=True)
     assert r.returncode == 2 and "engine must be one of fmpy, rust, not 'c'" in r.stderr
     # without the binary a run is a row with a status, not an exception
-    monkeypatch.setattr(lib, "RUNNER", Path("no") / "such-runner")
-    camp = lib.from_dict({"campaign": {"runs": 1, "seed": 1, "stop_time": 1.0, "engine": "rust"}})
-    row = lib.run_serial(camp)[0]
+    monkeypatch.setattr(engine_rust, "RUNNER", Path("no") / "such-runner")
+    camp = config.from_dict({"campaign": {"runs": 1, "seed": 1, "stop_time": 1.0, "engine": "rust"}})
+    row = running.run_serial(camp)[0]
     assert row["status"] == "exception" and "cargo build --release -p mission-runner" in row["message"]
 
 
@@ -337,9 +351,8 @@ def test_a_freed_campaign_instance_leaves_fmpys_logging_working(fmu_paths):
     died with a segmentation fault. In a child process, so that a regression fails this
     test instead of killing the test run."""
     script = f"""
-import gc, sys
-sys.path.insert(0, {str(ROOT)!r})
-from campaign.lib import Instance
+import gc
+from campaign.engine_fmpy import Instance
 from fmpy import simulate_fmu
 inst = Instance({str(fmu_paths["LauncherPlant"])!r}, "plant")
 inst.close()

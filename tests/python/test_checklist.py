@@ -19,8 +19,17 @@ from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p
 
 import pytest
 
-from conftest import (DISCARD, ENV_SENTINEL, ERROR, FMI2_FUNCTIONS, IDS, LAST_SUCCESSFUL_TIME, OK,
-                      TERMINATED, CallbackFunctions, Raw)
+from conftest import (
+    DISCARD,
+    ENV_SENTINEL,
+    ERROR,
+    FMI2_FUNCTIONS,
+    IDS,
+    LAST_SUCCESSFUL_TIME,
+    OK,
+    TERMINATED,
+    CallbackFunctions,
+)
 
 NULL = None
 
@@ -205,7 +214,6 @@ def test_09_no_algebraic_loop(xml_roots):
     outputs depend on none of its inputs, so there is none."""
     fed_through = {}
     for fmu_id, root in xml_roots.items():
-        svs = root.find("ModelVariables").findall("ScalarVariable")
         deps = [u.get("dependencies") for u in root.find("ModelStructure").find("Outputs").findall("Unknown")]
         fed_through[fmu_id] = any(d is None or d.strip() for d in deps)
     assert fed_through == {"LauncherPlant": False, "AttitudeController": True}
@@ -664,7 +672,7 @@ def test_25_fmu_state_allocation_reuse_free_serialize(raw):
     def step_from(state):
         assert raw.fmi2SetFMUstate(c, state) == OK
         assert raw.get(c, "time") == pytest.approx(0.55)
-        for k in range(10):
+        for _ in range(10):
             assert raw.fmi2DoStep(c, raw.get(c, "time"), 0.05, 1) == OK
         return raw.reals(c, outs)
 

@@ -15,8 +15,6 @@ import subprocess
 import sys
 import threading
 
-import pytest
-
 from conftest import DIST, OK
 from coupling import Mission
 

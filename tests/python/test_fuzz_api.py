@@ -1,4 +1,4 @@
-"""API fuzzer: hypothesis (pinned in requirements.txt) drives the real shared libraries of
+"""API fuzzer: hypothesis (pinned in pyproject.toml, extra test) drives the real shared libraries of
 BOTH FMUs (extracted from dist/*.fmu) through their C API with random call sequences.
 
 A rule-based state machine keeps up to four live instances of either FMU and calls any of
@@ -35,7 +35,8 @@ from collections import Counter
 from ctypes import byref, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p, create_string_buffer
 
 import pytest
-from hypothesis import HealthCheck, Phase, settings, strategies as st
+from hypothesis import HealthCheck, Phase, settings
+from hypothesis import strategies as st
 from hypothesis.stateful import RuleBasedStateMachine, initialize, rule, run_state_machine_as_test
 
 from conftest import DISCARD, ENV_SENTINEL, ERROR, FATAL, IDS, OK, PENDING, ROOT, WARNING, CallbackFunctions

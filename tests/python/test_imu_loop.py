@@ -1,8 +1,8 @@
 """A third-party FMU in the loop: the IMU of tests/python/imu/IMU.py, built here with
 pythonfmu (another exporter; its FMUs need this Python environment at run time and fail
 fmpy's InitialUnknowns validation, so they are read with validate=False), inserted between
-plant and controller by name (examples/python/fly_with_imu.py, whose coupling this test
-uses) and flown from fmpy.
+plant and controller by name (cosim.connect_by_name, as examples/python/fly_with_imu.py, which
+this test runs, couples them) and flown from fmpy.
 
 - With noise, bias and lag zero the IMU is transparent: the main job's orbit, to 1 m.
 - With the default noise (0.01 deg, 0.01 deg/s, seed 1), bias (0.005 deg, 0.005 deg/s) and
@@ -15,6 +15,7 @@ import math
 import pytest
 
 from conftest import DIST
+from cosim import connect_by_name
 from test_mission_fmpy import ROOT, main_job_orbit
 
 spec = importlib.util.spec_from_file_location("fly_with_imu", ROOT / "examples" / "python" / "fly_with_imu.py")
@@ -45,10 +46,10 @@ def fwi_names():
 
 
 def test_coupling_by_name_routes_the_sensed_signals_through_the_imu(imu_fmu):
-    slaves = [fwi.Slave(DIST / "LauncherPlant.fmu", "plant"), fwi.Slave(DIST / "AttitudeController.fmu", "controller"),
-              fwi.Slave(imu_fmu, "imu")]
+    slaves = [fwi.slave(DIST / "LauncherPlant.fmu", "plant"), fwi.slave(DIST / "AttitudeController.fmu", "controller"),
+              fwi.slave(imu_fmu, "imu")]
     try:
-        table = {(d.name, i.name): (s.name, o.name) for s, o, d, i in fwi.links(slaves)}
+        table = {(lk.dst.name, lk.dst_var.name): (lk.src.name, lk.src_var.name) for lk in connect_by_name(slaves)}
     finally:
         for s in slaves:
             s.free()

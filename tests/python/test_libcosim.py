@@ -64,7 +64,7 @@ def fly(execution, plant, ctrl, max_steps=75_000):
     for _ in range(max_steps):
         if obs.last_integer_values(ctrl, phase)[0] == 8:
             t = execution.status().current_time * 1e-9
-            return t, dict(zip(ORBIT, obs.last_real_values(plant, orbit)))
+            return t, dict(zip(ORBIT, obs.last_real_values(plant, orbit), strict=True))
         assert execution.step(1)
     raise AssertionError("no end of mission")
 

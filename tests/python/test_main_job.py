@@ -3,6 +3,7 @@ every row is there, in order, at the --csv-every interval, ending with the last 
 summary agrees with the last row; and a failing disk is an error naming the file, not a
 truncated file and a zero exit status."""
 import csv
+import itertools
 import json
 import os
 import subprocess
@@ -32,7 +33,7 @@ def test_csv_has_every_row_in_order_and_ends_with_the_last_step(fmu_paths, tmp_p
     # writer thread.
     assert len(times) == 751, len(times)
     assert times[0] == 0.0 and abs(times[-1] - 30.0) < 1e-9
-    assert all(abs((b - a) - 0.04) < 1e-9 for a, b in zip(times, times[1:]))
+    assert all(abs((b - a) - 0.04) < 1e-9 for a, b in itertools.pairwise(times))
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["steps"] == 1500 and abs(summary["end_time_s"] - 30.0) < 1e-9
     assert abs(float(rows[-1]["mass_kg"]) - summary["final_mass_kg"]) < 1e-4

@@ -34,7 +34,7 @@ def test_reset_and_rerun_equals_fresh_instances(unzipdirs, mds, fmu_id):
     reused.terminate()
     reused.freeInstance()
 
-    for x, got in zip(values, results):
+    for x, got in zip(values, results, strict=True):
         fresh = make_slave(unzipdirs[fmu_id], md, "fresh")
         fresh.instantiate()
         want = one_run(fresh, md, fmu_id, name, x)

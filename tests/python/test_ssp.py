@@ -5,8 +5,8 @@ fmpy.ssp.simulate_ssp."""
 
 import math
 import pathlib
-import zipfile
 import xml.etree.ElementTree as ET
+import zipfile
 
 import numpy as np
 import pytest
@@ -140,10 +140,12 @@ def test_simulate_ssp_flies_the_mission_to_the_main_jobs_orbit(tmp_path):
     branch, so the track angle that the injection steering (34) reads is the direction of
     flight), and the mission reaches the main job's orbit: at 60 s and at the end of
     mission within 1 km and 0.05 deg (see the README)."""
-    from fmpy.ssp.simulation import simulate_ssp
-    from test_mission_fmpy import ROOT
     import json
     import subprocess
+
+    from fmpy.ssp.simulation import simulate_ssp
+
+    from test_mission_fmpy import ROOT
     r = simulate_ssp(str(SSP), stop_time=660.0, step_size=0.01)
     assert len(r) >= 66000  # fmpy steps while time < stop_time with time accumulated in floating point
     for n in r.dtype.names:
@@ -156,7 +158,7 @@ def test_simulate_ssp_flies_the_mission_to_the_main_jobs_orbit(tmp_path):
                     "--out", str(tmp_path)], check=True, capture_output=True)
     lines = (tmp_path / "mission.csv").read_text().splitlines()
     head = lines[0].split(",")
-    row = next(dict(zip(head, map(float, ln.split(",")))) for ln in lines[1:] if ln.startswith("60.000,"))
+    row = next(dict(zip(head, map(float, ln.split(",")), strict=True)) for ln in lines[1:] if ln.startswith("60.000,"))
     # simulate_ssp records the outputs after each step: the row of t = 59.99 holds the values at 60 s
     i = int(np.argmin(abs(r["time"] - 59.99)))
     alt, speed = r["LauncherPlant.altitude"][i], r["LauncherPlant.speed"][i]

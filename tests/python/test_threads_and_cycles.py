@@ -7,8 +7,8 @@ import threading
 import time
 
 import psutil
-from fmpy import extract
 import pytest
+from fmpy import extract
 
 from conftest import IDS
 from slave_helpers import default_inputs, initialize, make_slave, run_steps

@@ -116,5 +116,5 @@ class IMU(Fmi2Slave):
         # then draw the noise of the next communication point.
         self._lagged = {n: self._lag(n) for n in ANGLES + RATES}
         self._a = self._gain(step_size)
-        self._noise = dict(zip(ANGLES + RATES, self._rng.standard_normal(len(ANGLES) + len(RATES))))
+        self._noise = dict(zip(ANGLES + RATES, self._rng.standard_normal(len(ANGLES) + len(RATES)), strict=True))
         return True
