@@ -22,8 +22,18 @@ ROOT = Path(__file__).resolve().parents[1]
 BIAS_NAMES = ("master.bias.u_m", "master.bias.u_n")
 
 TOP_KEYS = {"campaign", "fmus", "fixed", "parameter", "sweep", "misalignment"}
-CAMPAIGN_KEYS = {"name", "runs", "seed", "step", "stop_time", "max_time", "outputs", "description",
-                 "min_perigee_altitude", "engine"}
+CAMPAIGN_KEYS = {
+    "name",
+    "runs",
+    "seed",
+    "step",
+    "stop_time",
+    "max_time",
+    "outputs",
+    "description",
+    "min_perigee_altitude",
+    "engine",
+}
 # How a run is flown: "fmpy" (campaign.engine_fmpy: cosim's master over fmpy) or "rust"
 # (campaign.engine_rust: the mission-runner binary, about 10x faster, same rows).
 ENGINES = ("fmpy", "rust")
@@ -131,16 +141,16 @@ class Spec:
     """One [[parameter]] entry: a distribution applied to one parameter or a group."""
 
     label: str
-    kind: str          # value | scale | offset
-    names: list        # the parameters it touches
+    kind: str  # value | scale | offset
+    names: list  # the parameters it touches
     dist: str
-    args: dict         # mean/std/low/high
+    args: dict  # mean/std/low/high
 
 
 @dataclass
 class Campaign:
     name: str
-    runs: int                 # total runs (grid points x runs per point with a sweep)
+    runs: int  # total runs (grid points x runs per point with a sweep)
     seed: int
     step: float
     stop_time: float | None
@@ -150,7 +160,7 @@ class Campaign:
     fmus: dict
     fixed: dict
     specs: list
-    sweeps: list              # [(name, [values])]
+    sweeps: list  # [(name, [values])]
     misalignment: dict | None
     engine: str = "fmpy"
     runs_per_point: int = 1
@@ -343,7 +353,11 @@ def from_dict(data, root=ROOT, source="<dict>", base=None):
             err(f"{where}: std must be positive, not {args['std']}")
         if "low" in args and "high" in args and not args["low"] < args["high"]:
             err(f"{where}: low ({args['low']}) must be below high ({args['high']})")
-        if dist == "truncnormal" and {"low", "high", "mean"} <= set(args) and not args["low"] <= args["mean"] <= args["high"]:
+        if (
+            dist == "truncnormal"
+            and {"low", "high", "mean"} <= set(args)
+            and not args["low"] <= args["mean"] <= args["high"]
+        ):
             err(f"{where}: the mean {args['mean']} is outside [low, high]")
         label = p.get("label") or (names[0] if kind == "value" else f"{kind}:{target}")
         specs.append(Spec(label, kind, names, dist, args))
@@ -395,8 +409,11 @@ def from_dict(data, root=ROOT, source="<dict>", base=None):
         if a is None and sd is None:
             err(f"{where}: give angle (a fixed magnitude) or angle_std (a Rayleigh magnitude)")
         k = math.pi / 180 if unit == "deg" else 1.0
-        mis = {"angle": a * k if a is not None else None, "angle_std": sd * k if sd is not None else None,
-               "stages": stages}
+        mis = {
+            "angle": a * k if a is not None else None,
+            "angle_std": sd * k if sd is not None else None,
+            "stages": stages,
+        }
 
     if errors:
         raise CampaignError(f"{source}: invalid campaign:\n  - " + "\n  - ".join(errors))
@@ -404,7 +421,22 @@ def from_dict(data, root=ROOT, source="<dict>", base=None):
     grid = len(list(itertools.product(*[v for _, v in sweeps]))) if sweeps else 1
     per_point = runs if (sweeps and runs) else 1
     total = grid * per_point if sweeps else runs
-    return Campaign(name=c.get("name", Path(source).stem), runs=total, seed=seed, step=step,
-                    stop_time=stop_time, max_time=max_time, min_perigee=min_perigee, outputs=outputs, fmus=fmus, fixed=fixed,
-                    specs=specs, sweeps=sweeps, misalignment=mis, engine=engine, runs_per_point=per_point,
-                    source=source, models=models)
+    return Campaign(
+        name=c.get("name", Path(source).stem),
+        runs=total,
+        seed=seed,
+        step=step,
+        stop_time=stop_time,
+        max_time=max_time,
+        min_perigee=min_perigee,
+        outputs=outputs,
+        fmus=fmus,
+        fixed=fixed,
+        specs=specs,
+        sweeps=sweeps,
+        misalignment=mis,
+        engine=engine,
+        runs_per_point=per_point,
+        source=source,
+        models=models,
+    )

@@ -164,8 +164,11 @@ def fly(job, t_wall=None):
         elif stop is not None:
             row["end"] = "stop_time"
         else:
-            row.update(status="no_end_of_mission", end="max_time",
-                       message=f"no end of mission (guidance.phase 8) by t = {tmax:g} s")
+            row.update(
+                status="no_end_of_mission",
+                end="max_time",
+                message=f"no end of mission (guidance.phase 8) by t = {tmax:g} s",
+            )
         row["phase"] = end_of_mission.phase
         row["t_end"] = end.t
         for n, x in zip(ORBIT, plant.slave.get(ORBIT), strict=True):

@@ -38,9 +38,12 @@ def _text(x):
 def _failure_message(call, log):
     """The fmpy engine's message for a failed FMI call: "<function>: <instance>: <message> | ..." over
     the log lines of status Discard or worse (the runner's `call` is "<instance>: <function>")."""
-    fn = re.sub(r"\(.*\)$", "", call.split(": ", 1)[-1])   # "fmi2DoStep(t = .., h = ..)" -> fmi2DoStep
-    msgs = [f"{_INSTANCE.get(e['instance'], e['instance'])}: {e['message']}" for e in log
-            if e["status"] in ("fmi2Discard", "fmi2Error", "fmi2Fatal")]
+    fn = re.sub(r"\(.*\)$", "", call.split(": ", 1)[-1])  # "fmi2DoStep(t = .., h = ..)" -> fmi2DoStep
+    msgs = [
+        f"{_INSTANCE.get(e['instance'], e['instance'])}: {e['message']}"
+        for e in log
+        if e["status"] in ("fmi2Discard", "fmi2Error", "fmi2Fatal")
+    ]
     return f"{fn}: " + (" | ".join(msgs) if msgs else f"{call} returned a failure")
 
 
@@ -53,7 +56,7 @@ def _failure_from_stderr(text):
         m = re.match(r"mission-runner: (?:.*?: )?(\w+): (fmi2\w+) returned (fmi2\w+)\s*$", ln)
         if m:
             log = []
-            for l2 in lines[i + 1:]:
+            for l2 in lines[i + 1 :]:
                 g = re.match(r"\s+\[([^\]]*)\] (fmi2\w+) (\S*): (.*)$", l2)
                 if g:
                     log.append({"instance": g[1], "status": g[2], "message": g[4]})
@@ -67,7 +70,7 @@ def runner_path():
     return ROOT / RUNNER
 
 
-_UNZIPPED = {}   # per process: (FMU path, size, mtime) -> its extracted directory
+_UNZIPPED = {}  # per process: (FMU path, size, mtime) -> its extracted directory
 
 
 def _unzipped(path):
@@ -78,7 +81,6 @@ def _unzipped(path):
     d = _UNZIPPED.get(key)
     if d is None or not Path(d).is_dir():
         if not _UNZIPPED:
-
             atexit.register(lambda: [shutil.rmtree(x, ignore_errors=True) for x in _UNZIPPED.values()])
         d = tempfile.mkdtemp(prefix="camp-rust-fmu-")
         with zipfile.ZipFile(path) as z:
@@ -95,8 +97,10 @@ def fly(job, t_wall=None):
     row = new_row(run)
     exe = runner_path()
     if not exe.is_file():
-        row.update(status="exception", message=f"the rust engine needs {exe}: build it with "
-                   "cargo build --release -p mission-runner")
+        row.update(
+            status="exception",
+            message=f"the rust engine needs {exe}: build it with cargo build --release -p mission-runner",
+        )
         row["wall_time"] = time.perf_counter() - t_wall
         return row
     step, stop = job["step"], job["stop_time"]
@@ -109,13 +113,31 @@ def fly(job, t_wall=None):
     except Exception as e:
         row.update(status="exception", message=f"{type(e).__name__}: {e}", wall_time=time.perf_counter() - t_wall)
         return row
-    cmd = [str(exe), "--plant", dirs[PLANT], "--controller", dirs[CONTROLLER],
-           "--step", repr(float(step)), "--stop", repr(float(tmax)), "--coast", "0",
-           "--index-time",   # the fmpy engine's communication points t = k * step
-           # the fmpy engine adds the bias at every step, zero or not (x + 0.0: -0.0 -> +0.0)
-           "--bias-u-m", repr(float(b_m)), "--bias-u-n", repr(float(b_n)),
-           "--bias-stages", ",".join(str(int(x)) for x in stages),
-           "--no-csv", "--quiet", "--out", out]
+    cmd = [
+        str(exe),
+        "--plant",
+        dirs[PLANT],
+        "--controller",
+        dirs[CONTROLLER],
+        "--step",
+        repr(float(step)),
+        "--stop",
+        repr(float(tmax)),
+        "--coast",
+        "0",
+        "--index-time",  # the fmpy engine's communication points t = k * step
+        # the fmpy engine adds the bias at every step, zero or not (x + 0.0: -0.0 -> +0.0)
+        "--bias-u-m",
+        repr(float(b_m)),
+        "--bias-u-n",
+        repr(float(b_n)),
+        "--bias-stages",
+        ",".join(str(int(x)) for x in stages),
+        "--no-csv",
+        "--quiet",
+        "--out",
+        out,
+    ]
     for fmu in (PLANT, CONTROLLER):
         for n, x in run["values"].get(fmu, {}).items():
             cmd += ["--set", f"{n}={_text(x)}"]
@@ -125,20 +147,20 @@ def fly(job, t_wall=None):
     try:
         p = subprocess.run(cmd, capture_output=True, text=True)
         sj = Path(out) / "summary.json"
-        if not sj.is_file():   # it stopped before flying (initialisation, a bad --set)
+        if not sj.is_file():  # it stopped before flying (initialisation, a bad --set)
             row["t_end"] = 0.0
             row["status"], row["message"] = _failure_from_stderr(p.stderr)
             return row
         s = json.loads(sj.read_text())
         k = s["steps"]
-        t = k * step   # the fmpy engine's clock (the runner's accumulates t + h)
+        t = k * step  # the fmpy engine's clock (the runner's accumulates t + h)
         row["t_end"] = t
         fin = {n: (math.nan if v is None else v) for n, v in s["final_outputs"].items()}
         if s["failure"] is not None:
             d = s["failure_detail"]
             row["status"] = _FMI_STATUS.get(d["status"], d["status"])
             row["message"] = _failure_message(d["call"], d["log"])
-            if row["status"] == "discard":   # the fmpy engine reads the orbit after a Discard only
+            if row["status"] == "discard":  # the fmpy engine reads the orbit after a Discard only
                 for n in ORBIT:
                     row[n] = fin[n]
             return row
@@ -150,17 +172,23 @@ def fly(job, t_wall=None):
         elif stop is not None:
             row["end"] = "stop_time"
         else:
-            row.update(status="no_end_of_mission", end="max_time",
-                       message=f"no end of mission (guidance.phase 8) by t = {tmax:g} s")
+            row.update(
+                status="no_end_of_mission",
+                end="max_time",
+                message=f"no end of mission (guidance.phase 8) by t = {tmax:g} s",
+            )
         row["phase"] = s["final_phase"]
         for n in ORBIT:
             row[n] = fin[n]
         for n in extra:
             row[f"out:{n}"] = fin[n]
-        row.update(max_dynamic_pressure=s["max_dynamic_pressure"]["pa"], max_abs_alpha=s["max_abs_alpha"],
-                   max_abs_beta=s["max_abs_beta"])
+        row.update(
+            max_dynamic_pressure=s["max_dynamic_pressure"]["pa"],
+            max_abs_alpha=s["max_abs_alpha"],
+            max_abs_beta=s["max_abs_beta"],
+        )
         check_min_perigee(row, job)
-    except Exception as e:   # a failing run is data
+    except Exception as e:  # a failing run is data
         row["status"] = "exception"
         row["message"] = f"{type(e).__name__}: {e}"
     finally:

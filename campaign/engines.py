@@ -14,9 +14,16 @@ from campaign.sampling import sample
 
 
 def job_of(camp: Campaign, index: int):
-    return {"run": sample(camp, index), "fmus": {k: str(v) for k, v in camp.fmus.items()},
-            "step": camp.step, "stop_time": camp.stop_time, "max_time": camp.max_time,
-            "outputs": camp.outputs, "min_perigee": camp.min_perigee, "engine": camp.engine}
+    return {
+        "run": sample(camp, index),
+        "fmus": {k: str(v) for k, v in camp.fmus.items()},
+        "step": camp.step,
+        "stop_time": camp.stop_time,
+        "max_time": camp.max_time,
+        "outputs": camp.outputs,
+        "min_perigee": camp.min_perigee,
+        "engine": camp.engine,
+    }
 
 
 def fly(job):

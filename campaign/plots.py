@@ -44,18 +44,20 @@ def plot(rows, outdir, title=""):
         fig.savefig(paths[-1], dpi=110)
         plt.close(fig)
 
-        hist = [("orbit.perigee_altitude", 1e-3, "perigee altitude [km]"),
-                ("orbit.apogee_altitude", 1e-3, "apogee altitude [km]"),
-                ("orbit.inclination", 180 / math.pi, "inclination [deg]"),
-                ("max_dynamic_pressure", 1e-3, "max dynamic pressure [kPa]"),
-                ("max_abs_alpha", 180 / math.pi, "max |alpha| powered [deg]"),
-                ("propellant_remaining", 1.0, "stage-3 propellant left [kg]")]
+        hist = [
+            ("orbit.perigee_altitude", 1e-3, "perigee altitude [km]"),
+            ("orbit.apogee_altitude", 1e-3, "apogee altitude [km]"),
+            ("orbit.inclination", 180 / math.pi, "inclination [deg]"),
+            ("max_dynamic_pressure", 1e-3, "max dynamic pressure [kPa]"),
+            ("max_abs_alpha", 180 / math.pi, "max |alpha| powered [deg]"),
+            ("propellant_remaining", 1.0, "stage-3 propellant left [kg]"),
+        ]
         fig, axes = plt.subplots(2, 3, figsize=(12, 6.5))
         for ax, (col, k, lab) in zip(axes.flat, hist, strict=True):
             x = np.array([r[col] * k for r in ok])
             try:
                 ax.hist(x, bins=min(40, max(5, len(x) // 10)), color="C0", alpha=0.8)
-            except ValueError:   # (nearly) constant data
+            except ValueError:  # (nearly) constant data
                 ax.hist(x, bins=1, color="C0", alpha=0.8)
             m, s = x.mean(), x.std(ddof=1)
             for j in (-3, -1, 0, 1, 3):

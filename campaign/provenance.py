@@ -29,8 +29,13 @@ def git_commit(root=ROOT):
     """(HEAD's hash, True when tracked files differ from it); (None, None) outside git."""
     try:
         head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, check=True)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
-                               capture_output=True, text=True, check=True)
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=root,
+            capture_output=True,
+            text=True,
+            check=True,
+        )
     except (OSError, subprocess.CalledProcessError):
         return None, None
     return head.stdout.strip(), bool(dirty.stdout.strip())
@@ -50,9 +55,16 @@ def record(camp, overrides):
         "campaign_file": shown,
         "campaign_sha256": sha256_file(src),
         "overrides": dict(overrides),
-        "options": {"runs": camp.runs, "seed": camp.seed, "step": camp.step, "stop_time": camp.stop_time,
-                    "max_time": camp.max_time, "min_perigee_altitude": camp.min_perigee, "engine": camp.engine,
-                    "outputs": list(camp.outputs)},
+        "options": {
+            "runs": camp.runs,
+            "seed": camp.seed,
+            "step": camp.step,
+            "stop_time": camp.stop_time,
+            "max_time": camp.max_time,
+            "min_perigee_altitude": camp.min_perigee,
+            "engine": camp.engine,
+            "outputs": list(camp.outputs),
+        },
         "fmu_guids": {k: camp.models.md[k].guid for k in (PLANT, CONTROLLER)},
         "defaults_sha256": defaults_sha256(camp.models),
     }

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Runs a Monte Carlo / sweep campaign of the reference mission (see campaign/README.md).
 
-  .venv/bin/python campaign/run_campaign.py campaign/examples/reference_dispersion.toml
-  ... --workers 2                      a local dask cluster of 2 worker processes (default)
-  ... --scheduler tcp://host:8786      any running dask scheduler (FMUs and code are shipped)
-  ... --serial                         in this process, no dask
-  ... --runs 20 --out out/campaign/x   override the run count; where the table, summary and plots go
-  ... --engine rust                    fly the runs with target/release/mission-runner (~10x faster)
+.venv/bin/python campaign/run_campaign.py campaign/examples/reference_dispersion.toml
+... --workers 2                      a local dask cluster of 2 worker processes (default)
+... --scheduler tcp://host:8786      any running dask scheduler (FMUs and code are shipped)
+... --serial                         in this process, no dask
+... --runs 20 --out out/campaign/x   override the run count; where the table, summary and plots go
+... --engine rust                    fly the runs with target/release/mission-runner (~10x faster)
 """
 
 import argparse
@@ -28,8 +28,11 @@ def main(argv=None):
     ap.add_argument("--runs", type=int, help="override [campaign] runs")
     ap.add_argument("--seed", type=int, help="override [campaign] seed")
     ap.add_argument("--stop-time", type=float, help="override [campaign] stop_time (s)")
-    ap.add_argument("--engine", help="override [campaign] engine: fmpy (default) or rust "
-                    "(target/release/mission-runner; build it with cargo build --release -p mission-runner)")
+    ap.add_argument(
+        "--engine",
+        help="override [campaign] engine: fmpy (default) or rust "
+        "(target/release/mission-runner; build it with cargo build --release -p mission-runner)",
+    )
     ap.add_argument("--out", help="output directory (default out/campaign/<name>)")
     ap.add_argument("--format", choices=["csv", "parquet"], default="csv", help="table format (parquet needs pyarrow)")
     ap.add_argument("--retries", type=int, default=2, help="dask retries of a run whose task raised")
@@ -37,8 +40,11 @@ def main(argv=None):
     ap.add_argument("--no-progress", action="store_true")
     a = ap.parse_args(argv)
 
-    over = {k: v for k, v in (("runs", a.runs), ("seed", a.seed), ("stop_time", a.stop_time),
-                                                ("engine", a.engine)) if v is not None}
+    over = {
+        k: v
+        for k, v in (("runs", a.runs), ("seed", a.seed), ("stop_time", a.stop_time), ("engine", a.engine))
+        if v is not None
+    }
     try:
         camp = config.load(a.campaign, overrides={"campaign": over} if over else None)
     except config.CampaignError as e:
@@ -46,10 +52,15 @@ def main(argv=None):
         return 2
     out = Path(a.out) if a.out else config.ROOT / "out" / "campaign" / camp.name
     out.mkdir(parents=True, exist_ok=True)
-    mode = "serial" if a.serial else (f"scheduler {a.scheduler}" if a.scheduler else f"local cluster, {a.workers} workers")
+    mode = (
+        "serial" if a.serial else (f"scheduler {a.scheduler}" if a.scheduler else f"local cluster, {a.workers} workers")
+    )
     if camp.engine == "rust" and not engine_rust.runner_path().is_file():
-        print(f"run_campaign: the rust engine needs {engine_rust.runner_path()}: build it with "
-              "cargo build --release -p mission-runner", file=sys.stderr)
+        print(
+            f"run_campaign: the rust engine needs {engine_rust.runner_path()}: build it with "
+            "cargo build --release -p mission-runner",
+            file=sys.stderr,
+        )
         return 2
     print(f"campaign {camp.name}: {camp.runs} runs, seed {camp.seed}, {mode}, engine {camp.engine}", file=sys.stderr)
 
@@ -76,7 +87,9 @@ def main(argv=None):
             cluster, client = running.local_cluster(a.workers)
         try:
             workers = len(client.scheduler_info()["workers"])
-            rows = running.run_dask(camp, client, progress=progress, retries=a.retries, ship_fmus=bool(a.scheduler), on_row=on_row)
+            rows = running.run_dask(
+                camp, client, progress=progress, retries=a.retries, ship_fmus=bool(a.scheduler), on_row=on_row
+            )
         finally:
             client.close()
             if cluster is not None:
@@ -86,9 +99,18 @@ def main(argv=None):
 
     table = results.write_table(camp, rows, out / f"runs.{a.format}")
     s = results.summary(rows)
-    s.update(campaign=camp.name, source=camp.source, seed=camp.seed, mode=mode, workers=workers, engine=camp.engine,
-             wall_time_s=wall, missions_per_s=len(rows) / wall,
-             mean_run_time_s=sum(r["wall_time"] for r in rows) / len(rows), provenance=provenance.record(camp, over))
+    s.update(
+        campaign=camp.name,
+        source=camp.source,
+        seed=camp.seed,
+        mode=mode,
+        workers=workers,
+        engine=camp.engine,
+        wall_time_s=wall,
+        missions_per_s=len(rows) / wall,
+        mean_run_time_s=sum(r["wall_time"] for r in rows) / len(rows),
+        provenance=provenance.record(camp, over),
+    )
     (out / "summary.json").write_text(json.dumps(s, indent=2) + "\n")
     text = results.format_summary(s)
     text += f"\nwall time {wall:.1f} s, {s['missions_per_s']:.3f} missions/s ({mode}, engine {camp.engine}), mean run {s['mean_run_time_s']:.2f} s"

@@ -24,8 +24,7 @@ class Progress:
         from tqdm import tqdm
 
         self.failed = 0
-        self.bar = tqdm(total=total, disable=not enabled, unit="run", file=stream or sys.stderr,
-                        dynamic_ncols=True)
+        self.bar = tqdm(total=total, disable=not enabled, unit="run", file=stream or sys.stderr, dynamic_ncols=True)
 
     def update(self, row):
         self.failed += row["status"] != "ok"
@@ -75,11 +74,16 @@ def run_dask(camp, client, indices=None, progress=False, retries=2, ship_fmus=Fa
     if ship_fmus:
         blobs = client.scatter({k: Path(v).read_bytes() for k, v in camp.fmus.items()}, broadcast=True)
         blob_arg = {k: blobs[k] for k in camp.fmus}
-        futs = [client.submit(_fly_with_fmus, job_of(camp, i), blob_arg, key=f"run-{token}-{i}",
-                              retries=retries, pure=False) for i in indices]
+        futs = [
+            client.submit(
+                _fly_with_fmus, job_of(camp, i), blob_arg, key=f"run-{token}-{i}", retries=retries, pure=False
+            )
+            for i in indices
+        ]
     else:
-        futs = [client.submit(fly, job_of(camp, i), key=f"run-{token}-{i}", retries=retries, pure=False)
-                for i in indices]
+        futs = [
+            client.submit(fly, job_of(camp, i), key=f"run-{token}-{i}", retries=retries, pure=False) for i in indices
+        ]
     bar = Progress(len(futs), progress)
     rows = []
     try:
@@ -104,8 +108,9 @@ def local_cluster(workers=2):
     from distributed import Client, LocalCluster
 
     with dask.config.set({"distributed.worker.profile.enabled": False}):
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=40)
+        cluster = LocalCluster(
+            n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
+        )
     return cluster, Client(cluster)
 
 

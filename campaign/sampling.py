@@ -17,7 +17,7 @@ def draw(rng, dist, a):
     if dist == "uniform":
         return float(rng.uniform(a["low"], a["high"]))
     if dist == "truncnormal":
-        for _ in range(10000):   # rejection: exact, deterministic per stream
+        for _ in range(10000):  # rejection: exact, deterministic per stream
             x = float(rng.normal(a["mean"], a["std"]))
             if a["low"] <= x <= a["high"]:
                 return x
@@ -44,14 +44,21 @@ def sample(camp: Campaign, index: int):
     bias = (0.0, 0.0)
     if camp.misalignment:
         m = camp.misalignment
-        angle = m["angle"] if m["angle"] is not None else float(m["angle_std"] * math.sqrt(-2 * math.log1p(-rng.uniform())))
+        angle = (
+            m["angle"] if m["angle"] is not None else float(m["angle_std"] * math.sqrt(-2 * math.log1p(-rng.uniform())))
+        )
         direction = float(rng.uniform(0.0, 2 * math.pi))
         bias = (angle * math.cos(direction), angle * math.sin(direction))
-        inputs.update({"misalignment.angle": angle, "misalignment.direction": direction,
-                       BIAS_NAMES[0]: bias[0], BIAS_NAMES[1]: bias[1]})
+        inputs.update(
+            {
+                "misalignment.angle": angle,
+                "misalignment.direction": direction,
+                BIAS_NAMES[0]: bias[0],
+                BIAS_NAMES[1]: bias[1],
+            }
+        )
     by_fmu = {PLANT: {}, CONTROLLER: {}}
     for n, x in values.items():
         by_fmu[camp.models.params[n][0]][n] = x
     stages = camp.misalignment["stages"] if camp.misalignment else [1, 2, 3]
-    return {"index": index, "point": point, "inputs": inputs, "values": by_fmu, "bias": bias,
-            "bias_stages": stages}
+    return {"index": index, "point": point, "inputs": inputs, "values": by_fmu, "bias": bias, "bias_stages": stages}

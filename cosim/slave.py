@@ -70,7 +70,9 @@ class FmpySlave:
 
     def get(self, names):
         """The values of `names`, in that order."""
-        return [getattr(self.fmu, GETTERS[self.variables[n].type])([self.variables[n].valueReference])[0] for n in names]
+        return [
+            getattr(self.fmu, GETTERS[self.variables[n].type])([self.variables[n].valueReference])[0] for n in names
+        ]
 
     def free(self):
         """fmi2Terminate and fmi2FreeInstance (each attempted even if the other fails), and the

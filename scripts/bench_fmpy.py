@@ -42,17 +42,23 @@ def ensure_rocketpy():
         import rocketpy  # noqa: F401
     except ImportError:
         if Path(sys.prefix).resolve() != (ROOT / ".venv").resolve():
-            sys.exit(f"bench_fmpy: RocketPy is missing; run it with the project venv: {ROOT / '.venv/bin/python'} {__file__}")
+            sys.exit(
+                f"bench_fmpy: RocketPy is missing; run it with the project venv: {ROOT / '.venv/bin/python'} {__file__}"
+            )
         print("installing pyproject.toml's bench extra (rocketpy) into .venv", file=sys.stderr)
-        subprocess.run([sys.executable, "-m", "pip", "install", "-q", "--disable-pip-version-check", "-e",
-                        f"{ROOT}[bench]"], check=True)
+        subprocess.run(
+            [sys.executable, "-m", "pip", "install", "-q", "--disable-pip-version-check", "-e", f"{ROOT}[bench]"],
+            check=True,
+        )
 
 
 def ensure_fmus():
     plant, ctrl = ROOT / "dist" / "LauncherPlant.fmu", ROOT / "dist" / "AttitudeController.fmu"
     if not (plant.exists() and ctrl.exists()):
         subprocess.run([str(ROOT / "build-fmu")], check=True)
-    subprocess.run(["cargo", "build", "--release", "-q", "-p", "null-fmu", "-p", "mission-runner"], cwd=ROOT, check=True)
+    subprocess.run(
+        ["cargo", "build", "--release", "-q", "-p", "null-fmu", "-p", "mission-runner"], cwd=ROOT, check=True
+    )
     null_dir = Path(tempfile.mkdtemp(prefix="nullfmu-"))
     subprocess.run([str(ROOT / "target" / "release" / "null-fmu-dir"), str(null_dir)], check=True, capture_output=True)
     return plant, ctrl, null_dir
@@ -111,8 +117,10 @@ def fly_null(null_dir, shape, steps, timed, h=STEP):
     links = []
     for from_plant, ty, n in shape:
         src, dst = (a, b) if from_plant else (b, a)
-        links += [Link(src, src.variables[f"out.{prefix[ty]}[{i + 1}]"], dst, dst.variables[f"in.{prefix[ty]}[{i + 1}]"])
-                  for i in range(n)]
+        links += [
+            Link(src, src.variables[f"out.{prefix[ty]}[{i + 1}]"], dst, dst.variables[f"in.{prefix[ty]}[{i + 1}]"])
+            for i in range(n)
+        ]
     master = pair(a, b, links=links)
     until = EndOfMission(master, b, variable="out.int[4]")
     clock[0] = 0
@@ -128,10 +136,26 @@ def fly_null(null_dir, shape, steps, timed, h=STEP):
 def main_job(plant_fmu, ctrl_fmu):
     """The Rust master (the main job) on the same FMUs: its own stepping-loop wall time."""
     import resource
+
     out = Path(tempfile.mkdtemp(prefix="bench-runner-"))
     ru0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    r = subprocess.run([str(ROOT / "target" / "release" / "mission-runner"), "--plant", str(plant_fmu), "--controller", str(ctrl_fmu),
-                        "--coast", "0", "--quiet", "--out", str(out)], check=True, capture_output=True, text=True)
+    r = subprocess.run(
+        [
+            str(ROOT / "target" / "release" / "mission-runner"),
+            "--plant",
+            str(plant_fmu),
+            "--controller",
+            str(ctrl_fmu),
+            "--coast",
+            "0",
+            "--quiet",
+            "--out",
+            str(out),
+        ],
+        check=True,
+        capture_output=True,
+        text=True,
+    )
     ru1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     process_cpu = (ru1.ru_utime - ru0.ru_utime) + (ru1.ru_stime - ru0.ru_stime)
     line = next(ln for ln in r.stdout.splitlines() if ln.startswith("Wall time"))
@@ -148,17 +172,52 @@ def rocketpy_flight():
 
     env = Environment(latitude=32.990254, longitude=-106.974998, elevation=1400)
     env.set_atmospheric_model(type="standard_atmosphere")
-    thrust = [[0.0, 0.0], [0.055, 100.0], [0.092, 1500.0], [0.1, 2000.0], [0.15, 2200.0], [0.2, 1800.0], [0.5, 1950.0],
-              [1.0, 2034.0], [1.5, 2000.0], [2.0, 1900.0], [2.5, 1760.0], [2.9, 1700.0], [3.0, 1650.0], [3.3, 530.0],
-              [3.4, 350.0], [3.9, 0.0]]
-    motor = SolidMotor(thrust_source=thrust, dry_mass=1.815, dry_inertia=(0.125, 0.125, 0.002), nozzle_radius=33 / 1000,
-                       grain_number=5, grain_density=1815, grain_outer_radius=33 / 1000, grain_initial_inner_radius=15 / 1000,
-                       grain_initial_height=120 / 1000, grain_separation=5 / 1000, grains_center_of_mass_position=0.397,
-                       center_of_dry_mass_position=0.317, nozzle_position=0, burn_time=3.9, throat_radius=11 / 1000,
-                       coordinate_system_orientation="nozzle_to_combustion_chamber")
+    thrust = [
+        [0.0, 0.0],
+        [0.055, 100.0],
+        [0.092, 1500.0],
+        [0.1, 2000.0],
+        [0.15, 2200.0],
+        [0.2, 1800.0],
+        [0.5, 1950.0],
+        [1.0, 2034.0],
+        [1.5, 2000.0],
+        [2.0, 1900.0],
+        [2.5, 1760.0],
+        [2.9, 1700.0],
+        [3.0, 1650.0],
+        [3.3, 530.0],
+        [3.4, 350.0],
+        [3.9, 0.0],
+    ]
+    motor = SolidMotor(
+        thrust_source=thrust,
+        dry_mass=1.815,
+        dry_inertia=(0.125, 0.125, 0.002),
+        nozzle_radius=33 / 1000,
+        grain_number=5,
+        grain_density=1815,
+        grain_outer_radius=33 / 1000,
+        grain_initial_inner_radius=15 / 1000,
+        grain_initial_height=120 / 1000,
+        grain_separation=5 / 1000,
+        grains_center_of_mass_position=0.397,
+        center_of_dry_mass_position=0.317,
+        nozzle_position=0,
+        burn_time=3.9,
+        throat_radius=11 / 1000,
+        coordinate_system_orientation="nozzle_to_combustion_chamber",
+    )
     drag = [[0.0, 0.45], [0.3, 0.43], [0.6, 0.45], [0.9, 0.55], [1.1, 0.6], [1.5, 0.5], [2.0, 0.42]]
-    calisto = Rocket(radius=127 / 2000, mass=14.426, inertia=(6.321, 6.321, 0.034), power_off_drag=drag,
-                     power_on_drag=drag, center_of_mass_without_motor=0, coordinate_system_orientation="tail_to_nose")
+    calisto = Rocket(
+        radius=127 / 2000,
+        mass=14.426,
+        inertia=(6.321, 6.321, 0.034),
+        power_off_drag=drag,
+        power_on_drag=drag,
+        center_of_mass_without_motor=0,
+        coordinate_system_orientation="tail_to_nose",
+    )
     calisto.add_motor(motor, position=-1.255)
     calisto.add_nose(length=0.55829, kind="von karman", position=1.278)
     calisto.add_trapezoidal_fins(n=4, root_chord=0.120, tip_chord=0.060, span=0.110, position=-1.04956, cant_angle=0.5)
@@ -206,17 +265,31 @@ def main():
 
     with open("/proc/cpuinfo") as f:
         cpu = next((ln.split(":", 1)[1].strip() for ln in f if ln.startswith("model name")), "?")
-    print(f"machine: {cpu}, {os.cpu_count()} cores; Python {sys.version.split()[0]}; best of {args.reps} alternating runs")
+    print(
+        f"machine: {cpu}, {os.cpu_count()} cores; Python {sys.version.split()[0]}; best of {args.reps} alternating runs"
+    )
     print(f"reference mission to the cut-off: {t_sim:.2f} s simulated, {steps} Gauss-Seidel steps of {STEP * 1e3:g} ms")
     print()
     print("3. fmpy master loop (cosim's Gauss-Seidel master, as tests/python/test_mission_fmpy.py flies it)")
-    print(f"   wall time, the two mission FMUs          {m['wall']:8.3f} s  ({m['wall'] / steps * 1e6:6.1f} us per step)")
-    print(f"   with every FMI call timed                {mt['wall']:8.3f} s, of which inside the FMUs {mt['inside']:.3f} s")
+    print(
+        f"   wall time, the two mission FMUs          {m['wall']:8.3f} s  ({m['wall'] / steps * 1e6:6.1f} us per step)"
+    )
+    print(
+        f"   with every FMI call timed                {mt['wall']:8.3f} s, of which inside the FMUs {mt['inside']:.3f} s"
+    )
     print(f"   share of wall time inside the FMUs       {share * 100:8.1f} %   (goal < 20 %)")
-    print(f"   same loop over the do-nothing FMU        {n['wall']:8.3f} s  ({n['wall'] / steps * 1e6:6.1f} us per step) = {n['wall'] / m['wall'] * 100:.1f} % of the mission loop")
-    print(f"     of which inside the do-nothing FMU     {nt['inside']:8.3f} s  ({null_share * 100:.1f} % of its timed loop: ctypes and the FMI layer)")
-    print(f"   the FMUs' own work (inside, minus null)  {mt['inside'] - nt['inside']:8.3f} s  = {(mt['inside'] - nt['inside']) / mt['wall'] * 100:.1f} % of the timed loop")
-    print(f"   cross-check: main job's loop / fmpy loop {runner_wall / m['wall'] * 100:8.1f} %   (the same FMU work under a thin master, an upper bound of the FMUs' share)")
+    print(
+        f"   same loop over the do-nothing FMU        {n['wall']:8.3f} s  ({n['wall'] / steps * 1e6:6.1f} us per step) = {n['wall'] / m['wall'] * 100:.1f} % of the mission loop"
+    )
+    print(
+        f"     of which inside the do-nothing FMU     {nt['inside']:8.3f} s  ({null_share * 100:.1f} % of its timed loop: ctypes and the FMI layer)"
+    )
+    print(
+        f"   the FMUs' own work (inside, minus null)  {mt['inside'] - nt['inside']:8.3f} s  = {(mt['inside'] - nt['inside']) / mt['wall'] * 100:.1f} % of the timed loop"
+    )
+    print(
+        f"   cross-check: main job's loop / fmpy loop {runner_wall / m['wall'] * 100:8.1f} %   (the same FMU work under a thin master, an upper bound of the FMUs' share)"
+    )
     print()
     print("4. Real-time factor (simulated s per wall s) and cost per simulated second")
     rows = [
@@ -227,14 +300,19 @@ def main():
     for name, wall, sim in rows:
         print(f"   {name:52s} {sim / wall:9.1f} x real time  {wall / sim * 1e6:10.1f} us per simulated s")
     print(f"   RocketPy cost / main-job cost             {rp_cost / runner_cost:9.0f}   (goal >= 100; wall clock)")
-    print(f"   same by CPU time                          {(rp_cpu / rp_sim) / (runner_cpu / t_sim):9.0f}   (RocketPy {rp_cpu:.3f} s CPU; main-job process {runner_cpu:.3f} s CPU, extraction and CSV included)")
+    print(
+        f"   same by CPU time                          {(rp_cpu / rp_sim) / (runner_cpu / t_sim):9.0f}   (RocketPy {rp_cpu:.3f} s CPU; main-job process {runner_cpu:.3f} s CPU, extraction and CSV included)"
+    )
     print(f"   RocketPy cost / fmpy-driven cost          {rp_cost / fmpy_cost:9.0f}")
-    print(f"   (RocketPy flew {rp_sim:.1f} s in {rp_wall:.3f} s; the main job's time is its stepping loop, CSV recording included)")
+    print(
+        f"   (RocketPy flew {rp_sim:.1f} s in {rp_wall:.3f} s; the main job's time is its stepping loop, CSV recording included)"
+    )
 
 
 def rocketpy_version():
     try:
         from importlib.metadata import version
+
         return version("rocketpy")
     except Exception:
         return "?"

@@ -14,6 +14,7 @@ compare with libraries that keep their debug information:
   .venv/bin/python scripts/bench_fmu_load.py --compare /tmp/dist-debug
 (the second ./build-fmu restores dist/; modelDescription/ and docs/ are the same either way).
 """
+
 import argparse
 import shutil
 import statistics
@@ -35,8 +36,7 @@ def load_once(path):
     t1 = time.perf_counter()
     md = read_model_description(d)
     t2 = time.perf_counter()
-    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName="load")
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="load")
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
@@ -65,13 +65,15 @@ def main():
         if not p.is_file():
             sys.exit(f"bench_fmu_load: {p} not found (./build-fmu makes dist/)")
     times = {p: [] for p in paths}
-    for p in paths:   # one untimed load each: the page cache and fmpy's imports
+    for p in paths:  # one untimed load each: the page cache and fmpy's imports
         load_once(p)
     for _ in range(a.reps):
         for p in paths:
             times[p].append(load_once(p))
     print(f"FMU load through fmpy, {a.reps} loads each in alternation [ms: best / median]")
-    print(f"{'FMU':<52} {'archive':>9} {'library':>9}  {'extract':>13}  {'model descr.':>13}  {'inst.+init':>13}  {'total':>13}")
+    print(
+        f"{'FMU':<52} {'archive':>9} {'library':>9}  {'extract':>13}  {'model descr.':>13}  {'inst.+init':>13}  {'total':>13}"
+    )
     for p in paths:
         v = times[p]
         cols = []

@@ -3,6 +3,7 @@ per FMU, after 1 s of flight, the mean time of fmi2GetFMUstate into an existing 
 fmi2SetFMUstate, fmi2DoStep of 10 ms and fmi2SerializeFMUstate; best of --reps rounds of
 --n calls each. Run with the test venv: .venv/bin/python scripts/bench_fmu_state.py
 (after ./build-fmu)."""
+
 import argparse
 import ctypes
 import shutil
@@ -76,12 +77,16 @@ def main():
     ap.add_argument("--reps", type=int, default=5)
     ap.add_argument("--dist", default=str(ROOT / "dist"), help="directory with the two FMUs [dist]")
     a = ap.parse_args()
-    print(f"{'FMU':20} {'GetFMUstate':>12} {'SetFMUstate':>12} {'DoStep':>9} {'Serialize':>10} {'bytes':>7}   "
-          f"(us per call, best of {a.reps} x {a.n})")
+    print(
+        f"{'FMU':20} {'GetFMUstate':>12} {'SetFMUstate':>12} {'DoStep':>9} {'Serialize':>10} {'bytes':>7}   "
+        f"(us per call, best of {a.reps} x {a.n})"
+    )
     for name in ["LauncherPlant", "AttitudeController"]:
         best, size = bench(Path(a.dist) / f"{name}.fmu", a.n, a.reps)
-        print(f"{name:20} {best['get'] * 1e6:12.1f} {best['set'] * 1e6:12.1f} {best['step'] * 1e6:9.1f} "
-              f"{best['ser'] * 1e6:10.1f} {size:7d}")
+        print(
+            f"{name:20} {best['get'] * 1e6:12.1f} {best['set'] * 1e6:12.1f} {best['step'] * 1e6:9.1f} "
+            f"{best['ser'] * 1e6:10.1f} {size:7d}"
+        )
 
 
 if __name__ == "__main__":

@@ -96,7 +96,9 @@ def angle_panel(ax, w, angle, sym):
     ax.plot(w["time_s"], w[f"{angle}_deg"], lw=0.9, label=f"{angle} ${sym}$ (start frame)")
     ax.plot(w["time_s"], masked(desired, start), "--", lw=0.9, label=f"desired {angle} ${sym}_d$ (start frame, ascent)")
     ax.plot(w["time_s"], w[f"geographic_{angle}_deg"], lw=0.7, alpha=0.8, label=f"geographic {angle} ${sym}_g$")
-    ax.plot(w["time_s"], masked(desired, geo), "--", lw=0.9, label=f"desired {angle} ${sym}_{{gd}}$ (geographic, injection)")
+    ax.plot(
+        w["time_s"], masked(desired, geo), "--", lw=0.9, label=f"desired {angle} ${sym}_{{gd}}$ (geographic, injection)"
+    )
     ax.set_ylabel(f"{angle} [deg]")
 
 

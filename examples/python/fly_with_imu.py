@@ -101,9 +101,14 @@ def main():
     d = math.pi / 180.0
     with tempfile.TemporaryDirectory() as tmp:
         imu = None if a.no_imu else build_imu(tmp)
-        params = {"angle_noise": a.angle_noise_deg * d, "rate_noise": a.rate_noise_deg_s * d,
-                  "angle_bias": a.angle_bias_deg * d, "rate_bias": a.rate_bias_deg_s * d,
-                  "tau": a.tau, "seed": a.seed}
+        params = {
+            "angle_noise": a.angle_noise_deg * d,
+            "rate_noise": a.rate_noise_deg_s * d,
+            "angle_bias": a.angle_bias_deg * d,
+            "rate_bias": a.rate_bias_deg_s * d,
+            "tau": a.tau,
+            "seed": a.seed,
+        }
         t, orbit, table = fly_mission(a.dist, imu, params)
     if a.verbose:
         print("\n".join(table))

@@ -29,21 +29,50 @@ STEP_FINISHED = CFUNCTYPE(None, c_void_p, c_int)
 
 
 class CallbackFunctions(Structure):
-    _fields_ = [("logger", LOGGER), ("allocateMemory", ALLOCATE), ("freeMemory", FREE),
-                ("stepFinished", STEP_FINISHED), ("componentEnvironment", c_void_p)]
+    _fields_ = [
+        ("logger", LOGGER),
+        ("allocateMemory", ALLOCATE),
+        ("freeMemory", FREE),
+        ("stepFinished", STEP_FINISHED),
+        ("componentEnvironment", c_void_p),
+    ]
 
 
 FMI2_FUNCTIONS = [
-    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate",
-    "fmi2FreeInstance", "fmi2SetupExperiment", "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode", "fmi2Terminate", "fmi2Reset", "fmi2GetReal",
-    "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal", "fmi2SetInteger",
-    "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate",
-    "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate", "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives", "fmi2DoStep",
-    "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    "fmi2GetTypesPlatform",
+    "fmi2GetVersion",
+    "fmi2SetDebugLogging",
+    "fmi2Instantiate",
+    "fmi2FreeInstance",
+    "fmi2SetupExperiment",
+    "fmi2EnterInitializationMode",
+    "fmi2ExitInitializationMode",
+    "fmi2Terminate",
+    "fmi2Reset",
+    "fmi2GetReal",
+    "fmi2GetInteger",
+    "fmi2GetBoolean",
+    "fmi2GetString",
+    "fmi2SetReal",
+    "fmi2SetInteger",
+    "fmi2SetBoolean",
+    "fmi2SetString",
+    "fmi2GetFMUstate",
+    "fmi2SetFMUstate",
+    "fmi2FreeFMUstate",
+    "fmi2SerializedFMUstateSize",
+    "fmi2SerializeFMUstate",
+    "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative",
+    "fmi2SetRealInputDerivatives",
+    "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep",
+    "fmi2CancelStep",
+    "fmi2GetStatus",
+    "fmi2GetRealStatus",
+    "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus",
+    "fmi2GetStringStatus",
 ]
 assert len(FMI2_FUNCTIONS) == 34
 
@@ -73,7 +102,10 @@ _SIGNATURES = {
     "fmi2SerializedFMUstateSize": (c_int, [P, c_void_p, POINTER(c_size_t)]),
     "fmi2SerializeFMUstate": (c_int, [P, c_void_p, c_char_p, c_size_t]),
     "fmi2DeSerializeFMUstate": (c_int, [P, c_char_p, c_size_t, POINTER(c_void_p)]),
-    "fmi2GetDirectionalDerivative": (c_int, [P, POINTER(c_uint), c_size_t, POINTER(c_uint), c_size_t, POINTER(c_double), POINTER(c_double)]),
+    "fmi2GetDirectionalDerivative": (
+        c_int,
+        [P, POINTER(c_uint), c_size_t, POINTER(c_uint), c_size_t, POINTER(c_double), POINTER(c_double)],
+    ),
     "fmi2SetRealInputDerivatives": (c_int, [P, POINTER(c_uint), c_size_t, POINTER(c_int), POINTER(c_double)]),
     "fmi2GetRealOutputDerivatives": (c_int, [P, POINTER(c_uint), c_size_t, POINTER(c_int), POINTER(c_double)]),
     "fmi2DoStep": (c_int, [P, c_double, c_double, c_int]),
@@ -109,9 +141,16 @@ class Raw:
         self.vars = {v.name: v for v in md.modelVariables}
 
     def _log(self, env, name, status, category, fmt, msg):
-        self.messages.append(dict(env=env, name=name.decode() if name is not None else None, status=status,
-                                  category=category.decode() if category is not None else None,
-                                  fmt=fmt, msg=msg.decode() if msg is not None else None))
+        self.messages.append(
+            dict(
+                env=env,
+                name=name.decode() if name is not None else None,
+                status=status,
+                category=category.decode() if category is not None else None,
+                fmt=fmt,
+                msg=msg.decode() if msg is not None else None,
+            )
+        )
 
     def __getattr__(self, name):
         if name.startswith("fmi2"):
@@ -122,8 +161,7 @@ class Raw:
     def resource_uri(self):
         return (self.unzipdir / "resources").as_uri()
 
-    def instantiate(self, name=b"inst", guid=None, resources="default", logging_on=False, fmu_type=1,
-                    callbacks=None):
+    def instantiate(self, name=b"inst", guid=None, resources="default", logging_on=False, fmu_type=1, callbacks=None):
         if resources == "default":
             resources = self.resource_uri.encode()
         g = self.guid.encode() if guid is None else guid
@@ -210,6 +248,7 @@ def mds(fmu_paths):
 @pytest.fixture(scope="session")
 def xml_roots(fmu_paths):
     import zipfile
+
     out = {}
     for i, p in fmu_paths.items():
         with zipfile.ZipFile(p) as z:
@@ -237,6 +276,7 @@ def raw(raws, fmu_id):
 def plant_start_value(fmu_path, name):
     """The start value of a plant variable in its modelDescription.xml."""
     from fmpy import read_model_description
+
     md = read_model_description(str(fmu_path))
     return float(next(v for v in md.modelVariables if v.name == name).start)
 
@@ -255,5 +295,8 @@ def stable_plant_params():
 
 
 # Inputs for the controller run alone: a vertical vehicle with thrust.
-CONTROLLER_INPUTS = {"thrust": 1.0e5, "attitude.start.pitch": 1.5707963267948966,
-                     "attitude.geographic.pitch": 1.5707963267948966}
+CONTROLLER_INPUTS = {
+    "thrust": 1.0e5,
+    "attitude.start.pitch": 1.5707963267948966,
+    "attitude.geographic.pitch": 1.5707963267948966,
+}

@@ -17,8 +17,13 @@ LOGGED = []
 
 
 class Callbacks(Structure):
-    _fields_ = [("logger", LOGGER), ("allocateMemory", c_void_p), ("freeMemory", c_void_p),
-                ("stepFinished", c_void_p), ("componentEnvironment", c_void_p)]
+    _fields_ = [
+        ("logger", LOGGER),
+        ("allocateMemory", c_void_p),
+        ("freeMemory", c_void_p),
+        ("stepFinished", c_void_p),
+        ("componentEnvironment", c_void_p),
+    ]
 
 
 def log(env, name, status, category, fmt, msg):
@@ -36,10 +41,24 @@ def cycle(unzipdir):
     P = c_void_p
     lib.fmi2Instantiate.restype = P
     lib.fmi2Instantiate.argtypes = [c_char_p, c_int, c_char_p, c_char_p, POINTER(Callbacks), c_int, c_int]
-    for f in ["fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2DoStep",
-              "fmi2Terminate", "fmi2Reset", "fmi2GetReal", "fmi2SetReal", "fmi2SetString", "fmi2GetFMUstate",
-              "fmi2SetFMUstate", "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate",
-              "fmi2DeSerializeFMUstate", "fmi2GetString"]:
+    for f in [
+        "fmi2SetupExperiment",
+        "fmi2EnterInitializationMode",
+        "fmi2ExitInitializationMode",
+        "fmi2DoStep",
+        "fmi2Terminate",
+        "fmi2Reset",
+        "fmi2GetReal",
+        "fmi2SetReal",
+        "fmi2SetString",
+        "fmi2GetFMUstate",
+        "fmi2SetFMUstate",
+        "fmi2FreeFMUstate",
+        "fmi2SerializedFMUstateSize",
+        "fmi2SerializeFMUstate",
+        "fmi2DeSerializeFMUstate",
+        "fmi2GetString",
+    ]:
         getattr(lib, f).restype = c_int
     lib.fmi2SetupExperiment.argtypes = [P, c_int, c_double, c_double, c_int, c_double]
     lib.fmi2DoStep.argtypes = [P, c_double, c_double, c_int]
@@ -54,14 +73,16 @@ def cycle(unzipdir):
     lib.fmi2SerializeFMUstate.argtypes = [P, c_void_p, c_char_p, c_size_t]
     lib.fmi2DeSerializeFMUstate.argtypes = [P, c_char_p, c_size_t, POINTER(c_void_p)]
 
-    c = lib.fmi2Instantiate(b"memcheck", 1, root.get("guid").encode(), (unzipdir / "resources").as_uri().encode(), byref(CB), 0, 1)
+    c = lib.fmi2Instantiate(
+        b"memcheck", 1, root.get("guid").encode(), (unzipdir / "resources").as_uri().encode(), byref(CB), 0, 1
+    )
     assert c
     assert lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == 0
     assert lib.fmi2EnterInitializationMode(c) == 0
     if ident == "LauncherPlant":
         vr = (c_uint * 1)(vrs["vehicle.file"])
         assert lib.fmi2SetString(c, vr, 1, (c_char_p * 1)(b"reference_vehicle.json")) == 0
-        assert lib.fmi2SetString(c, vr, 1, (c_char_p * 1)(b"/nonexistent.json")) == 3     # logged error
+        assert lib.fmi2SetString(c, vr, 1, (c_char_p * 1)(b"/nonexistent.json")) == 3  # logged error
         assert lib.fmi2Reset(c) == 0
         assert lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == 0
         assert lib.fmi2EnterInitializationMode(c) == 0
@@ -86,9 +107,9 @@ def cycle(unzipdir):
         assert lib.fmi2GetString(c, (c_uint * 1)(vrs["vehicle.file"]), 1, out) == 0
     vals = (c_double * 1)()
     assert lib.fmi2GetReal(c, (c_uint * 1)(vrs["time"]), 1, vals) == 0
-    assert lib.fmi2DoStep(c, t, -1.0, 1) == 3          # an error path, logged
+    assert lib.fmi2DoStep(c, t, -1.0, 1) == 3  # an error path, logged
     assert lib.fmi2Reset(c) == 0
-    assert lib.fmi2Terminate(c) == 3                    # illegal in Instantiated: logged
+    assert lib.fmi2Terminate(c) == 3  # illegal in Instantiated: logged
     lib.fmi2FreeInstance(c)
     handle = lib._handle
     del lib
@@ -101,7 +122,7 @@ def main():
     for _ in range(n):
         for d in dirs:
             cycle(d)
-    assert LOGGED.count(3) == 5 * n, LOGGED.count(3)   # 3 logged errors of the plant, 2 of the controller
+    assert LOGGED.count(3) == 5 * n, LOGGED.count(3)  # 3 logged errors of the plant, 2 of the controller
     maps = open("/proc/self/maps").read()
     for d in dirs:
         assert str(d) not in maps, f"{d} still mapped after dlclose"

@@ -16,7 +16,14 @@ from coupling import Mission  # noqa: E402
 
 
 def main():
-    dist, ps, cs, t0, h, n = sys.argv[1], sys.argv[2], sys.argv[3], float.fromhex(sys.argv[4]), float(sys.argv[5]), int(sys.argv[6])
+    dist, ps, cs, t0, h, n = (
+        sys.argv[1],
+        sys.argv[2],
+        sys.argv[3],
+        float.fromhex(sys.argv[4]),
+        float(sys.argv[5]),
+        int(sys.argv[6]),
+    )
     tmp = tempfile.mkdtemp(prefix="restore_child_")
     raws = {}
     for i in IDS:

@@ -6,8 +6,9 @@ from conftest import CONTROLLER_INPUTS, real_outputs
 
 
 def make_slave(unzipdir, md, name="inst"):
-    return FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
-                     instanceName=name)
+    return FMU2Slave(
+        guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name
+    )
 
 
 def vr_map(md):

@@ -18,7 +18,7 @@ def test_mass_table_time_not_increasing_rejected_at_exit_initialization(raws):
     assert raw.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == OK
     assert raw.fmi2EnterInitializationMode(c) == OK
     assert raw.set(c, "vehicle.mass_table[1].time", 5.0) == OK
-    assert raw.set(c, "vehicle.mass_table[2].time", 1.0) == OK     # below row 1's time
+    assert raw.set(c, "vehicle.mass_table[2].time", 1.0) == OK  # below row 1's time
     assert raw.fmi2ExitInitializationMode(c) == ERROR
     (e,) = raw.errors()
     assert e["status"] == ERROR and "fmi2ExitInitializationMode" in e["msg"]
@@ -26,8 +26,15 @@ def test_mass_table_time_not_increasing_rejected_at_exit_initialization(raws):
     raw.fmi2FreeInstance(c)
 
 
-@pytest.mark.parametrize("fmu_id,name", [("LauncherPlant", "initial.azimuth"), ("LauncherPlant", "vehicle.mass_table[2].mass"),
-                                         ("AttitudeController", "guidance.theta1"), ("AttitudeController", "control.ascent.k_pitch")])
+@pytest.mark.parametrize(
+    "fmu_id,name",
+    [
+        ("LauncherPlant", "initial.azimuth"),
+        ("LauncherPlant", "vehicle.mass_table[2].mass"),
+        ("AttitudeController", "guidance.theta1"),
+        ("AttitudeController", "control.ascent.k_pitch"),
+    ],
+)
 @pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf])
 def test_non_finite_real_parameter_rejected_by_the_setter(raws, fmu_id, name, bad):
     raw = raws[fmu_id]
@@ -39,7 +46,9 @@ def test_non_finite_real_parameter_rejected_by_the_setter(raws, fmu_id, name, ba
     raw.fmi2FreeInstance(c)
 
 
-@pytest.mark.parametrize("fmu_id,name,value", [("LauncherPlant", "initial.pitch", 2.0), ("AttitudeController", "guidance.theta1", -0.1)])
+@pytest.mark.parametrize(
+    "fmu_id,name,value", [("LauncherPlant", "initial.pitch", 2.0), ("AttitudeController", "guidance.theta1", -0.1)]
+)
 def test_out_of_range_parameter_rejected(raws, fmu_id, name, value):
     raw = raws[fmu_id]
     raw.messages.clear()
@@ -55,7 +64,7 @@ def test_controller_t2_before_t1_rejected_at_exit_initialization(raws):
     c = raw.instantiate()
     assert raw.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == OK
     assert raw.fmi2EnterInitializationMode(c) == OK
-    assert raw.set(c, "guidance.t2", 1.0) == OK   # before guidance.t1 = 2 s
+    assert raw.set(c, "guidance.t2", 1.0) == OK  # before guidance.t1 = 2 s
     assert raw.fmi2ExitInitializationMode(c) == ERROR
     assert "guidance.t2" in raw.errors()[-1]["msg"]
     raw.fmi2FreeInstance(c)
@@ -68,7 +77,7 @@ from bad_parameter_cases import CASES  # noqa: E402
 
 def _case_id(case):
     fmu, sets, call, _ = case
-    (name, value), = sets.items()
+    ((name, value),) = sets.items()
     return f"{fmu[0]}-{name}={value}"
 
 
@@ -90,8 +99,12 @@ def test_bad_parameter_table(raws, case):
         st = raw.set(c, name, value)
         if st != OK:
             assert st == ERROR
-            rejected_at = {"Real": "fmi2SetReal", "Integer": "fmi2SetInteger", "Boolean": "fmi2SetBoolean",
-                           "String": "fmi2SetString"}[raw.vars[name].type]
+            rejected_at = {
+                "Real": "fmi2SetReal",
+                "Integer": "fmi2SetInteger",
+                "Boolean": "fmi2SetBoolean",
+                "String": "fmi2SetString",
+            }[raw.vars[name].type]
             break
     if rejected_at is None:
         assert raw.fmi2ExitInitializationMode(c) == ERROR
@@ -109,6 +122,7 @@ def test_bad_parameter_table(raws, case):
 def test_bad_parameter_table_is_in_the_readme():
     """Every message of the table appears verbatim in the README's table."""
     import pathlib
+
     readme = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
     missing = [m for *_, m in CASES if m.replace("|", "\\|") not in readme]
     assert not missing, missing

@@ -10,8 +10,12 @@ from conftest import DIST, ROOT
 
 
 def run(script, *args):
-    p = subprocess.run([sys.executable, str(ROOT / "scripts" / script), "--dist", str(DIST), *args],
-                       capture_output=True, text=True, timeout=300)
+    p = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / script), "--dist", str(DIST), *args],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert p.returncode == 0, p.stderr
     return p.stdout
 

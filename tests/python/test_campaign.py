@@ -25,17 +25,34 @@ DEG = math.pi / 180
 
 def dispersion(runs=24, stop_time=30.0, seed=7):
     def scale(pat, x, label):
-        return {"pattern": pat, "kind": "scale", "distribution": "truncnormal", "std": x / 3, "low": 1 - x,
-                "high": 1 + x, "label": label}
+        return {
+            "pattern": pat,
+            "kind": "scale",
+            "distribution": "truncnormal",
+            "std": x / 3,
+            "low": 1 - x,
+            "high": 1 + x,
+            "label": label,
+        }
 
     return {
-        "campaign": {"name": "small", "runs": runs, "seed": seed, "stop_time": stop_time,
-                     "outputs": ["altitude", "stage"]},
+        "campaign": {
+            "name": "small",
+            "runs": runs,
+            "seed": seed,
+            "stop_time": stop_time,
+            "outputs": ["altitude", "stage"],
+        },
         "parameter": [
             scale(["vehicle.stage[1].thrust_table[*].thrust_vac", "vehicle.stage[1].isp"], 0.01, "thrust1"),
             {"pattern": "vehicle.mass_table[1..3].mass", "kind": "offset", "distribution": "normal", "std": 3.0},
-            {"pattern": "vehicle.mass_table[1..8].mass", "kind": "offset", "distribution": "uniform",
-             "low": -2.4, "high": 2.4},
+            {
+                "pattern": "vehicle.mass_table[1..8].mass",
+                "kind": "offset",
+                "distribution": "uniform",
+                "low": -2.4,
+                "high": 2.4,
+            },
             scale("vehicle.aero.a1[*]", 0.1, "axial"),
             {"name": "initial.azimuth", "distribution": "normal", "std": 0.05 * DEG},
             {"name": "guidance.theta1", "distribution": "uniform", "low": 1.0, "high": 1.02},
@@ -46,6 +63,7 @@ def dispersion(runs=24, stop_time=30.0, seed=7):
 
 def strip(rows):
     """rows without their wall time, NaN (the quantities a run did not reach) made comparable."""
+
     def nan(v):
         return "NaN" if isinstance(v, float) and math.isnan(v) else v
 
@@ -55,7 +73,12 @@ def strip(rows):
 def assert_same_rows(a, b):
     a, b = strip(a), strip(b)
     assert len(a) == len(b)
-    diff = [(x["index"], k, x.get(k), y.get(k)) for x, y in zip(a, b, strict=True) for k in set(x) | set(y) if x.get(k) != y.get(k)]
+    diff = [
+        (x["index"], k, x.get(k), y.get(k))
+        for x, y in zip(a, b, strict=True)
+        for k in set(x) | set(y)
+        if x.get(k) != y.get(k)
+    ]
     assert not diff, diff[:10]
 
 
@@ -98,9 +121,12 @@ def test_sampling_applies_groups_consistently(fmu_paths):
         n = f"vehicle.stage[1].thrust_table[{i}].thrust_vac"
         assert p[n] == camp.models.nominal(n) * f
     assert p["vehicle.stage[1].isp"] == camp.models.nominal("vehicle.stage[1].isp") * f
-    d1, d2 = run["inputs"]["offset:vehicle.mass_table[1..3].mass"], run["inputs"]["offset:vehicle.mass_table[1..8].mass"]
+    d1, d2 = (
+        run["inputs"]["offset:vehicle.mass_table[1..3].mass"],
+        run["inputs"]["offset:vehicle.mass_table[1..8].mass"],
+    )
     for i in range(9, 17):
-        assert f"vehicle.mass_table[{i}].mass" not in p   # untouched rows keep their start values
+        assert f"vehicle.mass_table[{i}].mass" not in p  # untouched rows keep their start values
     for i in range(1, 9):
         want = camp.models.nominal(f"vehicle.mass_table[{i}].mass") + (d1 if i <= 3 else 0) + (d2 if i <= 8 else 0)
         assert p[f"vehicle.mass_table[{i}].mass"] == pytest.approx(want, abs=1e-9)
@@ -130,10 +156,12 @@ def test_failing_runs_are_rows_and_a_dead_worker_is_retried(client, tmp_path):
     d = {
         "campaign": {"name": "failing", "seed": 1, "stop_time": 40.0},
         # (0, 0): the unstable vehicle tumbles, the plant returns Discard
-        "sweep": [{"name": "control.ascent.k_pitch", "values": [0.0, 1.4]},
-                  {"name": "control.ascent.k_r", "values": [0.0, 1.05]},
-                  # a mass table whose mass increases: Error at the exit of initialization
-                  {"name": "vehicle.mass_table[2].mass", "values": [5556.236865899342, 7000.0]}],
+        "sweep": [
+            {"name": "control.ascent.k_pitch", "values": [0.0, 1.4]},
+            {"name": "control.ascent.k_r", "values": [0.0, 1.05]},
+            # a mass table whose mass increases: Error at the exit of initialization
+            {"name": "vehicle.mass_table[2].mass", "values": [5556.236865899342, 7000.0]},
+        ],
     }
     camp = config.from_dict(d)
     assert camp.runs == 8
@@ -150,7 +178,7 @@ def test_failing_runs_are_rows_and_a_dead_worker_is_retried(client, tmp_path):
     assert 0 < tumbling["t_end"] < 40
     good = by[(1.4, 1.05, 5556.236865899342)]
     assert good["status"] == "ok" and good["end"] == "stop_time"
-    assert rows[3]["status"] in ("ok", "discard", "error")   # the crashed run was flown again
+    assert rows[3]["status"] in ("ok", "discard", "error")  # the crashed run was flown again
     # after an Error or a Discard the worker's instances fly the next run correctly
     assert_same_rows(rows, running.run_serial(config.from_dict(d)))
     s = results.summary(rows)
@@ -165,7 +193,7 @@ def test_summary_table_and_plots(tmp_path, fmu_paths):
     path = results.write_table(camp, rows, tmp_path / "runs.csv")
     back = results.read_table(path)
     assert [r["index"] for r in back] == list(range(6))
-    assert back[0]["orbit.apogee_altitude"] == rows[0]["orbit.apogee_altitude"]   # repr: exact floats
+    assert back[0]["orbit.apogee_altitude"] == rows[0]["orbit.apogee_altitude"]  # repr: exact floats
     assert back[5]["status"] == "discard" and back[5]["message"] == "made up"
     s = results.summary(rows)
     assert s["failure_rate"] == pytest.approx(1 / 6)
@@ -180,17 +208,24 @@ def test_summary_table_and_plots(tmp_path, fmu_paths):
 
 def test_command_line(tmp_path, fmu_paths):
     f = tmp_path / "c.toml"
-    f.write_text('[campaign]\nruns = 2\nseed = 3\nstop_time = 5.0\n\n[[parameter]]\nname = "initial.azimuth"\n'
-                 'distribution = "normal"\nstd = 0.001\n')
+    f.write_text(
+        '[campaign]\nruns = 2\nseed = 3\nstop_time = 5.0\n\n[[parameter]]\nname = "initial.azimuth"\n'
+        'distribution = "normal"\nstd = 0.001\n'
+    )
     tool = ROOT / "campaign" / "run_campaign.py"
-    r = subprocess.run([sys.executable, str(tool), str(f), "--serial", "--out", str(tmp_path / "o"), "--no-plots"],
-                       capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, str(tool), str(f), "--serial", "--out", str(tmp_path / "o"), "--no-plots"],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
     assert "runs 2, ok 2, failed 0" in r.stdout
     s = json.loads((tmp_path / "o" / "summary.json").read_text())
     assert s["runs"] == 2 and s["missions_per_s"] > 0
     assert len((tmp_path / "o" / "runs.csv").read_text().splitlines()) == 3
-    f.write_text('[campaign]\nruns = 2\nseed = 3\n\n[[parameter]]\nname = "initial.azimut"\ndistribution = "normal"\nstd = 1\n')
+    f.write_text(
+        '[campaign]\nruns = 2\nseed = 3\n\n[[parameter]]\nname = "initial.azimut"\ndistribution = "normal"\nstd = 1\n'
+    )
     r = subprocess.run([sys.executable, str(tool), str(f), "--serial"], capture_output=True, text=True)
     assert r.returncode == 2
     assert "unknown parameter 'initial.azimut' (did you mean initial.azimuth" in r.stderr
@@ -202,44 +237,84 @@ def errors_of(d):
     return str(e.value)
 
 
-@pytest.mark.parametrize("change, message", [
-    (lambda d: d["parameter"].append({"name": "guidance.k_3", "distribution": "normal", "std": 1}),
-     "unknown parameter 'guidance.k_3' (did you mean guidance.k3"),
-    (lambda d: d["parameter"].append({"name": "altitude", "distribution": "normal", "std": 1}),
-     "'altitude' is not a parameter of either FMU (it is an input or output)"),
-    (lambda d: d["parameter"].append({"pattern": "vehicle.stage[4].thrust_table[*].thrust_vac", "kind": "scale",
-                                      "distribution": "normal", "std": 0.1}), "matches no parameter"),
-    (lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "gauss", "std": 1}),
-     "unknown distribution 'gauss' (known: normal, uniform, truncnormal)"),
-    (lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "normal"}), "missing field 'std'"),
-    (lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "normal", "std": -1}),
-     "std must be positive"),
-    (lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "uniform", "low": 2, "high": 1}),
-     "low (2.0) must be below high (1.0)"),
-    (lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "uniform", "low": 1, "high": 2, "std": 1}),
-     "distribution uniform takes high, low, not std"),
-    (lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "truncnormal", "std": 1, "mean": 5,
-                                      "low": 0, "high": 1}), "the mean 5.0 is outside [low, high]"),
-    (lambda d: d["parameter"].append({"name": "guidance.k3", "std": 1}), "missing field 'distribution'"),
-    (lambda d: d["parameter"].append({"pattern": "vehicle.aero.a1[*]", "distribution": "normal", "std": 1}),
-     "kind 'value' needs one parameter, the pattern matches 12"),
-    (lambda d: d["parameter"].append({"name": "guidance.k3", "kind": "multiply", "distribution": "normal", "std": 1}),
-     "kind must be one of offset, scale, value"),
-    (lambda d: d["parameter"].append({"name": "vehicle.mass_table.rows", "distribution": "normal", "std": 1}),
-     "distributions apply to Real parameters only"),
-    (lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "normal", "sd": 1, "std": 1}),
-     "unknown field 'sd'"),
-    (lambda d: d["campaign"].pop("runs"), "[campaign]: missing field 'runs'"),
-    (lambda d: d["campaign"].pop("seed"), "[campaign]: missing field 'seed'"),
-    (lambda d: d["campaign"].update(runs=0), "runs must be at least 1"),
-    (lambda d: d["campaign"].update(runs=2.5), "runs must be an integer"),
-    (lambda d: d["campaign"].update(outputs=["altitud"]), "unknown output 'altitud' (did you mean altitude"),
-    (lambda d: d.update(sweeps=[]), "unknown section [sweeps]"),
-    (lambda d: d.update(sweep=[{"name": "guidance.k3"}]), "give values = [...] or start, stop, num"),
-    (lambda d: d.update(fixed={"guidance.k4": 1.0}), "[fixed]: unknown parameter 'guidance.k4'"),
-    (lambda d: d.update(misalignment={"unit": "deg"}), "give angle"),
-    (lambda d: d["campaign"].update(engine="julia"), "[campaign]: engine must be one of fmpy, rust, not 'julia'"),
-])
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (
+            lambda d: d["parameter"].append({"name": "guidance.k_3", "distribution": "normal", "std": 1}),
+            "unknown parameter 'guidance.k_3' (did you mean guidance.k3",
+        ),
+        (
+            lambda d: d["parameter"].append({"name": "altitude", "distribution": "normal", "std": 1}),
+            "'altitude' is not a parameter of either FMU (it is an input or output)",
+        ),
+        (
+            lambda d: d["parameter"].append(
+                {
+                    "pattern": "vehicle.stage[4].thrust_table[*].thrust_vac",
+                    "kind": "scale",
+                    "distribution": "normal",
+                    "std": 0.1,
+                }
+            ),
+            "matches no parameter",
+        ),
+        (
+            lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "gauss", "std": 1}),
+            "unknown distribution 'gauss' (known: normal, uniform, truncnormal)",
+        ),
+        (lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "normal"}), "missing field 'std'"),
+        (
+            lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "normal", "std": -1}),
+            "std must be positive",
+        ),
+        (
+            lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "uniform", "low": 2, "high": 1}),
+            "low (2.0) must be below high (1.0)",
+        ),
+        (
+            lambda d: d["parameter"].append(
+                {"name": "guidance.k3", "distribution": "uniform", "low": 1, "high": 2, "std": 1}
+            ),
+            "distribution uniform takes high, low, not std",
+        ),
+        (
+            lambda d: d["parameter"].append(
+                {"name": "guidance.k3", "distribution": "truncnormal", "std": 1, "mean": 5, "low": 0, "high": 1}
+            ),
+            "the mean 5.0 is outside [low, high]",
+        ),
+        (lambda d: d["parameter"].append({"name": "guidance.k3", "std": 1}), "missing field 'distribution'"),
+        (
+            lambda d: d["parameter"].append({"pattern": "vehicle.aero.a1[*]", "distribution": "normal", "std": 1}),
+            "kind 'value' needs one parameter, the pattern matches 12",
+        ),
+        (
+            lambda d: d["parameter"].append(
+                {"name": "guidance.k3", "kind": "multiply", "distribution": "normal", "std": 1}
+            ),
+            "kind must be one of offset, scale, value",
+        ),
+        (
+            lambda d: d["parameter"].append({"name": "vehicle.mass_table.rows", "distribution": "normal", "std": 1}),
+            "distributions apply to Real parameters only",
+        ),
+        (
+            lambda d: d["parameter"].append({"name": "guidance.k3", "distribution": "normal", "sd": 1, "std": 1}),
+            "unknown field 'sd'",
+        ),
+        (lambda d: d["campaign"].pop("runs"), "[campaign]: missing field 'runs'"),
+        (lambda d: d["campaign"].pop("seed"), "[campaign]: missing field 'seed'"),
+        (lambda d: d["campaign"].update(runs=0), "runs must be at least 1"),
+        (lambda d: d["campaign"].update(runs=2.5), "runs must be an integer"),
+        (lambda d: d["campaign"].update(outputs=["altitud"]), "unknown output 'altitud' (did you mean altitude"),
+        (lambda d: d.update(sweeps=[]), "unknown section [sweeps]"),
+        (lambda d: d.update(sweep=[{"name": "guidance.k3"}]), "give values = [...] or start, stop, num"),
+        (lambda d: d.update(fixed={"guidance.k4": 1.0}), "[fixed]: unknown parameter 'guidance.k4'"),
+        (lambda d: d.update(misalignment={"unit": "deg"}), "give angle"),
+        (lambda d: d["campaign"].update(engine="julia"), "[campaign]: engine must be one of fmpy, rust, not 'julia'"),
+    ],
+)
 def test_validation_errors(fmu_paths, change, message):
     d = dispersion()
     change(d)
@@ -260,9 +335,15 @@ def test_validation_reports_every_error_and_files(fmu_paths, tmp_path):
     ex = config.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml")
     assert ex.runs == 1000 and len(ex.specs) == 8 and ex.misalignment["angle"] == pytest.approx(0.1 * DEG)
     # a sweep grid: runs are runs per grid point
-    sw = config.from_dict({"campaign": {"seed": 1, "runs": 3},
-                        "sweep": [{"name": "guidance.k3", "start": 10, "stop": 30, "num": 3},
-                                  {"name": "guidance.t1", "values": [1.5, 2.5]}]})
+    sw = config.from_dict(
+        {
+            "campaign": {"seed": 1, "runs": 3},
+            "sweep": [
+                {"name": "guidance.k3", "start": 10, "stop": 30, "num": 3},
+                {"name": "guidance.t1", "values": [1.5, 2.5]},
+            ],
+        }
+    )
     assert sw.runs == 18
     assert [sampling.sample(sw, i)["inputs"]["guidance.k3"] for i in (0, 3, 6, 17)] == [10.0, 10.0, 20.0, 30.0]
     assert [sampling.sample(sw, i)["inputs"]["guidance.t1"] for i in (0, 3, 6, 17)] == [1.5, 2.5, 1.5, 2.5]
@@ -275,7 +356,7 @@ def test_validation_reports_every_error_and_files(fmu_paths, tmp_path):
 @pytest.fixture(scope="module")
 def runner(fmu_paths):
     exe = engine_rust.runner_path()
-    if not exe.is_file():   # the FMU build does not build the runner
+    if not exe.is_file():  # the FMU build does not build the runner
         subprocess.run(["cargo", "build", "--release", "-p", "mission-runner"], cwd=ROOT, check=True)
     return exe
 
@@ -293,9 +374,13 @@ def assert_same_result_columns(a, b):
 
 def test_rust_engine_equals_fmpy_on_the_reference_dispersion(runner):
     # the shipped example: end of mission, misalignment bias, min_perigee, extra outputs
-    camp = config.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml", overrides={"campaign": {"runs": 4}})
-    rust = config.load(ROOT / "campaign" / "examples" / "reference_dispersion.toml",
-                    overrides={"campaign": {"runs": 4, "engine": "rust"}})
+    camp = config.load(
+        ROOT / "campaign" / "examples" / "reference_dispersion.toml", overrides={"campaign": {"runs": 4}}
+    )
+    rust = config.load(
+        ROOT / "campaign" / "examples" / "reference_dispersion.toml",
+        overrides={"campaign": {"runs": 4, "engine": "rust"}},
+    )
     assert camp.engine == "fmpy" and rust.engine == "rust"
     a, b = running.run_serial(camp), running.run_serial(rust)
     assert all(r["end"] == "end_of_mission" for r in a), [(r["status"], r["message"]) for r in a]
@@ -307,11 +392,15 @@ def test_rust_engine_equals_fmpy_on_the_reference_dispersion(runner):
 def test_rust_engine_failing_runs_and_stop_time_equal_fmpy(runner):
     # Discard (tumbling), Error at the exit of initialization, stop_time; a misalignment
     # bias only in stage 1
-    d = {"campaign": {"name": "failing", "seed": 1, "stop_time": 40.0, "outputs": ["altitude"]},
-         "sweep": [{"name": "control.ascent.k_pitch", "values": [0.0, 1.4]},
-                   {"name": "control.ascent.k_r", "values": [0.0, 1.05]},
-                   {"name": "vehicle.mass_table[2].mass", "values": [5556.236865899342, 7000.0]}],
-         "misalignment": {"angle": 0.2, "unit": "deg", "stages": [1]}}
+    d = {
+        "campaign": {"name": "failing", "seed": 1, "stop_time": 40.0, "outputs": ["altitude"]},
+        "sweep": [
+            {"name": "control.ascent.k_pitch", "values": [0.0, 1.4]},
+            {"name": "control.ascent.k_r", "values": [0.0, 1.05]},
+            {"name": "vehicle.mass_table[2].mass", "values": [5556.236865899342, 7000.0]},
+        ],
+        "misalignment": {"angle": 0.2, "unit": "deg", "stages": [1]},
+    }
     a = running.run_serial(config.from_dict(d))
     d["campaign"]["engine"] = "rust"
     b = running.run_serial(config.from_dict(d))
@@ -321,16 +410,21 @@ def test_rust_engine_failing_runs_and_stop_time_equal_fmpy(runner):
     d.pop("misalignment")
     a0 = running.run_serial(config.from_dict({**d, "campaign": {**d["campaign"], "engine": "fmpy"}}))
     assert_same_result_columns(a0, running.run_serial(config.from_dict(d)))
-    assert a0[2]["orbit.perigee_altitude"] != a[2]["orbit.perigee_altitude"]   # the bias did act
+    assert a0[2]["orbit.perigee_altitude"] != a[2]["orbit.perigee_altitude"]  # the bias did act
 
 
 def test_rust_engine_command_line_and_missing_binary(runner, tmp_path, monkeypatch):
     f = tmp_path / "c.toml"
-    f.write_text('[campaign]\nruns = 2\nseed = 3\nstop_time = 5.0\n\n[[parameter]]\nname = "initial.azimuth"\n'
-                 'distribution = "normal"\nstd = 0.001\n')
+    f.write_text(
+        '[campaign]\nruns = 2\nseed = 3\nstop_time = 5.0\n\n[[parameter]]\nname = "initial.azimuth"\n'
+        'distribution = "normal"\nstd = 0.001\n'
+    )
     tool = ROOT / "campaign" / "run_campaign.py"
-    r = subprocess.run([sys.executable, str(tool), str(f), "--serial", "--engine", "rust", "--out", str(tmp_path / "o"),
-                        "--no-plots"], capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, str(tool), str(f), "--serial", "--engine", "rust", "--out", str(tmp_path / "o"), "--no-plots"],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 0, r.stderr
     assert "runs 2, ok 2, failed 0" in r.stdout and "engine rust" in r.stdout
     assert json.loads((tmp_path / "o" / "summary.json").read_text())["engine"] == "rust"

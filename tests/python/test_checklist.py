@@ -40,6 +40,7 @@ def ids_param():
 
 # ---- Archive ---------------------------------------------------------------------------
 
+
 @ids_param()
 def test_01_archive_layout(fmu_paths, fmu_id):
     names = zipfile.ZipFile(fmu_paths[fmu_id]).namelist()
@@ -73,7 +74,7 @@ def test_02_zip_entry_names_deflate_no_zip64_no_links(fmu_paths, fmu_id):
             while len(extra) >= 4:
                 hid, size = int.from_bytes(extra[:2], "little"), int.from_bytes(extra[2:4], "little")
                 ids.append(hid)
-                extra = extra[4 + size:]
+                extra = extra[4 + size :]
             assert 0x0001 not in ids, f"{n}: ZIP64 extra field"
             mode = info.external_attr >> 16
             assert (mode & 0o170000) in (0, 0o100000), f"{n}: not a regular file (mode {mode:o})"
@@ -84,11 +85,14 @@ def test_03_all_34_functions_exported_and_no_other_fmi2_names(raw):
     for name in FMI2_FUNCTIONS:
         assert hasattr(raw.lib, name), name
     out = subprocess.run(["nm", "-D", "--defined-only", str(raw.lib_path)], capture_output=True, text=True, check=True)
-    exported = {line.split()[-1] for line in out.stdout.splitlines() if line.split() and line.split()[-1].startswith("fmi2")}
+    exported = {
+        line.split()[-1] for line in out.stdout.splitlines() if line.split() and line.split()[-1].startswith("fmi2")
+    }
     assert exported == set(FMI2_FUNCTIONS)
 
 
 # ---- modelDescription.xml --------------------------------------------------------------
+
 
 @ids_param()
 def test_04_fmi_version_and_guid(raw, xml_roots, fmu_id):
@@ -115,17 +119,28 @@ def test_05_model_identifier_is_c_identifier_and_library_stem(xml_roots, fmu_pat
 
 # FMI 2.0 section 2.2.7: legal (causality, variability) pairs and the initial values allowed.
 LEGAL = {
-    ("parameter", "fixed"): {"exact"}, ("parameter", "tunable"): {"exact"},
-    ("calculatedParameter", "fixed"): {"approx", "calculated"}, ("calculatedParameter", "tunable"): {"approx", "calculated"},
-    ("input", "discrete"): {None}, ("input", "continuous"): {None},
-    ("output", "constant"): {"exact"}, ("output", "discrete"): {"exact", "approx", "calculated"},
+    ("parameter", "fixed"): {"exact"},
+    ("parameter", "tunable"): {"exact"},
+    ("calculatedParameter", "fixed"): {"approx", "calculated"},
+    ("calculatedParameter", "tunable"): {"approx", "calculated"},
+    ("input", "discrete"): {None},
+    ("input", "continuous"): {None},
+    ("output", "constant"): {"exact"},
+    ("output", "discrete"): {"exact", "approx", "calculated"},
     ("output", "continuous"): {"exact", "approx", "calculated"},
-    ("local", "constant"): {"exact"}, ("local", "fixed"): {"approx", "calculated"},
-    ("local", "tunable"): {"approx", "calculated"}, ("local", "discrete"): {"exact", "approx", "calculated"},
+    ("local", "constant"): {"exact"},
+    ("local", "fixed"): {"approx", "calculated"},
+    ("local", "tunable"): {"approx", "calculated"},
+    ("local", "discrete"): {"exact", "approx", "calculated"},
     ("local", "continuous"): {"exact", "approx", "calculated"},
     ("independent", "continuous"): {None},
 }
-DEFAULT_INITIAL = {"parameter": "exact", "calculatedParameter": "calculated", "output": "calculated", "local": "calculated"}
+DEFAULT_INITIAL = {
+    "parameter": "exact",
+    "calculatedParameter": "calculated",
+    "output": "calculated",
+    "local": "calculated",
+}
 TYPES = ("Real", "Integer", "Boolean", "String", "Enumeration")
 
 
@@ -181,9 +196,12 @@ def test_08_model_structure_outputs_and_initial_unknowns(xml_roots, fmu_id):
     assert outs == want and len(want) > 0
     iu_el = ms.find("InitialUnknowns")
     iu = [int(u.get("index")) for u in iu_el.findall("Unknown")] if iu_el is not None else []
-    want_iu = [i + 1 for i, (sv, _) in enumerate(svs)
-               if (sv.get("causality") == "output" and effective_initial(sv) in ("approx", "calculated"))
-               or sv.get("causality") == "calculatedParameter"]
+    want_iu = [
+        i + 1
+        for i, (sv, _) in enumerate(svs)
+        if (sv.get("causality") == "output" and effective_initial(sv) in ("approx", "calculated"))
+        or sv.get("causality") == "calculatedParameter"
+    ]
     assert iu == sorted(set(iu)) == want_iu
     assert ms.find("Derivatives") is None
 
@@ -252,8 +270,13 @@ def test_12_capability_flags_only_where_true(raw, xml_roots, fmu_id):
     assert cs.get("canGetAndSetFMUstate") == "true"
     assert cs.get("canSerializeFMUstate") == "true"
     assert cs.get("canNotUseMemoryManagementFunctions") == "true"
-    for flag in ("needsExecutionTool", "canInterpolateInputs", "canRunAsynchronuously", "providesDirectionalDerivative",
-                 "canBeInstantiatedOnlyOncePerProcess"):
+    for flag in (
+        "needsExecutionTool",
+        "canInterpolateInputs",
+        "canRunAsynchronuously",
+        "providesDirectionalDerivative",
+        "canBeInstantiatedOnlyOncePerProcess",
+    ):
         assert cs.get(flag) in (None, "false"), flag
     assert cs.get("maxOutputDerivativeOrder") in (None, "0")
     # They are true: variable steps, no memory callbacks (NULL in our struct), FMU states.
@@ -279,7 +302,7 @@ def test_13_log_categories_declared_and_never_null(raw, xml_roots, fmu_id):
     raw.initialize(c)
     for k in range(20):
         raw.fmi2DoStep(c, 0.05 * k, 0.05, 1)
-    raw.fmi2DoStep(c, 99.0, 0.05, 1)   # an error
+    raw.fmi2DoStep(c, 99.0, 0.05, 1)  # an error
     raw.fmi2FreeInstance(c)
     assert raw.messages
     for m in raw.messages:
@@ -297,6 +320,7 @@ def test_14_default_experiment_covers_the_reference_mission(xml_roots, fmu_id):
 
 # ---- Lifecycle -------------------------------------------------------------------------
 
+
 @ids_param()
 def test_15_state_machine_errors_logged(raw):
     def fresh():
@@ -308,18 +332,25 @@ def test_15_state_machine_errors_logged(raw):
     # fmi2DoStep before initialization.
     c = fresh()
     assert raw.fmi2DoStep(c, 0.0, 0.1, 1) == ERROR
-    assert raw.errors() and "fmi2DoStep" in raw.errors()[-1]["msg"] and "illegal call sequence" in raw.errors()[-1]["msg"]
+    assert (
+        raw.errors() and "fmi2DoStep" in raw.errors()[-1]["msg"] and "illegal call sequence" in raw.errors()[-1]["msg"]
+    )
     raw.fmi2FreeInstance(c)
     # ExitInitializationMode without Enter; GetReal in Instantiated; Terminate in Instantiated.
-    for call in (lambda c: raw.fmi2ExitInitializationMode(c),
-                 lambda c: raw.fmi2GetReal(c, (c_uint * 1)(0), 1, (c_double * 1)()),
-                 lambda c: raw.fmi2Terminate(c)):
+    for call in (
+        lambda c: raw.fmi2ExitInitializationMode(c),
+        lambda c: raw.fmi2GetReal(c, (c_uint * 1)(0), 1, (c_double * 1)()),
+        lambda c: raw.fmi2Terminate(c),
+    ):
         c = fresh()
         assert call(c) == ERROR
         assert raw.errors() and "illegal call sequence" in raw.errors()[-1]["msg"]
         raw.fmi2FreeInstance(c)
     # SetupExperiment / EnterInitializationMode after initialization.
-    for call in (lambda c: raw.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), lambda c: raw.fmi2EnterInitializationMode(c)):
+    for call in (
+        lambda c: raw.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+        lambda c: raw.fmi2EnterInitializationMode(c),
+    ):
         c = fresh()
         raw.initialize(c)
         raw.messages.clear()
@@ -356,7 +387,7 @@ def test_16_reset_from_every_state(raw, fmu_id):
     assert want[1] == pytest.approx(2.0)
 
     def to_state(c, state):
-        assert raw.set(c, pname, start * 0.9) == OK           # a non-start value
+        assert raw.set(c, pname, start * 0.9) == OK  # a non-start value
         if state == "Instantiated":
             return
         assert raw.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == OK
@@ -440,16 +471,26 @@ def test_18_null_handling(raw):
     assert raw.fmi2Reset(NULL) == ERROR
     raw.fmi2FreeInstance(NULL)
     # Instantiate: NULL or empty name, NULL GUID, NULL callbacks -> NULL.
-    assert raw.fmi2Instantiate(NULL, 1, raw.guid.encode(), raw.resource_uri.encode(), byref(raw.callbacks), 0, 0) is None
+    assert (
+        raw.fmi2Instantiate(NULL, 1, raw.guid.encode(), raw.resource_uri.encode(), byref(raw.callbacks), 0, 0) is None
+    )
     assert raw.instantiate(name=b"") is None
     assert raw.fmi2Instantiate(b"x", 1, NULL, raw.resource_uri.encode(), byref(raw.callbacks), 0, 0) is None
     assert raw.fmi2Instantiate(b"x", 1, raw.guid.encode(), NULL, NULL, 0, 0) is None
-    assert raw.instantiate(fmu_type=0) is None   # Model Exchange is not offered
+    assert raw.instantiate(fmu_type=0) is None  # Model Exchange is not offered
     # nvr == 0 with NULL arrays is OK; NULL arrays with nvr > 0 are an error.
     c = raw.instantiate()
     raw.initialize(c)
-    for f in (raw.fmi2GetReal, raw.fmi2GetInteger, raw.fmi2GetBoolean, raw.fmi2GetString,
-              raw.fmi2SetReal, raw.fmi2SetInteger, raw.fmi2SetBoolean, raw.fmi2SetString):
+    for f in (
+        raw.fmi2GetReal,
+        raw.fmi2GetInteger,
+        raw.fmi2GetBoolean,
+        raw.fmi2GetString,
+        raw.fmi2SetReal,
+        raw.fmi2SetInteger,
+        raw.fmi2SetBoolean,
+        raw.fmi2SetString,
+    ):
         assert f(c, NULL, 0, NULL) == OK
     raw.messages.clear()
     assert raw.fmi2GetReal(c, NULL, 1, val) == ERROR
@@ -535,10 +576,10 @@ def test_22_do_step_size_exact_arrival_and_stop_time(raw, fmu_id):
     c = raw.instantiate()
     raw.initialize(c, stop=1.0)
     t = 0.0
-    for h in (0.0123, 0.3, 0.0077, 0.25):     # not multiples of the internal step
+    for h in (0.0123, 0.3, 0.0077, 0.25):  # not multiples of the internal step
         assert raw.fmi2DoStep(c, t, h, 1) == OK
         t += h
-        assert raw.get(c, "time") == t          # arrives exactly at tc + h
+        assert raw.get(c, "time") == t  # arrives exactly at tc + h
     # Rounding drift in tc is tolerated.
     assert raw.fmi2DoStep(c, t + 1e-13, 0.1, 1) == OK
     t += 0.1
@@ -564,6 +605,7 @@ def test_22_do_step_size_exact_arrival_and_stop_time(raw, fmu_id):
             a = raw.reals(c, ["altitude", "speed"])
             raw.fmi2FreeInstance(c)
             return a
+
         one, many = alt([1.0]), alt([0.1] * 10)
         assert one == pytest.approx(many, rel=1e-9)
 
@@ -593,7 +635,7 @@ def test_23_status_after_discard_plant_horizontal_lift_off(raws):
         t += h
     assert st == DISCARD, (st, raw.messages[-2:])
     assert t == pytest.approx(0.4)
-    assert 0.0 <= raw.get(c, "altitude") < 1.0    # the last good outputs, just above the ground
+    assert 0.0 <= raw.get(c, "altitude") < 1.0  # the last good outputs, just above the ground
     m = raw.messages[-1]
     assert m["status"] == DISCARD and m["category"] == "logStatusDiscard" and "flight failure" in m["msg"], m
     term = c_int(0)
@@ -602,7 +644,7 @@ def test_23_status_after_discard_plant_horizontal_lift_off(raws):
     assert raw.fmi2GetRealStatus(c, LAST_SUCCESSFUL_TIME, byref(last)) == OK and last.value == t
     assert raw.get(c, "time") == t
     assert math.isfinite(raw.get(c, "altitude"))
-    assert raw.fmi2DoStep(c, t, h, 1) == ERROR     # StepFailed: no more steps
+    assert raw.fmi2DoStep(c, t, h, 1) == ERROR  # StepFailed: no more steps
     raw.fmi2FreeInstance(c)
     c = raw.instantiate()
     raw.initialize(c, params={"initial.pitch": 0.0})
@@ -649,7 +691,7 @@ def test_25_fmu_state_allocation_reuse_free_serialize(raw):
     for k in range(10):
         assert raw.fmi2DoStep(c, 0.05 * k, 0.05, 1) == OK
     s = c_void_p()
-    assert raw.fmi2GetFMUstate(c, byref(s)) == OK and s.value      # allocates
+    assert raw.fmi2GetFMUstate(c, byref(s)) == OK and s.value  # allocates
     p = s.value
     assert raw.fmi2DoStep(c, 0.5, 0.05, 1) == OK
     assert raw.fmi2GetFMUstate(c, byref(s)) == OK and s.value == p  # reuses
@@ -690,6 +732,7 @@ def test_25_fmu_state_allocation_reuse_free_serialize(raw):
 
 
 # ---- Logging ---------------------------------------------------------------------------
+
 
 @ids_param()
 def test_26_logger_called_with_percent_s_and_message_with_percent(raw):

@@ -74,7 +74,9 @@ def test_sixteen_coupled_missions_on_eight_threads_equal_one_alone(raws):
     assert not errors, errors
     assert sorted(results) == list(range(16))
     for i, snaps in results.items():
-        assert snaps == alone[i % len(VARIANTS)], f"mission {i} (variant {i % len(VARIANTS)}) differs from the run alone"
+        assert snaps == alone[i % len(VARIANTS)], (
+            f"mission {i} (variant {i % len(VARIANTS)}) differs from the run alone"
+        )
 
 
 def test_state_restored_in_a_new_process_continues_bit_identically(raws, tmp_path):
@@ -93,9 +95,21 @@ def test_state_restored_in_a_new_process_continues_bit_identically(raws, tmp_pat
             here.append(m.snapshot().hex())
     finally:
         m.free()
-    child = subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__), "restore_child.py"), str(DIST),
-                            str(tmp_path / "plant.state"), str(tmp_path / "ctrl.state"), t0.hex(), repr(H), str(n_more)],
-                           capture_output=True, text=True, timeout=120)
+    child = subprocess.run(
+        [
+            sys.executable,
+            os.path.join(os.path.dirname(__file__), "restore_child.py"),
+            str(DIST),
+            str(tmp_path / "plant.state"),
+            str(tmp_path / "ctrl.state"),
+            t0.hex(),
+            repr(H),
+            str(n_more),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert child.returncode == 0, child.stderr[-2000:]
     there = child.stdout.split()
     assert len(there) == n_more

@@ -25,8 +25,11 @@ def discard_line(raw, tc, h):
     assert len(lines) == 1, lines
     m = lines[0]
     assert m["status"] == DISCARD and m["category"] == "logStatusDiscard", m
-    g = re.fullmatch(r"fmi2DoStep: step from (\S+) by (\S+) discarded: flight failure: (.*) "
-                     r"\(step from t = (\S+) s; outputs stay at t = (\S+) s\)", m["msg"])
+    g = re.fullmatch(
+        r"fmi2DoStep: step from (\S+) by (\S+) discarded: flight failure: (.*) "
+        r"\(step from t = (\S+) s; outputs stay at t = (\S+) s\)",
+        m["msg"],
+    )
     assert g, m["msg"]
     assert float(g.group(1)) == tc and float(g.group(2)) == h, m["msg"]
     assert float(g.group(4)) == tc and float(g.group(5)) == tc, m["msg"]
@@ -43,7 +46,7 @@ def assert_failed_state(raw, c, tc, h):
     assert all_finite(outs), outs
     assert raw.get(c, "altitude") >= 0.0
     raw.messages.clear()
-    assert raw.fmi2DoStep(c, tc, h, 1) == ERROR              # StepFailed: no more steps
+    assert raw.fmi2DoStep(c, tc, h, 1) == ERROR  # StepFailed: no more steps
     assert "illegal call sequence" in raw.errors()[-1]["msg"]
     return outs
 
@@ -63,7 +66,10 @@ def test_zero_controller_gains_tumbling(raws):
                 break
         assert sp == DISCARD and sc == OK
         text = discard_line(p, m.t, h)
-        g = re.fullmatch(rf"tumbling at t = ({NUM}) s: incidence ({NUM}) deg, sideslip ({NUM}) deg at a dynamic pressure of ({NUM}) kPa", text)
+        g = re.fullmatch(
+            rf"tumbling at t = ({NUM}) s: incidence ({NUM}) deg, sideslip ({NUM}) deg at a dynamic pressure of ({NUM}) kPa",
+            text,
+        )
         assert g, text
         t_fail, alpha, beta, q = map(float, g.groups())
         assert m.t < t_fail <= m.t + h + 1e-3 and 5.0 < t_fail < 20.0
@@ -124,12 +130,14 @@ def test_early_cut_off_orbit_decays(raws):
                 break
         assert sp == DISCARD
         text = discard_line(p, m.t, h)
-        g = re.fullmatch(rf"orbit decayed into the atmosphere: altitude ({NUM}) km at t = ({NUM}) s after the cut-off", text)
+        g = re.fullmatch(
+            rf"orbit decayed into the atmosphere: altitude ({NUM}) km at t = ({NUM}) s after the cut-off", text
+        )
         assert g, text
         alt_km, t_fail = map(float, g.groups())
         assert 99.0 < alt_km <= 100.0 and m.t < t_fail <= m.t + h and t_fail > 300.0
         assert p.get(m.pc, "engine.is_cut_off") and p.get(m.pc, "thrust") == 0.0
-        assert p.get(m.pc, "altitude") >= 100e3      # the last good outputs, above the limit
+        assert p.get(m.pc, "altitude") >= 100e3  # the last good outputs, above the limit
         assert_failed_state(p, m.pc, m.t, h)
     finally:
         m.free()

@@ -88,7 +88,7 @@ def test_a_state_restored_into_an_instance_with_other_parameters_brings_its_own(
 
     other, _ = start(unzipdirs, mds, fmu_id, "b", params=OTHER_PARAMS[fmu_id])
     own, _ = run_steps(other, md, N0, H)
-    assert own[-1] != base[-1]   # the parameter does change the flight
+    assert own[-1] != base[-1]  # the parameter does change the flight
     st = other.deSerializeFMUstate(blob)
     other.setFMUState(st)
     assert other.getReal(output_vrs(md)) == at_save

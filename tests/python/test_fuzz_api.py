@@ -51,12 +51,35 @@ BY_FUNCTION = Counter()
 BY_STATUS = Counter()
 
 U32 = st.integers(0, 2**32 - 1)
-I32 = st.integers(-2**31, 2**31 - 1)
-WEIRD_FLOATS = st.sampled_from([0.0, -0.0, 1.0, -1.0, math.nan, -math.nan, math.inf, -math.inf, 1e300, -1e300,
-                                 1.7976931348623157e308, 5e-324, -5e-324, 1e-300, 1e9, -1e9, 16.0, 17.0, 0.5, 1e-5])
+I32 = st.integers(-(2**31), 2**31 - 1)
+WEIRD_FLOATS = st.sampled_from(
+    [
+        0.0,
+        -0.0,
+        1.0,
+        -1.0,
+        math.nan,
+        -math.nan,
+        math.inf,
+        -math.inf,
+        1e300,
+        -1e300,
+        1.7976931348623157e308,
+        5e-324,
+        -5e-324,
+        1e-300,
+        1e9,
+        -1e9,
+        16.0,
+        17.0,
+        0.5,
+        1e-5,
+    ]
+)
 FLOATS = st.one_of(WEIRD_FLOATS, st.floats(allow_nan=True, allow_infinity=True), st.floats(-1e3, 1e3))
-STEP_SIZES = st.one_of(st.sampled_from([0.01, 0.05, 0.1, 0.5, 1.0, 2.5, 10.0]), WEIRD_FLOATS,
-                       st.floats(-10, 30, allow_nan=False))
+STEP_SIZES = st.one_of(
+    st.sampled_from([0.01, 0.05, 0.1, 0.5, 1.0, 2.5, 10.0]), WEIRD_FLOATS, st.floats(-10, 30, allow_nan=False)
+)
 
 
 def _special_files():
@@ -66,33 +89,59 @@ def _special_files():
         os.mkfifo(fifo)
     except OSError:  # pragma: no cover
         fifo = d
-    (d / "junk.json").write_bytes(b"{\"name\": 1, \xff\xfe garbage")
+    (d / "junk.json").write_bytes(b'{"name": 1, \xff\xfe garbage')
     (d / "empty.json").write_bytes(b"")
-    (d / "array.json").write_bytes(b"[" * 100000)     # deep nesting for the JSON parser
+    (d / "array.json").write_bytes(b"[" * 100000)  # deep nesting for the JSON parser
     return d, fifo
 
 
 SPECIAL_DIR, FIFO = _special_files()
-VEHICLE_FILES = [b"", b"reference_vehicle.json", b"/nonexistent/vehicle.json", b"x" * 100_000, b"/dev/zero",
-                 b"/dev/urandom", b"/tmp", str(FIFO).encode(), str(SPECIAL_DIR / "junk.json").encode(),
-                 str(SPECIAL_DIR / "empty.json").encode(), str(SPECIAL_DIR / "array.json").encode(),
-                 b"\xff\xfe not utf-8", b"%s%s%n%x", b"../../../../etc/passwd", "r\u00e9f\u00e9rence.json".encode()]
+VEHICLE_FILES = [
+    b"",
+    b"reference_vehicle.json",
+    b"/nonexistent/vehicle.json",
+    b"x" * 100_000,
+    b"/dev/zero",
+    b"/dev/urandom",
+    b"/tmp",
+    str(FIFO).encode(),
+    str(SPECIAL_DIR / "junk.json").encode(),
+    str(SPECIAL_DIR / "empty.json").encode(),
+    str(SPECIAL_DIR / "array.json").encode(),
+    b"\xff\xfe not utf-8",
+    b"%s%s%n%x",
+    b"../../../../etc/passwd",
+    "r\u00e9f\u00e9rence.json".encode(),
+]
 STRINGS = st.one_of(st.sampled_from(VEHICLE_FILES), st.binary(max_size=64).map(lambda b: b.replace(b"\0", b"")))
 NAMES = st.sampled_from([b"fuzz", b"", None, b"n" * 100_000, b"\xff\xfe", b"%s%n", "\u00e9t\u00e9".encode()])
-CATEGORIES = st.sampled_from([b"logAll", b"logStatusError", b"logStatusDiscard", b"logStatusWarning", b"logEvents",
-                              b"logStep", b"logPhases", b"", b"unknownCategory", b"\xff", None])
+CATEGORIES = st.sampled_from(
+    [
+        b"logAll",
+        b"logStatusError",
+        b"logStatusDiscard",
+        b"logStatusWarning",
+        b"logEvents",
+        b"logStep",
+        b"logPhases",
+        b"",
+        b"unknownCategory",
+        b"\xff",
+        None,
+    ]
+)
 
 
 class Handle:
     def __init__(self, fmu_id, ptr):
         self.fmu_id, self.ptr = fmu_id, ptr
-        self.t = 0.0          # the fuzzer's guess of the instance time (for plausible tc)
-        self.states = []      # FMU-state pointers this instance returned and we did not free
+        self.t = 0.0  # the fuzzer's guess of the instance time (for plausible tc)
+        self.states = []  # FMU-state pointers this instance returned and we did not free
         self.freed_states = []
 
 
 class FmiFuzz(RuleBasedStateMachine):
-    raws = None   # set by the test: {fmu_id: conftest.Raw}
+    raws = None  # set by the test: {fmu_id: conftest.Raw}
 
     def __init__(self):
         super().__init__()
@@ -129,7 +178,7 @@ class FmiFuzz(RuleBasedStateMachine):
                 assert res == ERROR, (fname, res)
         if fname == "fmi2Instantiate" and not res and self.logger_given:
             assert any(m["status"] == ERROR for m in new), ("fmi2Instantiate refused silently", new)
-        del raw.messages[:]   # keep memory flat over a long run
+        del raw.messages[:]  # keep memory flat over a long run
         return res
 
     def pick(self, data, allow_null=True):
@@ -145,9 +194,10 @@ class FmiFuzz(RuleBasedStateMachine):
         raw = self.raws[fmu_id]
         own = [v.valueReference for v in raw.md.modelVariables if v.type == kind]
         every = [v.valueReference for v in raw.md.modelVariables]
-        own = own or every    # the controller has no String variable
-        return data.draw(st.lists(st.one_of(st.sampled_from(own), st.sampled_from(every), U32), min_size=1, max_size=6),
-                         label="vrs")
+        own = own or every  # the controller has no String variable
+        return data.draw(
+            st.lists(st.one_of(st.sampled_from(own), st.sampled_from(every), U32), min_size=1, max_size=6), label="vrs"
+        )
 
     # ---- creation and destruction ---------------------------------------------------------
 
@@ -155,8 +205,18 @@ class FmiFuzz(RuleBasedStateMachine):
     def start_with_one_instance_of_each(self):
         for fmu_id in IDS:
             raw = self.raws[fmu_id]
-            ptr = self.call(fmu_id, "fmi2Instantiate", None, b"first", 1, raw.guid.encode(), raw.resource_uri.encode(),
-                            byref(raw.callbacks), 0, 0)
+            ptr = self.call(
+                fmu_id,
+                "fmi2Instantiate",
+                None,
+                b"first",
+                1,
+                raw.guid.encode(),
+                raw.resource_uri.encode(),
+                byref(raw.callbacks),
+                0,
+                0,
+            )
             assert ptr, raw.messages
             self.handles.append(Handle(fmu_id, ptr))
 
@@ -167,9 +227,24 @@ class FmiFuzz(RuleBasedStateMachine):
         other = self.raws[[i for i in IDS if i != fmu_id][0]]
         name = data.draw(NAMES, label="name")
         fmu_type = data.draw(st.sampled_from([1, 1, 1, 0, 2, -1, 2**31 - 1]), label="fmuType")
-        guid = data.draw(st.sampled_from([raw.guid.encode()] * 3 + [other.guid.encode(), b"", None, b"{x}"]), label="guid")
-        res = data.draw(st.sampled_from([raw.resource_uri.encode()] * 3 + [None, b"", b"http://x/y", b"file:///nonexistent",
-                                        b"file:///a%zz", b"file:" + b"/x" * 50_000, b"/tmp"]), label="resources")
+        guid = data.draw(
+            st.sampled_from([raw.guid.encode()] * 3 + [other.guid.encode(), b"", None, b"{x}"]), label="guid"
+        )
+        res = data.draw(
+            st.sampled_from(
+                [raw.resource_uri.encode()] * 3
+                + [
+                    None,
+                    b"",
+                    b"http://x/y",
+                    b"file:///nonexistent",
+                    b"file:///a%zz",
+                    b"file:" + b"/x" * 50_000,
+                    b"/tmp",
+                ]
+            ),
+            label="resources",
+        )
         cb_kind = data.draw(st.sampled_from(["ok"] * 6 + ["null", "no-logger"]), label="callbacks")
         cb = byref(raw.callbacks) if cb_kind == "ok" else None if cb_kind == "null" else byref(CallbackFunctions())
         visible, logging_on = data.draw(I32, label="visible"), data.draw(I32, label="loggingOn")
@@ -201,8 +276,18 @@ class FmiFuzz(RuleBasedStateMachine):
         h = self.pick(data)
         fmu_id = self.fmu_of(data, h)
         c = None if h is None else h.ptr
-        f = data.draw(st.sampled_from(["fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode",
-                                       "fmi2Terminate", "fmi2Reset"]), label="function")
+        f = data.draw(
+            st.sampled_from(
+                [
+                    "fmi2SetupExperiment",
+                    "fmi2EnterInitializationMode",
+                    "fmi2ExitInitializationMode",
+                    "fmi2Terminate",
+                    "fmi2Reset",
+                ]
+            ),
+            label="function",
+        )
         if f == "fmi2SetupExperiment":
             start = data.draw(st.one_of(st.just(0.0), FLOATS), label="start")
             args = (data.draw(I32), data.draw(FLOATS), start, data.draw(st.sampled_from([0, 1, -7])), data.draw(FLOATS))
@@ -225,7 +310,9 @@ class FmiFuzz(RuleBasedStateMachine):
             return
         h.t = 0.0
         stop = data.draw(st.sampled_from([0, 0, 1]), label="stopDefined")
-        self.call(h.fmu_id, "fmi2SetupExperiment", h, h.ptr, 0, 0.0, 0.0, stop, data.draw(st.sampled_from([1.0, 20.0, 520.0])))
+        self.call(
+            h.fmu_id, "fmi2SetupExperiment", h, h.ptr, 0, 0.0, 0.0, stop, data.draw(st.sampled_from([1.0, 20.0, 520.0]))
+        )
         self.call(h.fmu_id, "fmi2EnterInitializationMode", h, h.ptr)
         if data.draw(st.booleans(), label="set params"):
             self.set_values(data, h)
@@ -245,11 +332,18 @@ class FmiFuzz(RuleBasedStateMachine):
         if kind == "Real":
             vals = (c_double * n)(*data.draw(st.lists(FLOATS, min_size=n, max_size=n)))
         elif kind in ("Integer", "Boolean"):
-            vals = (c_int * n)(*data.draw(st.lists(st.one_of(st.sampled_from([0, 1, -1, 16, 17, 2**31 - 1, -2**31]), I32),
-                                                   min_size=n, max_size=n)))
+            vals = (c_int * n)(
+                *data.draw(
+                    st.lists(
+                        st.one_of(st.sampled_from([0, 1, -1, 16, 17, 2**31 - 1, -(2**31)]), I32), min_size=n, max_size=n
+                    )
+                )
+            )
         else:
             vals = (c_char_p * n)(*data.draw(st.lists(st.one_of(STRINGS, st.none()), min_size=n, max_size=n)))
-        shape = data.draw(st.sampled_from(["full", "full", "full", "n0-null", "null-vr", "null-values", "fewer"]), label="shape")
+        shape = data.draw(
+            st.sampled_from(["full", "full", "full", "n0-null", "null-vr", "null-values", "fewer"]), label="shape"
+        )
         vr_arr = (c_uint * n)(*vrs)
         if shape == "n0-null":
             vr_arr, vals, n = None, None, 0
@@ -281,7 +375,7 @@ class FmiFuzz(RuleBasedStateMachine):
             out = None
         r = self.call(fmu_id, f"fmi2Get{kind}", h, c, vr_arr, n, out)
         if r == OK and kind == "String" and out is not None:
-            for p in out:      # the pointers handed out are readable C strings
+            for p in out:  # the pointers handed out are readable C strings
                 assert p is not None
                 len(p)
 
@@ -317,9 +411,18 @@ class FmiFuzz(RuleBasedStateMachine):
         fmu_id = self.fmu_of(data, h)
         c = None if h is None else h.ptr
         kind = data.draw(st.one_of(st.integers(0, 3), I32), label="kind")
-        f, ctype = data.draw(st.sampled_from([("fmi2GetStatus", c_int), ("fmi2GetRealStatus", c_double),
-                                              ("fmi2GetIntegerStatus", c_int), ("fmi2GetBooleanStatus", c_int),
-                                              ("fmi2GetStringStatus", c_char_p)]), label="function")
+        f, ctype = data.draw(
+            st.sampled_from(
+                [
+                    ("fmi2GetStatus", c_int),
+                    ("fmi2GetRealStatus", c_double),
+                    ("fmi2GetIntegerStatus", c_int),
+                    ("fmi2GetBooleanStatus", c_int),
+                    ("fmi2GetStringStatus", c_char_p),
+                ]
+            ),
+            label="function",
+        )
         out = None if data.draw(st.integers(0, 4), label="null out") == 0 else ctype()
         self.call(fmu_id, f, h, c, kind, None if out is None else byref(out))
 
@@ -329,13 +432,27 @@ class FmiFuzz(RuleBasedStateMachine):
         fmu_id = self.fmu_of(data, h)
         c = None if h is None else h.ptr
         raw = self.raws[fmu_id]
-        f = data.draw(st.sampled_from(["fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives",
-                                       "fmi2GetRealOutputDerivatives", "fmi2CancelStep", "fmi2GetTypesPlatform",
-                                       "fmi2GetVersion"]), label="function")
+        f = data.draw(
+            st.sampled_from(
+                [
+                    "fmi2GetDirectionalDerivative",
+                    "fmi2SetRealInputDerivatives",
+                    "fmi2GetRealOutputDerivatives",
+                    "fmi2CancelStep",
+                    "fmi2GetTypesPlatform",
+                    "fmi2GetVersion",
+                ]
+            ),
+            label="function",
+        )
         if f == "fmi2GetDirectionalDerivative":
             self.call(fmu_id, f, h, c, None, 0, None, 0, None, None)
         elif f in ("fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives"):
-            vr, order, val = (c_uint * 1)(data.draw(U32)), (c_int * 1)(data.draw(I32)), (c_double * 1)(data.draw(FLOATS))
+            vr, order, val = (
+                (c_uint * 1)(data.draw(U32)),
+                (c_int * 1)(data.draw(I32)),
+                (c_double * 1)(data.draw(FLOATS)),
+            )
             self.call(fmu_id, f, h, c, vr, 1, order, val)
         elif f == "fmi2CancelStep":
             self.call(fmu_id, f, h, c)
@@ -354,7 +471,7 @@ class FmiFuzz(RuleBasedStateMachine):
         arr = (c_char_p * len(cats))(*cats) if cats else None
         n = len(cats)
         if data.draw(st.integers(0, 5)) == 0:
-            arr, n = None, data.draw(st.integers(0, 3))    # NULL array, maybe with n > 0
+            arr, n = None, data.draw(st.integers(0, 3))  # NULL array, maybe with n > 0
         self.call(fmu_id, "fmi2SetDebugLogging", h, c, data.draw(I32), n, arr)
 
     # ---- FMU states ---------------------------------------------------------------------------
@@ -378,7 +495,7 @@ class FmiFuzz(RuleBasedStateMachine):
         if k == "foreign":
             return data.draw(st.sampled_from([s for o in self.handles if o is not h for s in o.states]))
         if k == "made-up":
-            return data.draw(st.sampled_from([1, 8, 0xdeadbeef, 2**47, 2**64 - 8]))
+            return data.draw(st.sampled_from([1, 8, 0xDEADBEEF, 2**47, 2**64 - 8]))
         return None
 
     @rule(data=st.data())
@@ -386,15 +503,17 @@ class FmiFuzz(RuleBasedStateMachine):
         h = self.pick(data)
         fmu_id = self.fmu_of(data, h)
         c = None if h is None else h.ptr
-        f = data.draw(st.sampled_from(["get", "get", "set", "set", "free", "size", "serialize", "deserialize", "deserialize"]),
-                      label="function")
+        f = data.draw(
+            st.sampled_from(["get", "get", "set", "set", "free", "size", "serialize", "deserialize", "deserialize"]),
+            label="function",
+        )
         if f in ("get", "free"):
             slot_kind = data.draw(st.sampled_from(["new", "new", "existing", "null-slot", "made-up"]), label="slot")
             slot = c_void_p(None)
             if slot_kind == "existing":
                 slot = c_void_p(self.state_arg(data, h, allow_freed=False))
             elif slot_kind == "made-up":
-                slot = c_void_p(0xdeadbeef)
+                slot = c_void_p(0xDEADBEEF)
             fname = "fmi2GetFMUstate" if f == "get" else "fmi2FreeFMUstate"
             before = slot.value
             r = self.call(fmu_id, fname, h, c, None if slot_kind == "null-slot" else byref(slot))
@@ -410,13 +529,19 @@ class FmiFuzz(RuleBasedStateMachine):
         elif f == "size":
             size = c_size_t()
             null = data.draw(st.integers(0, 4)) == 0
-            self.call(fmu_id, "fmi2SerializedFMUstateSize", h, c, self.state_arg(data, h), None if null else byref(size))
+            self.call(
+                fmu_id, "fmi2SerializedFMUstateSize", h, c, self.state_arg(data, h), None if null else byref(size)
+            )
         elif f == "serialize":
             s = self.state_arg(data, h, allow_freed=False)
             size = c_size_t()
             declared = data.draw(st.sampled_from(["exact", "exact", "short", "zero"]), label="declared")
             n = 0
-            if h is not None and s in (h.states or []) and self.call(fmu_id, "fmi2SerializedFMUstateSize", h, c, s, byref(size)) == OK:
+            if (
+                h is not None
+                and s in (h.states or [])
+                and self.call(fmu_id, "fmi2SerializedFMUstateSize", h, c, s, byref(size)) == OK
+            ):
                 n = size.value
             buf = create_string_buffer(max(n, 1))
             want = n if declared == "exact" else max(n - 1, 0) if declared == "short" else 0
@@ -430,8 +555,15 @@ class FmiFuzz(RuleBasedStateMachine):
             slot = c_void_p(None) if data.draw(st.booleans()) else c_void_p(self.state_arg(data, h, allow_freed=False))
             declared = len(blob) if data.draw(st.integers(0, 3)) else data.draw(st.integers(0, len(blob)))
             null_bytes = data.draw(st.integers(0, 9)) == 0
-            r = self.call(fmu_id, "fmi2DeSerializeFMUstate", h, c, None if null_bytes else blob, declared,
-                          None if data.draw(st.integers(0, 9)) == 0 else byref(slot))
+            r = self.call(
+                fmu_id,
+                "fmi2DeSerializeFMUstate",
+                h,
+                c,
+                None if null_bytes else blob,
+                declared,
+                None if data.draw(st.integers(0, 9)) == 0 else byref(slot),
+            )
             if h is not None and r == OK and slot.value and slot.value not in h.states:
                 h.states.append(slot.value)
 
@@ -440,8 +572,10 @@ class FmiFuzz(RuleBasedStateMachine):
         other FMU) or random."""
         other = [i for i in IDS if i != fmu_id][0]
         pool = self.blobs[fmu_id] + self.blobs[other]
-        kind = data.draw(st.sampled_from(["random", "empty"] + (["seen", "flipped", "truncated", "json-edit"] * 2 if pool else [])),
-                         label="blob")
+        kind = data.draw(
+            st.sampled_from(["random", "empty"] + (["seen", "flipped", "truncated", "json-edit"] * 2 if pool else [])),
+            label="blob",
+        )
         if kind == "random":
             return data.draw(st.binary(max_size=200))
         if kind == "empty":
@@ -452,18 +586,35 @@ class FmiFuzz(RuleBasedStateMachine):
                 i = data.draw(st.integers(0, len(b) - 1))
                 b[i] ^= 1 << data.draw(st.integers(0, 7))
         elif kind == "truncated":
-            b = b[:data.draw(st.integers(0, len(b)))]
+            b = b[: data.draw(st.integers(0, len(b)))]
         elif kind == "json-edit":
             # Keep the header valid and replace one number of the JSON payload by something wild.
             import re
-            text = bytes(b[28 + 35:])   # header 28 bytes, layer part 35
+
+            text = bytes(b[28 + 35 :])  # header 28 bytes, layer part 35
             nums = list(re.finditer(rb"-?\d+(\.\d+)?(e-?\d+)?", text))
             if nums:
                 m = nums[data.draw(st.integers(0, len(nums) - 1))]
-                repl = data.draw(st.sampled_from([b"-1", b"0", b"1e308", b"-1e308", b"99999999999", b"1e999", b"null",
-                                                  b"\"x\"", b"[]", b"3", b"-0.0", b"18446744073709551615"]))
-                text = text[:m.start()] + repl + text[m.end():]
-                payload = bytes(b[28:28 + 35]) + text
+                repl = data.draw(
+                    st.sampled_from(
+                        [
+                            b"-1",
+                            b"0",
+                            b"1e308",
+                            b"-1e308",
+                            b"99999999999",
+                            b"1e999",
+                            b"null",
+                            b'"x"',
+                            b"[]",
+                            b"3",
+                            b"-0.0",
+                            b"18446744073709551615",
+                        ]
+                    )
+                )
+                text = text[: m.start()] + repl + text[m.end() :]
+                payload = bytes(b[28 : 28 + 35]) + text
                 b = bytearray(b[:20]) + len(payload).to_bytes(8, "little") + payload
         return bytes(b)
 
@@ -480,23 +631,41 @@ def run_fuzzer(raws, examples, seconds, derandomize):
     done = 0
     # A long run repeats batches of examples (random seeds) until the time is up.
     while True:
-        s = settings(max_examples=examples, stateful_step_count=40, deadline=None, database=None,
-                     derandomize=derandomize, suppress_health_check=list(HealthCheck),
-                     phases=[Phase.explicit, Phase.generate, Phase.shrink], print_blob=True)
+        s = settings(
+            max_examples=examples,
+            stateful_step_count=40,
+            deadline=None,
+            database=None,
+            derandomize=derandomize,
+            suppress_health_check=list(HealthCheck),
+            phases=[Phase.explicit, Phase.generate, Phase.shrink],
+            print_blob=True,
+        )
         run_state_machine_as_test(FmiFuzz, settings=s)
         done += 1
         if seconds is None or time.monotonic() - t0 > seconds:
             break
     elapsed = time.monotonic() - t0
-    figures = dict(mode="long" if seconds else "quick", examples=STATS["examples"], calls=STATS["calls"],
-                   seconds=round(elapsed, 1), findings=0, batches=done,
-                   statuses={["OK", "Warning", "Discard", "Error", "Fatal", "Pending"][k]: v for k, v in sorted(BY_STATUS.items())},
-                   functions_called=len(BY_FUNCTION), calls_by_function=dict(sorted(BY_FUNCTION.items())))
+    figures = dict(
+        mode="long" if seconds else "quick",
+        examples=STATS["examples"],
+        calls=STATS["calls"],
+        seconds=round(elapsed, 1),
+        findings=0,
+        batches=done,
+        statuses={
+            ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"][k]: v for k, v in sorted(BY_STATUS.items())
+        },
+        functions_called=len(BY_FUNCTION),
+        calls_by_function=dict(sorted(BY_FUNCTION.items())),
+    )
     out = ROOT / "out"
     out.mkdir(exist_ok=True)
     (out / f"fuzz_stats_{figures['mode']}.json").write_text(json.dumps(figures, indent=1) + "\n")
-    print(f"\nfuzz ({figures['mode']}): {figures['examples']} examples, {figures['calls']} calls of "
-          f"{figures['functions_called']} functions in {elapsed:.1f} s; statuses {figures['statuses']}; no finding")
+    print(
+        f"\nfuzz ({figures['mode']}): {figures['examples']} examples, {figures['calls']} calls of "
+        f"{figures['functions_called']} functions in {elapsed:.1f} s; statuses {figures['statuses']}; no finding"
+    )
     return figures
 
 

@@ -30,24 +30,39 @@ def imu_fmu(tmp_path_factory):
 
 def test_imu_fmu_interface(imu_fmu):
     from fmpy import read_model_description
+
     md = read_model_description(str(imu_fmu), validate=False)
     assert md.generationTool.lower().startswith("pythonfmu")
     v = {x.name: x for x in md.modelVariables}
     for n in fwi_names():
         assert v[n].causality == "output" and v["true." + n].causality == "input"
     assert {"seed", "tau", "angle_noise", "rate_noise", "angle_bias", "rate_bias"} <= {
-        n for n, x in v.items() if x.causality == "parameter"}
+        n for n, x in v.items() if x.causality == "parameter"
+    }
 
 
 def fwi_names():
-    return ["attitude.start.roll", "attitude.start.yaw", "attitude.start.pitch", "attitude.geographic.roll",
-            "attitude.geographic.yaw", "attitude.geographic.pitch", "aero.alpha", "aero.beta",
-            "rates.p", "rates.q", "rates.r"]
+    return [
+        "attitude.start.roll",
+        "attitude.start.yaw",
+        "attitude.start.pitch",
+        "attitude.geographic.roll",
+        "attitude.geographic.yaw",
+        "attitude.geographic.pitch",
+        "aero.alpha",
+        "aero.beta",
+        "rates.p",
+        "rates.q",
+        "rates.r",
+    ]
 
 
 def test_coupling_by_name_routes_the_sensed_signals_through_the_imu(imu_fmu):
-    slaves = [fwi.slave(DIST / "LauncherPlant.fmu", "plant"), fwi.slave(DIST / "AttitudeController.fmu", "controller"),
-              fwi.slave(imu_fmu, "imu")]
+    slaves = [
+        fwi.slave(DIST / "LauncherPlant.fmu", "plant"),
+        fwi.slave(DIST / "AttitudeController.fmu", "controller"),
+        fwi.slave(imu_fmu, "imu"),
+    ]
     try:
         table = {(lk.dst.name, lk.dst_var.name): (lk.src.name, lk.src_var.name) for lk in connect_by_name(slaves)}
     finally:
@@ -73,8 +88,10 @@ def test_transparent_imu_gives_the_main_jobs_orbit(imu_fmu, fmu_paths, tmp_path)
 
 def test_noisy_imu_mission_reaches_a_near_circular_orbit(imu_fmu):
     t, orbit, _ = fwi.fly_mission(DIST, imu_fmu, {"seed": 1})  # the IMU's default noise, bias and lag
-    print(f"noisy IMU (seed 1): end of mission at {t:.2f} s, perigee {orbit['orbit.perigee_altitude'] / 1e3:.3f} km, "
-          f"apogee {orbit['orbit.apogee_altitude'] / 1e3:.3f} km, e {orbit['orbit.eccentricity']:.6f}, "
-          f"inclination {math.degrees(orbit['orbit.inclination']):.4f} deg")
+    print(
+        f"noisy IMU (seed 1): end of mission at {t:.2f} s, perigee {orbit['orbit.perigee_altitude'] / 1e3:.3f} km, "
+        f"apogee {orbit['orbit.apogee_altitude'] / 1e3:.3f} km, e {orbit['orbit.eccentricity']:.6f}, "
+        f"inclination {math.degrees(orbit['orbit.inclination']):.4f} deg"
+    )
     assert orbit["orbit.eccentricity"] < 0.005
     assert orbit["orbit.perigee_altitude"] > 300e3

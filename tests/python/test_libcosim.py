@@ -22,6 +22,7 @@ STEP_NS = 10_000_000  # 10 ms: libcosim times are integer nanoseconds
 
 def _quiet():
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
     # FMI Library logs "Start attribute is required ..." for the independent variable `time`
     # (a known FMIL bug, modelon-community/fmi-library#21) at error level: harmless.
     log_output_level(CosimLogLevel.FATAL)
@@ -35,11 +36,14 @@ def connect_by_name(execution, src, dst):
     """Connects every input of slave `dst` to the output of the same name of slave `src`;
     returns the number of connections."""
     from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType
+
     if not hasattr(execution, "_CosimExecution__connect_integer_variables"):  # libcosimpy 0.0.6 bug
         execution._CosimExecution__connect_integer_variables = execution._CosimExecution__connect_int_variables
-    connect = {CosimVariableType.REAL.value: execution.connect_real_variables,
-               CosimVariableType.INTEGER.value: execution.connect_integer_variables,
-               CosimVariableType.BOOLEAN.value: execution.connect_boolean_variables}
+    connect = {
+        CosimVariableType.REAL.value: execution.connect_real_variables,
+        CosimVariableType.INTEGER.value: execution.connect_integer_variables,
+        CosimVariableType.BOOLEAN.value: execution.connect_boolean_variables,
+    }
     sv, dv = variables(execution, src), variables(execution, dst)
     n = 0
     for name, i in dv.items():
@@ -56,6 +60,7 @@ def fly(execution, plant, ctrl, max_steps=75_000):
     """Steps until the controller's guidance.phase is 8 (observed with a last-value
     observer); returns (time [s], orbit dict)."""
     from libcosimpy.CosimObserver import CosimObserver
+
     obs = CosimObserver.create_last_value()
     assert execution.add_observer(obs)
     phase = [variables(execution, ctrl)["guidance.phase"].reference]
@@ -79,15 +84,18 @@ def _compare(label, t, orbit, main_job):
     d_per = orbit["orbit.perigee_altitude"] - ref["perigee_altitude_m"]
     d_apo = orbit["orbit.apogee_altitude"] - ref["apogee_altitude_m"]
     d_inc = math.degrees(orbit["orbit.inclination"]) - ref["inclination_deg"]
-    print(f"{label}: end of mission at {t:.2f} s (main job {t_ref:.2f} s); perigee {orbit['orbit.perigee_altitude']:.1f} m "
-          f"({d_per:+.1f}), apogee {orbit['orbit.apogee_altitude']:.1f} m ({d_apo:+.1f}), inclination "
-          f"{math.degrees(orbit['orbit.inclination']):.5f} deg ({d_inc:+.5f}), e {orbit['orbit.eccentricity']:.6f}")
+    print(
+        f"{label}: end of mission at {t:.2f} s (main job {t_ref:.2f} s); perigee {orbit['orbit.perigee_altitude']:.1f} m "
+        f"({d_per:+.1f}), apogee {orbit['orbit.apogee_altitude']:.1f} m ({d_apo:+.1f}), inclination "
+        f"{math.degrees(orbit['orbit.inclination']):.5f} deg ({d_inc:+.5f}), e {orbit['orbit.eccentricity']:.6f}"
+    )
     assert abs(t - t_ref) < 0.05
     assert abs(d_per) < 1e3 and abs(d_apo) < 1e3 and abs(d_inc) < 0.05
 
 
 def test_libcosim_from_the_ssp_package(main_job):
     from libcosimpy.CosimExecution import CosimExecution
+
     _quiet()
     ex = CosimExecution.from_ssp_file(str(DIST / "LauncherSystem.ssp"))  # step size from the OSP annotation
     idx = {s.name.decode(): s.index for s in ex.slave_infos()}
@@ -99,10 +107,13 @@ def test_libcosim_from_the_ssp_package(main_job):
 def test_libcosim_from_a_script_connected_by_name(fmu_paths, main_job):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimSlave import CosimLocalSlave
+
     _quiet()
     ex = CosimExecution.from_step_size(step_size=STEP_NS)
     plant = ex.add_local_slave(CosimLocalSlave(fmu_path=str(fmu_paths["LauncherPlant"]), instance_name="plant"))
-    ctrl = ex.add_local_slave(CosimLocalSlave(fmu_path=str(fmu_paths["AttitudeController"]), instance_name="controller"))
+    ctrl = ex.add_local_slave(
+        CosimLocalSlave(fmu_path=str(fmu_paths["AttitudeController"]), instance_name="controller")
+    )
     assert connect_by_name(ex, plant, ctrl) + connect_by_name(ex, ctrl, plant) == 24
     t, orbit = fly(ex, plant, ctrl)
     _compare("libcosim script", t, orbit, main_job)
@@ -114,6 +125,7 @@ def test_plant_outputs_are_the_lift_off_state_in_initialization_mode(fmu_paths):
     lift-off state its parameters define (the controller rejects NaN inputs)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
+
     md = read_model_description(str(fmu_paths["LauncherPlant"]))
     d = extract(str(fmu_paths["LauncherPlant"]))
     fmu = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="LauncherPlant", instanceName="p")

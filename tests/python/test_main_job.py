@@ -2,6 +2,7 @@
 every row is there, in order, at the --csv-every interval, ending with the last step; the
 summary agrees with the last row; and a failing disk is an error naming the file, not a
 truncated file and a zero exit status."""
+
 import csv
 import itertools
 import json
@@ -18,9 +19,21 @@ RUNNER = ROOT / "target" / "release" / "mission-runner"
 def run_main_job(fmu_paths, out, *extra):
     if not RUNNER.exists():
         pytest.fail(f"{RUNNER} is missing: ./run-tests builds it with cargo test --workspace --release")
-    return subprocess.run([str(RUNNER), "--plant", str(fmu_paths["LauncherPlant"]), "--controller",
-                           str(fmu_paths["AttitudeController"]), "--quiet", "--out", str(out), *extra],
-                          capture_output=True, text=True)
+    return subprocess.run(
+        [
+            str(RUNNER),
+            "--plant",
+            str(fmu_paths["LauncherPlant"]),
+            "--controller",
+            str(fmu_paths["AttitudeController"]),
+            "--quiet",
+            "--out",
+            str(out),
+            *extra,
+        ],
+        capture_output=True,
+        text=True,
+    )
 
 
 def test_csv_has_every_row_in_order_and_ends_with_the_last_step(fmu_paths, tmp_path):

@@ -26,8 +26,16 @@ from fmpy import extract
 from conftest import IDS
 
 CYCLES = int(os.environ.get("MEMCHECK_CYCLES", "50"))
-ANYWHERE = {"InvalidRead", "InvalidWrite", "InvalidFree", "MismatchedFree", "Overlap", "InvalidJump",
-            "InvalidMemPool", "FishyValue"}
+ANYWHERE = {
+    "InvalidRead",
+    "InvalidWrite",
+    "InvalidFree",
+    "MismatchedFree",
+    "Overlap",
+    "InvalidJump",
+    "InvalidMemPool",
+    "FishyValue",
+}
 OURS = ("LauncherPlant.so", "AttitudeController.so", "liblauncher_plant", "libattitude_controller")
 
 
@@ -39,15 +47,28 @@ def frames_of(err):
     return out
 
 
-@pytest.mark.skipif(shutil.which("valgrind") is None, reason="valgrind not installed (apt-get install -y valgrind; ./run-tests does it)")
+@pytest.mark.skipif(
+    shutil.which("valgrind") is None, reason="valgrind not installed (apt-get install -y valgrind; ./run-tests does it)"
+)
 def test_cycles_under_memcheck(fmu_paths, tmp_path):
     dirs = [extract(str(fmu_paths[i]), unzipdir=str(tmp_path / i)) for i in IDS]
     report = tmp_path / "memcheck.xml"
     env = dict(os.environ, PYTHONMALLOC="malloc")
-    cmd = ["valgrind", "--tool=memcheck", "--leak-check=full", "--errors-for-leak-kinds=definite",
-           "--show-leak-kinds=definite", "--keep-debuginfo=yes", "--num-callers=30", "--xml=yes",
-           f"--xml-file={report}", sys.executable, os.path.join(os.path.dirname(__file__), "memcheck_cycles.py"),
-           *dirs, str(CYCLES)]
+    cmd = [
+        "valgrind",
+        "--tool=memcheck",
+        "--leak-check=full",
+        "--errors-for-leak-kinds=definite",
+        "--show-leak-kinds=definite",
+        "--keep-debuginfo=yes",
+        "--num-callers=30",
+        "--xml=yes",
+        f"--xml-file={report}",
+        sys.executable,
+        os.path.join(os.path.dirname(__file__), "memcheck_cycles.py"),
+        *dirs,
+        str(CYCLES),
+    ]
     t0 = time.monotonic()
     run = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
     elapsed = time.monotonic() - t0

@@ -37,9 +37,22 @@ def main_job_orbit(fmu_paths, tmp_path):
     runner = ROOT / "target" / "release" / "mission-runner"
     if not runner.exists():
         pytest.fail(f"{runner} is missing: ./run-tests builds it with cargo test --workspace --release")
-    subprocess.run([str(runner), "--plant", str(fmu_paths["LauncherPlant"]), "--controller",
-                    str(fmu_paths["AttitudeController"]), "--coast", "0", "--quiet", "--out", str(tmp_path)],
-                   check=True, capture_output=True)
+    subprocess.run(
+        [
+            str(runner),
+            "--plant",
+            str(fmu_paths["LauncherPlant"]),
+            "--controller",
+            str(fmu_paths["AttitudeController"]),
+            "--coast",
+            "0",
+            "--quiet",
+            "--out",
+            str(tmp_path),
+        ],
+        check=True,
+        capture_output=True,
+    )
     summary = json.loads((tmp_path / "summary.json").read_text())
     return summary["end_of_mission_s"], summary["orbit_at_end_of_mission"]
 

@@ -16,18 +16,18 @@ CARGO_LIB = {"LauncherPlant": "liblauncher_plant.so", "AttitudeController": "lib
 def elf_sections(data):
     """{name: bytes} of the sections of a little-endian ELF64 image."""
     assert data[:4] == b"\x7fELF" and data[4] == 2 and data[5] == 1, "ELF64, little-endian"
-    shoff, = struct.unpack_from("<Q", data, 0x28)
+    (shoff,) = struct.unpack_from("<Q", data, 0x28)
     shentsize, shnum, shstrndx = struct.unpack_from("<HHH", data, 0x3A)
     headers = []
     for i in range(shnum):
         name, kind, _flags, _addr, offset, size = struct.unpack_from("<IIQQQQ", data, shoff + i * shentsize)
         headers.append((name, kind, offset, size))
     _, _, str_off, str_size = headers[shstrndx]
-    names = data[str_off:str_off + str_size]
+    names = data[str_off : str_off + str_size]
     out = {}
     for name, kind, offset, size in headers:
-        n = names[name:names.index(b"\0", name)].decode()
-        out[n] = b"" if kind == 8 else data[offset:offset + size]   # SHT_NOBITS (.bss) has no bytes
+        n = names[name : names.index(b"\0", name)].decode()
+        out[n] = b"" if kind == 8 else data[offset : offset + size]  # SHT_NOBITS (.bss) has no bytes
     return out
 
 

@@ -11,7 +11,7 @@ CASES = {
     "LauncherPlant": ("initial.azimuth", [0.0, 0.5, 1.2, 2.0, 0.5]),
     "AttitudeController": ("guidance.theta1", [1.0, 0.9, 1.2, 1.0]),
 }
-N, H = 150, 0.05   # 7.5 s (the controller passes phases 1, 2, 3)
+N, H = 150, 0.05  # 7.5 s (the controller passes phases 1, 2, 3)
 
 
 def one_run(slave, md, fmu_id, name, value):

@@ -22,9 +22,14 @@ def test_plant_alone_rises_vertically_for_20s(fmu_paths):
     local vertical. (That tilt is 1.6 mrad at 20 s in the independent oracle,
     tests/oracle_comparison.rs; launched due north from the equator the plant holds the
     exact vertical until rounding errors tip it, after 15-20 s, then follows the oracle.)"""
-    r = simulate_fmu(str(fmu_paths["LauncherPlant"]), stop_time=20.0, step_size=0.01, output_interval=0.05,
-                     start_values=stable_plant_params(),
-                     output=["altitude", "mass", "speed", "attitude.start.pitch", "climb_angle", "stage"])
+    r = simulate_fmu(
+        str(fmu_paths["LauncherPlant"]),
+        stop_time=20.0,
+        step_size=0.01,
+        output_interval=0.05,
+        start_values=stable_plant_params(),
+        output=["altitude", "mass", "speed", "attitude.start.pitch", "climb_angle", "stage"],
+    )
     assert len(r) == 401 and r["time"][-1] == pytest.approx(20.0)
     for name in r.dtype.names:
         assert np.all(np.isfinite(r[name])), name
@@ -41,9 +46,14 @@ def test_plant_alone_rises_vertically_for_20s(fmu_paths):
 def test_plant_alone_reference_vehicle_vertical_until_8s(fmu_paths):
     """The reference vehicle with zero commands, launched due north (azimuth 0, see
     stable_plant_params): vertical, rising and burning for 8 s."""
-    r = simulate_fmu(str(fmu_paths["LauncherPlant"]), stop_time=8.0, step_size=0.01, output_interval=0.05,
-                     start_values={"initial.azimuth": 0.0},
-                     output=["altitude", "mass", "attitude.start.pitch", "rates.q"])
+    r = simulate_fmu(
+        str(fmu_paths["LauncherPlant"]),
+        stop_time=8.0,
+        step_size=0.01,
+        output_interval=0.05,
+        start_values={"initial.azimuth": 0.0},
+        output=["altitude", "mass", "attitude.start.pitch", "rates.q"],
+    )
     assert len(r) == 161
     for name in r.dtype.names:
         assert np.all(np.isfinite(r[name])), name
@@ -56,8 +66,13 @@ def test_plant_alone_reference_vehicle_tumbles_and_discards(fmu_paths):
     """Uncontrolled, the statically unstable reference vehicle diverges; the plant declares
     the loss of control (incidence beyond failure.tumbling_incidence under dynamic pressure)
     with a Discard, and fmpy's simulate_fmu stops there (terminate=True), before 20 s."""
-    r = simulate_fmu(str(fmu_paths["LauncherPlant"]), stop_time=20.0, step_size=0.01, output_interval=0.05,
-                     output=["altitude", "rates.q", "aero.alpha", "aero.beta"])
+    r = simulate_fmu(
+        str(fmu_paths["LauncherPlant"]),
+        stop_time=20.0,
+        step_size=0.01,
+        output_interval=0.05,
+        output=["altitude", "rates.q", "aero.alpha", "aero.beta"],
+    )
     for name in r.dtype.names:
         assert np.all(np.isfinite(r[name])), name
     assert 8.0 < r["time"][-1] < 13.0, r["time"][-1]
@@ -65,10 +80,21 @@ def test_plant_alone_reference_vehicle_tumbles_and_discards(fmu_paths):
 
 
 def test_controller_alone_phases_1_2_3(fmu_paths):
-    r = simulate_fmu(str(fmu_paths["AttitudeController"]), stop_time=20.0, step_size=0.01, output_interval=0.05,
-                     start_values=CONTROLLER_INPUTS,
-                     output=["command.u_l", "command.u_m", "command.u_n", "guidance.phase", "guidance.desired.pitch",
-                             "engine.cutoff"])
+    r = simulate_fmu(
+        str(fmu_paths["AttitudeController"]),
+        stop_time=20.0,
+        step_size=0.01,
+        output_interval=0.05,
+        start_values=CONTROLLER_INPUTS,
+        output=[
+            "command.u_l",
+            "command.u_m",
+            "command.u_n",
+            "guidance.phase",
+            "guidance.desired.pitch",
+            "engine.cutoff",
+        ],
+    )
     assert len(r) == 401
     for n in ["command.u_l", "command.u_m", "command.u_n", "guidance.desired.pitch"]:
         assert np.all(np.isfinite(r[n])), n
@@ -77,8 +103,8 @@ def test_controller_alone_phases_1_2_3(fmu_paths):
     assert np.all(np.diff(ph) >= 0), "phases only advance"
     first = {p: t[ph == p][0] for p in (1, 2, 3)}
     assert first[1] == 0.0
-    assert 2.0 <= first[2] <= 2.2          # guidance.t1 = 2 s
-    assert 7.0 <= first[3] <= 7.2          # guidance.t2 = 7 s
+    assert 2.0 <= first[2] <= 2.2  # guidance.t1 = 2 s
+    assert 7.0 <= first[3] <= 7.2  # guidance.t2 = 7 s
     assert np.all(ph[t <= 7.0] <= 2) and np.all(ph[(t > 7.2) & (t < 17.0)] == 3)
     # The pitch-over commands a pitch below the vertical, down to theta1 = 58 deg.
     dp = r["guidance.desired.pitch"]

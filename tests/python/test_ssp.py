@@ -15,10 +15,12 @@ from fmpy import read_model_description
 from conftest import DIST
 
 SSP = DIST / "LauncherSystem.ssp"
-NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-      "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
-      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
-      "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations"}
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssc": "http://ssp-standard.org/SSP1/SystemStructureCommon",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+    "osp": "http://opensimulationplatform.com/SSP/OSPAnnotations",
+}
 IDS = ["LauncherPlant", "AttitudeController"]
 BOUND_PREFIXES = {"LauncherPlant": ("initial.",), "AttitudeController": ("guidance.", "control.")}
 
@@ -48,9 +50,15 @@ def model_vars(ssp, tmp_path_factory):
 
 
 def test_archive_layout(ssp):
-    assert sorted(ssp) == sorted(["SystemStructure.ssd", "resources/LauncherPlant.ssv",
-                                  "resources/AttitudeController.ssv", "resources/LauncherPlant.fmu",
-                                  "resources/AttitudeController.fmu"])
+    assert sorted(ssp) == sorted(
+        [
+            "SystemStructure.ssd",
+            "resources/LauncherPlant.ssv",
+            "resources/AttitudeController.ssv",
+            "resources/LauncherPlant.fmu",
+            "resources/AttitudeController.fmu",
+        ]
+    )
     # The FMUs inside are the ones in dist/.
     for i in IDS:
         assert ssp[f"resources/{i}.fmu"] == (DIST / f"{i}.fmu").read_bytes()
@@ -70,8 +78,10 @@ def test_components_connections_and_experiment(ssd, model_vars):
             (t,) = list(k)
             assert t.tag == f"{{{NS['ssc']}}}{v.type}", k.get("name")
     # Every input of either FMU is connected, by name, to the other's output of that name.
-    conns = {(k.get("endElement"), k.get("endConnector")): (k.get("startElement"), k.get("startConnector"))
-             for k in ssd.findall("ssd:System/ssd:Connections/ssd:Connection", NS)}
+    conns = {
+        (k.get("endElement"), k.get("endConnector")): (k.get("startElement"), k.get("startConnector"))
+        for k in ssd.findall("ssd:System/ssd:Connections/ssd:Connection", NS)
+    }
     expected = {}
     for dst, src in [("AttitudeController", "LauncherPlant"), ("LauncherPlant", "AttitudeController")]:
         for n, v in model_vars[dst].items():
@@ -97,8 +107,11 @@ def test_parameter_sets_hold_the_reference_missions_start_values(ssp, ssd, model
         for p in ps.findall("ssv:Parameters/ssv:Parameter", NS):
             (t,) = list(p)
             values[p.get("name")] = (t.tag.split("}")[1], t.get("value"))
-        wanted = {n for n, v in model_vars[name].items() if v.causality == "parameter"
-                  and n.startswith(BOUND_PREFIXES[name]) and v.type in ("Real", "Integer")}
+        wanted = {
+            n
+            for n, v in model_vars[name].items()
+            if v.causality == "parameter" and n.startswith(BOUND_PREFIXES[name]) and v.type in ("Real", "Integer")
+        }
         assert set(values) == wanted
         for n, (ty, text) in values.items():
             v = model_vars[name][n]
@@ -113,6 +126,7 @@ def test_parameter_sets_hold_the_reference_missions_start_values(ssp, ssd, model
 def test_validates_against_the_ssp_1_0_schemas(ssp):
     import pyssp_standard
     import xmlschema
+
     res = pathlib.Path(pyssp_standard.__file__).parent / "resources"
     ssd_schema = xmlschema.XMLSchema(str(res / "SystemStructureDescription.xsd"))
     ssv_schema = xmlschema.XMLSchema(str(res / "SystemStructureParameterValues.xsd"))
@@ -125,6 +139,7 @@ def test_validates_against_the_ssp_1_0_schemas(ssp):
 
 def test_fmpy_reads_it(ssp):
     from fmpy.ssp.ssd import read_ssd
+
     s = read_ssd(str(SSP))  # validates against fmpy's copy of the schemas, reads the SSVs
     assert [e.name for e in s.system.elements] == IDS
     assert len(s.system.connections) == 24
@@ -146,6 +161,7 @@ def test_simulate_ssp_flies_the_mission_to_the_main_jobs_orbit(tmp_path):
     from fmpy.ssp.simulation import simulate_ssp
 
     from test_mission_fmpy import ROOT
+
     r = simulate_ssp(str(SSP), stop_time=660.0, step_size=0.01)
     assert len(r) >= 66000  # fmpy steps while time < stop_time with time accumulated in floating point
     for n in r.dtype.names:
@@ -153,9 +169,22 @@ def test_simulate_ssp_flies_the_mission_to_the_main_jobs_orbit(tmp_path):
             assert np.all(np.isfinite(r[n])), n
     assert np.all(np.abs(r["LauncherPlant.climb_angle"]) <= math.pi / 2)
     # The main job to the end of mission (its CSV samples every 0.1 s).
-    subprocess.run([str(ROOT / "target/release/mission-runner"), "--plant", str(DIST / "LauncherPlant.fmu"),
-                    "--controller", str(DIST / "AttitudeController.fmu"), "--coast", "0", "--quiet",
-                    "--out", str(tmp_path)], check=True, capture_output=True)
+    subprocess.run(
+        [
+            str(ROOT / "target/release/mission-runner"),
+            "--plant",
+            str(DIST / "LauncherPlant.fmu"),
+            "--controller",
+            str(DIST / "AttitudeController.fmu"),
+            "--coast",
+            "0",
+            "--quiet",
+            "--out",
+            str(tmp_path),
+        ],
+        check=True,
+        capture_output=True,
+    )
     lines = (tmp_path / "mission.csv").read_text().splitlines()
     head = lines[0].split(",")
     row = next(dict(zip(head, map(float, ln.split(",")), strict=True)) for ln in lines[1:] if ln.startswith("60.000,"))
@@ -163,9 +192,11 @@ def test_simulate_ssp_flies_the_mission_to_the_main_jobs_orbit(tmp_path):
     i = int(np.argmin(abs(r["time"] - 59.99)))
     alt, speed = r["LauncherPlant.altitude"][i], r["LauncherPlant.speed"][i]
     pitch = math.degrees(r["LauncherPlant.attitude.start.pitch"][i])
-    print(f"simulate_ssp at 60 s: altitude {alt:.1f} m (main job {row['altitude_m']:.1f}), speed {speed:.3f} m/s "
-          f"({row['speed_m_s']:.3f}), pitch {pitch:.4f} deg ({row['pitch_deg']:.4f}), climb angle "
-          f"{math.degrees(r['LauncherPlant.climb_angle'][i]):.3f} deg ({row['climb_angle_deg']:.3f})")
+    print(
+        f"simulate_ssp at 60 s: altitude {alt:.1f} m (main job {row['altitude_m']:.1f}), speed {speed:.3f} m/s "
+        f"({row['speed_m_s']:.3f}), pitch {pitch:.4f} deg ({row['pitch_deg']:.4f}), climb angle "
+        f"{math.degrees(r['LauncherPlant.climb_angle'][i]):.3f} deg ({row['climb_angle_deg']:.3f})"
+    )
     assert abs(alt - row["altitude_m"]) < 100.0
     assert abs(speed - row["speed_m_s"]) < 2.0
     assert abs(pitch - row["pitch_deg"]) < 0.1
@@ -176,10 +207,12 @@ def test_simulate_ssp_flies_the_mission_to_the_main_jobs_orbit(tmp_path):
     k = int(np.argmax(phase == 8))
     main = json.loads((tmp_path / "summary.json").read_text())["orbit_at_end_of_mission"]
     got = {n: r["LauncherPlant.orbit." + n][k] for n in ("perigee_altitude", "apogee_altitude", "inclination")}
-    print(f"simulate_ssp end of mission at {r['time'][k]:.2f} s: {got['perigee_altitude'] / 1e3:.3f} x "
-          f"{got['apogee_altitude'] / 1e3:.3f} km, i {math.degrees(got['inclination']):.4f} deg; main job at "
-          f"{main['time_s']:.2f} s: {main['perigee_altitude_m'] / 1e3:.3f} x {main['apogee_altitude_m'] / 1e3:.3f} km, "
-          f"i {main['inclination_deg']:.4f} deg")
+    print(
+        f"simulate_ssp end of mission at {r['time'][k]:.2f} s: {got['perigee_altitude'] / 1e3:.3f} x "
+        f"{got['apogee_altitude'] / 1e3:.3f} km, i {math.degrees(got['inclination']):.4f} deg; main job at "
+        f"{main['time_s']:.2f} s: {main['perigee_altitude_m'] / 1e3:.3f} x {main['apogee_altitude_m'] / 1e3:.3f} km, "
+        f"i {main['inclination_deg']:.4f} deg"
+    )
     assert abs(got["perigee_altitude"] - main["perigee_altitude_m"]) < 1e3
     assert abs(got["apogee_altitude"] - main["apogee_altitude_m"]) < 1e3
     assert abs(math.degrees(got["inclination"]) - main["inclination_deg"]) < 0.05

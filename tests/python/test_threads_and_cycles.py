@@ -13,7 +13,7 @@ from fmpy import extract
 from conftest import IDS
 from slave_helpers import default_inputs, initialize, make_slave, run_steps
 
-N, H = 150, 0.05   # 7.5 s: the uncontrolled plant is still vertical, the controller in phase 3
+N, H = 150, 0.05  # 7.5 s: the uncontrolled plant is still vertical, the controller in phase 3
 
 
 def full_run(unzipdir, md, fmu_id, name, params):
@@ -59,13 +59,13 @@ def test_two_threads_equal_sequential(unzipdirs, mds, fmu_id):
 
 
 def one_cycle(d, md, fmu_id):
-    s = make_slave(d, md, "cycle")      # dlopen
+    s = make_slave(d, md, "cycle")  # dlopen
     s.instantiate()
     initialize(s, md, inputs=default_inputs(fmu_id))
     s.doStep(currentCommunicationPoint=0.0, communicationStepSize=0.05)
     s.doStep(currentCommunicationPoint=0.05, communicationStepSize=0.05)
     s.terminate()
-    s.freeInstance()                    # fmi2FreeInstance, then dlclose
+    s.freeInstance()  # fmi2FreeInstance, then dlclose
 
 
 def test_thousand_load_step_unload_cycles_leave_rss_flat(fmu_paths, mds, tmp_path):
@@ -84,8 +84,10 @@ def test_thousand_load_step_unload_cycles_leave_rss_flat(fmu_paths, mds, tmp_pat
             rss[k] = proc.memory_info().rss
     elapsed = time.monotonic() - t0
     growth = rss[1000] - rss[100]
-    print(f"1000 cycles of both FMUs: {elapsed:.1f} s; RSS {rss[100] / 2**20:.1f} MB at 100, "
-          f"{rss[1000] / 2**20:.1f} MB at 1000, growth {growth / 1024:.0f} kB")
+    print(
+        f"1000 cycles of both FMUs: {elapsed:.1f} s; RSS {rss[100] / 2**20:.1f} MB at 100, "
+        f"{rss[1000] / 2**20:.1f} MB at 1000, growth {growth / 1024:.0f} kB"
+    )
     maps = open("/proc/self/maps").read()
     for fmu_id in IDS:
         assert str(tmp_path / fmu_id) not in maps, f"{fmu_id}.so is still mapped: dlclose did not unload it"

@@ -32,9 +32,16 @@ import math
 import numpy as np
 from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Integer, Real
 
-ANGLES = ["attitude.start.roll", "attitude.start.yaw", "attitude.start.pitch",
-          "attitude.geographic.roll", "attitude.geographic.yaw", "attitude.geographic.pitch",
-          "aero.alpha", "aero.beta"]
+ANGLES = [
+    "attitude.start.roll",
+    "attitude.start.yaw",
+    "attitude.start.pitch",
+    "attitude.geographic.roll",
+    "attitude.geographic.yaw",
+    "attitude.geographic.pitch",
+    "aero.alpha",
+    "aero.beta",
+]
 RATES = ["rates.p", "rates.q", "rates.r"]
 PREFIX = "true."
 DEG = math.pi / 180.0
@@ -47,42 +54,68 @@ def _wrap(x):
 
 class IMU(Fmi2Slave):
     author = "microlauncher example"
-    description = ("Inertial measurement unit: first-order lag, constant bias and seeded Gaussian noise on the "
-                   "attitude angles, aerodynamic angles and body rates (inputs true.<name>, outputs <name>)")
+    description = (
+        "Inertial measurement unit: first-order lag, constant bias and seeded Gaussian noise on the "
+        "attitude angles, aerodynamic angles and body rates (inputs true.<name>, outputs <name>)"
+    )
 
     def __init__(self, **kwargs):
         super().__init__(**kwargs)
         self.seed = 1
-        self.angle_noise = 0.01 * DEG      # standard deviation [rad]
-        self.rate_noise = 0.01 * DEG       # [rad/s]
-        self.angle_bias = 0.005 * DEG      # [rad]
-        self.rate_bias = 0.005 * DEG       # [rad/s]
-        self.tau = 0.005                   # lag time constant [s] (a 30 Hz sensor bandwidth)
+        self.angle_noise = 0.01 * DEG  # standard deviation [rad]
+        self.rate_noise = 0.01 * DEG  # [rad/s]
+        self.angle_bias = 0.005 * DEG  # [rad]
+        self.rate_bias = 0.005 * DEG  # [rad/s]
+        self.tau = 0.005  # lag time constant [s] (a 30 Hz sensor bandwidth)
         self._true = {n: 0.0 for n in ANGLES + RATES}
-        self._lagged = None                # lag states, set on the first step
+        self._lagged = None  # lag states, set on the first step
         self._rng = None
         self._a = 1.0
         self._noise = {n: 0.0 for n in ANGLES + RATES}
 
-        for n, desc, unit in [("angle_noise", "Noise standard deviation on every angle", "rad"),
-                              ("rate_noise", "Noise standard deviation on every rate", "rad/s"),
-                              ("angle_bias", "Constant bias added to every angle", "rad"),
-                              ("rate_bias", "Constant bias added to every rate", "rad/s"),
-                              ("tau", "Time constant of the first-order lag (0: none)", "s")]:
-            self.register_variable(Real(n, causality=Fmi2Causality.parameter, variability=Fmi2Variability.tunable,
-                                        description=f"{desc} [{unit}]"))
-        self.register_variable(Integer("seed", causality=Fmi2Causality.parameter,
-                                       variability=Fmi2Variability.fixed,
-                                       description="Seed of the noise generator (numpy default_rng)"))
+        for n, desc, unit in [
+            ("angle_noise", "Noise standard deviation on every angle", "rad"),
+            ("rate_noise", "Noise standard deviation on every rate", "rad/s"),
+            ("angle_bias", "Constant bias added to every angle", "rad"),
+            ("rate_bias", "Constant bias added to every rate", "rad/s"),
+            ("tau", "Time constant of the first-order lag (0: none)", "s"),
+        ]:
+            self.register_variable(
+                Real(
+                    n,
+                    causality=Fmi2Causality.parameter,
+                    variability=Fmi2Variability.tunable,
+                    description=f"{desc} [{unit}]",
+                )
+            )
+        self.register_variable(
+            Integer(
+                "seed",
+                causality=Fmi2Causality.parameter,
+                variability=Fmi2Variability.fixed,
+                description="Seed of the noise generator (numpy default_rng)",
+            )
+        )
         for n in ANGLES + RATES:
-            self.register_variable(Real(PREFIX + n, causality=Fmi2Causality.input, start=0.0,
-                                        description=f"True {n} from the plant",
-                                        getter=lambda n=n: self._true[n],
-                                        setter=lambda v, n=n: self._true.__setitem__(n, v)))
+            self.register_variable(
+                Real(
+                    PREFIX + n,
+                    causality=Fmi2Causality.input,
+                    start=0.0,
+                    description=f"True {n} from the plant",
+                    getter=lambda n=n: self._true[n],
+                    setter=lambda v, n=n: self._true.__setitem__(n, v),
+                )
+            )
         for n in ANGLES + RATES:
-            self.register_variable(Real(n, causality=Fmi2Causality.output,
-                                        description=f"Measured {n} for the controller",
-                                        getter=lambda n=n: self._output(n)))
+            self.register_variable(
+                Real(
+                    n,
+                    causality=Fmi2Causality.output,
+                    description=f"Measured {n} for the controller",
+                    getter=lambda n=n: self._output(n),
+                )
+            )
 
     def _bias(self, n):
         return self.rate_bias if n in RATES else self.angle_bias
