@@ -78,6 +78,9 @@ def stale_reasons(recorded, camp):
         out.append(f"the campaign file {camp.source} changed (SHA-256 {recorded.get('campaign_sha256')} recorded)")
     if recorded.get("defaults_sha256") != defaults_sha256(camp.models):
         out.append("the FMUs' parameter defaults changed")
-    if recorded.get("overrides"):
-        out.append(f"the results were made with overrides {recorded['overrides']}")
+    # the engine gives the same rows either way (tests/python/test_campaign.py): any other
+    # override made other runs than the file's
+    other = {k: v for k, v in recorded.get("overrides", {}).items() if k != "engine"}
+    if other:
+        out.append(f"the results were made with overrides of the campaign file: {other}")
     return out
