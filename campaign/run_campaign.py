@@ -64,6 +64,7 @@ def main(argv=None):
         return 2
     print(f"campaign {camp.name}: {camp.runs} runs, seed {camp.seed}, {mode}, engine {camp.engine}", file=sys.stderr)
 
+    made_by = provenance.record(camp, over)  # before flying: the code and files the runs use
     t0 = time.perf_counter()
     progress = not a.no_progress
     # every finished row goes to runs.partial.jsonl at once (a long campaign cut short keeps them)
@@ -109,7 +110,7 @@ def main(argv=None):
         wall_time_s=wall,
         missions_per_s=len(rows) / wall,
         mean_run_time_s=sum(r["wall_time"] for r in rows) / len(rows),
-        provenance=provenance.record(camp, over),
+        provenance=made_by,
     )
     (out / "summary.json").write_text(json.dumps(s, indent=2) + "\n")
     text = results.format_summary(s)
