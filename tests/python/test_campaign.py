@@ -458,3 +458,49 @@ print("stopped at", r["time"][-1])
     p = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, f"exit {p.returncode}: {p.stderr[-2000:]}"
     assert "stopped at" in p.stdout
+
+
+def test_misalignment_acts_only_in_its_stages(runner):
+    """The bias of [misalignment] stages = [...] is added while the plant's stage is one of them
+    and only then: by t = 100 s (stage 2 flies from about 75 s, stage 3 is not reached) a bias of
+    stage 3 leaves the flight bit for bit as a zero one, a bias of stage 2 changes it; the rust
+    engine gives the same rows."""
+
+    def fly(stages, angle, engine="fmpy"):
+        d = {
+            "campaign": {
+                "name": "stages",
+                "runs": 1,
+                "seed": 5,
+                "stop_time": 100.0,
+                "engine": engine,
+                "outputs": ["stage", "altitude"],
+            },
+            "misalignment": {"angle": angle, "unit": "deg", "stages": stages},
+        }
+        return running.run_serial(config.from_dict(d))
+
+    result = [*RESULT_COLUMNS_COMPARED, "out:stage", "out:altitude"]
+    s3, s3_zero = fly([3], 0.2), fly([3], 0.0)
+    assert s3[0]["out:stage"] == 2 and s3[0]["status"] == "ok", s3[0]
+    assert [s3[0][k] for k in result] == [s3_zero[0][k] for k in result]
+    s2, s2_zero = fly([2], 0.2), fly([2], 0.0)
+    assert s2[0]["orbit.perigee_altitude"] != s2_zero[0]["orbit.perigee_altitude"]
+    assert s2[0]["max_abs_beta"] != s2_zero[0]["max_abs_beta"]
+    assert_same_result_columns(s2, fly([2], 0.2, engine="rust"))
+
+
+RESULT_COLUMNS_COMPARED = [
+    "end",
+    "t_end",
+    "phase",
+    "orbit.perigee_altitude",
+    "orbit.apogee_altitude",
+    "orbit.inclination",
+    "orbit.eccentricity",
+    "propellant_remaining",
+    "mass",
+    "max_dynamic_pressure",
+    "max_abs_alpha",
+    "max_abs_beta",
+]
