@@ -1,5 +1,5 @@
 """The table of bad parameters: every class, the FMI call that rejects it and the exact
-message logged (README "Bad parameters"; tests/python/test_bad_parameters.py checks each).
+message logged (docs/robustness.md "Bad parameters"; tests/python/test_bad_parameters.py checks each).
 
 Each case: (FMU, settings {name: value} applied in order in Initialization Mode, the call
 that returns fmi2Error, the exact message of the fmi2Error log line)."""

@@ -70,7 +70,7 @@ def test_controller_t2_before_t1_rejected_at_exit_initialization(raws):
     raw.fmi2FreeInstance(c)
 
 
-# ---- The table of every class of bad parameter (README "Bad parameters") ---------------------
+# ---- The table of every class of bad parameter (docs/robustness.md "Bad parameters") ---------------------
 
 from bad_parameter_cases import CASES  # noqa: E402
 
@@ -119,10 +119,10 @@ def test_bad_parameter_table(raws, case):
     raw.fmi2FreeInstance(c)
 
 
-def test_bad_parameter_table_is_in_the_readme():
-    """Every message of the table appears verbatim in the README's table."""
+def test_bad_parameter_table_is_in_the_robustness_doc():
+    """Every message of the table appears verbatim in docs/robustness.md's table."""
     import pathlib
 
-    readme = (pathlib.Path(__file__).resolve().parents[2] / "README.md").read_text()
-    missing = [m for *_, m in CASES if m.replace("|", "\\|") not in readme]
+    doc = (pathlib.Path(__file__).resolve().parents[2] / "docs" / "robustness.md").read_text()
+    missing = [m for *_, m in CASES if m.replace("|", "\\|") not in doc]
     assert not missing, missing
