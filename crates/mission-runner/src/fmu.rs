@@ -1,23 +1,26 @@
 //! One FMU as a master sees it: the `.fmu` archive extracted into a temporary directory
 //! (or an already extracted directory), `modelDescription.xml` parsed into
 //! name -> (value reference, type, causality), `binaries/linux64/<modelIdentifier>.so`
-//! opened with `dlopen`, every `fmi2` function looked up with `dlsym`, and one
+//! opened with [`libloading`], every `fmi2` function looked up as a typed symbol, and one
 //! Co-Simulation instance driven through those pointers only.
 //!
 //! # The logger
 //!
-//! `fmi2CallbackLogger` is a C variadic function; stable Rust cannot define one. The FMI
-//! layer of this project always calls it as `logger(env, name, status, category, "%s",
-//! message)` (one variadic argument, a string), so [`logger_callback`] is an ordinary
-//! six-argument `extern "C"` function transmuted to the variadic pointer type, as the
-//! layer's own tests do. On x86_64 System V (and AArch64 Linux) a variadic call with this
-//! argument shape puts the arguments in the same registers as the non-variadic call, so
-//! the callback reads them correctly; the format is checked to be `"%s"` before the sixth
-//! argument is read as a string. An FMU from another tool that formats its messages with
-//! other conversions would need a real C variadic logger.
+//! `fmi2CallbackLogger` is a C variadic function (FMI 2.0, section 2.1.5); stable Rust can
+//! call one but cannot define one. The runner's logger is `src/logger_shim.c` (compiled by
+//! `build.rs`): it formats the message with `vsnprintf` and calls [`forward_log_message`]
+//! with the formatted text, through the function pointer at the start of the instance's
+//! component environment ([`LoggerEnv`]). Any format an FMU sends (`"%s"` as this project's
+//! FMI layer does, or `"%s %d %g"`) is so read as the standard defines it.
+//!
+//! # Errors
+//!
+//! [`FmuError`] for opening, instantiating and addressing variables by name;
+//! [`CallError`] for an FMI call that did not succeed: the call, its `fmi2Status` and the
+//! messages the FMU logged meanwhile.
 
 use std::collections::HashMap;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -26,6 +29,79 @@ use microlauncher::fmi::types::*;
 use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
 
+// ---- Errors -----------------------------------------------------------------------------
+
+/// Why an FMU could not be opened or instantiated, or a variable not read or set by name.
+/// The `Display` text is this error's own part; the cause, when there is one, is its
+/// [`std::error::Error::source`] (the binary prints the chain as `outer: cause`).
+#[derive(Debug, thiserror::Error)]
+pub enum FmuError {
+    #[error("cannot create {}", path.display())]
+    CreateTempDir { path: PathBuf, source: std::io::Error },
+    #[error("cannot create a temporary directory")]
+    NoTempDir,
+    #[error("{}", path.display())]
+    Io { path: PathBuf, source: std::io::Error },
+    #[error("{}: not a zip archive", path.display())]
+    NotZip { path: PathBuf, source: zip::result::ZipError },
+    #[error("{}: cannot extract", path.display())]
+    Extract { path: PathBuf, source: zip::result::ZipError },
+    #[error("{}", path.display())]
+    ModelDescription { path: PathBuf, source: ModelDescriptionError },
+    #[error("dlopen {}", path.display())]
+    Load { path: PathBuf, source: libloading::Error },
+    #[error("{}: symbol {symbol} not found", path.display())]
+    MissingSymbol { path: PathBuf, symbol: &'static str, source: libloading::Error },
+    #[error("{}: types platform {platform:?}, version {version:?} (expected \"default\", \"2.0\")", path.display())]
+    Platform { path: PathBuf, platform: String, version: String },
+    #[error("NUL in the {what} {text:?}")]
+    Nul { what: &'static str, text: String },
+    #[error("fmi2Instantiate of {model_identifier} returned NULL{}", log_text(log))]
+    InstantiateFailed { model_identifier: String, log: Vec<LogLine> },
+    #[error("{instance}: no variable {name:?}")]
+    NoVariable { instance: String, name: String },
+    #[error("{name} is {ty} {causality}: cannot read {text:?} as {expected}")]
+    BadValue { name: String, ty: VarType, causality: &'static str, text: String, expected: &'static str },
+    #[error(transparent)]
+    Call(#[from] Box<CallError>),
+}
+
+/// The log lines of an error message, each on its own indented line.
+fn log_text(log: &[LogLine]) -> String {
+    log.iter().map(|l| format!("\n    {l}")).collect()
+}
+
+/// What is wrong with a `modelDescription.xml`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModelDescriptionError {
+    #[error("XML error at byte {position}: {message}")]
+    Xml { position: u64, message: String },
+    #[error("bad attribute: {0}")]
+    Attribute(String),
+    #[error("bad attribute value: {0}")]
+    AttributeValue(String),
+    #[error("{element} has no {attribute}")]
+    MissingAttribute { element: &'static str, attribute: &'static str },
+    #[error("ScalarVariable {0:?} has no type element")]
+    NoTypeElement(Option<String>),
+    #[error("two type elements in one ScalarVariable")]
+    TwoTypeElements,
+    #[error("unknown variable type element {0:?}")]
+    UnknownType(String),
+    #[error("{variable}: missing or bad valueReference")]
+    BadValueReference { variable: String },
+    #[error("{variable}: unknown causality {causality:?}")]
+    UnknownCausality { variable: String, causality: String },
+    #[error("ModelStructure: bad dependency index {0:?}")]
+    BadDependency(String),
+    #[error("not a Co-Simulation FMU (no CoSimulation element)")]
+    NotCoSimulation,
+    #[error("fmiVersion {0:?}, this master reads FMI 2.0")]
+    FmiVersion(String),
+    #[error("variable {0:?} is declared twice")]
+    DuplicateVariable(String),
+}
+
 // ---- Temporary directory --------------------------------------------------------------
 
 /// A directory removed (with its content) when dropped.
@@ -33,7 +109,7 @@ use quick_xml::{Reader, XmlVersion};
 pub struct TempDir(PathBuf);
 
 impl TempDir {
-    pub fn new(prefix: &str) -> Result<TempDir, String> {
+    pub fn new(prefix: &str) -> Result<TempDir, FmuError> {
         use std::sync::atomic::{AtomicUsize, Ordering};
         static COUNTER: AtomicUsize = AtomicUsize::new(0);
         let nanos = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0, |d| d.subsec_nanos());
@@ -43,10 +119,10 @@ impl TempDir {
             match std::fs::create_dir(&p) {
                 Ok(()) => return Ok(TempDir(p)),
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
-                Err(e) => return Err(format!("cannot create {}: {e}", p.display())),
+                Err(e) => return Err(FmuError::CreateTempDir { path: p, source: e }),
             }
         }
-        Err("cannot create a temporary directory".into())
+        Err(FmuError::NoTempDir)
     }
     pub fn path(&self) -> &Path {
         &self.0
@@ -58,7 +134,6 @@ impl Drop for TempDir {
         let _ = std::fs::remove_dir_all(&self.0);
     }
 }
-
 // ---- Model description ----------------------------------------------------------------
 
 /// The type of a scalar variable (the element inside `ScalarVariable`).
@@ -85,10 +160,6 @@ impl fmt::Display for VarType {
 
 /// `causality` of a scalar variable: the FMI layer's own type.
 pub use microlauncher::fmi::Causality;
-
-fn causality_of(s: &str) -> Result<Causality, String> {
-    Causality::parse(s).ok_or_else(|| format!("unknown causality {s:?}"))
-}
 
 /// One `ScalarVariable`.
 #[derive(Clone, Debug, PartialEq)]
@@ -120,11 +191,11 @@ pub struct ModelDescription {
     by_name: HashMap<String, usize>,
 }
 
-fn attributes(e: &quick_xml::events::BytesStart) -> Result<HashMap<String, String>, String> {
+fn attributes(e: &quick_xml::events::BytesStart) -> Result<HashMap<String, String>, ModelDescriptionError> {
     let mut m = HashMap::new();
     for a in e.attributes() {
-        let a = a.map_err(|err| format!("bad attribute: {err}"))?;
-        let v = a.normalized_value(XmlVersion::Implicit1_0).map_err(|err| format!("bad attribute value: {err}"))?;
+        let a = a.map_err(|err| ModelDescriptionError::Attribute(err.to_string()))?;
+        let v = a.normalized_value(XmlVersion::Implicit1_0).map_err(|err| ModelDescriptionError::AttributeValue(err.to_string()))?;
         m.insert(a.key.as_ref().to_string(), v.into_owned());
     }
     Ok(m)
@@ -132,7 +203,7 @@ fn attributes(e: &quick_xml::events::BytesStart) -> Result<HashMap<String, Strin
 
 impl ModelDescription {
     /// Parses the text of a `modelDescription.xml`.
-    pub fn parse(xml: &str) -> Result<ModelDescription, String> {
+    pub fn parse(xml: &str) -> Result<ModelDescription, ModelDescriptionError> {
         let mut r = Reader::from_str(xml);
         let mut md = ModelDescription::default();
         let mut path: Vec<String> = Vec::new();
@@ -142,14 +213,14 @@ impl ModelDescription {
         // `None`: the attribute is absent).
         let mut output_dependencies: Vec<Option<Vec<usize>>> = Vec::new();
         loop {
-            let ev = r.read_event().map_err(|e| format!("XML error at byte {}: {e}", r.buffer_position()))?;
+            let ev = r.read_event().map_err(|e| ModelDescriptionError::Xml { position: r.buffer_position(), message: e.to_string() })?;
             let (e, empty) = match &ev {
                 Event::Start(e) => (e.clone(), false),
                 Event::Empty(e) => (e.clone(), true),
                 Event::End(_) => {
                     if path.pop().as_deref() == Some("ScalarVariable") {
                         if let Some(a) = pending.take() {
-                            return Err(format!("ScalarVariable {:?} has no type element", a.get("name")));
+                            return Err(ModelDescriptionError::NoTypeElement(a.get("name").cloned()));
                         }
                     }
                     continue;
@@ -164,10 +235,13 @@ impl ModelDescription {
                 ("", "fmiModelDescription") => {
                     md.fmi_version = a.get("fmiVersion").cloned().unwrap_or_default();
                     md.model_name = a.get("modelName").cloned().unwrap_or_default();
-                    md.guid = a.get("guid").cloned().ok_or("fmiModelDescription has no guid")?;
+                    md.guid = a.get("guid").cloned().ok_or(ModelDescriptionError::MissingAttribute { element: "fmiModelDescription", attribute: "guid" })?;
                 }
                 ("fmiModelDescription", "CoSimulation") => {
-                    md.model_identifier = a.get("modelIdentifier").cloned().ok_or("CoSimulation has no modelIdentifier")?;
+                    md.model_identifier = a
+                        .get("modelIdentifier")
+                        .cloned()
+                        .ok_or(ModelDescriptionError::MissingAttribute { element: "CoSimulation", attribute: "modelIdentifier" })?;
                 }
                 ("LogCategories", "Category") => md.log_categories.extend(a.get("name").cloned()),
                 ("fmiModelDescription", "DefaultExperiment") => md.default_step = a.get("stepSize").and_then(|s| s.parse().ok()),
@@ -176,7 +250,7 @@ impl ModelDescription {
                         None => None,
                         Some(text) => Some(
                             text.split_whitespace()
-                                .map(|i| i.parse::<usize>().map_err(|_| format!("ModelStructure: bad dependency index {i:?}")))
+                                .map(|i| i.parse::<usize>().map_err(|_| ModelDescriptionError::BadDependency(i.to_string())))
                                 .collect::<Result<Vec<_>, _>>()?,
                         ),
                     };
@@ -184,7 +258,7 @@ impl ModelDescription {
                 }
                 ("ModelVariables", "ScalarVariable") => {
                     if empty {
-                        return Err(format!("ScalarVariable {:?} has no type element", a.get("name")));
+                        return Err(ModelDescriptionError::NoTypeElement(a.get("name").cloned()));
                     }
                     pending = Some(a);
                 }
@@ -195,16 +269,20 @@ impl ModelDescription {
                         "Boolean" => VarType::Boolean,
                         "String" => VarType::String,
                         "Enumeration" => VarType::Enumeration,
-                        other => return Err(format!("unknown variable type element {other:?}")),
+                        other => return Err(ModelDescriptionError::UnknownType(other.to_string())),
                     };
-                    let sv = pending.take().ok_or("two type elements in one ScalarVariable")?;
-                    let var_name = sv.get("name").cloned().ok_or("ScalarVariable without a name")?;
+                    let sv = pending.take().ok_or(ModelDescriptionError::TwoTypeElements)?;
+                    let var_name =
+                        sv.get("name").cloned().ok_or(ModelDescriptionError::MissingAttribute { element: "ScalarVariable", attribute: "name" })?;
                     let vr = sv
                         .get("valueReference")
                         .and_then(|v| v.parse().ok())
-                        .ok_or_else(|| format!("{var_name}: missing or bad valueReference"))?;
-                    let causality = causality_of(sv.get("causality").map_or("local", String::as_str))
-                        .map_err(|e| format!("{var_name}: {e}"))?;
+                        .ok_or_else(|| ModelDescriptionError::BadValueReference { variable: var_name.clone() })?;
+                    let causality_text = sv.get("causality").map_or("local", String::as_str);
+                    let causality = Causality::parse(causality_text).ok_or_else(|| ModelDescriptionError::UnknownCausality {
+                        variable: var_name.clone(),
+                        causality: causality_text.to_string(),
+                    })?;
                     md.variables.push(ScalarVariable {
                         name: var_name,
                         value_reference: vr,
@@ -222,14 +300,14 @@ impl ModelDescription {
             }
         }
         if md.model_identifier.is_empty() {
-            return Err("not a Co-Simulation FMU (no CoSimulation element)".into());
+            return Err(ModelDescriptionError::NotCoSimulation);
         }
         if md.fmi_version != "2.0" {
-            return Err(format!("fmiVersion {:?}, this master reads FMI 2.0", md.fmi_version));
+            return Err(ModelDescriptionError::FmiVersion(md.fmi_version));
         }
         for (i, v) in md.variables.iter().enumerate() {
             if md.by_name.insert(v.name.clone(), i).is_some() {
-                return Err(format!("variable {:?} is declared twice", v.name));
+                return Err(ModelDescriptionError::DuplicateVariable(v.name.clone()));
             }
         }
         let has_inputs = md.with_causality(Causality::Input).next().is_some();
@@ -298,136 +376,113 @@ type FnGetStringStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mu
 /// Every function of the FMI 2.0 Co-Simulation interface (common and CS-specific), looked
 /// up in the shared library. The master uses a subset; all are required to exist, as the
 /// standard requires of a Co-Simulation FMU.
+///
+/// The pointers are private to this module and used only through the [`Fmu`] that holds
+/// them next to the library they point into, which it closes only when dropped (and an
+/// [`Instance`] holds its `Fmu`): a pointer never outlives its library.
 #[allow(dead_code)]
-#[derive(Clone, Copy)]
-pub struct Functions {
-    pub get_types_platform: FnStr,
-    pub get_version: FnStr,
-    pub set_debug_logging: FnSetDebugLogging,
-    pub instantiate: FnInstantiate,
-    pub free_instance: FnFree,
-    pub setup_experiment: FnSetup,
-    pub enter_initialization_mode: FnComp,
-    pub exit_initialization_mode: FnComp,
-    pub terminate: FnComp,
-    pub reset: FnComp,
-    pub get_real: FnGetReal,
-    pub get_integer: FnGetInteger,
-    pub get_boolean: FnGetBoolean,
-    pub get_string: FnGetString,
-    pub set_real: FnSetReal,
-    pub set_integer: FnSetInteger,
-    pub set_boolean: FnSetBoolean,
-    pub set_string: FnSetString,
-    pub get_fmu_state: FnGetState,
-    pub set_fmu_state: FnSetState,
-    pub free_fmu_state: FnFreeState,
-    pub serialized_fmu_state_size: FnStateSize,
-    pub serialize_fmu_state: FnSerialize,
-    pub deserialize_fmu_state: FnDeserialize,
-    pub get_directional_derivative: FnDirDeriv,
-    pub set_real_input_derivatives: FnSetInputDerivs,
-    pub get_real_output_derivatives: FnGetOutputDerivs,
-    pub do_step: FnDoStep,
-    pub cancel_step: FnComp,
-    pub get_status: FnGetStatus,
-    pub get_real_status: FnGetRealStatus,
-    pub get_integer_status: FnGetIntegerStatus,
-    pub get_boolean_status: FnGetBooleanStatus,
-    pub get_string_status: FnGetStringStatus,
+pub(crate) struct Functions {
+    get_types_platform: FnStr,
+    get_version: FnStr,
+    set_debug_logging: FnSetDebugLogging,
+    instantiate: FnInstantiate,
+    free_instance: FnFree,
+    setup_experiment: FnSetup,
+    enter_initialization_mode: FnComp,
+    exit_initialization_mode: FnComp,
+    terminate: FnComp,
+    reset: FnComp,
+    get_real: FnGetReal,
+    get_integer: FnGetInteger,
+    get_boolean: FnGetBoolean,
+    get_string: FnGetString,
+    set_real: FnSetReal,
+    set_integer: FnSetInteger,
+    set_boolean: FnSetBoolean,
+    set_string: FnSetString,
+    get_fmu_state: FnGetState,
+    set_fmu_state: FnSetState,
+    free_fmu_state: FnFreeState,
+    serialized_fmu_state_size: FnStateSize,
+    serialize_fmu_state: FnSerialize,
+    deserialize_fmu_state: FnDeserialize,
+    get_directional_derivative: FnDirDeriv,
+    set_real_input_derivatives: FnSetInputDerivs,
+    get_real_output_derivatives: FnGetOutputDerivs,
+    do_step: FnDoStep,
+    cancel_step: FnComp,
+    get_status: FnGetStatus,
+    get_real_status: FnGetRealStatus,
+    get_integer_status: FnGetIntegerStatus,
+    get_boolean_status: FnGetBooleanStatus,
+    get_string_status: FnGetStringStatus,
 }
 
-/// An open shared library, closed when dropped.
-struct Library {
-    handle: *mut c_void,
-    path: PathBuf,
+/// Opens the shared library of an FMU (`RTLD_NOW | RTLD_LOCAL`: every symbol resolved at
+/// once, none made visible to the other FMU's library).
+fn open_library(path: &Path) -> Result<libloading::Library, FmuError> {
+    // SAFETY: loading runs the library's initialisers; an FMU's library is trusted code
+    // the master is about to call anyway.
+    let lib = unsafe { libloading::os::unix::Library::open(Some(path), libc::RTLD_NOW | libc::RTLD_LOCAL) }
+        .map_err(|e| FmuError::Load { path: path.to_path_buf(), source: e })?;
+    Ok(lib.into())
 }
 
-impl Library {
-    fn open(path: &Path) -> Result<Library, String> {
-        let c = CString::new(path.as_os_str().as_encoded_bytes()).map_err(|_| format!("{}: NUL in path", path.display()))?;
-        // SAFETY: a valid NUL-terminated path; dlerror is read right after on failure.
-        let handle = unsafe { libc::dlopen(c.as_ptr(), libc::RTLD_NOW | libc::RTLD_LOCAL) };
-        if handle.is_null() {
-            return Err(format!("dlopen {}: {}", path.display(), dl_error()));
-        }
-        Ok(Library { handle, path: path.to_path_buf() })
-    }
+/// The address of the function `name` (NUL-terminated) as the function pointer type `T`.
+///
+/// # Safety
+/// `T` must be the C type of the symbol, and the pointer must not be called after `lib`
+/// is closed ([`Functions`]).
+unsafe fn symbol<T: Copy>(lib: &libloading::Library, path: &Path, name: &'static str) -> Result<T, FmuError> {
+    let missing = |e| FmuError::MissingSymbol { path: path.to_path_buf(), symbol: name.trim_end_matches('\0'), source: e };
+    // SAFETY: the caller guarantees that T is the symbol's type.
+    let s: libloading::Symbol<T> = unsafe { lib.get(name.as_bytes()) }.map_err(missing)?;
+    Ok(*s)
+}
 
-    /// The address of `name`, as the function pointer type `T`.
-    ///
-    /// # Safety
-    /// `T` must be the C type of the symbol.
-    unsafe fn sym<T: Copy>(&self, name: &str) -> Result<T, String> {
-        assert_eq!(std::mem::size_of::<T>(), std::mem::size_of::<*mut c_void>());
-        let n = CString::new(name).expect("symbol names have no NUL");
-        // SAFETY: handle is open; n is NUL-terminated.
-        let p = unsafe { libc::dlsym(self.handle, n.as_ptr()) };
-        if p.is_null() {
-            return Err(format!("{}: symbol {name} not found", self.path.display()));
-        }
-        // SAFETY: the caller guarantees T is the function pointer type of the symbol.
-        Ok(unsafe { std::mem::transmute_copy(&p) })
-    }
-
-    fn functions(&self) -> Result<Functions, String> {
-        // SAFETY: every type below is the one of fmi2FunctionTypes.h for that name.
+impl Functions {
+    /// Looks up every function of the interface in `lib`.
+    fn load(lib: &libloading::Library, path: &Path) -> Result<Functions, FmuError> {
+        // SAFETY: every type below is the one of fmi2FunctionTypes.h for that name; the
+        // pointers are kept with the library (see [`Functions`]).
         unsafe {
             Ok(Functions {
-                get_types_platform: self.sym("fmi2GetTypesPlatform")?,
-                get_version: self.sym("fmi2GetVersion")?,
-                set_debug_logging: self.sym("fmi2SetDebugLogging")?,
-                instantiate: self.sym("fmi2Instantiate")?,
-                free_instance: self.sym("fmi2FreeInstance")?,
-                setup_experiment: self.sym("fmi2SetupExperiment")?,
-                enter_initialization_mode: self.sym("fmi2EnterInitializationMode")?,
-                exit_initialization_mode: self.sym("fmi2ExitInitializationMode")?,
-                terminate: self.sym("fmi2Terminate")?,
-                reset: self.sym("fmi2Reset")?,
-                get_real: self.sym("fmi2GetReal")?,
-                get_integer: self.sym("fmi2GetInteger")?,
-                get_boolean: self.sym("fmi2GetBoolean")?,
-                get_string: self.sym("fmi2GetString")?,
-                set_real: self.sym("fmi2SetReal")?,
-                set_integer: self.sym("fmi2SetInteger")?,
-                set_boolean: self.sym("fmi2SetBoolean")?,
-                set_string: self.sym("fmi2SetString")?,
-                get_fmu_state: self.sym("fmi2GetFMUstate")?,
-                set_fmu_state: self.sym("fmi2SetFMUstate")?,
-                free_fmu_state: self.sym("fmi2FreeFMUstate")?,
-                serialized_fmu_state_size: self.sym("fmi2SerializedFMUstateSize")?,
-                serialize_fmu_state: self.sym("fmi2SerializeFMUstate")?,
-                deserialize_fmu_state: self.sym("fmi2DeSerializeFMUstate")?,
-                get_directional_derivative: self.sym("fmi2GetDirectionalDerivative")?,
-                set_real_input_derivatives: self.sym("fmi2SetRealInputDerivatives")?,
-                get_real_output_derivatives: self.sym("fmi2GetRealOutputDerivatives")?,
-                do_step: self.sym("fmi2DoStep")?,
-                cancel_step: self.sym("fmi2CancelStep")?,
-                get_status: self.sym("fmi2GetStatus")?,
-                get_real_status: self.sym("fmi2GetRealStatus")?,
-                get_integer_status: self.sym("fmi2GetIntegerStatus")?,
-                get_boolean_status: self.sym("fmi2GetBooleanStatus")?,
-                get_string_status: self.sym("fmi2GetStringStatus")?,
+                get_types_platform: symbol(lib, path, "fmi2GetTypesPlatform\0")?,
+                get_version: symbol(lib, path, "fmi2GetVersion\0")?,
+                set_debug_logging: symbol(lib, path, "fmi2SetDebugLogging\0")?,
+                instantiate: symbol(lib, path, "fmi2Instantiate\0")?,
+                free_instance: symbol(lib, path, "fmi2FreeInstance\0")?,
+                setup_experiment: symbol(lib, path, "fmi2SetupExperiment\0")?,
+                enter_initialization_mode: symbol(lib, path, "fmi2EnterInitializationMode\0")?,
+                exit_initialization_mode: symbol(lib, path, "fmi2ExitInitializationMode\0")?,
+                terminate: symbol(lib, path, "fmi2Terminate\0")?,
+                reset: symbol(lib, path, "fmi2Reset\0")?,
+                get_real: symbol(lib, path, "fmi2GetReal\0")?,
+                get_integer: symbol(lib, path, "fmi2GetInteger\0")?,
+                get_boolean: symbol(lib, path, "fmi2GetBoolean\0")?,
+                get_string: symbol(lib, path, "fmi2GetString\0")?,
+                set_real: symbol(lib, path, "fmi2SetReal\0")?,
+                set_integer: symbol(lib, path, "fmi2SetInteger\0")?,
+                set_boolean: symbol(lib, path, "fmi2SetBoolean\0")?,
+                set_string: symbol(lib, path, "fmi2SetString\0")?,
+                get_fmu_state: symbol(lib, path, "fmi2GetFMUstate\0")?,
+                set_fmu_state: symbol(lib, path, "fmi2SetFMUstate\0")?,
+                free_fmu_state: symbol(lib, path, "fmi2FreeFMUstate\0")?,
+                serialized_fmu_state_size: symbol(lib, path, "fmi2SerializedFMUstateSize\0")?,
+                serialize_fmu_state: symbol(lib, path, "fmi2SerializeFMUstate\0")?,
+                deserialize_fmu_state: symbol(lib, path, "fmi2DeSerializeFMUstate\0")?,
+                get_directional_derivative: symbol(lib, path, "fmi2GetDirectionalDerivative\0")?,
+                set_real_input_derivatives: symbol(lib, path, "fmi2SetRealInputDerivatives\0")?,
+                get_real_output_derivatives: symbol(lib, path, "fmi2GetRealOutputDerivatives\0")?,
+                do_step: symbol(lib, path, "fmi2DoStep\0")?,
+                cancel_step: symbol(lib, path, "fmi2CancelStep\0")?,
+                get_status: symbol(lib, path, "fmi2GetStatus\0")?,
+                get_real_status: symbol(lib, path, "fmi2GetRealStatus\0")?,
+                get_integer_status: symbol(lib, path, "fmi2GetIntegerStatus\0")?,
+                get_boolean_status: symbol(lib, path, "fmi2GetBooleanStatus\0")?,
+                get_string_status: symbol(lib, path, "fmi2GetStringStatus\0")?,
             })
         }
-    }
-}
-
-impl Drop for Library {
-    fn drop(&mut self) {
-        // SAFETY: the handle came from dlopen and every instance was freed before.
-        unsafe { libc::dlclose(self.handle) };
-    }
-}
-
-fn dl_error() -> String {
-    // SAFETY: dlerror returns NULL or a NUL-terminated string.
-    let e = unsafe { libc::dlerror() };
-    if e.is_null() {
-        "unknown error".into()
-    } else {
-        // SAFETY: see above.
-        unsafe { CStr::from_ptr(e) }.to_string_lossy().into_owned()
     }
 }
 
@@ -454,7 +509,7 @@ pub fn status_name(s: fmi2Status) -> &'static str {
     }
 }
 
-fn status_from_i32(s: i32) -> &'static str {
+fn status_from_i32(s: c_int) -> &'static str {
     match s {
         0 => "fmi2OK",
         1 => "fmi2Warning",
@@ -520,36 +575,55 @@ fn c_str_or(p: *const c_char, default: &str) -> String {
     }
 }
 
-/// The logger, as a six-argument non-variadic function (see the module documentation).
-extern "C" fn logger_callback(
-    env: fmi2ComponentEnvironment,
-    instance: fmi2String,
-    status: i32,
-    category: fmi2String,
-    format: fmi2String,
-    arg: *const c_char,
-) {
+/// The Rust side of the logger, which the C shim calls with the formatted text.
+type ForwardFn = unsafe extern "C" fn(env: *const c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char);
+
+/// The component environment an [`Instance`] registers: the shim (`src/logger_shim.c`,
+/// `struct mission_runner_logger_env`, whose layout the first field matches) calls
+/// `forward(env, instance, status, category, formatted message)`.
+#[repr(C)]
+struct LoggerEnv {
+    forward: ForwardFn,
+    buffer: LogBuffer,
+}
+
+extern "C" {
+    /// `src/logger_shim.c`: the `fmi2CallbackLogger` registered with every instance. It
+    /// formats `message` with the variadic arguments (`vsnprintf`) and calls the
+    /// [`LoggerEnv`]'s `forward` with the text; `env` must be NULL or a live [`LoggerEnv`].
+    fn mission_runner_fmi2_logger(env: fmi2ComponentEnvironment, instance: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String, ...);
+}
+
+/// Where the shim sends a formatted message: the [`LogBuffer`] of the [`LoggerEnv`] `env`.
+///
+/// # Safety
+/// `env` is a live [`LoggerEnv`]; the strings are NULL or NUL-terminated.
+unsafe extern "C" fn forward_log_message(env: *const c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char) {
     if env.is_null() {
         return;
     }
-    // SAFETY: env is the LogBuffer this module registered; it outlives the instance.
-    let buf = unsafe { &*(env as *const LogBuffer) };
-    let fmt = c_str_or(format, "");
-    // Only a "%s" format tells that the sixth argument is a string; any other format
-    // is shown as it is (its arguments cannot be read without a variadic function).
-    let message = if fmt == "%s" { c_str_or(arg, "<NULL>") } else { fmt };
-    buf.push(LogLine { instance: c_str_or(instance, "?"), status: status_from_i32(status), category: c_str_or(category, ""), message });
+    // SAFETY: see the function's contract; the shim passes the env it was given.
+    let env = unsafe { &*(env as *const LoggerEnv) };
+    env.buffer.push(LogLine {
+        instance: c_str_or(instance, "?"),
+        status: status_from_i32(status),
+        category: c_str_or(category, ""),
+        message: c_str_or(message, ""),
+    });
 }
 
-type LoggerFn = extern "C" fn(fmi2ComponentEnvironment, fmi2String, i32, fmi2String, fmi2String, *const c_char);
-
-fn logger_pointer() -> fmi2CallbackLogger {
-    // SAFETY: x86_64 System V / AArch64 Linux pass the fixed arguments and the one
-    // pointer-sized variadic argument in the same registers as this six-argument
-    // function (see the module documentation); fmi2Status is a C int like i32.
-    unsafe { std::mem::transmute::<LoggerFn, fmi2CallbackLogger>(logger_callback as LoggerFn) }
+impl LoggerEnv {
+    fn new(echo: bool) -> Box<LoggerEnv> {
+        Box::new(LoggerEnv { forward: forward_log_message, buffer: LogBuffer { echo, ..Default::default() } })
+    }
+    /// The pointer registered as `componentEnvironment` (valid while the box lives).
+    fn as_env(&self) -> fmi2ComponentEnvironment {
+        self as *const LoggerEnv as *mut c_void
+    }
 }
 
+/// The logger registered with every instance (see the module documentation).
+const LOGGER: fmi2CallbackLogger = mission_runner_fmi2_logger;
 // ---- A loaded FMU -----------------------------------------------------------------------
 
 /// An FMU opened from a `.fmu` archive or an extracted directory: model description,
@@ -557,9 +631,10 @@ fn logger_pointer() -> fmi2CallbackLogger {
 pub struct Fmu {
     pub md: ModelDescription,
     pub dir: PathBuf,
-    pub fns: Functions,
+    /// Pointers into `lib`, which is closed only when the `Fmu` is dropped.
+    fns: Functions,
     // Field order: the library is closed before the temporary directory is removed.
-    _lib: Library,
+    _lib: libloading::Library,
     _tmp: Option<TempDir>,
 }
 
@@ -579,27 +654,27 @@ impl Fmu {
     /// Opens `path`: a `.fmu` file (extracted into a temporary directory) or a directory
     /// with the extracted layout (`modelDescription.xml`, `binaries/linux64/<Id>.so`,
     /// `resources/`).
-    pub fn open(path: &Path) -> Result<Fmu, String> {
+    pub fn open(path: &Path) -> Result<Fmu, FmuError> {
         let (dir, tmp) = if path.is_dir() {
             (path.to_path_buf(), None)
         } else {
             let stem = path.file_stem().map_or("fmu".into(), |s| s.to_string_lossy().into_owned());
             let tmp = TempDir::new(&format!("mission-runner-{stem}"))?;
-            let file = std::fs::File::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
-            let mut archive = zip::ZipArchive::new(file).map_err(|e| format!("{}: not a zip archive: {e}", path.display()))?;
-            archive.extract(tmp.path()).map_err(|e| format!("{}: cannot extract: {e}", path.display()))?;
+            let file = std::fs::File::open(path).map_err(|e| FmuError::Io { path: path.to_path_buf(), source: e })?;
+            let mut archive = zip::ZipArchive::new(file).map_err(|e| FmuError::NotZip { path: path.to_path_buf(), source: e })?;
+            archive.extract(tmp.path()).map_err(|e| FmuError::Extract { path: path.to_path_buf(), source: e })?;
             (tmp.path().to_path_buf(), Some(tmp))
         };
         let md_path = dir.join("modelDescription.xml");
-        let xml = std::fs::read_to_string(&md_path).map_err(|e| format!("{}: {e}", md_path.display()))?;
-        let md = ModelDescription::parse(&xml).map_err(|e| format!("{}: {e}", md_path.display()))?;
+        let xml = std::fs::read_to_string(&md_path).map_err(|e| FmuError::Io { path: md_path.clone(), source: e })?;
+        let md = ModelDescription::parse(&xml).map_err(|e| FmuError::ModelDescription { path: md_path.clone(), source: e })?;
         let so = dir.join("binaries").join("linux64").join(format!("{}.so", md.model_identifier));
-        let lib = Library::open(&so)?;
-        let fns = lib.functions()?;
+        let lib = open_library(&so)?;
+        let fns = Functions::load(&lib, &so)?;
         // SAFETY: both return static NUL-terminated strings.
         let (platform, version) = unsafe { (c_str_or((fns.get_types_platform)(), ""), c_str_or((fns.get_version)(), "")) };
         if platform != "default" || version != "2.0" {
-            return Err(format!("{}: types platform {platform:?}, version {version:?} (expected \"default\", \"2.0\")", so.display()));
+            return Err(FmuError::Platform { path: so, platform, version });
         }
         Ok(Fmu { md, dir, fns, _lib: lib, _tmp: tmp })
     }
@@ -612,7 +687,8 @@ impl Fmu {
     }
 }
 
-/// The error of an FMI call that did not return `fmi2OK`, with the messages the FMU
+/// The error of an FMI call that did not succeed ([`call_succeeded`]): the call (`"<instance>:
+/// <function>"`, with the arguments of a DoStep), its `fmi2Status` and the messages the FMU
 /// logged meanwhile.
 #[derive(Clone, Debug)]
 pub struct CallError {
@@ -631,6 +707,8 @@ impl fmt::Display for CallError {
     }
 }
 
+impl std::error::Error for CallError {}
+
 /// A value of a scalar variable.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
@@ -645,32 +723,34 @@ pub struct Instance {
     pub fmu: Fmu,
     pub name: String,
     comp: fmi2Component,
-    log: Box<LogBuffer>,
+    /// The component environment of `comp` (its logger's buffer); boxed, so that the
+    /// pointer the FMU keeps stays valid while the instance lives.
+    log: Box<LoggerEnv>,
 }
 
 impl Instance {
     /// `fmi2Instantiate` (Co-Simulation, not visible) with the real logger.
-    pub fn new(fmu: Fmu, name: &str, logging_on: bool, echo_log: bool) -> Result<Instance, String> {
-        let log = Box::new(LogBuffer { echo: echo_log, ..Default::default() });
+    pub fn new(fmu: Fmu, name: &str, logging_on: bool, echo_log: bool) -> Result<Instance, FmuError> {
+        let log = LoggerEnv::new(echo_log);
         let callbacks = fmi2CallbackFunctions {
-            logger: Some(logger_pointer()),
+            logger: Some(LOGGER),
             allocateMemory: None,
             freeMemory: None,
             stepFinished: None,
-            componentEnvironment: &*log as *const LogBuffer as *mut c_void,
+            componentEnvironment: log.as_env(),
         };
-        let n = CString::new(name).map_err(|_| "NUL in instance name")?;
-        let guid = CString::new(fmu.md.guid.as_str()).map_err(|_| "NUL in GUID")?;
+        let nul = |what, text: &str| FmuError::Nul { what, text: text.to_string() };
+        let n = CString::new(name).map_err(|_| nul("instance name", name))?;
+        let guid = CString::new(fmu.md.guid.as_str()).map_err(|_| nul("GUID", &fmu.md.guid))?;
         let uri = fmu.resource_uri().map(|u| CString::new(u).expect("encoded URI has no NUL"));
         let uri_ptr = uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr());
         // SAFETY: valid strings and callbacks; the FMU copies what it keeps (the layer
-        // copies the callback struct; the LogBuffer box lives as long as the instance).
+        // copies the callback struct; the LoggerEnv box lives as long as the instance).
         let comp = unsafe {
             (fmu.fns.instantiate)(n.as_ptr(), fmi2CoSimulation, guid.as_ptr(), uri_ptr, &callbacks, fmi2False, if logging_on { fmi2True } else { fmi2False })
         };
         if comp.is_null() {
-            let lines: Vec<String> = log.take().iter().map(|l| format!("\n    {l}")).collect();
-            return Err(format!("fmi2Instantiate of {} returned NULL{}", fmu.md.model_identifier, lines.concat()));
+            return Err(FmuError::InstantiateFailed { model_identifier: fmu.md.model_identifier.clone(), log: log.buffer.take() });
         }
         Ok(Instance { fmu, name: name.to_string(), comp, log })
     }
@@ -681,7 +761,7 @@ impl Instance {
 
     /// The messages logged since the last call, and empties the buffer.
     pub fn take_log(&self) -> Vec<LogLine> {
-        self.log.take()
+        self.log.buffer.take()
     }
 
     #[inline(always)]
@@ -699,7 +779,7 @@ impl Instance {
     fn call_error(&self, call: impl FnOnce() -> String, status: fmi2Status) -> Box<CallError> {
         // Boxed: a `Result<(), Box<CallError>>` is one register, which the calls of every
         // step return and test.
-        Box::new(CallError { call: format!("{}: {}", self.name, call()), status, log: self.log.take() })
+        Box::new(CallError { call: format!("{}: {}", self.name, call()), status, log: self.log.buffer.take() })
     }
 
     /// `fmi2SetDebugLogging(on, categories)`.
@@ -808,43 +888,48 @@ impl Instance {
         self.check(|| "fmi2SetString".into(), s).map(|_| ())
     }
 
+    /// The variable called `name`.
+    fn variable(&self, name: &str) -> Result<ScalarVariable, FmuError> {
+        self.md().variable(name).cloned().ok_or_else(|| FmuError::NoVariable { instance: self.name.clone(), name: name.to_string() })
+    }
+
     /// Reads one variable by name.
-    pub fn get(&self, name: &str) -> Result<Value, String> {
-        let v = self.md().variable(name).ok_or_else(|| format!("{}: no variable {name:?}", self.name))?.clone();
+    pub fn get(&self, name: &str) -> Result<Value, FmuError> {
+        let v = self.variable(name)?;
         let r = [v.value_reference];
         Ok(match v.ty {
             VarType::Real => {
                 let mut x = [0.0];
-                self.get_real(&r, &mut x).map_err(|e| e.to_string())?;
+                self.get_real(&r, &mut x)?;
                 Value::Real(x[0])
             }
             VarType::Integer | VarType::Enumeration => {
                 let mut x = [0];
-                self.get_integer(&r, &mut x).map_err(|e| e.to_string())?;
+                self.get_integer(&r, &mut x)?;
                 Value::Integer(x[0])
             }
             VarType::Boolean => {
                 let mut x = [0];
-                self.get_boolean(&r, &mut x).map_err(|e| e.to_string())?;
+                self.get_boolean(&r, &mut x)?;
                 Value::Boolean(x[0] != 0)
             }
-            VarType::String => Value::String(self.get_string(&r).map_err(|e| e.to_string())?.remove(0)),
+            VarType::String => Value::String(self.get_string(&r)?.remove(0)),
         })
     }
 
     /// Sets one variable by name from its text (parsed by the variable's type).
-    pub fn set_from_text(&self, name: &str, text: &str) -> Result<(), String> {
-        let v = self.md().variable(name).ok_or_else(|| format!("{}: no variable {name:?}", self.name))?.clone();
+    pub fn set_from_text(&self, name: &str, text: &str) -> Result<(), FmuError> {
+        let v = self.variable(name)?;
         let r = [v.value_reference];
-        let bad = |what: &str| format!("{name} is {} {}: cannot read {text:?} as {what}", v.ty, v.causality.name());
+        let bad = |expected| FmuError::BadValue { name: name.to_string(), ty: v.ty, causality: v.causality.name(), text: text.to_string(), expected };
         match v.ty {
             VarType::Real => {
                 let x: f64 = text.trim().parse().map_err(|_| bad("a number"))?;
-                self.set_real(&r, &[x]).map_err(|e| e.to_string())
+                Ok(self.set_real(&r, &[x])?)
             }
             VarType::Integer | VarType::Enumeration => {
                 let x: i32 = text.trim().parse().map_err(|_| bad("an integer"))?;
-                self.set_integer(&r, &[x]).map_err(|e| e.to_string())
+                Ok(self.set_integer(&r, &[x])?)
             }
             VarType::Boolean => {
                 let x = match text.trim() {
@@ -852,9 +937,9 @@ impl Instance {
                     "false" | "0" => fmi2False,
                     _ => return Err(bad("a Boolean (true/false/1/0)")),
                 };
-                self.set_boolean(&r, &[x]).map_err(|e| e.to_string())
+                Ok(self.set_boolean(&r, &[x])?)
             }
-            VarType::String => self.set_string(&r, &[text]).map_err(|e| e.to_string()),
+            VarType::String => Ok(self.set_string(&r, &[text])?),
         }
     }
 }

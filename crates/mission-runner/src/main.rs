@@ -1,163 +1,196 @@
 //! `mission-runner`: flies the reference mission by coupling dist/LauncherPlant.fmu and
 //! dist/AttitudeController.fmu through their FMI 2.0 C API, and writes out/mission.csv
 //! and out/summary.json.
+//!
+//! Exit status: 0 flown; 1 flown but a DoStep (or a Terminate) failed (the record up to the
+//! failure is written, and a `FAILURE:` line says which call); 2 a usage error or nothing
+//! flown (the error on stderr as `mission-runner: ...`).
 
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use anyhow::{anyhow, Context as _};
+use clap::{ArgGroup, Parser, ValueEnum};
 use microlauncher::mission::Sample;
 use mission_runner::fmu::Fmu;
 use mission_runner::fmu::{Causality, Instance, Value};
 use mission_runner::master::{CommandBias, Coupling, Master, RunOptions, StopReason, END_OF_MISSION_PHASE};
 use mission_runner::report::{extremes_text, summary_json, RunInfo, FINAL_OUTPUTS};
 
-const USAGE: &str = "\
-Usage: mission-runner [OPTIONS]
-
-Flies the reference mission: couples the LauncherPlant and AttitudeController FMUs
-(FMI 2.0 Co-Simulation, through their C API) with a fixed-step master.
-
-Options:
-  --plant PATH        LauncherPlant FMU (.fmu file or extracted directory) [dist/LauncherPlant.fmu]
-  --controller PATH   AttitudeController FMU [dist/AttitudeController.fmu]
-  --step H            communication step [s] [0.02]
-  --coupling ALG      gauss-seidel: at each point the controller's command of that point
-                      drives the plant (the FMUs' dependency order) [default];
-                      jacobi: every FMU's inputs from the outputs read at the point, so the
-                      plant applies the previous point's command (needs --step 0.01)
-  --stop T            stop time [s] [7000]
-  --coast T           coast after the end of mission (phase 8) [s] [5700, one orbital period]
-  --csv-every T       CSV sample interval [s] [0.1]
-  --out DIR           output directory for mission.csv and summary.json [out]
-  --set NAME=VALUE    set a parameter of either FMU before initialisation (repeatable);
-                      the value is read by the variable's type (Real, Integer, Boolean, String)
-  --bias-u-m RAD      add a constant bias to the plant's command.u_m input (from the
-                      controller's output) [none]; with --bias-u-n: a thrust misalignment
-  --bias-u-n RAD      the same for command.u_n [none]
-  --bias-stages LIST  apply the bias only while the plant's stage output is in LIST,
-                      e.g. 1,2,3 [all stages]
-  --final-output NAME also report the final value of this output (repeatable; the plant's
-                      if it has it, else the controller's) in summary.json's final_outputs
-  --no-csv            do not write mission.csv
-  --index-time        communication points t = k h (k the step index; the campaign's fmpy
-                      loop) instead of t accumulated as t + h (the in-process mission's)
-  --verbose           print the connection table and echo the FMUs' event messages
-  --quiet             no progress lines on stderr
-  -h, --help          this text
-";
-
+/// Flies the reference mission: couples the LauncherPlant and AttitudeController FMUs
+/// (FMI 2.0 Co-Simulation, through their C API) with a fixed-step master.
+#[derive(Parser, Debug)]
+#[command(name = "mission-runner", group(ArgGroup::new("bias").multiple(true).args(["bias_u_m", "bias_u_n"])))]
 struct Args {
+    /// LauncherPlant FMU (.fmu file or extracted directory)
+    #[arg(long, value_name = "PATH", default_value = "dist/LauncherPlant.fmu")]
     plant: PathBuf,
+    /// AttitudeController FMU
+    #[arg(long, value_name = "PATH", default_value = "dist/AttitudeController.fmu")]
     controller: PathBuf,
-    opts: RunOptions,
+    /// Communication step [s]
+    #[arg(long, value_name = "H", default_value_t = RunOptions::default().step, value_parser = positive)]
+    step: f64,
+    /// The coupling algorithm
+    #[arg(long, value_name = "ALG", value_enum, default_value_t = CouplingArg::from(RunOptions::default().coupling))]
+    coupling: CouplingArg,
+    /// Stop time [s]
+    #[arg(long, value_name = "T", default_value_t = RunOptions::default().stop, value_parser = non_negative)]
+    stop: f64,
+    /// Coast after the end of mission (phase 8) [s] (the default: one orbital period)
+    #[arg(long, value_name = "T", default_value_t = RunOptions::default().coast, value_parser = non_negative)]
+    coast: f64,
+    /// CSV sample interval [s]
+    #[arg(long, value_name = "T", default_value_t = 0.1, value_parser = non_negative)]
     csv_every: f64,
+    /// Output directory for mission.csv and summary.json
+    #[arg(long, value_name = "DIR", default_value = "out")]
     out: PathBuf,
-    verbose: bool,
-    quiet: bool,
-    no_csv: bool,
+    /// Set a parameter of either FMU before initialisation (repeatable); the value is read
+    /// by the variable's type (Real, Integer, Boolean, String)
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = name_value)]
+    sets: Vec<(String, String)>,
+    /// Add a constant bias to the plant's command.u_m input (from the controller's output)
+    /// [default: none]; with --bias-u-n: a thrust misalignment
+    #[arg(long, value_name = "RAD", value_parser = finite)]
+    bias_u_m: Option<f64>,
+    /// The same for command.u_n [default: none]
+    #[arg(long, value_name = "RAD", value_parser = finite)]
+    bias_u_n: Option<f64>,
+    /// Apply the bias only while the plant's stage output is in LIST, e.g. 1,2,3
+    /// [default: all stages]
+    #[arg(long, value_name = "LIST", value_parser = stage_list, requires = "bias")]
+    bias_stages: Option<StageList>,
+    /// Also report the final value of this output (repeatable; the plant's if it has it,
+    /// else the controller's) in summary.json's final_outputs
+    #[arg(long = "final-output", value_name = "NAME")]
     final_outputs: Vec<String>,
+    /// Do not write mission.csv
+    #[arg(long)]
+    no_csv: bool,
+    /// Communication points t = k h (k the step index; the campaign's fmpy loop) instead of
+    /// t accumulated as t + h (the in-process mission's)
+    #[arg(long)]
+    index_time: bool,
+    /// Print the connection table and echo the FMUs' event messages
+    #[arg(short, long)]
+    verbose: bool,
+    /// No progress lines on stderr
+    #[arg(short, long)]
+    quiet: bool,
 }
 
-fn parse_args() -> Result<Option<Args>, String> {
-    let mut a = Args {
-        plant: PathBuf::from("dist/LauncherPlant.fmu"),
-        controller: PathBuf::from("dist/AttitudeController.fmu"),
-        opts: RunOptions::default(),
-        csv_every: 0.1,
-        out: PathBuf::from("out"),
-        verbose: false,
-        quiet: false,
-        no_csv: false,
-        final_outputs: Vec::new(),
-    };
-    let (mut bias_m, mut bias_n, mut bias_stages): (Option<f64>, Option<f64>, Option<Vec<i32>>) = (None, None, None);
-    let signed = |flag: &str, v: Option<String>| -> Result<f64, String> {
-        let v = v.ok_or_else(|| format!("{flag} needs a value"))?;
-        let x: f64 = v.trim().parse().map_err(|_| format!("{flag}: {v:?} is not a number"))?;
-        if !x.is_finite() {
-            return Err(format!("{flag}: {v} must be finite"));
+/// `--coupling`: [`Coupling`] as a command-line value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum CouplingArg {
+    /// At each point the controller's command of that point drives the plant (the FMUs'
+    /// dependency order)
+    GaussSeidel,
+    /// Every FMU's inputs from the outputs read at the point, so the plant applies the
+    /// previous point's command (needs --step 0.01)
+    Jacobi,
+}
+
+impl From<Coupling> for CouplingArg {
+    fn from(c: Coupling) -> Self {
+        match c {
+            Coupling::GaussSeidel => CouplingArg::GaussSeidel,
+            Coupling::Jacobi => CouplingArg::Jacobi,
         }
+    }
+}
+
+impl From<CouplingArg> for Coupling {
+    fn from(c: CouplingArg) -> Self {
+        match c {
+            CouplingArg::GaussSeidel => Coupling::GaussSeidel,
+            CouplingArg::Jacobi => Coupling::Jacobi,
+        }
+    }
+}
+
+impl std::fmt::Display for CouplingArg {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(Coupling::from(*self).name())
+    }
+}
+
+/// `--bias-stages`: the stage numbers of the list (one value, not a repeated option).
+#[derive(Clone, Debug)]
+struct StageList(Vec<i32>);
+
+fn number(text: &str) -> Result<f64, String> {
+    text.trim().parse().map_err(|_| format!("{text:?} is not a number"))
+}
+
+fn finite(text: &str) -> Result<f64, String> {
+    let x = number(text)?;
+    if x.is_finite() {
         Ok(x)
-    };
-    let mut it = std::env::args().skip(1);
-    let number = |flag: &str, v: Option<String>| -> Result<f64, String> {
-        let v = v.ok_or_else(|| format!("{flag} needs a value"))?;
-        let x: f64 = v.parse().map_err(|_| format!("{flag}: {v:?} is not a number"))?;
-        if !x.is_finite() || x < 0.0 {
-            return Err(format!("{flag}: {v} must be finite and non-negative"));
-        }
+    } else {
+        Err(format!("{text} must be finite"))
+    }
+}
+
+fn non_negative(text: &str) -> Result<f64, String> {
+    let x = finite(text)?;
+    if x >= 0.0 {
         Ok(x)
-    };
-    while let Some(arg) = it.next() {
-        // --flag=value is accepted as well as --flag value.
-        let (flag, inline) = match arg.split_once('=') {
-            Some((f, v)) if f.starts_with("--") => (f.to_string(), Some(v.to_string())),
-            _ => (arg.clone(), None),
-        };
-        let mut value = || inline.clone().or_else(|| it.next());
-        match flag.as_str() {
-            "-h" | "--help" => {
-                print!("{USAGE}");
-                return Ok(None);
-            }
-            "--plant" => a.plant = value().ok_or("--plant needs a path")?.into(),
-            "--controller" => a.controller = value().ok_or("--controller needs a path")?.into(),
-            "--out" => a.out = value().ok_or("--out needs a directory")?.into(),
-            "--step" => a.opts.step = number("--step", value())?,
-            "--coupling" => {
-                let v = value().ok_or("--coupling needs gauss-seidel or jacobi")?;
-                a.opts.coupling = Coupling::from_name(&v).ok_or_else(|| format!("--coupling {v:?}: expected gauss-seidel or jacobi"))?;
-            }
-            "--stop" => a.opts.stop = number("--stop", value())?,
-            "--coast" => a.opts.coast = number("--coast", value())?,
-            "--csv-every" => a.csv_every = number("--csv-every", value())?,
-            "--set" => {
-                let v = value().ok_or("--set needs NAME=VALUE")?;
-                let (n, x) = v.split_once('=').ok_or_else(|| format!("--set {v:?}: expected NAME=VALUE"))?;
-                a.opts.sets.push((n.trim().to_string(), x.to_string()));
-            }
-            "--bias-u-m" => bias_m = Some(signed("--bias-u-m", value())?),
-            "--bias-u-n" => bias_n = Some(signed("--bias-u-n", value())?),
-            "--bias-stages" => {
-                let v = value().ok_or("--bias-stages needs a list of stages, e.g. 1,2,3")?;
-                let stages: Result<Vec<i32>, _> = v.split(',').map(|x| x.trim().parse::<i32>()).collect();
-                bias_stages = Some(stages.map_err(|_| format!("--bias-stages: {v:?} is not a comma-separated list of stage numbers"))?);
-            }
-            "--final-output" => a.final_outputs.push(value().ok_or("--final-output needs a variable name")?),
-            "--no-csv" => a.no_csv = true,
-            "--index-time" => a.opts.index_time = true,
-            "--verbose" | "-v" => a.verbose = true,
-            "--quiet" | "-q" => a.quiet = true,
-            other => return Err(format!("unknown argument {other:?} (see --help)")),
+    } else {
+        Err(format!("{text} must be finite and non-negative"))
+    }
+}
+
+fn positive(text: &str) -> Result<f64, String> {
+    let x = finite(text)?;
+    if x > 0.0 {
+        Ok(x)
+    } else {
+        Err(format!("{text} must be positive"))
+    }
+}
+
+fn name_value(text: &str) -> Result<(String, String), String> {
+    let (n, x) = text.split_once('=').ok_or_else(|| format!("{text:?}: expected NAME=VALUE"))?;
+    Ok((n.trim().to_string(), x.to_string()))
+}
+
+fn stage_list(text: &str) -> Result<StageList, String> {
+    let stages: Result<Vec<i32>, _> = text.split(',').map(|x| x.trim().parse::<i32>()).collect();
+    stages.map(StageList).map_err(|_| format!("{text:?} is not a comma-separated list of stage numbers"))
+}
+
+impl Args {
+    /// What the master is asked to do.
+    fn run_options(&self) -> RunOptions {
+        let bias = (self.bias_u_m.is_some() || self.bias_u_n.is_some()).then(|| CommandBias {
+            u_m: self.bias_u_m.unwrap_or(0.0),
+            u_n: self.bias_u_n.unwrap_or(0.0),
+            stages: self.bias_stages.as_ref().map(|s| s.0.clone()),
+        });
+        RunOptions {
+            step: self.step,
+            coupling: self.coupling.into(),
+            stop: self.stop,
+            coast: self.coast,
+            sets: self.sets.clone(),
+            echo_events: self.verbose,
+            bias,
+            index_time: self.index_time,
         }
     }
-    if a.opts.step <= 0.0 {
-        return Err("--step must be positive".into());
-    }
-    a.opts.echo_events = a.verbose;
-    if bias_m.is_some() || bias_n.is_some() {
-        a.opts.bias = Some(CommandBias { u_m: bias_m.unwrap_or(0.0), u_n: bias_n.unwrap_or(0.0), stages: bias_stages });
-    } else if bias_stages.is_some() {
-        return Err("--bias-stages needs --bias-u-m and/or --bias-u-n".into());
-    }
-    Ok(Some(a))
 }
 
 fn main() -> ExitCode {
-    let args = match parse_args() {
-        Ok(Some(a)) => a,
-        Ok(None) => return ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("mission-runner: {e}");
-            return ExitCode::from(2);
-        }
-    };
-    match run(&args) {
+    // Usage errors and --help: clap prints them (exit status 2 and 0).
+    let args = Args::parse();
+    match run(&args, &args.run_options()) {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(1),
         Err(e) => {
-            eprintln!("mission-runner: {e}");
+            // The error and its causes, "outer: cause: ...".
+            eprintln!("mission-runner: {e:#}");
             ExitCode::from(2)
         }
     }
@@ -244,21 +277,21 @@ impl Progress {
     }
 }
 
-fn run(args: &Args) -> Result<bool, String> {
-    let h = args.opts.step;
-    let plant = Fmu::open(&args.plant).map_err(|e| format!("cannot open the plant FMU: {e}"))?;
-    let controller = Fmu::open(&args.controller).map_err(|e| format!("cannot open the controller FMU: {e}"))?;
+fn run(args: &Args, opts: &RunOptions) -> anyhow::Result<bool> {
+    let h = opts.step;
+    let plant = Fmu::open(&args.plant).context("cannot open the plant FMU")?;
+    let controller = Fmu::open(&args.controller).context("cannot open the controller FMU")?;
     println!(
         "mission-runner: {} ({}) + {} ({}), {}, h = {h} s, stop {} s, coast after the end of mission {} s",
         plant.md.model_identifier,
         args.plant.display(),
         controller.md.model_identifier,
         args.controller.display(),
-        args.opts.coupling.name(),
-        args.opts.stop,
-        args.opts.coast
+        opts.coupling.name(),
+        opts.stop,
+        opts.coast
     );
-    let mut master = Master::new(vec![plant, controller], &args.opts)?;
+    let mut master = Master::new(vec![plant, controller], opts)?;
     if args.verbose {
         print!("{}", master.connection_table());
     } else {
@@ -266,21 +299,21 @@ fn run(args: &Args) -> Result<bool, String> {
     }
     for n in &args.final_outputs {
         if output_owner(&master, n).is_none() {
-            return Err(format!("--final-output {n}: no FMU has an output of that name"));
+            return Err(anyhow!("--final-output {n}: no FMU has an output of that name"));
         }
     }
-    master.initialise(&args.opts)?;
+    master.initialise(opts)?;
 
-    std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
+    std::fs::create_dir_all(&args.out).with_context(|| args.out.display().to_string())?;
     let csv_path = args.out.join("mission.csv");
     let file = if args.no_csv {
         None
     } else {
-        Some(std::fs::File::create(&csv_path).map_err(|e| format!("{}: {e}", csv_path.display()))?)
+        Some(std::fs::File::create(&csv_path).with_context(|| csv_path.display().to_string())?)
     };
     let stride = ((args.csv_every / h).round() as usize).max(1);
     let mut last_written = None;
-    let mut progress = Progress { next_s: 0.0, coast_start: None, coast_s: args.opts.coast };
+    let mut progress = Progress { next_s: 0.0, coast_start: None, coast_s: opts.coast };
     if !args.quiet {
         eprintln!("flying (progress every 50 s, then every 10 % of the coast):");
     }
@@ -306,7 +339,7 @@ fn run(args: &Args) -> Result<bool, String> {
             let _ = rows.send(std::mem::replace(&mut batch, Vec::with_capacity(CSV_BATCH_ROWS)));
         }
     };
-    let result = master.run(&args.opts, |k, s| {
+    let result = master.run(opts, |k, s| {
         if k % stride == 0 {
             send(Some(s));
             last_written = Some(k);
@@ -323,13 +356,13 @@ fn run(args: &Args) -> Result<bool, String> {
     send(None);
     drop(rows);
     let written = match writer {
-        Some(w) => w.join().map_err(|_| "the CSV writer thread panicked".to_string())?,
+        Some(w) => w.join().map_err(|_| anyhow!("the CSV writer thread panicked"))?,
         None => Ok(()),
     };
     let mut result = result?;
     result.wall_s = wall.elapsed().as_secs_f64();
     let cpu_s = process_cpu_s() - cpu0;
-    written.map_err(|e| format!("{}: {e}", csv_path.display()))?;
+    written.with_context(|| csv_path.display().to_string())?;
     if !args.quiet {
         Progress::line(&result.summary.last);
     }
@@ -357,7 +390,7 @@ fn run(args: &Args) -> Result<bool, String> {
     println!(
         "Stopped at t = {sim:.2} s ({}), {} communication steps",
         match &result.stop_reason {
-            StopReason::EndOfMissionCoast { end_of_mission_s } => format!("end of mission at {end_of_mission_s:.2} s + {} s coast", args.opts.coast),
+            StopReason::EndOfMissionCoast { end_of_mission_s } => format!("end of mission at {end_of_mission_s:.2} s + {} s coast", opts.coast),
             StopReason::StopTime => "stop time".into(),
             StopReason::StepFailed => "a DoStep failed".into(),
         },
@@ -379,16 +412,17 @@ fn run(args: &Args) -> Result<bool, String> {
 
     let info = RunInfo {
         step_s: h,
-        coupling: args.opts.coupling.name(),
-        stop_s: args.opts.stop,
-        coast_s: args.opts.coast,
-        sets: &args.opts.sets,
+        coupling: opts.coupling.name(),
+        stop_s: opts.stop,
+        coast_s: opts.coast,
+        sets: &opts.sets,
         plant_fmu: &args.plant.display().to_string(),
         controller_fmu: &args.controller.display().to_string(),
         final_outputs: &final_outputs,
     };
     let json_path = args.out.join("summary.json");
-    std::fs::write(&json_path, summary_json(&result, &info)).map_err(|e| format!("{}: {e}", json_path.display()))?;
+    let json = summary_json(&result, &info).context("summary.json")?;
+    std::fs::write(&json_path, json).with_context(|| json_path.display().to_string())?;
     if args.no_csv {
         println!("Wrote {}", json_path.display());
     } else {

@@ -13,6 +13,10 @@
 //!   inputs of t were set (for the controller, the command of t - h).
 //!
 //! Integer and Boolean inputs are set only when their value changed.
+//!
+//! Errors: [`ConnectError`] for FMUs that cannot be connected, [`AlgebraicLoop`] for a
+//! Gauss-Seidel order that does not exist, [`MasterError`] for everything else (a failed FMI
+//! call keeps its [`CallError`]: call, status and log).
 
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -21,7 +25,71 @@ use microlauncher::fmi::types::*;
 pub use microlauncher::mission::{Coupling, REFERENCE_STEP_S};
 use microlauncher::mission::{Sample, Summary};
 
-use crate::fmu::{CallError, Causality, Fmu, Instance, ModelDescription, VarType};
+use crate::fmu::{CallError, Causality, Fmu, FmuError, Instance, ModelDescription, VarType};
+
+/// Why an input cannot be connected.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ConnectionProblem {
+    #[error("input {fmu}.{input} ({ty}) is not connected: no other FMU has an output of that name")]
+    NotConnected { fmu: String, input: String, ty: VarType },
+    #[error("input {fmu}.{input} is {ty} but output {from}.{input} is {from_ty}")]
+    TypeMismatch { fmu: String, input: String, ty: VarType, from: String, from_ty: VarType },
+    #[error("input {fmu}.{input} has {} candidate outputs ({})", candidates.len(), candidates.join(", "))]
+    Ambiguous { fmu: String, input: String, candidates: Vec<String> },
+}
+
+/// Every input that [`connect`] could not connect, one line each.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{}", problems.iter().map(ToString::to_string).collect::<Vec<_>>().join("\n"))]
+pub struct ConnectError {
+    pub problems: Vec<ConnectionProblem>,
+}
+
+/// The FMUs with direct feedthrough feed each other: no Gauss-Seidel order exists.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "the outputs of {} depend on their inputs and feed each other (an algebraic loop): the Gauss-Seidel coupling cannot order them; use the Jacobi coupling",
+    fmus.join(", ")
+)]
+pub struct AlgebraicLoop {
+    /// The model identifiers of the FMUs in the loop.
+    pub fmus: Vec<String>,
+}
+
+/// Why the master could not be built, initialised or run. The `Display` text is this
+/// error's own part; a cause is its [`std::error::Error::source`].
+#[derive(Debug, thiserror::Error)]
+pub enum MasterError {
+    #[error(transparent)]
+    Connect(#[from] ConnectError),
+    #[error(transparent)]
+    AlgebraicLoop(#[from] AlgebraicLoop),
+    #[error(transparent)]
+    Fmu(#[from] FmuError),
+    /// An FMI call that did not succeed (initialisation, reading or setting values).
+    #[error(transparent)]
+    Call(#[from] Box<CallError>),
+    #[error("no FMU has a {ty} output {name:?} (needed for the trajectory record)")]
+    MissingRecordOutput { name: &'static str, ty: VarType },
+    #[error("several FMUs have an output {name:?}")]
+    AmbiguousRecordOutput { name: &'static str },
+    #[error("a command bias needs the connected Real inputs command.u_m and command.u_n")]
+    BiasWithoutInputs,
+    #[error("command.u_m and command.u_n are inputs of different FMUs")]
+    BiasInputsSplit,
+    #[error("a command bias needs the Integer output stage of the FMU with command.u_m")]
+    BiasWithoutStage,
+    #[error("internal error: an index of the connection or sample tables is out of range")]
+    IndexOutOfRange,
+    #[error("--set {name}: {instance}.{name} is an {causality} variable, not a parameter")]
+    SetNotParameter { name: String, instance: String, causality: &'static str },
+    #[error("--set {name}={value}")]
+    SetFailed { name: String, value: String, source: FmuError },
+    #[error("--set {name}: no FMU has a parameter of that name{}", if similar.is_empty() { String::new() } else { format!(" (similar: {})", similar.join(", ")) })]
+    UnknownParameter { name: String, similar: Vec<String> },
+    #[error("the communication step must be positive (got {0})")]
+    BadStep(f64),
+}
 
 /// One connection: an output of one FMU feeds the input of the same name of another.
 #[derive(Clone, Debug, PartialEq)]
@@ -38,7 +106,7 @@ pub struct Connection {
 
 /// Connects every input of every FMU to the output of the same name of another FMU.
 /// Fails when an input has no such output, when two FMUs offer it, or when the types differ.
-pub fn connect(mds: &[&ModelDescription]) -> Result<Vec<Connection>, String> {
+pub fn connect(mds: &[&ModelDescription]) -> Result<Vec<Connection>, ConnectError> {
     let mut connections = Vec::new();
     let mut problems = Vec::new();
     for (to, md) in mds.iter().enumerate() {
@@ -50,11 +118,14 @@ pub fn connect(mds: &[&ModelDescription]) -> Result<Vec<Connection>, String> {
                 .filter_map(|(from, m)| m.variable(&input.name).filter(|v| v.causality == Causality::Output).map(|v| (from, v)))
                 .collect();
             match sources.as_slice() {
-                [] => problems.push(format!("input {}.{} ({}) is not connected: no other FMU has an output of that name", md.model_identifier, input.name, input.ty)),
-                [(from, out)] if out.ty != input.ty => problems.push(format!(
-                    "input {}.{} is {} but output {}.{} is {}",
-                    md.model_identifier, input.name, input.ty, mds[*from].model_identifier, out.name, out.ty
-                )),
+                [] => problems.push(ConnectionProblem::NotConnected { fmu: md.model_identifier.clone(), input: input.name.clone(), ty: input.ty }),
+                [(from, out)] if out.ty != input.ty => problems.push(ConnectionProblem::TypeMismatch {
+                    fmu: md.model_identifier.clone(),
+                    input: input.name.clone(),
+                    ty: input.ty,
+                    from: mds[*from].model_identifier.clone(),
+                    from_ty: out.ty,
+                }),
                 [(from, out)] => connections.push(Connection {
                     name: input.name.clone(),
                     ty: input.ty,
@@ -63,20 +134,18 @@ pub fn connect(mds: &[&ModelDescription]) -> Result<Vec<Connection>, String> {
                     to,
                     to_vr: input.value_reference,
                 }),
-                many => problems.push(format!(
-                    "input {}.{} has {} candidate outputs ({})",
-                    md.model_identifier,
-                    input.name,
-                    many.len(),
-                    many.iter().map(|(f, _)| mds[*f].model_identifier.as_str()).collect::<Vec<_>>().join(", ")
-                )),
+                many => problems.push(ConnectionProblem::Ambiguous {
+                    fmu: md.model_identifier.clone(),
+                    input: input.name.clone(),
+                    candidates: many.iter().map(|(f, _)| mds[*f].model_identifier.clone()).collect(),
+                }),
             }
         }
     }
     if problems.is_empty() {
         Ok(connections)
     } else {
-        Err(problems.join("\n"))
+        Err(ConnectError { problems })
     }
 }
 
@@ -118,25 +187,40 @@ struct Outputs {
     by_name: HashMap<String, (VarType, usize)>,
 }
 
-/// The values of every FMU's [`Outputs`], one flat vector per type (FMU after FMU), so that
-/// a connection or a sample field is one index.
-#[derive(Default)]
+/// The values of every FMU's [`Outputs`], one flat slice per type (FMU after FMU), so that
+/// a connection or a sample field is one index. Boxed slices: their lengths, which
+/// [`Master::new`] checks every index table against (see [`at`]), cannot change.
 struct Values {
-    real: Vec<f64>,
-    int: Vec<i32>,
-    boolean: Vec<fmi2Boolean>,
+    real: Box<[f64]>,
+    int: Box<[i32]>,
+    boolean: Box<[fmi2Boolean]>,
+}
+
+/// The number of values of each type of [`Values`], counted while the [`Outputs`] are laid out.
+#[derive(Clone, Copy, Default)]
+struct ValueCounts {
+    real: usize,
+    int: usize,
+    boolean: usize,
+}
+
+impl Values {
+    fn zeroed(n: ValueCounts) -> Values {
+        Values { real: vec![0.0; n.real].into(), int: vec![0; n.int].into(), boolean: vec![0; n.boolean].into() }
+    }
 }
 
 impl Outputs {
-    /// The outputs of `md` that `used` accepts, placed in `values` after those already there.
+    /// The outputs of `md` that `used` accepts, placed in [`Values`] after the `counts`
+    /// already there (`counts` then includes them).
     ///
     /// The Real ones are read in value-reference order, and a gap of at most
     /// [`MAX_READ_GAP`] value references between two of them is read too when every one of
     /// them is a Real variable of `md` (the values are not used): an FMU can serve a call
     /// with consecutive value references as one copy (this project's FMUs do, see
     /// `fmi::export`), which costs less than skipping the few outputs the run does not use.
-    fn new(md: &ModelDescription, used: impl Fn(&str) -> bool, values: &mut Values) -> Outputs {
-        let mut o = Outputs { at: (values.real.len(), values.int.len(), values.boolean.len()), ..Default::default() };
+    fn new(md: &ModelDescription, used: impl Fn(&str) -> bool, counts: &mut ValueCounts) -> Outputs {
+        let mut o = Outputs { at: (counts.real, counts.int, counts.boolean), ..Default::default() };
         let mut real: Vec<&crate::fmu::ScalarVariable> = Vec::new();
         for v in md.with_causality(Causality::Output).filter(|v| used(&v.name)) {
             let ty = if v.ty == VarType::Enumeration { VarType::Integer } else { v.ty };
@@ -174,9 +258,7 @@ impl Outputs {
             o.index.insert((VarType::Real, r), i);
             o.by_name.insert(v.name.clone(), (VarType::Real, i));
         }
-        values.real.resize(o.at.0 + o.real_vrs.len(), 0.0);
-        values.int.resize(o.at.1 + o.int_vrs.len(), 0);
-        values.boolean.resize(o.at.2 + o.bool_vrs.len(), 0);
+        *counts = ValueCounts { real: o.at.0 + o.real_vrs.len(), int: o.at.1 + o.int_vrs.len(), boolean: o.at.2 + o.bool_vrs.len() };
         o
     }
 
@@ -265,8 +347,13 @@ impl Inputs {
         i
     }
 
+    /// Sets the inputs of `inst` from `values` (and the strings of `outputs`).
+    ///
+    /// # Safety
+    /// Every index of `real_src`, `int_src` and `bool_src` is less than the length of
+    /// `values.real`, `values.int` and `values.boolean` ([`Master::new`] checks it).
     #[inline(always)]
-    fn write(&mut self, inst: &Instance, outputs: &[Outputs], values: &Values) -> Result<(), Box<CallError>> {
+    unsafe fn write(&mut self, inst: &Instance, outputs: &[Outputs], values: &Values) -> Result<(), Box<CallError>> {
         if let (Some(k), false) = (self.real_run, self.bias_on) {
             // The sources are one run of the values read: set from there (the FMUs' own
             // layout: the plant reads the controller's commands this way, the controller
@@ -274,7 +361,8 @@ impl Inputs {
             inst.set_real(&self.real_vrs, &values.real[k..k + self.real_vrs.len()])?;
         } else if !self.real_vrs.is_empty() {
             for (v, &k) in self.real.iter_mut().zip(&self.real_src) {
-                *v = at(&values.real, k);
+                // SAFETY: k < values.real.len() (this function's contract).
+                *v = unsafe { at(&values.real, k) };
             }
             if self.bias_on {
                 for &(i, b) in &self.bias {
@@ -287,9 +375,11 @@ impl Inputs {
         // they are set at the first step and then only when a value changed (an FMU keeps
         // an input's value until it is set again), one C call saved per type and step.
         let int_vrs = &self.int_vrs;
-        send_if_changed(&mut self.int, &self.int_src, &values.int, &mut self.int_sent, |v| inst.set_integer(int_vrs, v))?;
+        // SAFETY (both): every index of int_src and bool_src is inside its slice (this
+        // function's contract).
+        unsafe { send_if_changed(&mut self.int, &self.int_src, &values.int, &mut self.int_sent, |v| inst.set_integer(int_vrs, v))? };
         let bool_vrs = &self.bool_vrs;
-        send_if_changed(&mut self.boolean, &self.bool_src, &values.boolean, &mut self.bool_sent, |v| inst.set_boolean(bool_vrs, v))?;
+        unsafe { send_if_changed(&mut self.boolean, &self.bool_src, &values.boolean, &mut self.bool_sent, |v| inst.set_boolean(bool_vrs, v))? };
         if !self.string_vrs.is_empty() {
             let s: Vec<&str> = self.string_src.iter().map(|&(f, k)| outputs[f].string[k].as_str()).collect();
             inst.set_string(&self.string_vrs, &s)?;
@@ -304,22 +394,29 @@ fn consecutive_run(src: &[usize]) -> Option<usize> {
     src.iter().enumerate().all(|(i, &s)| s == k + i).then_some(k)
 }
 
-/// `values[k]` for an index of the run's index tables ([`Inputs`]' `*_src`,
-/// [`Master`]'s `real_src` and `int_src`) without a bounds check: [`Master::new`] checks
-/// every index of those tables against the length of its [`Values`] vector, and the
-/// vectors keep their length from then on (only their elements are written). The
-/// gathers of every step (about 60 values) cost half as many instructions so.
+/// `values[k]` without a bounds check, for the indices of the run's index tables
+/// ([`Inputs`]' `*_src`, [`Master`]'s `real_src`, `int_src`): the gathers of every step
+/// (about 60 values) cost half as many instructions so.
+///
+/// # Safety
+/// `k < values.len()`. What proves it for the tables: [`Master::new`] checks every index
+/// of every table against the length of its slice of [`Values`] before it returns the
+/// master (and fails otherwise); the slices are boxed (their lengths cannot change) and
+/// the tables are private to this module and never written after `Master::new`.
 #[inline(always)]
-fn at<T: Copy>(values: &[T], k: usize) -> T {
+unsafe fn at<T: Copy>(values: &[T], k: usize) -> T {
     debug_assert!(k < values.len());
-    // SAFETY: k < values.len(), see above.
+    // SAFETY: k < values.len() (the caller's contract).
     unsafe { *values.get_unchecked(k) }
 }
 
 /// Gathers `buf[i] = values[src[i]]` and passes `buf` to `set` when a value changed or it was
 /// never sent (`sent` stays false if `set` fails, so the next step retries): the Integer and
 /// Boolean inputs, which an FMU keeps until they are set again.
-fn send_if_changed<T: Copy + PartialEq>(
+///
+/// # Safety
+/// Every index of `src` is less than `values.len()`.
+unsafe fn send_if_changed<T: Copy + PartialEq>(
     buf: &mut [T],
     src: &[usize],
     values: &[T],
@@ -331,7 +428,8 @@ fn send_if_changed<T: Copy + PartialEq>(
     }
     let mut changed = !*sent;
     for (v, &k) in buf.iter_mut().zip(src) {
-        let x = at(values, k);
+        // SAFETY: k < values.len() (this function's contract).
+        let x = unsafe { at(values, k) };
         changed |= *v != x;
         *v = x;
     }
@@ -552,11 +650,11 @@ pub struct Master {
     /// The Gauss-Seidel order: the FMUs without direct feedthrough, and those with it in
     /// the order of their connections (an FMU after the ones its inputs come from); `Err`
     /// when the feedthrough FMUs' connections form a loop (an algebraic loop).
-    order: Result<(Vec<usize>, Vec<usize>), String>,
+    order: Result<(Vec<usize>, Vec<usize>), AlgebraicLoop>,
 }
 
 /// The Gauss-Seidel order of [`Master::order`].
-fn gauss_seidel_order(mds: &[&ModelDescription], connections: &[Connection]) -> Result<(Vec<usize>, Vec<usize>), String> {
+fn gauss_seidel_order(mds: &[&ModelDescription], connections: &[Connection]) -> Result<(Vec<usize>, Vec<usize>), AlgebraicLoop> {
     let direct: Vec<usize> = (0..mds.len()).filter(|&i| !mds[i].feedthrough).collect();
     let mut left: Vec<usize> = (0..mds.len()).filter(|&i| mds[i].feedthrough).collect();
     let mut ordered = Vec::new();
@@ -564,11 +662,7 @@ fn gauss_seidel_order(mds: &[&ModelDescription], connections: &[Connection]) -> 
         // The next one: no input from a feedthrough FMU not yet ordered.
         let ready = left.iter().position(|&f| !connections.iter().any(|c| c.to == f && c.from != f && left.contains(&c.from)));
         let Some(k) = ready else {
-            let names: Vec<&str> = left.iter().map(|&i| mds[i].model_identifier.as_str()).collect();
-            return Err(format!(
-                "the outputs of {} depend on their inputs and feed each other (an algebraic loop): the Gauss-Seidel coupling cannot order them; use the Jacobi coupling",
-                names.join(", ")
-            ));
+            return Err(AlgebraicLoop { fmus: left.iter().map(|&i| mds[i].model_identifier.clone()).collect() });
         };
         ordered.push(left.remove(k));
     }
@@ -578,7 +672,7 @@ fn gauss_seidel_order(mds: &[&ModelDescription], connections: &[Connection]) -> 
 impl Master {
     /// Instantiates the FMUs (instance name = model identifier), connects them, and maps
     /// the [`Sample`] fields to their outputs.
-    pub fn new(fmus: Vec<Fmu>, opts: &RunOptions) -> Result<Master, String> {
+    pub fn new(fmus: Vec<Fmu>, opts: &RunOptions) -> Result<Master, MasterError> {
         let mds: Vec<ModelDescription> = fmus.iter().map(|f| f.md.clone()).collect();
         let refs: Vec<&ModelDescription> = mds.iter().collect();
         let connections = connect(&refs)?;
@@ -589,7 +683,7 @@ impl Master {
         }
         // Only the outputs the run uses are read at each step: the connected ones and the
         // ones the trajectory record holds.
-        let mut values = Values::default();
+        let mut counts = ValueCounts::default();
         let outputs: Vec<Outputs> = mds
             .iter()
             .enumerate()
@@ -599,17 +693,18 @@ impl Master {
                         || SAMPLE_INTEGERS.contains(&name)
                         || connections.iter().any(|c| c.from == f && c.name == name)
                 };
-                Outputs::new(md, used, &mut values)
+                Outputs::new(md, used, &mut counts)
             })
             .collect();
+        let values = Values::zeroed(counts);
         let inputs: Vec<Inputs> = (0..mds.len()).map(|to| Inputs::new(to, &connections, &outputs)).collect();
-        let find = |name: &str, want: VarType| -> Result<usize, String> {
+        let find = |name: &'static str, want: VarType| -> Result<usize, MasterError> {
             let hits: Vec<usize> =
                 outputs.iter().filter_map(|o| o.by_name.get(name).filter(|(t, _)| *t == want).map(|(_, i)| *i)).collect();
             match hits.as_slice() {
                 [one] => Ok(*one),
-                [] => Err(format!("no FMU has a {want} output {name:?} (needed for the trajectory record)")),
-                _ => Err(format!("several FMUs have an output {name:?}")),
+                [] => Err(MasterError::MissingRecordOutput { name, ty: want }),
+                _ => Err(MasterError::AmbiguousRecordOutput { name }),
             }
         };
         let mut real_src = [0; 34];
@@ -626,10 +721,10 @@ impl Master {
         if let Some(b) = &opts.bias {
             let to_of = |name: &str| connections.iter().find(|c| c.name == name && c.ty == VarType::Real).map(|c| (c.to, c.to_vr));
             let (Some((to, vr_m)), Some((to_n, vr_n))) = (to_of("command.u_m"), to_of("command.u_n")) else {
-                return Err("a command bias needs the connected Real inputs command.u_m and command.u_n".into());
+                return Err(MasterError::BiasWithoutInputs);
             };
             if to != to_n {
-                return Err("command.u_m and command.u_n are inputs of different FMUs".into());
+                return Err(MasterError::BiasInputsSplit);
             }
             let slot = |vr| inputs[to].real_vrs.iter().position(|&v| v == vr).expect("a connected input");
             let (i_m, i_n) = (slot(vr_m), slot(vr_n));
@@ -638,19 +733,19 @@ impl Master {
                 .get("stage")
                 .filter(|(t, _)| *t == VarType::Integer)
                 .map(|(_, i)| *i)
-                .ok_or("a command bias needs the Integer output stage of the FMU with command.u_m")?;
+                .ok_or(MasterError::BiasWithoutStage)?;
             inputs[to].bias = vec![(i_m, b.u_m), (i_n, b.u_n)];
             bias = Some((to, stage_src, b.stages.clone()));
         }
-        // What makes `at` sound: every index of the tables is inside its vector (which keeps
-        // its length from here on).
+        // What makes `at` sound (its safety contract): every index of the tables is inside
+        // its slice of `values` (boxed: its length is fixed from here on).
         let (nr, ni, nb) = (values.real.len(), values.int.len(), values.boolean.len());
         let inputs_ok = inputs.iter().all(|i: &Inputs| {
             i.real_src.iter().all(|&k| k < nr) && i.int_src.iter().all(|&k| k < ni) && i.bool_src.iter().all(|&k| k < nb)
         });
         let bias_ok = bias.as_ref().is_none_or(|(_, k, _)| *k < ni);
         if !(inputs_ok && bias_ok && real_src.iter().all(|&k| k < nr) && int_src.iter().all(|&k| k < ni) && phase_src < ni) {
-            return Err("internal error: an index of the connection or sample tables is out of range".into());
+            return Err(MasterError::IndexOutOfRange);
         }
         let order = gauss_seidel_order(&refs, &connections);
         Ok(Master { instances, connections, outputs, values, inputs, real_src, int_src, phase_src, bias, order })
@@ -662,52 +757,50 @@ impl Master {
     }
 
     /// Sets the `--set` parameters (each in every FMU that has a parameter of that name).
-    fn apply_sets(&self, sets: &[(String, String)]) -> Result<(), String> {
+    fn apply_sets(&self, sets: &[(String, String)]) -> Result<(), MasterError> {
         for (name, value) in sets {
             let mut found = false;
             for inst in &self.instances {
                 let Some(v) = inst.md().variable(name) else { continue };
                 if v.causality != Causality::Parameter {
-                    return Err(format!("--set {name}: {}.{name} is an {} variable, not a parameter", inst.name, v.causality.name()));
+                    return Err(MasterError::SetNotParameter { name: name.clone(), instance: inst.name.clone(), causality: v.causality.name() });
                 }
-                inst.set_from_text(name, value).map_err(|e| format!("--set {name}={value}: {e}"))?;
+                inst.set_from_text(name, value).map_err(|e| MasterError::SetFailed { name: name.clone(), value: value.clone(), source: e })?;
                 found = true;
             }
             if !found {
-                let near: Vec<&str> = self
+                let similar: Vec<String> = self
                     .instances
                     .iter()
                     .flat_map(|i| i.md().with_causality(Causality::Parameter))
                     .map(|v| v.name.as_str())
                     .filter(|n| n.contains(name.as_str()) || name.contains(*n))
                     .take(8)
+                    .map(str::to_string)
                     .collect();
-                return Err(format!(
-                    "--set {name}: no FMU has a parameter of that name{}",
-                    if near.is_empty() { String::new() } else { format!(" (similar: {})", near.join(", ")) }
-                ));
+                return Err(MasterError::UnknownParameter { name: name.clone(), similar });
             }
         }
         Ok(())
     }
 
     /// Initialises both FMUs (parameters set in the Instantiated state, start time 0).
-    pub fn initialise(&self, opts: &RunOptions) -> Result<(), String> {
+    pub fn initialise(&self, opts: &RunOptions) -> Result<(), MasterError> {
         for inst in &self.instances {
             if opts.echo_events {
                 let cats: Vec<&str> = inst.md().log_categories.iter().map(String::as_str).filter(|c| matches!(*c, "logEvents" | "logPhases")).collect();
                 if !cats.is_empty() {
-                    inst.set_debug_logging(true, &cats).map_err(|e| e.to_string())?;
+                    inst.set_debug_logging(true, &cats)?;
                 }
             }
         }
         self.apply_sets(&opts.sets)?;
         for inst in &self.instances {
-            inst.setup_experiment(0.0, None).map_err(|e| e.to_string())?;
-            inst.enter_initialization_mode().map_err(|e| e.to_string())?;
+            inst.setup_experiment(0.0, None)?;
+            inst.enter_initialization_mode()?;
         }
         for inst in &self.instances {
-            inst.exit_initialization_mode().map_err(|e| e.to_string())?;
+            inst.exit_initialization_mode()?;
         }
         Ok(())
     }
@@ -715,14 +808,18 @@ impl Master {
     /// Sets the inputs of FMU `to` from the values read.
     #[inline(always)]
     fn write_inputs(&mut self, to: usize) -> Result<(), Box<CallError>> {
-        self.inputs[to].write(&self.instances[to], &self.outputs, &self.values)
+        // SAFETY: `Master::new` checked every index of the inputs' tables against `values`
+        // (see `at`).
+        unsafe { self.inputs[to].write(&self.instances[to], &self.outputs, &self.values) }
     }
 
     /// Writes the sample of the values read at `t` into `s`.
     #[inline(always)]
     fn sample(&self, s: &mut Sample, t: f64) {
         let (real, int) = (&self.values.real[..], &self.values.int[..]);
-        fill_sample(s, t, |k| at(real, self.real_src[k]), |k| at(int, self.int_src[k]));
+        // SAFETY (both): `Master::new` checked every index of real_src and int_src against
+        // `values` (see `at`).
+        fill_sample(s, t, |k| unsafe { at(real, self.real_src[k]) }, |k| unsafe { at(int, self.int_src[k]) });
         // The plant FMU reports the apogee of an open orbit as 1e30 (its documented
         // stand-in for infinity); the in-process record has +inf there.
         if s.apogee_altitude_m >= OPEN_ORBIT_APOGEE_M {
@@ -735,10 +832,10 @@ impl Master {
     /// DoStep. Calls `record` with every sample (index k, t = k h accumulated as t + h like
     /// the plant's clock), which holds the outputs of every FMU at t as the algorithm reads
     /// them (with Gauss-Seidel the controller's command of t).
-    pub fn run(&mut self, opts: &RunOptions, mut record: impl FnMut(usize, &Sample)) -> Result<RunResult, String> {
+    pub fn run(&mut self, opts: &RunOptions, mut record: impl FnMut(usize, &Sample)) -> Result<RunResult, MasterError> {
         let h = opts.step;
         if !(h > 0.0 && h.is_finite()) {
-            return Err(format!("the communication step must be positive (got {h})"));
+            return Err(MasterError::BadStep(h));
         }
         // (FMUs read first and set last, FMUs set then read in order.)
         let (direct, fed) = match opts.coupling {
@@ -759,11 +856,11 @@ impl Master {
         let mut s = Sample::default();
         loop {
             for &f in &direct {
-                self.outputs[f].read(&self.instances[f], &mut self.values).map_err(|e| e.to_string())?;
+                self.outputs[f].read(&self.instances[f], &mut self.values)?;
             }
             for &f in &fed {
-                self.write_inputs(f).map_err(|e| e.to_string())?;
-                self.outputs[f].read(&self.instances[f], &mut self.values).map_err(|e| e.to_string())?;
+                self.write_inputs(f)?;
+                self.outputs[f].read(&self.instances[f], &mut self.values)?;
             }
             self.sample(&mut s, t);
             let phase = self.values.int[self.phase_src];
@@ -803,7 +900,7 @@ impl Master {
                 self.inputs[*to].bias_on = stages.as_ref().is_none_or(|s| s.contains(&self.values.int[*stage_src]));
             }
             for &to in &direct {
-                self.write_inputs(to).map_err(|e| e.to_string())?;
+                self.write_inputs(to)?;
             }
             let mut failed = None;
             for inst in &self.instances {
@@ -829,8 +926,8 @@ impl Master {
     }
 
     /// `fmi2Terminate` on every instance (they are freed when the master is dropped).
-    pub fn terminate(&self) -> Vec<String> {
-        self.instances.iter().filter_map(|i| i.terminate().err().map(|e| e.to_string())).collect()
+    pub fn terminate(&self) -> Vec<CallError> {
+        self.instances.iter().filter_map(|i| i.terminate().err().map(|e| *e)).collect()
     }
 }
 
@@ -898,6 +995,8 @@ mod tests {
         let mds = [&a, &b];
         let connections = connect(&mds).unwrap();
         let e = gauss_seidel_order(&mds, &connections).unwrap_err();
-        assert!(e.contains("algebraic loop") && e.contains("A, B"), "{e}");
+        assert_eq!(e.fmus, ["A", "B"]);
+        let text = e.to_string();
+        assert!(text.contains("algebraic loop") && text.contains("A, B"), "{text}");
     }
 }

@@ -1,13 +1,16 @@
-//! The texts the runner prints and `summary.json` (written by hand: a flat, stable shape
-//! for the tests and the README; non-finite numbers are written as `null`).
+//! The texts the runner prints and `summary.json`: a flat, stable shape (the key order of
+//! the structs below) that tests/python/test_main_job.py and campaign/lib.py's rust engine
+//! read; serde_json writes it, and a non-finite number is `null`.
 
 use std::fmt::Write as _;
 
 use microlauncher::guidance::Phase;
 use microlauncher::mission::Sample;
+use serde::ser::{SerializeMap, Serializer};
+use serde::Serialize;
 
-use crate::fmu::{status_name, Value};
-use crate::master::{RunResult, StopReason};
+use crate::fmu::{status_name, LogLine, Value};
+use crate::master::{Extremes, RunResult, StopReason};
 
 /// The outputs whose final values `summary.json` always reports (`final_outputs`): the
 /// orbit and masses of campaign/lib.py's ORBIT list.
@@ -39,50 +42,6 @@ pub fn extremes_text(r: &RunResult) -> String {
     out
 }
 
-fn num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x:?}")
-    } else {
-        "null".into()
-    }
-}
-
-fn opt(x: Option<f64>) -> String {
-    x.map_or("null".into(), num)
-}
-
-fn string(s: &str) -> String {
-    let mut o = String::from("\"");
-    for c in s.chars() {
-        match c {
-            '"' => o.push_str("\\\""),
-            '\\' => o.push_str("\\\\"),
-            '\n' => o.push_str("\\n"),
-            c if (c as u32) < 0x20 => {
-                let _ = write!(o, "\\u{:04x}", c as u32);
-            }
-            c => o.push(c),
-        }
-    }
-    o.push('"');
-    o
-}
-
-fn orbit(s: &Sample) -> String {
-    format!(
-        "{{\"time_s\": {}, \"semi_major_axis_m\": {}, \"eccentricity\": {}, \"inclination_deg\": {}, \"perigee_altitude_m\": {}, \"apogee_altitude_m\": {}, \"mean_altitude_m\": {}, \"altitude_m\": {}, \"speed_m_s\": {}}}",
-        num(s.time_s),
-        num(s.semi_major_axis_m),
-        num(s.eccentricity),
-        num(s.inclination_rad.to_degrees()),
-        num(s.perigee_altitude_m),
-        num(s.apogee_altitude_m),
-        num(0.5 * (s.perigee_altitude_m + s.apogee_altitude_m)),
-        num(s.altitude_m),
-        num(s.speed_m_s),
-    )
-}
-
 /// What the run asked for, for the record.
 pub struct RunInfo<'a> {
     pub step_s: f64,
@@ -97,96 +56,228 @@ pub struct RunInfo<'a> {
     pub final_outputs: &'a [(String, Option<Value>)],
 }
 
-fn value(v: &Option<Value>) -> String {
-    match v {
-        Some(Value::Real(x)) => num(*x),
-        Some(Value::Integer(i)) => i.to_string(),
-        Some(Value::Boolean(b)) => b.to_string(),
-        Some(Value::String(s)) => string(s),
-        None => "null".into(),
+
+/// `(name, value)` pairs written as one JSON object in their order (duplicates included,
+/// as given: `--set` repeated writes each).
+struct Pairs<'a, V>(&'a [(String, V)]);
+
+impl<V: Serialize> Serialize for Pairs<'_, V> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in self.0 {
+            m.serialize_entry(k, v)?;
+        }
+        m.end()
     }
 }
 
-/// `summary.json`.
-pub fn summary_json(r: &RunResult, info: &RunInfo) -> String {
+/// A final output's value as its own JSON type (a Real as a number, `null` if not finite).
+impl Serialize for Value {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Value::Real(x) => s.serialize_f64(*x),
+            Value::Integer(i) => s.serialize_i32(*i),
+            Value::Boolean(b) => s.serialize_bool(*b),
+            Value::String(t) => s.serialize_str(t),
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct Fmus<'a> {
+    plant: &'a str,
+    controller: &'a str,
+}
+
+#[derive(Serialize)]
+struct Options<'a> {
+    step_s: f64,
+    coupling: &'a str,
+    stop_s: f64,
+    coast_s: f64,
+    set: Pairs<'a, String>,
+}
+
+#[derive(Serialize)]
+struct LogEntry<'a> {
+    instance: &'a str,
+    status: &'a str,
+    category: &'a str,
+    message: &'a str,
+}
+
+impl<'a> From<&'a LogLine> for LogEntry<'a> {
+    fn from(l: &'a LogLine) -> Self {
+        LogEntry { instance: &l.instance, status: l.status, category: &l.category, message: &l.message }
+    }
+}
+
+/// The failing call, its status and its instance's log, for a program to read.
+#[derive(Serialize)]
+struct FailureDetail<'a> {
+    call: &'a str,
+    status: &'static str,
+    log: Vec<LogEntry<'a>>,
+}
+
+#[derive(Serialize)]
+struct PhaseChange {
+    time_s: f64,
+    phase: i32,
+    name: &'static str,
+}
+
+#[derive(Serialize)]
+struct StageChange {
+    time_s: f64,
+    stage: i32,
+}
+
+#[derive(Serialize)]
+struct ThrustChange {
+    time_s: f64,
+    burning: bool,
+}
+
+#[derive(Serialize)]
+struct MaxDynamicPressure {
+    pa: f64,
+    time_s: f64,
+    altitude_m: f64,
+    mach: f64,
+}
+
+#[derive(Serialize)]
+struct Orbit {
+    time_s: f64,
+    semi_major_axis_m: f64,
+    eccentricity: f64,
+    inclination_deg: f64,
+    perigee_altitude_m: f64,
+    apogee_altitude_m: f64,
+    mean_altitude_m: f64,
+    altitude_m: f64,
+    speed_m_s: f64,
+}
+
+impl From<&Sample> for Orbit {
+    fn from(s: &Sample) -> Self {
+        Orbit {
+            time_s: s.time_s,
+            semi_major_axis_m: s.semi_major_axis_m,
+            eccentricity: s.eccentricity,
+            inclination_deg: s.inclination_rad.to_degrees(),
+            perigee_altitude_m: s.perigee_altitude_m,
+            apogee_altitude_m: s.apogee_altitude_m,
+            mean_altitude_m: 0.5 * (s.perigee_altitude_m + s.apogee_altitude_m),
+            altitude_m: s.altitude_m,
+            speed_m_s: s.speed_m_s,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct AltitudeExtremes {
+    from_s: f64,
+    to_s: f64,
+    min_altitude_m: f64,
+    min_time_s: f64,
+    max_altitude_m: f64,
+    max_time_s: f64,
+    mean_altitude_m: f64,
+    spread_m: f64,
+}
+
+impl From<&Extremes> for AltitudeExtremes {
+    fn from(e: &Extremes) -> Self {
+        AltitudeExtremes {
+            from_s: e.from_s,
+            to_s: e.to_s,
+            min_altitude_m: e.min_altitude_m,
+            min_time_s: e.min_time_s,
+            max_altitude_m: e.max_altitude_m,
+            max_time_s: e.max_time_s,
+            mean_altitude_m: e.mean_m(),
+            spread_m: e.spread_m(),
+        }
+    }
+}
+
+/// `summary.json`, key by key in the file's order.
+#[derive(Serialize)]
+struct SummaryJson<'a> {
+    fmus: Fmus<'a>,
+    options: Options<'a>,
+    stop_reason: &'static str,
+    failure: Option<String>,
+    failure_detail: Option<FailureDetail<'a>>,
+    end_time_s: f64,
+    steps: usize,
+    samples: usize,
+    wall_time_s: f64,
+    real_time_factor: f64,
+    end_of_mission_s: Option<f64>,
+    phase_changes: Vec<PhaseChange>,
+    stage_changes: Vec<StageChange>,
+    thrust_changes: Vec<ThrustChange>,
+    mach_one_s: Option<f64>,
+    max_dynamic_pressure: MaxDynamicPressure,
+    final_orbit: Orbit,
+    orbit_at_end_of_mission: Option<Orbit>,
+    propellant_left_kg: f64,
+    final_stage: i32,
+    final_mass_kg: f64,
+    final_phase: i32,
+    max_abs_alpha: f64,
+    max_abs_beta: f64,
+    final_outputs: Pairs<'a, Option<Value>>,
+    altitude_extremes_after_cutoff: Option<AltitudeExtremes>,
+}
+
+/// `summary.json` (pretty-printed, with a final newline).
+pub fn summary_json(r: &RunResult, info: &RunInfo) -> Result<String, serde_json::Error> {
     let s = &r.summary;
     let l = &s.last;
-    let mut o = String::from("{\n");
     let sim = l.time_s;
-    let _ = writeln!(o, "  \"fmus\": {{\"plant\": {}, \"controller\": {}}},", string(info.plant_fmu), string(info.controller_fmu));
-    let sets: Vec<String> = info.sets.iter().map(|(n, v)| format!("{}: {}", string(n), string(v))).collect();
-    let _ = writeln!(
-        o,
-        "  \"options\": {{\"step_s\": {}, \"coupling\": {}, \"stop_s\": {}, \"coast_s\": {}, \"set\": {{{}}}}},",
-        num(info.step_s),
-        string(info.coupling),
-        num(info.stop_s),
-        num(info.coast_s),
-        sets.join(", ")
-    );
-    let (reason, eom) = match &r.stop_reason {
+    let (stop_reason, eom) = match &r.stop_reason {
         StopReason::EndOfMissionCoast { end_of_mission_s } => ("end_of_mission_coast", Some(*end_of_mission_s)),
         StopReason::StopTime => ("stop_time", None),
         StopReason::StepFailed => ("step_failed", None),
     };
-    let _ = writeln!(o, "  \"stop_reason\": {},", string(reason));
-    let _ = writeln!(o, "  \"failure\": {},", r.failure.as_ref().map_or("null".into(), |f| string(&f.to_string())));
-    // The failing call, its status and its instance's log, for a program to read.
-    let _ = writeln!(
-        o,
-        "  \"failure_detail\": {},",
-        r.failure.as_ref().map_or("null".into(), |f| {
-            let log: Vec<String> = f
-                .log
-                .iter()
-                .map(|l| format!("{{\"instance\": {}, \"status\": {}, \"category\": {}, \"message\": {}}}", string(&l.instance), string(l.status), string(&l.category), string(&l.message)))
-                .collect();
-            format!("{{\"call\": {}, \"status\": {}, \"log\": [{}]}}", string(&f.call), string(status_name(f.status)), log.join(", "))
-        })
-    );
-    let _ = writeln!(o, "  \"end_time_s\": {},", num(sim));
-    let _ = writeln!(o, "  \"steps\": {},", r.steps);
-    let _ = writeln!(o, "  \"samples\": {},", s.samples);
-    let _ = writeln!(o, "  \"wall_time_s\": {},", num(r.wall_s));
-    let _ = writeln!(o, "  \"real_time_factor\": {},", num(if r.wall_s > 0.0 { sim / r.wall_s } else { f64::NAN }));
-    let _ = writeln!(o, "  \"end_of_mission_s\": {},", opt(r.at_end_of_mission.map(|x| x.time_s).or(eom)));
-    let phases: Vec<String> = s
-        .phase_changes
-        .iter()
-        .map(|(t, p)| format!("{{\"time_s\": {}, \"phase\": {p}, \"name\": {}}}", num(*t), string(Phase::from_index(*p).map_or("?", |x| x.name()))))
-        .collect();
-    let _ = writeln!(o, "  \"phase_changes\": [{}],", phases.join(", "));
-    let stages: Vec<String> = s.stage_changes.iter().map(|(t, k)| format!("{{\"time_s\": {}, \"stage\": {k}}}", num(*t))).collect();
-    let _ = writeln!(o, "  \"stage_changes\": [{}],", stages.join(", "));
-    let thrust: Vec<String> = s.thrust_changes.iter().map(|(t, on)| format!("{{\"time_s\": {}, \"burning\": {on}}}", num(*t))).collect();
-    let _ = writeln!(o, "  \"thrust_changes\": [{}],", thrust.join(", "));
-    let _ = writeln!(o, "  \"mach_one_s\": {},", opt(s.mach_one_s));
     let (q, tq, hq, mq) = s.max_dynamic_pressure;
-    let _ = writeln!(o, "  \"max_dynamic_pressure\": {{\"pa\": {}, \"time_s\": {}, \"altitude_m\": {}, \"mach\": {}}},", num(q), num(tq), num(hq), num(mq));
-    let _ = writeln!(o, "  \"final_orbit\": {},", orbit(l));
-    let _ = writeln!(o, "  \"orbit_at_end_of_mission\": {},", r.at_end_of_mission.as_ref().map_or("null".into(), orbit));
-    let _ = writeln!(o, "  \"propellant_left_kg\": {},", num(l.propellant_kg));
-    let _ = writeln!(o, "  \"final_stage\": {},", l.stage);
-    let _ = writeln!(o, "  \"final_mass_kg\": {},", num(l.mass_kg));
-    let _ = writeln!(o, "  \"final_phase\": {},", l.phase);
-    let _ = writeln!(o, "  \"max_abs_alpha\": {},", num(r.summary.max_abs_alpha_rad));
-    let _ = writeln!(o, "  \"max_abs_beta\": {},", num(r.summary.max_abs_beta_rad));
-    let fo: Vec<String> = info.final_outputs.iter().map(|(n, v)| format!("{}: {}", string(n), value(v))).collect();
-    let _ = writeln!(o, "  \"final_outputs\": {{{}}},", fo.join(", "));
-    let ext = r.extremes.map_or("null".into(), |e| {
-        format!(
-            "{{\"from_s\": {}, \"to_s\": {}, \"min_altitude_m\": {}, \"min_time_s\": {}, \"max_altitude_m\": {}, \"max_time_s\": {}, \"mean_altitude_m\": {}, \"spread_m\": {}}}",
-            num(e.from_s),
-            num(e.to_s),
-            num(e.min_altitude_m),
-            num(e.min_time_s),
-            num(e.max_altitude_m),
-            num(e.max_time_s),
-            num(e.mean_m()),
-            num(e.spread_m())
-        )
-    });
-    let _ = writeln!(o, "  \"altitude_extremes_after_cutoff\": {ext}");
-    o.push_str("}\n");
-    o
+    let doc = SummaryJson {
+        fmus: Fmus { plant: info.plant_fmu, controller: info.controller_fmu },
+        options: Options { step_s: info.step_s, coupling: info.coupling, stop_s: info.stop_s, coast_s: info.coast_s, set: Pairs(info.sets) },
+        stop_reason,
+        failure: r.failure.as_ref().map(ToString::to_string),
+        failure_detail: r.failure.as_ref().map(|f| FailureDetail { call: &f.call, status: status_name(f.status), log: f.log.iter().map(LogEntry::from).collect() }),
+        end_time_s: sim,
+        steps: r.steps,
+        samples: s.samples,
+        wall_time_s: r.wall_s,
+        real_time_factor: if r.wall_s > 0.0 { sim / r.wall_s } else { f64::NAN },
+        end_of_mission_s: r.at_end_of_mission.map(|x| x.time_s).or(eom),
+        phase_changes: s
+            .phase_changes
+            .iter()
+            .map(|&(time_s, phase)| PhaseChange { time_s, phase, name: Phase::from_index(phase).map_or("?", |x| x.name()) })
+            .collect(),
+        stage_changes: s.stage_changes.iter().map(|&(time_s, stage)| StageChange { time_s, stage }).collect(),
+        thrust_changes: s.thrust_changes.iter().map(|&(time_s, burning)| ThrustChange { time_s, burning }).collect(),
+        mach_one_s: s.mach_one_s,
+        max_dynamic_pressure: MaxDynamicPressure { pa: q, time_s: tq, altitude_m: hq, mach: mq },
+        final_orbit: Orbit::from(l),
+        orbit_at_end_of_mission: r.at_end_of_mission.as_ref().map(Orbit::from),
+        propellant_left_kg: l.propellant_kg,
+        final_stage: l.stage,
+        final_mass_kg: l.mass_kg,
+        final_phase: l.phase,
+        max_abs_alpha: s.max_abs_alpha_rad,
+        max_abs_beta: s.max_abs_beta_rad,
+        final_outputs: Pairs(info.final_outputs),
+        altitude_extremes_after_cutoff: r.extremes.as_ref().map(AltitudeExtremes::from),
+    };
+    let mut text = serde_json::to_string_pretty(&doc)?;
+    text.push('\n');
+    Ok(text)
 }

@@ -16,7 +16,7 @@ use microlauncher::controller::ControllerParams;
 use microlauncher::mission::{fly, fly_coupled, Coupling, Sample, REFERENCE_STEP_S};
 use microlauncher::plant::PlantConfig;
 use mission_runner::fmu::{Fmu, TempDir};
-use mission_runner::master::{connect, CommandBias, Master, RunOptions};
+use mission_runner::master::{connect, CommandBias, ConnectionProblem, Master, RunOptions};
 use microlauncher::vehicle::actuators::Commands;
 
 fn repo() -> PathBuf {
@@ -196,7 +196,9 @@ fn every_input_is_connected_and_a_missing_output_is_reported() {
     assert!(c.iter().any(|c| c.name == "stage" && c.from == 0 && c.to == 1));
     // The controller alone: none of its inputs has a source.
     let e = connect(&[&controller.md]).unwrap_err();
-    assert!(e.contains("AttitudeController.rates.p") && e.contains("not connected"), "{e}");
+    assert!(e.problems.iter().all(|p| matches!(p, ConnectionProblem::NotConnected { fmu, .. } if fmu == "AttitudeController")), "{e}");
+    let text = e.to_string();
+    assert!(text.contains("AttitudeController.rates.p") && text.contains("not connected"), "{text}");
 }
 
 #[test]

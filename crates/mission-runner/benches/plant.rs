@@ -1,4 +1,4 @@
-//! `cargo bench --bench plant` (run `./build-fmu` first for item 2): the cost figures of
+//! `cargo bench -p mission-runner --bench plant` (run `./build-fmu` first for item 2): the cost figures of
 //! issue 6, each measured side by side with its reference in the same run. The machines
 //! are shared and noisy: every figure is the best of several repetitions, the two sides of
 //! a ratio are measured alternately, and nothing here asserts a time.
@@ -78,7 +78,8 @@ fn arithmetic_floor(x: f64) -> f64 {
 
 fn main() {
     // PLANT_BENCH_REPS=1 for a single pass (e.g. under callgrind, whose instruction counts
-    // give the ratios without the noise: valgrind --tool=callgrind target/release/deps/plant-*).
+    // give the ratios without the noise: valgrind --tool=callgrind target/release/deps/plant-*,
+    // the binary `cargo bench -p mission-runner --bench plant --no-run` names).
     let reps: usize = std::env::var("PLANT_BENCH_REPS").ok().and_then(|v| v.parse().ok()).unwrap_or(7);
     // PLANT_BENCH_PART=1 or 2 runs only that part (callgrind: PLANT_BENCH_PART=2 and
     // --toggle-collect='*Master*run*' or '*mission*fly*' gives each side's instructions).
@@ -156,9 +157,9 @@ fn part_one(reps: usize) {
 }
 
 fn part_two(reps: usize) {
-
     // ---- 2. the mission through the FMUs' C API vs in-process ---------------------------
-    let repo = Path::new(env!("CARGO_MANIFEST_DIR"));
+    // The FMUs ./build-fmu packs into the repository's dist/.
+    let repo = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
     let (plant_fmu, ctrl_fmu) = (repo.join("dist/LauncherPlant.fmu"), repo.join("dist/AttitudeController.fmu"));
     if !plant_fmu.exists() || !ctrl_fmu.exists() {
         println!("2. skipped: dist/*.fmu not found (run ./build-fmu first)");

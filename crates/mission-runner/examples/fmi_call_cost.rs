@@ -2,14 +2,15 @@
 //! under callgrind): N fmi2SetBoolean with one value, N fmi2SetReal with 19 values,
 //! N fmi2GetReal with 6 values, N fmi2GetInteger (the controller's 2 or the plant's 1), N
 //! fmi2GetBoolean (the controller's cut-off), N fmi2GetInteger of no value (the fixed cost
-//! of a call) or N fmi2DoStep of the controller (1 ms each) on the two FMUs of dist/.
+//! of a call) or N fmi2DoStep of the controller (1 ms each) on the two FMUs of dist/
+//! (`./build-fmu`): `cargo run --release -p mission-runner --example fmi_call_cost -- 100000 setreal`.
 use mission_runner::fmu::Fmu;
 use mission_runner::master::{Master, RunOptions};
 use std::hint::black_box;
 
 fn main() {
     let n: usize = std::env::args().nth(1).map_or(100_000, |a| a.parse().unwrap());
-    let repo = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let repo = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
     let opts = RunOptions::default();
     let master = Master::new(vec![Fmu::open(&repo.join("dist/LauncherPlant.fmu")).unwrap(), Fmu::open(&repo.join("dist/AttitudeController.fmu")).unwrap()], &opts).unwrap();
     master.initialise(&opts).unwrap();
