@@ -964,4 +964,75 @@ mod tests {
             assert!(!call_succeeded(s), "{}", status_name(s));
         }
     }
+
+    /// Calls the registered logger as an FMU does: a C variadic call through the
+    /// `fmi2CallbackLogger` pointer type, with a format and its arguments.
+    #[test]
+    fn the_logger_shim_formats_the_message_with_its_arguments() {
+        let env = LoggerEnv::new(false);
+        let logger: fmi2CallbackLogger = LOGGER;
+        // SAFETY: a live LoggerEnv, NUL-terminated strings, and arguments of the types the
+        // conversions read (%s a string, %d an int, %g a double, %u an unsigned int).
+        unsafe {
+            logger(env.as_env(), c"plant".as_ptr(), fmi2Status::fmi2Warning, c"logEvents".as_ptr(), c"%s %d %g".as_ptr(), c"stage".as_ptr(), 2 as c_int, 0.5f64);
+            logger(env.as_env(), c"plant".as_ptr(), fmi2Status::fmi2OK, c"logAll".as_ptr(), c"%s".as_ptr(), c"100% ready".as_ptr());
+            logger(env.as_env(), c"ctrl".as_ptr(), fmi2Status::fmi2Error, c"logStatusError".as_ptr(), c"#r12# = %.3e at step %u".as_ptr(), -1.25e-7f64, 40u32);
+        }
+        let lines = env.buffer.take();
+        let got: Vec<(&str, &str, &str, &str)> = lines.iter().map(|l| (l.instance.as_str(), l.status, l.category.as_str(), l.message.as_str())).collect();
+        assert_eq!(
+            got,
+            [
+                ("plant", "fmi2Warning", "logEvents", "stage 2 0.5"),
+                ("plant", "fmi2OK", "logAll", "100% ready"),
+                ("ctrl", "fmi2Error", "logStatusError", "#r12# = -1.250e-07 at step 40"),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_long_message_is_formatted_whole_and_null_arguments_do_not_crash() {
+        let env = LoggerEnv::new(false);
+        let long = CString::new("x".repeat(5000)).unwrap();
+        // SAFETY: as above; a NULL environment and a NULL message are what a faulty FMU
+        // may send, and the shim must ignore the one and log an empty text for the other.
+        unsafe {
+            LOGGER(env.as_env(), c"plant".as_ptr(), fmi2Status::fmi2OK, c"logAll".as_ptr(), c"[%s] %d".as_ptr(), long.as_ptr(), 7 as c_int);
+            LOGGER(env.as_env(), std::ptr::null(), fmi2Status::fmi2OK, std::ptr::null(), std::ptr::null());
+            LOGGER(std::ptr::null_mut(), c"plant".as_ptr(), fmi2Status::fmi2OK, c"logAll".as_ptr(), c"%s".as_ptr(), c"lost".as_ptr());
+        }
+        let lines = env.buffer.take();
+        assert_eq!(lines.len(), 2);
+        assert_eq!(lines[0].message, format!("[{}] 7", "x".repeat(5000)), "past the shim's 1 KiB stack buffer");
+        assert_eq!((lines[1].instance.as_str(), lines[1].category.as_str(), lines[1].message.as_str()), ("?", "", ""));
+    }
+
+    #[test]
+    fn a_library_without_the_fmi_functions_is_an_error_naming_the_first_missing_symbol() {
+        // libm: a library every Linux process can open, without any fmi2 symbol.
+        let path = Path::new("libm.so.6");
+        let lib = open_library(path).unwrap();
+        let e = Functions::load(&lib, path).err().expect("libm has no fmi2 functions");
+        assert!(matches!(e, FmuError::MissingSymbol { symbol: "fmi2GetTypesPlatform", .. }), "{e:?}");
+        assert_eq!(e.to_string(), "libm.so.6: symbol fmi2GetTypesPlatform not found");
+        let e = open_library(Path::new("/nonexistent/LauncherPlant.so")).err().unwrap();
+        assert!(e.to_string().starts_with("dlopen /nonexistent/LauncherPlant.so"), "{e}");
+        let cause = std::error::Error::source(&e).map(ToString::to_string).unwrap_or_default();
+        assert!(cause.contains("No such file or directory"), "{cause}");
+    }
+
+    #[test]
+    fn model_description_errors_name_what_is_wrong() {
+        let doc = |body: &str| format!(r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="2.0" modelName="M" guid="g"><CoSimulation modelIdentifier="M"/><ModelVariables>{body}</ModelVariables></fmiModelDescription>"#);
+        let err = |xml: &str| ModelDescription::parse(xml).unwrap_err();
+        assert_eq!(
+            err(&doc(r#"<ScalarVariable name="x" valueReference="1" causality="sideways"><Real/></ScalarVariable>"#)),
+            ModelDescriptionError::UnknownCausality { variable: "x".into(), causality: "sideways".into() }
+        );
+        assert_eq!(err(&doc(r#"<ScalarVariable name="x" causality="output"><Real/></ScalarVariable>"#)), ModelDescriptionError::BadValueReference { variable: "x".into() });
+        let twice = r#"<ScalarVariable name="x" valueReference="1"><Real/></ScalarVariable>"#;
+        assert_eq!(err(&doc(&twice.repeat(2))), ModelDescriptionError::DuplicateVariable("x".into()));
+        assert_eq!(err(&doc(r#"<ScalarVariable name="x" valueReference="1"/>"#)).to_string(), r#"ScalarVariable Some("x") has no type element"#);
+        assert_eq!(err(&doc("").replace(r#"fmiVersion="2.0""#, r#"fmiVersion="3.0""#)), ModelDescriptionError::FmiVersion("3.0".into()));
+    }
 }

@@ -21,7 +21,9 @@ use mission_runner::report::{extremes_text, summary_json, RunInfo, FINAL_OUTPUTS
 /// Flies the reference mission: couples the LauncherPlant and AttitudeController FMUs
 /// (FMI 2.0 Co-Simulation, through their C API) with a fixed-step master.
 #[derive(Parser, Debug)]
-#[command(name = "mission-runner", group(ArgGroup::new("bias").multiple(true).args(["bias_u_m", "bias_u_n"])))]
+// allow_negative_numbers: `--bias-u-n -1e-3` is a value (the campaign passes negative biases),
+// and `--step -1` is refused as a value, not as an unknown option.
+#[command(name = "mission-runner", allow_negative_numbers = true, group(ArgGroup::new("bias").multiple(true).args(["bias_u_m", "bias_u_n"])))]
 struct Args {
     /// LauncherPlant FMU (.fmu file or extracted directory)
     #[arg(long, value_name = "PATH", default_value = "dist/LauncherPlant.fmu")]
@@ -429,4 +431,82 @@ fn run(args: &Args, opts: &RunOptions) -> anyhow::Result<bool> {
         println!("Wrote {} and {}", csv_path.display(), json_path.display());
     }
     Ok(ok)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::error::ErrorKind;
+    use clap::CommandFactory;
+
+    fn parse(args: &[&str]) -> Result<Args, clap::Error> {
+        Args::try_parse_from(std::iter::once("mission-runner").chain(args.iter().copied()))
+    }
+
+    /// The error text of `args`, which must fail.
+    fn error(args: &[&str]) -> (ErrorKind, String) {
+        let e = parse(args).expect_err("must be refused");
+        (e.kind(), e.to_string())
+    }
+
+    #[test]
+    fn the_command_line_definition_is_consistent() {
+        Args::command().debug_assert();
+    }
+
+    #[test]
+    fn without_options_the_run_is_the_library_default() {
+        let a = parse(&[]).unwrap();
+        let (o, d) = (a.run_options(), RunOptions::default());
+        assert_eq!((o.step, o.coupling, o.stop, o.coast, o.echo_events, o.index_time), (d.step, d.coupling, d.stop, d.coast, false, false));
+        assert!(o.sets.is_empty() && o.bias.is_none());
+        assert_eq!((a.plant.to_str(), a.controller.to_str(), a.out.to_str()), (Some("dist/LauncherPlant.fmu"), Some("dist/AttitudeController.fmu"), Some("out")));
+        assert_eq!(a.csv_every, 0.1);
+        assert!(!a.no_csv && !a.quiet && !a.verbose && a.final_outputs.is_empty());
+    }
+
+    #[test]
+    fn options_take_their_values_separate_or_after_an_equals_sign_and_set_repeats() {
+        let a = parse(&["--set", "a=1", "--set=b= 2", "--set", " c =x=y", "--step=0.01", "--coupling", "jacobi", "--final-output", "mass", "--final-output=stage", "-v", "-q", "--index-time", "--no-csv"]).unwrap();
+        let o = a.run_options();
+        assert_eq!(o.sets, [("a".to_string(), "1".to_string()), ("b".into(), " 2".into()), ("c".into(), "x=y".into())]);
+        assert_eq!((o.step, o.coupling, o.echo_events, o.index_time), (0.01, Coupling::Jacobi, true, true));
+        assert_eq!(a.final_outputs, ["mass", "stage"]);
+        assert!(a.quiet && a.no_csv);
+    }
+
+    #[test]
+    fn a_bias_takes_either_component_and_its_stages_need_one() {
+        let o = parse(&["--bias-u-m", "1e-3", "--bias-stages", "2, 3"]).unwrap().run_options();
+        assert_eq!(o.bias, Some(CommandBias { u_m: 1e-3, u_n: 0.0, stages: Some(vec![2, 3]) }));
+        let o = parse(&["--bias-u-m", "-0.5", "--bias-u-n", " 2e-4 "]).unwrap().run_options();
+        assert_eq!(o.bias, Some(CommandBias { u_m: -0.5, u_n: 2e-4, stages: None }));
+        let (kind, text) = error(&["--bias-stages", "1"]);
+        assert_eq!(kind, ErrorKind::MissingRequiredArgument, "{text}");
+        assert!(text.contains("--bias-u-m") && text.contains("--bias-u-n"), "{text}");
+    }
+
+    #[test]
+    fn a_bad_value_is_refused_with_the_option_named() {
+        for (args, words) in [
+            (&["--step", "0"][..], &["--step", "must be positive"][..]),
+            (&["--step", "-0.02"], &["--step", "must be positive"]),
+            (&["--stop", "abc"], &["--stop", "\"abc\" is not a number"]),
+            (&["--coast", "-1"], &["--coast", "non-negative"]),
+            (&["--csv-every", "inf"], &["--csv-every", "must be finite"]),
+            (&["--bias-u-m", "NaN"], &["--bias-u-m", "must be finite"]),
+            (&["--bias-u-m", "0", "--bias-stages", "1,x"], &["--bias-stages", "comma-separated list"]),
+            (&["--set", "novalue"], &["--set", "expected NAME=VALUE"]),
+            (&["--coupling", "newton"], &["--coupling", "gauss-seidel", "jacobi"]),
+        ] {
+            let (kind, text) = error(args);
+            assert!(matches!(kind, ErrorKind::ValueValidation | ErrorKind::InvalidValue), "{args:?}: {kind:?} {text}");
+            for w in words {
+                assert!(text.contains(w), "{args:?}: {w:?} not in {text}");
+            }
+        }
+        assert_eq!(error(&["--nope"]).0, ErrorKind::UnknownArgument);
+        assert_eq!(error(&["--step"]).0, ErrorKind::InvalidValue);
+        assert_eq!(error(&["--help"]).0, ErrorKind::DisplayHelp);
+    }
 }

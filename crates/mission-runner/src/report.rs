@@ -281,3 +281,130 @@ pub fn summary_json(r: &RunResult, info: &RunInfo) -> Result<String, serde_json:
     text.push('\n');
     Ok(text)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmu::CallError;
+    use microlauncher::fmi::types::fmi2Status;
+    use microlauncher::mission::Summary;
+    use serde_json::{json, Value as Json};
+
+    fn sample(t: f64, phase: i32, stage: i32, thrust_n: f64, mach: f64) -> Sample {
+        Sample {
+            time_s: t,
+            phase,
+            stage,
+            thrust_n,
+            mach,
+            altitude_m: 1000.0 * t,
+            speed_m_s: 300.0 + t,
+            mass_kg: 900.0 - t,
+            propellant_kg: 500.0 - t,
+            dynamic_pressure_pa: 2000.0 + t,
+            semi_major_axis_m: 6.9e6,
+            eccentricity: 0.001,
+            inclination_rad: 1.4,
+            perigee_altitude_m: 4.9e5,
+            apogee_altitude_m: 5.0e5,
+            ..Sample::default()
+        }
+    }
+
+    /// A failed run with every part of the file filled: the parsed file has every key, in
+    /// the file's order, with the run's values (non-finite ones as null, text escaped).
+    #[test]
+    fn summary_json_parses_to_the_run_values_in_the_key_order() {
+        let mut summary = Summary::default();
+        let samples = [sample(0.0, 1, 1, 1e4, 0.0), sample(1.5, 2, 1, 1e4, 1.2), sample(3.0, 8, 2, 0.0, 2.0)];
+        for s in &samples {
+            summary.push(s);
+        }
+        let mut at_end = samples[2];
+        at_end.apogee_altitude_m = f64::INFINITY;
+        let message = "quote \" backslash \\ newline \n tab \t control \u{1} é";
+        let r = RunResult {
+            summary: summary.clone(),
+            stop_reason: StopReason::StepFailed,
+            failure: Some(CallError {
+                call: "LauncherPlant: fmi2DoStep(t = 3, h = 0.02)".into(),
+                status: fmi2Status::fmi2Discard,
+                log: vec![LogLine { instance: "LauncherPlant".into(), status: "fmi2Discard", category: "logStatusDiscard".into(), message: message.into() }],
+            }),
+            extremes: Some(Extremes { from_s: 3.0, to_s: 3.0, min_altitude_m: 3000.0, min_time_s: 3.0, max_altitude_m: 3000.0, max_time_s: 3.0 }),
+            at_end_of_mission: Some(at_end),
+            steps: 150,
+            wall_s: 0.5,
+        };
+        let sets = vec![("guidance.k3".to_string(), "2".to_string()), ("a\"b".to_string(), "x\\y".to_string())];
+        let finals = vec![
+            ("mass".to_string(), Some(Value::Real(897.0))),
+            ("stage".to_string(), Some(Value::Integer(2))),
+            ("engine.cutoff".to_string(), Some(Value::Boolean(true))),
+            ("label".to_string(), Some(Value::String("two\nlines".into()))),
+            ("orbit.apogee_altitude".to_string(), Some(Value::Real(f64::NAN))),
+            ("missing".to_string(), None),
+        ];
+        let info = RunInfo { step_s: 0.02, coupling: "gauss-seidel", stop_s: 7000.0, coast_s: 0.0, sets: &sets, plant_fmu: "dist/P.fmu", controller_fmu: "dir with \"quotes\"", final_outputs: &finals };
+        let text = summary_json(&r, &info).unwrap();
+        assert!(text.ends_with("}\n"));
+        let doc: Json = serde_json::from_str(&text).unwrap();
+        let l = &samples[2];
+        let orbit = |s: &Sample, apogee: Json| {
+            json!({"time_s": s.time_s, "semi_major_axis_m": s.semi_major_axis_m, "eccentricity": s.eccentricity,
+                   "inclination_deg": s.inclination_rad.to_degrees(), "perigee_altitude_m": s.perigee_altitude_m,
+                   "apogee_altitude_m": apogee, "mean_altitude_m": if apogee.is_null() { Json::Null } else { json!(0.5 * (s.perigee_altitude_m + s.apogee_altitude_m)) },
+                   "altitude_m": s.altitude_m, "speed_m_s": s.speed_m_s})
+        };
+        let (q, tq, hq, mq) = summary.max_dynamic_pressure;
+        let want = [
+            ("fmus", json!({"plant": "dist/P.fmu", "controller": "dir with \"quotes\""})),
+            ("options", json!({"step_s": 0.02, "coupling": "gauss-seidel", "stop_s": 7000.0, "coast_s": 0.0, "set": {"guidance.k3": "2", "a\"b": "x\\y"}})),
+            ("stop_reason", json!("step_failed")),
+            ("failure", json!(r.failure.as_ref().unwrap().to_string())),
+            ("failure_detail", json!({"call": "LauncherPlant: fmi2DoStep(t = 3, h = 0.02)", "status": "fmi2Discard",
+                "log": [{"instance": "LauncherPlant", "status": "fmi2Discard", "category": "logStatusDiscard", "message": message}]})),
+            ("end_time_s", json!(3.0)),
+            ("steps", json!(150)),
+            ("samples", json!(3)),
+            ("wall_time_s", json!(0.5)),
+            ("real_time_factor", json!(6.0)),
+            ("end_of_mission_s", json!(3.0)),
+            ("phase_changes", json!([{"time_s": 0.0, "phase": 1, "name": Phase::from_index(1).unwrap().name()},
+                                     {"time_s": 1.5, "phase": 2, "name": Phase::from_index(2).unwrap().name()},
+                                     {"time_s": 3.0, "phase": 8, "name": Phase::from_index(8).unwrap().name()}])),
+            ("stage_changes", json!([{"time_s": 0.0, "stage": 1}, {"time_s": 3.0, "stage": 2}])),
+            ("thrust_changes", json!([{"time_s": 0.0, "burning": true}, {"time_s": 3.0, "burning": false}])),
+            ("mach_one_s", json!(1.5)),
+            ("max_dynamic_pressure", json!({"pa": q, "time_s": tq, "altitude_m": hq, "mach": mq})),
+            ("final_orbit", orbit(l, json!(l.apogee_altitude_m))),
+            ("orbit_at_end_of_mission", orbit(&at_end, Json::Null)),
+            ("propellant_left_kg", json!(l.propellant_kg)),
+            ("final_stage", json!(2)),
+            ("final_mass_kg", json!(l.mass_kg)),
+            ("final_phase", json!(8)),
+            ("max_abs_alpha", json!(summary.max_abs_alpha_rad)),
+            ("max_abs_beta", json!(summary.max_abs_beta_rad)),
+            ("final_outputs", json!({"mass": 897.0, "stage": 2, "engine.cutoff": true, "label": "two\nlines", "orbit.apogee_altitude": null, "missing": null})),
+            ("altitude_extremes_after_cutoff", json!({"from_s": 3.0, "to_s": 3.0, "min_altitude_m": 3000.0, "min_time_s": 3.0,
+                "max_altitude_m": 3000.0, "max_time_s": 3.0, "mean_altitude_m": 3000.0, "spread_m": 0.0})),
+        ];
+        let obj = doc.as_object().unwrap();
+        assert_eq!(obj.len(), want.len(), "the keys: {:?}", obj.keys().collect::<Vec<_>>());
+        for (k, v) in &want {
+            assert_eq!(&doc[*k], v, "{k}");
+        }
+        // The order: every top-level key starts a line of its own, in `want`'s order; the
+        // ordered objects inside keep theirs.
+        let at = |needle: &str| text.find(needle).unwrap_or_else(|| panic!("{needle} not in {text}"));
+        let top: Vec<usize> = want.iter().map(|(k, _)| at(&format!("\n  \"{k}\":"))).collect();
+        assert!(top.windows(2).all(|w| w[0] < w[1]), "top-level key order");
+        assert!(at("\"guidance.k3\"") < at("\"a\\\"b\""), "--set order");
+        let outputs = &text[at("\n  \"final_outputs\":")..];
+        let fo: Vec<usize> = ["mass", "stage", "engine.cutoff", "label", "orbit.apogee_altitude", "missing"]
+            .iter()
+            .map(|k| outputs.find(&format!("\"{k}\": ")).unwrap())
+            .collect();
+        assert!(fo.windows(2).all(|w| w[0] < w[1]), "final_outputs order");
+    }
+}
