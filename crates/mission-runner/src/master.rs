@@ -84,7 +84,7 @@ pub enum MasterError {
     #[error("--set {name}: {instance}.{name} is an {causality} variable, not a parameter")]
     SetNotParameter { name: String, instance: String, causality: &'static str },
     #[error("--set {name}={value}")]
-    SetFailed { name: String, value: String, source: FmuError },
+    SetFailed { name: String, value: String, source: Box<FmuError> },
     #[error("--set {name}: no FMU has a parameter of that name{}", if similar.is_empty() { String::new() } else { format!(" (similar: {})", similar.join(", ")) })]
     UnknownParameter { name: String, similar: Vec<String> },
     #[error("the communication step must be positive (got {0})")]
@@ -765,7 +765,7 @@ impl Master {
                 if v.causality != Causality::Parameter {
                     return Err(MasterError::SetNotParameter { name: name.clone(), instance: inst.name.clone(), causality: v.causality.name() });
                 }
-                inst.set_from_text(name, value).map_err(|e| MasterError::SetFailed { name: name.clone(), value: value.clone(), source: e })?;
+                inst.set_from_text(name, value).map_err(|e| MasterError::SetFailed { name: name.clone(), value: value.clone(), source: Box::new(e) })?;
                 found = true;
             }
             if !found {
