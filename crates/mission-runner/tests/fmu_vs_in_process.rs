@@ -271,3 +271,26 @@ fn index_time_passes_k_h_as_the_communication_points() {
         assert_eq!(s.time_s.to_bits(), (k as f64 * REFERENCE_STEP_S).to_bits());
     }
 }
+
+/// A message the plant FMU logs (through the runner's C logger shim) reaches the typed error
+/// of the call that failed: call, status and the log line, text intact.
+#[test]
+fn a_refused_parameter_is_a_call_error_with_the_fmus_message() {
+    use microlauncher::fmi::types::fmi2Status;
+    use mission_runner::fmu::{FmuError, Instance};
+    let tmp = TempDir::new("mission-runner-log").unwrap();
+    let plant = Fmu::open(&fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant")).unwrap();
+    let inst = Instance::new(plant, "LauncherPlant", false, false).unwrap();
+    let e = inst.set_from_text("initial.latitude", "500").unwrap_err();
+    let FmuError::Call(c) = &e else { panic!("not a call error: {e:?}") };
+    assert_eq!((c.call.as_str(), c.status), ("LauncherPlant: fmi2SetReal", fmi2Status::fmi2Error));
+    assert_eq!(c.log.len(), 1, "{:?}", c.log);
+    let l = &c.log[0];
+    assert_eq!((l.instance.as_str(), l.status, l.category.as_str()), ("LauncherPlant", "fmi2Error", "logStatusError"));
+    assert!(l.message.contains("initial.latitude") && l.message.contains("500"), "{}", l.message);
+    assert!(e.to_string().starts_with("LauncherPlant: fmi2SetReal returned fmi2Error\n    [LauncherPlant] fmi2Error logStatusError: "), "{e}");
+    // A value the variable's type cannot take is refused before any call, naming it.
+    let e = inst.set_from_text("initial.latitude", "north").unwrap_err();
+    assert_eq!(e.to_string(), "initial.latitude is Real parameter: cannot read \"north\" as a number");
+    assert!(matches!(inst.get("no.such.variable"), Err(FmuError::NoVariable { .. })));
+}
