@@ -22,6 +22,7 @@
 use std::collections::HashMap;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
 use std::fmt;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
@@ -536,8 +537,8 @@ impl fmt::Display for LogLine {
     }
 }
 
-/// Where the logger callback puts the messages of one instance (its component
-/// environment). Keeps the last [`LogBuffer::KEEP`] lines; echoes every line to stderr
+/// Where the logger puts the messages of one instance (inside its component environment,
+/// [`LoggerEnv`]). Keeps the last [`LogBuffer::KEEP`] lines; echoes every line to stderr
 /// as it arrives with `echo` (`--verbose`), and every warning always.
 #[derive(Default)]
 pub struct LogBuffer {
@@ -555,7 +556,9 @@ impl LogBuffer {
         // Warnings are printed whatever `echo` says: the call that logged one succeeds
         // ([`call_succeeded`]), so no error report would show it.
         if self.echo || line.status == "fmi2Warning" {
-            eprintln!("{line}");
+            // Not eprintln!: this runs inside the C logger, where a panic (a closed stderr)
+            // would abort the process.
+            let _ = writeln!(std::io::stderr(), "{line}");
         }
         if let Ok(mut l) = self.lines.lock() {
             if l.len() == Self::KEEP {
@@ -879,9 +882,15 @@ impl Instance {
         self.check(|| "fmi2SetBoolean".into(), s).map(|_| ())
     }
 
+    /// `fmi2SetString`.
+    ///
+    /// # Panics
+    /// If a value contains a NUL character, which a C string cannot hold: the master passes
+    /// the strings it read from an FMU (C strings), and [`Instance::set_from_text`] refuses
+    /// such a text with an error first.
     pub fn set_string(&self, vrs: &[fmi2ValueReference], v: &[&str]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), v.len());
-        let c: Vec<CString> = v.iter().map(|s| CString::new(*s).unwrap_or_default()).collect();
+        let c: Vec<CString> = v.iter().map(|s| CString::new(*s).expect("a String value without NUL")).collect();
         let p: Vec<fmi2String> = c.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: arrays of the given length of valid strings.
         let s = unsafe { (self.fmu.fns.set_string)(self.comp, vrs.as_ptr(), vrs.len(), p.as_ptr()) };
@@ -939,6 +948,7 @@ impl Instance {
                 };
                 Ok(self.set_boolean(&r, &[x])?)
             }
+            VarType::String if text.contains('\0') => Err(FmuError::Nul { what: "String value", text: text.to_string() }),
             VarType::String => Ok(self.set_string(&r, &[text])?),
         }
     }
