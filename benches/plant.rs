@@ -105,6 +105,7 @@ fn part_one(reps: usize) {
         aero: plant.aero_tables(),
         segment: &segment,
         frames: plant.frames(),
+        earth: &plant.config().earth,
         settings: &plant.config().formulation,
         commands: plant.commands(),
     };

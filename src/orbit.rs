@@ -27,9 +27,15 @@ pub struct OrbitalElements {
     pub specific_energy_j_kg: f64,
 }
 
-/// Elements of the osculating orbit through `r_eci_m`, `v_eci_m_s`.
+/// Elements of the osculating orbit through `r_eci_m`, `v_eci_m_s` on the reference Earth.
 pub fn elements_from_state(r_eci_m: &Vector3<f64>, v_eci_m_s: &Vector3<f64>) -> OrbitalElements {
-    let mu = EARTH_GM_M3_S2;
+    elements_from_state_on(EARTH_GM_M3_S2, EARTH_EQUATORIAL_RADIUS_M, r_eci_m, v_eci_m_s)
+}
+
+/// Elements of the osculating orbit through `r_eci_m`, `v_eci_m_s` for the gravitational
+/// parameter `gm_m3_s2` [m^3/s^2], the altitudes above `equatorial_radius_m` [m].
+pub fn elements_from_state_on(gm_m3_s2: f64, equatorial_radius_m: f64, r_eci_m: &Vector3<f64>, v_eci_m_s: &Vector3<f64>) -> OrbitalElements {
+    let mu = gm_m3_s2;
     let r = r_eci_m.norm();
     let v2 = v_eci_m_s.norm_squared();
     let energy = 0.5 * v2 - mu / r;
@@ -39,10 +45,10 @@ pub fn elements_from_state(r_eci_m: &Vector3<f64>, v_eci_m_s: &Vector3<f64>) -> 
     let a = -mu / (2.0 * energy);
     let inclination_rad = (h.z / h.norm()).clamp(-1.0, 1.0).acos();
     let (perigee, apogee) = if e < 1.0 {
-        (a * (1.0 - e) - EARTH_EQUATORIAL_RADIUS_M, a * (1.0 + e) - EARTH_EQUATORIAL_RADIUS_M)
+        (a * (1.0 - e) - equatorial_radius_m, a * (1.0 + e) - equatorial_radius_m)
     } else {
         let p = h.norm_squared() / mu;
-        (p / (1.0 + e) - EARTH_EQUATORIAL_RADIUS_M, f64::INFINITY)
+        (p / (1.0 + e) - equatorial_radius_m, f64::INFINITY)
     };
     // Eccentric anomaly: e cos E = 1 - r/a, e sin E = r.v / sqrt(mu a).
     let eccentric_anomaly_rad = if e < 1.0 && a > 0.0 {

@@ -12,13 +12,13 @@ use serde::{Deserialize, Serialize};
 use crate::dynamics::loads::AeroTables;
 use crate::dynamics::rhs::{derivative, evaluate, Evaluation};
 use crate::dynamics::{FormulationSettings, LaunchFrames, LaunchSite, PaperState, RhsContext, StateVector};
-use crate::environment::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_ROTATION_RATE_RAD_S};
+use crate::environment::earth::EarthModel;
 use crate::frames::{
     aero_angles_from_matrix, body_from_geographic, body_from_start, start_angles_from_matrix, velocity_from_geographic,
     StartAngles,
 };
 use crate::integration::{rk4_step_from_first_stage, substeps};
-use crate::orbit::{elements_from_state, OrbitalElements};
+use crate::orbit::{elements_from_state_on, OrbitalElements};
 use crate::vehicle::actuators::{Commands, Deflections};
 use crate::vehicle::{VehicleParams, VehicleSegment};
 
@@ -26,7 +26,8 @@ use crate::vehicle::{VehicleParams, VehicleSegment};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InitialConditions {
-    /// Geocentric latitude of the pad [rad] (paper: 0).
+    /// Geocentric latitude of the pad [rad] (paper: 0). (These initial conditions keep the
+    /// paper's sphere: the geodetic pad of a general start is another initial state.)
     pub latitude_rad: f64,
     /// Longitude of the pad [rad].
     pub longitude_rad: f64,
@@ -35,7 +36,8 @@ pub struct InitialConditions {
     /// the ascent (a due-north launch from the rotating equator gives about 86 deg); the
     /// injection's inclination feedback (35) trims the rest.
     pub azimuth_rad: f64,
-    /// Altitude above the equatorial radius [m] (paper: 1 m).
+    /// Height above the equatorial radius `earth.equatorial_radius_m`, `r - a` [m]
+    /// (paper: 1 m); equal to the height above the ellipsoid on the equator only.
     pub altitude_m: f64,
     /// Earth-relative speed along the vehicle axis [m/s] (paper: 1 m/s).
     pub speed_m_s: f64,
@@ -90,6 +92,8 @@ pub struct PlantConfig {
     pub max_step_s: f64,
     pub formulation: FormulationSettings,
     pub failure: FailureLimits,
+    /// Gravitation constants, ellipsoid and rotation rate (the reference mission's by default).
+    pub earth: EarthModel,
 }
 
 impl PlantConfig {
@@ -101,12 +105,14 @@ impl PlantConfig {
             max_step_s: 0.02,
             formulation: FormulationSettings::default(),
             failure: FailureLimits::default(),
+            earth: EarthModel::reference(),
         }
     }
 
     /// Checks the configuration; the error names the offending field.
     pub fn validate(&self) -> Result<(), String> {
         self.vehicle.validate().map_err(|e| format!("vehicle.{e}"))?;
+        self.earth.validate()?;
         let ic = &self.initial;
         let finite = [
             ("initial.latitude", ic.latitude_rad),
@@ -190,7 +196,14 @@ impl std::fmt::Display for FlightFailure {
 pub struct PlantOutputs {
     pub time_s: f64,
     pub state: PaperState,
+    /// Geometric height above the reference ellipsoid [m] (the atmosphere's altitude; the
+    /// ground is at 0).
     pub altitude_m: f64,
+    /// Geodetic latitude [rad] (of the ellipsoid's normal; `state.latitude_rad` is the
+    /// geocentric one).
+    pub geodetic_latitude_rad: f64,
+    /// Geocentric height `r - a` above the equatorial radius [m] (`state.radius_m - a`).
+    pub geocentric_altitude_m: f64,
     pub mach: f64,
     pub dynamic_pressure_pa: f64,
     pub mass_kg: f64,
@@ -253,11 +266,10 @@ impl Plant {
     pub fn new(config: PlantConfig) -> Result<Self, String> {
         config.validate()?;
         let ic = config.initial;
-        let frames = LaunchFrames::new(LaunchSite {
-            latitude_rad: ic.latitude_rad,
-            longitude_rad: ic.longitude_rad,
-            azimuth_rad: ic.azimuth_rad,
-        });
+        let frames = LaunchFrames::with_rotation_rate(
+            LaunchSite { latitude_rad: ic.latitude_rad, longitude_rad: ic.longitude_rad, azimuth_rad: ic.azimuth_rad },
+            config.earth.rotation_rate_rad_s,
+        );
         let breakpoints = config.vehicle.breakpoint_times();
         let segments = piece_table(&config.vehicle, &breakpoints);
         // The stage is right-continuous, so a piece's is the one at the breakpoint it starts at.
@@ -266,7 +278,7 @@ impl Plant {
             .map(|t| config.vehicle.stage_number(t))
             .collect();
         let aero = AeroTables::new(&config.vehicle.aero);
-        let state = initial_state(&ic, &frames).to_vector();
+        let state = initial_state(&ic, &frames, &config.earth).to_vector();
         let mut plant = Plant {
             config,
             frames,
@@ -423,7 +435,20 @@ impl Plant {
 
     /// The failure criteria after a sub-step ending at `t_s` in state `x`.
     fn check_flight(&self, x: &StateVector, t_s: f64) -> Result<(), FlightFailure> {
-        let altitude_m = x[5] - EARTH_EQUATORIAL_RADIUS_M;
+        // The height above the ellipsoid is never below the height above the equatorial
+        // radius (the ellipsoid lies inside that sphere): the conversion is only needed
+        // when the latter is below a limit.
+        let earth = &self.config.earth;
+        let above_sphere_m = x[5] - earth.equatorial_radius_m;
+        let needs_height = above_sphere_m < 0.0
+            || (self.cut_off_at_s.is_some() && above_sphere_m < self.config.failure.reentry_altitude_m)
+            || x[17].abs().max(x[16].abs()) >= self.config.failure.tumbling_incidence_rad - 1e-9;
+        let altitude_m = if needs_height {
+            let (s, c) = x[3].sin_cos();
+            earth.height_above_ellipsoid_m(x[5] * c, x[5] * s)
+        } else {
+            above_sphere_m
+        };
         if altitude_m < 0.0 {
             return Err(FlightFailure::GroundImpact { time_s: t_s });
         }
@@ -495,6 +520,7 @@ impl Plant {
             aero: &self.aero,
             segment,
             frames: &self.frames,
+            earth: &self.config.earth,
             settings: &self.config.formulation,
             commands: self.commands,
         }
@@ -516,17 +542,22 @@ impl Plant {
         let loads = evaluation.loads;
         let s = PaperState::from_vector(&self.state);
         let (position_eci_m, velocity_eci_m_s) = inertial_state(&s, &self.frames, self.time_s);
+        let earth = &self.config.earth;
+        let (sp, cp) = s.latitude_rad.sin_cos();
+        let geodetic = earth.geodetic_from_axial(s.radius_m * cp, s.radius_m * sp);
         self.outputs = PlantOutputs {
             time_s: self.time_s,
             state: s,
             altitude_m: loads.altitude_m,
+            geodetic_latitude_rad: geodetic.latitude_rad,
+            geocentric_altitude_m: s.radius_m - earth.equatorial_radius_m,
             mach: loads.mach,
             dynamic_pressure_pa: loads.dynamic_pressure_pa,
             mass_kg: loads.mass.mass_kg,
             thrust_n: loads.thrust_n,
             stage: self.stage(),
             engine_cut_off: self.cut_off_at_s.is_some(),
-            orbit: elements_from_state(&position_eci_m, &velocity_eci_m_s),
+            orbit: elements_from_state_on(earth.gm_m3_s2, earth.equatorial_radius_m, &position_eci_m, &velocity_eci_m_s),
             position_eci_m,
             velocity_eci_m_s,
             axial_acceleration_m_s2: loads.force_body_n.x / loads.mass.mass_kg,
@@ -565,8 +596,9 @@ fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> Vec<VehicleSegme
 /// The paper's state at lift-off from the initial conditions: start-frame attitude
 /// (phi, psi, theta) = (0, 0, theta_0), velocity along the body axis, body rates equal to
 /// the Earth's rotation (the vehicle stands on the rotating pad), geographic and
-/// aerodynamic angles computed from the attitude matrices.
-pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames) -> PaperState {
+/// aerodynamic angles computed from the attitude matrices. The pad is at `earth`'s
+/// equatorial radius plus `ic.altitude_m`.
+pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames, earth: &EarthModel) -> PaperState {
     let start = StartAngles { roll_phi_rad: 0.0, yaw_psi_rad: 0.0, pitch_theta_rad: ic.pitch_rad };
     let a_bs = body_from_start(&start);
     let mut s = PaperState {
@@ -575,7 +607,7 @@ pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames) -> PaperStat
         track_chi_rad: -ic.azimuth_rad,
         latitude_rad: ic.latitude_rad,
         longitude_rad: ic.longitude_rad,
-        radius_m: EARTH_EQUATORIAL_RADIUS_M + ic.altitude_m,
+        radius_m: earth.equatorial_radius_m + ic.altitude_m,
         body_rate_rad_s: a_bs * frames.earth_rate_start_rad_s,
         start,
         deflections: Deflections::default(),
@@ -597,7 +629,7 @@ pub fn inertial_state(s: &PaperState, frames: &LaunchFrames, t_s: f64) -> (Vecto
     let v = s.speed_m_s;
     let r = s.radius_m;
     let v_rel_g = Vector3::new(v * cg * cc, v * sg, -v * cg * sc);
-    let transport_g = Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S * r * s.latitude_rad.cos());
+    let transport_g = Vector3::new(0.0, 0.0, frames.earth_rotation_rate_rad_s * r * s.latitude_rad.cos());
     let a_ig = a_gi.transpose();
     (a_ig * Vector3::new(0.0, r, 0.0), a_ig * (v_rel_g + transport_g))
 }
@@ -617,9 +649,9 @@ pub fn paper_state_from_inertial(
     let r = position_eci_m.norm();
     let latitude_rad = (position_eci_m.z / r).asin();
     let inertial_longitude = position_eci_m.y.atan2(position_eci_m.x);
-    let longitude_rad = inertial_longitude - EARTH_ROTATION_RATE_RAD_S * t_s;
+    let longitude_rad = inertial_longitude - frames.earth_rotation_rate_rad_s * t_s;
     let a_gi = frames.geographic_from_eci(latitude_rad, longitude_rad, t_s);
-    let omega = Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S);
+    let omega = Vector3::new(0.0, 0.0, frames.earth_rotation_rate_rad_s);
     let v_rel_g = a_gi * (velocity_eci_m_s - omega.cross(position_eci_m));
     let speed_m_s = v_rel_g.norm();
     let climb_gamma_rad = (v_rel_g.y / speed_m_s).asin();

@@ -145,7 +145,7 @@ fn torque_free_body_keeps_its_angular_momentum() {
     config.formulation.gravity = GravityModel::None;
     config.max_step_s = 1e-3;
     let frames = launch_frames();
-    let mut s = microlauncher::plant::initial_state(&config.initial, &frames);
+    let mut s = microlauncher::plant::initial_state(&config.initial, &frames, &config.earth);
     s.start.pitch_theta_rad = 0.3;
     s.start.yaw_psi_rad = 0.1;
     s.start.roll_phi_rad = -0.2;

@@ -12,7 +12,6 @@
 use nalgebra::Vector3;
 
 use crate::environment::atmosphere::{us76, AtmosphereSample};
-use crate::environment::constants::EARTH_EQUATORIAL_RADIUS_M;
 use crate::vehicle::actuators::Deflections;
 use crate::vehicle::propulsion::{thrust_loads, thrust_n};
 use crate::vehicle::aerodynamics::AeroCoefficients;
@@ -36,8 +35,9 @@ pub const AERO_POLYNOMIAL_ANGLE_LIMIT_RAD: f64 = 0.3490658503988659; // 20 deg
 pub struct LoadsInput {
     /// Time on the vehicle's tables [s] (the mission time until an engine cut-off).
     pub table_time_s: f64,
-    /// Distance from the Earth's centre [m]; the altitude is `radius - R_equatorial`.
-    pub radius_m: f64,
+    /// Geometric height above the reference ellipsoid [m] (the atmosphere's altitude;
+    /// `environment::earth::EarthModel::height_above_ellipsoid_m`).
+    pub altitude_m: f64,
     /// Speed relative to the air (Earth-relative, no wind) [m/s].
     pub airspeed_m_s: f64,
     /// Incidence alpha [rad] (velocity in body axes is V [c_a c_b, -s_a c_b, s_b]).
@@ -86,7 +86,7 @@ where
 {
     let t = input.table_time_s;
     let mass = segment.mass_properties(t);
-    let altitude_m = input.radius_m - EARTH_EQUATORIAL_RADIUS_M;
+    let altitude_m = input.altitude_m;
     let atmosphere = us76(altitude_m);
     let v = input.airspeed_m_s;
     let mach = v / atmosphere.speed_of_sound_m_s;

@@ -63,8 +63,8 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::loads::{body_loads_tabulated, body_rate_derivative, AeroTables, BodyLoads, LoadsInput};
 use super::state::{PaperState, StateVector};
-use crate::environment::constants::{EARTH_GM_M3_S2, EARTH_ROTATION_RATE_RAD_S};
-use crate::environment::gravity::{j2_gravity, j2_gravity_sc};
+use crate::environment::constants::EARTH_ROTATION_RATE_RAD_S;
+use crate::environment::earth::EarthModel;
 use crate::frames::{
     body_from_geographic_sc, body_from_start, body_from_start_sc, body_from_velocity_sc, geographic_angles_from_matrix,
     geographic_from_ecef, start_from_geographic, velocity_from_geographic_sc, GeographicAngles,
@@ -91,20 +91,29 @@ pub struct LaunchFrames {
     pub start_from_eci: Matrix3<f64>,
     /// The Earth's rotation vector in start-frame components [rad/s].
     pub earth_rate_start_rad_s: Vector3<f64>,
+    /// The Earth's rotation rate Omega relative to inertial space [rad/s] (ECEF turns by
+    /// `Omega t` about the ECI z axis).
+    pub earth_rotation_rate_rad_s: f64,
 }
 
 impl LaunchFrames {
+    /// The frames of `site` on the reference Earth (its rotation rate).
     pub fn new(site: LaunchSite) -> Self {
+        LaunchFrames::with_rotation_rate(site, EARTH_ROTATION_RATE_RAD_S)
+    }
+
+    /// The frames of `site` on an Earth turning at `earth_rotation_rate_rad_s` [rad/s].
+    pub fn with_rotation_rate(site: LaunchSite, earth_rotation_rate_rad_s: f64) -> Self {
         let start_from_eci = start_from_geographic(site.azimuth_rad)
             * geographic_from_ecef(site.latitude_rad, site.longitude_rad);
-        let earth_rate_start_rad_s = start_from_eci * Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S);
-        LaunchFrames { site, start_from_eci, earth_rate_start_rad_s }
+        let earth_rate_start_rad_s = start_from_eci * Vector3::new(0.0, 0.0, earth_rotation_rate_rad_s);
+        LaunchFrames { site, start_from_eci, earth_rate_start_rad_s, earth_rotation_rate_rad_s }
     }
 
     /// `A_GI`: ECI to the geographic frame at latitude `lat`, Earth-fixed longitude `lon`,
     /// mission time `t`.
     pub fn geographic_from_eci(&self, lat_rad: f64, lon_rad: f64, t_s: f64) -> Matrix3<f64> {
-        geographic_from_ecef(lat_rad, lon_rad + EARTH_ROTATION_RATE_RAD_S * t_s)
+        geographic_from_ecef(lat_rad, lon_rad + self.earth_rotation_rate_rad_s * t_s)
     }
 
     /// The geographic angles implied by the start-frame attitude at a given position.
@@ -129,26 +138,21 @@ pub enum GravityModel {
 }
 
 impl GravityModel {
-    /// Radial (outward) and northward components [m/s^2] at radius `r`, geocentric latitude `lat`.
-    pub fn radial_north_m_s2(self, radius_m: f64, latitude_rad: f64) -> (f64, f64) {
-        match self {
-            GravityModel::None => (0.0, 0.0),
-            GravityModel::PointMass => (-EARTH_GM_M3_S2 / (radius_m * radius_m), 0.0),
-            GravityModel::J2 => {
-                let g = j2_gravity(radius_m, latitude_rad);
-                (g.radial_m_s2, g.north_m_s2)
-            }
-        }
+    /// Radial (outward) and northward components [m/s^2] on `earth` at radius `r`,
+    /// geocentric latitude `lat`.
+    pub fn radial_north_m_s2(self, earth: &EarthModel, radius_m: f64, latitude_rad: f64) -> (f64, f64) {
+        let (s, c) = latitude_rad.sin_cos();
+        self.radial_north_sc_m_s2(earth, radius_m, s, c)
     }
 
     /// [`GravityModel::radial_north_m_s2`] from the sine and cosine of the latitude.
     #[inline]
-    pub fn radial_north_sc_m_s2(self, radius_m: f64, sin_latitude: f64, cos_latitude: f64) -> (f64, f64) {
+    pub fn radial_north_sc_m_s2(self, earth: &EarthModel, radius_m: f64, sin_latitude: f64, cos_latitude: f64) -> (f64, f64) {
         match self {
             GravityModel::None => (0.0, 0.0),
-            GravityModel::PointMass => (-EARTH_GM_M3_S2 / (radius_m * radius_m), 0.0),
+            GravityModel::PointMass => (-earth.gm_m3_s2 / (radius_m * radius_m), 0.0),
             GravityModel::J2 => {
-                let g = j2_gravity_sc(radius_m, sin_latitude, cos_latitude);
+                let g = earth.j2_gravity_sc(radius_m, sin_latitude, cos_latitude);
                 (g.radial_m_s2, g.north_m_s2)
             }
         }
@@ -191,6 +195,8 @@ pub struct RhsContext<'a> {
     /// The vehicle's tables on the current sub-step (frozen after a cut-off).
     pub segment: &'a VehicleSegment,
     pub frames: &'a LaunchFrames,
+    /// Gravitation constants, ellipsoid and rotation rate (the same rate as `frames`').
+    pub earth: &'a EarthModel,
     pub settings: &'a FormulationSettings,
     /// Commands u_l, u_m, u_n held over the communication step.
     pub commands: Commands,
@@ -230,16 +236,17 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let (sp, cp) = s.latitude_rad.sin_cos();
     let r = s.radius_m;
     let w = s.body_rate_rad_s;
-    let omega = EARTH_ROTATION_RATE_RAD_S;
+    let omega = ctx.earth.rotation_rate_rad_s;
 
-    // Loads in body axes (relations 10-12).
+    // Loads in body axes (relations 10-12), the air at the height above the ellipsoid.
+    let altitude_m = ctx.earth.height_above_ellipsoid_m(r * cp, r * sp);
     let loads = body_loads_tabulated(
         ctx.vehicle,
         ctx.aero,
         ctx.segment,
         &LoadsInput {
             table_time_s: t_s,
-            radius_m: r,
+            altitude_m,
             airspeed_m_s: v,
             alpha_rad: s.aero.incidence_alpha_rad,
             beta_rad: s.aero.sideslip_beta_rad,
@@ -255,7 +262,7 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let radius_rate = v * sg;
 
     // Accelerations in the geographic frame G = (north, up, east).
-    let (g_radial, g_north) = ctx.settings.gravity.radial_north_sc_m_s2(r, sp, cp);
+    let (g_radial, g_north) = ctx.settings.gravity.radial_north_sc_m_s2(ctx.earth, r, sp, cp);
     let g_g = Vector3::new(g_north, g_radial, 0.0);
     let centrifugal_g = Vector3::new(-sp, cp, 0.0) * (omega * omega * r * cp);
     let v_g = Vector3::new(v * cg * cc, v * sg, -v * cg * sc);

@@ -23,6 +23,7 @@
 use nalgebra::Vector3;
 
 use super::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_GM_M3_S2, EARTH_J2, EARTH_ROTATION_RATE_RAD_S};
+use super::earth::EarthModel;
 
 /// Gravity components in the local radial/north directions \[m/s^2\].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -45,17 +46,11 @@ pub fn j2_gravity(radius_m: f64, geocentric_latitude_rad: f64) -> GravityCompone
     j2_gravity_sc(radius_m, s, c)
 }
 
-/// [`j2_gravity`] from the sine and cosine of the geocentric latitude.
+/// [`j2_gravity`] from the sine and cosine of the geocentric latitude (the reference
+/// Earth's [`EarthModel::j2_gravity_sc`]).
 #[inline]
 pub fn j2_gravity_sc(radius_m: f64, s: f64, c: f64) -> GravityComponents {
-    let mu = EARTH_GM_M3_S2;
-    let re = EARTH_EQUATORIAL_RADIUS_M;
-    let r2 = radius_m * radius_m;
-    let q = (re / radius_m) * (re / radius_m);
-    GravityComponents {
-        radial_m_s2: -mu / r2 * (1.0 - 1.5 * EARTH_J2 * q * (3.0 * s * s - 1.0)),
-        north_m_s2: -3.0 * mu * EARTH_J2 * re * re * s * c / (r2 * r2),
-    }
+    EarthModel::reference().j2_gravity_sc(radius_m, s, c)
 }
 
 /// J2 gravitational acceleration \[m/s^2\] at `position_m` \[m\] in an Earth-centred frame

@@ -460,6 +460,7 @@ impl LauncherPlantFmu {
                 tumbling_min_dynamic_pressure_pa: p[23],
                 reentry_altitude_m: p[24],
             },
+            earth: crate::environment::earth::EarthModel::reference(),
         }
     }
 
