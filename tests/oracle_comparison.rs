@@ -1,22 +1,41 @@
 //! The paper's formulation against the independent inertial Cartesian/quaternion oracle
-//! (plant verification items 2-4).
+//! (plant verification items 2-4; issue 17, "What it must show", third bullet).
 //!
-//! Both integrate the same loads; the paper's formulation uses the derived quasi-velocity
-//! translational equations, (13)-(25), and the oracle ECI vectors and a quaternion.
+//! Both integrate the same vehicle loads; the paper's formulation uses the derived
+//! quasi-velocity translational equations, (13)-(25), and the oracle ECI vectors, a
+//! quaternion, its own gravitation, geodetic height, local frames and angle read-outs (see
+//! `verification::cartesian` for what it still shares). Every test compares position,
+//! speed, attitude, both angle sets and directly gamma, chi, alpha, beta*, mu, each against
+//! a bound at most 3x what the test measures (`Bounds`; the figures are printed).
+//!
+//! Mutations of `src/dynamics/rhs.rs` tried by hand (2026-12-19), and the tests that fail:
+//!
+//! | mutation | failing tests (first figure) |
+//! | --- | --- |
+//! | the northward J2 term deleted (`g_g = (0, g_radial, 0)`) | `a_revolution_on_an_80_deg_orbit_past_60_deg_of_latitude` (position 91 km against 2e-4 m), `open_loop_with_aerodynamics_from_flight` (speed 3.0e-8 against 4e-9) |
+//! | Coriolis, north component, sign flipped | the orbit (2 966 km), the aerodynamic open loop, `closed_loop_powered_ascent` (speed 1.6e-4 against 8e-5) |
+//! | Coriolis, up component, sign flipped | the orbit (2 856 km), `open_loop_60_s_with_prescribed_deflections` (24 m against 1.5 m), the aerodynamic open loop, the ascent (2.4 km against 120 m) |
+//! | Coriolis, east component, its up-velocity term's sign flipped | the orbit (7.1 km), the 60 s open loop (223 m), the aerodynamic open loop, the ascent (13.7 km), `step_halving_converges_at_fourth_order` |
+//! | Coriolis, east component, its north-velocity term's sign flipped | the orbit (ground impact at 2876 s), the aerodynamic open loop, the ascent (281 m against 120 m) |
+//!
+//! Before issue 17 the first mutation passed every test of this file (45 m -> 43 m of
+//! position against 604 m allowed): the runs ended below 4.5 deg of latitude.
 
 mod common;
 
-use common::{test_autopilot, without_aerodynamics, Measured};
+use common::{test_autopilot, without_aerodynamics, without_thrust, Measured};
 use microlauncher::dynamics::{GravityModel, PaperState};
 use microlauncher::frames::{
     body_from_start, geographic_angles_from_matrix, rotation_angle_between, start_angles_from_matrix,
 };
-use microlauncher::plant::{inertial_state, Plant, PlantConfig};
+use microlauncher::frames::{rot_x, rot_y, rot_z};
+use microlauncher::plant::{inertial_state, paper_state_from_inertial, Plant, PlantConfig};
+use nalgebra::{Matrix3, Vector3};
 use microlauncher::vehicle::actuators::Commands;
 use microlauncher::vehicle::VehicleParams;
 use microlauncher::verification::cartesian::{Oracle, OracleState};
 
-/// Worst disagreements over a run.
+/// Worst disagreements over a run (the angles in degrees, wrapped differences).
 #[derive(Debug, Default)]
 struct Disagreement {
     path_km: f64,
@@ -26,7 +45,95 @@ struct Disagreement {
     start_angles_deg: f64,
     geographic_angles_deg: f64,
     geographic_samples: usize,
+    /// Climb angle gamma (every sample).
+    gamma_deg: f64,
+    /// Track angle chi and bank mu: where the velocity is at least 1 deg off the vertical
+    /// (both are undefined on it).
+    chi_deg: f64,
+    mu_deg: f64,
+    heading_samples: usize,
+    /// Incidence alpha and sideslip beta* (every sample).
+    alpha_deg: f64,
+    beta_deg: f64,
+    /// The largest |geocentric latitude| flown [deg].
+    max_latitude_deg: f64,
 }
+
+/// The largest disagreement each quantity may show in one test: set at most 3x what the
+/// test measures (the measured figures are in each test's doc comment and printed).
+#[derive(Debug, Clone, Copy)]
+struct Bounds {
+    position_m: f64,
+    speed_rel: f64,
+    attitude_deg: f64,
+    start_angles_deg: f64,
+    geographic_angles_deg: f64,
+    gamma_deg: f64,
+    chi_deg: f64,
+    mu_deg: f64,
+    alpha_deg: f64,
+    beta_deg: f64,
+}
+
+/// [`open_loop_60_s_with_prescribed_deflections`]: measured 0.56 m, 5.4e-6, 2.1e-8 deg,
+/// 1.9e-8 deg, 1.1e-5 deg; gamma 0.014, chi 0.55, mu 0.55, alpha 0.0034, beta* 0.033 deg.
+const OPEN_LOOP_BOUNDS: Bounds = Bounds {
+    position_m: 1.5,
+    speed_rel: 1.5e-5,
+    attitude_deg: 6e-8,
+    start_angles_deg: 6e-8,
+    geographic_angles_deg: 3e-5,
+    gamma_deg: 0.04,
+    chi_deg: 1.5,
+    mu_deg: 1.5,
+    alpha_deg: 0.01,
+    beta_deg: 0.09,
+};
+/// [`open_loop_with_aerodynamics_from_flight`]: measured 4.5e-5 m, 1.4e-9, 3.3e-4 deg,
+/// 2.8e-4 deg, 4.0e-4 deg; gamma 6.8e-6, chi 1.5e-5, mu 8.6e-5, alpha 2.2e-4, beta* 3.4e-4 deg.
+const AERO_BOUNDS: Bounds = Bounds {
+    position_m: 1.2e-4,
+    speed_rel: 4e-9,
+    attitude_deg: 9e-4,
+    start_angles_deg: 8e-4,
+    geographic_angles_deg: 1.1e-3,
+    gamma_deg: 2e-5,
+    chi_deg: 4e-5,
+    mu_deg: 2.5e-4,
+    alpha_deg: 6e-4,
+    beta_deg: 9e-4,
+};
+/// [`closed_loop_powered_ascent`]: measured 45 m (over 604 km), 3.0e-5, 4.4e-3 deg, 4.4e-3 deg,
+/// 5.3e-3 deg; gamma 0.018, chi 1.19, mu 1.19 (both while the velocity is a few degrees off
+/// the vertical: see the regularisation in `dynamics::rhs`), alpha 0.014, beta* 0.025 deg.
+const ASCENT_BOUNDS: Bounds = Bounds {
+    position_m: 120.0,
+    speed_rel: 8e-5,
+    attitude_deg: 0.012,
+    start_angles_deg: 0.012,
+    geographic_angles_deg: 0.015,
+    gamma_deg: 0.05,
+    chi_deg: 3.0,
+    mu_deg: 3.0,
+    alpha_deg: 0.04,
+    beta_deg: 0.07,
+};
+/// [`a_revolution_on_an_80_deg_orbit_past_60_deg_of_latitude`]: measured 6.6e-5 m (over
+/// 45 200 km), 7.1e-14, 1.5e-12 deg, 1.3e-12 deg, 5.5e-10 deg; gamma 2.9e-12, chi 3.7e-10,
+/// mu 5.5e-10, alpha 3.1e-10, beta* 3.8e-10 deg.
+const ORBIT_BOUNDS: Bounds = Bounds {
+    position_m: 2e-4,
+    speed_rel: 2e-13,
+    attitude_deg: 4.5e-12,
+    start_angles_deg: 4e-12,
+    geographic_angles_deg: 1.6e-9,
+    gamma_deg: 9e-12,
+    chi_deg: 1.1e-9,
+    mu_deg: 1.6e-9,
+    alpha_deg: 9e-10,
+    beta_deg: 1.1e-9,
+};
+
 
 fn wrap(a: f64) -> f64 {
     microlauncher::guidance::wrap_pi(a)
@@ -46,7 +153,8 @@ fn fly_both_from(mut plant: Plant, t_end: f64, h: f64, law: &dyn Fn(&Measured) -
     let frames = *plant.frames();
     let mut t = plant.time_s();
     let vehicle = plant.config().vehicle.clone();
-    let mut oracle = Oracle::new(vehicle, GravityModel::J2, h, t, OracleState::from_paper(&plant.state(), &frames, t));
+    let gravity = plant.config().formulation.gravity;
+    let mut oracle = Oracle::on(plant.config().earth, vehicle, gravity, plant.config().max_step_s, t, OracleState::from_paper(&plant.state(), &frames, t));
     let mut d = Disagreement::default();
     let n = ((t_end - t) / h).round() as usize;
     for _ in 0..n {
@@ -58,17 +166,20 @@ fn fly_both_from(mut plant: Plant, t_end: f64, h: f64, law: &dyn Fn(&Measured) -
         plant.step(h).unwrap();
         oracle.step(h);
         t = plant.time_s();
-        compare(&mut d, &plant.state(), &oracle.state(), &plant, t);
+        compare(&mut d, &plant.state(), &oracle, &plant, t);
     }
     (d, plant)
 }
 
-fn compare(d: &mut Disagreement, s: &PaperState, o: &OracleState, plant: &Plant, t: f64) {
+fn compare(d: &mut Disagreement, s: &PaperState, oracle: &Oracle, plant: &Plant, t: f64) {
+    let o = oracle.state();
+    let earth = &oracle.earth;
     let frames = plant.frames();
     let (r, _) = inertial_state(s, frames, t);
     d.position_m = d.position_m.max((r - o.position_eci_m).norm());
-    let v_o = o.velocity_rel_earth_eci_m_s().norm();
+    let v_o = o.velocity_rel_earth_on(earth).norm();
     d.speed_rel = d.speed_rel.max((s.speed_m_s - v_o).abs() / v_o);
+    d.max_latitude_deg = d.max_latitude_deg.max(s.latitude_rad.abs().to_degrees());
     let a_bi_paper = body_from_start(&s.start) * frames.start_from_eci;
     let a_bi_oracle = o.body_from_eci();
     d.attitude_deg = d.attitude_deg.max(rotation_angle_between(&a_bi_paper, &a_bi_oracle).to_degrees());
@@ -96,15 +207,39 @@ fn compare(d: &mut Disagreement, s: &PaperState, o: &OracleState, plant: &Plant,
         d.geographic_angles_deg = dg.iter().fold(d.geographic_angles_deg, |m, x| m.max(x.abs().to_degrees()));
         d.geographic_samples += 1;
     }
+    // The flight-path and aerodynamic angles, read off the oracle's own vectors.
+    let a = o.flight_angles(earth);
+    let deg = |x: f64| wrap(x).abs().to_degrees();
+    d.gamma_deg = d.gamma_deg.max(deg(s.climb_gamma_rad - a.climb_gamma_rad));
+    d.alpha_deg = d.alpha_deg.max(deg(s.aero.incidence_alpha_rad - a.alpha_rad));
+    d.beta_deg = d.beta_deg.max(deg(s.aero.sideslip_beta_rad - a.beta_rad));
+    if a.climb_gamma_rad.abs() < 89f64.to_radians() {
+        d.chi_deg = d.chi_deg.max(deg(s.track_chi_rad - a.track_chi_rad));
+        d.mu_deg = d.mu_deg.max(deg(s.aero.bank_mu_rad - a.mu_rad));
+        d.heading_samples += 1;
+    }
 }
 
-fn assert_agree(what: &str, d: &Disagreement) {
+fn assert_within(what: &str, d: &Disagreement, b: &Bounds) {
     println!("{what}: {d:?}");
-    assert!(d.position_m <= 1.0 * d.path_km, "{what}: position {} m over {} km", d.position_m, d.path_km);
-    assert!(d.speed_rel <= 1e-4, "{what}: speed {}", d.speed_rel);
-    assert!(d.attitude_deg <= 0.01, "{what}: attitude {} deg", d.attitude_deg);
-    assert!(d.start_angles_deg <= 0.01, "{what}: start angles {} deg", d.start_angles_deg);
-    assert!(d.geographic_angles_deg <= 0.01, "{what}: geographic angles {} deg", d.geographic_angles_deg);
+    let rows = [
+        ("position [m]", d.position_m, b.position_m),
+        ("speed [relative]", d.speed_rel, b.speed_rel),
+        ("attitude [deg]", d.attitude_deg, b.attitude_deg),
+        ("start angles [deg]", d.start_angles_deg, b.start_angles_deg),
+        ("geographic angles [deg]", d.geographic_angles_deg, b.geographic_angles_deg),
+        ("gamma [deg]", d.gamma_deg, b.gamma_deg),
+        ("chi [deg]", d.chi_deg, b.chi_deg),
+        ("mu [deg]", d.mu_deg, b.mu_deg),
+        ("alpha [deg]", d.alpha_deg, b.alpha_deg),
+        ("beta* [deg]", d.beta_deg, b.beta_deg),
+    ];
+    for (name, measured, bound) in rows {
+        println!("  {name:<24} measured {measured:.3e}  bound {bound:.3e}  (bound / measured {:.2})", bound / measured);
+    }
+    for (name, measured, bound) in rows {
+        assert!(measured <= bound, "{what}: {name} {measured:e} above {bound:e}");
+    }
 }
 
 #[test]
@@ -122,7 +257,7 @@ fn open_loop_60_s_with_prescribed_deflections() {
         }
     };
     let (d, plant) = fly_both(without_aerodynamics(VehicleParams::reference()), 60.0, 0.01, &law);
-    assert_agree("open loop, 60 s", &d);
+    assert_within("open loop, 60 s", &d, &OPEN_LOOP_BOUNDS);
     assert!(d.path_km > 10.0, "the vehicle flew {} km", d.path_km);
     // The flight really left the vertical and turned in all three axes.
     let s = plant.state();
@@ -149,7 +284,7 @@ fn open_loop_with_aerodynamics_from_flight() {
     let law = |m: &Measured| Commands { u_l: 0.2, u_m: 0.0005 * (m.t_s).cos(), u_n: 0.0005 * (1.3 * m.t_s).cos() };
     let alpha0 = plant.state().aero.incidence_alpha_rad;
     let (d, plant) = fly_both_from(plant, 31.0, 0.01, &law);
-    assert_agree("open loop with aerodynamics, 30-31 s", &d);
+    assert_within("open loop with aerodynamics, 30-31 s", &d, &AERO_BOUNDS);
     // The incidence grew (the vehicle is unstable), so the aerodynamic loads mattered.
     let s = plant.state();
     let dalpha = (s.aero.incidence_alpha_rad - alpha0).to_degrees();
@@ -162,11 +297,50 @@ fn closed_loop_powered_ascent() {
     // Lift-off through stage 1, the separation coast, stage 2 and into the long coast,
     // each formulation flown by the same simple autopilot on its own measurements.
     let (d, plant) = fly_both(VehicleParams::reference(), 200.0, 0.01, &test_autopilot);
-    assert_agree("closed-loop ascent, 200 s", &d);
+    assert_within("closed-loop ascent, 200 s", &d, &ASCENT_BOUNDS);
     let out = plant.outputs();
     println!("at 200 s: altitude {:.1} km, speed {:.1} m/s", out.altitude_m / 1e3, out.state.speed_m_s);
     assert!(out.altitude_m > 100e3, "the ascent reached {} km", out.altitude_m / 1e3);
     assert!(d.path_km > 150.0);
+}
+
+/// A coast of 6000 s (more than one revolution: the period is 5677 s) on a 500 km orbit of
+/// 80 deg inclination from the equator, flying up to 80 deg of latitude both north and
+/// south, without thrust or aerodynamics: the body starts 2 deg off the velocity in yaw,
+/// 1 deg in pitch, rolled by 30 deg, and turns with the orbital rate. Over the revolution
+/// the J2 northward gravity (its largest at 45 deg of latitude) and every Coriolis and
+/// Earth-turn term of the translational equations act at full size (7.6 km/s), and the
+/// geographic angles (19) are integrated up to 80 deg of latitude.
+#[test]
+fn a_revolution_on_an_80_deg_orbit_past_60_deg_of_latitude() {
+    let mut config = PlantConfig::reference();
+    config.vehicle = without_thrust(without_aerodynamics(VehicleParams::reference()));
+    config.max_step_s = 0.5;
+    let earth = config.earth;
+    let frames = *Plant::new(config.clone()).unwrap().frames();
+    let (h_m, incl, t0) = (500e3, 80f64.to_radians(), 600.0);
+    let r = earth.equatorial_radius_m + h_m;
+    let v = (earth.gm_m3_s2 / r).sqrt();
+    let lon_inertial = earth.rotation_rate_rad_s * t0;
+    let up = Vector3::new(lon_inertial.cos(), lon_inertial.sin(), 0.0);
+    let east = Vector3::new(-lon_inertial.sin(), lon_inertial.cos(), 0.0);
+    let r_eci = up * r;
+    let v_eci = (Vector3::z() * incl.sin() + east * incl.cos()) * v;
+    // The velocity-aligned body (x along v, y up, z = x cross y), then yawed, pitched, rolled.
+    let x0 = v_eci.normalize();
+    let z0 = x0.cross(&up);
+    let a_b0i = Matrix3::from_rows(&[x0.transpose(), up.transpose(), z0.transpose()]);
+    let a_bi = rot_x(30f64.to_radians()) * rot_z(1f64.to_radians()) * rot_y(2f64.to_radians()) * a_b0i;
+    let w_body = a_bi * (z0 * (-v / r));
+    let state = paper_state_from_inertial(&r_eci, &v_eci, &a_bi, &w_body, &frames, t0);
+    let plant = Plant::with_state(config, t0, state).unwrap();
+    let (d, plant) = fly_both_from(plant, t0 + 6000.0, 1.0, &|_| Commands::default());
+    assert_within("80 deg orbit, 6000 s", &d, &ORBIT_BOUNDS);
+    assert!(d.max_latitude_deg > 79.0, "flew to {} deg of latitude", d.max_latitude_deg);
+    assert!(d.path_km > 45_000.0, "{} km", d.path_km);
+    assert!(d.geographic_samples == 6000 && d.heading_samples == 6000, "{d:?}");
+    let s = plant.state();
+    assert!(s.aero.incidence_alpha_rad.abs() > 0.5f64.to_radians() && s.aero.bank_mu_rad.abs() > 10f64.to_radians(), "{:?}", s.aero);
 }
 
 #[test]
