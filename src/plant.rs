@@ -9,6 +9,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+use crate::dynamics::cartesian::cartesian_rk4_step;
 use crate::dynamics::loads::AeroTables;
 use crate::dynamics::rhs::{derivative, evaluate, Evaluation};
 use crate::dynamics::{FormulationSettings, LaunchFrames, LaunchSite, PaperState, RhsContext, StateVector};
@@ -58,6 +59,45 @@ impl Default for InitialConditions {
     }
 }
 
+/// A general initial state (issue 17 item 2): anywhere over the ellipsoid, any
+/// Earth-relative velocity (zero included), any attitude, any body rates. When
+/// [`PlantConfig::general_initial`] holds one, it replaces [`InitialConditions`]: the start
+/// frame is then set up at its position with its yaw as the azimuth.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeneralInitialState {
+    /// Geodetic latitude [rad], within +-89 deg (the paper's spherical coordinates are
+    /// singular at the poles).
+    pub geodetic_latitude_rad: f64,
+    /// Longitude, positive east [rad].
+    pub longitude_rad: f64,
+    /// Height above the ellipsoid [m], not negative.
+    pub altitude_m: f64,
+    /// Earth-relative velocity in the local (geodetic) north, east, down axes [m/s].
+    pub velocity_ned_m_s: [f64; 3],
+    /// Attitude of the body relative to the local north-east-down frame, 3-2-1 Euler
+    /// angles yaw, pitch, roll [rad] (`A_B,NED = R_x(roll) R_y(pitch) R_z(yaw)`):
+    /// (0, 0, 0) is the body x axis north, z down; pitch 90 deg is nose up.
+    pub attitude_ypr_rad: [f64; 3],
+    /// Body rates relative to the Earth, body axes [rad/s] (0: at rest on the rotating Earth).
+    pub body_rate_wrt_earth_rad_s: [f64; 3],
+}
+
+impl GeneralInitialState {
+    /// At rest on the ellipsoid at `geodetic_latitude_rad`, `longitude_rad`, `altitude_m`
+    /// with the attitude `attitude_ypr_rad`.
+    pub fn at_rest(geodetic_latitude_rad: f64, longitude_rad: f64, altitude_m: f64, attitude_ypr_rad: [f64; 3]) -> Self {
+        GeneralInitialState {
+            geodetic_latitude_rad,
+            longitude_rad,
+            altitude_m,
+            velocity_ned_m_s: [0.0; 3],
+            attitude_ypr_rad,
+            body_rate_wrt_earth_rad_s: [0.0; 3],
+        }
+    }
+}
+
 /// When a flight is declared failed (besides a non-finite state and ground impact).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -94,6 +134,8 @@ pub struct PlantConfig {
     pub failure: FailureLimits,
     /// Gravitation constants, ellipsoid and rotation rate (the reference mission's by default).
     pub earth: EarthModel,
+    /// A general initial state replacing `initial` (None: `initial`, the paper's).
+    pub general_initial: Option<GeneralInitialState>,
 }
 
 impl PlantConfig {
@@ -106,7 +148,19 @@ impl PlantConfig {
             formulation: FormulationSettings::default(),
             failure: FailureLimits::default(),
             earth: EarthModel::reference(),
+            general_initial: None,
         }
+    }
+
+    /// This configuration started from `start` instead of `initial`; the Cartesian
+    /// formulation's threshold is set to [`crate::dynamics::rhs::CARTESIAN_BELOW_HORIZONTAL_SPEED_M_S`]
+    /// unless one is set already.
+    pub fn with_general_start(mut self, start: GeneralInitialState) -> Self {
+        self.general_initial = Some(start);
+        if self.formulation.cartesian_below_horizontal_speed_m_s == 0.0 {
+            self.formulation.cartesian_below_horizontal_speed_m_s = crate::dynamics::rhs::CARTESIAN_BELOW_HORIZONTAL_SPEED_M_S;
+        }
+        self
     }
 
     /// Checks the configuration; the error names the offending field.
@@ -139,6 +193,49 @@ impl PlantConfig {
         }
         if ic.pitch_rad.abs() > 90f64.to_radians() + 1e-12 {
             return Err(format!("initial.pitch: must be within +-90 deg (got {} deg)", ic.pitch_rad.to_degrees()));
+        }
+        let threshold = self.formulation.cartesian_below_horizontal_speed_m_s;
+        if !(threshold.is_finite() && threshold >= 0.0) {
+            return Err(format!("formulation.cartesian_below_horizontal_speed: must be finite and non-negative (got {threshold})"));
+        }
+        if let Some(g) = &self.general_initial {
+            let named = [
+                ("general_initial.geodetic_latitude", g.geodetic_latitude_rad),
+                ("general_initial.longitude", g.longitude_rad),
+                ("general_initial.altitude", g.altitude_m),
+                ("general_initial.velocity_ned[0]", g.velocity_ned_m_s[0]),
+                ("general_initial.velocity_ned[1]", g.velocity_ned_m_s[1]),
+                ("general_initial.velocity_ned[2]", g.velocity_ned_m_s[2]),
+                ("general_initial.attitude_ypr[0]", g.attitude_ypr_rad[0]),
+                ("general_initial.attitude_ypr[1]", g.attitude_ypr_rad[1]),
+                ("general_initial.attitude_ypr[2]", g.attitude_ypr_rad[2]),
+                ("general_initial.body_rate_wrt_earth[0]", g.body_rate_wrt_earth_rad_s[0]),
+                ("general_initial.body_rate_wrt_earth[1]", g.body_rate_wrt_earth_rad_s[1]),
+                ("general_initial.body_rate_wrt_earth[2]", g.body_rate_wrt_earth_rad_s[2]),
+            ];
+            for (name, v) in named {
+                if !v.is_finite() {
+                    return Err(format!("{name}: must be finite (got {v})"));
+                }
+            }
+            if g.geodetic_latitude_rad.abs() > 89f64.to_radians() {
+                return Err(format!(
+                    "general_initial.geodetic_latitude: must be within +-89 deg (got {} deg)",
+                    g.geodetic_latitude_rad.to_degrees()
+                ));
+            }
+            if g.altitude_m < 0.0 {
+                return Err(format!("general_initial.altitude: must not be negative (got {})", g.altitude_m));
+            }
+            if g.attitude_ypr_rad[1].abs() > 90f64.to_radians() + 1e-12 {
+                return Err(format!("general_initial.attitude_ypr[1]: the pitch must be within +-90 deg (got {} deg)", g.attitude_ypr_rad[1].to_degrees()));
+            }
+            let horizontal = g.velocity_ned_m_s[0].hypot(g.velocity_ned_m_s[1]);
+            if horizontal <= threshold && threshold == 0.0 {
+                return Err(format!(
+                    "formulation.cartesian_below_horizontal_speed: must be positive for a general start without horizontal velocity (the paper's variables have no track angle there; got {threshold})"
+                ));
+            }
         }
         let f = &self.failure;
         for (name, v) in [
@@ -204,6 +301,8 @@ pub struct PlantOutputs {
     pub geodetic_latitude_rad: f64,
     /// Geocentric height `r - a` above the equatorial radius [m] (`state.radius_m - a`).
     pub geocentric_altitude_m: f64,
+    /// Earth-relative velocity in the local geodetic north, east, down axes [m/s].
+    pub velocity_ned_m_s: Vector3<f64>,
     pub mach: f64,
     pub dynamic_pressure_pa: f64,
     pub mass_kg: f64,
@@ -266,10 +365,14 @@ impl Plant {
     pub fn new(config: PlantConfig) -> Result<Self, String> {
         config.validate()?;
         let ic = config.initial;
-        let frames = LaunchFrames::with_rotation_rate(
-            LaunchSite { latitude_rad: ic.latitude_rad, longitude_rad: ic.longitude_rad, azimuth_rad: ic.azimuth_rad },
-            config.earth.rotation_rate_rad_s,
-        );
+        let site = match &config.general_initial {
+            None => LaunchSite { latitude_rad: ic.latitude_rad, longitude_rad: ic.longitude_rad, azimuth_rad: ic.azimuth_rad },
+            Some(g) => {
+                let p = config.earth.position_from_geodetic(g.geodetic_latitude_rad, g.longitude_rad, g.altitude_m);
+                LaunchSite { latitude_rad: p.z.atan2(p.x.hypot(p.y)), longitude_rad: g.longitude_rad, azimuth_rad: g.attitude_ypr_rad[0] }
+            }
+        };
+        let frames = LaunchFrames::with_rotation_rate(site, config.earth.rotation_rate_rad_s);
         let breakpoints = config.vehicle.breakpoint_times();
         let segments = piece_table(&config.vehicle, &breakpoints);
         // The stage is right-continuous, so a piece's is the one at the breakpoint it starts at.
@@ -278,7 +381,10 @@ impl Plant {
             .map(|t| config.vehicle.stage_number(t))
             .collect();
         let aero = AeroTables::new(&config.vehicle.aero);
-        let state = initial_state(&ic, &frames, &config.earth).to_vector();
+        let state = match &config.general_initial {
+            None => initial_state(&ic, &frames, &config.earth).to_vector(),
+            Some(g) => general_initial_state(g, &frames, &config.earth).to_vector(),
+        };
         let mut plant = Plant {
             config,
             frames,
@@ -412,6 +518,19 @@ impl Plant {
             let t_mid = 0.5 * (ta + tb);
             let segment = self.segment_at(t_mid);
             let ctx = self.rhs_context(&segment);
+            let threshold = self.config.formulation.cartesian_below_horizontal_speed_m_s;
+            if threshold > 0.0 && (x[0] * x[1].cos()).abs() < threshold {
+                // At rest or along the vertical: the Cartesian formulation for the whole sub-step.
+                kept = None;
+                let x_new = cartesian_rk4_step(ta, &x, tb - ta, &ctx);
+                if let Some(i) = x_new.iter().position(|v| !v.is_finite()) {
+                    return Err(FlightFailure::NonFiniteState { time_s: tb, component: PaperState::NAMES[i] });
+                }
+                x = x_new;
+                self.sync_angle_sets(&mut x, tb);
+                self.check_flight(&x, tb)?;
+                continue;
+            }
             let mut f = |t: f64, x: &StateVector| derivative(t, x, &ctx);
             // The first stage of the first sub-step is the evaluation made with the outputs
             // at (t0, state) when it was made on this sub-step's table piece (all but a
@@ -545,12 +664,20 @@ impl Plant {
         let earth = &self.config.earth;
         let (sp, cp) = s.latitude_rad.sin_cos();
         let geodetic = earth.geodetic_from_axial(s.radius_m * cp, s.radius_m * sp);
+        // The geocentric G frame (north, up, east) turned about east by the geodetic minus the
+        // geocentric latitude gives the geodetic north and up.
+        let (sg, cg) = s.climb_gamma_rad.sin_cos();
+        let (sc, cc) = s.track_chi_rad.sin_cos();
+        let (v_north_c, v_up_c, v_east) = (s.speed_m_s * cg * cc, s.speed_m_s * sg, -s.speed_m_s * cg * sc);
+        let (sd, cd) = (geodetic.latitude_rad - s.latitude_rad).sin_cos();
+        let velocity_ned_m_s = Vector3::new(cd * v_north_c - sd * v_up_c, v_east, -(cd * v_up_c + sd * v_north_c));
         self.outputs = PlantOutputs {
             time_s: self.time_s,
             state: s,
             altitude_m: loads.altitude_m,
             geodetic_latitude_rad: geodetic.latitude_rad,
             geocentric_altitude_m: s.radius_m - earth.equatorial_radius_m,
+            velocity_ned_m_s,
             mach: loads.mach,
             dynamic_pressure_pa: loads.dynamic_pressure_pa,
             mass_kg: loads.mass.mass_kg,
@@ -621,6 +748,30 @@ pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames, earth: &Eart
     s
 }
 
+/// The paper's state of a general initial state (at mission time 0, where ECI = ECEF):
+/// position from the geodetic coordinates, Earth-relative velocity from its NED components,
+/// attitude `A_BI = R_x(roll) R_y(pitch) R_z(yaw) A_NED,I`, inertial body rates = the rates
+/// relative to the Earth + the Earth's rate in body axes; then
+/// [`paper_state_from_inertial`] (which gives a velocity of 0 the body x direction).
+pub fn general_initial_state(g: &GeneralInitialState, frames: &LaunchFrames, earth: &EarthModel) -> PaperState {
+    use crate::frames::{rot_x, rot_y, rot_z};
+    let r = earth.position_from_geodetic(g.geodetic_latitude_rad, g.longitude_rad, g.altitude_m);
+    let (sl, cl) = g.geodetic_latitude_rad.sin_cos();
+    let (so, co) = g.longitude_rad.sin_cos();
+    let a_ned_i = nalgebra::Matrix3::new(
+        -sl * co, -sl * so, cl, // north
+        -so, co, 0.0, // east
+        -cl * co, -cl * so, -sl, // down
+    );
+    let [vn, ve, vd] = g.velocity_ned_m_s;
+    let omega = earth.rotation_vector_rad_s();
+    let v_eci = a_ned_i.transpose() * Vector3::new(vn, ve, vd) + omega.cross(&r);
+    let [yaw, pitch, roll] = g.attitude_ypr_rad;
+    let a_bi = rot_x(roll) * rot_y(pitch) * rot_z(yaw) * a_ned_i;
+    let w = Vector3::from(g.body_rate_wrt_earth_rad_s) + a_bi * omega;
+    paper_state_from_inertial(&r, &v_eci, &a_bi, &w, frames, 0.0)
+}
+
 /// Inertial (ECI) position and velocity of the paper's state at mission time `t_s`.
 pub fn inertial_state(s: &PaperState, frames: &LaunchFrames, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
     let a_gi = frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, t_s);
@@ -636,7 +787,10 @@ pub fn inertial_state(s: &PaperState, frames: &LaunchFrames, t_s: f64) -> (Vecto
 
 /// The inverse of [`inertial_state`]: the paper's state for an inertial position,
 /// velocity, attitude `A_BI` (ECI to body) and body rates at mission time `t_s`.
-/// The actuator deflections are zero. Used to start verification runs anywhere.
+/// The actuator deflections are zero. Used to start verification runs anywhere, and by
+/// the Cartesian formulation after each of its sub-steps. A zero Earth-relative velocity
+/// has no direction: gamma and chi are then those of the body x axis (so alpha = beta* = 0).
+/// The latitude is geocentric, the longitude `atan2(y, x) - Omega t` (not wrapped).
 pub fn paper_state_from_inertial(
     position_eci_m: &Vector3<f64>,
     velocity_eci_m_s: &Vector3<f64>,
@@ -654,9 +808,13 @@ pub fn paper_state_from_inertial(
     let omega = Vector3::new(0.0, 0.0, frames.earth_rotation_rate_rad_s);
     let v_rel_g = a_gi * (velocity_eci_m_s - omega.cross(position_eci_m));
     let speed_m_s = v_rel_g.norm();
-    let climb_gamma_rad = (v_rel_g.y / speed_m_s).asin();
-    let track_chi_rad = (-v_rel_g.z).atan2(v_rel_g.x);
     let a_bg = body_from_eci * a_gi.transpose();
+    let (climb_gamma_rad, track_chi_rad) = if speed_m_s > 0.0 {
+        ((v_rel_g.y / speed_m_s).clamp(-1.0, 1.0).asin(), (-v_rel_g.z).atan2(v_rel_g.x))
+    } else {
+        let x_body_g = a_bg.row(0).transpose();
+        (x_body_g.y.clamp(-1.0, 1.0).asin(), (-x_body_g.z).atan2(x_body_g.x))
+    };
     let a_bs = body_from_eci * frames.start_from_eci.transpose();
     let a_bv = a_bg * velocity_from_geographic(climb_gamma_rad, track_chi_rad).transpose();
     PaperState {

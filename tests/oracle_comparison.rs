@@ -75,6 +75,17 @@ struct Bounds {
     beta_deg: f64,
 }
 
+/// [`a_vertical_rise_due_north_from_rest_tilts_with_the_earths_rotation_as_in_the_oracle`]:
+/// the tilt differences at 10, 20, ..., 70 s, 2.5-3x the measured 6.3e-13, 6.8e-13, 6.1e-13,
+/// 3.4e-13, 1.2e-13, 1.4e-14, 2.9e-14 rad from rest (the tilt itself: 7.03e-4, 1.62e-3,
+/// 2.32e-3, 2.89e-3, 3.39e-3, 3.82e-3, 4.17e-3 rad) and 6.3e-13, 1.1e-12, 1.1e-12, 7.6e-13,
+/// 5.6e-13, 4.5e-13, 3.2e-13 rad from the paper's start.
+const TILT_BOUNDS_FROM_REST_RAD: [f64; 7] = [1.8e-12, 2e-12, 1.8e-12, 1e-12, 3.5e-13, 4e-14, 8e-14];
+const TILT_BOUNDS_PAPER_START_RAD: [f64; 7] = [1.8e-12, 3e-12, 3e-12, 2e-12, 1.6e-12, 1.3e-12, 9e-13];
+/// [`a_vertical_shot_flies_through_rest_as_in_the_oracle`]: measured 1.37e-7 m, 1.83e-8 m/s.
+const SHOT_BOUND_POSITION_M: f64 = 4e-7;
+const SHOT_BOUND_VELOCITY_M_S: f64 = 5e-8;
+
 /// [`open_loop_60_s_with_prescribed_deflections`]: measured 0.56 m, 5.4e-6, 2.1e-8 deg,
 /// 1.9e-8 deg, 1.1e-5 deg; gamma 0.014, chi 0.55, mu 0.55, alpha 0.0034, beta* 0.033 deg.
 const OPEN_LOOP_BOUNDS: Bounds = Bounds {
@@ -436,4 +447,105 @@ fn a_vertical_rise_tilts_with_the_earths_rotation_as_in_the_oracle() {
             }
         }
     }
+}
+
+/// A start from rest (issue 17 item 2), due north from the equator: the general initial
+/// state at geodetic (0, 0), 1 m above the ellipsoid, nose up with yaw 0 (north), at rest on
+/// the rotating Earth; the reference vehicle without aerodynamics, zero commands. The plant
+/// integrates its Cartesian formulation while the horizontal speed is below 1 m/s and the
+/// paper's variables after (the switch is checked: Cartesian at 10 s, the paper's at 70 s);
+/// the oracle integrates its own Cartesian form throughout. The Coriolis tilt of the
+/// velocity from the vertical, towards the west (chi = +90 deg), is asserted against the
+/// oracle's at every 10 s (`TILT_BOUNDS_RAD`: at most 3x the measured differences).
+/// Also with the paper's initial conditions (V = 1 m/s along the axis, azimuth 0) when the
+/// Cartesian threshold is set: the degenerate case of
+/// [`a_vertical_rise_tilts_with_the_earths_rotation_as_in_the_oracle`] then tilts too.
+#[test]
+fn a_vertical_rise_due_north_from_rest_tilts_with_the_earths_rotation_as_in_the_oracle() {
+    use microlauncher::plant::GeneralInitialState;
+    let h = 0.02;
+    let from_rest = PlantConfig::reference().with_general_start(GeneralInitialState::at_rest(0.0, 0.0, 1.0, [0.0, 90f64.to_radians(), 0.0]));
+    let mut paper_start = PlantConfig::reference();
+    paper_start.initial.azimuth_rad = 0.0;
+    paper_start.formulation.cartesian_below_horizontal_speed_m_s = 1.0;
+    for (label, mut config, bounds) in [("from rest", from_rest, TILT_BOUNDS_FROM_REST_RAD), ("paper start, azimuth 0", paper_start, TILT_BOUNDS_PAPER_START_RAD)] {
+        config.vehicle = without_aerodynamics(VehicleParams::reference());
+        config.max_step_s = h;
+        let mut plant = Plant::new(config).unwrap();
+        let frames = *plant.frames();
+        let c = plant.config().clone();
+        let mut oracle = Oracle::on(c.earth, c.vehicle.clone(), GravityModel::J2, h, 0.0, OracleState::from_paper(&plant.state(), &frames, 0.0));
+        let mut measured = Vec::new();
+        for k in 1..=3500 {
+            plant.step(h).unwrap();
+            oracle.step(h);
+            if k % 500 != 0 {
+                continue;
+            }
+            let t = k as f64 * h;
+            let o = oracle.state();
+            let v = o.velocity_rel_earth_on(&c.earth);
+            let tilt_oracle = std::f64::consts::FRAC_PI_2 - (o.position_eci_m.dot(&v) / (o.position_eci_m.norm() * v.norm())).asin();
+            let s = plant.state();
+            let tilt_plant = std::f64::consts::FRAC_PI_2 - s.climb_gamma_rad;
+            let d = (tilt_plant - tilt_oracle).abs();
+            let v_h = s.speed_m_s * s.climb_gamma_rad.cos();
+            println!("{label}, t = {t:.0} s: tilt {tilt_plant:.6e} rad, oracle {tilt_oracle:.6e} rad, difference {d:.2e}; horizontal speed {v_h:.3} m/s, track {:.3} deg", s.track_chi_rad.to_degrees());
+            measured.push(d);
+            assert!(tilt_oracle > 5e-4, "the oracle's tilt at {t} s: {tilt_oracle}");
+            assert!(d <= bounds[k / 500 - 1], "{label} at {t} s: tilt {tilt_plant} against the oracle's {tilt_oracle}");
+            if k == 500 {
+                assert!(v_h < 1.0, "{label}: the Cartesian formulation at 10 s ({v_h} m/s)");
+            }
+            if k == 3500 {
+                assert!(v_h > 1.0, "{label}: the paper's variables at 70 s ({v_h} m/s)");
+                assert!((s.track_chi_rad.to_degrees() - 90.0).abs() < 0.5, "{label}: westward, chi {}", s.track_chi_rad.to_degrees());
+            }
+        }
+        println!("{label}: tilt differences {:?}", measured.iter().map(|d| format!("{d:.2e}")).collect::<Vec<_>>());
+    }
+}
+
+/// A vertical shot from the equator at 100 m/s (no thrust, no aerodynamics, nose up) rises
+/// for 10.2 s, stops and falls back, in the Cartesian formulation throughout: 25 s against
+/// the oracle, position and inertial velocity within `SHOT_BOUND_*`. At the apex the vertical
+/// velocity passes through 0; what is left of the Earth-relative speed there, 0.075 m/s, is
+/// the westward Coriolis drift (the same in the oracle).
+#[test]
+fn a_vertical_shot_flies_through_rest_as_in_the_oracle() {
+    use microlauncher::plant::GeneralInitialState;
+    let h = 0.01;
+    let mut start = GeneralInitialState::at_rest(0.0, 0.0, 1000.0, [30f64.to_radians(), 90f64.to_radians(), 0.0]);
+    start.velocity_ned_m_s = [0.0, 0.0, -100.0];
+    let mut config = PlantConfig::reference().with_general_start(start);
+    config.vehicle = without_thrust(without_aerodynamics(VehicleParams::reference()));
+    config.max_step_s = h;
+    config.failure.tumbling_incidence_rad = std::f64::consts::PI;
+    let mut plant = Plant::new(config).unwrap();
+    let frames = *plant.frames();
+    let c = plant.config().clone();
+    let mut oracle = Oracle::on(c.earth, c.vehicle.clone(), GravityModel::J2, h, 0.0, OracleState::from_paper(&plant.state(), &frames, 0.0));
+    let (mut worst_r, mut worst_v, mut slowest) = (0.0f64, 0.0f64, f64::INFINITY);
+    let mut rising = true;
+    let mut apex_s = 0.0;
+    for _ in 0..2500 {
+        plant.step(h).unwrap();
+        oracle.step(h);
+        let o = oracle.state();
+        let (r, v) = inertial_state(&plant.state(), plant.frames(), plant.time_s());
+        worst_r = worst_r.max((r - o.position_eci_m).norm());
+        worst_v = worst_v.max((v - o.velocity_eci_m_s).norm());
+        slowest = slowest.min(plant.state().speed_m_s);
+        if rising && plant.state().climb_gamma_rad < 0.0 {
+            rising = false;
+            apex_s = plant.time_s();
+        }
+    }
+    let s = plant.state();
+    println!("vertical shot: worst position {worst_r:.3e} m, velocity {worst_v:.3e} m/s; slowest {slowest:.3e} m/s; at 25 s V = {:.3} m/s, gamma {:.3} deg", s.speed_m_s, s.climb_gamma_rad.to_degrees());
+    println!("apex at {apex_s:.2} s");
+    assert!(!rising && (apex_s - 10.2).abs() < 0.1, "the apex at {apex_s} s");
+    assert!(slowest < 0.08, "the slowest Earth-relative speed {slowest} m/s");
+    assert!(s.climb_gamma_rad.to_degrees() < -89.0, "falling: gamma {}", s.climb_gamma_rad.to_degrees());
+    assert!(worst_r <= SHOT_BOUND_POSITION_M && worst_v <= SHOT_BOUND_VELOCITY_M_S, "{worst_r} m, {worst_v} m/s");
 }

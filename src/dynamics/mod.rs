@@ -9,10 +9,14 @@
 //!   dynamics (9), shared with the independent oracle.
 //! - [`rhs`]: the right-hand side: the derived translational equations, kinematics (4),
 //!   Euler kinematics (13)-(20), aerodynamic angles (21)-(25), actuators (36).
+//! - [`cartesian`]: the formulation the plant integrates at rest and along the vertical
+//!   (ECI position and velocity, quaternion), with the conversions to and from the paper's
+//!   state.
 //!
 //! Units are SI throughout; angles in radians.
 
 pub mod aero_tables;
+pub mod cartesian;
 pub mod loads;
 pub mod rhs;
 pub mod state;

@@ -172,7 +172,19 @@ pub struct FormulationSettings {
     pub start_resync_above_yaw_rad: f64,
     /// Re-initialise the aerodynamic angles from the attitude when |beta*| exceeds this [rad].
     pub aero_resync_above_sideslip_rad: f64,
+    /// Integrate a sub-step in the Cartesian formulation ([`super::cartesian`]) when the
+    /// horizontal Earth-relative speed `|V cos gamma|` at its start is below this [m/s];
+    /// 0 (the default, the reference mission's) keeps the paper's variables throughout.
+    /// A start from rest or along the vertical needs it ([`CARTESIAN_BELOW_HORIZONTAL_SPEED_M_S`]).
+    pub cartesian_below_horizontal_speed_m_s: f64,
 }
+
+/// The threshold of [`FormulationSettings::cartesian_below_horizontal_speed_m_s`] that a
+/// general start sets when none is given [m/s]: 100 times the track-angle regularisation's
+/// eps, so that the regularised chi rate is exact to 1e-4 where the paper's variables take
+/// over, and low enough that the vertical rise of a launcher leaves it within seconds of
+/// its pitch-over.
+pub const CARTESIAN_BELOW_HORIZONTAL_SPEED_M_S: f64 = 1.0;
 
 impl Default for FormulationSettings {
     fn default() -> Self {
@@ -182,6 +194,7 @@ impl Default for FormulationSettings {
             geographic_sync_above_pitch_rad: 80f64.to_radians(),
             start_resync_above_yaw_rad: 80f64.to_radians(),
             aero_resync_above_sideslip_rad: 80f64.to_radians(),
+            cartesian_below_horizontal_speed_m_s: 0.0,
         }
     }
 }

@@ -191,6 +191,24 @@ impl EarthModel {
         }
     }
 
+    /// J2 gravitation \[m/s^2\] at `position_m` (Earth-centred, z along the axis):
+    /// `a_x = -mu x/r^3 [1 + 1.5 J2 (R/r)^2 (1 - 5 z^2/r^2)]`, `a_y` likewise with y,
+    /// `a_z = -mu z/r^3 [1 + 1.5 J2 (R/r)^2 (3 - 5 z^2/r^2)]`. Singular at the origin.
+    #[inline]
+    pub fn j2_gravity_cartesian(&self, position_m: &Vector3<f64>) -> Vector3<f64> {
+        let mu = self.gm_m3_s2;
+        let re = self.equatorial_radius_m;
+        let (x, y, z) = (position_m.x, position_m.y, position_m.z);
+        let r2 = x * x + y * y + z * z;
+        let r = r2.sqrt();
+        let mu_r3 = mu / (r2 * r);
+        let k = 1.5 * self.j2 * re * re / r2;
+        let z2_r2 = z * z / r2;
+        let f_xy = 1.0 + k * (1.0 - 5.0 * z2_r2);
+        let f_z = 1.0 + k * (3.0 - 5.0 * z2_r2);
+        Vector3::new(-mu_r3 * x * f_xy, -mu_r3 * y * f_xy, -mu_r3 * z * f_z)
+    }
+
     /// The rotation vector `[0, 0, Omega]` \[rad/s\] in any Earth-centred frame with z
     /// along the axis.
     pub fn rotation_vector_rad_s(&self) -> Vector3<f64> {

@@ -61,17 +61,7 @@ pub fn j2_gravity_sc(radius_m: f64, s: f64, c: f64) -> GravityComponents {
 ///
 /// Singular at the origin (returns non-finite values there).
 pub fn j2_gravity_cartesian(position_m: &Vector3<f64>) -> Vector3<f64> {
-    let mu = EARTH_GM_M3_S2;
-    let re = EARTH_EQUATORIAL_RADIUS_M;
-    let (x, y, z) = (position_m.x, position_m.y, position_m.z);
-    let r2 = x * x + y * y + z * z;
-    let r = r2.sqrt();
-    let mu_r3 = mu / (r2 * r);
-    let k = 1.5 * EARTH_J2 * re * re / r2;
-    let z2_r2 = z * z / r2;
-    let f_xy = 1.0 + k * (1.0 - 5.0 * z2_r2);
-    let f_z = 1.0 + k * (3.0 - 5.0 * z2_r2);
-    Vector3::new(-mu_r3 * x * f_xy, -mu_r3 * y * f_xy, -mu_r3 * z * f_z)
+    EarthModel::reference().j2_gravity_cartesian(position_m)
 }
 
 /// J2 gravitational potential `U = mu/r [1 - J2 (R/r)^2 P2(z/r)]` \[m^2/s^2\] at

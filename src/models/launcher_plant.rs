@@ -454,6 +454,7 @@ impl LauncherPlantFmu {
                 geographic_sync_above_pitch_rad: p[8],
                 start_resync_above_yaw_rad: p[20],
                 aero_resync_above_sideslip_rad: p[21],
+                cartesian_below_horizontal_speed_m_s: 0.0,
             },
             failure: crate::plant::FailureLimits {
                 tumbling_incidence_rad: p[22],
@@ -461,6 +462,7 @@ impl LauncherPlantFmu {
                 reentry_altitude_m: p[24],
             },
             earth: crate::environment::earth::EarthModel::reference(),
+            general_initial: None,
         }
     }
 

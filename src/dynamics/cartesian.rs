@@ -1,0 +1,169 @@
+//! The plant's Cartesian formulation: the one it integrates where the paper's variables are
+//! singular, i.e. at rest relative to the Earth and along the vertical (a launcher on its
+//! pad, a vertical rise in any azimuth, due north included, the apex of a vertical shot).
+//!
+//! # Why
+//!
+//! The paper's translational state (V, gamma, chi) in the quasi-velocity frame has no
+//! direction at V = 0 (relation (1) divides by V) and no track angle chi on the vertical
+//! (relation (3) divides by cos gamma; the plant regularises that rate, which zeroes the
+//! cross-track Coriolis acceleration while the horizontal speed is exactly zero). Below a
+//! horizontal Earth-relative speed of
+//! [`FormulationSettings::cartesian_below_horizontal_speed_m_s`](super::FormulationSettings)
+//! the plant integrates instead, for the whole sub-step:
+//!
+//! - the ECI position `r` and velocity `v` with `dv/dt = A_IB F/m + g(r)` (Newton's law in
+//!   the inertial frame: the Earth's rotation is in `v = v_rel + Omega x r`, nothing is
+//!   lost at V = 0),
+//! - the attitude as the unit quaternion `q_IB` (body to ECI) with `dq/dt = q (x) (0, w) / 2`,
+//! - the body rates with relation (9) and the deflections with (36), as the paper does.
+//!
+//! The loads are the paper's ([`super::loads::body_loads_tabulated`], with alpha and beta*
+//! read off the body-axis air velocity, 0 at V = 0), the gravitation is the J2 field of
+//! the configuration's [`EarthModel`] in Cartesian form, the air is at the height above
+//! the ellipsoid.
+//!
+//! # The state stays the paper's
+//!
+//! The plant stores the paper's 21 states throughout (the FMU state, the outputs and the
+//! controller's inputs do not change): a Cartesian sub-step converts the paper state to
+//! (r, v, q, w, deflections) at its start ([`cartesian_from_paper`]: position and
+//! velocity from (R, phi, lambda, V, gamma, chi), attitude from the start-frame angles),
+//! takes one RK4 step and converts back ([`paper_from_cartesian`]: every angle set from
+//! the attitude matrix, gamma and chi from the velocity). At V = 0 the velocity has no
+//! direction: the conversion then gives the quasi-velocity frame the direction of the body
+//! x axis (alpha = beta* = 0, gamma the body's elevation, chi its heading); the
+//! round trip is exact whatever the convention, because the velocity it multiplies is 0.
+//! The choice of the formulation is made per sub-step from the state at its start, so it
+//! is a function of the state alone (a restored FMU state flies on exactly as before); a
+//! sub-step is integrated whole in one formulation, so there is no chattering inside RK4,
+//! and near the threshold both describe the same motion (they differ by their truncation
+//! errors only), so no hysteresis is needed.
+
+use nalgebra::{Matrix3, Quaternion, SVector, UnitQuaternion, Vector3};
+
+use super::loads::{body_loads_tabulated, body_rate_derivative, BodyLoads, LoadsInput};
+use super::rhs::{GravityModel, LaunchFrames, RhsContext};
+use super::state::{PaperState, StateVector};
+use crate::environment::earth::EarthModel;
+use crate::frames::body_from_start;
+use crate::vehicle::actuators::Deflections;
+
+/// Length of the Cartesian state: r (3), v (3), q_IB (4: w, i, j, k), body rates (3),
+/// deflections (3).
+pub const CARTESIAN_LEN: usize = 16;
+
+/// The Cartesian state vector (ECI position [m] and velocity [m/s], the quaternion body to
+/// ECI, body rates relative to inertial space [rad/s], deflections).
+pub type CartesianVector = SVector<f64, CARTESIAN_LEN>;
+
+/// The Cartesian state of the paper's state `x` at mission time `t_s`.
+pub fn cartesian_from_paper(x: &StateVector, frames: &LaunchFrames, t_s: f64) -> CartesianVector {
+    let s = PaperState::from_vector(x);
+    let (r, v) = crate::plant::inertial_state(&s, frames, t_s);
+    let a_bi = body_from_start(&s.start) * frames.start_from_eci;
+    let q = UnitQuaternion::from_matrix(&a_bi.transpose());
+    let mut c = CartesianVector::zeros();
+    c.fixed_rows_mut::<3>(0).copy_from(&r);
+    c.fixed_rows_mut::<3>(3).copy_from(&v);
+    let q = q.quaternion();
+    c[6] = q.w;
+    c[7] = q.i;
+    c[8] = q.j;
+    c[9] = q.k;
+    c.fixed_rows_mut::<3>(10).copy_from(&s.body_rate_rad_s);
+    c[13] = s.deflections.roll;
+    c[14] = s.deflections.yaw_m_rad;
+    c[15] = s.deflections.pitch_n_rad;
+    c
+}
+
+/// `A_BI` (ECI to body) of the quaternion in `c`, normalised.
+pub fn body_from_eci(c: &CartesianVector) -> Matrix3<f64> {
+    let q = UnitQuaternion::from_quaternion(Quaternion::new(c[6], c[7], c[8], c[9]));
+    q.to_rotation_matrix().matrix().transpose()
+}
+
+/// The paper's state of the Cartesian state `c` at mission time `t_s` (see the module docs
+/// for V = 0).
+pub fn paper_from_cartesian(c: &CartesianVector, frames: &LaunchFrames, t_s: f64) -> StateVector {
+    let r = c.fixed_rows::<3>(0).into_owned();
+    let v = c.fixed_rows::<3>(3).into_owned();
+    let w = c.fixed_rows::<3>(10).into_owned();
+    let mut s = crate::plant::paper_state_from_inertial(&r, &v, &body_from_eci(c), &w, frames, t_s);
+    s.deflections = Deflections { roll: c[13], yaw_m_rad: c[14], pitch_n_rad: c[15] };
+    s.to_vector()
+}
+
+/// Gravitation [m/s^2] at the ECI position `r` (z along the Earth's axis) of `model` on `earth`.
+#[inline]
+pub fn gravitation_eci(model: GravityModel, earth: &EarthModel, r: &Vector3<f64>) -> Vector3<f64> {
+    match model {
+        GravityModel::None => Vector3::zeros(),
+        GravityModel::PointMass => -r * (earth.gm_m3_s2 / r.norm().powi(3)),
+        GravityModel::J2 => earth.j2_gravity_cartesian(r),
+    }
+}
+
+/// The Cartesian right-hand side at mission time `t_s` and the loads it used.
+pub fn evaluate_cartesian(t_s: f64, c: &CartesianVector, ctx: &RhsContext) -> (CartesianVector, BodyLoads) {
+    let earth = ctx.earth;
+    let r = c.fixed_rows::<3>(0).into_owned();
+    let v = c.fixed_rows::<3>(3).into_owned();
+    let w = c.fixed_rows::<3>(10).into_owned();
+    let deflections = Deflections { roll: c[13], yaw_m_rad: c[14], pitch_n_rad: c[15] };
+    let a_bi = body_from_eci(c);
+    let v_rel = v - earth.rotation_vector_rad_s().cross(&r);
+    let v_body = a_bi * v_rel;
+    let airspeed = v_body.norm();
+    // Relation (21): V_body = V [c_a c_b, -s_a c_b, s_b].
+    let (alpha, beta) = if airspeed > 0.0 { ((-v_body.y).atan2(v_body.x), (v_body.z / airspeed).clamp(-1.0, 1.0).asin()) } else { (0.0, 0.0) };
+    let loads = body_loads_tabulated(
+        ctx.vehicle,
+        ctx.aero,
+        ctx.segment,
+        &LoadsInput {
+            table_time_s: t_s,
+            altitude_m: earth.height_above_ellipsoid_m(r.x.hypot(r.y), r.z),
+            airspeed_m_s: airspeed,
+            alpha_rad: alpha,
+            beta_rad: beta,
+            body_rate_rad_s: w,
+            deflections,
+        },
+    );
+    let accel = a_bi.transpose() * (loads.force_body_n / loads.mass.mass_kg) + gravitation_eci(ctx.settings.gravity, earth, &r);
+    let w_dot = body_rate_derivative(&loads.mass, &loads.moment_body_n_m, &w);
+    let q = Quaternion::new(c[6], c[7], c[8], c[9]);
+    let q_dot = q * Quaternion::new(0.0, w.x, w.y, w.z) * 0.5;
+    let d = ctx.vehicle.actuators.rates(&deflections, &ctx.commands);
+    let mut dc = CartesianVector::zeros();
+    dc.fixed_rows_mut::<3>(0).copy_from(&v);
+    dc.fixed_rows_mut::<3>(3).copy_from(&accel);
+    dc[6] = q_dot.w;
+    dc[7] = q_dot.i;
+    dc[8] = q_dot.j;
+    dc[9] = q_dot.k;
+    dc.fixed_rows_mut::<3>(10).copy_from(&w_dot);
+    dc[13] = d.roll;
+    dc[14] = d.yaw_m_rad;
+    dc[15] = d.pitch_n_rad;
+    (dc, loads)
+}
+
+/// One RK4 step of the Cartesian formulation from the paper state `x` at `t_s` over `h_s`,
+/// returned as the paper state (the quaternion re-normalised before the conversion).
+pub fn cartesian_rk4_step(t_s: f64, x: &StateVector, h_s: f64, ctx: &RhsContext) -> StateVector {
+    let c0 = cartesian_from_paper(x, ctx.frames, t_s);
+    let f = |t: f64, c: &CartesianVector| evaluate_cartesian(t, c, ctx).0;
+    let k1 = f(t_s, &c0);
+    let k2 = f(t_s + 0.5 * h_s, &(c0 + k1 * (0.5 * h_s)));
+    let k3 = f(t_s + 0.5 * h_s, &(c0 + k2 * (0.5 * h_s)));
+    let k4 = f(t_s + h_s, &(c0 + k3 * h_s));
+    let mut c1 = c0 + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h_s / 6.0);
+    let n = (c1[6] * c1[6] + c1[7] * c1[7] + c1[8] * c1[8] + c1[9] * c1[9]).sqrt();
+    for i in 6..10 {
+        c1[i] /= n;
+    }
+    paper_from_cartesian(&c1, ctx.frames, t_s + h_s)
+}
