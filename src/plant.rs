@@ -2,6 +2,13 @@
 //! frames and the actuator commands, advanced by RK4 sub-steps that land on every table
 //! breakpoint and stage event. This is what the `LauncherPlant` FMU wraps.
 //!
+//! Initial state: the paper's [`InitialConditions`] (the reference mission), or a
+//! [`GeneralInitialState`] (geodetic position, NED velocity including zero, attitude relative
+//! to NED, body rates relative to the Earth; `PlantConfig::with_general_start`), with which
+//! the plant integrates the Cartesian formulation of `dynamics::cartesian` at rest and along
+//! the vertical. The Earth is `PlantConfig::earth`; the air is at the height above its
+//! ellipsoid.
+//!
 //! Time: mission time t [s] from lift-off. The vehicle's tables run on mission time until
 //! an engine cut-off is commanded; from then on the mass properties are frozen and the
 //! main engine gives no thrust.

@@ -20,6 +20,14 @@
 //!
 //! Before issue 17 the first mutation passed every test of this file (45 m -> 43 m of
 //! position against 604 m allowed): the runs ended below 4.5 deg of latitude.
+//!
+//! Mutations of the plant's Cartesian formulation (`src/dynamics/cartesian.rs`, the start
+//! from rest): its J2 gravitation replaced by a point mass fails `tests/nesc_atmos_01.rs`
+//! (altitude 7.1 m off the band's centre at 30 s, 142x the allowed); the quaternion product
+//! in the wrong order (`(0, w) (x) q`) fails
+//! `a_vertical_rise_due_north_from_rest_tilts_with_the_earths_rotation_as_in_the_oracle`
+//! (its paper-start case: tilt 1.32e-3 against the oracle's 7.05e-4 rad at 10 s; from rest
+//! the body's Earth rate is along its z axis and the ECI z axis at once, where both orders agree).
 
 mod common;
 
@@ -411,7 +419,9 @@ fn step_halving_converges_at_fourth_order() {
 /// and Earth-turn accelerations are exactly across the track angle, whose rate the
 /// regularisation holds at zero while the horizontal speed is exactly zero, so the plant
 /// stays on the vertical until rounding errors tip it (after 15-20 s at 10-20 ms steps) and
-/// then joins the oracle; it never tilts more than the oracle does.
+/// then joins the oracle; it never tilts more than the oracle does. (With the Cartesian
+/// formulation at rest and on the vertical the due-north rise tilts as the oracle's:
+/// [`a_vertical_rise_due_north_from_rest_tilts_with_the_earths_rotation_as_in_the_oracle`].)
 #[test]
 fn a_vertical_rise_tilts_with_the_earths_rotation_as_in_the_oracle() {
     let h = 0.02;

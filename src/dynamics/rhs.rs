@@ -32,6 +32,11 @@
 //!
 //! ## Singular configurations
 //!
+//! - At V = 0 and along the vertical the plant can integrate the Cartesian formulation of
+//!   [`super::cartesian`] instead (below
+//!   [`FormulationSettings::cartesian_below_horizontal_speed_m_s`]: a start from rest, a
+//!   vertical rise due north); the items below are how the paper's variables are kept
+//!   finite when it is off (the paper's initial conditions, the reference mission).
 //! - chi is undefined for a vertical velocity: at lift-off (gamma = 90 deg) `1 / cos gamma`
 //!   blows up. The chi rate is multiplied by `v_h^2 / (v_h^2 + eps^2)` with the horizontal
 //!   speed `v_h = V cos gamma` and `eps` =

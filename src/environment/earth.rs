@@ -29,7 +29,7 @@
 //! h = (k + e^2 - 1) / k * sqrt(D^2 + z^2),  latitude = 2 atan(z / (D + sqrt(D^2 + z^2)))
 //! ```
 //!
-//! No iteration, one cube root (two Halley steps near the surface, see [`cube_root`]) and four square roots; exact up to rounding (the tests find
+//! No iteration, one cube root (two Halley steps near the surface, see `cube_root`) and four square roots; exact up to rounding (the tests find
 //! 3e-9 m and 3e-16 rad against points built forward from (latitude, height), from -100 km
 //! to 1000 km, the poles included). At the poles `rho = 0` gives `D = 0`, `h = |z| - b`,
 //! latitude +-90 deg; at the equator `z = 0` gives `h = rho - a`. The right-hand side of the
