@@ -53,7 +53,7 @@ use crate::vehicle::actuators::Deflections;
 /// deflections (3).
 pub const CARTESIAN_LEN: usize = 16;
 
-/// The Cartesian state vector (ECI position [m] and velocity [m/s], the quaternion body to
+/// The Cartesian state vector (ECI position \[m\] and velocity \[m/s\], the quaternion body to
 /// ECI, body rates relative to inertial space [rad/s], deflections).
 pub type CartesianVector = SVector<f64, CARTESIAN_LEN>;
 
