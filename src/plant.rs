@@ -2,6 +2,13 @@
 //! frames and the actuator commands, advanced by RK4 sub-steps that land on every table
 //! breakpoint and stage event. This is what the `LauncherPlant` FMU wraps.
 //!
+//! Initial state: the paper's [`InitialConditions`] (the reference mission), or a
+//! [`GeneralInitialState`] (geodetic position, NED velocity including zero, attitude relative
+//! to NED, body rates relative to the Earth; `PlantConfig::with_general_start`), with which
+//! the plant integrates the Cartesian formulation of `dynamics::cartesian` at rest and along
+//! the vertical. The Earth is `PlantConfig::earth`; the air is at the height above its
+//! ellipsoid.
+//!
 //! Time: mission time t [s] from lift-off. The vehicle's tables run on mission time until
 //! an engine cut-off is commanded; from then on the mass properties are frozen and the
 //! main engine gives no thrust.
@@ -9,16 +16,17 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
+use crate::dynamics::cartesian::cartesian_rk4_step;
 use crate::dynamics::loads::AeroTables;
 use crate::dynamics::rhs::{derivative, evaluate, Evaluation};
 use crate::dynamics::{FormulationSettings, LaunchFrames, LaunchSite, PaperState, RhsContext, StateVector};
-use crate::environment::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_ROTATION_RATE_RAD_S};
+use crate::environment::earth::EarthModel;
 use crate::frames::{
     aero_angles_from_matrix, body_from_geographic, body_from_start, start_angles_from_matrix, velocity_from_geographic,
     StartAngles,
 };
 use crate::integration::{rk4_step_from_first_stage, substeps};
-use crate::orbit::{elements_from_state, OrbitalElements};
+use crate::orbit::{elements_from_state_on, OrbitalElements};
 use crate::vehicle::actuators::{Commands, Deflections};
 use crate::vehicle::{VehicleParams, VehicleSegment};
 
@@ -26,7 +34,8 @@ use crate::vehicle::{VehicleParams, VehicleSegment};
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct InitialConditions {
-    /// Geocentric latitude of the pad [rad] (paper: 0).
+    /// Geocentric latitude of the pad [rad] (paper: 0). (These initial conditions keep the
+    /// paper's sphere: the geodetic pad of a general start is another initial state.)
     pub latitude_rad: f64,
     /// Longitude of the pad [rad].
     pub longitude_rad: f64,
@@ -35,7 +44,8 @@ pub struct InitialConditions {
     /// the ascent (a due-north launch from the rotating equator gives about 86 deg); the
     /// injection's inclination feedback (35) trims the rest.
     pub azimuth_rad: f64,
-    /// Altitude above the equatorial radius [m] (paper: 1 m).
+    /// Height above the equatorial radius `earth.equatorial_radius_m`, `r - a` [m]
+    /// (paper: 1 m); equal to the height above the ellipsoid on the equator only.
     pub altitude_m: f64,
     /// Earth-relative speed along the vehicle axis [m/s] (paper: 1 m/s).
     pub speed_m_s: f64,
@@ -52,6 +62,45 @@ impl Default for InitialConditions {
             altitude_m: 1.0,
             speed_m_s: 1.0,
             pitch_rad: 90f64.to_radians(),
+        }
+    }
+}
+
+/// A general initial state (issue 17 item 2): anywhere over the ellipsoid, any
+/// Earth-relative velocity (zero included), any attitude, any body rates. When
+/// [`PlantConfig::general_initial`] holds one, it replaces [`InitialConditions`]: the start
+/// frame is then set up at its position with its yaw as the azimuth.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeneralInitialState {
+    /// Geodetic latitude [rad], within +-89 deg (the paper's spherical coordinates are
+    /// singular at the poles).
+    pub geodetic_latitude_rad: f64,
+    /// Longitude, positive east [rad].
+    pub longitude_rad: f64,
+    /// Height above the ellipsoid [m], not negative.
+    pub altitude_m: f64,
+    /// Earth-relative velocity in the local (geodetic) north, east, down axes [m/s].
+    pub velocity_ned_m_s: [f64; 3],
+    /// Attitude of the body relative to the local north-east-down frame, 3-2-1 Euler
+    /// angles yaw, pitch, roll [rad] (`A_B,NED = R_x(roll) R_y(pitch) R_z(yaw)`):
+    /// (0, 0, 0) is the body x axis north, z down; pitch 90 deg is nose up.
+    pub attitude_ypr_rad: [f64; 3],
+    /// Body rates relative to the Earth, body axes [rad/s] (0: at rest on the rotating Earth).
+    pub body_rate_wrt_earth_rad_s: [f64; 3],
+}
+
+impl GeneralInitialState {
+    /// At rest on the ellipsoid at `geodetic_latitude_rad`, `longitude_rad`, `altitude_m`
+    /// with the attitude `attitude_ypr_rad`.
+    pub fn at_rest(geodetic_latitude_rad: f64, longitude_rad: f64, altitude_m: f64, attitude_ypr_rad: [f64; 3]) -> Self {
+        GeneralInitialState {
+            geodetic_latitude_rad,
+            longitude_rad,
+            altitude_m,
+            velocity_ned_m_s: [0.0; 3],
+            attitude_ypr_rad,
+            body_rate_wrt_earth_rad_s: [0.0; 3],
         }
     }
 }
@@ -90,6 +139,10 @@ pub struct PlantConfig {
     pub max_step_s: f64,
     pub formulation: FormulationSettings,
     pub failure: FailureLimits,
+    /// Gravitation constants, ellipsoid and rotation rate (the reference mission's by default).
+    pub earth: EarthModel,
+    /// A general initial state replacing `initial` (None: `initial`, the paper's).
+    pub general_initial: Option<GeneralInitialState>,
 }
 
 impl PlantConfig {
@@ -101,12 +154,26 @@ impl PlantConfig {
             max_step_s: 0.02,
             formulation: FormulationSettings::default(),
             failure: FailureLimits::default(),
+            earth: EarthModel::reference(),
+            general_initial: None,
         }
+    }
+
+    /// This configuration started from `start` instead of `initial`; the Cartesian
+    /// formulation's threshold is set to [`crate::dynamics::rhs::CARTESIAN_BELOW_HORIZONTAL_SPEED_M_S`]
+    /// unless one is set already.
+    pub fn with_general_start(mut self, start: GeneralInitialState) -> Self {
+        self.general_initial = Some(start);
+        if self.formulation.cartesian_below_horizontal_speed_m_s == 0.0 {
+            self.formulation.cartesian_below_horizontal_speed_m_s = crate::dynamics::rhs::CARTESIAN_BELOW_HORIZONTAL_SPEED_M_S;
+        }
+        self
     }
 
     /// Checks the configuration; the error names the offending field.
     pub fn validate(&self) -> Result<(), String> {
         self.vehicle.validate().map_err(|e| format!("vehicle.{e}"))?;
+        self.earth.validate()?;
         let ic = &self.initial;
         let finite = [
             ("initial.latitude", ic.latitude_rad),
@@ -133,6 +200,49 @@ impl PlantConfig {
         }
         if ic.pitch_rad.abs() > 90f64.to_radians() + 1e-12 {
             return Err(format!("initial.pitch: must be within +-90 deg (got {} deg)", ic.pitch_rad.to_degrees()));
+        }
+        let threshold = self.formulation.cartesian_below_horizontal_speed_m_s;
+        if !(threshold.is_finite() && threshold >= 0.0) {
+            return Err(format!("formulation.cartesian_below_horizontal_speed: must be finite and non-negative (got {threshold})"));
+        }
+        if let Some(g) = &self.general_initial {
+            let named = [
+                ("general_initial.geodetic_latitude", g.geodetic_latitude_rad),
+                ("general_initial.longitude", g.longitude_rad),
+                ("general_initial.altitude", g.altitude_m),
+                ("general_initial.velocity_ned[0]", g.velocity_ned_m_s[0]),
+                ("general_initial.velocity_ned[1]", g.velocity_ned_m_s[1]),
+                ("general_initial.velocity_ned[2]", g.velocity_ned_m_s[2]),
+                ("general_initial.attitude_ypr[0]", g.attitude_ypr_rad[0]),
+                ("general_initial.attitude_ypr[1]", g.attitude_ypr_rad[1]),
+                ("general_initial.attitude_ypr[2]", g.attitude_ypr_rad[2]),
+                ("general_initial.body_rate_wrt_earth[0]", g.body_rate_wrt_earth_rad_s[0]),
+                ("general_initial.body_rate_wrt_earth[1]", g.body_rate_wrt_earth_rad_s[1]),
+                ("general_initial.body_rate_wrt_earth[2]", g.body_rate_wrt_earth_rad_s[2]),
+            ];
+            for (name, v) in named {
+                if !v.is_finite() {
+                    return Err(format!("{name}: must be finite (got {v})"));
+                }
+            }
+            if g.geodetic_latitude_rad.abs() > 89f64.to_radians() {
+                return Err(format!(
+                    "general_initial.geodetic_latitude: must be within +-89 deg (got {} deg)",
+                    g.geodetic_latitude_rad.to_degrees()
+                ));
+            }
+            if g.altitude_m < 0.0 {
+                return Err(format!("general_initial.altitude: must not be negative (got {})", g.altitude_m));
+            }
+            if g.attitude_ypr_rad[1].abs() > 90f64.to_radians() + 1e-12 {
+                return Err(format!("general_initial.attitude_ypr[1]: the pitch must be within +-90 deg (got {} deg)", g.attitude_ypr_rad[1].to_degrees()));
+            }
+            let horizontal = g.velocity_ned_m_s[0].hypot(g.velocity_ned_m_s[1]);
+            if horizontal <= threshold && threshold == 0.0 {
+                return Err(format!(
+                    "formulation.cartesian_below_horizontal_speed: must be positive for a general start without horizontal velocity (the paper's variables have no track angle there; got {threshold})"
+                ));
+            }
         }
         let f = &self.failure;
         for (name, v) in [
@@ -190,7 +300,16 @@ impl std::fmt::Display for FlightFailure {
 pub struct PlantOutputs {
     pub time_s: f64,
     pub state: PaperState,
+    /// Geometric height above the reference ellipsoid [m] (the atmosphere's altitude; the
+    /// ground is at 0).
     pub altitude_m: f64,
+    /// Geodetic latitude [rad] (of the ellipsoid's normal; `state.latitude_rad` is the
+    /// geocentric one).
+    pub geodetic_latitude_rad: f64,
+    /// Geocentric height `r - a` above the equatorial radius [m] (`state.radius_m - a`).
+    pub geocentric_altitude_m: f64,
+    /// Earth-relative velocity in the local geodetic north, east, down axes [m/s].
+    pub velocity_ned_m_s: Vector3<f64>,
     pub mach: f64,
     pub dynamic_pressure_pa: f64,
     pub mass_kg: f64,
@@ -253,11 +372,14 @@ impl Plant {
     pub fn new(config: PlantConfig) -> Result<Self, String> {
         config.validate()?;
         let ic = config.initial;
-        let frames = LaunchFrames::new(LaunchSite {
-            latitude_rad: ic.latitude_rad,
-            longitude_rad: ic.longitude_rad,
-            azimuth_rad: ic.azimuth_rad,
-        });
+        let site = match &config.general_initial {
+            None => LaunchSite { latitude_rad: ic.latitude_rad, longitude_rad: ic.longitude_rad, azimuth_rad: ic.azimuth_rad },
+            Some(g) => {
+                let p = config.earth.position_from_geodetic(g.geodetic_latitude_rad, g.longitude_rad, g.altitude_m);
+                LaunchSite { latitude_rad: p.z.atan2(p.x.hypot(p.y)), longitude_rad: g.longitude_rad, azimuth_rad: g.attitude_ypr_rad[0] }
+            }
+        };
+        let frames = LaunchFrames::with_rotation_rate(site, config.earth.rotation_rate_rad_s);
         let breakpoints = config.vehicle.breakpoint_times();
         let segments = piece_table(&config.vehicle, &breakpoints);
         // The stage is right-continuous, so a piece's is the one at the breakpoint it starts at.
@@ -266,7 +388,10 @@ impl Plant {
             .map(|t| config.vehicle.stage_number(t))
             .collect();
         let aero = AeroTables::new(&config.vehicle.aero);
-        let state = initial_state(&ic, &frames).to_vector();
+        let state = match &config.general_initial {
+            None => initial_state(&ic, &frames, &config.earth).to_vector(),
+            Some(g) => general_initial_state(g, &frames, &config.earth).to_vector(),
+        };
         let mut plant = Plant {
             config,
             frames,
@@ -400,6 +525,19 @@ impl Plant {
             let t_mid = 0.5 * (ta + tb);
             let segment = self.segment_at(t_mid);
             let ctx = self.rhs_context(&segment);
+            let threshold = self.config.formulation.cartesian_below_horizontal_speed_m_s;
+            if threshold > 0.0 && (x[0] * x[1].cos()).abs() < threshold {
+                // At rest or along the vertical: the Cartesian formulation for the whole sub-step.
+                kept = None;
+                let x_new = cartesian_rk4_step(ta, &x, tb - ta, &ctx);
+                if let Some(i) = x_new.iter().position(|v| !v.is_finite()) {
+                    return Err(FlightFailure::NonFiniteState { time_s: tb, component: PaperState::NAMES[i] });
+                }
+                x = x_new;
+                self.sync_angle_sets(&mut x, tb);
+                self.check_flight(&x, tb)?;
+                continue;
+            }
             let mut f = |t: f64, x: &StateVector| derivative(t, x, &ctx);
             // The first stage of the first sub-step is the evaluation made with the outputs
             // at (t0, state) when it was made on this sub-step's table piece (all but a
@@ -423,7 +561,20 @@ impl Plant {
 
     /// The failure criteria after a sub-step ending at `t_s` in state `x`.
     fn check_flight(&self, x: &StateVector, t_s: f64) -> Result<(), FlightFailure> {
-        let altitude_m = x[5] - EARTH_EQUATORIAL_RADIUS_M;
+        // The height above the ellipsoid is never below the height above the equatorial
+        // radius (the ellipsoid lies inside that sphere): the conversion is only needed
+        // when the latter is below a limit.
+        let earth = &self.config.earth;
+        let above_sphere_m = x[5] - earth.equatorial_radius_m;
+        let needs_height = above_sphere_m < 0.0
+            || (self.cut_off_at_s.is_some() && above_sphere_m < self.config.failure.reentry_altitude_m)
+            || x[17].abs().max(x[16].abs()) >= self.config.failure.tumbling_incidence_rad - 1e-9;
+        let altitude_m = if needs_height {
+            let (s, c) = x[3].sin_cos();
+            earth.height_above_ellipsoid_m(x[5] * c, x[5] * s)
+        } else {
+            above_sphere_m
+        };
         if altitude_m < 0.0 {
             return Err(FlightFailure::GroundImpact { time_s: t_s });
         }
@@ -495,6 +646,7 @@ impl Plant {
             aero: &self.aero,
             segment,
             frames: &self.frames,
+            earth: &self.config.earth,
             settings: &self.config.formulation,
             commands: self.commands,
         }
@@ -516,17 +668,30 @@ impl Plant {
         let loads = evaluation.loads;
         let s = PaperState::from_vector(&self.state);
         let (position_eci_m, velocity_eci_m_s) = inertial_state(&s, &self.frames, self.time_s);
+        let earth = &self.config.earth;
+        let (sp, cp) = s.latitude_rad.sin_cos();
+        let geodetic = earth.geodetic_from_axial(s.radius_m * cp, s.radius_m * sp);
+        // The geocentric G frame (north, up, east) turned about east by the geodetic minus the
+        // geocentric latitude gives the geodetic north and up.
+        let (sg, cg) = s.climb_gamma_rad.sin_cos();
+        let (sc, cc) = s.track_chi_rad.sin_cos();
+        let (v_north_c, v_up_c, v_east) = (s.speed_m_s * cg * cc, s.speed_m_s * sg, -s.speed_m_s * cg * sc);
+        let (sd, cd) = (geodetic.latitude_rad - s.latitude_rad).sin_cos();
+        let velocity_ned_m_s = Vector3::new(cd * v_north_c - sd * v_up_c, v_east, -(cd * v_up_c + sd * v_north_c));
         self.outputs = PlantOutputs {
             time_s: self.time_s,
             state: s,
             altitude_m: loads.altitude_m,
+            geodetic_latitude_rad: geodetic.latitude_rad,
+            geocentric_altitude_m: s.radius_m - earth.equatorial_radius_m,
+            velocity_ned_m_s,
             mach: loads.mach,
             dynamic_pressure_pa: loads.dynamic_pressure_pa,
             mass_kg: loads.mass.mass_kg,
             thrust_n: loads.thrust_n,
             stage: self.stage(),
             engine_cut_off: self.cut_off_at_s.is_some(),
-            orbit: elements_from_state(&position_eci_m, &velocity_eci_m_s),
+            orbit: elements_from_state_on(earth.gm_m3_s2, earth.equatorial_radius_m, &position_eci_m, &velocity_eci_m_s),
             position_eci_m,
             velocity_eci_m_s,
             axial_acceleration_m_s2: loads.force_body_n.x / loads.mass.mass_kg,
@@ -565,8 +730,9 @@ fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> Vec<VehicleSegme
 /// The paper's state at lift-off from the initial conditions: start-frame attitude
 /// (phi, psi, theta) = (0, 0, theta_0), velocity along the body axis, body rates equal to
 /// the Earth's rotation (the vehicle stands on the rotating pad), geographic and
-/// aerodynamic angles computed from the attitude matrices.
-pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames) -> PaperState {
+/// aerodynamic angles computed from the attitude matrices. The pad is at `earth`'s
+/// equatorial radius plus `ic.altitude_m`.
+pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames, earth: &EarthModel) -> PaperState {
     let start = StartAngles { roll_phi_rad: 0.0, yaw_psi_rad: 0.0, pitch_theta_rad: ic.pitch_rad };
     let a_bs = body_from_start(&start);
     let mut s = PaperState {
@@ -575,7 +741,7 @@ pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames) -> PaperStat
         track_chi_rad: -ic.azimuth_rad,
         latitude_rad: ic.latitude_rad,
         longitude_rad: ic.longitude_rad,
-        radius_m: EARTH_EQUATORIAL_RADIUS_M + ic.altitude_m,
+        radius_m: earth.equatorial_radius_m + ic.altitude_m,
         body_rate_rad_s: a_bs * frames.earth_rate_start_rad_s,
         start,
         deflections: Deflections::default(),
@@ -589,6 +755,30 @@ pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames) -> PaperStat
     s
 }
 
+/// The paper's state of a general initial state (at mission time 0, where ECI = ECEF):
+/// position from the geodetic coordinates, Earth-relative velocity from its NED components,
+/// attitude `A_BI = R_x(roll) R_y(pitch) R_z(yaw) A_NED,I`, inertial body rates = the rates
+/// relative to the Earth + the Earth's rate in body axes; then
+/// [`paper_state_from_inertial`] (which gives a velocity of 0 the body x direction).
+pub fn general_initial_state(g: &GeneralInitialState, frames: &LaunchFrames, earth: &EarthModel) -> PaperState {
+    use crate::frames::{rot_x, rot_y, rot_z};
+    let r = earth.position_from_geodetic(g.geodetic_latitude_rad, g.longitude_rad, g.altitude_m);
+    let (sl, cl) = g.geodetic_latitude_rad.sin_cos();
+    let (so, co) = g.longitude_rad.sin_cos();
+    let a_ned_i = nalgebra::Matrix3::new(
+        -sl * co, -sl * so, cl, // north
+        -so, co, 0.0, // east
+        -cl * co, -cl * so, -sl, // down
+    );
+    let [vn, ve, vd] = g.velocity_ned_m_s;
+    let omega = earth.rotation_vector_rad_s();
+    let v_eci = a_ned_i.transpose() * Vector3::new(vn, ve, vd) + omega.cross(&r);
+    let [yaw, pitch, roll] = g.attitude_ypr_rad;
+    let a_bi = rot_x(roll) * rot_y(pitch) * rot_z(yaw) * a_ned_i;
+    let w = Vector3::from(g.body_rate_wrt_earth_rad_s) + a_bi * omega;
+    paper_state_from_inertial(&r, &v_eci, &a_bi, &w, frames, 0.0)
+}
+
 /// Inertial (ECI) position and velocity of the paper's state at mission time `t_s`.
 pub fn inertial_state(s: &PaperState, frames: &LaunchFrames, t_s: f64) -> (Vector3<f64>, Vector3<f64>) {
     let a_gi = frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, t_s);
@@ -597,14 +787,17 @@ pub fn inertial_state(s: &PaperState, frames: &LaunchFrames, t_s: f64) -> (Vecto
     let v = s.speed_m_s;
     let r = s.radius_m;
     let v_rel_g = Vector3::new(v * cg * cc, v * sg, -v * cg * sc);
-    let transport_g = Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S * r * s.latitude_rad.cos());
+    let transport_g = Vector3::new(0.0, 0.0, frames.earth_rotation_rate_rad_s * r * s.latitude_rad.cos());
     let a_ig = a_gi.transpose();
     (a_ig * Vector3::new(0.0, r, 0.0), a_ig * (v_rel_g + transport_g))
 }
 
 /// The inverse of [`inertial_state`]: the paper's state for an inertial position,
 /// velocity, attitude `A_BI` (ECI to body) and body rates at mission time `t_s`.
-/// The actuator deflections are zero. Used to start verification runs anywhere.
+/// The actuator deflections are zero. Used to start verification runs anywhere, and by
+/// the Cartesian formulation after each of its sub-steps. A zero Earth-relative velocity
+/// has no direction: gamma and chi are then those of the body x axis (so alpha = beta* = 0).
+/// The latitude is geocentric, the longitude `atan2(y, x) - Omega t` (not wrapped).
 pub fn paper_state_from_inertial(
     position_eci_m: &Vector3<f64>,
     velocity_eci_m_s: &Vector3<f64>,
@@ -617,14 +810,18 @@ pub fn paper_state_from_inertial(
     let r = position_eci_m.norm();
     let latitude_rad = (position_eci_m.z / r).asin();
     let inertial_longitude = position_eci_m.y.atan2(position_eci_m.x);
-    let longitude_rad = inertial_longitude - EARTH_ROTATION_RATE_RAD_S * t_s;
+    let longitude_rad = inertial_longitude - frames.earth_rotation_rate_rad_s * t_s;
     let a_gi = frames.geographic_from_eci(latitude_rad, longitude_rad, t_s);
-    let omega = Vector3::new(0.0, 0.0, EARTH_ROTATION_RATE_RAD_S);
+    let omega = Vector3::new(0.0, 0.0, frames.earth_rotation_rate_rad_s);
     let v_rel_g = a_gi * (velocity_eci_m_s - omega.cross(position_eci_m));
     let speed_m_s = v_rel_g.norm();
-    let climb_gamma_rad = (v_rel_g.y / speed_m_s).asin();
-    let track_chi_rad = (-v_rel_g.z).atan2(v_rel_g.x);
     let a_bg = body_from_eci * a_gi.transpose();
+    let (climb_gamma_rad, track_chi_rad) = if speed_m_s > 0.0 {
+        ((v_rel_g.y / speed_m_s).clamp(-1.0, 1.0).asin(), (-v_rel_g.z).atan2(v_rel_g.x))
+    } else {
+        let x_body_g = a_bg.row(0).transpose();
+        (x_body_g.y.clamp(-1.0, 1.0).asin(), (-x_body_g.z).atan2(x_body_g.x))
+    };
     let a_bs = body_from_eci * frames.start_from_eci.transpose();
     let a_bv = a_bg * velocity_from_geographic(climb_gamma_rad, track_chi_rad).transpose();
     PaperState {
