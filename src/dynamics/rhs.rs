@@ -235,7 +235,7 @@ pub struct Evaluation {
 }
 
 /// Transcendental calls of one [`evaluate`] (counted in the code, reported by
-/// `cargo bench --bench plant`; every `sin_cos` is one call of libm's `sincos`):
+/// `cargo bench -p mission-runner --bench plant`; every `sin_cos` is one call of libm's `sincos`):
 /// 9 `sin_cos` here (gamma, chi, latitude; phi, psi, theta; alpha, beta*, mu), 3 more
 /// (phi_g, theta_g, psi_g) when the geographic angles are integrated (below
 /// |theta_g| = 80 deg, i.e. everywhere but the vertical rise), 2 in the thrust loads
