@@ -173,7 +173,12 @@ impl Controller {
                 let gains = Gains { k_alpha: a.k_alpha * k, k_beta: a.k_beta * k, ..*a };
                 ascending_law(&scaled(&gains, scale), &m.start, &g.desired, &loop_inputs)
             }
-            LawKind::Injection => injection_law(&scaled(&p.injection_gains, scale), &m.geographic, &g.desired, &loop_inputs),
+            LawKind::Injection => {
+                // The guidance's weight on the sideslip feedback in vacuum.
+                let a = &p.injection_gains;
+                let gains = Gains { k_beta: a.k_beta * g.sideslip_gain_scale, ..*a };
+                injection_law(&scaled(&gains, scale), &m.geographic, &g.desired, &loop_inputs)
+            }
             LawKind::RollOnlyStart => roll_only_law(&p.ascent_gains, m.start.roll_phi_rad, g.desired.roll_rad, m.p_rad_s),
             // After the cut-off the orbit is reached: the RCS only damps the roll rate (the
             // geographic roll is not held, since the uncontrolled vehicle turns through the

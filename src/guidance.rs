@@ -27,15 +27,30 @@
 //! Relation (34) as printed, `psi_d = delta_2 cos chi`, leaves out the rotation by the
 //! track angle chi that the text just before it describes ("through a simple rotation
 //! along y_g with the track angle chi we can overlap the orbital frame with the
-//! geographic frame"); here `psi_d = chi + delta_2 cos chi`: the thrust heads along the
+//! geographic frame"); here `psi_d = chi_i + delta_2 cos chi_i`: the thrust heads along the
 //! track, turned out of the plane by delta_2 (whose effect on the inclination changes sign
 //! between a north-going and a south-going track, hence cos chi).
+//!
+//! The track angle of (34) is that of the *inertial* velocity, chi_i, the direction of the
+//! orbital plane whose inclination (35) steers ([`inertial_track_angle`], from the
+//! inclination and the latitude, [`latitude_from_attitudes`]). The plant's `track_angle`
+//! is that of the Earth-relative velocity, 3.4 to 5.8 deg east of chi_i during the
+//! injection of the reference mission (the Earth's rotation, 465 cos(latitude) m/s to the
+//! east, against 7-7.6 km/s): heading along it puts part of the thrust out of the orbital
+//! plane, and the proportional (35) settles where its delta_2 cancels that, at an
+//! inclination error of about 4.6 deg / k3 = +0.19 deg; the sideslip feedback of (29) (the
+//! angle to the Earth-relative velocity, in vacuum) added +0.04 deg (see
+//! [`GuidanceParams::injection_sideslip_gain_scale`]). Together they were the +0.23 deg of
+//! the final inclination; with chi_i and no sideslip feedback in vacuum it is within
+//! 0.005 deg of the target at 80 and 85 deg.
 //!
 //! Bumpless transfer: when the angle set or the law changes, the error of each angle at
 //! the switch is carried as an offset on the desired angle that fades linearly to zero
 //! over `blend_time_s`, so that the command signals do not jump.
 
-use crate::frames::{GeographicAngles, StartAngles};
+use nalgebra::Vector3;
+
+use crate::frames::{body_from_geographic, body_from_start, start_from_geographic, GeographicAngles, StartAngles};
 
 /// The end-of-mission test arms once the eccentricity is below this in the circularisation.
 pub const CUTOFF_WINDOW_ECCENTRICITY: f64 = 0.05;
@@ -129,6 +144,13 @@ pub struct GuidanceParams {
     pub k3: f64,
     /// Target inclination i_d [rad].
     pub target_inclination_rad: f64,
+    /// Geocentric latitude of the launch site [rad] and launch azimuth (from north towards
+    /// east) [rad]: the alignment of the start frame, which the guidance needs to know
+    /// where the Earth's axis is (see [`latitude_from_attitudes`]). They must be the
+    /// plant's `initial.latitude` and `initial.azimuth` (an error in them is an
+    /// alignment error of the inertial reference).
+    pub site_latitude_rad: f64,
+    pub launch_azimuth_rad: f64,
     /// Cut-off when the eccentricity falls below this.
     pub cutoff_eccentricity: f64,
     /// Thrust below which the vehicle is taken to coast [N].
@@ -142,6 +164,12 @@ pub struct GuidanceParams {
     /// turning body by 10-14 deg), and the full incidence feedback would hold the pitch
     /// back from its ramp by about k_alpha alpha / k_theta; the other phases use 1.
     pub pitch_over_incidence_gain_scale: f64,
+    /// Factor on the sideslip gain k_beta of the injection law (29) (phases 6 and 7). Above
+    /// 200 km there is no air: beta* is the angle to the Earth-relative velocity, which
+    /// heads 3.4 to 5.8 deg away from the inertial one, and its feedback holds the yaw
+    /// k_beta beta / k_psi (0.9 deg with the default gains) off the heading of (34), which
+    /// left the inclination 0.04 deg above its target. 0 by default; 1 is the paper's (29).
+    pub injection_sideslip_gain_scale: f64,
 }
 
 impl Default for GuidanceParams {
@@ -158,11 +186,14 @@ impl Default for GuidanceParams {
             roll_rad: 0.0,
             k3: 20.0,
             target_inclination_rad: 80f64.to_radians(),
+            site_latitude_rad: 0.0,
+            launch_azimuth_rad: 8f64.to_radians(),
             cutoff_eccentricity: 3e-4,
             coast_thrust_threshold_n: 1.0,
             blend_time_s: 5.0,
             max_injection_pitch_rad: 90f64.to_radians(),
             pitch_over_incidence_gain_scale: 0.6,
+            injection_sideslip_gain_scale: 0.0,
         }
     }
 }
@@ -182,11 +213,14 @@ impl GuidanceParams {
             ("guidance.roll", self.roll_rad),
             ("guidance.k3", self.k3),
             ("guidance.target_inclination", self.target_inclination_rad),
+            ("guidance.site_latitude", self.site_latitude_rad),
+            ("guidance.launch_azimuth", self.launch_azimuth_rad),
             ("guidance.cutoff_eccentricity", self.cutoff_eccentricity),
             ("guidance.coast_thrust_threshold", self.coast_thrust_threshold_n),
             ("guidance.blend_time", self.blend_time_s),
             ("guidance.max_injection_pitch", self.max_injection_pitch_rad),
             ("guidance.pitch_over_incidence_gain_scale", self.pitch_over_incidence_gain_scale),
+            ("guidance.injection_sideslip_gain_scale", self.injection_sideslip_gain_scale),
         ];
         for (name, v) in all {
             if !v.is_finite() {
@@ -215,6 +249,12 @@ impl GuidanceParams {
                 self.target_inclination_rad.to_degrees()
             ));
         }
+        if self.site_latitude_rad.abs() >= 89f64.to_radians() {
+            return Err(format!("guidance.site_latitude: must be within +-89 deg (got {} deg)", self.site_latitude_rad.to_degrees()));
+        }
+        if self.launch_azimuth_rad.abs() > std::f64::consts::PI {
+            return Err(format!("guidance.launch_azimuth: must be within +-180 deg (got {} deg)", self.launch_azimuth_rad.to_degrees()));
+        }
         if self.k3 < 0.0 {
             return Err(format!("guidance.k3: must not be negative (got {})", self.k3));
         }
@@ -234,6 +274,12 @@ impl GuidanceParams {
             return Err(format!(
                 "guidance.pitch_over_incidence_gain_scale: must not be negative (got {})",
                 self.pitch_over_incidence_gain_scale
+            ));
+        }
+        if self.injection_sideslip_gain_scale < 0.0 {
+            return Err(format!(
+                "guidance.injection_sideslip_gain_scale: must not be negative (got {})",
+                self.injection_sideslip_gain_scale
             ));
         }
         if self.blend_time_s < 0.0 {
@@ -282,6 +328,9 @@ pub struct GuidanceOutput {
     /// Factor on the incidence and sideslip gains in this phase
     /// ([`GuidanceParams::pitch_over_incidence_gain_scale`] in the pitch-over, else 1).
     pub incidence_gain_scale: f64,
+    /// Factor on the sideslip gain of the injection law
+    /// ([`GuidanceParams::injection_sideslip_gain_scale`] in phases 6 and 7, else 1).
+    pub sideslip_gain_scale: f64,
     /// Command the main-engine cut-off.
     pub cut_off: bool,
 }
@@ -311,6 +360,36 @@ pub fn delta1_decrease_eccentricity(eccentricity: f64, eccentric_anomaly_rad: f6
 /// Relation (35): out-of-plane thrust angle from the inclination error.
 pub fn delta2_inclination(k3: f64, inclination_rad: f64, target_inclination_rad: f64) -> f64 {
     -k3 * (inclination_rad - target_inclination_rad)
+}
+
+/// The geocentric latitude of the vehicle from its two attitudes: `A_GS = A_BG^T A_BS`
+/// turns the (inertially fixed) start frame into the local geographic frame (north, up,
+/// east), and the Earth's axis, which is fixed in the start frame, is
+/// `z_S = A_SG0 (cos phi_0, sin phi_0, 0)` there (`A_SG0` the rotation by the launch azimuth
+/// of [`start_from_geographic`], phi_0 the site latitude); its up component in the local
+/// frame is the sine of the latitude.
+pub fn latitude_from_attitudes(start: &StartAngles, geographic: &GeographicAngles, site_latitude_rad: f64, launch_azimuth_rad: f64) -> f64 {
+    let a_gs = body_from_geographic(geographic).transpose() * body_from_start(start);
+    let (s0, c0) = site_latitude_rad.sin_cos();
+    let axis_s = start_from_geographic(launch_azimuth_rad) * Vector3::new(c0, s0, 0.0);
+    let axis_g = a_gs * axis_s;
+    axis_g.y.clamp(-1.0, 1.0).asin()
+}
+
+/// The track angle of the inertial velocity (positive from north towards west, as chi) on
+/// an orbit of inclination `i` at geocentric latitude `lat`: the orbital plane crosses the
+/// parallel of latitude at the heading Az (from north towards east) of
+/// cos(i) = cos(lat) sin(Az) (the inertial velocity's horizontal part lies in the plane).
+/// The Earth's rotation adds only an eastward part to the inertial velocity, so the
+/// northward parts of the inertial and Earth-relative velocities have the same sign: the
+/// Earth-relative track angle `track_chi_rad` picks the north- or the southbound crossing.
+/// At the orbit's most northern or southern point (|cos i| = cos lat) the heading is east
+/// or west; the quotient is held in [-1, 1] against rounding there.
+pub fn inertial_track_angle(inclination_rad: f64, latitude_rad: f64, track_chi_rad: f64) -> f64 {
+    let sin_az = (inclination_rad.cos() / latitude_rad.cos()).clamp(-1.0, 1.0);
+    let north = (1.0 - sin_az * sin_az).sqrt() * track_chi_rad.cos().signum();
+    // chi = -Az: north = cos(Az), east = sin(Az) = -sin(chi).
+    (-sin_az).atan2(north)
 }
 
 /// Relation (34) (read as described in the module docs): desired geographic pitch and yaw.
@@ -390,7 +469,9 @@ impl Guidance {
                 };
                 let d1 = d1.clamp(-p.max_injection_pitch_rad, p.max_injection_pitch_rad);
                 let d2 = delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad);
-                (LawKind::Injection, injection_desired_angles(d1, d2, m.track_chi_rad, p.roll_rad))
+                let latitude = latitude_from_attitudes(&m.start, &m.geographic, p.site_latitude_rad, p.launch_azimuth_rad);
+                let chi_inertial = inertial_track_angle(m.inclination_rad, latitude, m.track_chi_rad);
+                (LawKind::Injection, injection_desired_angles(d1, d2, chi_inertial, p.roll_rad))
             }
             Phase::EndOfMission => (
                 LawKind::RollOnlyGeographic,
@@ -424,12 +505,14 @@ impl Guidance {
         let desired_pitch_rate_rad_s =
             if self.phase == Phase::PitchOver { (p.theta1_rad - p.theta0_rad) / (p.t2_s - p.t1_s) } else { 0.0 };
         let incidence_gain_scale = if self.phase == Phase::PitchOver { p.pitch_over_incidence_gain_scale } else { 1.0 };
+        let sideslip_gain_scale = if law == LawKind::Injection { p.injection_sideslip_gain_scale } else { 1.0 };
         GuidanceOutput {
             phase: self.phase,
             law,
             desired,
             desired_pitch_rate_rad_s,
             incidence_gain_scale,
+            sideslip_gain_scale,
             cut_off: self.phase == Phase::EndOfMission,
         }
     }
@@ -672,6 +755,73 @@ mod tests {
         let out = g.update(&p, &m);
         let target = delta1_raise_semi_major_axis(0.6, deg(150.0));
         assert!((out.desired.pitch_rad - target).abs() < 1e-12);
+    }
+
+    /// The latitude from the two attitudes of one body, for sites and attitudes away from
+    /// the reference: the start frame of a site at (lat0, lon0) with azimuth A, the local
+    /// frame at (lat, lon) at mission time t, any body attitude.
+    #[test]
+    fn the_latitude_follows_from_the_start_and_geographic_attitudes() {
+        use crate::frames::{geographic_angles_from_matrix, geographic_from_ecef, rot_x, rot_y, rot_z, start_angles_from_matrix};
+        let omega = 7.292115e-5;
+        for (lat0, lon0, az, lat, lon, t) in [
+            (0.0, -52.8, 8.0, 17.3, -49.0, 420.0),
+            (5.2, -52.8, 3.0, -12.0, 10.0, 6000.0),
+            (-30.0, 140.0, 170.0, -55.0, 160.0, 900.0),
+        ] {
+            let a_si = start_from_geographic(deg(az)) * geographic_from_ecef(deg(lat0), deg(lon0));
+            let a_gi = geographic_from_ecef(deg(lat), deg(lon) + omega * t);
+            let a_bi = rot_x(0.3) * rot_z(0.4) * rot_y(-0.7);
+            let start = start_angles_from_matrix(&(a_bi * a_si.transpose()));
+            let geographic = geographic_angles_from_matrix(&(a_bi * a_gi.transpose()));
+            let got = latitude_from_attitudes(&start, &geographic, deg(lat0), deg(az));
+            assert!((got.to_degrees() - lat).abs() < 1e-10, "site ({lat0}, {az}): {} for {lat}", got.to_degrees());
+        }
+    }
+
+    /// The inertial track angle of a circular orbit of inclination i at a point of argument
+    /// of latitude u, from the ECI state, against (i, latitude, the sign of the northward
+    /// velocity).
+    #[test]
+    fn the_inertial_track_angle_follows_from_the_inclination_and_the_latitude() {
+        use crate::frames::geographic_from_ecef;
+        for (i, u) in [(80.0f64, 10.0f64), (80.0, 150.0), (85.0, 60.0), (97.5, 30.0), (97.5, 200.0), (51.6, -40.0)] {
+            let (i, u) = (deg(i), deg(u));
+            // Position and velocity directions in the orbital plane (node on the x axis).
+            let r = Vector3::new(u.cos(), u.sin() * i.cos(), u.sin() * i.sin());
+            let v = Vector3::new(-u.sin(), u.cos() * i.cos(), u.cos() * i.sin());
+            let lat = r.z.asin();
+            let lon = r.y.atan2(r.x);
+            let vg = geographic_from_ecef(lat, lon) * v; // north, up, east
+            let chi_i = (-vg.z).atan2(vg.x);
+            // An Earth-relative track angle: the inertial one with some eastward speed removed.
+            let chi_rel = (-(vg.z - 0.06)).atan2(vg.x);
+            let got = inertial_track_angle(i, lat, chi_rel);
+            assert!(wrap_pi(got - chi_i).abs() < 1e-9, "i {} u {}: {} for {}", i.to_degrees(), u.to_degrees(), got.to_degrees(), chi_i.to_degrees());
+        }
+    }
+
+    /// The yaw of (34) heads along the inertial track angle from the attitudes, not along
+    /// the Earth-relative track angle of the input.
+    #[test]
+    fn the_injection_yaw_heads_along_the_inertial_track() {
+        let p = GuidanceParams { blend_time_s: 0.0, ..GuidanceParams::default() };
+        let mut g = into_circularisation(&p);
+        let mut m = inputs(500.0, 1500.0, 3);
+        m.eccentricity = 0.01;
+        m.inclination_rad = p.target_inclination_rad; // delta_2 = 0
+        m.track_chi_rad = deg(-6.0);
+        // Start and geographic frames as at lift-off (the azimuth apart): the vehicle is at
+        // the site's latitude (0).
+        m.start = StartAngles { roll_phi_rad: 0.01, yaw_psi_rad: 0.02, pitch_theta_rad: deg(10.0) };
+        let a_bs = crate::frames::body_from_start(&m.start);
+        let a_bg = a_bs * start_from_geographic(p.launch_azimuth_rad);
+        m.geographic = crate::frames::geographic_angles_from_matrix(&a_bg);
+        let out = g.update(&p, &m);
+        assert_eq!(out.phase, Phase::Circularisation);
+        // At the equator sin(Az) = cos(i): Az = 10 deg for i = 80 deg, chi_i = -10 deg.
+        assert!((out.desired.yaw_rad.to_degrees() + 10.0).abs() < 1e-9, "{}", out.desired.yaw_rad.to_degrees());
+        assert_eq!(out.sideslip_gain_scale, 0.0);
     }
 
     #[test]

@@ -140,14 +140,32 @@ fn the_papers_observations_of_figures_5_to_7() {
     assert!(mean_beta_injection > 1.0, "{mean_beta_injection}");
 }
 
+/// The final inclination (averaged over the revolution after the cut-off, as the summary
+/// reports it) on its target: 80 deg from the reference azimuth (measured -0.0047 deg) and
+/// 85 deg from an azimuth of 3 deg (-0.0024 deg). Before the yaw of (34) headed along the
+/// inertial track angle and without the sideslip feedback in vacuum, both were +0.23 deg.
 #[test]
-fn the_target_inclination_parameter_moves_the_final_inclination() {
-    let mut params = ControllerParams::default();
-    params.guidance.target_inclination_rad = 85f64.to_radians();
-    let flight = fly(PlantConfig::reference(), params, REFERENCE_STEP_S, 800.0, |_| {}).unwrap();
-    let c = flight.summary.at_cut_off.unwrap_or(flight.summary.last);
-    println!("target 85 deg: inclination {:.3} deg, {:.1} x {:.1} km, propellant left {:.1} kg", c.inclination_rad.to_degrees(), c.perigee_altitude_m / 1e3, c.apogee_altitude_m / 1e3, c.propellant_kg);
-    assert!((c.inclination_rad.to_degrees() - 85.0).abs() < 0.5, "{}", c.inclination_rad.to_degrees());
+fn the_final_inclination_is_on_its_target_at_80_and_85_deg() {
+    for (target_deg, azimuth_deg, bound_deg) in [(80.0, 8.0, 0.015), (85.0, 3.0, 0.008)] {
+        let mut plant = PlantConfig::reference();
+        plant.initial.azimuth_rad = f64::to_radians(azimuth_deg);
+        let mut params = ControllerParams::default();
+        params.guidance.target_inclination_rad = f64::to_radians(target_deg);
+        params.guidance.launch_azimuth_rad = plant.initial.azimuth_rad;
+        let flight = fly(plant, params, REFERENCE_STEP_S, 6500.0, |_| {}).unwrap();
+        assert!(flight.failure.is_none(), "{:?}", flight.failure);
+        let c = flight.summary.at_cut_off.expect("a cut-off");
+        let m = flight.summary.mean_elements.expect("a revolution after the cut-off");
+        let error = m.inclination_rad.to_degrees() - target_deg;
+        println!(
+            "target {target_deg} deg (azimuth {azimuth_deg} deg): mean inclination {:.4} deg (error {error:+.4}), at the cut-off {:.4} deg; {:.1} x {:.1} km",
+            m.inclination_rad.to_degrees(),
+            c.inclination_rad.to_degrees(),
+            m.perigee_altitude_m / 1e3,
+            m.apogee_altitude_m / 1e3
+        );
+        assert!(error.abs() < bound_deg, "target {target_deg}: error {error} deg");
+    }
 }
 
 #[test]
