@@ -147,6 +147,7 @@ impl Controller {
                 eccentric_anomaly_rad: m.eccentric_anomaly_rad,
                 thrust_n: m.thrust_n,
                 stage: m.stage,
+                previous_desired: self.outputs.desired,
             },
         );
         let scale = p.stage_gain_scale[(m.stage.clamp(1, 3) - 1) as usize];

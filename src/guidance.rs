@@ -9,7 +9,7 @@
 //! | 4 | gravity turn | start | theta_d = theta - alpha (zero incidence), psi_d = 0 |
 //! | 5 | coast (no thrust) | start, roll only | roll channel only, by the RCS |
 //! | 6 | semi-major-axis raise, Delta3 | geographic (2-3-1) | theta_d = delta_1 of (31), psi_d of (34)-(35) |
-//! | 7 | circularisation | geographic | theta_d = delta_1 of (32), psi_d of (34)-(35) |
+//! | 7 | circularisation | geographic | theta_d = delta_1 of (32) (held near the cut-off), psi_d of (34)-(35) |
 //! | 8 | end of mission (cut-off) | geographic, roll rate only | roll-rate damping by the RCS |
 //!
 //! The paper's own phase index `ic` counts the coast inside the gravity turn, so its phases
@@ -43,6 +43,18 @@
 //! [`GuidanceParams::injection_sideslip_gain_scale`]). Together they were the +0.23 deg of
 //! the final inclination; with chi_i and no sideslip feedback in vacuum it is within
 //! 0.005 deg of the target at 80 and 85 deg.
+//!
+//! Terminal guidance: near a circular orbit the perigee, and with it the eccentric anomaly
+//! of (32), turns quickly (the osculating e falls by 3.3e-3 per second at the end of the
+//! stage-3 burn), and in the last second (32) ran from 0.04 to 12 deg: the stage left the
+//! burn pitching at 13 deg/s with 3.7 deg of nozzle and tumbled for the whole coast. Once
+//! the eccentricity has fallen below `terminal_eccentricity` the desired pitch is held
+//! (the thrust direction stays fixed in the local horizontal frame, which moves the
+//! eccentricity vector along a straight line towards zero, as (32) aimed it at the
+//! hold); the yaw of (34)-(35) goes on. The held value is the previous sample's desired
+//! pitch, the controller's output in force (part of its state, also in a saved FMU state).
+//! At the cut-off the stage turns with the local horizontal at the orbital rate
+//! (0.063 deg/s), its nozzle centred, and coasts so.
 //!
 //! Bumpless transfer: when the angle set or the law changes, the error of each angle at
 //! the switch is carried as an offset on the desired angle that fades linearly to zero
@@ -153,6 +165,9 @@ pub struct GuidanceParams {
     pub launch_azimuth_rad: f64,
     /// Cut-off when the eccentricity falls below this.
     pub cutoff_eccentricity: f64,
+    /// Terminal guidance: once the eccentricity of the circularisation has fallen below
+    /// this, the desired pitch is held ([`Guidance::terminal`]).
+    pub terminal_eccentricity: f64,
     /// Thrust below which the vehicle is taken to coast [N].
     pub coast_thrust_threshold_n: f64,
     /// Fade time of the bumpless-transfer offsets [s].
@@ -189,6 +204,7 @@ impl Default for GuidanceParams {
             site_latitude_rad: 0.0,
             launch_azimuth_rad: 8f64.to_radians(),
             cutoff_eccentricity: 3e-4,
+            terminal_eccentricity: 0.01,
             coast_thrust_threshold_n: 1.0,
             blend_time_s: 5.0,
             max_injection_pitch_rad: 90f64.to_radians(),
@@ -216,6 +232,7 @@ impl GuidanceParams {
             ("guidance.site_latitude", self.site_latitude_rad),
             ("guidance.launch_azimuth", self.launch_azimuth_rad),
             ("guidance.cutoff_eccentricity", self.cutoff_eccentricity),
+            ("guidance.terminal_eccentricity", self.terminal_eccentricity),
             ("guidance.coast_thrust_threshold", self.coast_thrust_threshold_n),
             ("guidance.blend_time", self.blend_time_s),
             ("guidance.max_injection_pitch", self.max_injection_pitch_rad),
@@ -261,6 +278,12 @@ impl GuidanceParams {
         if !(self.cutoff_eccentricity > 0.0 && self.cutoff_eccentricity < 1.0) {
             return Err(format!("guidance.cutoff_eccentricity: must be in (0, 1) (got {})", self.cutoff_eccentricity));
         }
+        if !(self.terminal_eccentricity > self.cutoff_eccentricity && self.terminal_eccentricity < 1.0) {
+            return Err(format!(
+                "guidance.terminal_eccentricity: must be in (guidance.cutoff_eccentricity = {}, 1) (got {})",
+                self.cutoff_eccentricity, self.terminal_eccentricity
+            ));
+        }
         if self.coast_thrust_threshold_n < 0.0 {
             return Err(format!("guidance.coast_thrust_threshold: must not be negative (got {})", self.coast_thrust_threshold_n));
         }
@@ -305,6 +328,9 @@ pub struct GuidanceInputs {
     pub eccentric_anomaly_rad: f64,
     pub thrust_n: f64,
     pub stage: i32,
+    /// The desired angles of the previous sample (the controller's output in force), which
+    /// the terminal guidance holds.
+    pub previous_desired: DesiredAngles,
 }
 
 /// The desired angles of one angle set: roll, yaw, pitch [rad].
@@ -471,7 +497,14 @@ impl Guidance {
                 let d2 = delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad);
                 let latitude = latitude_from_attitudes(&m.start, &m.geographic, p.site_latitude_rad, p.launch_azimuth_rad);
                 let chi_inertial = inertial_track_angle(m.inclination_rad, latitude, m.track_chi_rad);
-                (LawKind::Injection, injection_desired_angles(d1, d2, chi_inertial, p.roll_rad))
+                let mut target = injection_desired_angles(d1, d2, chi_inertial, p.roll_rad);
+                if self.terminal(p) {
+                    // Terminal guidance: the in-plane direction is held at the desired pitch
+                    // of the previous sample (the value of (32) when the eccentricity fell
+                    // below `terminal_eccentricity`); the yaw of (34)-(35) goes on.
+                    target.pitch_rad = m.previous_desired.pitch_rad - self.blend_fade(p, t) * self.blend_offset.pitch_rad;
+                }
+                (LawKind::Injection, target)
             }
             Phase::EndOfMission => (
                 LawKind::RollOnlyGeographic,
@@ -496,7 +529,7 @@ impl Guidance {
             }
             self.last_law = Some(law);
         }
-        let fade = if p.blend_time_s > 0.0 { (1.0 - (t - self.blend_start_s) / p.blend_time_s).clamp(0.0, 1.0) } else { 0.0 };
+        let fade = self.blend_fade(p, t);
         let desired = DesiredAngles {
             roll_rad: target.roll_rad + fade * self.blend_offset.roll_rad,
             yaw_rad: target.yaw_rad + fade * self.blend_offset.yaw_rad,
@@ -515,6 +548,24 @@ impl Guidance {
             sideslip_gain_scale,
             cut_off: self.phase == Phase::EndOfMission,
         }
+    }
+
+    /// The weight of the bumpless-transfer offsets at `t`: 1 at the switch, 0 after
+    /// `blend_time_s`.
+    fn blend_fade(&self, p: &GuidanceParams, t: f64) -> f64 {
+        if p.blend_time_s > 0.0 {
+            (1.0 - (t - self.blend_start_s) / p.blend_time_s).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    }
+
+    /// Whether the circularisation is in its terminal part: the eccentricity has been below
+    /// [`GuidanceParams::terminal_eccentricity`] (its smallest value so far, so that the
+    /// decision does not flip back) and the previous sample already used the injection law
+    /// (its desired pitch is the geographic pitch to hold).
+    pub fn terminal(&self, p: &GuidanceParams) -> bool {
+        self.phase == Phase::Circularisation && self.min_eccentricity < p.terminal_eccentricity && self.last_law == Some(LawKind::Injection)
     }
 
     fn next_phase(&mut self, p: &GuidanceParams, m: &GuidanceInputs, powered: bool) -> Phase {
@@ -822,6 +873,50 @@ mod tests {
         // At the equator sin(Az) = cos(i): Az = 10 deg for i = 80 deg, chi_i = -10 deg.
         assert!((out.desired.yaw_rad.to_degrees() + 10.0).abs() < 1e-9, "{}", out.desired.yaw_rad.to_degrees());
         assert_eq!(out.sideslip_gain_scale, 0.0);
+    }
+
+    /// Terminal guidance: (32) steers the pitch until the eccentricity falls below the
+    /// terminal eccentricity; from then on the desired pitch is the previous sample's, held
+    /// whatever (32) says, and a rise of e within the tolerance does not release it; the
+    /// yaw of (34)-(35) goes on.
+    #[test]
+    fn the_terminal_guidance_holds_the_desired_pitch() {
+        let p = GuidanceParams { blend_time_s: 0.0, ..GuidanceParams::default() };
+        let mut g = into_circularisation(&p);
+        let mut m = inputs(600.0, 1500.0, 3);
+        m.inclination_rad = p.target_inclination_rad;
+        let step = |g: &mut Guidance, m: &mut GuidanceInputs, e: f64, big_e_deg: f64| {
+            m.eccentricity = e;
+            m.eccentric_anomaly_rad = deg(big_e_deg);
+            m.time_s += 0.02;
+            let out = g.update(&p, m);
+            assert_eq!(out.phase, Phase::Circularisation, "e = {e}");
+            m.previous_desired = out.desired;
+            out
+        };
+        for (e, big_e) in [(0.2, -170.0), (0.04, -175.0), (0.0301, -176.0)] {
+            let out = step(&mut g, &mut m, e, big_e);
+            assert!(!g.terminal(&p));
+            assert!((out.desired.pitch_rad - delta1_decrease_eccentricity(e, deg(big_e))).abs() < 1e-15, "e = {e}");
+        }
+        let held = delta1_decrease_eccentricity(0.0301, deg(-176.0));
+        // Below the terminal eccentricity the pitch of the last sample stays, while E
+        // swings (as it does near a circular orbit) and e rises within the tolerance.
+        for (e, big_e) in [(0.02, -170.0), (0.004, -150.0), (0.004 + 1e-5, -120.0)] {
+            let out = step(&mut g, &mut m, e, big_e);
+            assert!(g.terminal(&p));
+            assert_eq!(out.desired.pitch_rad, held, "e = {e}");
+        }
+        // The yaw is still (34)-(35): a change of the inclination moves it.
+        m.inclination_rad += deg(0.01);
+        let out = step(&mut g, &mut m, 0.004, -120.0);
+        let chi = inertial_track_angle(m.inclination_rad, latitude_from_attitudes(&m.start, &m.geographic, 0.0, p.launch_azimuth_rad), 0.0);
+        let expected = chi + delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad) * chi.cos();
+        assert!((out.desired.yaw_rad - expected).abs() < 1e-12 && delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad) != 0.0);
+        assert_eq!(out.desired.pitch_rad, held);
+        // A terminal eccentricity not above the cut-off one is refused, by name.
+        let bad = GuidanceParams { terminal_eccentricity: 3e-4, ..GuidanceParams::default() };
+        assert!(bad.validate().unwrap_err().starts_with("guidance.terminal_eccentricity: must be in (guidance.cutoff_eccentricity"));
     }
 
     #[test]
