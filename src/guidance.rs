@@ -15,7 +15,8 @@
 //! The paper's own phase index `ic` counts the coast inside the gravity turn, so its phases
 //! 5 and 6 are phases 6 and 7 here.
 //!
-//! Switching: the ascending phases switch on time; a coast is any time without thrust in
+//! Switching: the ascending phases switch on time (at the first communication point at
+//! or after the phase time, whatever the master's rounding of its time: [`switch_reached`]); a coast is any time without thrust in
 //! the ascent; the injection starts Delta2 after the end of the stage-2 burn (which must
 //! match the vehicle's stage-3 ignition); circularisation follows Delta3 later; the
 //! mission ends when the eccentricity falls below the cut-off value, when it starts to
@@ -68,6 +69,22 @@ use crate::frames::{body_from_geographic, body_from_start, start_from_geographic
 pub const CUTOFF_WINDOW_ECCENTRICITY: f64 = 0.05;
 /// Rise of the eccentricity above its minimum that ends the circularisation.
 pub const CUTOFF_RISE_ECCENTRICITY: f64 = 2e-5;
+
+/// Relative tolerance of the phase times (see [`switch_reached`]).
+pub const SWITCH_TIME_TOLERANCE: f64 = 1e-9;
+
+/// Whether a switch due at `due_s` is reached at the communication point `t_s`: the
+/// first point with t >= t_k - eps, eps = [`SWITCH_TIME_TOLERANCE`] max(|t_k|, 1 s).
+///
+/// Masters make the communication points differently: fmpy and fmusim compute t0 + n h,
+/// others add h at every step (the FMU Compliance Checker passes 6.99999999999990 for 7
+/// at h = 0.01), and the plant itself accumulates its time. The n additions of the
+/// second kind are off by at most n ulp(t)/2, about n t 1.1e-16: eps covers 9 million
+/// steps, and is far below any communication step, so a switch never moves by a whole
+/// step (unless h < 1e-9 t_k) and falls on the same point for both kinds of time.
+pub fn switch_reached(t_s: f64, due_s: f64) -> bool {
+    t_s >= due_s - SWITCH_TIME_TOLERANCE * due_s.abs().max(1.0)
+}
 
 /// Guidance phase index (the `guidance.phase` output).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -589,7 +606,7 @@ impl Guidance {
             }
             Phase::RaiseSemiMajorAxis => {
                 let start = self.injection_start_s.unwrap_or(t);
-                if t >= start + p.delta3_s {
+                if switch_reached(t, start + p.delta3_s) {
                     Phase::Circularisation
                 } else {
                     Phase::RaiseSemiMajorAxis
@@ -597,18 +614,18 @@ impl Guidance {
             }
             _ => {
                 if let Some(b2) = self.stage2_burnout_s {
-                    if t >= b2 + p.delta2_s {
+                    if switch_reached(t, b2 + p.delta2_s) {
                         self.injection_start_s = Some(t);
                         return Phase::RaiseSemiMajorAxis;
                     }
                 }
-                if t < p.t1_s {
+                if !switch_reached(t, p.t1_s) {
                     Phase::Vertical
-                } else if t < p.t2_s {
+                } else if !switch_reached(t, p.t2_s) {
                     Phase::PitchOver
                 } else if !powered {
                     Phase::Coast
-                } else if t < p.t2_s + p.delta1_s {
+                } else if !switch_reached(t, p.t2_s + p.delta1_s) {
                     Phase::ConstantPitch
                 } else {
                     Phase::GravityTurn
@@ -688,6 +705,62 @@ mod tests {
         assert_eq!(phase_at(141.5 + 91.7, 0.0, 3), Phase::RaiseSemiMajorAxis);
         assert_eq!(phase_at(300.0, 1500.0, 3), Phase::RaiseSemiMajorAxis);
         assert_eq!(phase_at(141.5 + 91.7 + 172.9, 1500.0, 3), Phase::Circularisation);
+    }
+
+    /// The phase changes of a flight sampled at step h with the time of each point from
+    /// `time(n)`: the stage-2 burn ends at point `burnout_n`, stage 3 burns from the
+    /// injection on. Returns (point index, new phase) at every change.
+    fn phase_changes(p: &GuidanceParams, n_end: usize, burnout_n: usize, time: impl Fn(usize) -> f64) -> Vec<(usize, Phase)> {
+        let mut g = Guidance::default();
+        let mut changes = Vec::new();
+        let mut last = None;
+        for n in 0..=n_end {
+            let (thrust, stage) = if n < burnout_n { (5e4, 2) } else if g.phase >= Phase::RaiseSemiMajorAxis { (1500.0, 3) } else { (0.0, 3) };
+            let mut m = inputs(time(n), thrust, stage);
+            m.eccentricity = 0.5;
+            let phase = g.update(p, &m).phase;
+            if last != Some(phase) {
+                changes.push((n, phase));
+                last = Some(phase);
+            }
+        }
+        changes
+    }
+
+    /// A switch due at t_k happens at the first point t >= t_k, the same point for a
+    /// master that computes t0 + n h (fmpy, fmusim) and one that adds h at every step
+    /// (the Compliance Checker, the plant's own clock), at steps of 0.1 s to 1 ms.
+    #[test]
+    fn phase_switches_fall_on_the_same_point_with_indexed_and_accumulated_time() {
+        let p = GuidanceParams::default();
+        for h in [0.1, 0.02, 0.01, 0.005, 0.001] {
+            let steps = |t: f64| (t / h).round() as usize;
+            let (n_end, burnout_n) = (steps(420.0), steps(141.5));
+            let indexed = phase_changes(&p, n_end, burnout_n, |n| n as f64 * h);
+            let mut accumulated_times = vec![0.0f64; n_end + 1];
+            for n in 1..=n_end {
+                accumulated_times[n] = accumulated_times[n - 1] + h;
+            }
+            let accumulated = phase_changes(&p, n_end, burnout_n, |n| accumulated_times[n]);
+            let expected = vec![
+                (0, Phase::Vertical),
+                (steps(p.t1_s), Phase::PitchOver),
+                (steps(p.t2_s), Phase::ConstantPitch),
+                (steps(p.t2_s + p.delta1_s), Phase::GravityTurn),
+                (burnout_n, Phase::Coast),
+                (burnout_n + steps(p.delta2_s), Phase::RaiseSemiMajorAxis),
+                (burnout_n + steps(p.delta2_s) + steps(p.delta3_s), Phase::Circularisation),
+            ];
+            assert_eq!(indexed, expected, "indexed time, h = {h}");
+            assert_eq!(accumulated, expected, "accumulated time, h = {h}");
+        }
+        // The Compliance Checker's 7 at h = 0.01 is 6.99999999999990: the pitch-over ends
+        // there, not a step later; a step earlier it goes on.
+        let mut g = Guidance::default();
+        assert_eq!(g.update(&p, &inputs(6.99, 2e5, 1)).phase, Phase::PitchOver);
+        assert_eq!(g.update(&p, &inputs(6.99999999999990, 2e5, 1)).phase, Phase::ConstantPitch);
+        assert!(switch_reached(7.0 - 6e-9, 7.0) && !switch_reached(7.0 - 8e-9, 7.0));
+        assert!(switch_reached(1e-9, 0.0) && !switch_reached(-2e-9, 0.0));
     }
 
     fn into_circularisation(p: &GuidanceParams) -> Guidance {
@@ -894,15 +967,16 @@ mod tests {
             m.previous_desired = out.desired;
             out
         };
-        for (e, big_e) in [(0.2, -170.0), (0.04, -175.0), (0.0301, -176.0)] {
+        let e_t = p.terminal_eccentricity;
+        for (e, big_e) in [(0.2, -170.0), (0.04, -175.0), (1.01 * e_t, -176.0)] {
             let out = step(&mut g, &mut m, e, big_e);
             assert!(!g.terminal(&p));
             assert!((out.desired.pitch_rad - delta1_decrease_eccentricity(e, deg(big_e))).abs() < 1e-15, "e = {e}");
         }
-        let held = delta1_decrease_eccentricity(0.0301, deg(-176.0));
+        let held = delta1_decrease_eccentricity(1.01 * e_t, deg(-176.0));
         // Below the terminal eccentricity the pitch of the last sample stays, while E
         // swings (as it does near a circular orbit) and e rises within the tolerance.
-        for (e, big_e) in [(0.02, -170.0), (0.004, -150.0), (0.004 + 1e-5, -120.0)] {
+        for (e, big_e) in [(0.7 * e_t, -170.0), (0.004, -150.0), (0.004 + 1e-5, -120.0)] {
             let out = step(&mut g, &mut m, e, big_e);
             assert!(g.terminal(&p));
             assert_eq!(out.desired.pitch_rad, held, "e = {e}");

@@ -27,16 +27,17 @@ fn reference_mission_reaches_the_papers_orbit_and_halving_the_step_changes_it_by
     // The paper's timeline is kept (with the Gauss-Seidel coupling a phase's first command
     // is that of the point where the guidance enters it).
     let phase_start = |p: Phase| s.phase_changes.iter().find(|c| c.1 == p.index()).map(|c| c.0).unwrap();
-    // The clock is accumulated as t + h, so a phase time can fall one step late.
-    let within_a_step_from = |p: Phase, t: f64| {
+    // The plant's clock is accumulated as t + h; the phase times fall on the point of
+    // their time all the same (guidance::switch_reached), not a step late.
+    let on_time = |p: Phase, t: f64| {
         let at = phase_start(p);
-        assert!(at >= t - 1e-9 && at <= t + REFERENCE_STEP_S + 1e-9, "{p:?} starts at {at} s, not within a step from {t} s");
+        assert!((at - t).abs() < 1e-9, "{p:?} starts at {at} s, not at {t} s");
     };
-    within_a_step_from(Phase::PitchOver, 2.0);
-    within_a_step_from(Phase::ConstantPitch, 7.0);
-    within_a_step_from(Phase::GravityTurn, 17.0);
+    on_time(Phase::PitchOver, 2.0);
+    on_time(Phase::ConstantPitch, 7.0);
+    on_time(Phase::GravityTurn, 17.0);
     let inj = phase_start(Phase::RaiseSemiMajorAxis);
-    assert!((phase_start(Phase::Circularisation) - inj - 172.9).abs() < 0.02);
+    assert!((phase_start(Phase::Circularisation) - inj - 172.9).abs() < 1e-9);
     // Osculating orbit at the cut-off: the osculating eccentricity of a circular orbit
     // oscillates by about 7e-4 under J2 (radius +-5 km), so the apogee-perigee requirement
     // is checked on the averaged elements below; here the cut-off is near-circular.
