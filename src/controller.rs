@@ -11,7 +11,7 @@
 
 use crate::control::{ascending_law, injection_law, roll_only_law, Gains, LoopInputs};
 use crate::frames::{GeographicAngles, StartAngles};
-use crate::guidance::{DesiredAngles, Guidance, GuidanceInputs, GuidanceOutput, GuidanceParams, LawKind, Phase};
+use crate::guidance::{DesiredAngles, Guidance, GuidanceInputs, GuidanceOutput, GuidanceParams, InjectionLaw, LawKind, Phase};
 use crate::vehicle::actuators::{Commands, Deflections};
 
 /// All controller parameters.
@@ -95,6 +95,14 @@ pub struct ControllerInputs {
     pub stage: i32,
 }
 
+/// What the controller reads besides [`ControllerInputs`] (the FMU has no such inputs yet):
+/// the navigation quantities of injection law 2.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct NavigationInputs {
+    /// Osculating semi-major axis a \[m\] (the plant's `orbit.semi_major_axis`).
+    pub semi_major_axis_m: f64,
+}
+
 /// What the controller produces at a sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ControllerOutputs {
@@ -130,8 +138,26 @@ impl Controller {
         Controller { params, guidance: Guidance::default(), outputs: ControllerOutputs::default() }
     }
 
-    /// One sample: guidance, then the phase's command law.
+    /// One sample with the FMU's inputs only (injection law 1): [`Controller::try_sample`]
+    /// without navigation. With injection law 2 that is refused and no sample is taken
+    /// (the outputs in force are returned unchanged): use `try_sample`.
     pub fn sample(&mut self, m: &ControllerInputs) -> ControllerOutputs {
+        self.try_sample(m, None).unwrap_or(self.outputs)
+    }
+
+    /// One sample: guidance, then the phase's command law. Injection law 2 needs the
+    /// navigation inputs; the error names the missing or bad input.
+    pub fn try_sample(&mut self, m: &ControllerInputs, navigation: Option<&NavigationInputs>) -> Result<ControllerOutputs, String> {
+        let semi_major_axis_m = match (self.params.guidance.injection_law, navigation) {
+            (InjectionLaw::TimedRaise, _) => None,
+            (InjectionLaw::ClosedLoop, None) => {
+                return Err("orbit.semi_major_axis: injection law 2 (guidance.injection_law) needs the semi-major axis input".into())
+            }
+            (InjectionLaw::ClosedLoop, Some(n)) if !n.semi_major_axis_m.is_finite() => {
+                return Err(format!("orbit.semi_major_axis: must be finite (got {})", n.semi_major_axis_m))
+            }
+            (InjectionLaw::ClosedLoop, Some(n)) => Some(n.semi_major_axis_m),
+        };
         let p = &self.params;
         let g: GuidanceOutput = self.guidance.update(
             &p.guidance,
@@ -148,6 +174,7 @@ impl Controller {
                 thrust_n: m.thrust_n,
                 stage: m.stage,
                 previous_desired: self.outputs.desired,
+                semi_major_axis_m,
             },
         );
         let scale = p.stage_gain_scale[(m.stage.clamp(1, 3) - 1) as usize];
@@ -187,7 +214,7 @@ impl Controller {
             LawKind::RollOnlyGeographic => roll_only_law(&Gains { k_roll: 0.0, ..p.injection_gains }, 0.0, 0.0, m.p_rad_s),
         };
         self.outputs = ControllerOutputs { commands, cut_off: g.cut_off, phase: g.phase, law: g.law, desired: g.desired };
-        self.outputs
+        Ok(self.outputs)
     }
 }
 
@@ -245,5 +272,31 @@ mod tests {
         let c = Controller::new(ControllerParams::default()).sample(&m);
         assert_eq!(a.phase, Phase::ConstantPitch);
         assert_eq!(a.commands, c.commands);
+    }
+
+    /// Injection law 2 needs the navigation inputs: without them (or with a non-finite
+    /// semi-major axis) `try_sample` is refused with the input's name and `sample` takes no
+    /// sample; law 1 runs without them, and `sample` is `try_sample` without navigation.
+    #[test]
+    fn law_2_refuses_to_sample_without_the_semi_major_axis() {
+        let mut params = ControllerParams::default();
+        params.guidance.injection_law = InjectionLaw::ClosedLoop;
+        let m = pitch_over_inputs();
+        let mut c = Controller::new(params);
+        assert_eq!(
+            c.try_sample(&m, None).unwrap_err(),
+            "orbit.semi_major_axis: injection law 2 (guidance.injection_law) needs the semi-major axis input"
+        );
+        let nan = NavigationInputs { semi_major_axis_m: f64::NAN };
+        assert_eq!(c.try_sample(&m, Some(&nan)).unwrap_err(), "orbit.semi_major_axis: must be finite (got NaN)");
+        let before = c;
+        assert_eq!(c.sample(&m), before.outputs);
+        assert_eq!(c, before, "no sample taken");
+        let ok = c.try_sample(&m, Some(&NavigationInputs { semi_major_axis_m: 6.0e6 })).unwrap();
+        assert_eq!(ok.phase, Phase::PitchOver);
+        // Law 1: the same sample with and without navigation.
+        let mut a = Controller::new(ControllerParams::default());
+        let mut b = a;
+        assert_eq!(a.sample(&m), b.try_sample(&m, Some(&NavigationInputs { semi_major_axis_m: 6.0e6 })).unwrap());
     }
 }

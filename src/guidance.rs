@@ -12,6 +12,27 @@
 //! | 7 | circularisation | geographic | theta_d = delta_1 of (32) (held near the cut-off), psi_d of (34)-(35) |
 //! | 8 | end of mission (cut-off) | geographic, roll rate only | roll-rate damping by the RCS |
 //!
+//! The injection, relation by relation (phases 6-7, angle set 2, law (29)):
+//!
+//! - (31) raise: delta_1 = atan(e sin E / zeta), zeta = sqrt(1 - e^2): the thrust along
+//!   the direction that raises the semi-major axis fastest (the inertial flight-path
+//!   angle), bounded by `max_injection_pitch`.
+//! - (32) circularisation: delta_1 = atan(e zeta sin E / (zeta^2 - f^2)), f = 1 - e cos E,
+//!   the direction that lowers the eccentricity fastest, taken forwards
+//!   (|delta_1| <= 90 deg); held at its last value once e < `terminal_eccentricity`
+//!   (terminal guidance, below).
+//! - (33)-(34) the desired geographic angles: theta_d = delta_1,
+//!   psi_d = chi_i + delta_2 cos chi_i, with chi_i the inertial track angle (below).
+//! - (35) delta_2 = -k3 (i - i_d), the out-of-plane angle from the inclination error.
+//! - End of the raise, `injection_law` ([`InjectionLaw`]): 1, the paper's, after Delta3
+//!   (open loop in time: every ascent-energy error reaches the orbit); 2, the project's
+//!   closed loop, when the apogee radius a (1 + e) reaches R_e + `target_altitude` (the
+//!   circularisation that follows burns around the apogee and raises the perigee to it).
+//!   Law 2 reads the semi-major axis, which the controller FMU has no input for yet
+//!   ([`crate::controller::NavigationInputs`]).
+//! - Cut-off (both laws): e < `cutoff_eccentricity`, or e rising again after its minimum,
+//!   or stage 3 out.
+//!
 //! The paper's own phase index `ic` counts the coast inside the gravity turn, so its phases
 //! 5 and 6 are phases 6 and 7 here.
 //!
@@ -63,6 +84,8 @@
 
 use nalgebra::Vector3;
 
+use crate::environment::constants::EARTH_EQUATORIAL_RADIUS_M;
+
 use crate::frames::{body_from_geographic, body_from_start, start_from_geographic, GeographicAngles, StartAngles};
 
 /// The end-of-mission test arms once the eccentricity is below this in the circularisation.
@@ -85,6 +108,11 @@ pub const SWITCH_TIME_TOLERANCE: f64 = 1e-9;
 pub fn switch_reached(t_s: f64, due_s: f64) -> bool {
     t_s >= due_s - SWITCH_TIME_TOLERANCE * due_s.abs().max(1.0)
 }
+
+/// Range of [`GuidanceParams::target_altitude_m`] \[m\]: above the sensible atmosphere, and
+/// below what the vehicle's stage 3 can reach.
+pub const MIN_TARGET_ALTITUDE_M: f64 = 150e3;
+pub const MAX_TARGET_ALTITUDE_M: f64 = 2000e3;
 
 /// Guidance phase index (the `guidance.phase` output).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -120,6 +148,36 @@ impl Phase {
             Phase::RaiseSemiMajorAxis => "semi-major-axis raise",
             Phase::Circularisation => "circularisation",
             Phase::EndOfMission => "end of mission",
+        }
+    }
+}
+
+/// How the injection decides when the semi-major-axis raise ends (the controller's
+/// Integer parameter `guidance.injection_law`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(i32)]
+pub enum InjectionLaw {
+    /// 1: the paper's, open loop in time: the raise (31) lasts Delta3, then (32)
+    /// circularises until the eccentricity cut-off. The reference mission.
+    TimedRaise = 1,
+    /// 2: closed loop on the orbit: the raise (31) ends when the apogee radius
+    /// a (1 + e) reaches the target radius R_e + `target_altitude`, then (32) circularises
+    /// (mostly around the apogee, raising the perigee to it) until the eccentricity
+    /// cut-off. It needs the semi-major axis (the plant's `orbit.semi_major_axis`).
+    ClosedLoop = 2,
+}
+
+impl InjectionLaw {
+    pub fn index(self) -> i32 {
+        self as i32
+    }
+
+    /// The law of an FMU Integer value; the error names the parameter.
+    pub fn from_index(i: i32) -> Result<InjectionLaw, String> {
+        match i {
+            1 => Ok(InjectionLaw::TimedRaise),
+            2 => Ok(InjectionLaw::ClosedLoop),
+            _ => Err(format!("guidance.injection_law: must be 1 (the paper's timed raise) or 2 (closed loop on the target orbit) (got {i})")),
         }
     }
 }
@@ -163,8 +221,13 @@ pub struct GuidanceParams {
     pub delta1_s: f64,
     /// Coast between the end of the stage-2 burn and the injection Delta2 [s].
     pub delta2_s: f64,
-    /// Duration of the semi-major-axis raise Delta3 [s].
+    /// Duration of the semi-major-axis raise Delta3 \[s\] (injection law 1).
     pub delta3_s: f64,
+    /// The injection law (1 the paper's timed raise, 2 closed loop on the target orbit).
+    pub injection_law: InjectionLaw,
+    /// Target altitude of the circular orbit, above the equatorial radius \[m\]
+    /// (injection law 2).
+    pub target_altitude_m: f64,
     /// Desired start-frame yaw in the ascending phases psi_d [rad].
     pub yaw_ascent_rad: f64,
     /// Desired roll (both angle sets) phi_d [rad].
@@ -173,8 +236,8 @@ pub struct GuidanceParams {
     pub k3: f64,
     /// Target inclination i_d [rad].
     pub target_inclination_rad: f64,
-    /// Geocentric latitude of the launch site [rad] and launch azimuth (from north towards
-    /// east) [rad]: the alignment of the start frame, which the guidance needs to know
+    /// Geocentric latitude of the launch site \[rad\] and launch azimuth (from north towards
+    /// east) \[rad\]: the alignment of the start frame, which the guidance needs to know
     /// where the Earth's axis is (see [`latitude_from_attitudes`]). They must be the
     /// plant's `initial.latitude` and `initial.azimuth` (an error in them is an
     /// alignment error of the inertial reference).
@@ -214,6 +277,8 @@ impl Default for GuidanceParams {
             delta1_s: 10.0,
             delta2_s: 91.7,
             delta3_s: 172.9,
+            injection_law: InjectionLaw::TimedRaise,
+            target_altitude_m: 496e3,
             yaw_ascent_rad: 0.0,
             roll_rad: 0.0,
             k3: 20.0,
@@ -242,6 +307,7 @@ impl GuidanceParams {
             ("guidance.delta1", self.delta1_s),
             ("guidance.delta2", self.delta2_s),
             ("guidance.delta3", self.delta3_s),
+            ("guidance.target_altitude", self.target_altitude_m),
             ("guidance.yaw_ascent", self.yaw_ascent_rad),
             ("guidance.roll", self.roll_rad),
             ("guidance.k3", self.k3),
@@ -288,6 +354,14 @@ impl GuidanceParams {
         }
         if self.launch_azimuth_rad.abs() > std::f64::consts::PI {
             return Err(format!("guidance.launch_azimuth: must be within +-180 deg (got {} deg)", self.launch_azimuth_rad.to_degrees()));
+        }
+        if !(MIN_TARGET_ALTITUDE_M..=MAX_TARGET_ALTITUDE_M).contains(&self.target_altitude_m) {
+            return Err(format!(
+                "guidance.target_altitude: must be within [{}, {}] km (got {} km)",
+                MIN_TARGET_ALTITUDE_M / 1e3,
+                MAX_TARGET_ALTITUDE_M / 1e3,
+                self.target_altitude_m / 1e3
+            ));
         }
         if self.k3 < 0.0 {
             return Err(format!("guidance.k3: must not be negative (got {})", self.k3));
@@ -348,6 +422,8 @@ pub struct GuidanceInputs {
     /// The desired angles of the previous sample (the controller's output in force), which
     /// the terminal guidance holds.
     pub previous_desired: DesiredAngles,
+    /// Osculating semi-major axis \[m\], when the controller has it (injection law 2).
+    pub semi_major_axis_m: Option<f64>,
 }
 
 /// The desired angles of one angle set: roll, yaw, pitch [rad].
@@ -606,7 +682,13 @@ impl Guidance {
             }
             Phase::RaiseSemiMajorAxis => {
                 let start = self.injection_start_s.unwrap_or(t);
-                if switch_reached(t, start + p.delta3_s) {
+                let raised = match p.injection_law {
+                    InjectionLaw::TimedRaise => switch_reached(t, start + p.delta3_s),
+                    InjectionLaw::ClosedLoop => m
+                        .semi_major_axis_m
+                        .is_some_and(|a| a * (1.0 + m.eccentricity) >= EARTH_EQUATORIAL_RADIUS_M + p.target_altitude_m),
+                };
+                if raised {
                     Phase::Circularisation
                 } else {
                     Phase::RaiseSemiMajorAxis
@@ -991,6 +1073,50 @@ mod tests {
         // A terminal eccentricity not above the cut-off one is refused, by name.
         let bad = GuidanceParams { terminal_eccentricity: 3e-4, ..GuidanceParams::default() };
         assert!(bad.validate().unwrap_err().starts_with("guidance.terminal_eccentricity: must be in (guidance.cutoff_eccentricity"));
+    }
+
+    /// Injection law 2: the raise (31) ends when the apogee radius a (1 + e) reaches the
+    /// target radius, not after Delta3; law 1 ignores the semi-major axis.
+    #[test]
+    fn law_2_ends_the_raise_on_the_target_apogee() {
+        let p = GuidanceParams { injection_law: InjectionLaw::ClosedLoop, target_altitude_m: 500e3, ..GuidanceParams::default() };
+        let r_t = EARTH_EQUATORIAL_RADIUS_M + 500e3;
+        let e = 0.5;
+        let mut g = Guidance::default();
+        g.update(&p, &inputs(100.0, 5e4, 2));
+        g.update(&p, &inputs(141.5, 0.0, 2));
+        let at = |g: &mut Guidance, t: f64, apogee_radius_m: f64| {
+            let mut m = inputs(t, 1500.0, 3);
+            m.eccentricity = e;
+            m.semi_major_axis_m = Some(apogee_radius_m / (1.0 + e));
+            g.update(&p, &m).phase
+        };
+        assert_eq!(at(&mut g, 233.2, r_t - 50e3), Phase::RaiseSemiMajorAxis);
+        // Delta3 has passed: law 2 raises on.
+        assert_eq!(at(&mut g, 233.2 + p.delta3_s + 10.0, r_t - 1.0), Phase::RaiseSemiMajorAxis);
+        assert_eq!(at(&mut g, 233.2 + p.delta3_s + 10.02, r_t + 1e-6), Phase::Circularisation);
+        // Law 1 ends it on time whatever the orbit.
+        let p1 = GuidanceParams { injection_law: InjectionLaw::TimedRaise, ..p };
+        let mut g = Guidance::default();
+        g.update(&p1, &inputs(100.0, 5e4, 2));
+        g.update(&p1, &inputs(141.5, 0.0, 2));
+        let mut m = inputs(233.2, 1500.0, 3);
+        m.semi_major_axis_m = Some(2.0 * r_t);
+        m.eccentricity = e;
+        assert_eq!(g.update(&p1, &m).phase, Phase::RaiseSemiMajorAxis);
+        m.time_s = 233.2 + p1.delta3_s;
+        m.semi_major_axis_m = None;
+        assert_eq!(g.update(&p1, &m).phase, Phase::Circularisation);
+        // The Integer parameter and the target altitude are checked by name.
+        assert_eq!(InjectionLaw::from_index(2), Ok(InjectionLaw::ClosedLoop));
+        assert_eq!(
+            InjectionLaw::from_index(3).unwrap_err(),
+            "guidance.injection_law: must be 1 (the paper's timed raise) or 2 (closed loop on the target orbit) (got 3)"
+        );
+        let bad = GuidanceParams { target_altitude_m: 100e3, ..p };
+        assert_eq!(bad.validate().unwrap_err(), "guidance.target_altitude: must be within [150, 2000] km (got 100 km)");
+        let bad = GuidanceParams { target_altitude_m: f64::NAN, ..p };
+        assert!(bad.validate().unwrap_err().starts_with("guidance.target_altitude: must be finite"));
     }
 
     #[test]
