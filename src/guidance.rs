@@ -164,6 +164,11 @@ pub enum InjectionLaw {
     /// a (1 + e) reaches the target radius R_e + `target_altitude`, then (32) circularises
     /// (mostly around the apogee, raising the perigee to it) until the eccentricity
     /// cut-off. It needs the semi-major axis (the plant's `orbit.semi_major_axis`).
+    /// On the campaign's dispersion (200 runs in-process, `examples/injection_dispersion`)
+    /// it brings the perigee's 1-sigma at the cut-off from 24.6 to 15.1 km and the median
+    /// apogee - perigee from 24.0 to 15.3 km. Not further: the stage-3 motor burns on its
+    /// time table, and how much the circularisation still raises the apogee after the
+    /// switch (9 km in the reference) varies from run to run.
     ClosedLoop = 2,
 }
 
