@@ -9,13 +9,35 @@
 //! | 4 | gravity turn | start | theta_d = theta - alpha (zero incidence), psi_d = 0 |
 //! | 5 | coast (no thrust) | start, roll only | roll channel only, by the RCS |
 //! | 6 | semi-major-axis raise, Delta3 | geographic (2-3-1) | theta_d = delta_1 of (31), psi_d of (34)-(35) |
-//! | 7 | circularisation | geographic | theta_d = delta_1 of (32), psi_d of (34)-(35) |
+//! | 7 | circularisation | geographic | theta_d = delta_1 of (32) (held near the cut-off), psi_d of (34)-(35) |
 //! | 8 | end of mission (cut-off) | geographic, roll rate only | roll-rate damping by the RCS |
+//!
+//! The injection, relation by relation (phases 6-7, angle set 2, law (29)):
+//!
+//! - (31) raise: delta_1 = atan(e sin E / zeta), zeta = sqrt(1 - e^2): the thrust along
+//!   the direction that raises the semi-major axis fastest (the inertial flight-path
+//!   angle), bounded by `max_injection_pitch`.
+//! - (32) circularisation: delta_1 = atan(e zeta sin E / (zeta^2 - f^2)), f = 1 - e cos E,
+//!   the direction that lowers the eccentricity fastest, taken forwards
+//!   (|delta_1| <= 90 deg); held at its last value once e < `terminal_eccentricity`
+//!   (terminal guidance, below).
+//! - (33)-(34) the desired geographic angles: theta_d = delta_1,
+//!   psi_d = chi_i + delta_2 cos chi_i, with chi_i the inertial track angle (below).
+//! - (35) delta_2 = -k3 (i - i_d), the out-of-plane angle from the inclination error.
+//! - End of the raise, `injection_law` ([`InjectionLaw`]): 1, the paper's, after Delta3
+//!   (open loop in time: every ascent-energy error reaches the orbit); 2, the project's
+//!   closed loop, when the apogee radius a (1 + e) reaches R_e + `target_altitude` (the
+//!   circularisation that follows burns around the apogee and raises the perigee to it).
+//!   Law 2 reads the semi-major axis, which the controller FMU has no input for yet
+//!   ([`crate::controller::NavigationInputs`]).
+//! - Cut-off (both laws): e < `cutoff_eccentricity`, or e rising again after its minimum,
+//!   or stage 3 out.
 //!
 //! The paper's own phase index `ic` counts the coast inside the gravity turn, so its phases
 //! 5 and 6 are phases 6 and 7 here.
 //!
-//! Switching: the ascending phases switch on time; a coast is any time without thrust in
+//! Switching: the ascending phases switch on time (at the first communication point at
+//! or after the phase time, whatever the master's rounding of its time: [`switch_reached`]); a coast is any time without thrust in
 //! the ascent; the injection starts Delta2 after the end of the stage-2 burn (which must
 //! match the vehicle's stage-3 ignition); circularisation follows Delta3 later; the
 //! mission ends when the eccentricity falls below the cut-off value, when it starts to
@@ -27,20 +49,70 @@
 //! Relation (34) as printed, `psi_d = delta_2 cos chi`, leaves out the rotation by the
 //! track angle chi that the text just before it describes ("through a simple rotation
 //! along y_g with the track angle chi we can overlap the orbital frame with the
-//! geographic frame"); here `psi_d = chi + delta_2 cos chi`: the thrust heads along the
+//! geographic frame"); here `psi_d = chi_i + delta_2 cos chi_i`: the thrust heads along the
 //! track, turned out of the plane by delta_2 (whose effect on the inclination changes sign
 //! between a north-going and a south-going track, hence cos chi).
+//!
+//! The track angle of (34) is that of the *inertial* velocity, chi_i, the direction of the
+//! orbital plane whose inclination (35) steers ([`inertial_track_angle`], from the
+//! inclination and the latitude, [`latitude_from_attitudes`]). The plant's `track_angle`
+//! is that of the Earth-relative velocity, 3.4 to 5.8 deg east of chi_i during the
+//! injection of the reference mission (the Earth's rotation, 465 cos(latitude) m/s to the
+//! east, against 7-7.6 km/s): heading along it puts part of the thrust out of the orbital
+//! plane, and the proportional (35) settles where its delta_2 cancels that, at an
+//! inclination error of about 4.6 deg / k3 = +0.19 deg; the sideslip feedback of (29) (the
+//! angle to the Earth-relative velocity, in vacuum) added +0.04 deg (see
+//! [`GuidanceParams::injection_sideslip_gain_scale`]). Together they were the +0.23 deg of
+//! the final inclination; with chi_i and no sideslip feedback in vacuum it is within
+//! 0.005 deg of the target at 80 and 85 deg.
+//!
+//! Terminal guidance: near a circular orbit the perigee, and with it the eccentric anomaly
+//! of (32), turns quickly (the osculating e falls by 3.3e-3 per second at the end of the
+//! stage-3 burn), and in the last second (32) ran from 0.04 to 12 deg: the stage left the
+//! burn pitching at 13 deg/s with 3.7 deg of nozzle and tumbled for the whole coast. Once
+//! the eccentricity has fallen below `terminal_eccentricity` the desired pitch is held
+//! (the thrust direction stays fixed in the local horizontal frame, which moves the
+//! eccentricity vector along a straight line towards zero, as (32) aimed it at the
+//! hold); the yaw of (34)-(35) goes on. The held value is the previous sample's desired
+//! pitch, the controller's output in force (part of its state, also in a saved FMU state).
+//! At the cut-off the stage turns with the local horizontal at the orbital rate
+//! (0.063 deg/s), its nozzle centred, and coasts so.
 //!
 //! Bumpless transfer: when the angle set or the law changes, the error of each angle at
 //! the switch is carried as an offset on the desired angle that fades linearly to zero
 //! over `blend_time_s`, so that the command signals do not jump.
 
-use crate::frames::{GeographicAngles, StartAngles};
+use nalgebra::Vector3;
+
+use crate::environment::constants::EARTH_EQUATORIAL_RADIUS_M;
+
+use crate::frames::{body_from_geographic, body_from_start, start_from_geographic, GeographicAngles, StartAngles};
 
 /// The end-of-mission test arms once the eccentricity is below this in the circularisation.
 pub const CUTOFF_WINDOW_ECCENTRICITY: f64 = 0.05;
 /// Rise of the eccentricity above its minimum that ends the circularisation.
 pub const CUTOFF_RISE_ECCENTRICITY: f64 = 2e-5;
+
+/// Relative tolerance of the phase times (see [`switch_reached`]).
+pub const SWITCH_TIME_TOLERANCE: f64 = 1e-9;
+
+/// Whether a switch due at `due_s` is reached at the communication point `t_s`: the
+/// first point with t >= t_k - eps, eps = [`SWITCH_TIME_TOLERANCE`] max(|t_k|, 1 s).
+///
+/// Masters make the communication points differently: fmpy and fmusim compute t0 + n h,
+/// others add h at every step (the FMU Compliance Checker passes 6.99999999999990 for 7
+/// at h = 0.01), and the plant itself accumulates its time. The n additions of the
+/// second kind are off by at most n ulp(t)/2, about n t 1.1e-16: eps covers 9 million
+/// steps, and is far below any communication step, so a switch never moves by a whole
+/// step (unless h < 1e-9 t_k) and falls on the same point for both kinds of time.
+pub fn switch_reached(t_s: f64, due_s: f64) -> bool {
+    t_s >= due_s - SWITCH_TIME_TOLERANCE * due_s.abs().max(1.0)
+}
+
+/// Range of [`GuidanceParams::target_altitude_m`] \[m\]: above the sensible atmosphere, and
+/// below what the vehicle's stage 3 can reach.
+pub const MIN_TARGET_ALTITUDE_M: f64 = 150e3;
+pub const MAX_TARGET_ALTITUDE_M: f64 = 2000e3;
 
 /// Guidance phase index (the `guidance.phase` output).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
@@ -76,6 +148,41 @@ impl Phase {
             Phase::RaiseSemiMajorAxis => "semi-major-axis raise",
             Phase::Circularisation => "circularisation",
             Phase::EndOfMission => "end of mission",
+        }
+    }
+}
+
+/// How the injection decides when the semi-major-axis raise ends (the controller's
+/// Integer parameter `guidance.injection_law`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(i32)]
+pub enum InjectionLaw {
+    /// 1: the paper's, open loop in time: the raise (31) lasts Delta3, then (32)
+    /// circularises until the eccentricity cut-off. The reference mission.
+    TimedRaise = 1,
+    /// 2: closed loop on the orbit: the raise (31) ends when the apogee radius
+    /// a (1 + e) reaches the target radius R_e + `target_altitude`, then (32) circularises
+    /// (mostly around the apogee, raising the perigee to it) until the eccentricity
+    /// cut-off. It needs the semi-major axis (the plant's `orbit.semi_major_axis`).
+    /// On the campaign's dispersion (200 runs in-process, `examples/injection_dispersion`)
+    /// it brings the perigee's 1-sigma at the cut-off from 24.6 to 15.1 km and the median
+    /// apogee - perigee from 24.0 to 15.3 km. Not further: the stage-3 motor burns on its
+    /// time table, and how much the circularisation still raises the apogee after the
+    /// switch (9 km in the reference) varies from run to run.
+    ClosedLoop = 2,
+}
+
+impl InjectionLaw {
+    pub fn index(self) -> i32 {
+        self as i32
+    }
+
+    /// The law of an FMU Integer value; the error names the parameter.
+    pub fn from_index(i: i32) -> Result<InjectionLaw, String> {
+        match i {
+            1 => Ok(InjectionLaw::TimedRaise),
+            2 => Ok(InjectionLaw::ClosedLoop),
+            _ => Err(format!("guidance.injection_law: must be 1 (the paper's timed raise) or 2 (closed loop on the target orbit) (got {i})")),
         }
     }
 }
@@ -119,8 +226,13 @@ pub struct GuidanceParams {
     pub delta1_s: f64,
     /// Coast between the end of the stage-2 burn and the injection Delta2 [s].
     pub delta2_s: f64,
-    /// Duration of the semi-major-axis raise Delta3 [s].
+    /// Duration of the semi-major-axis raise Delta3 \[s\] (injection law 1).
     pub delta3_s: f64,
+    /// The injection law (1 the paper's timed raise, 2 closed loop on the target orbit).
+    pub injection_law: InjectionLaw,
+    /// Target altitude of the circular orbit, above the equatorial radius \[m\]
+    /// (injection law 2).
+    pub target_altitude_m: f64,
     /// Desired start-frame yaw in the ascending phases psi_d [rad].
     pub yaw_ascent_rad: f64,
     /// Desired roll (both angle sets) phi_d [rad].
@@ -129,8 +241,18 @@ pub struct GuidanceParams {
     pub k3: f64,
     /// Target inclination i_d [rad].
     pub target_inclination_rad: f64,
+    /// Geocentric latitude of the launch site \[rad\] and launch azimuth (from north towards
+    /// east) \[rad\]: the alignment of the start frame, which the guidance needs to know
+    /// where the Earth's axis is (see [`latitude_from_attitudes`]). They must be the
+    /// plant's `initial.latitude` and `initial.azimuth` (an error in them is an
+    /// alignment error of the inertial reference).
+    pub site_latitude_rad: f64,
+    pub launch_azimuth_rad: f64,
     /// Cut-off when the eccentricity falls below this.
     pub cutoff_eccentricity: f64,
+    /// Terminal guidance: once the eccentricity of the circularisation has fallen below
+    /// this, the desired pitch is held ([`Guidance::terminal`]).
+    pub terminal_eccentricity: f64,
     /// Thrust below which the vehicle is taken to coast [N].
     pub coast_thrust_threshold_n: f64,
     /// Fade time of the bumpless-transfer offsets [s].
@@ -142,6 +264,12 @@ pub struct GuidanceParams {
     /// turning body by 10-14 deg), and the full incidence feedback would hold the pitch
     /// back from its ramp by about k_alpha alpha / k_theta; the other phases use 1.
     pub pitch_over_incidence_gain_scale: f64,
+    /// Factor on the sideslip gain k_beta of the injection law (29) (phases 6 and 7). Above
+    /// 200 km there is no air: beta* is the angle to the Earth-relative velocity, which
+    /// heads 3.4 to 5.8 deg away from the inertial one, and its feedback holds the yaw
+    /// k_beta beta / k_psi (0.9 deg with the default gains) off the heading of (34), which
+    /// left the inclination 0.04 deg above its target. 0 by default; 1 is the paper's (29).
+    pub injection_sideslip_gain_scale: f64,
 }
 
 impl Default for GuidanceParams {
@@ -154,15 +282,21 @@ impl Default for GuidanceParams {
             delta1_s: 10.0,
             delta2_s: 91.7,
             delta3_s: 172.9,
+            injection_law: InjectionLaw::TimedRaise,
+            target_altitude_m: 496e3,
             yaw_ascent_rad: 0.0,
             roll_rad: 0.0,
             k3: 20.0,
             target_inclination_rad: 80f64.to_radians(),
+            site_latitude_rad: 0.0,
+            launch_azimuth_rad: 8f64.to_radians(),
             cutoff_eccentricity: 3e-4,
+            terminal_eccentricity: 0.01,
             coast_thrust_threshold_n: 1.0,
             blend_time_s: 5.0,
             max_injection_pitch_rad: 90f64.to_radians(),
             pitch_over_incidence_gain_scale: 0.6,
+            injection_sideslip_gain_scale: 0.0,
         }
     }
 }
@@ -178,15 +312,20 @@ impl GuidanceParams {
             ("guidance.delta1", self.delta1_s),
             ("guidance.delta2", self.delta2_s),
             ("guidance.delta3", self.delta3_s),
+            ("guidance.target_altitude", self.target_altitude_m),
             ("guidance.yaw_ascent", self.yaw_ascent_rad),
             ("guidance.roll", self.roll_rad),
             ("guidance.k3", self.k3),
             ("guidance.target_inclination", self.target_inclination_rad),
+            ("guidance.site_latitude", self.site_latitude_rad),
+            ("guidance.launch_azimuth", self.launch_azimuth_rad),
             ("guidance.cutoff_eccentricity", self.cutoff_eccentricity),
+            ("guidance.terminal_eccentricity", self.terminal_eccentricity),
             ("guidance.coast_thrust_threshold", self.coast_thrust_threshold_n),
             ("guidance.blend_time", self.blend_time_s),
             ("guidance.max_injection_pitch", self.max_injection_pitch_rad),
             ("guidance.pitch_over_incidence_gain_scale", self.pitch_over_incidence_gain_scale),
+            ("guidance.injection_sideslip_gain_scale", self.injection_sideslip_gain_scale),
         ];
         for (name, v) in all {
             if !v.is_finite() {
@@ -215,11 +354,31 @@ impl GuidanceParams {
                 self.target_inclination_rad.to_degrees()
             ));
         }
+        if self.site_latitude_rad.abs() >= 89f64.to_radians() {
+            return Err(format!("guidance.site_latitude: must be within +-89 deg (got {} deg)", self.site_latitude_rad.to_degrees()));
+        }
+        if self.launch_azimuth_rad.abs() > std::f64::consts::PI {
+            return Err(format!("guidance.launch_azimuth: must be within +-180 deg (got {} deg)", self.launch_azimuth_rad.to_degrees()));
+        }
+        if !(MIN_TARGET_ALTITUDE_M..=MAX_TARGET_ALTITUDE_M).contains(&self.target_altitude_m) {
+            return Err(format!(
+                "guidance.target_altitude: must be within [{}, {}] km (got {} km)",
+                MIN_TARGET_ALTITUDE_M / 1e3,
+                MAX_TARGET_ALTITUDE_M / 1e3,
+                self.target_altitude_m / 1e3
+            ));
+        }
         if self.k3 < 0.0 {
             return Err(format!("guidance.k3: must not be negative (got {})", self.k3));
         }
         if !(self.cutoff_eccentricity > 0.0 && self.cutoff_eccentricity < 1.0) {
             return Err(format!("guidance.cutoff_eccentricity: must be in (0, 1) (got {})", self.cutoff_eccentricity));
+        }
+        if !(self.terminal_eccentricity > self.cutoff_eccentricity && self.terminal_eccentricity < 1.0) {
+            return Err(format!(
+                "guidance.terminal_eccentricity: must be in (guidance.cutoff_eccentricity = {}, 1) (got {})",
+                self.cutoff_eccentricity, self.terminal_eccentricity
+            ));
         }
         if self.coast_thrust_threshold_n < 0.0 {
             return Err(format!("guidance.coast_thrust_threshold: must not be negative (got {})", self.coast_thrust_threshold_n));
@@ -234,6 +393,12 @@ impl GuidanceParams {
             return Err(format!(
                 "guidance.pitch_over_incidence_gain_scale: must not be negative (got {})",
                 self.pitch_over_incidence_gain_scale
+            ));
+        }
+        if self.injection_sideslip_gain_scale < 0.0 {
+            return Err(format!(
+                "guidance.injection_sideslip_gain_scale: must not be negative (got {})",
+                self.injection_sideslip_gain_scale
             ));
         }
         if self.blend_time_s < 0.0 {
@@ -259,6 +424,11 @@ pub struct GuidanceInputs {
     pub eccentric_anomaly_rad: f64,
     pub thrust_n: f64,
     pub stage: i32,
+    /// The desired angles of the previous sample (the controller's output in force), which
+    /// the terminal guidance holds.
+    pub previous_desired: DesiredAngles,
+    /// Osculating semi-major axis \[m\], when the controller has it (injection law 2).
+    pub semi_major_axis_m: Option<f64>,
 }
 
 /// The desired angles of one angle set: roll, yaw, pitch [rad].
@@ -282,6 +452,9 @@ pub struct GuidanceOutput {
     /// Factor on the incidence and sideslip gains in this phase
     /// ([`GuidanceParams::pitch_over_incidence_gain_scale`] in the pitch-over, else 1).
     pub incidence_gain_scale: f64,
+    /// Factor on the sideslip gain of the injection law
+    /// ([`GuidanceParams::injection_sideslip_gain_scale`] in phases 6 and 7, else 1).
+    pub sideslip_gain_scale: f64,
     /// Command the main-engine cut-off.
     pub cut_off: bool,
 }
@@ -311,6 +484,36 @@ pub fn delta1_decrease_eccentricity(eccentricity: f64, eccentric_anomaly_rad: f6
 /// Relation (35): out-of-plane thrust angle from the inclination error.
 pub fn delta2_inclination(k3: f64, inclination_rad: f64, target_inclination_rad: f64) -> f64 {
     -k3 * (inclination_rad - target_inclination_rad)
+}
+
+/// The geocentric latitude of the vehicle from its two attitudes: `A_GS = A_BG^T A_BS`
+/// turns the (inertially fixed) start frame into the local geographic frame (north, up,
+/// east), and the Earth's axis, which is fixed in the start frame, is
+/// `z_S = A_SG0 (cos phi_0, sin phi_0, 0)` there (`A_SG0` the rotation by the launch azimuth
+/// of [`start_from_geographic`], phi_0 the site latitude); its up component in the local
+/// frame is the sine of the latitude.
+pub fn latitude_from_attitudes(start: &StartAngles, geographic: &GeographicAngles, site_latitude_rad: f64, launch_azimuth_rad: f64) -> f64 {
+    let a_gs = body_from_geographic(geographic).transpose() * body_from_start(start);
+    let (s0, c0) = site_latitude_rad.sin_cos();
+    let axis_s = start_from_geographic(launch_azimuth_rad) * Vector3::new(c0, s0, 0.0);
+    let axis_g = a_gs * axis_s;
+    axis_g.y.clamp(-1.0, 1.0).asin()
+}
+
+/// The track angle of the inertial velocity (positive from north towards west, as chi) on
+/// an orbit of inclination `i` at geocentric latitude `lat`: the orbital plane crosses the
+/// parallel of latitude at the heading Az (from north towards east) of
+/// cos(i) = cos(lat) sin(Az) (the inertial velocity's horizontal part lies in the plane).
+/// The Earth's rotation adds only an eastward part to the inertial velocity, so the
+/// northward parts of the inertial and Earth-relative velocities have the same sign: the
+/// Earth-relative track angle `track_chi_rad` picks the north- or the southbound crossing.
+/// At the orbit's most northern or southern point (|cos i| = cos lat) the heading is east
+/// or west; the quotient is held in [-1, 1] against rounding there.
+pub fn inertial_track_angle(inclination_rad: f64, latitude_rad: f64, track_chi_rad: f64) -> f64 {
+    let sin_az = (inclination_rad.cos() / latitude_rad.cos()).clamp(-1.0, 1.0);
+    let north = (1.0 - sin_az * sin_az).sqrt() * track_chi_rad.cos().signum();
+    // chi = -Az: north = cos(Az), east = sin(Az) = -sin(chi).
+    (-sin_az).atan2(north)
 }
 
 /// Relation (34) (read as described in the module docs): desired geographic pitch and yaw.
@@ -390,7 +593,16 @@ impl Guidance {
                 };
                 let d1 = d1.clamp(-p.max_injection_pitch_rad, p.max_injection_pitch_rad);
                 let d2 = delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad);
-                (LawKind::Injection, injection_desired_angles(d1, d2, m.track_chi_rad, p.roll_rad))
+                let latitude = latitude_from_attitudes(&m.start, &m.geographic, p.site_latitude_rad, p.launch_azimuth_rad);
+                let chi_inertial = inertial_track_angle(m.inclination_rad, latitude, m.track_chi_rad);
+                let mut target = injection_desired_angles(d1, d2, chi_inertial, p.roll_rad);
+                if self.terminal(p) {
+                    // Terminal guidance: the in-plane direction is held at the desired pitch
+                    // of the previous sample (the value of (32) when the eccentricity fell
+                    // below `terminal_eccentricity`); the yaw of (34)-(35) goes on.
+                    target.pitch_rad = m.previous_desired.pitch_rad - self.blend_fade(p, t) * self.blend_offset.pitch_rad;
+                }
+                (LawKind::Injection, target)
             }
             Phase::EndOfMission => (
                 LawKind::RollOnlyGeographic,
@@ -415,7 +627,7 @@ impl Guidance {
             }
             self.last_law = Some(law);
         }
-        let fade = if p.blend_time_s > 0.0 { (1.0 - (t - self.blend_start_s) / p.blend_time_s).clamp(0.0, 1.0) } else { 0.0 };
+        let fade = self.blend_fade(p, t);
         let desired = DesiredAngles {
             roll_rad: target.roll_rad + fade * self.blend_offset.roll_rad,
             yaw_rad: target.yaw_rad + fade * self.blend_offset.yaw_rad,
@@ -424,14 +636,34 @@ impl Guidance {
         let desired_pitch_rate_rad_s =
             if self.phase == Phase::PitchOver { (p.theta1_rad - p.theta0_rad) / (p.t2_s - p.t1_s) } else { 0.0 };
         let incidence_gain_scale = if self.phase == Phase::PitchOver { p.pitch_over_incidence_gain_scale } else { 1.0 };
+        let sideslip_gain_scale = if law == LawKind::Injection { p.injection_sideslip_gain_scale } else { 1.0 };
         GuidanceOutput {
             phase: self.phase,
             law,
             desired,
             desired_pitch_rate_rad_s,
             incidence_gain_scale,
+            sideslip_gain_scale,
             cut_off: self.phase == Phase::EndOfMission,
         }
+    }
+
+    /// The weight of the bumpless-transfer offsets at `t`: 1 at the switch, 0 after
+    /// `blend_time_s`.
+    fn blend_fade(&self, p: &GuidanceParams, t: f64) -> f64 {
+        if p.blend_time_s > 0.0 {
+            (1.0 - (t - self.blend_start_s) / p.blend_time_s).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
+    }
+
+    /// Whether the circularisation is in its terminal part: the eccentricity has been below
+    /// [`GuidanceParams::terminal_eccentricity`] (its smallest value so far, so that the
+    /// decision does not flip back) and the previous sample already used the injection law
+    /// (its desired pitch is the geographic pitch to hold).
+    pub fn terminal(&self, p: &GuidanceParams) -> bool {
+        self.phase == Phase::Circularisation && self.min_eccentricity < p.terminal_eccentricity && self.last_law == Some(LawKind::Injection)
     }
 
     fn next_phase(&mut self, p: &GuidanceParams, m: &GuidanceInputs, powered: bool) -> Phase {
@@ -455,7 +687,13 @@ impl Guidance {
             }
             Phase::RaiseSemiMajorAxis => {
                 let start = self.injection_start_s.unwrap_or(t);
-                if t >= start + p.delta3_s {
+                let raised = match p.injection_law {
+                    InjectionLaw::TimedRaise => switch_reached(t, start + p.delta3_s),
+                    InjectionLaw::ClosedLoop => m
+                        .semi_major_axis_m
+                        .is_some_and(|a| a * (1.0 + m.eccentricity) >= EARTH_EQUATORIAL_RADIUS_M + p.target_altitude_m),
+                };
+                if raised {
                     Phase::Circularisation
                 } else {
                     Phase::RaiseSemiMajorAxis
@@ -463,18 +701,18 @@ impl Guidance {
             }
             _ => {
                 if let Some(b2) = self.stage2_burnout_s {
-                    if t >= b2 + p.delta2_s {
+                    if switch_reached(t, b2 + p.delta2_s) {
                         self.injection_start_s = Some(t);
                         return Phase::RaiseSemiMajorAxis;
                     }
                 }
-                if t < p.t1_s {
+                if !switch_reached(t, p.t1_s) {
                     Phase::Vertical
-                } else if t < p.t2_s {
+                } else if !switch_reached(t, p.t2_s) {
                     Phase::PitchOver
                 } else if !powered {
                     Phase::Coast
-                } else if t < p.t2_s + p.delta1_s {
+                } else if !switch_reached(t, p.t2_s + p.delta1_s) {
                     Phase::ConstantPitch
                 } else {
                     Phase::GravityTurn
@@ -554,6 +792,62 @@ mod tests {
         assert_eq!(phase_at(141.5 + 91.7, 0.0, 3), Phase::RaiseSemiMajorAxis);
         assert_eq!(phase_at(300.0, 1500.0, 3), Phase::RaiseSemiMajorAxis);
         assert_eq!(phase_at(141.5 + 91.7 + 172.9, 1500.0, 3), Phase::Circularisation);
+    }
+
+    /// The phase changes of a flight sampled at step h with the time of each point from
+    /// `time(n)`: the stage-2 burn ends at point `burnout_n`, stage 3 burns from the
+    /// injection on. Returns (point index, new phase) at every change.
+    fn phase_changes(p: &GuidanceParams, n_end: usize, burnout_n: usize, time: impl Fn(usize) -> f64) -> Vec<(usize, Phase)> {
+        let mut g = Guidance::default();
+        let mut changes = Vec::new();
+        let mut last = None;
+        for n in 0..=n_end {
+            let (thrust, stage) = if n < burnout_n { (5e4, 2) } else if g.phase >= Phase::RaiseSemiMajorAxis { (1500.0, 3) } else { (0.0, 3) };
+            let mut m = inputs(time(n), thrust, stage);
+            m.eccentricity = 0.5;
+            let phase = g.update(p, &m).phase;
+            if last != Some(phase) {
+                changes.push((n, phase));
+                last = Some(phase);
+            }
+        }
+        changes
+    }
+
+    /// A switch due at t_k happens at the first point t >= t_k, the same point for a
+    /// master that computes t0 + n h (fmpy, fmusim) and one that adds h at every step
+    /// (the Compliance Checker, the plant's own clock), at steps of 0.1 s to 1 ms.
+    #[test]
+    fn phase_switches_fall_on_the_same_point_with_indexed_and_accumulated_time() {
+        let p = GuidanceParams::default();
+        for h in [0.1, 0.02, 0.01, 0.005, 0.001] {
+            let steps = |t: f64| (t / h).round() as usize;
+            let (n_end, burnout_n) = (steps(420.0), steps(141.5));
+            let indexed = phase_changes(&p, n_end, burnout_n, |n| n as f64 * h);
+            let mut accumulated_times = vec![0.0f64; n_end + 1];
+            for n in 1..=n_end {
+                accumulated_times[n] = accumulated_times[n - 1] + h;
+            }
+            let accumulated = phase_changes(&p, n_end, burnout_n, |n| accumulated_times[n]);
+            let expected = vec![
+                (0, Phase::Vertical),
+                (steps(p.t1_s), Phase::PitchOver),
+                (steps(p.t2_s), Phase::ConstantPitch),
+                (steps(p.t2_s + p.delta1_s), Phase::GravityTurn),
+                (burnout_n, Phase::Coast),
+                (burnout_n + steps(p.delta2_s), Phase::RaiseSemiMajorAxis),
+                (burnout_n + steps(p.delta2_s) + steps(p.delta3_s), Phase::Circularisation),
+            ];
+            assert_eq!(indexed, expected, "indexed time, h = {h}");
+            assert_eq!(accumulated, expected, "accumulated time, h = {h}");
+        }
+        // The Compliance Checker's 7 at h = 0.01 is 6.99999999999990: the pitch-over ends
+        // there, not a step later; a step earlier it goes on.
+        let mut g = Guidance::default();
+        assert_eq!(g.update(&p, &inputs(6.99, 2e5, 1)).phase, Phase::PitchOver);
+        assert_eq!(g.update(&p, &inputs(6.99999999999990, 2e5, 1)).phase, Phase::ConstantPitch);
+        assert!(switch_reached(7.0 - 6e-9, 7.0) && !switch_reached(7.0 - 8e-9, 7.0));
+        assert!(switch_reached(1e-9, 0.0) && !switch_reached(-2e-9, 0.0));
     }
 
     fn into_circularisation(p: &GuidanceParams) -> Guidance {
@@ -672,6 +966,162 @@ mod tests {
         let out = g.update(&p, &m);
         let target = delta1_raise_semi_major_axis(0.6, deg(150.0));
         assert!((out.desired.pitch_rad - target).abs() < 1e-12);
+    }
+
+    /// The latitude from the two attitudes of one body, for sites and attitudes away from
+    /// the reference: the start frame of a site at (lat0, lon0) with azimuth A, the local
+    /// frame at (lat, lon) at mission time t, any body attitude.
+    #[test]
+    fn the_latitude_follows_from_the_start_and_geographic_attitudes() {
+        use crate::frames::{geographic_angles_from_matrix, geographic_from_ecef, rot_x, rot_y, rot_z, start_angles_from_matrix};
+        let omega = 7.292115e-5;
+        for (lat0, lon0, az, lat, lon, t) in [
+            (0.0, -52.8, 8.0, 17.3, -49.0, 420.0),
+            (5.2, -52.8, 3.0, -12.0, 10.0, 6000.0),
+            (-30.0, 140.0, 170.0, -55.0, 160.0, 900.0),
+        ] {
+            let a_si = start_from_geographic(deg(az)) * geographic_from_ecef(deg(lat0), deg(lon0));
+            let a_gi = geographic_from_ecef(deg(lat), deg(lon) + omega * t);
+            let a_bi = rot_x(0.3) * rot_z(0.4) * rot_y(-0.7);
+            let start = start_angles_from_matrix(&(a_bi * a_si.transpose()));
+            let geographic = geographic_angles_from_matrix(&(a_bi * a_gi.transpose()));
+            let got = latitude_from_attitudes(&start, &geographic, deg(lat0), deg(az));
+            assert!((got.to_degrees() - lat).abs() < 1e-10, "site ({lat0}, {az}): {} for {lat}", got.to_degrees());
+        }
+    }
+
+    /// The inertial track angle of a circular orbit of inclination i at a point of argument
+    /// of latitude u, from the ECI state, against (i, latitude, the sign of the northward
+    /// velocity).
+    #[test]
+    fn the_inertial_track_angle_follows_from_the_inclination_and_the_latitude() {
+        use crate::frames::geographic_from_ecef;
+        for (i, u) in [(80.0f64, 10.0f64), (80.0, 150.0), (85.0, 60.0), (97.5, 30.0), (97.5, 200.0), (51.6, -40.0)] {
+            let (i, u) = (deg(i), deg(u));
+            // Position and velocity directions in the orbital plane (node on the x axis).
+            let r = Vector3::new(u.cos(), u.sin() * i.cos(), u.sin() * i.sin());
+            let v = Vector3::new(-u.sin(), u.cos() * i.cos(), u.cos() * i.sin());
+            let lat = r.z.asin();
+            let lon = r.y.atan2(r.x);
+            let vg = geographic_from_ecef(lat, lon) * v; // north, up, east
+            let chi_i = (-vg.z).atan2(vg.x);
+            // An Earth-relative track angle: the inertial one with some eastward speed removed.
+            let chi_rel = (-(vg.z - 0.06)).atan2(vg.x);
+            let got = inertial_track_angle(i, lat, chi_rel);
+            assert!(wrap_pi(got - chi_i).abs() < 1e-9, "i {} u {}: {} for {}", i.to_degrees(), u.to_degrees(), got.to_degrees(), chi_i.to_degrees());
+        }
+    }
+
+    /// The yaw of (34) heads along the inertial track angle from the attitudes, not along
+    /// the Earth-relative track angle of the input.
+    #[test]
+    fn the_injection_yaw_heads_along_the_inertial_track() {
+        let p = GuidanceParams { blend_time_s: 0.0, ..GuidanceParams::default() };
+        let mut g = into_circularisation(&p);
+        let mut m = inputs(500.0, 1500.0, 3);
+        m.eccentricity = 0.01;
+        m.inclination_rad = p.target_inclination_rad; // delta_2 = 0
+        m.track_chi_rad = deg(-6.0);
+        // Start and geographic frames as at lift-off (the azimuth apart): the vehicle is at
+        // the site's latitude (0).
+        m.start = StartAngles { roll_phi_rad: 0.01, yaw_psi_rad: 0.02, pitch_theta_rad: deg(10.0) };
+        let a_bs = crate::frames::body_from_start(&m.start);
+        let a_bg = a_bs * start_from_geographic(p.launch_azimuth_rad);
+        m.geographic = crate::frames::geographic_angles_from_matrix(&a_bg);
+        let out = g.update(&p, &m);
+        assert_eq!(out.phase, Phase::Circularisation);
+        // At the equator sin(Az) = cos(i): Az = 10 deg for i = 80 deg, chi_i = -10 deg.
+        assert!((out.desired.yaw_rad.to_degrees() + 10.0).abs() < 1e-9, "{}", out.desired.yaw_rad.to_degrees());
+        assert_eq!(out.sideslip_gain_scale, 0.0);
+    }
+
+    /// Terminal guidance: (32) steers the pitch until the eccentricity falls below the
+    /// terminal eccentricity; from then on the desired pitch is the previous sample's, held
+    /// whatever (32) says, and a rise of e within the tolerance does not release it; the
+    /// yaw of (34)-(35) goes on.
+    #[test]
+    fn the_terminal_guidance_holds_the_desired_pitch() {
+        let p = GuidanceParams { blend_time_s: 0.0, ..GuidanceParams::default() };
+        let mut g = into_circularisation(&p);
+        let mut m = inputs(600.0, 1500.0, 3);
+        m.inclination_rad = p.target_inclination_rad;
+        let step = |g: &mut Guidance, m: &mut GuidanceInputs, e: f64, big_e_deg: f64| {
+            m.eccentricity = e;
+            m.eccentric_anomaly_rad = deg(big_e_deg);
+            m.time_s += 0.02;
+            let out = g.update(&p, m);
+            assert_eq!(out.phase, Phase::Circularisation, "e = {e}");
+            m.previous_desired = out.desired;
+            out
+        };
+        let e_t = p.terminal_eccentricity;
+        for (e, big_e) in [(0.2, -170.0), (0.04, -175.0), (1.01 * e_t, -176.0)] {
+            let out = step(&mut g, &mut m, e, big_e);
+            assert!(!g.terminal(&p));
+            assert!((out.desired.pitch_rad - delta1_decrease_eccentricity(e, deg(big_e))).abs() < 1e-15, "e = {e}");
+        }
+        let held = delta1_decrease_eccentricity(1.01 * e_t, deg(-176.0));
+        // Below the terminal eccentricity the pitch of the last sample stays, while E
+        // swings (as it does near a circular orbit) and e rises within the tolerance.
+        for (e, big_e) in [(0.7 * e_t, -170.0), (0.004, -150.0), (0.004 + 1e-5, -120.0)] {
+            let out = step(&mut g, &mut m, e, big_e);
+            assert!(g.terminal(&p));
+            assert_eq!(out.desired.pitch_rad, held, "e = {e}");
+        }
+        // The yaw is still (34)-(35): a change of the inclination moves it.
+        m.inclination_rad += deg(0.01);
+        let out = step(&mut g, &mut m, 0.004, -120.0);
+        let chi = inertial_track_angle(m.inclination_rad, latitude_from_attitudes(&m.start, &m.geographic, 0.0, p.launch_azimuth_rad), 0.0);
+        let expected = chi + delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad) * chi.cos();
+        assert!((out.desired.yaw_rad - expected).abs() < 1e-12 && delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad) != 0.0);
+        assert_eq!(out.desired.pitch_rad, held);
+        // A terminal eccentricity not above the cut-off one is refused, by name.
+        let bad = GuidanceParams { terminal_eccentricity: 3e-4, ..GuidanceParams::default() };
+        assert!(bad.validate().unwrap_err().starts_with("guidance.terminal_eccentricity: must be in (guidance.cutoff_eccentricity"));
+    }
+
+    /// Injection law 2: the raise (31) ends when the apogee radius a (1 + e) reaches the
+    /// target radius, not after Delta3; law 1 ignores the semi-major axis.
+    #[test]
+    fn law_2_ends_the_raise_on_the_target_apogee() {
+        let p = GuidanceParams { injection_law: InjectionLaw::ClosedLoop, target_altitude_m: 500e3, ..GuidanceParams::default() };
+        let r_t = EARTH_EQUATORIAL_RADIUS_M + 500e3;
+        let e = 0.5;
+        let mut g = Guidance::default();
+        g.update(&p, &inputs(100.0, 5e4, 2));
+        g.update(&p, &inputs(141.5, 0.0, 2));
+        let at = |g: &mut Guidance, t: f64, apogee_radius_m: f64| {
+            let mut m = inputs(t, 1500.0, 3);
+            m.eccentricity = e;
+            m.semi_major_axis_m = Some(apogee_radius_m / (1.0 + e));
+            g.update(&p, &m).phase
+        };
+        assert_eq!(at(&mut g, 233.2, r_t - 50e3), Phase::RaiseSemiMajorAxis);
+        // Delta3 has passed: law 2 raises on.
+        assert_eq!(at(&mut g, 233.2 + p.delta3_s + 10.0, r_t - 1.0), Phase::RaiseSemiMajorAxis);
+        assert_eq!(at(&mut g, 233.2 + p.delta3_s + 10.02, r_t + 1e-6), Phase::Circularisation);
+        // Law 1 ends it on time whatever the orbit.
+        let p1 = GuidanceParams { injection_law: InjectionLaw::TimedRaise, ..p };
+        let mut g = Guidance::default();
+        g.update(&p1, &inputs(100.0, 5e4, 2));
+        g.update(&p1, &inputs(141.5, 0.0, 2));
+        let mut m = inputs(233.2, 1500.0, 3);
+        m.semi_major_axis_m = Some(2.0 * r_t);
+        m.eccentricity = e;
+        assert_eq!(g.update(&p1, &m).phase, Phase::RaiseSemiMajorAxis);
+        m.time_s = 233.2 + p1.delta3_s;
+        m.semi_major_axis_m = None;
+        assert_eq!(g.update(&p1, &m).phase, Phase::Circularisation);
+        // The Integer parameter and the target altitude are checked by name.
+        assert_eq!(InjectionLaw::from_index(2), Ok(InjectionLaw::ClosedLoop));
+        assert_eq!(
+            InjectionLaw::from_index(3).unwrap_err(),
+            "guidance.injection_law: must be 1 (the paper's timed raise) or 2 (closed loop on the target orbit) (got 3)"
+        );
+        let bad = GuidanceParams { target_altitude_m: 100e3, ..p };
+        assert_eq!(bad.validate().unwrap_err(), "guidance.target_altitude: must be within [150, 2000] km (got 100 km)");
+        let bad = GuidanceParams { target_altitude_m: f64::NAN, ..p };
+        assert!(bad.validate().unwrap_err().starts_with("guidance.target_altitude: must be finite"));
     }
 
     #[test]
