@@ -12,7 +12,8 @@
 //! rad/rad and rad/(rad/s).
 
 use crate::frames::{GeographicAngles, StartAngles};
-use crate::guidance::{wrap_pi, DesiredAngles};
+use crate::frames::wrap_pi;
+use crate::guidance::DesiredAngles;
 use crate::vehicle::actuators::{Commands, Deflections};
 
 /// The gains k_u of relation (26).

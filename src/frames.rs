@@ -203,6 +203,16 @@ pub fn rotation_angle_between(a: &Matrix3<f64>, b: &Matrix3<f64>) -> f64 {
     (0.5 * skew.norm()).atan2(cos)
 }
 
+/// Wraps an angle [rad] to (-pi, pi] (the Euler and aerodynamic angles, the attitude errors).
+pub fn wrap_pi(a: f64) -> f64 {
+    let two_pi = std::f64::consts::TAU;
+    let mut x = (a + std::f64::consts::PI).rem_euclid(two_pi) - std::f64::consts::PI;
+    if x <= -std::f64::consts::PI {
+        x += two_pi;
+    }
+    x
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

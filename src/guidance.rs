@@ -35,7 +35,7 @@
 //! the switch is carried as an offset on the desired angle that fades linearly to zero
 //! over `blend_time_s`, so that the command signals do not jump.
 
-use crate::frames::{GeographicAngles, StartAngles};
+use crate::frames::{wrap_pi, GeographicAngles, StartAngles};
 
 /// The end-of-mission test arms once the eccentricity is below this in the circularisation.
 pub const CUTOFF_WINDOW_ECCENTRICITY: f64 = 0.05;
@@ -500,15 +500,6 @@ fn measured_angles(law: LawKind, m: &GuidanceInputs) -> DesiredAngles {
     }
 }
 
-/// Wraps an angle to (-pi, pi].
-pub fn wrap_pi(a: f64) -> f64 {
-    let two_pi = std::f64::consts::TAU;
-    let mut x = (a + std::f64::consts::PI).rem_euclid(two_pi) - std::f64::consts::PI;
-    if x <= -std::f64::consts::PI {
-        x += two_pi;
-    }
-    x
-}
 
 #[cfg(test)]
 mod tests {

@@ -15,8 +15,15 @@
 //! - [`integration`]: fixed-step RK4 with sub-steps that land on stage events.
 //! - [`orbit`]: osculating orbital elements.
 //! - [`decimal`]: fixed-precision decimal text of floats (the trajectory CSV).
+//! - [`timing`]: the reference communication step shared by the mission and the FMU models.
+//! - [`plant`], [`guidance`], [`control`], [`controller`], [`mission`]: the plant, the
+//!   guidance laws, the attitude control, the controller around both, and the reference
+//!   mission flown in-process.
 //! - [`verification`]: an independent inertial Cartesian/quaternion formulation (oracle).
-//! - [`fmi`]: the generic FMI 2.0 Co-Simulation layer (all unsafe code lives there).
+//!
+//! This crate has no FMI code and no `unsafe`: the FMI 2.0 layer is the `fmi2-export` crate,
+//! the two FMU models are `launcher-models`, the XML and the packing `fmu-pack` (all under
+//! `crates/`).
 
 #[cfg(test)]
 mod test_rng;
@@ -33,5 +40,10 @@ pub mod controller;
 pub mod decimal;
 pub mod mission;
 pub mod verification;
-pub mod fmi;
-pub mod models;
+pub mod timing;
+
+/// Transitional: `fmi2-export` under its old path `microlauncher::fmi`, for mission-runner
+/// until it imports `fmi2_export` itself (feature `fmi-reexport`, on by default; the FMU
+/// crates turn it off).
+#[cfg(feature = "fmi-reexport")]
+pub use fmi2_export as fmi;

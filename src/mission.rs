@@ -10,14 +10,9 @@ use crate::guidance::Phase;
 use crate::plant::{Plant, PlantConfig, PlantOutputs};
 use crate::vehicle::actuators::Commands;
 
-/// The communication step of the reference mission [s]: the controller samples at 50 Hz.
-///
-/// With the Gauss-Seidel coupling the loop's delay is the zero-order hold's h/2 = 10 ms; the
-/// final orbit and the figures' quantities agree with those at 10, 5 and 2.5 ms to within
-/// what the injection itself varies (README, "Sampling rate"). With the Jacobi coupling
-/// the command is one step late (a delay of 1.5 h): that loop needs h = 10 ms (at 20 ms the
-/// vehicle tumbles at the end of the stage-1 burn).
-pub const REFERENCE_STEP_S: f64 = 0.02;
+/// The communication step of the reference mission [s] (defined in [`crate::timing`], where
+/// the FMU models take it from; re-exported here for the masters).
+pub use crate::timing::REFERENCE_STEP_S;
 
 /// How the controller's command reaches the plant at each communication point t.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

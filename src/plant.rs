@@ -434,7 +434,7 @@ impl Plant {
         if x[17].abs().max(x[16].abs()) < lim.tumbling_incidence_rad - margin && lim.tumbling_incidence_rad < std::f64::consts::PI {
             return self.check_decay(altitude_m, t_s);
         }
-        let (alpha, beta) = (crate::guidance::wrap_pi(x[17]), crate::guidance::wrap_pi(x[16]));
+        let (alpha, beta) = (crate::frames::wrap_pi(x[17]), crate::frames::wrap_pi(x[16]));
         if alpha.abs().max(beta.abs()) > lim.tumbling_incidence_rad {
             let q = 0.5 * crate::environment::atmosphere::us76(altitude_m).density_kg_m3 * x[0] * x[0];
             if q > lim.tumbling_min_dynamic_pressure_pa {
@@ -658,11 +658,11 @@ pub(crate) fn keep_climb_angle_on_principal_branch(x: &mut StateVector) {
     if gamma.abs() <= FRAC_PI_2 || !gamma.is_finite() {
         return;
     }
-    let gamma = crate::guidance::wrap_pi(gamma);
+    let gamma = crate::frames::wrap_pi(gamma);
     if gamma.abs() > FRAC_PI_2 {
         x[1] = PI.copysign(gamma) - gamma;
-        x[2] = crate::guidance::wrap_pi(x[2] + PI);
-        x[15] = crate::guidance::wrap_pi(x[15] - PI);
+        x[2] = crate::frames::wrap_pi(x[2] + PI);
+        x[15] = crate::frames::wrap_pi(x[15] - PI);
     } else {
         x[1] = gamma;
     }

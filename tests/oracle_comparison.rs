@@ -29,7 +29,7 @@ struct Disagreement {
 }
 
 fn wrap(a: f64) -> f64 {
-    microlauncher::guidance::wrap_pi(a)
+    microlauncher::frames::wrap_pi(a)
 }
 
 /// Flies both formulations side by side with a communication step `h` and the commands

@@ -3,7 +3,6 @@
 //! does not depend on the controller under test).
 #![allow(dead_code)]
 
-pub mod fmi;
 
 use microlauncher::dynamics::PaperState;
 use microlauncher::frames::start_angles_from_matrix;

@@ -7,8 +7,9 @@
 //! output (steps taken), a tunable parameter, a calculated parameter, and two Boolean test
 //! switches: `test.panicOnStep` makes `do_step` panic on purpose and `test.discardOnStep`
 //! makes it return a discard.
+#![allow(unsafe_code)] // export_fmi2! generates the extern "C" entry points
 
-use microlauncher::fmi::{
+use fmi2_export::{
     DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable,
 };
 
@@ -262,7 +263,7 @@ impl FmiModel for TestModel {
         StepOutcome::Ok
     }
 
-    microlauncher::fmi_state_as_bytes!();
+    fmi2_export::fmi_state_as_bytes!();
 }
 
 impl TestModel {
@@ -310,4 +311,4 @@ impl TestModel {
     }
 }
 
-microlauncher::export_fmi2!(TestModel);
+fmi2_export::export_fmi2!(TestModel);

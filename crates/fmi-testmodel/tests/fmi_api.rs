@@ -1,5 +1,6 @@
 //! The exported API beyond the state machine: arguments, instantiation, values, logging,
 //! panics, discards, FMU states, time checks, reset.
+#![allow(unsafe_code)] // FMI C ABI: calls the layer's extern "C" entry points
 
 mod common;
 use common::*;

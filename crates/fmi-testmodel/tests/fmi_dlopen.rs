@@ -1,9 +1,10 @@
 //! The cdylib as a master sees it: dlopen, dlsym, instantiate, step, free, dlclose, a
 //! thousand times, with the resident set checked for growth (checklist 29).
+#![allow(unsafe_code)] // FMI C ABI: calls the layer's extern "C" entry points
 
 mod common;
 use common::{callbacks, cs, Recorder, GUID};
-use microlauncher::fmi::types::*;
+use fmi2_export::types::*;
 use std::ffi::{c_void, CString};
 
 type Instantiate = unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;

@@ -1,5 +1,6 @@
 //! The shared library exports all 34 fmi2 functions (checklist 3), checked with `nm` on the
 //! cdylib cargo built next to this test (and on the release build if present).
+#![allow(unsafe_code)] // FMI C ABI: calls the layer's extern "C" entry points
 
 use std::path::PathBuf;
 use std::process::Command;

@@ -1,10 +1,12 @@
 //! Structural checks of the generated modelDescription.xml of the test model
 //! (checklist 4-14), on the parsed XML rather than on the table that produced it.
+#![allow(unsafe_code)] // FMI C ABI: calls the layer's extern "C" entry points
 
 use std::collections::HashMap;
 
 use fmi_testmodel::TestModel;
-use microlauncher::fmi::{write_model_description, FmiModel};
+use fmi2_export::FmiModel;
+use fmu_pack::model_description::write_model_description;
 use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
 

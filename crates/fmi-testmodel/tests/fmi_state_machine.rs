@@ -2,6 +2,7 @@
 //! The table below is written from the FMI 2.0 co-simulation state table (section 4.2.4),
 //! independently of the layer's masks, with this layer's rule that after Error only
 //! fmi2Reset, fmi2SetFMUstate and fmi2FreeInstance are accepted (checklist 23).
+#![allow(unsafe_code)] // FMI C ABI: calls the layer's extern "C" entry points
 
 mod common;
 use common::*;

@@ -1,14 +1,17 @@
-//! `fmu-pack`: writes `modelDescription/<Id>.xml` and packs `<out>/<Id>.fmu` for the two
-//! FMUs of the crate (checklist 1-2).
+//! `fmu-pack`: packs `<out>/<Id>.fmu` for the two FMUs and `<out>/LauncherSystem.ssp`, and
+//! writes every generated text file under `<out>` only (checklist 1-2):
+//! `<out>/modelDescription/<Id>.xml` and `<out>/docs/interface/*.md`. The committed copies
+//! (`modelDescription/`, `docs/interface/` of the repository) are checked against the
+//! generator by `crates/fmu-pack/tests/committed_files.rs`; `fmu-pack --refresh-committed`
+//! rewrites them (or `UPDATE_GOLDEN=1` on that test).
 //!
 //! Archive layout of each FMU:
-//! - `modelDescription.xml` (from [`write_model_description`], identical to the committed
-//!   `modelDescription/<Id>.xml` that `tests/model_descriptions.rs` checks),
-//! - `binaries/linux64/<Id>.so` (cargo's `lib<crate>.so`, renamed, its debug information
-//!   removed by binutils' `strip --strip-debug`: the code and the symbol table stay, the
-//!   library goes from about 8.6 MB to 1.1 MB and the FMU from 2.4 MB to 0.5 MB, which a
-//!   master that extracts the archive at every load (fmpy) pays for; `--keep-debug-info`
-//!   packs it as built, for profiling with source lines),
+//! - `modelDescription.xml` ([`fmu_pack::model_description::write_model_description`]),
+//! - `binaries/linux64/<Id>.so` (cargo's `lib<crate>.so` from `--lib-dir`, renamed, as
+//!   built: the release profile strips its debug information (`strip = "debuginfo"`: the
+//!   code and the symbol table stay, 1.1 MB instead of 8.6 MB, which a master that extracts
+//!   the archive at every load (fmpy) pays for); `./build-fmu --keep-debug-info` packs the
+//!   `profiling` profile's libraries, line tables included, for profiling with source lines),
 //! - `resources/...` (the plant: `reference_vehicle.json`; the controller: `README.txt`),
 //! - `documentation/index.html` (generated from the variable table).
 //!
@@ -16,25 +19,20 @@
 //! `resources/<Id>.ssv` (the reference mission's parameter sets) and `resources/<Id>.fmu`
 //! (the two archives just packed), with the same entry rules.
 //!
-//! It also writes the Markdown interface tables `docs/interface/<Id>.md` for the README
-//! ([`fmu_pack::interface_docs`], checked by `crates/fmu-pack/tests/interface_docs.rs`).
-//!
 //! Entries use `/`, none starts with `/` or `.`, every entry is deflated, no ZIP64, no
 //! links, no directory entries; timestamps are fixed (1980-01-01) so that the same inputs
 //! give the same bytes.
-//!
-//! Usage: `fmu-pack [--out DIR] [--lib-dir DIR] [--root DIR] [--model-descriptions DIR]
-//! [--interface-docs DIR] [--keep-debug-info]` (defaults: `dist`, `<root>/target/release`,
-//! the current directory, `<root>/modelDescription`, `<root>/docs/interface`).
 
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::ExitCode;
 
-use microlauncher::fmi::{write_model_description, FmiModel, Start, Variable};
-use microlauncher::models::attitude_controller::AttitudeControllerFmu;
-use microlauncher::models::launcher_plant::LauncherPlantFmu;
+use anyhow::{bail, Context, Result};
+use clap::Parser;
+use fmi2_export::{FmiModel, Start, Variable};
+use fmu_pack::model_description::write_model_description;
+use launcher_models::attitude_controller::AttitudeControllerFmu;
+use launcher_models::launcher_plant::LauncherPlantFmu;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
@@ -48,53 +46,24 @@ struct Spec {
     summary: &'static str,
 }
 
+/// Packs the LauncherPlant and AttitudeController FMUs and the LauncherSystem SSP.
+#[derive(Parser, Debug)]
+#[command(name = "fmu-pack", version, about)]
 struct Options {
+    /// The repository root (where `resources/reference_vehicle.json` is).
+    #[arg(long, default_value = ".")]
     root: PathBuf,
-    out: PathBuf,
-    lib_dir: PathBuf,
-    md_dir: PathBuf,
-    docs_dir: PathBuf,
-    /// Pack the libraries as cargo built them, debug information included.
-    keep_debug_info: bool,
-}
-
-fn usage() -> &'static str {
-    "usage: fmu-pack [--out DIR] [--lib-dir DIR] [--root DIR] [--model-descriptions DIR] [--interface-docs DIR] [--keep-debug-info]\n\
-     Writes <model-descriptions>/<Id>.xml, <interface-docs>/<Id>.md and <out>/<Id>.fmu for LauncherPlant and AttitudeController.\n\
-     The libraries are packed without their debug information (strip --strip-debug) unless --keep-debug-info.\n\
-     Defaults: --root . --out <root>/dist --lib-dir <root>/target/release --model-descriptions <root>/modelDescription\n\
-     --interface-docs <root>/docs/interface"
-}
-
-fn parse_args() -> Result<Options, String> {
-    let mut root = PathBuf::from(".");
-    let (mut out, mut lib_dir, mut md_dir, mut docs_dir) = (None, None, None, None);
-    let mut keep_debug_info = false;
-    let mut args = std::env::args().skip(1);
-    while let Some(a) = args.next() {
-        let mut value = |name: &str| args.next().ok_or_else(|| format!("{name} needs a value\n{}", usage()));
-        match a.as_str() {
-            "--out" => out = Some(PathBuf::from(value("--out")?)),
-            "--lib-dir" => lib_dir = Some(PathBuf::from(value("--lib-dir")?)),
-            "--root" => root = PathBuf::from(value("--root")?),
-            "--model-descriptions" => md_dir = Some(PathBuf::from(value("--model-descriptions")?)),
-            "--interface-docs" => docs_dir = Some(PathBuf::from(value("--interface-docs")?)),
-            "--keep-debug-info" => keep_debug_info = true,
-            "-h" | "--help" => {
-                println!("{}", usage());
-                std::process::exit(0);
-            }
-            other => return Err(format!("unknown argument {other:?}\n{}", usage())),
-        }
-    }
-    Ok(Options {
-        out: out.unwrap_or_else(|| root.join("dist")),
-        lib_dir: lib_dir.unwrap_or_else(|| root.join("target").join("release")),
-        md_dir: md_dir.unwrap_or_else(|| root.join("modelDescription")),
-        docs_dir: docs_dir.unwrap_or_else(|| root.join("docs").join("interface")),
-        keep_debug_info,
-        root,
-    })
+    /// Output directory of the FMUs, the SSP and the generated text files [default: <root>/dist].
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Where cargo put `liblauncher_plant.so` and `libattitude_controller.so`
+    /// [default: <root>/target/release].
+    #[arg(long)]
+    lib_dir: Option<PathBuf>,
+    /// Also rewrite the committed generated files under <root> (`modelDescription/<Id>.xml`,
+    /// `docs/interface/*.md`) where they differ from the generator, then pack as usual.
+    #[arg(long)]
+    refresh_committed: bool,
 }
 
 /// Minimal HTML escaping for text and attribute values.
@@ -177,34 +146,21 @@ fn documentation<M: FmiModel>(summary: &str) -> String {
 }
 
 /// Checks an archive entry name against checklist 2.
-fn check_entry_name(name: &str) -> Result<(), String> {
+fn check_entry_name(name: &str) -> Result<()> {
     if name.is_empty() || name.starts_with('/') || name.starts_with('.') || name.contains('\\') || name.split('/').any(|p| p.is_empty() || p == "." || p == "..") {
-        return Err(format!("illegal archive entry name {name:?}"));
+        bail!("illegal archive entry name {name:?}");
     }
     Ok(())
 }
 
-fn pack<M: FmiModel>(opts: &Options, spec: &Spec) -> Result<PathBuf, String> {
+fn pack<M: FmiModel>(out: &Path, lib_dir: &Path, spec: &Spec) -> Result<PathBuf> {
     let id = M::MODEL_IDENTIFIER;
     let xml = write_model_description::<M>();
-
-    fs::create_dir_all(&opts.md_dir).map_err(|e| format!("{}: {e}", opts.md_dir.display()))?;
-    let md_path = opts.md_dir.join(format!("{id}.xml"));
-    if fs::read_to_string(&md_path).ok().as_deref() != Some(xml.as_str()) {
-        fs::write(&md_path, &xml).map_err(|e| format!("{}: {e}", md_path.display()))?;
-        eprintln!("fmu-pack: updated {}", md_path.display());
-    }
-
-    let lib_path = opts.lib_dir.join(format!("lib{}.so", spec.cargo_lib));
+    let lib_path = lib_dir.join(format!("lib{}.so", spec.cargo_lib));
     if !lib_path.is_file() {
-        return Err(format!(
-            "{}: not found (build it first: cargo build --release -p {})",
-            lib_path.display(),
-            spec.cargo_lib.replace('_', "-")
-        ));
+        bail!("{}: not found (build it first: cargo build --release -p {})", lib_path.display(), spec.cargo_lib.replace('_', "-"));
     }
-    let lib = if opts.keep_debug_info { fs::read(&lib_path).map_err(|e| format!("{}: {e}", lib_path.display()))? } else { without_debug_info(&lib_path)? };
-
+    let lib = fs::read(&lib_path).with_context(|| lib_path.display().to_string())?;
     let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
         ("modelDescription.xml".into(), xml.into_bytes(), 0o644),
         (format!("binaries/linux64/{id}.so"), lib, 0o755),
@@ -213,51 +169,20 @@ fn pack<M: FmiModel>(opts: &Options, spec: &Spec) -> Result<PathBuf, String> {
     for (name, data) in &spec.resources {
         entries.push((format!("resources/{name}"), data.clone(), 0o644));
     }
-
-    let fmu_path = opts.out.join(format!("{id}.fmu"));
+    let fmu_path = out.join(format!("{id}.fmu"));
     write_zip(&fmu_path, &entries)?;
     Ok(fmu_path)
 }
 
-/// The library at `path` without its debug sections, by binutils' `strip --strip-debug`
-/// into a temporary file (the machine code and the symbol table are unchanged). Without a
-/// runnable `strip` the library is packed as it is, with a warning.
-fn without_debug_info(path: &Path) -> Result<Vec<u8>, String> {
-    let tmp = std::env::temp_dir().join(format!(
-        "fmu-pack-{}-{}",
-        std::process::id(),
-        path.file_name().map_or_else(|| "lib.so".into(), |n| n.to_string_lossy().into_owned())
-    ));
-    let run = std::process::Command::new("strip").arg("--strip-debug").arg("-o").arg(&tmp).arg(path).output();
-    let result = match run {
-        Ok(o) if o.status.success() => fs::read(&tmp).map_err(|e| format!("{}: {e}", tmp.display())),
-        Ok(o) => Err(format!(
-            "strip --strip-debug {} failed ({}): {}",
-            path.display(),
-            o.status,
-            String::from_utf8_lossy(&o.stderr).trim()
-        )),
-        Err(e) => {
-            eprintln!(
-                "fmu-pack: warning: cannot run strip ({e}; it comes with binutils): packing {} with its debug information",
-                path.display()
-            );
-            fs::read(path).map_err(|e| format!("{}: {e}", path.display()))
-        }
-    };
-    let _ = fs::remove_file(&tmp);
-    result
-}
-
 /// Writes a deterministic archive (fixed timestamps, deflated, no directory entries) through
 /// `<path>.part`, renamed when complete.
-fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), String> {
+fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<()> {
     let dir = path.parent().unwrap_or(Path::new("."));
-    fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    fs::create_dir_all(dir).with_context(|| dir.display().to_string())?;
     let mut tmp_path = path.as_os_str().to_owned();
     tmp_path.push(".part");
     let tmp_path = PathBuf::from(tmp_path);
-    let file = fs::File::create(&tmp_path).map_err(|e| format!("{}: {e}", tmp_path.display()))?;
+    let file = fs::File::create(&tmp_path).with_context(|| tmp_path.display().to_string())?;
     let mut zip = ZipWriter::new(file);
     for (name, data, mode) in entries {
         check_entry_name(name)?;
@@ -266,24 +191,23 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<(), Stri
             .last_modified_time(DateTime::default())
             .unix_permissions(*mode)
             .large_file(false);
-        zip.start_file(name.as_str(), options).map_err(|e| format!("{name}: {e}"))?;
-        zip.write_all(data).map_err(|e| format!("{name}: {e}"))?;
+        zip.start_file(name.as_str(), options).with_context(|| name.clone())?;
+        zip.write_all(data).with_context(|| name.clone())?;
     }
-    zip.finish().map_err(|e| format!("{}: {e}", tmp_path.display()))?;
-    fs::rename(&tmp_path, path).map_err(|e| format!("{}: {e}", path.display()))?;
+    zip.finish().with_context(|| tmp_path.display().to_string())?;
+    fs::rename(&tmp_path, path).with_context(|| path.display().to_string())?;
     Ok(())
 }
 
 /// `<out>/LauncherSystem.ssp` around the two packed FMUs.
-fn pack_ssp(out: &Path, fmus: &[PathBuf]) -> Result<PathBuf, String> {
-    let mut entries: Vec<(String, Vec<u8>, u32)> =
-        vec![("SystemStructure.ssd".into(), fmu_pack::ssp::system_structure()?.into_bytes(), 0o644)];
+fn pack_ssp(out: &Path, fmus: &[PathBuf]) -> Result<PathBuf> {
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![("SystemStructure.ssd".into(), fmu_pack::ssp::system_structure()?.into_bytes(), 0o644)];
     for (name, xml) in fmu_pack::ssp::parameter_sets()? {
         entries.push((name, xml.into_bytes(), 0o644));
     }
     for p in fmus {
-        let name = p.file_name().and_then(|n| n.to_str()).ok_or_else(|| format!("{}: no file name", p.display()))?;
-        let data = fs::read(p).map_err(|e| format!("{}: {e}", p.display()))?;
+        let name = p.file_name().and_then(|n| n.to_str()).with_context(|| format!("{}: no file name", p.display()))?;
+        let data = fs::read(p).with_context(|| p.display().to_string())?;
         entries.push((format!("resources/{name}"), data, 0o644));
     }
     let path = out.join(format!("{}.ssp", fmu_pack::ssp::SYSTEM_NAME));
@@ -291,24 +215,35 @@ fn pack_ssp(out: &Path, fmus: &[PathBuf]) -> Result<PathBuf, String> {
     Ok(path)
 }
 
-/// Writes `<docs_dir>/<Id>.md` for both FMUs (only files whose contents change).
-fn write_interface_docs(docs_dir: &Path) -> Result<(), String> {
-    fs::create_dir_all(docs_dir).map_err(|e| format!("{}: {e}", docs_dir.display()))?;
-    for (file, md) in fmu_pack::interface_docs() {
-        let path = docs_dir.join(file);
-        if fs::read_to_string(&path).ok().as_deref() != Some(md.as_str()) {
-            fs::write(&path, &md).map_err(|e| format!("{}: {e}", path.display()))?;
+/// Writes the generated text files ([`fmu_pack::generated_files`]) below `dir`, only those
+/// whose contents differ; says which it changed when `announce`.
+fn write_generated(dir: &Path, announce: bool) -> Result<()> {
+    for (rel, text) in fmu_pack::generated_files() {
+        let path = dir.join(&rel);
+        if fs::read_to_string(&path).ok().as_deref() == Some(text.as_str()) {
+            continue;
+        }
+        if let Some(parent) = path.parent() {
+            fs::create_dir_all(parent).with_context(|| parent.display().to_string())?;
+        }
+        fs::write(&path, &text).with_context(|| path.display().to_string())?;
+        if announce {
             eprintln!("fmu-pack: updated {}", path.display());
         }
     }
     Ok(())
 }
 
-fn run() -> Result<(), String> {
-    let opts = parse_args()?;
-    write_interface_docs(&opts.docs_dir)?;
+fn main() -> Result<()> {
+    let opts = Options::parse();
+    let out = opts.out.clone().unwrap_or_else(|| opts.root.join("dist"));
+    let lib_dir = opts.lib_dir.clone().unwrap_or_else(|| opts.root.join("target").join("release"));
+    write_generated(&out, false)?;
+    if opts.refresh_committed {
+        write_generated(&opts.root, true)?;
+    }
     let vehicle_path = opts.root.join("resources").join("reference_vehicle.json");
-    let vehicle = fs::read(&vehicle_path).map_err(|e| format!("{}: {e}", vehicle_path.display()))?;
+    let vehicle = fs::read(&vehicle_path).with_context(|| vehicle_path.display().to_string())?;
     let plant = Spec {
         cargo_lib: "launcher_plant",
         resources: vec![("reference_vehicle.json".into(), vehicle)],
@@ -328,9 +263,9 @@ See documentation/index.html for the variable list.\n"
         )],
         summary: "The controller: guidance phases (vertical flight, pitch-over, constant pitch, gravity turn, coast, semi-major-axis raise, circularisation) and the command laws of the paper, sampled once per communication step. Its inputs are the LauncherPlant outputs of the same names; its outputs (commands, cut-off, phase) are held from the last sample and declare dependencies=\"\".",
     };
-    let a = pack::<LauncherPlantFmu>(&opts, &plant)?;
-    let b = pack::<AttitudeControllerFmu>(&opts, &controller)?;
-    let ssp = pack_ssp(&opts.out, &[a.clone(), b.clone()])?;
+    let a = pack::<LauncherPlantFmu>(&out, &lib_dir, &plant)?;
+    let b = pack::<AttitudeControllerFmu>(&out, &lib_dir, &controller)?;
+    let ssp = pack_ssp(&out, &[a.clone(), b.clone()])?;
     for p in [a, b, ssp] {
         let size = fs::metadata(&p).map(|m| m.len()).unwrap_or(0);
         println!("{} ({} bytes)", display_path(&p), size);
@@ -340,14 +275,4 @@ See documentation/index.html for the variable list.\n"
 
 fn display_path(p: &Path) -> String {
     fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf()).display().to_string()
-}
-
-fn main() -> ExitCode {
-    match run() {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("fmu-pack: error: {e}");
-            ExitCode::FAILURE
-        }
-    }
 }

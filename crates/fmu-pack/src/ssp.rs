@@ -17,10 +17,10 @@
 
 use std::io::Cursor;
 
-use microlauncher::fmi::model_description::fmt_real;
-use microlauncher::fmi::{Causality, FmiModel, Start, VarKind, Variable};
-use microlauncher::models::attitude_controller::AttitudeControllerFmu;
-use microlauncher::models::launcher_plant::LauncherPlantFmu;
+use crate::model_description::{fmt_real, XmlError};
+use fmi2_export::{Causality, FmiModel, Start, VarKind, Variable};
+use launcher_models::attitude_controller::AttitudeControllerFmu;
+use launcher_models::launcher_plant::LauncherPlantFmu;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
@@ -108,18 +108,14 @@ fn bound_parameters(c: &Component) -> Vec<&Variable> {
 
 type W = Writer<Cursor<Vec<u8>>>;
 
-fn io<E: std::fmt::Display>(e: E) -> String {
-    format!("XML writer: {e}")
+fn start(w: &mut W, e: BytesStart) -> Result<(), XmlError> {
+    Ok(w.write_event(Event::Start(e))?)
 }
-
-fn start(w: &mut W, e: BytesStart) -> Result<(), String> {
-    w.write_event(Event::Start(e)).map_err(io)
+fn end(w: &mut W, name: &str) -> Result<(), XmlError> {
+    Ok(w.write_event(Event::End(BytesEnd::new(name)))?)
 }
-fn end(w: &mut W, name: &str) -> Result<(), String> {
-    w.write_event(Event::End(BytesEnd::new(name))).map_err(io)
-}
-fn empty(w: &mut W, e: BytesStart) -> Result<(), String> {
-    w.write_event(Event::Empty(e)).map_err(io)
+fn empty(w: &mut W, e: BytesStart) -> Result<(), XmlError> {
+    Ok(w.write_event(Event::Empty(e))?)
 }
 
 fn type_element(kind: VarKind, prefix: &str) -> BytesStart<'static> {
@@ -132,18 +128,18 @@ fn type_element(kind: VarKind, prefix: &str) -> BytesStart<'static> {
     BytesStart::new(format!("{prefix}:{t}"))
 }
 
-fn finish(w: W) -> Result<String, String> {
-    let mut s = String::from_utf8(w.into_inner().into_inner()).map_err(io)?;
+fn finish(w: W) -> Result<String, XmlError> {
+    let mut s = String::from_utf8(w.into_inner().into_inner())?;
     s.push('\n');
     Ok(s)
 }
 
 /// `SystemStructure.ssd`.
-pub fn system_structure() -> Result<String, String> {
+pub fn system_structure() -> Result<String, XmlError> {
     let comps = components();
     let conns = connections();
     let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).map_err(io)?;
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
     start(
         &mut w,
         BytesStart::new("ssd:SystemStructureDescription").with_attributes([
@@ -234,11 +230,11 @@ pub fn system_structure() -> Result<String, String> {
 }
 
 /// The SSV files: (archive name, contents), one per component.
-pub fn parameter_sets() -> Result<Vec<(String, String)>, String> {
+pub fn parameter_sets() -> Result<Vec<(String, String)>, XmlError> {
     let mut out = Vec::new();
     for c in &components() {
         let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
-        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).map_err(io)?;
+        w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
         let description = format!(
             "The reference mission's {} parameters of {} (the FMU's start values): edit them here to tune the mission",
             c.bound_prefixes.iter().map(|p| format!("{p}*")).collect::<Vec<_>>().join(", "),

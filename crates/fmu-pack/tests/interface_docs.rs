@@ -1,26 +1,5 @@
-//! The generated interface tables docs/interface/<Id>.md are current (regenerate with
-//! `UPDATE_GOLDEN=1 cargo test -p fmu-pack --test interface_docs` or ./build-fmu), and
-//! they have the expected shape.
-
-use std::path::PathBuf;
-
-fn docs_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../docs/interface")
-}
-
-fn check_current(file: &str, md: &str) {
-    let path = docs_dir().join(file);
-    if std::env::var_os("UPDATE_GOLDEN").is_some() {
-        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        std::fs::write(&path, md).unwrap();
-    }
-    let committed = std::fs::read_to_string(&path).unwrap_or_default();
-    assert!(
-        committed == md,
-        "{} is stale: regenerate with `UPDATE_GOLDEN=1 cargo test -p fmu-pack --test interface_docs` (or ./build-fmu)",
-        path.display()
-    );
-}
+//! The generated interface tables docs/interface/<Id>.md have the expected shape (that
+//! the committed copies are current is `tests/committed_files.rs`).
 
 fn doc(file: &str) -> String {
     fmu_pack::interface_docs()
@@ -50,7 +29,6 @@ fn launcher_plant_interface_is_current() {
     assert!(md.contains("Stage i thrust table row j: time since lift-off"), "description template");
     // No table cell is listed one by one.
     assert!(!md.contains("mass_table[3]") && !md.contains("aero.b1[7]") && !md.contains("stage[2]"));
-    check_current("LauncherPlant.md", &md);
 }
 
 #[test]
@@ -61,5 +39,4 @@ fn attitude_controller_interface_is_current() {
     }
     assert!(md.contains("| `guidance.phase` | Integer |"));
     assert!(md.contains("| `command.u_l` | Real |"));
-    check_current("AttitudeController.md", &md);
 }

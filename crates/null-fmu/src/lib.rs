@@ -6,8 +6,9 @@
 //! (`scripts/bench_fmpy.py`). Inputs `in.real[i]` (vr 1000 + i), outputs `out.real[i]`
 //! (vr 2000 + i), likewise `in.int`/`out.int` (3000/4000) and `in.bool`/`out.bool`
 //! (5000/6000); an output reads the input of the same index.
+#![allow(unsafe_code)] // export_fmi2! generates the extern "C" entry points
 
-use microlauncher::fmi::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
+use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
 
 pub const N_REAL: u32 = 64;
 pub const N_INT: u32 = 4;
@@ -104,7 +105,7 @@ impl FmiModel for NullFmu {
     fn do_step(&mut self, _t: f64, _h: f64, _log: &mut Logger) -> StepOutcome {
         StepOutcome::Ok
     }
-    microlauncher::fmi_state_as_bytes!();
+    fmi2_export::fmi_state_as_bytes!();
 }
 
 impl NullFmu {
@@ -124,4 +125,4 @@ impl NullFmu {
     }
 }
 
-microlauncher::export_fmi2!(NullFmu);
+fmi2_export::export_fmi2!(NullFmu);

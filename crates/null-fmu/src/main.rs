@@ -6,7 +6,7 @@ fn main() {
     let so = exe.parent().unwrap().join("libnull_fmu.so");
     assert!(so.exists(), "{} not built (cargo build --release -p null-fmu)", so.display());
     std::fs::create_dir_all(dir.join("binaries/linux64")).unwrap();
-    std::fs::write(dir.join("modelDescription.xml"), microlauncher::fmi::write_model_description::<null_fmu::NullFmu>()).unwrap();
+    std::fs::write(dir.join("modelDescription.xml"), fmu_pack::model_description::write_model_description::<null_fmu::NullFmu>()).unwrap();
     std::fs::copy(&so, dir.join("binaries/linux64/NullFmu.so")).unwrap();
     println!("{}", dir.display());
 }

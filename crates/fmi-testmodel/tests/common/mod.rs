@@ -14,9 +14,9 @@ use std::sync::Mutex;
 
 pub use fmi_testmodel::fmi2_exports::*;
 pub use fmi_testmodel::{vr, TestModel};
-pub use microlauncher::fmi::types::fmi2Status::{self, *};
-pub use microlauncher::fmi::types::*;
-pub use microlauncher::fmi::FmiModel;
+pub use fmi2_export::types::fmi2Status::{self, *};
+pub use fmi2_export::types::*;
+pub use fmi2_export::FmiModel;
 
 #[derive(Debug, Clone)]
 pub struct Line {

@@ -376,7 +376,7 @@ pub struct Instance<M: FmiModel> {
 }
 
 impl<M: FmiModel> Instance<M> {
-    /// Creates the model and writes the table's start values (see [`crate::fmi::variables`]).
+    /// Creates the model and writes the table's start values (see [`crate::variables`]).
     pub(crate) fn new(sink: LogSink, ctx: InstantiateContext) -> Result<Self, String> {
         let vars = M::variables();
         validate_variables(&vars).map_err(|e| format!("invalid variable table of {}: {e}", M::MODEL_NAME))?;

@@ -6,10 +6,10 @@
 //! leaves initialization mode, and only then is the whole vehicle validated (so a table can
 //! be rewritten cell by cell without passing through invalid intermediate states).
 
-use crate::vehicle::aerodynamics::AeroModel;
-use crate::vehicle::propulsion::Stage;
-use crate::vehicle::tables::{MassPoint, ThrustPoint};
-use crate::vehicle::{VehicleError, VehicleParams};
+use microlauncher::vehicle::aerodynamics::AeroModel;
+use microlauncher::vehicle::propulsion::Stage;
+use microlauncher::vehicle::tables::{MassPoint, ThrustPoint};
+use microlauncher::vehicle::{VehicleError, VehicleParams};
 
 /// Rows of the mass/centre-of-mass/inertia table.
 pub const MAX_MASS_ROWS: usize = 16;

@@ -15,9 +15,9 @@ use std::io::Cursor;
 use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
 use quick_xml::Writer;
 
-use super::logging::STANDARD_CATEGORIES;
-use super::model::FmiModel;
-use super::variables::{
+use fmi2_export::logging::STANDARD_CATEGORIES;
+use fmi2_export::model::FmiModel;
+use fmi2_export::variables::{
     base_unit, unit_factor, validate_variables, Causality, Initial, Start, VarKind, Variability, Variable,
 };
 
@@ -96,17 +96,27 @@ pub fn model_structure(vars: &[Variable]) -> (Vec<Unknown>, Vec<Unknown>) {
     (outputs, initial)
 }
 
-fn io(e: std::io::Error) -> String {
-    format!("XML writer: {e}")
+/// Why an XML document could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum XmlError {
+    #[error("XML writer: {0}")]
+    Io(#[from] std::io::Error),
+    #[error("XML writer: {0}")]
+    Utf8(#[from] std::string::FromUtf8Error),
+    /// The model's variable table breaks an FMI rule (each problem names the variable).
+    #[error("{0}")]
+    Table(#[from] fmi2_export::variables::TableError),
+    #[error("unit {0} undeclared")]
+    UndeclaredUnit(String),
 }
 
 /// Writes `modelDescription.xml` for `M`. Fails if the variable table is illegal.
-pub fn try_write_model_description<M: FmiModel>() -> Result<String, String> {
+pub fn try_write_model_description<M: FmiModel>() -> Result<String, XmlError> {
     let vars = M::variables();
     validate_variables(&vars)?;
     let exp = M::default_experiment();
     let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
-    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None))).map_err(io)?;
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
 
     let n_events = "0";
     let root = BytesStart::new("fmiModelDescription").with_attributes([
@@ -118,7 +128,7 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, String> {
         ("variableNamingConvention", "structured"),
         ("numberOfEventIndicators", n_events),
     ]);
-    w.write_event(Event::Start(root)).map_err(io)?;
+    w.write_event(Event::Start(root))?;
 
     w.write_event(Event::Empty(BytesStart::new("CoSimulation").with_attributes([
         ("modelIdentifier", M::MODEL_IDENTIFIER),
@@ -127,7 +137,7 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, String> {
         ("canSerializeFMUstate", "true"),
         ("canNotUseMemoryManagementFunctions", "true"),
     ])))
-    .map_err(io)?;
+    ?;
 
     // Units actually used, in first-use order.
     let mut units: Vec<&str> = Vec::new();
@@ -137,10 +147,10 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, String> {
         }
     }
     if !units.is_empty() {
-        w.write_event(Event::Start(BytesStart::new("UnitDefinitions"))).map_err(io)?;
+        w.write_event(Event::Start(BytesStart::new("UnitDefinitions")))?;
         for u in &units {
-            let b = base_unit(u).ok_or_else(|| format!("unit {u} undeclared"))?;
-            w.write_event(Event::Start(BytesStart::new("Unit").with_attributes([("name", *u)]))).map_err(io)?;
+            let b = base_unit(u).ok_or_else(|| XmlError::UndeclaredUnit(u.to_string()))?;
+            w.write_event(Event::Start(BytesStart::new("Unit").with_attributes([("name", *u)])))?;
             let mut bu = BytesStart::new("BaseUnit");
             let exps = [("kg", b.kg), ("m", b.m), ("s", b.s), ("A", b.a), ("K", b.k), ("mol", b.mol), ("cd", b.cd), ("rad", b.rad)];
             for (name, e) in exps {
@@ -152,18 +162,18 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, String> {
             if f != 1.0 {
                 bu.push_attribute(("factor", fmt_real(f).as_str()));
             }
-            w.write_event(Event::Empty(bu)).map_err(io)?;
-            w.write_event(Event::End(BytesEnd::new("Unit"))).map_err(io)?;
+            w.write_event(Event::Empty(bu))?;
+            w.write_event(Event::End(BytesEnd::new("Unit")))?;
         }
-        w.write_event(Event::End(BytesEnd::new("UnitDefinitions"))).map_err(io)?;
+        w.write_event(Event::End(BytesEnd::new("UnitDefinitions")))?;
     }
 
-    w.write_event(Event::Start(BytesStart::new("LogCategories"))).map_err(io)?;
+    w.write_event(Event::Start(BytesStart::new("LogCategories")))?;
     for (name, desc) in STANDARD_CATEGORIES.iter().chain(M::log_categories()) {
         w.write_event(Event::Empty(BytesStart::new("Category").with_attributes([("name", *name), ("description", *desc)])))
-            .map_err(io)?;
+            ?;
     }
-    w.write_event(Event::End(BytesEnd::new("LogCategories"))).map_err(io)?;
+    w.write_event(Event::End(BytesEnd::new("LogCategories")))?;
 
     let mut de = BytesStart::new("DefaultExperiment");
     de.push_attribute(("startTime", fmt_real(exp.start_time).as_str()));
@@ -172,11 +182,11 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, String> {
         de.push_attribute(("tolerance", fmt_real(t).as_str()));
     }
     de.push_attribute(("stepSize", fmt_real(exp.step_size).as_str()));
-    w.write_event(Event::Empty(de)).map_err(io)?;
+    w.write_event(Event::Empty(de))?;
 
-    w.write_event(Event::Start(BytesStart::new("ModelVariables"))).map_err(io)?;
+    w.write_event(Event::Start(BytesStart::new("ModelVariables")))?;
     for (i, v) in vars.iter().enumerate() {
-        w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(" index {} ", i + 1)))).map_err(io)?;
+        w.write_event(Event::Comment(quick_xml::events::BytesText::new(&format!(" index {} ", i + 1))))?;
         let mut sv = BytesStart::new("ScalarVariable");
         sv.push_attribute(("name", v.name.as_ref()));
         sv.push_attribute(("valueReference", v.value_reference.to_string().as_str()));
@@ -188,7 +198,7 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, String> {
         if let Some(init) = v.initial {
             sv.push_attribute(("initial", initial_str(init)));
         }
-        w.write_event(Event::Start(sv)).map_err(io)?;
+        w.write_event(Event::Start(sv))?;
         let (tag, start) = match (&v.kind, &v.start) {
             (VarKind::Real, Start::Real(x)) => ("Real", Some(fmt_real(*x))),
             (VarKind::Integer, Start::Integer(x)) => ("Integer", Some(x.to_string())),
@@ -213,32 +223,32 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, String> {
         if let Some(s) = &start {
             ty.push_attribute(("start", s.as_str()));
         }
-        w.write_event(Event::Empty(ty)).map_err(io)?;
-        w.write_event(Event::End(BytesEnd::new("ScalarVariable"))).map_err(io)?;
+        w.write_event(Event::Empty(ty))?;
+        w.write_event(Event::End(BytesEnd::new("ScalarVariable")))?;
     }
-    w.write_event(Event::End(BytesEnd::new("ModelVariables"))).map_err(io)?;
+    w.write_event(Event::End(BytesEnd::new("ModelVariables")))?;
 
     let (outputs, initial) = model_structure(&vars);
-    w.write_event(Event::Start(BytesStart::new("ModelStructure"))).map_err(io)?;
+    w.write_event(Event::Start(BytesStart::new("ModelStructure")))?;
     for (tag, list) in [("Outputs", &outputs), ("InitialUnknowns", &initial)] {
         if list.is_empty() {
             continue;
         }
-        w.write_event(Event::Start(BytesStart::new(tag))).map_err(io)?;
+        w.write_event(Event::Start(BytesStart::new(tag)))?;
         for (ix, deps) in list {
             let mut u = BytesStart::new("Unknown");
             u.push_attribute(("index", ix.to_string().as_str()));
             if let Some(d) = deps {
                 u.push_attribute(("dependencies", join(d).as_str()));
             }
-            w.write_event(Event::Empty(u)).map_err(io)?;
+            w.write_event(Event::Empty(u))?;
         }
-        w.write_event(Event::End(BytesEnd::new(tag))).map_err(io)?;
+        w.write_event(Event::End(BytesEnd::new(tag)))?;
     }
-    w.write_event(Event::End(BytesEnd::new("ModelStructure"))).map_err(io)?;
-    w.write_event(Event::End(BytesEnd::new("fmiModelDescription"))).map_err(io)?;
+    w.write_event(Event::End(BytesEnd::new("ModelStructure")))?;
+    w.write_event(Event::End(BytesEnd::new("fmiModelDescription")))?;
 
-    let mut s = String::from_utf8(w.into_inner().into_inner()).map_err(|e| e.to_string())?;
+    let mut s = String::from_utf8(w.into_inner().into_inner())?;
     s.push('\n');
     Ok(s)
 }

@@ -3,7 +3,7 @@
 //! on this test's thread while the reference mission is flown through the FMI functions.
 //!
 //! The two FMUs are driven through the layer's C-ABI entry points
-//! (`microlauncher::fmi::export::fmi2_*::<Model>`): the `#[no_mangle] extern "C"`
+//! (`fmi2_export::export::fmi2_*::<Model>`): the `#[no_mangle] extern "C"`
 //! functions of the cdylibs (`export_fmi2!`) are one-line calls of exactly these, with the
 //! model type filled in. (Linking both `launcher_plant` and `attitude_controller` rlibs into
 //! one binary is not possible: both define the unmangled `fmi2DoStep` & co.; and a
@@ -17,6 +17,7 @@
 //! phases in geographic angles and the cut-off. Debug logging is on for the standard
 //! categories only (the model's event categories off), with a logger installed: the
 //! common case of a master that logs errors.
+#![allow(unsafe_code)] // FMI C ABI: calls the layer's extern "C" entry points
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -24,13 +25,13 @@ use std::ffi::{c_char, c_void};
 
 mod common;
 use common::fmi::{callbacks, instantiate};
-use microlauncher::fmi::export as e;
-use microlauncher::fmi::types::fmi2Status::*;
-use microlauncher::fmi::types::*;
-use microlauncher::fmi::variables::{Causality, VarKind};
-use microlauncher::fmi::FmiModel;
-use microlauncher::models::attitude_controller::AttitudeControllerFmu as Ctrl;
-use microlauncher::models::launcher_plant::LauncherPlantFmu as Plant;
+use fmi2_export::export as e;
+use fmi2_export::types::fmi2Status::*;
+use fmi2_export::types::*;
+use fmi2_export::variables::{Causality, VarKind};
+use fmi2_export::FmiModel;
+use launcher_models::attitude_controller::AttitudeControllerFmu as Ctrl;
+use launcher_models::launcher_plant::LauncherPlantFmu as Plant;
 
 struct Counting;
 

@@ -1,7 +1,7 @@
 //! The trait a model implements to become an FMI 2.0 Co-Simulation slave.
 //!
 //! The model side is safe Rust: it sees value references, numbers and strings, never a
-//! pointer. The layer ([`crate::fmi::export`]) checks states, NULLs and value references
+//! pointer. The layer ([`crate::export`]) checks states, NULLs and value references
 //! before calling in, so a model only validates values (ranges, NaN) and computes.
 
 use std::path::PathBuf;
@@ -60,7 +60,7 @@ pub trait FmiModel: Sized + Send + 'static {
     /// `generationTool`.
     const GENERATION_TOOL: &'static str = concat!("microlauncher ", env!("CARGO_PKG_VERSION"));
 
-    /// The interface table (see [`crate::fmi::variables`] for the ownership decision). Must
+    /// The interface table (see [`crate::variables`] for the ownership decision). Must
     /// be deterministic; it is called once per instance and once per XML generation.
     fn variables() -> Vec<Variable>;
     fn default_experiment() -> DefaultExperiment;
@@ -197,23 +197,3 @@ macro_rules! fmi_state_as_bytes {
         }
     };
 }
-
-/// The [`FmiModel`] state items of a model whose state is a serde struct `$snapshot` made by
-/// its own `fn snapshot(&self) -> $snapshot`: kept as the struct in memory, JSON when
-/// serialized; `$what` names the model in the message of unreadable bytes. The model writes
-/// `load_state` itself. Use inside `impl FmiModel for ...`.
-macro_rules! fmi_state_as_json {
-    ($snapshot:ty, $what:literal) => {
-        type State = $snapshot;
-        fn save_state(&self) -> $snapshot {
-            self.snapshot()
-        }
-        fn encode_state(state: &$snapshot, out: &mut Vec<u8>) {
-            serde_json::to_writer(out, state).expect("serialisable snapshot");
-        }
-        fn decode_state(bytes: &[u8]) -> Result<$snapshot, String> {
-            serde_json::from_slice(bytes).map_err(|e| format!(concat!("not ", $what, " state: {}"), e))
-        }
-    };
-}
-pub(crate) use fmi_state_as_json;

@@ -1,12 +1,12 @@
 //! Driving the two models through the layer's C-ABI entry points
-//! (`microlauncher::fmi::export::fmi2_*::<Model>`), as the cdylibs' exported symbols do.
+//! (`fmi2_export::export::fmi2_*::<Model>`), as the cdylibs' exported symbols do.
 
 use std::ffi::{c_char, c_void, CString};
 
-use microlauncher::fmi::export as e;
-use microlauncher::fmi::types::fmi2Status::*;
-use microlauncher::fmi::types::*;
-use microlauncher::fmi::FmiModel;
+use fmi2_export::export as e;
+use fmi2_export::types::fmi2Status::*;
+use fmi2_export::types::*;
+use fmi2_export::FmiModel;
 
 /// The logger's shape as the layer calls it: (env, name, status, category, "%s", msg).
 pub type LogFn = extern "C" fn(*mut c_void, *const c_char, i32, *const c_char, *const c_char, *const c_char);
@@ -29,7 +29,7 @@ pub fn callbacks(logger: LogFn) -> fmi2CallbackFunctions {
 pub fn instantiate<M: FmiModel>(cb: &fmi2CallbackFunctions) -> fmi2Component {
     let name = CString::new(M::MODEL_IDENTIFIER).unwrap();
     let guid = CString::new(M::GUID).unwrap();
-    let res = CString::new(format!("file://{}/resources", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let res = CString::new(format!("file://{}/../../resources", env!("CARGO_MANIFEST_DIR"))).unwrap();
     // SAFETY: valid strings and callbacks that outlive the instance.
     let c = unsafe { e::fmi2_instantiate::<M>(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), cb, 0, 0) };
     assert!(!c.is_null());

@@ -1,4 +1,4 @@
-//! `LauncherPlant`: the 6DOF plant ([`crate::plant::Plant`]) with its actuators as an FMI
+//! `LauncherPlant`: the 6DOF plant ([`microlauncher::plant::Plant`]) with its actuators as an FMI
 //! 2.0 Co-Simulation model.
 //!
 //! Inputs: the actuator commands `command.u_l`, `command.u_m`, `command.u_n` (relation 36)
@@ -24,12 +24,12 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::vehicle_buffer::{VehicleBuffer, AERO_COEFFICIENTS, MAX_MACH_ROWS, MAX_MASS_ROWS, MAX_STAGES, MAX_THRUST_ROWS};
-use crate::dynamics::{FormulationSettings, GravityModel, StateVector, STATE_LEN};
-use crate::fmi::types::{fmi2False, fmi2True};
-use crate::fmi::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
-use crate::plant::{InitialConditions, Plant, PlantConfig};
-use crate::vehicle::actuators::Commands;
-use crate::vehicle::VehicleParams;
+use microlauncher::dynamics::{FormulationSettings, GravityModel, StateVector, STATE_LEN};
+use fmi2_export::types::{fmi2False, fmi2True};
+use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
+use microlauncher::plant::{InitialConditions, Plant, PlantConfig};
+use microlauncher::vehicle::actuators::Commands;
+use microlauncher::vehicle::VehicleParams;
 
 /// Value references.
 pub mod vr {
@@ -455,7 +455,7 @@ impl LauncherPlantFmu {
                 start_resync_above_yaw_rad: p[20],
                 aero_resync_above_sideslip_rad: p[21],
             },
-            failure: crate::plant::FailureLimits {
+            failure: microlauncher::plant::FailureLimits {
                 tumbling_incidence_rad: p[22],
                 tumbling_min_dynamic_pressure_pa: p[23],
                 reentry_altitude_m: p[24],
@@ -760,7 +760,7 @@ impl FmiModel for LauncherPlantFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        DefaultExperiment { start_time: 0.0, stop_time: 700.0, step_size: crate::mission::REFERENCE_STEP_S, tolerance: None }
+        DefaultExperiment { start_time: 0.0, stop_time: 700.0, step_size: microlauncher::timing::REFERENCE_STEP_S, tolerance: None }
     }
 
     fn log_categories() -> &'static [(&'static str, &'static str)] {
@@ -918,7 +918,7 @@ impl FmiModel for LauncherPlantFmu {
 
     // Kept as the struct in memory (fmi2GetFMUstate/fmi2SetFMUstate cost a copy of it,
     // not a JSON round trip); JSON when serialized, the same bytes as before.
-    crate::fmi::model::fmi_state_as_json!(Snapshot, "a LauncherPlant");
+    crate::fmi_state_as_json!(Snapshot, "a LauncherPlant");
 
     fn load_state(&mut self, state: &Snapshot) -> Result<(), String> {
         self.restore_state(state)?;
@@ -1097,12 +1097,12 @@ impl LauncherPlantFmu {
 mod tests {
     use super::fmi_name_of_vehicle_path as name;
 
-    use crate::fmi::logging::LogSink;
-    use crate::fmi::{FmiModel, Logger, StepOutcome};
+    use fmi2_export::logging::LogSink;
+    use fmi2_export::{FmiModel, Logger, StepOutcome};
 
     /// A log sink without a master callback, for a [`Logger`] of the model's calls.
     fn quiet_sink() -> LogSink {
-        LogSink::new(None, std::ptr::null_mut(), std::ffi::CString::new("test").unwrap(), &[], false)
+        LogSink::without_logger("test", &[])
     }
 
     /// The model of a fresh instance taken through initialization (start time 0).
@@ -1244,7 +1244,7 @@ mod tests {
     /// the vehicle file. A renamed field or variable fails here.
     #[test]
     fn every_vehicle_field_maps_to_a_declared_variable_or_to_the_file() {
-        use crate::fmi::FmiModel;
+        use fmi2_export::FmiModel;
         fn leaves(v: &serde_json::Value, path: String, out: &mut Vec<String>) {
             match v {
                 serde_json::Value::Object(m) => {
@@ -1260,7 +1260,7 @@ mod tests {
                 _ => out.push(path),
             }
         }
-        let json = serde_json::to_value(crate::vehicle::VehicleParams::reference()).unwrap();
+        let json = serde_json::to_value(microlauncher::vehicle::VehicleParams::reference()).unwrap();
         let mut paths = Vec::new();
         leaves(&json, String::new(), &mut paths);
         paths.extend(["mass_table".to_string(), "aero.mach".to_string(), "stages[0].thrust_table".to_string()]);

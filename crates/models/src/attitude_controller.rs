@@ -1,4 +1,4 @@
-//! `AttitudeController`: guidance and control ([`crate::controller::Controller`]) as an FMI
+//! `AttitudeController`: guidance and control ([`microlauncher::controller::Controller`]) as an FMI
 //! 2.0 Co-Simulation model.
 //!
 //! A sampled controller with direct feedthrough: the sample of communication point t reads
@@ -27,13 +27,13 @@
 use super::range_message;
 use serde::{Deserialize, Serialize};
 
-use crate::control::Gains;
-use crate::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
-use crate::fmi::types::{fmi2False, fmi2True};
-use crate::fmi::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
-use crate::guidance::{Guidance, GuidanceParams, LawKind, Phase};
-use crate::frames::{GeographicAngles, StartAngles};
-use crate::vehicle::actuators::{Commands, Deflections};
+use microlauncher::control::Gains;
+use microlauncher::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
+use fmi2_export::types::{fmi2False, fmi2True};
+use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
+use microlauncher::guidance::{Guidance, GuidanceParams, LawKind, Phase};
+use microlauncher::frames::{GeographicAngles, StartAngles};
+use microlauncher::vehicle::actuators::{Commands, Deflections};
 
 /// Value references.
 pub mod vr {
@@ -452,7 +452,7 @@ impl FmiModel for AttitudeControllerFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        DefaultExperiment { start_time: 0.0, stop_time: 700.0, step_size: crate::mission::REFERENCE_STEP_S, tolerance: None }
+        DefaultExperiment { start_time: 0.0, stop_time: 700.0, step_size: microlauncher::timing::REFERENCE_STEP_S, tolerance: None }
     }
 
     fn log_categories() -> &'static [(&'static str, &'static str)] {
@@ -627,7 +627,7 @@ impl FmiModel for AttitudeControllerFmu {
 
     // Kept as the struct in memory (fmi2GetFMUstate/fmi2SetFMUstate cost a copy of it,
     // not a JSON round trip); JSON when serialized, the same bytes as before.
-    crate::fmi::model::fmi_state_as_json!(Snapshot, "an AttitudeController");
+    crate::fmi_state_as_json!(Snapshot, "an AttitudeController");
 
     fn load_state(&mut self, s: &Snapshot) -> Result<(), String> {
         if s.guidance.len() != GUIDANCE_PARAMS.len() || s.ascent.len() != 10 || s.injection.len() != 10 || s.inputs.len() != REAL_INPUTS.len() + 1 || s.outputs.len() != REAL_OUTPUTS.len() {
@@ -658,7 +658,7 @@ impl FmiModel for AttitudeControllerFmu {
             injection_start_s: mm.injection_start_s,
             stage2_burning_seen: mm.stage2_burning_seen,
             min_eccentricity: mm.min_eccentricity.unwrap_or(f64::INFINITY),
-            blend_offset: crate::guidance::DesiredAngles { roll_rad: mm.blend[0], yaw_rad: mm.blend[1], pitch_rad: mm.blend[2] },
+            blend_offset: microlauncher::guidance::DesiredAngles { roll_rad: mm.blend[0], yaw_rad: mm.blend[1], pitch_rad: mm.blend[2] },
             blend_start_s: mm.blend_start_s,
             last_law: mm.last_law.map(law_from_code).transpose()?,
         };
@@ -667,7 +667,7 @@ impl FmiModel for AttitudeControllerFmu {
             cut_off: s.outputs_cut_off,
             phase: phase(s.outputs_phase)?,
             law: law_from_code(s.outputs_law)?,
-            desired: crate::guidance::DesiredAngles { roll_rad: s.outputs[3], yaw_rad: s.outputs[4], pitch_rad: s.outputs[5] },
+            desired: microlauncher::guidance::DesiredAngles { roll_rad: s.outputs[3], yaw_rad: s.outputs[4], pitch_rad: s.outputs[5] },
         };
         model.controller = Controller { params: model.params, guidance, outputs };
         model.refresh_out();

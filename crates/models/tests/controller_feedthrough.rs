@@ -6,17 +6,18 @@
 //!
 //! The FMU is driven through the layer's C-ABI entry points and compared with
 //! [`Controller`] sampled in-process on the same inputs, bit for bit.
+#![allow(unsafe_code)] // FMI C ABI: calls the layer's extern "C" entry points
 
 use std::ffi::{c_char, c_void};
 
 mod common;
 use common::fmi::{callbacks, instantiate};
 use microlauncher::controller::{Controller, ControllerInputs, ControllerParams};
-use microlauncher::fmi::export as e;
-use microlauncher::fmi::types::fmi2Status::*;
-use microlauncher::fmi::types::*;
+use fmi2_export::export as e;
+use fmi2_export::types::fmi2Status::*;
+use fmi2_export::types::*;
 use microlauncher::frames::{GeographicAngles, StartAngles};
-use microlauncher::models::attitude_controller::{vr, AttitudeControllerFmu as Ctrl};
+use launcher_models::attitude_controller::{vr, AttitudeControllerFmu as Ctrl};
 
 extern "C" fn quiet(_env: *mut c_void, _name: *const c_char, _status: i32, _cat: *const c_char, _fmt: *const c_char, _msg: *const c_char) {}
 

@@ -1,7 +1,7 @@
 //! The model interface table: one [`Variable`] per FMI scalar variable.
 //!
 //! This table is the single source of truth for a model's interface. It drives
-//! - the generated `modelDescription.xml` ([`crate::fmi::model_description`]),
+//! - the generated `modelDescription.xml` ([`crate::model_description`]),
 //! - the layer's checks in `fmi2Get*`/`fmi2Set*` (unknown value reference, wrong type, and
 //!   whether the variable may be set in the current state, checklist 17),
 //! - the start values: after `M::instantiate` and after `fmi2Reset` the layer writes every
@@ -381,8 +381,8 @@ pub fn is_structured_name(name: &str) -> bool {
 /// Checks a model's table against the FMI 2.0 rules (section 2.2.7 table of legal
 /// causality/variability/initial combinations, start rules, checklist 6-11) and the
 /// crate's own rules (unique names and value references, declared units, dependencies
-/// that name inputs). Returns every problem found, one per line.
-pub fn validate_variables(vars: &[Variable]) -> Result<(), String> {
+/// that name inputs). Returns every problem found.
+pub fn validate_variables(vars: &[Variable]) -> Result<(), TableError> {
     use Causality as C;
     use Variability as V;
     let mut errs = Vec::new();
@@ -525,8 +525,16 @@ pub fn validate_variables(vars: &[Variable]) -> Result<(), String> {
     if errs.is_empty() {
         Ok(())
     } else {
-        Err(errs.join("\n"))
+        Err(TableError { problems: errs })
     }
+}
+
+/// An illegal variable table: every problem [`validate_variables`] found, each naming the
+/// variable; displayed one per line.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}", problems.join("\n"))]
+pub struct TableError {
+    pub problems: Vec<String>,
 }
 
 #[cfg(test)]
@@ -594,7 +602,7 @@ mod tests {
             let mut t = good();
             let name = v.name.clone();
             t.push(v);
-            let e = validate_variables(&t).expect_err(&name);
+            let e = validate_variables(&t).expect_err(&name).to_string();
             assert!(e.contains(needle), "{name}: expected {needle:?} in {e:?}");
         }
     }

@@ -71,6 +71,12 @@ impl LogSink {
         LogSink { logger, env, name, categories, any_enabled: logging_on }
     }
 
+    /// A sink without a master's callback (every message is dropped), for driving a model
+    /// outside an FMU, e.g. in its unit tests.
+    pub fn without_logger(name: &str, model_categories: &[(&'static str, &'static str)]) -> Self {
+        Self::new(None, std::ptr::null_mut(), sanitized_cstring(name), model_categories, false)
+    }
+
     /// Turns every category on or off (`fmi2SetDebugLogging` without categories).
     pub(crate) fn set_all(&mut self, on: bool) {
         self.categories.iter_mut().for_each(|(_, e)| *e = on);
@@ -126,7 +132,8 @@ pub struct Logger<'a> {
 }
 
 impl<'a> Logger<'a> {
-    pub(crate) fn new(sink: &'a LogSink) -> Self {
+    /// A logger over `sink` (the layer makes one per FMI call).
+    pub fn new(sink: &'a LogSink) -> Self {
         Logger { sink, worst: fmi2Status::fmi2OK }
     }
     /// An informational message in one of the model's categories (or `logAll`).

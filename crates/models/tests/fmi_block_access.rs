@@ -6,20 +6,21 @@
 //! blocks (one load per value) must give what the models' own getters give.
 //!
 //! Both FMUs are driven through the layer's C-ABI entry points
-//! (`microlauncher::fmi::export::fmi2_*::<Model>`), as in `tests/alloc_free_stepping.rs`.
+//! (`fmi2_export::export::fmi2_*::<Model>`), as in `tests/alloc_free_stepping.rs`.
+#![allow(unsafe_code)] // FMI C ABI: calls the layer's extern "C" entry points
 
 use std::cell::RefCell;
 use std::ffi::{c_char, c_void, CStr};
 
 mod common;
 use common::fmi::{callbacks, instantiate};
-use microlauncher::fmi::export as e;
-use microlauncher::fmi::types::fmi2Status::*;
-use microlauncher::fmi::types::*;
-use microlauncher::fmi::variables::{Causality, VarKind};
-use microlauncher::fmi::FmiModel;
-use microlauncher::models::attitude_controller::AttitudeControllerFmu as Ctrl;
-use microlauncher::models::launcher_plant::LauncherPlantFmu as Plant;
+use fmi2_export::export as e;
+use fmi2_export::types::fmi2Status::*;
+use fmi2_export::types::*;
+use fmi2_export::variables::{Causality, VarKind};
+use fmi2_export::FmiModel;
+use launcher_models::attitude_controller::AttitudeControllerFmu as Ctrl;
+use launcher_models::launcher_plant::LauncherPlantFmu as Plant;
 
 thread_local! {
     static MESSAGES: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
@@ -268,8 +269,8 @@ fn discrete_output_blocks_equal_the_per_value_path() {
     let cb = callbacks(logger);
     let plant = instantiate::<Plant>(&cb);
     let ctrl = instantiate::<Ctrl>(&cb);
-    use microlauncher::models::attitude_controller::vr as cvr;
-    use microlauncher::models::launcher_plant::vr as pvr;
+    use launcher_models::attitude_controller::vr as cvr;
+    use launcher_models::launcher_plant::vr as pvr;
     let feedback = real_vrs::<Ctrl>(Causality::Input);
     // The plant output of each controller input, by name.
     let name_of = |r: u32| Ctrl::variables().into_iter().find(|v| v.value_reference == r).unwrap().name;

@@ -1,0 +1,42 @@
+//! The two FMU models over the generic FMI layer (`fmi2-export`):
+//! [`launcher_plant::LauncherPlantFmu`] (modelIdentifier `LauncherPlant`) and
+//! [`attitude_controller::AttitudeControllerFmu`] (modelIdentifier `AttitudeController`).
+//! Each FMU crate under `crates/` (`launcher-plant`, `attitude-controller`) is one
+//! `fmi2_export::export_fmi2!` call over one of them. The physics, guidance and control
+//! come from the `microlauncher` crate; this crate only maps them onto FMI variables.
+
+pub mod attitude_controller;
+pub mod launcher_plant;
+pub mod vehicle_buffer;
+
+/// The [`fmi2_export::FmiModel`] state items of a model whose state is a serde struct
+/// `$snapshot` made by its own `fn snapshot(&self) -> $snapshot`: kept as the struct in
+/// memory, JSON when serialized; `$what` names the model in the message of unreadable bytes.
+/// The model writes `load_state` itself. Use inside `impl FmiModel for ...`.
+macro_rules! fmi_state_as_json {
+    ($snapshot:ty, $what:literal) => {
+        type State = $snapshot;
+        fn save_state(&self) -> $snapshot {
+            self.snapshot()
+        }
+        fn encode_state(state: &$snapshot, out: &mut Vec<u8>) {
+            serde_json::to_writer(out, state).expect("serialisable snapshot");
+        }
+        fn decode_state(bytes: &[u8]) -> Result<$snapshot, String> {
+            serde_json::from_slice(bytes).map_err(|e| format!(concat!("not ", $what, " state: {}"), e))
+        }
+    };
+}
+pub(crate) use fmi_state_as_json;
+
+/// The message of a refused Real value, shared by both models' setters (off their fast
+/// path: built only when a value is refused).
+#[cold]
+#[inline(never)]
+pub(crate) fn range_message(name: &str, v: f64, min: f64, max: f64) -> String {
+    if !v.is_finite() {
+        format!("{name}: must be finite (got {v})")
+    } else {
+        format!("{name}: {v} is outside its range [{min}, {max}]")
+    }
+}

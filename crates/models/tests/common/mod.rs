@@ -1,0 +1,4 @@
+//! Shared helpers of the models' integration tests.
+#![allow(dead_code)]
+
+pub mod fmi;
