@@ -12,6 +12,8 @@
 //! - [`variables`]: the variable table (single source of truth), its legality checks, units.
 //! - [`model`]: the [`FmiModel`] trait and what the layer hands a model.
 //! - [`logging`]: the master's logger behind a safe [`Logger`].
+//! - [`params`]: declarative Real parameter rows (name, range, field access) and the range
+//!   check with its one message ([`params::ParamError`]).
 //! - [`instance`]: instance, state machine, FMU-state snapshots, resource URIs.
 //! - [`export`]: the generic bodies of the 34 functions.
 //!
@@ -22,6 +24,7 @@ pub mod export;
 pub mod instance;
 pub mod logging;
 pub mod model;
+pub mod params;
 pub mod types;
 pub mod variables;
 

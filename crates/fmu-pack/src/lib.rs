@@ -1,7 +1,9 @@
 //! Library part of the FMU packer: every text generated from the models' variable tables.
 //! - [`model_description`]: `modelDescription.xml` (quick-xml),
 //! - [`interface_markdown`]: the interface tables `docs/interface/<Id>.md`,
-//! - [`ssp`]: the SSP system structure and parameter sets.
+//! - [`ssp`]: the SSP system structure and parameter sets,
+//! - [`robustness::robustness_markdown`]: `docs/interface/robustness.md`, the bad-value
+//!   classes and the messages the FMUs give (found by driving the models).
 //!
 //! [`generated_files`] lists the generated files that are also committed to the repository
 //! (`modelDescription/<Id>.xml`, `docs/interface/*.md`): the binary `fmu-pack` writes them
@@ -9,6 +11,7 @@
 //! `tests/committed_files.rs` fails when a committed copy differs from the generator.
 
 pub mod model_description;
+pub mod robustness;
 pub mod ssp;
 
 use crate::model_description::fmt_real;
@@ -40,6 +43,7 @@ pub fn generated_files() -> Vec<(std::path::PathBuf, String)> {
     for (file, md) in interface_docs() {
         files.push((std::path::Path::new("docs/interface").join(file), md));
     }
+    files.push(("docs/interface/robustness.md".into(), robustness::robustness_markdown()));
     files
 }
 
@@ -116,7 +120,7 @@ pub fn interface_markdown<M: FmiModel>(collapse_subscripts: bool) -> String {
 }
 
 /// Text safe in a Markdown table cell (no line breaks, `|` escaped).
-fn cell(s: &str) -> String {
+pub(crate) fn cell(s: &str) -> String {
     s.replace('\n', " ").replace('|', "\\|")
 }
 

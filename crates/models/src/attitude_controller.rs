@@ -21,17 +21,18 @@
 //!
 //! Value references: time 0; inputs 100 + i ([`REAL_INPUTS`]), `stage` 150; Real outputs
 //! 200 + i ([`REAL_OUTPUTS`]), `engine.cutoff` 220, `guidance.phase` 221,
-//! `guidance.angle_set` 222; guidance parameters 300 + i ([`GUIDANCE_PARAMS`]); ascent
-//! gains 400 + i, injection gains 420 + i ([`GAIN_NAMES`]); stage gain scales 440 + i.
+//! `guidance.angle_set` 222; guidance parameters 300 + i ([`GUIDANCE_ROWS`]); ascent
+//! gains 400 + i, injection gains 420 + i ([`ASCENT_GAIN_ROWS`], [`INJECTION_GAIN_ROWS`]);
+//! stage gain scales 440 + k ([`STAGE_SCALE_ROWS`]). The Real parameters are one
+//! declarative table of rows ([`PARAM_GROUPS`]) with their ranges and field accessors.
 
-use super::range_message;
 use serde::{Deserialize, Serialize};
 
-use microlauncher::control::Gains;
 use microlauncher::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
 use fmi2_export::types::{fmi2False, fmi2True};
+use fmi2_export::params::{self, RealParam};
 use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
-use microlauncher::guidance::{Guidance, GuidanceParams, LawKind, Phase};
+use microlauncher::guidance::{Guidance, LawKind, Phase};
 use microlauncher::frames::{GeographicAngles, StartAngles};
 use microlauncher::vehicle::actuators::{Commands, Deflections};
 
@@ -86,84 +87,111 @@ pub const REAL_OUTPUTS: [(&str, &str, &str); 6] = [
     ("guidance.desired.pitch", "rad", "Desired pitch of the active angle set (Fig. 5 'Ted')"),
 ];
 
-/// Guidance parameters: name, unit, description, min, max.
-pub const GUIDANCE_PARAMS: [(&str, &str, &str, f64, f64); 15] = [
-    ("guidance.t1", "s", "End of the vertical flight t1", 0.0, 1e4),
-    ("guidance.t2", "s", "End of the pitch-over t2", 0.0, 1e4),
-    ("guidance.theta0", "rad", "Start-frame pitch at lift-off theta_0", 0.0, std::f64::consts::FRAC_PI_2),
-    ("guidance.theta1", "rad", "Pitch at the end of the pitch-over theta_1", 0.0, std::f64::consts::FRAC_PI_2),
-    ("guidance.delta1", "s", "Constant-pitch duration Delta1", 0.0, 1e4),
-    ("guidance.delta2", "s", "Coast from the end of the stage-2 burn to the injection Delta2 (must match the vehicle's stage-3 ignition)", 0.0, 1e4),
-    ("guidance.delta3", "s", "Semi-major-axis raise duration Delta3", 0.0, 1e4),
-    ("guidance.yaw_ascent", "rad", "Desired start-frame yaw in the ascent psi_d", -1.5, 1.5),
-    ("guidance.roll", "rad", "Desired roll phi_d", -3.15, 3.15),
-    ("guidance.k3", "1", "Inclination feedback gain k3, relation (35)", 0.0, 1e3),
-    ("guidance.target_inclination", "rad", "Target inclination i_d, relation (35)", 0.0, std::f64::consts::PI),
-    ("guidance.cutoff_eccentricity", "1", "Cut-off when the eccentricity falls below this", 1e-9, 0.5),
-    ("guidance.coast_thrust_threshold", "N", "Thrust below which the vehicle coasts (roll control only)", 0.0, 1e6),
-    ("guidance.blend_time", "s", "Fade time of the bumpless-transfer offsets", 0.0, 1e3),
-    ("guidance.pitch_over_incidence_gain_scale", "1", "Factor on the incidence and sideslip gains k_alpha, k_beta during the pitch-over", 0.0, 1e3),
-];
+/// The Real parameters: one row each (name, value reference, unit, description, range and
+/// the field it reads and writes), in the order of the interface. They drive the variables,
+/// `fmi2GetReal`/`fmi2SetReal` of the parameters with their range checks, and the FMU state.
+type Row = RealParam<AttitudeControllerFmu>;
 
-/// Gain names (relation 26), in [`Gains`] field order.
-pub const GAIN_NAMES: [(&str, &str); 10] = [
-    ("k_roll", "roll-angle gain k_u^phi"),
-    ("k_pitch", "pitch-angle gain k_u^theta"),
-    ("k_yaw", "yaw-angle gain k_u^psi"),
-    ("k_p", "roll-rate gain k_u^p [s]"),
-    ("k_q", "yaw-rate gain k_u^q [s]"),
-    ("k_r", "pitch-rate gain k_u^r [s]"),
-    ("k_alpha", "incidence gain k_u^alpha"),
-    ("k_beta", "sideslip gain k_u^beta"),
-    ("k_delta_n", "pitch-deflection feedback k_u^delta_n"),
-    ("k_delta_m", "yaw-deflection feedback k_u^delta_m"),
-];
+macro_rules! guidance_row {
+    ($vr:expr, $name:literal, $unit:expr, $desc:literal, $min:expr, $max:expr, $field:ident) => {
+        Row {
+            name: concat!("guidance.", $name),
+            value_reference: $vr,
+            unit: $unit,
+            description: $desc,
+            min: $min,
+            max: $max,
+            get: |m| m.params.guidance.$field,
+            set: |m, v| m.params.guidance.$field = v,
+        }
+    };
+}
 
-fn guidance_values(g: &GuidanceParams) -> [f64; 15] {
+/// Guidance parameters (value references 300 + i).
+pub const GUIDANCE_ROWS: [Row; 15] = {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    const S: Option<&str> = Some("s");
+    const RAD: Option<&str> = Some("rad");
+    const N: Option<&str> = Some("N");
+    const G: u32 = vr::GUIDANCE;
     [
-        g.t1_s, g.t2_s, g.theta0_rad, g.theta1_rad, g.delta1_s, g.delta2_s, g.delta3_s, g.yaw_ascent_rad, g.roll_rad, g.k3,
-        g.target_inclination_rad, g.cutoff_eccentricity, g.coast_thrust_threshold_n, g.blend_time_s,
-        g.pitch_over_incidence_gain_scale,
+        guidance_row!(G, "t1", S, "End of the vertical flight t1", 0.0, 1e4, t1_s),
+        guidance_row!(G + 1, "t2", S, "End of the pitch-over t2", 0.0, 1e4, t2_s),
+        guidance_row!(G + 2, "theta0", RAD, "Start-frame pitch at lift-off theta_0", 0.0, FRAC_PI_2, theta0_rad),
+        guidance_row!(G + 3, "theta1", RAD, "Pitch at the end of the pitch-over theta_1", 0.0, FRAC_PI_2, theta1_rad),
+        guidance_row!(G + 4, "delta1", S, "Constant-pitch duration Delta1", 0.0, 1e4, delta1_s),
+        guidance_row!(G + 5, "delta2", S, "Coast from the end of the stage-2 burn to the injection Delta2 (must match the vehicle's stage-3 ignition)", 0.0, 1e4, delta2_s),
+        guidance_row!(G + 6, "delta3", S, "Semi-major-axis raise duration Delta3", 0.0, 1e4, delta3_s),
+        guidance_row!(G + 7, "yaw_ascent", RAD, "Desired start-frame yaw in the ascent psi_d", -1.5, 1.5, yaw_ascent_rad),
+        guidance_row!(G + 8, "roll", RAD, "Desired roll phi_d", -3.15, 3.15, roll_rad),
+        guidance_row!(G + 9, "k3", None, "Inclination feedback gain k3, relation (35)", 0.0, 1e3, k3),
+        guidance_row!(G + 10, "target_inclination", RAD, "Target inclination i_d, relation (35)", 0.0, PI, target_inclination_rad),
+        guidance_row!(G + 11, "cutoff_eccentricity", None, "Cut-off when the eccentricity falls below this", 1e-9, 0.5, cutoff_eccentricity),
+        guidance_row!(G + 12, "coast_thrust_threshold", N, "Thrust below which the vehicle coasts (roll control only)", 0.0, 1e6, coast_thrust_threshold_n),
+        guidance_row!(G + 13, "blend_time", S, "Fade time of the bumpless-transfer offsets", 0.0, 1e3, blend_time_s),
+        guidance_row!(G + 14, "pitch_over_incidence_gain_scale", None, "Factor on the incidence and sideslip gains k_alpha, k_beta during the pitch-over", 0.0, 1e3, pitch_over_incidence_gain_scale),
     ]
+};
+
+/// The ten gains of relation (26) of one law (`ascent_gains` or `injection_gains`), value
+/// references `$base + i`.
+macro_rules! gain_rows {
+    ($set:literal, $gains:ident, $base:expr) => {
+        gain_rows!(@rows $set, $gains, $base;
+            0 k_roll "roll-angle gain k_u^phi",
+            1 k_pitch "pitch-angle gain k_u^theta",
+            2 k_yaw "yaw-angle gain k_u^psi",
+            3 k_p "roll-rate gain k_u^p [s]",
+            4 k_q "yaw-rate gain k_u^q [s]",
+            5 k_r "pitch-rate gain k_u^r [s]",
+            6 k_alpha "incidence gain k_u^alpha",
+            7 k_beta "sideslip gain k_u^beta",
+            8 k_delta_n "pitch-deflection feedback k_u^delta_n",
+            9 k_delta_m "yaw-deflection feedback k_u^delta_m")
+    };
+    (@rows $set:literal, $gains:ident, $base:expr; $($i:literal $field:ident $desc:literal),*) => {
+        [$(Row {
+            name: concat!("control.", $set, ".", stringify!($field)),
+            value_reference: $base + $i,
+            unit: None,
+            description: concat!("Relation (26) ", $desc, ", ", $set, " law"),
+            min: 0.0,
+            max: 1e4,
+            get: |m| m.params.$gains.$field,
+            set: |m, v| m.params.$gains.$field = v,
+        }),*]
+    };
 }
 
-fn guidance_field(g: &mut GuidanceParams, i: usize) -> &mut f64 {
-    match i {
-        0 => &mut g.t1_s,
-        1 => &mut g.t2_s,
-        2 => &mut g.theta0_rad,
-        3 => &mut g.theta1_rad,
-        4 => &mut g.delta1_s,
-        5 => &mut g.delta2_s,
-        6 => &mut g.delta3_s,
-        7 => &mut g.yaw_ascent_rad,
-        8 => &mut g.roll_rad,
-        9 => &mut g.k3,
-        10 => &mut g.target_inclination_rad,
-        11 => &mut g.cutoff_eccentricity,
-        12 => &mut g.coast_thrust_threshold_n,
-        13 => &mut g.blend_time_s,
-        _ => &mut g.pitch_over_incidence_gain_scale,
-    }
+/// The ascent law's gains (value references 400 + i).
+pub const ASCENT_GAIN_ROWS: [Row; 10] = gain_rows!("ascent", ascent_gains, vr::ASCENT_GAINS);
+/// The injection law's gains (value references 420 + i).
+pub const INJECTION_GAIN_ROWS: [Row; 10] = gain_rows!("injection", injection_gains, vr::INJECTION_GAINS);
+
+macro_rules! stage_scale_row {
+    ($k:literal, $stage:literal) => {
+        Row {
+            name: concat!("control.stage_gain_scale[", $stage, "]"),
+            value_reference: vr::STAGE_SCALE + $k,
+            unit: None,
+            description: concat!("Factor on the nozzle-channel gains while on stage ", $stage, " (gain schedule)"),
+            min: 0.0,
+            max: 1e3,
+            get: |m| m.params.stage_gain_scale[$k],
+            set: |m, v| m.params.stage_gain_scale[$k] = v,
+        }
+    };
 }
 
-fn gain_values(g: &Gains) -> [f64; 10] {
-    [g.k_roll, g.k_pitch, g.k_yaw, g.k_p, g.k_q, g.k_r, g.k_alpha, g.k_beta, g.k_delta_n, g.k_delta_m]
-}
+/// The gain schedule's factor per stage (value references 440 + k).
+pub const STAGE_SCALE_ROWS: [Row; 3] = [stage_scale_row!(0, 1), stage_scale_row!(1, 2), stage_scale_row!(2, 3)];
 
-fn gain_field(g: &mut Gains, i: usize) -> &mut f64 {
-    match i {
-        0 => &mut g.k_roll,
-        1 => &mut g.k_pitch,
-        2 => &mut g.k_yaw,
-        3 => &mut g.k_p,
-        4 => &mut g.k_q,
-        5 => &mut g.k_r,
-        6 => &mut g.k_alpha,
-        7 => &mut g.k_beta,
-        8 => &mut g.k_delta_n,
-        _ => &mut g.k_delta_m,
-    }
+/// Every Real parameter row, in the order of the interface.
+pub const PARAM_GROUPS: [&[Row]; 4] = [&GUIDANCE_ROWS, &ASCENT_GAIN_ROWS, &INJECTION_GAIN_ROWS, &STAGE_SCALE_ROWS];
+
+/// The Real parameter row of value reference `r`.
+fn param_row(r: u32) -> Option<&'static Row> {
+    PARAM_GROUPS.iter().find_map(|rows| params::find(rows, r))
 }
 
 /// The controller FMU model.
@@ -337,9 +365,9 @@ impl AttitudeControllerFmu {
         let g = &self.controller.guidance;
         let o = &self.controller.outputs;
         Snapshot {
-            guidance: guidance_values(&self.params.guidance).to_vec(),
-            ascent: gain_values(&self.params.ascent_gains).to_vec(),
-            injection: gain_values(&self.params.injection_gains).to_vec(),
+            guidance: GUIDANCE_ROWS.iter().map(|r| (r.get)(self)).collect(),
+            ascent: ASCENT_GAIN_ROWS.iter().map(|r| (r.get)(self)).collect(),
+            injection: INJECTION_GAIN_ROWS.iter().map(|r| (r.get)(self)).collect(),
             scale: self.params.stage_gain_scale,
             feed_forward: self.params.pitch_rate_feed_forward,
             inputs: (0..=REAL_INPUTS.len()).map(|i| self.input_value(i)).collect(),
@@ -364,22 +392,6 @@ impl AttitudeControllerFmu {
         }
     }
 }
-
-#[inline]
-fn check(name: &str, v: f64, min: f64, max: f64) -> Result<f64, String> {
-    check_named(|| name.to_string(), v, min, max)
-}
-
-/// [`check`] with the name made only for the message (no allocation when the value is fine).
-#[inline]
-fn check_named(name: impl FnOnce() -> String, v: f64, min: f64, max: f64) -> Result<f64, String> {
-    if v.is_finite() && v >= min && v <= max {
-        Ok(v)
-    } else {
-        Err(range_message(&name(), v, min, max))
-    }
-}
-
 
 impl FmiModel for AttitudeControllerFmu {
     const MODEL_NAME: &'static str = "AttitudeController";
@@ -417,36 +429,9 @@ impl FmiModel for AttitudeControllerFmu {
         v.push(Variable::boolean("engine.cutoff", vr::CUTOFF).output(&all_inputs).description("Main-engine cut-off command (end of mission)"));
         v.push(Variable::integer("guidance.phase", vr::PHASE).output(&all_inputs).description("Guidance phase: 1 vertical, 2 pitch-over, 3 constant pitch, 4 gravity turn, 5 coast, 6 semi-major-axis raise, 7 circularisation, 8 end of mission"));
         v.push(Variable::integer("guidance.angle_set", vr::ANGLE_SET).output(&all_inputs).description("Angle set of the command law: 1 start frame (27), 2 geographic (29)"));
-        let gv = guidance_values(&p.guidance);
-        for (i, (name, unit, desc, min, max)) in GUIDANCE_PARAMS.iter().enumerate() {
-            let mut var = Variable::real(*name, vr::GUIDANCE + i as u32).parameter().start_real(gv[i]).min(*min).max(*max).description(*desc);
-            if *unit != "1" {
-                var = var.unit(unit);
-            }
-            v.push(var);
-        }
-        for (set, base, gains) in [("ascent", vr::ASCENT_GAINS, &p.ascent_gains), ("injection", vr::INJECTION_GAINS, &p.injection_gains)] {
-            let values = gain_values(gains);
-            for (i, (name, desc)) in GAIN_NAMES.iter().enumerate() {
-                v.push(
-                    Variable::real(format!("control.{set}.{name}"), base + i as u32)
-                        .parameter()
-                        .start_real(values[i])
-                        .min(0.0)
-                        .max(1e4)
-                        .description(format!("Relation (26) {desc}, {set} law")),
-                );
-            }
-        }
-        for k in 0..3 {
-            v.push(
-                Variable::real(format!("control.stage_gain_scale[{}]", k + 1), vr::STAGE_SCALE + k as u32)
-                    .parameter()
-                    .start_real(p.stage_gain_scale[k])
-                    .min(0.0)
-                    .max(1e3)
-                    .description(format!("Factor on the nozzle-channel gains while on stage {} (gain schedule)", k + 1)),
-            );
+        let defaults = Self::fresh();
+        for rows in PARAM_GROUPS {
+            v.extend(rows.iter().map(|r| r.variable(&defaults)));
         }
         v
     }
@@ -460,22 +445,7 @@ impl FmiModel for AttitudeControllerFmu {
     }
 
     fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
-        let params = ControllerParams::default();
-        let mut m = AttitudeControllerFmu {
-            params,
-            input_values: [0.0; REAL_INPUTS.len() + 1],
-            stage: 1,
-            controller: Controller::new(params),
-            out: [0.0; REAL_OUTPUTS.len()],
-            int_out: [0; 2],
-            bool_out: [0; 1],
-            time_s: 0.0,
-            stepping: false,
-            inputs_changed: false,
-            uncommitted: None,
-        };
-        m.refresh_out();
-        Ok(m)
+        Ok(Self::fresh())
     }
 
     const REAL_OUTPUT_BLOCK_FIRST: u32 = vr::OUTPUT;
@@ -532,7 +502,7 @@ impl FmiModel for AttitudeControllerFmu {
         // The coupling path: an input (any finite value; the layer has refused the others).
         let i = r.wrapping_sub(vr::INPUT) as usize;
         if i <= REAL_INPUTS.len() {
-            *self.input_field(i) = check_named(|| input_name(i).to_string(), value, f64::MIN, f64::MAX)?;
+            *self.input_field(i) = params::check_range_named(|| input_name(i).to_string(), value, f64::MIN, f64::MAX)?;
             self.inputs_changed = true;
             return Ok(());
         }
@@ -630,18 +600,14 @@ impl FmiModel for AttitudeControllerFmu {
     crate::fmi_state_as_json!(Snapshot, "an AttitudeController");
 
     fn load_state(&mut self, s: &Snapshot) -> Result<(), String> {
-        if s.guidance.len() != GUIDANCE_PARAMS.len() || s.ascent.len() != 10 || s.injection.len() != 10 || s.inputs.len() != REAL_INPUTS.len() + 1 || s.outputs.len() != REAL_OUTPUTS.len() {
+        if s.guidance.len() != GUIDANCE_ROWS.len() || s.ascent.len() != ASCENT_GAIN_ROWS.len() || s.injection.len() != INJECTION_GAIN_ROWS.len() || s.inputs.len() != REAL_INPUTS.len() + 1 || s.outputs.len() != REAL_OUTPUTS.len() {
             return Err("AttitudeController state of another version".into());
         }
         let mut model = self.clone();
-        for (i, v) in s.guidance.iter().enumerate() {
-            *guidance_field(&mut model.params.guidance, i) = *v;
-        }
-        for (i, v) in s.ascent.iter().enumerate() {
-            *gain_field(&mut model.params.ascent_gains, i) = *v;
-        }
-        for (i, v) in s.injection.iter().enumerate() {
-            *gain_field(&mut model.params.injection_gains, i) = *v;
+        for (rows, values) in [(&GUIDANCE_ROWS[..], &s.guidance), (&ASCENT_GAIN_ROWS[..], &s.ascent), (&INJECTION_GAIN_ROWS[..], &s.injection)] {
+            for (row, v) in rows.iter().zip(values) {
+                (row.set)(&mut model, *v);
+            }
         }
         model.params.stage_gain_scale = s.scale;
         model.params.pitch_rate_feed_forward = s.feed_forward;
@@ -679,6 +645,28 @@ impl FmiModel for AttitudeControllerFmu {
     }
 }
 
+impl AttitudeControllerFmu {
+    /// A new instance: the default parameters, the lift-off outputs.
+    fn fresh() -> Self {
+        let params = ControllerParams::default();
+        let mut m = AttitudeControllerFmu {
+            params,
+            input_values: [0.0; REAL_INPUTS.len() + 1],
+            stage: 1,
+            controller: Controller::new(params),
+            out: [0.0; REAL_OUTPUTS.len()],
+            int_out: [0; 2],
+            bool_out: [0; 1],
+            time_s: 0.0,
+            stepping: false,
+            inputs_changed: false,
+            uncommitted: None,
+        };
+        m.refresh_out();
+        m
+    }
+}
+
 /// The name of Real input `i` (0-based, the thrust last).
 fn input_name(i: usize) -> &'static str {
     REAL_INPUTS.get(i).map_or(THRUST_INPUT.0, |x| x.0)
@@ -698,17 +686,8 @@ impl AttitudeControllerFmu {
         if (vr::OUTPUT..vr::OUTPUT + REAL_OUTPUTS.len() as u32).contains(&r) {
             return Ok(self.output_value((r - vr::OUTPUT) as usize));
         }
-        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
-            return Ok(guidance_values(&self.params.guidance)[(r - vr::GUIDANCE) as usize]);
-        }
-        if (vr::ASCENT_GAINS..vr::ASCENT_GAINS + 10).contains(&r) {
-            return Ok(gain_values(&self.params.ascent_gains)[(r - vr::ASCENT_GAINS) as usize]);
-        }
-        if (vr::INJECTION_GAINS..vr::INJECTION_GAINS + 10).contains(&r) {
-            return Ok(gain_values(&self.params.injection_gains)[(r - vr::INJECTION_GAINS) as usize]);
-        }
-        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
-            return Ok(self.params.stage_gain_scale[(r - vr::STAGE_SCALE) as usize]);
+        if let Some(row) = param_row(r) {
+            return Ok((row.get)(self));
         }
         Err(format!("no Real variable {r}"))
     }
@@ -716,25 +695,8 @@ impl AttitudeControllerFmu {
     /// `fmi2SetReal` of everything but the inputs.
     #[inline(never)]
     fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
-        if (vr::GUIDANCE..vr::GUIDANCE + GUIDANCE_PARAMS.len() as u32).contains(&r) {
-            let i = (r - vr::GUIDANCE) as usize;
-            let (name, _, _, min, max) = GUIDANCE_PARAMS[i];
-            *guidance_field(&mut self.params.guidance, i) = check(name, value, min, max)?;
-            return Ok(());
-        }
-        for (base, set) in [(vr::ASCENT_GAINS, "ascent"), (vr::INJECTION_GAINS, "injection")] {
-            if (base..base + 10).contains(&r) {
-                let i = (r - base) as usize;
-                let gains = if set == "ascent" { &mut self.params.ascent_gains } else { &mut self.params.injection_gains };
-                let v = check_named(|| format!("control.{set}.{}", GAIN_NAMES[i].0), value, 0.0, 1e4)?;
-                *gain_field(gains, i) = v;
-                return Ok(());
-            }
-        }
-        if (vr::STAGE_SCALE..vr::STAGE_SCALE + 3).contains(&r) {
-            let k = (r - vr::STAGE_SCALE) as usize;
-            self.params.stage_gain_scale[k] = check_named(|| format!("control.stage_gain_scale[{}]", k + 1), value, 0.0, 1e3)?;
-            return Ok(());
+        if let Some(row) = param_row(r) {
+            return Ok(row.set_checked(self, value)?);
         }
         Err(format!("Real variable {r} cannot be set"))
     }

@@ -13,21 +13,24 @@
 //! step that starts there.
 //!
 //! Value references: time 0; Real outputs 100 + i (see [`OUTPUTS`]); `stage` 190,
-//! `engine.is_cut_off` 191; inputs 200-203; Real parameters 300 + i ([`REAL_PARAMS`]); Integer
+//! `engine.is_cut_off` 191; inputs 200-203; Real parameters 300 + i ([`params::REAL_PARAM_ROWS`]); Integer
 //! parameters 400-405; `vehicle.file` 450; mass table 1000 + 5 row + column; stage k
 //! (0-based) 2000 + 100 k: thrust table + 2 row + column, scalars + 90 + j; aerodynamic
 //! Mach breakpoints 3000 + row, coefficient c at 3100 + 16 c + row.
 
-use super::range_message;
+pub mod params;
+
+use fmi2_export::params::check_range;
+use params::{ScalarParams, VehicleScalars, REAL_PARAM_ROWS};
 use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
 use super::vehicle_buffer::{VehicleBuffer, AERO_COEFFICIENTS, MAX_MACH_ROWS, MAX_MASS_ROWS, MAX_STAGES, MAX_THRUST_ROWS};
-use microlauncher::dynamics::{FormulationSettings, GravityModel, StateVector, STATE_LEN};
+use microlauncher::dynamics::{GravityModel, StateVector, STATE_LEN};
 use fmi2_export::types::{fmi2False, fmi2True};
 use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
-use microlauncher::plant::{InitialConditions, Plant, PlantConfig};
+use microlauncher::plant::{Plant, PlantConfig};
 use microlauncher::vehicle::actuators::Commands;
 use microlauncher::vehicle::VehicleParams;
 
@@ -100,35 +103,6 @@ pub const OUTPUTS: [(&str, &str, &str); 39] = [
     ("velocity_eci.z", "m/s", "Inertial velocity, z"),
 ];
 
-/// Scalar Real parameters: name, unit, description, min, max. Value reference 300 + index.
-pub const REAL_PARAMS: [(&str, &str, &str, f64, f64); 25] = [
-    ("initial.latitude", "rad", "Geocentric latitude of the pad", -1.55, 1.55),
-    ("initial.longitude", "rad", "Longitude of the pad", -7.0, 7.0),
-    ("initial.azimuth", "rad", "Launch azimuth from north towards east (start-frame x axis)", -7.0, 7.0),
-    ("initial.altitude", "m", "Altitude at lift-off", 0.0, 1e5),
-    ("initial.speed", "m/s", "Earth-relative speed along the axis at lift-off (must be > 0)", 1e-6, 1e4),
-    ("initial.pitch", "rad", "Start-frame pitch at lift-off (pi/2: vertical)", -std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2),
-    ("integration.max_step", "s", "Largest internal RK4 step", 1e-5, 1.0),
-    ("integration.track_regularisation_speed", "m/s", "Horizontal-speed scale of the track-angle regularisation at the vertical", 1e-9, 10.0),
-    ("integration.geographic_sync_pitch", "rad", "Geographic angles slaved to the attitude matrix above this |pitch|", 0.5, std::f64::consts::FRAC_PI_2),
-    ("vehicle.aero.reference_area", "m2", "Aerodynamic reference area S_ref", 1e-6, 1e3),
-    ("vehicle.aero.reference_length", "m", "Aerodynamic reference length L_ref", 1e-6, 1e3),
-    ("vehicle.aero.moment_reference_x", "m", "Moment reference point, distance from the nose", -1e3, 1e3),
-    ("actuator.tau_roll", "s", "Roll RCS time constant tau_dl, relation (36)", 1e-4, 100.0),
-    ("actuator.tau_yaw", "s", "Yaw TVC time constant tau_dm, relation (36)", 1e-4, 100.0),
-    ("actuator.tau_pitch", "s", "Pitch TVC time constant tau_dn, relation (36)", 1e-4, 100.0),
-    ("actuator.roll_limit", "1", "Limit of the equivalent roll deflection delta_l", 1e-9, 1e3),
-    ("actuator.yaw_limit", "rad", "Limit of the yaw nozzle deflection delta_m", 1e-9, 1.5),
-    ("actuator.pitch_limit", "rad", "Limit of the pitch nozzle deflection delta_n", 1e-9, 1.5),
-    ("rcs.thrust", "N", "Roll RCS thrust T_r, relation (12)", 0.0, 1e6),
-    ("rcs.arm", "m", "Roll RCS arm d, relation (12)", 0.0, 100.0),
-    ("integration.start_resync_yaw", "rad", "Start-frame angles re-initialised from the geographic ones above this |yaw|", 0.5, std::f64::consts::FRAC_PI_2),
-    ("integration.aero_resync_sideslip", "rad", "Aerodynamic angles re-initialised from the attitude above this |sideslip|", 0.5, std::f64::consts::FRAC_PI_2),
-    ("failure.tumbling_incidence", "rad", "Flight failure (Discard): |incidence| or |sideslip| above this under dynamic pressure", 0.0, std::f64::consts::PI),
-    ("failure.tumbling_min_dynamic_pressure", "Pa", "Dynamic pressure above which a large incidence is a loss of control", 0.0, 1e7),
-    ("failure.reentry_altitude", "m", "Flight failure (Discard): altitude below this after the cut-off (0: no check)", 0.0, 1e6),
-];
-
 /// Columns of the mass table.
 const MASS_COLUMNS: [(&str, &str, &str); 5] = [
     ("time", "s", "time since lift-off"),
@@ -151,7 +125,8 @@ const STAGE_SCALARS: [(&str, &str, &str, f64, f64); 4] = [
 pub struct LauncherPlantFmu {
     resources: Option<PathBuf>,
     buffer: VehicleBuffer,
-    real_params: [f64; REAL_PARAMS.len()],
+    /// The scalar Real parameters (value references 300-324, [`params::REAL_PARAM_ROWS`]).
+    scalars: ScalarParams,
     gravity_model: i32,
     vehicle_file: String,
     /// The command inputs u_l, u_m, u_n (value references 200-202, in that order).
@@ -205,40 +180,6 @@ struct PlantSnapshot {
     cut_off_at_s: Option<f64>,
 }
 
-fn reference_real_params() -> [f64; REAL_PARAMS.len()] {
-    let c = PlantConfig::reference();
-    let v = &c.vehicle;
-    let ic = c.initial;
-    let f = c.formulation;
-    [
-        ic.latitude_rad,
-        ic.longitude_rad,
-        ic.azimuth_rad,
-        ic.altitude_m,
-        ic.speed_m_s,
-        ic.pitch_rad,
-        c.max_step_s,
-        f.track_regularisation_speed_m_s,
-        f.geographic_sync_above_pitch_rad,
-        v.aero.reference_area_m2,
-        v.aero.reference_length_m,
-        v.aero.moment_reference_from_nose_m,
-        v.actuators.tau_roll_s,
-        v.actuators.tau_yaw_s,
-        v.actuators.tau_pitch_s,
-        v.actuators.roll_limit,
-        v.actuators.yaw_limit_rad,
-        v.actuators.pitch_limit_rad,
-        v.rcs.thrust_n,
-        v.rcs.arm_m,
-        f.start_resync_above_yaw_rad,
-        f.aero_resync_above_sideslip_rad,
-        c.failure.tumbling_incidence_rad,
-        c.failure.tumbling_min_dynamic_pressure_pa,
-        c.failure.reentry_altitude_m,
-    ]
-}
-
 fn gravity_from_index(i: i32) -> Option<GravityModel> {
     match i {
         0 => Some(GravityModel::None),
@@ -248,14 +189,7 @@ fn gravity_from_index(i: i32) -> Option<GravityModel> {
     }
 }
 
-#[inline]
-fn check_real(name: &str, v: f64, min: f64, max: f64) -> Result<f64, String> {
-    if v.is_finite() && v >= min && v <= max {
-        Ok(v)
-    } else {
-        Err(range_message(name, v, min, max))
-    }
-}
+
 
 
 /// A cell of the vehicle tables (0-based indices).
@@ -424,43 +358,12 @@ pub fn fmi_name_of_vehicle_path(path: &str) -> String {
 impl LauncherPlantFmu {
     /// The configuration the parameters describe (not validated).
     pub fn config(&self) -> PlantConfig {
-        let p = &self.real_params;
+        let p = &self.scalars;
         let mut vehicle = self.buffer.to_params();
-        vehicle.aero.reference_area_m2 = p[9];
-        vehicle.aero.reference_length_m = p[10];
-        vehicle.aero.moment_reference_from_nose_m = p[11];
-        vehicle.actuators.tau_roll_s = p[12];
-        vehicle.actuators.tau_yaw_s = p[13];
-        vehicle.actuators.tau_pitch_s = p[14];
-        vehicle.actuators.roll_limit = p[15];
-        vehicle.actuators.yaw_limit_rad = p[16];
-        vehicle.actuators.pitch_limit_rad = p[17];
-        vehicle.rcs.thrust_n = p[18];
-        vehicle.rcs.arm_m = p[19];
-        PlantConfig {
-            vehicle,
-            initial: InitialConditions {
-                latitude_rad: p[0],
-                longitude_rad: p[1],
-                azimuth_rad: p[2],
-                altitude_m: p[3],
-                speed_m_s: p[4],
-                pitch_rad: p[5],
-            },
-            max_step_s: p[6],
-            formulation: FormulationSettings {
-                gravity: gravity_from_index(self.gravity_model).unwrap_or_default(),
-                track_regularisation_speed_m_s: p[7],
-                geographic_sync_above_pitch_rad: p[8],
-                start_resync_above_yaw_rad: p[20],
-                aero_resync_above_sideslip_rad: p[21],
-            },
-            failure: microlauncher::plant::FailureLimits {
-                tumbling_incidence_rad: p[22],
-                tumbling_min_dynamic_pressure_pa: p[23],
-                reentry_altitude_m: p[24],
-            },
-        }
+        p.vehicle.apply(&mut vehicle);
+        let mut formulation = p.formulation;
+        formulation.gravity = gravity_from_index(self.gravity_model).unwrap_or_default();
+        PlantConfig { vehicle, initial: p.initial, max_step_s: p.max_step_s, formulation, failure: p.failure }
     }
 
     /// The running plant (after initialization).
@@ -482,18 +385,7 @@ impl LauncherPlantFmu {
             .map_err(|e| format!("vehicle.file: cannot use '{}': {e}", resolved.display()))?;
         let buffer = VehicleBuffer::from_params(&v).map_err(|e| format!("vehicle.file: '{}': {e}", resolved.display()))?;
         self.buffer = buffer;
-        let p = &mut self.real_params;
-        p[9] = v.aero.reference_area_m2;
-        p[10] = v.aero.reference_length_m;
-        p[11] = v.aero.moment_reference_from_nose_m;
-        p[12] = v.actuators.tau_roll_s;
-        p[13] = v.actuators.tau_yaw_s;
-        p[14] = v.actuators.tau_pitch_s;
-        p[15] = v.actuators.roll_limit;
-        p[16] = v.actuators.yaw_limit_rad;
-        p[17] = v.actuators.pitch_limit_rad;
-        p[18] = v.rcs.thrust_n;
-        p[19] = v.rcs.arm_m;
+        self.scalars.vehicle = VehicleScalars::of(&v);
         Ok(())
     }
 
@@ -656,7 +548,7 @@ impl LauncherPlantFmu {
         let c = |u: &Commands| [u.u_l, u.u_m, u.u_n];
         Snapshot {
             vehicle: self.buffer.to_params(),
-            real_params: self.real_params.to_vec(),
+            real_params: REAL_PARAM_ROWS.iter().map(|r| (r.get)(self)).collect(),
             gravity_model: self.gravity_model,
             vehicle_file: self.vehicle_file.clone(),
             commands: self.commands,
@@ -683,7 +575,7 @@ impl FmiModel for LauncherPlantFmu {
     fn variables() -> Vec<Variable> {
         let reference = VehicleParams::reference();
         let buffer = VehicleBuffer::from_params(&reference).expect("the reference vehicle fits the FMU tables");
-        let params = reference_real_params();
+        let defaults = Self::fresh(None);
         let mut v = Vec::with_capacity(700);
         v.push(Variable::real("time", vr::TIME).independent().unit("s").description("Mission time since lift-off"));
         for (i, (name, unit, desc)) in OUTPUTS.iter().enumerate() {
@@ -699,13 +591,7 @@ impl FmiModel for LauncherPlantFmu {
         v.push(Variable::real("command.u_m", vr::U_M).input().start_real(0.0).unit("rad").description("Yaw-channel command u_m (drives delta_m)"));
         v.push(Variable::real("command.u_n", vr::U_N).input().start_real(0.0).unit("rad").description("Pitch-channel command u_n (drives delta_n)"));
         v.push(Variable::boolean("engine.cutoff", vr::CUTOFF).input().start_boolean(false).description("Cut the main engine off (irreversible) at the start of the next step"));
-        for (i, (name, unit, desc, min, max)) in REAL_PARAMS.iter().enumerate() {
-            let mut var = Variable::real(*name, vr::REAL_PARAM + i as u32).parameter().start_real(params[i]).min(*min).max(*max).description(*desc);
-            if *unit != "1" {
-                var = var.unit(unit);
-            }
-            v.push(var);
-        }
+        v.extend(REAL_PARAM_ROWS.iter().map(|r| r.variable(&defaults)));
         v.push(
             Variable::integer("vehicle.mass_table.rows", vr::MASS_ROWS)
                 .parameter()
@@ -811,9 +697,9 @@ impl FmiModel for LauncherPlantFmu {
     fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
         // The coupling path: the commands (the layer has refused non-finite values).
         match r {
-            vr::U_L => self.commands[0] = check_real("command.u_l", value, f64::MIN, f64::MAX)?,
-            vr::U_M => self.commands[1] = check_real("command.u_m", value, f64::MIN, f64::MAX)?,
-            vr::U_N => self.commands[2] = check_real("command.u_n", value, f64::MIN, f64::MAX)?,
+            vr::U_L => self.commands[0] = check_range("command.u_l", value, f64::MIN, f64::MAX)?,
+            vr::U_M => self.commands[1] = check_range("command.u_m", value, f64::MIN, f64::MAX)?,
+            vr::U_N => self.commands[2] = check_range("command.u_n", value, f64::MIN, f64::MAX)?,
             _ => return self.set_real_other(r, value),
         }
         Ok(())
@@ -966,7 +852,7 @@ impl LauncherPlantFmu {
 
     /// [`FmiModel::load_state`] before the outputs are refreshed.
     fn restore_state(&mut self, s: &Snapshot) -> Result<(), String> {
-        if s.real_params.len() != REAL_PARAMS.len() {
+        if s.real_params.len() != REAL_PARAM_ROWS.len() {
             return Err("LauncherPlant state of another version".into());
         }
         // Every field named (a field added later must say what a restore does with it); no
@@ -974,7 +860,7 @@ impl LauncherPlantFmu {
         let mut model = LauncherPlantFmu {
             resources: self.resources.clone(),
             buffer: VehicleBuffer::from_params(&s.vehicle).map_err(|e| e.to_string())?,
-            real_params: [0.0; REAL_PARAMS.len()],
+            scalars: self.scalars,
             gravity_model: s.gravity_model,
             vehicle_file: s.vehicle_file.clone(),
             commands: s.commands,
@@ -986,7 +872,9 @@ impl LauncherPlantFmu {
             failure: s.failure.clone(),
             plant_generation: 0,
         };
-        model.real_params.copy_from_slice(&s.real_params);
+        for (row, v) in REAL_PARAM_ROWS.iter().zip(&s.real_params) {
+            (row.set)(&mut model, *v);
+        }
         if let Some(p) = &s.plant {
             if p.state.len() != STATE_LEN {
                 return Err("LauncherPlant state of another version".into());
@@ -1021,7 +909,7 @@ impl LauncherPlantFmu {
         LauncherPlantFmu {
             resources,
             buffer: VehicleBuffer::from_params(&VehicleParams::reference()).expect("reference vehicle fits"),
-            real_params: reference_real_params(),
+            scalars: ScalarParams::of(&PlantConfig::reference()),
             gravity_model: 2,
             vehicle_file: String::new(),
             commands: [0.0; 3],
@@ -1053,8 +941,8 @@ impl LauncherPlantFmu {
             vr::U_N => return Ok(self.commands[2]),
             _ => {}
         }
-        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
-            return Ok(self.real_params[(r - vr::REAL_PARAM) as usize]);
+        if let Some(row) = params::row(r) {
+            return Ok((row.get)(self));
         }
         Cell::from_vr(r).map(|c| self.cell_value(c)).ok_or_else(|| format!("no Real variable {r}"))
     }
@@ -1062,16 +950,13 @@ impl LauncherPlantFmu {
     /// `fmi2SetReal` of everything but the commands.
     #[inline(never)]
     fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
-        if (vr::REAL_PARAM..vr::REAL_PARAM + REAL_PARAMS.len() as u32).contains(&r) {
-            let i = (r - vr::REAL_PARAM) as usize;
-            let (name, _, _, min, max) = REAL_PARAMS[i];
-            self.real_params[i] = check_real(name, value, min, max)?;
-            return Ok(());
+        if let Some(row) = params::row(r) {
+            return Ok(row.set_checked(self, value)?);
         }
         match Cell::from_vr(r) {
             Some(c) => {
                 let (name, _, _, min, max) = c.meta();
-                *self.cell_mut(c) = check_real(&name, value, min, max)?;
+                *self.cell_mut(c) = check_range(&name, value, min, max)?;
                 Ok(())
             }
             None => Err(format!("Real variable {r} cannot be set")),

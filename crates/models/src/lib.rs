@@ -28,15 +28,3 @@ macro_rules! fmi_state_as_json {
     };
 }
 pub(crate) use fmi_state_as_json;
-
-/// The message of a refused Real value, shared by both models' setters (off their fast
-/// path: built only when a value is refused).
-#[cold]
-#[inline(never)]
-pub(crate) fn range_message(name: &str, v: f64, min: f64, max: f64) -> String {
-    if !v.is_finite() {
-        format!("{name}: must be finite (got {v})")
-    } else {
-        format!("{name}: {v} is outside its range [{min}, {max}]")
-    }
-}

@@ -1,0 +1,141 @@
+//! The LauncherPlant's scalar Real parameters (value references 300 + i): the values
+//! ([`ScalarParams`], in the plant's own configuration types) and their declarative table
+//! ([`REAL_PARAM_ROWS`]: name, unit, description, range and the field each row reads and
+//! writes), which drives the variables, `fmi2GetReal`/`fmi2SetReal` with the range check, and
+//! the FMU state's list of values.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use fmi2_export::params::RealParam;
+use microlauncher::dynamics::FormulationSettings;
+use microlauncher::plant::{FailureLimits, InitialConditions, PlantConfig};
+use microlauncher::vehicle::VehicleParams;
+
+use super::{vr, LauncherPlantFmu};
+
+/// The vehicle's scalar parameters that are FMU parameters of their own (the tables are in
+/// the model's [`crate::vehicle_buffer::VehicleBuffer`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VehicleScalars {
+    pub aero_reference_area_m2: f64,
+    pub aero_reference_length_m: f64,
+    pub moment_reference_from_nose_m: f64,
+    pub tau_roll_s: f64,
+    pub tau_yaw_s: f64,
+    pub tau_pitch_s: f64,
+    pub roll_limit: f64,
+    pub yaw_limit_rad: f64,
+    pub pitch_limit_rad: f64,
+    pub rcs_thrust_n: f64,
+    pub rcs_arm_m: f64,
+}
+
+impl VehicleScalars {
+    /// The scalars of vehicle `v`.
+    pub fn of(v: &VehicleParams) -> Self {
+        VehicleScalars {
+            aero_reference_area_m2: v.aero.reference_area_m2,
+            aero_reference_length_m: v.aero.reference_length_m,
+            moment_reference_from_nose_m: v.aero.moment_reference_from_nose_m,
+            tau_roll_s: v.actuators.tau_roll_s,
+            tau_yaw_s: v.actuators.tau_yaw_s,
+            tau_pitch_s: v.actuators.tau_pitch_s,
+            roll_limit: v.actuators.roll_limit,
+            yaw_limit_rad: v.actuators.yaw_limit_rad,
+            pitch_limit_rad: v.actuators.pitch_limit_rad,
+            rcs_thrust_n: v.rcs.thrust_n,
+            rcs_arm_m: v.rcs.arm_m,
+        }
+    }
+
+    /// Writes the scalars into vehicle `v`.
+    pub fn apply(&self, v: &mut VehicleParams) {
+        v.aero.reference_area_m2 = self.aero_reference_area_m2;
+        v.aero.reference_length_m = self.aero_reference_length_m;
+        v.aero.moment_reference_from_nose_m = self.moment_reference_from_nose_m;
+        v.actuators.tau_roll_s = self.tau_roll_s;
+        v.actuators.tau_yaw_s = self.tau_yaw_s;
+        v.actuators.tau_pitch_s = self.tau_pitch_s;
+        v.actuators.roll_limit = self.roll_limit;
+        v.actuators.yaw_limit_rad = self.yaw_limit_rad;
+        v.actuators.pitch_limit_rad = self.pitch_limit_rad;
+        v.rcs.thrust_n = self.rcs_thrust_n;
+        v.rcs.arm_m = self.rcs_arm_m;
+    }
+}
+
+/// The scalar Real parameters of the plant, held in the configuration's own types.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ScalarParams {
+    pub initial: InitialConditions,
+    pub max_step_s: f64,
+    /// Its `gravity` is not a Real parameter (the Integer `gravity.model` chooses it).
+    pub formulation: FormulationSettings,
+    pub failure: FailureLimits,
+    pub vehicle: VehicleScalars,
+}
+
+impl ScalarParams {
+    /// The scalars of configuration `c`.
+    pub fn of(c: &PlantConfig) -> Self {
+        ScalarParams {
+            initial: c.initial,
+            max_step_s: c.max_step_s,
+            formulation: c.formulation,
+            failure: c.failure,
+            vehicle: VehicleScalars::of(&c.vehicle),
+        }
+    }
+}
+
+type Row = RealParam<LauncherPlantFmu>;
+
+macro_rules! row {
+    ($k:expr, $name:literal, $unit:literal, $desc:literal, $min:expr, $max:expr, $($field:ident).+) => {
+        Row {
+            name: $name,
+            value_reference: vr::REAL_PARAM + $k,
+            unit: if $unit.is_empty() { None } else { Some($unit) },
+            description: $desc,
+            min: $min,
+            max: $max,
+            get: |m| m.scalars.$($field).+,
+            set: |m, v| m.scalars.$($field).+ = v,
+        }
+    };
+}
+
+/// The scalar Real parameters, one row each, in value-reference order.
+pub const REAL_PARAM_ROWS: [Row; 25] = [
+    row!(0, "initial.latitude", "rad", "Geocentric latitude of the pad", -1.55, 1.55, initial.latitude_rad),
+    row!(1, "initial.longitude", "rad", "Longitude of the pad", -7.0, 7.0, initial.longitude_rad),
+    row!(2, "initial.azimuth", "rad", "Launch azimuth from north towards east (start-frame x axis)", -7.0, 7.0, initial.azimuth_rad),
+    row!(3, "initial.altitude", "m", "Altitude at lift-off", 0.0, 1e5, initial.altitude_m),
+    row!(4, "initial.speed", "m/s", "Earth-relative speed along the axis at lift-off (must be > 0)", 1e-6, 1e4, initial.speed_m_s),
+    row!(5, "initial.pitch", "rad", "Start-frame pitch at lift-off (pi/2: vertical)", -FRAC_PI_2, FRAC_PI_2, initial.pitch_rad),
+    row!(6, "integration.max_step", "s", "Largest internal RK4 step", 1e-5, 1.0, max_step_s),
+    row!(7, "integration.track_regularisation_speed", "m/s", "Horizontal-speed scale of the track-angle regularisation at the vertical", 1e-9, 10.0, formulation.track_regularisation_speed_m_s),
+    row!(8, "integration.geographic_sync_pitch", "rad", "Geographic angles slaved to the attitude matrix above this |pitch|", 0.5, FRAC_PI_2, formulation.geographic_sync_above_pitch_rad),
+    row!(9, "vehicle.aero.reference_area", "m2", "Aerodynamic reference area S_ref", 1e-6, 1e3, vehicle.aero_reference_area_m2),
+    row!(10, "vehicle.aero.reference_length", "m", "Aerodynamic reference length L_ref", 1e-6, 1e3, vehicle.aero_reference_length_m),
+    row!(11, "vehicle.aero.moment_reference_x", "m", "Moment reference point, distance from the nose", -1e3, 1e3, vehicle.moment_reference_from_nose_m),
+    row!(12, "actuator.tau_roll", "s", "Roll RCS time constant tau_dl, relation (36)", 1e-4, 100.0, vehicle.tau_roll_s),
+    row!(13, "actuator.tau_yaw", "s", "Yaw TVC time constant tau_dm, relation (36)", 1e-4, 100.0, vehicle.tau_yaw_s),
+    row!(14, "actuator.tau_pitch", "s", "Pitch TVC time constant tau_dn, relation (36)", 1e-4, 100.0, vehicle.tau_pitch_s),
+    row!(15, "actuator.roll_limit", "", "Limit of the equivalent roll deflection delta_l", 1e-9, 1e3, vehicle.roll_limit),
+    row!(16, "actuator.yaw_limit", "rad", "Limit of the yaw nozzle deflection delta_m", 1e-9, 1.5, vehicle.yaw_limit_rad),
+    row!(17, "actuator.pitch_limit", "rad", "Limit of the pitch nozzle deflection delta_n", 1e-9, 1.5, vehicle.pitch_limit_rad),
+    row!(18, "rcs.thrust", "N", "Roll RCS thrust T_r, relation (12)", 0.0, 1e6, vehicle.rcs_thrust_n),
+    row!(19, "rcs.arm", "m", "Roll RCS arm d, relation (12)", 0.0, 100.0, vehicle.rcs_arm_m),
+    row!(20, "integration.start_resync_yaw", "rad", "Start-frame angles re-initialised from the geographic ones above this |yaw|", 0.5, FRAC_PI_2, formulation.start_resync_above_yaw_rad),
+    row!(21, "integration.aero_resync_sideslip", "rad", "Aerodynamic angles re-initialised from the attitude above this |sideslip|", 0.5, FRAC_PI_2, formulation.aero_resync_above_sideslip_rad),
+    row!(22, "failure.tumbling_incidence", "rad", "Flight failure (Discard): |incidence| or |sideslip| above this under dynamic pressure", 0.0, PI, failure.tumbling_incidence_rad),
+    row!(23, "failure.tumbling_min_dynamic_pressure", "Pa", "Dynamic pressure above which a large incidence is a loss of control", 0.0, 1e7, failure.tumbling_min_dynamic_pressure_pa),
+    row!(24, "failure.reentry_altitude", "m", "Flight failure (Discard): altitude below this after the cut-off (0: no check)", 0.0, 1e6, failure.reentry_altitude_m),
+];
+
+/// The row of value reference `r`, if it is a scalar Real parameter.
+#[inline]
+pub fn row(r: u32) -> Option<&'static Row> {
+    REAL_PARAM_ROWS.get(r.wrapping_sub(vr::REAL_PARAM) as usize).filter(|row| row.value_reference == r)
+}

@@ -1,0 +1,53 @@
+//! Every row of the models' declarative Real parameter tables reads and writes its own
+//! field: a value written through one row is read back by that row and by no other, and the
+//! value reference answers through the model's `get_real`/`set_real` the same way.
+
+use fmi2_export::params::RealParam;
+use fmi2_export::{FmiModel, InstantiateContext};
+use launcher_models::attitude_controller::{AttitudeControllerFmu, PARAM_GROUPS};
+use launcher_models::launcher_plant::params::REAL_PARAM_ROWS;
+use launcher_models::launcher_plant::LauncherPlantFmu;
+
+fn context() -> InstantiateContext {
+    InstantiateContext { instance_name: "rows".into(), resource_location: None, visible: false, logging_on: false }
+}
+
+/// A value inside the row's range that differs from `current`.
+fn other_value(row_min: f64, row_max: f64, current: f64) -> f64 {
+    let candidate = row_min + 0.37 * (row_max.min(1e6) - row_min);
+    if candidate != current { candidate } else { row_min + 0.61 * (row_max.min(1e6) - row_min) }
+}
+
+fn check_rows<M: FmiModel>(rows: &[&RealParam<M>]) {
+    for (i, row) in rows.iter().enumerate() {
+        let mut m = M::instantiate(&context()).unwrap();
+        let before: Vec<f64> = rows.iter().map(|r| (r.get)(&m)).collect();
+        let v = other_value(row.min, row.max, before[i]);
+        m.set_real(row.value_reference, v).unwrap();
+        assert_eq!((row.get)(&m), v, "{} reads back what was set", row.name);
+        assert_eq!(m.get_real(row.value_reference).unwrap(), v, "{} through get_real", row.name);
+        for (j, other) in rows.iter().enumerate() {
+            if j != i {
+                assert_eq!((other.get)(&m).to_bits(), before[j].to_bits(), "setting {} changed {}", row.name, other.name);
+            }
+        }
+        let e = m.set_real(row.value_reference, row.max * 2.0 + 1.0).unwrap_err();
+        assert!(e.starts_with(&format!("{}: ", row.name)) && e.contains("outside its range"), "{e}");
+        assert_eq!(e.matches(row.name).count(), 1, "the name appears once: {e}");
+        assert_eq!((row.get)(&m), v, "a refused value leaves {}", row.name);
+    }
+}
+
+#[test]
+fn plant_rows_own_their_fields() {
+    let rows: Vec<&RealParam<LauncherPlantFmu>> = REAL_PARAM_ROWS.iter().collect();
+    assert_eq!(rows.len(), 25);
+    check_rows(&rows);
+}
+
+#[test]
+fn controller_rows_own_their_fields() {
+    let rows: Vec<&RealParam<AttitudeControllerFmu>> = PARAM_GROUPS.iter().flat_map(|g| g.iter()).collect();
+    assert_eq!(rows.len(), 38);
+    check_rows(&rows);
+}
