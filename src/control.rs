@@ -13,6 +13,7 @@
 
 use crate::frames::{GeographicAngles, StartAngles};
 use crate::frames::wrap_pi;
+use crate::validation::InvalidParameter;
 use crate::guidance::DesiredAngles;
 use crate::vehicle::actuators::{Commands, Deflections};
 
@@ -36,10 +37,10 @@ pub struct Gains {
 impl Gains {
     /// Validation: every gain finite and non-negative (a negative gain would turn a
     /// feedback into a positive one). The error names the FMU variable.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
         for (name, v) in self.named() {
             if !v.is_finite() || v < 0.0 {
-                return Err(format!("{name}: must be finite and non-negative (got {v})"));
+                return Err(InvalidParameter::new(name, format!("must be finite and non-negative (got {v})")));
             }
         }
         Ok(())

@@ -12,6 +12,7 @@
 use crate::control::{ascending_law, injection_law, roll_only_law, Gains, LoopInputs};
 use crate::frames::{GeographicAngles, StartAngles};
 use crate::guidance::{DesiredAngles, Guidance, GuidanceInputs, GuidanceOutput, GuidanceParams, LawKind, Phase};
+use crate::validation::InvalidParameter;
 use crate::vehicle::actuators::{Commands, Deflections};
 
 /// All controller parameters.
@@ -62,13 +63,17 @@ pub fn default_gains() -> Gains {
 }
 
 impl ControllerParams {
-    pub fn validate(&self) -> Result<(), String> {
+    /// Checks every parameter; the error names it as its FMU variable.
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
         self.guidance.validate()?;
-        self.ascent_gains.validate().map_err(|e| e.replacen("control.", "control.ascent.", 1))?;
-        self.injection_gains.validate().map_err(|e| e.replacen("control.", "control.injection.", 1))?;
+        self.ascent_gains.validate().map_err(|e| e.renamed("control.", "control.ascent."))?;
+        self.injection_gains.validate().map_err(|e| e.renamed("control.", "control.injection."))?;
         for (i, s) in self.stage_gain_scale.iter().enumerate() {
             if !s.is_finite() || *s < 0.0 {
-                return Err(format!("control.stage_gain_scale[{}]: must be finite and non-negative (got {s})", i + 1));
+                return Err(InvalidParameter::new(
+                    format!("control.stage_gain_scale[{}]", i + 1),
+                    format!("must be finite and non-negative (got {s})"),
+                ));
             }
         }
         Ok(())

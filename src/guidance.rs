@@ -36,6 +36,7 @@
 //! over `blend_time_s`, so that the command signals do not jump.
 
 use crate::frames::{wrap_pi, GeographicAngles, StartAngles};
+use crate::validation::InvalidParameter;
 
 /// The end-of-mission test arms once the eccentricity is below this in the circularisation.
 pub const CUTOFF_WINDOW_ECCENTRICITY: f64 = 0.05;
@@ -169,7 +170,7 @@ impl Default for GuidanceParams {
 
 impl GuidanceParams {
     /// Checks the parameters; the error names the parameter (as its FMU variable).
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
         let all = [
             ("guidance.t1", self.t1_s),
             ("guidance.t2", self.t2_s),
@@ -190,54 +191,54 @@ impl GuidanceParams {
         ];
         for (name, v) in all {
             if !v.is_finite() {
-                return Err(format!("{name}: must be finite (got {v})"));
+                return Err(InvalidParameter::new(name, format!("must be finite (got {v})")));
             }
         }
         if self.t1_s < 0.0 {
-            return Err(format!("guidance.t1: must not be negative (got {})", self.t1_s));
+            return Err(InvalidParameter::new("guidance.t1", format!("must not be negative (got {})", self.t1_s)));
         }
         if self.t2_s <= self.t1_s {
-            return Err(format!("guidance.t2: must be after guidance.t1 = {} s (got {})", self.t1_s, self.t2_s));
+            return Err(InvalidParameter::new("guidance.t2", format!("must be after guidance.t1 = {} s (got {})", self.t1_s, self.t2_s)));
         }
         for (name, v) in [("guidance.delta1", self.delta1_s), ("guidance.delta2", self.delta2_s), ("guidance.delta3", self.delta3_s)] {
             if v < 0.0 {
-                return Err(format!("{name}: must not be negative (got {v})"));
+                return Err(InvalidParameter::new(name, format!("must not be negative (got {v})")));
             }
         }
         for (name, v) in [("guidance.theta0", self.theta0_rad), ("guidance.theta1", self.theta1_rad)] {
             if !(0.0..=std::f64::consts::FRAC_PI_2 + 1e-12).contains(&v) {
-                return Err(format!("{name}: must be within [0, 90] deg (got {} deg)", v.to_degrees()));
+                return Err(InvalidParameter::new(name, format!("must be within [0, 90] deg (got {} deg)", v.to_degrees())));
             }
         }
         if !(0.0..=std::f64::consts::PI).contains(&self.target_inclination_rad) {
-            return Err(format!(
-                "guidance.target_inclination: must be within [0, 180] deg (got {} deg)",
+            return Err(InvalidParameter::new("guidance.target_inclination", format!(
+                "must be within [0, 180] deg (got {} deg)",
                 self.target_inclination_rad.to_degrees()
-            ));
+            )));
         }
         if self.k3 < 0.0 {
-            return Err(format!("guidance.k3: must not be negative (got {})", self.k3));
+            return Err(InvalidParameter::new("guidance.k3", format!("must not be negative (got {})", self.k3)));
         }
         if !(self.cutoff_eccentricity > 0.0 && self.cutoff_eccentricity < 1.0) {
-            return Err(format!("guidance.cutoff_eccentricity: must be in (0, 1) (got {})", self.cutoff_eccentricity));
+            return Err(InvalidParameter::new("guidance.cutoff_eccentricity", format!("must be in (0, 1) (got {})", self.cutoff_eccentricity)));
         }
         if self.coast_thrust_threshold_n < 0.0 {
-            return Err(format!("guidance.coast_thrust_threshold: must not be negative (got {})", self.coast_thrust_threshold_n));
+            return Err(InvalidParameter::new("guidance.coast_thrust_threshold", format!("must not be negative (got {})", self.coast_thrust_threshold_n)));
         }
         if !(self.max_injection_pitch_rad > 0.0 && self.max_injection_pitch_rad <= std::f64::consts::FRAC_PI_2) {
-            return Err(format!(
-                "guidance.max_injection_pitch: must be in (0, 90] deg (got {} deg)",
+            return Err(InvalidParameter::new("guidance.max_injection_pitch", format!(
+                "must be in (0, 90] deg (got {} deg)",
                 self.max_injection_pitch_rad.to_degrees()
-            ));
+            )));
         }
         if self.pitch_over_incidence_gain_scale < 0.0 {
-            return Err(format!(
-                "guidance.pitch_over_incidence_gain_scale: must not be negative (got {})",
+            return Err(InvalidParameter::new("guidance.pitch_over_incidence_gain_scale", format!(
+                "must not be negative (got {})",
                 self.pitch_over_incidence_gain_scale
-            ));
+            )));
         }
         if self.blend_time_s < 0.0 {
-            return Err(format!("guidance.blend_time: must not be negative (got {})", self.blend_time_s));
+            return Err(InvalidParameter::new("guidance.blend_time", format!("must not be negative (got {})", self.blend_time_s)));
         }
         Ok(())
     }
@@ -521,7 +522,7 @@ mod tests {
             assert_eq!(g.update(&p, &inputs(t, 2e5, 1)).incidence_gain_scale, want, "t = {t}");
         }
         let bad = GuidanceParams { pitch_over_incidence_gain_scale: -0.1, ..GuidanceParams::default() };
-        assert_eq!(bad.validate().unwrap_err(), "guidance.pitch_over_incidence_gain_scale: must not be negative (got -0.1)");
+        assert_eq!(bad.validate().unwrap_err().to_string(), "guidance.pitch_over_incidence_gain_scale: must not be negative (got -0.1)");
     }
 
     #[test]
@@ -668,11 +669,11 @@ mod tests {
     #[test]
     fn parameters_are_validated_with_their_names() {
         let p = GuidanceParams { t2_s: 1.0, ..GuidanceParams::default() };
-        assert!(p.validate().unwrap_err().starts_with("guidance.t2:"));
+        assert!(p.validate().unwrap_err().to_string().starts_with("guidance.t2:"));
         let p = GuidanceParams { k3: f64::NAN, ..GuidanceParams::default() };
-        assert!(p.validate().unwrap_err().starts_with("guidance.k3: must be finite"));
+        assert!(p.validate().unwrap_err().to_string().starts_with("guidance.k3: must be finite"));
         let p = GuidanceParams { cutoff_eccentricity: 0.0, ..GuidanceParams::default() };
-        assert!(p.validate().unwrap_err().starts_with("guidance.cutoff_eccentricity"));
+        assert!(p.validate().unwrap_err().to_string().starts_with("guidance.cutoff_eccentricity"));
         assert!(GuidanceParams::default().validate().is_ok());
     }
 }

@@ -16,6 +16,7 @@
 //! - [`orbit`]: osculating orbital elements.
 //! - [`decimal`]: fixed-precision decimal text of floats (the trajectory CSV).
 //! - [`timing`]: the reference communication step shared by the mission and the FMU models.
+//! - [`validation`]: the typed error of a parameter set's validation.
 //! - [`plant`], [`guidance`], [`control`], [`controller`], [`mission`]: the plant, the
 //!   guidance laws, the attitude control, the controller around both, and the reference
 //!   mission flown in-process.
@@ -41,6 +42,7 @@ pub mod decimal;
 pub mod mission;
 pub mod verification;
 pub mod timing;
+pub mod validation;
 
 /// Transitional: `fmi2-export` under its old path `microlauncher::fmi`, for mission-runner
 /// until it imports `fmi2_export` itself (feature `fmi-reexport`, on by default; the FMU

@@ -10,7 +10,7 @@
 #![allow(unsafe_code)] // export_fmi2! generates the extern "C" entry points
 
 use fmi2_export::{
-    DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable,
+    DefaultExperiment, FmiModel, InstantiateContext, Logger, ModelError, StepOutcome, Variable,
 };
 
 /// Value references (unique across all types).
@@ -115,7 +115,7 @@ impl FmiModel for TestModel {
         &[("logModel", "Messages of the spring-mass model")]
     }
 
-    fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
+    fn instantiate(_ctx: &InstantiateContext) -> Result<Self, ModelError> {
         // Placeholders only: the layer writes the table's start values next.
         Ok(TestModel {
             t_s: 0.0,
@@ -135,7 +135,7 @@ impl FmiModel for TestModel {
         })
     }
 
-    fn get_real(&self, r: u32) -> Result<f64, String> {
+    fn get_real(&self, r: u32) -> Result<f64, ModelError> {
         Ok(match r {
             vr::TIME => self.t_s,
             vr::K => self.k_n_m,
@@ -148,11 +148,11 @@ impl FmiModel for TestModel {
             vr::V => self.v_m_s,
             vr::A => self.accel(self.x_m, self.v_m_s),
             vr::OMEGA => (self.k_n_m / self.m_kg).sqrt(),
-            _ => return Err(format!("no Real variable {r}")),
+            _ => return Err(format!("no Real variable {r}").into()),
         })
     }
 
-    fn set_real(&mut self, r: u32, v: f64) -> Result<(), String> {
+    fn set_real(&mut self, r: u32, v: f64) -> Result<(), ModelError> {
         match r {
             vr::K => self.k_n_m = Self::finite("k", v)?,
             vr::C => self.c_n_s_m = Self::finite("c", v)?,
@@ -160,78 +160,78 @@ impl FmiModel for TestModel {
             vr::X0 => self.x0_m = Self::finite("x0", v)?,
             vr::V0 => self.v0_m_s = Self::finite("v0", v)?,
             vr::F => self.f_n = Self::finite("F", v)?,
-            _ => return Err(format!("Real variable {r} cannot be set")),
+            _ => return Err(format!("Real variable {r} cannot be set").into()),
         }
         Ok(())
     }
 
-    fn get_integer(&self, r: u32) -> Result<i32, String> {
+    fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
         match r {
             vr::STEPS => Ok(self.steps),
             vr::MAX_STEPS => Ok(self.max_steps),
-            _ => Err(format!("no Integer variable {r}")),
+            _ => Err(format!("no Integer variable {r}").into()),
         }
     }
 
-    fn set_integer(&mut self, r: u32, v: i32) -> Result<(), String> {
+    fn set_integer(&mut self, r: u32, v: i32) -> Result<(), ModelError> {
         match r {
             vr::MAX_STEPS => self.max_steps = v,
-            _ => return Err(format!("Integer variable {r} cannot be set")),
+            _ => return Err(format!("Integer variable {r} cannot be set").into()),
         }
         Ok(())
     }
 
-    fn get_boolean(&self, r: u32) -> Result<bool, String> {
+    fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
         match r {
             vr::PANIC => Ok(self.panic_on_step),
             vr::DISCARD => Ok(self.discard_on_step),
-            _ => Err(format!("no Boolean variable {r}")),
+            _ => Err(format!("no Boolean variable {r}").into()),
         }
     }
 
-    fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), String> {
+    fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), ModelError> {
         match r {
             vr::PANIC => self.panic_on_step = v,
             vr::DISCARD => self.discard_on_step = v,
-            _ => return Err(format!("Boolean variable {r} cannot be set")),
+            _ => return Err(format!("Boolean variable {r} cannot be set").into()),
         }
         Ok(())
     }
 
-    fn get_string(&self, r: u32) -> Result<&str, String> {
+    fn get_string(&self, r: u32) -> Result<&str, ModelError> {
         match r {
             vr::LABEL => Ok(&self.label),
-            _ => Err(format!("no String variable {r}")),
+            _ => Err(format!("no String variable {r}").into()),
         }
     }
 
-    fn set_string(&mut self, r: u32, v: &str) -> Result<(), String> {
+    fn set_string(&mut self, r: u32, v: &str) -> Result<(), ModelError> {
         match r {
             vr::LABEL => self.label = v.to_string(),
-            _ => return Err(format!("String variable {r} cannot be set")),
+            _ => return Err(format!("String variable {r} cannot be set").into()),
         }
         Ok(())
     }
 
-    fn enter_initialization(&mut self, start_time: f64, _stop: Option<f64>, log: &mut Logger) -> Result<(), String> {
+    fn enter_initialization(&mut self, start_time: f64, _stop: Option<f64>, log: &mut Logger) -> Result<(), ModelError> {
         self.t_s = start_time;
         log.log("logModel", &format!("entering initialization at t = {start_time} s; 100% ready"));
         Ok(())
     }
 
-    fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), ModelError> {
         let check = |name: &str, v: f64, lo: f64, hi: f64| {
             if v.is_finite() && (lo..=hi).contains(&v) {
-                Ok(())
+                Ok::<(), ModelError>(())
             } else {
-                Err(format!("parameter {name} = {v} outside [{lo}, {hi}]"))
+                Err(format!("parameter {name} = {v} outside [{lo}, {hi}]").into())
             }
         };
         check("k", self.k_n_m, 1e-6, 1e6)?;
         check("c", self.c_n_s_m, 0.0, 1e6)?;
         check("m", self.m_kg, 1e-6, 1e6)?;
         if self.max_steps < 1 {
-            return Err(format!("parameter maxSteps = {} must be >= 1", self.max_steps));
+            return Err(format!("parameter maxSteps = {} must be >= 1", self.max_steps).into());
         }
         self.x_m = self.x0_m;
         self.v_m_s = self.v0_m_s;

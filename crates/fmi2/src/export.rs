@@ -17,7 +17,7 @@ use super::instance::{
     State,
 };
 use super::logging::{sanitized_cstring, LogSink};
-use super::model::{FmiModel, InstantiateContext, StepOutcome};
+use super::model::{FmiModel, InstantiateContext, ModelError, StepOutcome};
 use super::types::fmi2Status::*;
 use super::types::*;
 use super::variables::VarKind;
@@ -38,6 +38,11 @@ impl From<String> for Fail {
 impl From<&str> for Fail {
     fn from(s: &str) -> Self {
         Fail::Error(s.to_string())
+    }
+}
+impl From<ModelError> for Fail {
+    fn from(e: ModelError) -> Self {
+        Fail::Error(e.to_string())
     }
 }
 
@@ -232,7 +237,7 @@ pub unsafe fn fmi2_instantiate<M: FmiModel>(
             None
         } else {
             // SAFETY: per the contract.
-            match unsafe { str_in(resource_location, "fmuResourceLocation") }.and_then(resource_path) {
+            match unsafe { str_in(resource_location, "fmuResourceLocation") }.and_then(|u| resource_path(u).map_err(|e| e.to_string())) {
                 Ok(p) => Some(p),
                 Err(e) => {
                     sink.status(fmi2Warning, &format!("fmi2Instantiate: {e}; continuing without resources"));
@@ -427,7 +432,7 @@ fn settable_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, kind: VarKind) -> 
 /// The message of a value the model refused, with the variable's name.
 #[cold]
 #[inline(never)]
-fn value_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, e: String) -> Fail {
+fn value_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, e: ModelError) -> Fail {
     let name = inst.index_of(vr).map_or("?", |i| inst.vars[i].name.as_ref());
     Fail::Error(format!("{name} (vr {vr}): {e}"))
 }
@@ -734,7 +739,7 @@ fn set_real_checked<M: FmiModel>(inst: &mut Instance<M>, vrs: &[u32], vals: &[f6
         if a & settable == 0 {
             return Err(settable_failure(inst, r, VarKind::Real));
         }
-        let result = if x.is_finite() { inst.model.set_real(r, x) } else { Err(non_finite_message(x)) };
+        let result = if x.is_finite() { inst.model.set_real(r, x) } else { Err(ModelError::Other(non_finite_message(x))) };
         if let Err(e) = result {
             return Err(value_failure(inst, r, e));
         }

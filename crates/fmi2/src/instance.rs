@@ -509,7 +509,7 @@ impl<M: FmiModel> Instance<M> {
         // (not part of `self`), freed only by `free_state` or the instance's drop, neither
         // of which can run during this call; so borrowing it beside `&mut self.model` is sound.
         let snap = unsafe { &*p };
-        self.model.load_state(&snap.model)?;
+        self.model.load_state(&snap.model).map_err(|e| e.to_string())?;
         self.layer = snap.layer;
         self.strings.clear();
         Ok(())
@@ -574,7 +574,7 @@ fn check_blocks<M: FmiModel>(index: &VrIndex) -> Result<(), String> {
 }
 
 fn fresh_model<M: FmiModel>(ctx: &InstantiateContext, vars: &[Variable]) -> Result<M, String> {
-    let mut m = M::instantiate(ctx)?;
+    let mut m = M::instantiate(ctx).map_err(|e| e.to_string())?;
     for v in vars.iter().filter(|v| v.settable_when_instantiated()) {
         let r = match &v.start {
             Start::None => Ok(()),
@@ -706,20 +706,29 @@ pub(crate) fn deserialize_snapshot<M: FmiModel>(bytes: &[u8]) -> Result<Snapshot
     let discarded = take(&mut p, 1)?[0] != 0;
     Ok(Snapshot::new(
         LayerState { state, time, start_time, stop_time: has_stop.then_some(stop), last_successful_time, discarded },
-        M::decode_state(p)?,
+        M::decode_state(p).map_err(|e| e.to_string())?,
     ))
 }
 
 // ---- Resource location --------------------------------------------------------------------
 
+/// A `fmuResourceLocation` the layer cannot decode.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum ResourceUriError {
+    #[error("resource location {0:?} is not a file:///, file:/ or file://localhost/ URI")]
+    NotAFileUri(String),
+    #[error("resource location {0:?} has a bad percent escape")]
+    BadPercentEscape(String),
+}
+
 /// Decodes `fmuResourceLocation` (checklist 19): `file:///p`, `file:/p` and
 /// `file://localhost/p`, with percent-decoding. Other forms are refused.
-pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
+pub fn resource_path(uri: &str) -> Result<PathBuf, ResourceUriError> {
     let rest = uri
         .strip_prefix("file://localhost/")
         .or_else(|| uri.strip_prefix("file:///"))
         .or_else(|| uri.strip_prefix("file:/").filter(|r| !r.starts_with('/')))
-        .ok_or_else(|| format!("resource location {uri:?} is not a file:///, file:/ or file://localhost/ URI"))?;
+        .ok_or_else(|| ResourceUriError::NotAFileUri(uri.to_string()))?;
     let raw = rest.as_bytes();
     let mut bytes = Vec::with_capacity(raw.len() + 1);
     bytes.push(b'/');
@@ -729,7 +738,7 @@ pub fn resource_path(uri: &str) -> Result<PathBuf, String> {
             let hex = raw.get(i + 1..i + 3).and_then(|h| std::str::from_utf8(h).ok());
             let v = hex
                 .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .ok_or_else(|| format!("resource location {uri:?} has a bad percent escape"))?;
+                .ok_or_else(|| ResourceUriError::BadPercentEscape(uri.to_string()))?;
             bytes.push(v);
             i += 3;
         } else {

@@ -42,11 +42,35 @@ pub enum StepOutcome {
     Error(String),
 }
 
+/// The error a model returns to the layer, which logs it (with the variable's name and
+/// value reference for a getter or setter) and returns `fmi2Error`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ModelError {
+    /// A refused Real value (out of range, not finite): see [`crate::params::ParamError`].
+    #[error(transparent)]
+    Param(#[from] crate::params::ParamError),
+    /// Any other error, as text that names the variable concerned.
+    #[error("{0}")]
+    Other(String),
+}
+
+impl From<String> for ModelError {
+    fn from(s: String) -> Self {
+        ModelError::Other(s)
+    }
+}
+
+impl From<&str> for ModelError {
+    fn from(s: &str) -> Self {
+        ModelError::Other(s.to_string())
+    }
+}
+
 /// A model behind the generic FMI layer.
 ///
 /// Value references passed to the getters and setters are always ones of
 /// [`FmiModel::variables`] with the matching type; setters are only called in states where
-/// the table allows it. Errors are returned as text naming the variable; the layer logs them
+/// the table allows it. Errors are [`ModelError`]s naming the variable; the layer logs them
 /// and returns `fmi2Error`.
 pub trait FmiModel: Sized + Send + 'static {
     /// `modelName`.
@@ -69,7 +93,7 @@ pub trait FmiModel: Sized + Send + 'static {
 
     /// A fresh instance. The layer then writes every start value of the table that may be
     /// set before initialization through the setters below.
-    fn instantiate(ctx: &InstantiateContext) -> Result<Self, String>;
+    fn instantiate(ctx: &InstantiateContext) -> Result<Self, ModelError>;
 
     /// The coupling fast path of `fmi2GetReal`: value references
     /// `REAL_OUTPUT_BLOCK_FIRST + k` for `k < REAL_OUTPUT_BLOCK_LEN` are served from
@@ -133,25 +157,25 @@ pub trait FmiModel: Sized + Send + 'static {
     #[inline(always)]
     fn input_block_written(&mut self) {}
 
-    fn get_real(&self, vr: u32) -> Result<f64, String>;
-    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String>;
-    fn get_integer(&self, vr: u32) -> Result<i32, String>;
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String>;
-    fn get_boolean(&self, vr: u32) -> Result<bool, String>;
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), String>;
+    fn get_real(&self, vr: u32) -> Result<f64, ModelError>;
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError>;
+    fn get_integer(&self, vr: u32) -> Result<i32, ModelError>;
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError>;
+    fn get_boolean(&self, vr: u32) -> Result<bool, ModelError>;
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError>;
     /// The string is copied by the layer into memory it owns until the next `fmi2GetString`.
-    fn get_string(&self, vr: u32) -> Result<&str, String>;
-    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), String>;
+    fn get_string(&self, vr: u32) -> Result<&str, ModelError>;
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), ModelError>;
 
     /// `fmi2EnterInitializationMode`, after `fmi2SetupExperiment` (stop time if defined).
-    fn enter_initialization(&mut self, start_time: f64, stop_time: Option<f64>, log: &mut Logger) -> Result<(), String>;
+    fn enter_initialization(&mut self, start_time: f64, stop_time: Option<f64>, log: &mut Logger) -> Result<(), ModelError>;
     /// `fmi2ExitInitializationMode`: validate the parameters (the error names the variable)
     /// and compute the outputs at the start time.
-    fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), String>;
+    fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), ModelError>;
     /// Advance from `t` to exactly `t + h` (`h > 0`; the layer has checked `t`).
     fn do_step(&mut self, t: f64, h: f64, log: &mut Logger) -> StepOutcome;
     /// `fmi2Terminate` (nothing by default).
-    fn terminate(&mut self, _log: &mut Logger) -> Result<(), String> {
+    fn terminate(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
         Ok(())
     }
 
@@ -165,12 +189,12 @@ pub trait FmiModel: Sized + Send + 'static {
     fn save_state(&self) -> Self::State;
     /// Restores a state made by [`FmiModel::save_state`] or [`FmiModel::decode_state`] of
     /// this model (`fmi2SetFMUstate`).
-    fn load_state(&mut self, state: &Self::State) -> Result<(), String>;
+    fn load_state(&mut self, state: &Self::State) -> Result<(), ModelError>;
     /// Appends the bytes of a state (`fmi2SerializeFMUstate`).
     fn encode_state(state: &Self::State, out: &mut Vec<u8>);
     /// The state of bytes written by [`FmiModel::encode_state`] of the same model
     /// (`fmi2DeSerializeFMUstate`); may refuse bytes it cannot read.
-    fn decode_state(bytes: &[u8]) -> Result<Self::State, String>;
+    fn decode_state(bytes: &[u8]) -> Result<Self::State, ModelError>;
 }
 
 /// The [`FmiModel`] state items of a model whose state is plain bytes, written and read by
@@ -186,13 +210,13 @@ macro_rules! fmi_state_as_bytes {
             self.write_state(&mut out);
             out
         }
-        fn load_state(&mut self, state: &Vec<u8>) -> Result<(), String> {
-            self.read_state(state)
+        fn load_state(&mut self, state: &Vec<u8>) -> Result<(), $crate::ModelError> {
+            Ok(self.read_state(state)?)
         }
         fn encode_state(state: &Vec<u8>, out: &mut Vec<u8>) {
             out.extend_from_slice(state);
         }
-        fn decode_state(bytes: &[u8]) -> Result<Vec<u8>, String> {
+        fn decode_state(bytes: &[u8]) -> Result<Vec<u8>, $crate::ModelError> {
             Ok(bytes.to_vec())
         }
     };

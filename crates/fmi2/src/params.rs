@@ -88,13 +88,6 @@ fn describe(value: f64, reason: Refusal) -> String {
     }
 }
 
-/// The layer's models still report errors as text (`FmiModel` returns `Result<_, String>`).
-impl From<ParamError> for String {
-    fn from(e: ParamError) -> String {
-        e.to_string()
-    }
-}
-
 /// `value` if it is finite and within `[min, max]`, else the [`ParamError`] naming `name`.
 #[inline]
 pub fn check_range(name: &str, value: f64, min: f64, max: f64) -> Result<f64, ParamError> {

@@ -31,7 +31,7 @@ use serde::{Deserialize, Serialize};
 use microlauncher::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
 use fmi2_export::types::{fmi2False, fmi2True};
 use fmi2_export::params::{self, RealParam};
-use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
+use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, ModelError, StepOutcome, Variable};
 use microlauncher::guidance::{Guidance, LawKind, Phase};
 use microlauncher::frames::{GeographicAngles, StartAngles};
 use microlauncher::vehicle::actuators::{Commands, Deflections};
@@ -444,7 +444,7 @@ impl FmiModel for AttitudeControllerFmu {
         &[("logPhases", "Guidance phase changes and the cut-off")]
     }
 
-    fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
+    fn instantiate(_ctx: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(Self::fresh())
     }
 
@@ -488,7 +488,7 @@ impl FmiModel for AttitudeControllerFmu {
     }
 
     #[inline]
-    fn get_real(&self, r: u32) -> Result<f64, String> {
+    fn get_real(&self, r: u32) -> Result<f64, ModelError> {
         // The coupling path: an output.
         let i = r.wrapping_sub(vr::OUTPUT) as usize;
         if i < REAL_OUTPUTS.len() {
@@ -498,7 +498,7 @@ impl FmiModel for AttitudeControllerFmu {
     }
 
     #[inline]
-    fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
+    fn set_real(&mut self, r: u32, value: f64) -> Result<(), ModelError> {
         // The coupling path: an input (any finite value; the layer has refused the others).
         let i = r.wrapping_sub(vr::INPUT) as usize;
         if i <= REAL_INPUTS.len() {
@@ -510,65 +510,65 @@ impl FmiModel for AttitudeControllerFmu {
     }
 
     #[inline]
-    fn get_integer(&self, r: u32) -> Result<i32, String> {
+    fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
         match r {
             vr::STAGE => Ok(self.stage),
             vr::PHASE => Ok(self.controller.outputs.phase.index()),
             vr::ANGLE_SET => Ok(self.controller.outputs.law.angle_set()),
-            _ => Err(format!("no Integer variable {r}")),
+            _ => Err(format!("no Integer variable {r}").into()),
         }
     }
 
     #[inline]
-    fn set_integer(&mut self, r: u32, value: i32) -> Result<(), String> {
+    fn set_integer(&mut self, r: u32, value: i32) -> Result<(), ModelError> {
         match r {
             vr::STAGE => {
                 self.stage = value;
                 self.inputs_changed = true;
                 Ok(())
             }
-            _ => Err(format!("Integer variable {r} cannot be set")),
+            _ => Err(format!("Integer variable {r} cannot be set").into()),
         }
     }
 
     #[inline]
-    fn get_boolean(&self, r: u32) -> Result<bool, String> {
+    fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
         match r {
             vr::CUTOFF => Ok(self.controller.outputs.cut_off),
             vr::FEED_FORWARD => Ok(self.params.pitch_rate_feed_forward),
-            _ => Err(format!("no Boolean variable {r}")),
+            _ => Err(format!("no Boolean variable {r}").into()),
         }
     }
 
     #[inline]
-    fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), String> {
+    fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), ModelError> {
         match r {
             vr::FEED_FORWARD => {
                 self.params.pitch_rate_feed_forward = value;
                 Ok(())
             }
-            _ => Err(format!("Boolean variable {r} cannot be set")),
+            _ => Err(format!("Boolean variable {r} cannot be set").into()),
         }
     }
 
-    fn get_string(&self, r: u32) -> Result<&str, String> {
-        Err(format!("no String variable {r}"))
+    fn get_string(&self, r: u32) -> Result<&str, ModelError> {
+        Err(format!("no String variable {r}").into())
     }
 
-    fn set_string(&mut self, r: u32, _value: &str) -> Result<(), String> {
-        Err(format!("String variable {r} cannot be set"))
+    fn set_string(&mut self, r: u32, _value: &str) -> Result<(), ModelError> {
+        Err(format!("String variable {r} cannot be set").into())
     }
 
-    fn enter_initialization(&mut self, start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), String> {
+    fn enter_initialization(&mut self, start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), ModelError> {
         if start_time != 0.0 {
-            return Err(format!("start time must be 0 (lift-off), got {start_time} s"));
+            return Err(format!("start time must be 0 (lift-off), got {start_time} s").into());
         }
         self.time_s = start_time;
         Ok(())
     }
 
-    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
-        self.params.validate()?;
+    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
+        self.params.validate().map_err(String::from)?;
         self.controller = Controller::new(self.params);
         self.refresh_out();
         // The lift-off outputs stand until an input is set in the step mode (the values
@@ -599,7 +599,7 @@ impl FmiModel for AttitudeControllerFmu {
     // not a JSON round trip); JSON when serialized, the same bytes as before.
     crate::fmi_state_as_json!(Snapshot, "an AttitudeController");
 
-    fn load_state(&mut self, s: &Snapshot) -> Result<(), String> {
+    fn load_state(&mut self, s: &Snapshot) -> Result<(), ModelError> {
         if s.guidance.len() != GUIDANCE_ROWS.len() || s.ascent.len() != ASCENT_GAIN_ROWS.len() || s.injection.len() != INJECTION_GAIN_ROWS.len() || s.inputs.len() != REAL_INPUTS.len() + 1 || s.outputs.len() != REAL_OUTPUTS.len() {
             return Err("AttitudeController state of another version".into());
         }
@@ -675,7 +675,7 @@ fn input_name(i: usize) -> &'static str {
 impl AttitudeControllerFmu {
     /// `fmi2GetReal` of everything but the outputs.
     #[inline(never)]
-    fn get_real_other(&self, r: u32) -> Result<f64, String> {
+    fn get_real_other(&self, r: u32) -> Result<f64, ModelError> {
         if r == vr::TIME {
             return Ok(self.time_s);
         }
@@ -689,15 +689,15 @@ impl AttitudeControllerFmu {
         if let Some(row) = param_row(r) {
             return Ok((row.get)(self));
         }
-        Err(format!("no Real variable {r}"))
+        Err(format!("no Real variable {r}").into())
     }
 
     /// `fmi2SetReal` of everything but the inputs.
     #[inline(never)]
-    fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
+    fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), ModelError> {
         if let Some(row) = param_row(r) {
             return Ok(row.set_checked(self, value)?);
         }
-        Err(format!("Real variable {r} cannot be set"))
+        Err(format!("Real variable {r} cannot be set").into())
     }
 }

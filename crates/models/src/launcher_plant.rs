@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 use super::vehicle_buffer::{VehicleBuffer, AERO_COEFFICIENTS, MAX_MACH_ROWS, MAX_MASS_ROWS, MAX_STAGES, MAX_THRUST_ROWS};
 use microlauncher::dynamics::{GravityModel, StateVector, STATE_LEN};
 use fmi2_export::types::{fmi2False, fmi2True};
-use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
+use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, ModelError, StepOutcome, Variable};
 use microlauncher::plant::{Plant, PlantConfig};
 use microlauncher::vehicle::actuators::Commands;
 use microlauncher::vehicle::VehicleParams;
@@ -653,7 +653,7 @@ impl FmiModel for LauncherPlantFmu {
         &[("logEvents", "Stage events, cut-off and flight failures"), ("logStep", "Every communication step (verbose)")]
     }
 
-    fn instantiate(ctx: &InstantiateContext) -> Result<Self, String> {
+    fn instantiate(ctx: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(LauncherPlantFmu::fresh(ctx.resource_location.clone()))
     }
 
@@ -683,7 +683,7 @@ impl FmiModel for LauncherPlantFmu {
     }
 
     #[inline]
-    fn get_real(&self, r: u32) -> Result<f64, String> {
+    fn get_real(&self, r: u32) -> Result<f64, ModelError> {
         // The coupling path: an output of the running plant.
         if let Some(out) = &self.out {
             if let Some(v) = out.get(r.wrapping_sub(vr::OUTPUT) as usize) {
@@ -694,7 +694,7 @@ impl FmiModel for LauncherPlantFmu {
     }
 
     #[inline]
-    fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
+    fn set_real(&mut self, r: u32, value: f64) -> Result<(), ModelError> {
         // The coupling path: the commands (the layer has refused non-finite values).
         match r {
             vr::U_L => self.commands[0] = check_range("command.u_l", value, f64::MIN, f64::MAX)?,
@@ -706,17 +706,17 @@ impl FmiModel for LauncherPlantFmu {
     }
 
     #[inline]
-    fn get_integer(&self, r: u32) -> Result<i32, String> {
+    fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
         match r {
             vr::STAGE => Ok(self.plant.as_ref().map_or(1, |p| p.outputs().stage as i32)),
             _ => self.get_integer_other(r),
         }
     }
 
-    fn set_integer(&mut self, r: u32, value: i32) -> Result<(), String> {
+    fn set_integer(&mut self, r: u32, value: i32) -> Result<(), ModelError> {
         let in_range = |name: &str, v: i32, lo: i32, hi: i32| {
             if (lo..=hi).contains(&v) {
-                Ok(v as usize)
+                Ok::<usize, String>(v as usize)
             } else {
                 Err(format!("{name}: {v} is outside its range [{lo}, {hi}]"))
             }
@@ -730,39 +730,39 @@ impl FmiModel for LauncherPlantFmu {
                 self.buffer.stages[k].thrust_rows =
                     in_range(&format!("vehicle.stage[{}].thrust_table.rows", k + 1), value, 0, MAX_THRUST_ROWS as i32)?;
             }
-            _ => return Err(format!("Integer variable {r} cannot be set")),
+            _ => return Err(format!("Integer variable {r} cannot be set").into()),
         }
         Ok(())
     }
 
     #[inline]
-    fn get_boolean(&self, r: u32) -> Result<bool, String> {
+    fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
         match r {
             vr::CUTOFF => Ok(self.cutoff_input),
             vr::IS_CUT_OFF => Ok(self.plant.as_ref().is_some_and(|p| p.cut_off_time_s().is_some())),
-            _ => Err(format!("no Boolean variable {r}")),
+            _ => Err(format!("no Boolean variable {r}").into()),
         }
     }
 
     #[inline]
-    fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), String> {
+    fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), ModelError> {
         match r {
             vr::CUTOFF => {
                 self.cutoff_input = value;
                 Ok(())
             }
-            _ => Err(format!("Boolean variable {r} cannot be set")),
+            _ => Err(format!("Boolean variable {r} cannot be set").into()),
         }
     }
 
-    fn get_string(&self, r: u32) -> Result<&str, String> {
+    fn get_string(&self, r: u32) -> Result<&str, ModelError> {
         match r {
             vr::VEHICLE_FILE => Ok(&self.vehicle_file),
-            _ => Err(format!("no String variable {r}")),
+            _ => Err(format!("no String variable {r}").into()),
         }
     }
 
-    fn set_string(&mut self, r: u32, value: &str) -> Result<(), String> {
+    fn set_string(&mut self, r: u32, value: &str) -> Result<(), ModelError> {
         match r {
             vr::VEHICLE_FILE => {
                 if !value.is_empty() {
@@ -771,19 +771,19 @@ impl FmiModel for LauncherPlantFmu {
                 self.vehicle_file = value.to_string();
                 Ok(())
             }
-            _ => Err(format!("String variable {r} cannot be set")),
+            _ => Err(format!("String variable {r} cannot be set").into()),
         }
     }
 
-    fn enter_initialization(&mut self, start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), String> {
+    fn enter_initialization(&mut self, start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), ModelError> {
         if start_time != 0.0 {
-            return Err(format!("start time must be 0 (lift-off), got {start_time} s"));
+            return Err(format!("start time must be 0 (lift-off), got {start_time} s").into());
         }
         self.time_s = start_time;
         Ok(())
     }
 
-    fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), ModelError> {
         let config = self.config();
         config.vehicle.validate().map_err(|e| format!("{}: {}", fmi_name_of_vehicle_path(&e.path), e.reason))?;
         let mut plant = Plant::new(config)?;
@@ -806,7 +806,7 @@ impl FmiModel for LauncherPlantFmu {
     // not a JSON round trip); JSON when serialized, the same bytes as before.
     crate::fmi_state_as_json!(Snapshot, "a LauncherPlant");
 
-    fn load_state(&mut self, state: &Snapshot) -> Result<(), String> {
+    fn load_state(&mut self, state: &Snapshot) -> Result<(), ModelError> {
         self.restore_state(state)?;
         self.refresh_out();
         Ok(())
@@ -927,7 +927,7 @@ impl LauncherPlantFmu {
 impl LauncherPlantFmu {
     /// `fmi2GetReal` of everything but a running plant's outputs.
     #[inline(never)]
-    fn get_real_other(&self, r: u32) -> Result<f64, String> {
+    fn get_real_other(&self, r: u32) -> Result<f64, ModelError> {
         if r == vr::TIME {
             return Ok(self.time_s);
         }
@@ -944,12 +944,12 @@ impl LauncherPlantFmu {
         if let Some(row) = params::row(r) {
             return Ok((row.get)(self));
         }
-        Cell::from_vr(r).map(|c| self.cell_value(c)).ok_or_else(|| format!("no Real variable {r}"))
+        Cell::from_vr(r).map(|c| self.cell_value(c)).ok_or_else(|| format!("no Real variable {r}").into())
     }
 
     /// `fmi2SetReal` of everything but the commands.
     #[inline(never)]
-    fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), String> {
+    fn set_real_other(&mut self, r: u32, value: f64) -> Result<(), ModelError> {
         if let Some(row) = params::row(r) {
             return Ok(row.set_checked(self, value)?);
         }
@@ -959,12 +959,12 @@ impl LauncherPlantFmu {
                 *self.cell_mut(c) = check_range(&name, value, min, max)?;
                 Ok(())
             }
-            None => Err(format!("Real variable {r} cannot be set")),
+            None => Err(format!("Real variable {r} cannot be set").into()),
         }
     }
 
     #[inline(never)]
-    fn get_integer_other(&self, r: u32) -> Result<i32, String> {
+    fn get_integer_other(&self, r: u32) -> Result<i32, ModelError> {
         match r {
             vr::STAGE => Ok(self.plant.as_ref().map_or(1, |p| p.outputs().stage as i32)),
             vr::MASS_ROWS => Ok(self.buffer.mass_rows as i32),
@@ -973,7 +973,7 @@ impl LauncherPlantFmu {
             _ if (vr::THRUST_ROWS..vr::THRUST_ROWS + MAX_STAGES as u32).contains(&r) => {
                 Ok(self.buffer.stages[(r - vr::THRUST_ROWS) as usize].thrust_rows as i32)
             }
-            _ => Err(format!("no Integer variable {r}")),
+            _ => Err(format!("no Integer variable {r}").into()),
         }
     }
 }

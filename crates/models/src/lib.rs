@@ -22,8 +22,8 @@ macro_rules! fmi_state_as_json {
         fn encode_state(state: &$snapshot, out: &mut Vec<u8>) {
             serde_json::to_writer(out, state).expect("serialisable snapshot");
         }
-        fn decode_state(bytes: &[u8]) -> Result<$snapshot, String> {
-            serde_json::from_slice(bytes).map_err(|e| format!(concat!("not ", $what, " state: {}"), e))
+        fn decode_state(bytes: &[u8]) -> Result<$snapshot, fmi2_export::ModelError> {
+            serde_json::from_slice(bytes).map_err(|e| fmi2_export::ModelError::Other(format!(concat!("not ", $what, " state: {}"), e)))
         }
     };
 }

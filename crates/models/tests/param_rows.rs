@@ -2,8 +2,8 @@
 //! field: a value written through one row is read back by that row and by no other, and the
 //! value reference answers through the model's `get_real`/`set_real` the same way.
 
-use fmi2_export::params::RealParam;
-use fmi2_export::{FmiModel, InstantiateContext};
+use fmi2_export::params::{RealParam, Refusal};
+use fmi2_export::{FmiModel, InstantiateContext, ModelError};
 use launcher_models::attitude_controller::{AttitudeControllerFmu, PARAM_GROUPS};
 use launcher_models::launcher_plant::params::REAL_PARAM_ROWS;
 use launcher_models::launcher_plant::LauncherPlantFmu;
@@ -31,9 +31,17 @@ fn check_rows<M: FmiModel>(rows: &[&RealParam<M>]) {
                 assert_eq!((other.get)(&m).to_bits(), before[j].to_bits(), "setting {} changed {}", row.name, other.name);
             }
         }
-        let e = m.set_real(row.value_reference, row.max * 2.0 + 1.0).unwrap_err();
-        assert!(e.starts_with(&format!("{}: ", row.name)) && e.contains("outside its range"), "{e}");
-        assert_eq!(e.matches(row.name).count(), 1, "the name appears once: {e}");
+        let bad = row.max * 2.0 + 1.0;
+        match m.set_real(row.value_reference, bad).unwrap_err() {
+            ModelError::Param(e) => {
+                assert_eq!((e.variable.as_str(), e.value), (row.name, bad));
+                assert_eq!(e.reason, Refusal::OutOfRange { min: row.min, max: row.max });
+                let text = e.to_string();
+                assert!(text.starts_with(&format!("{}: ", row.name)) && text.contains("outside its range"), "{text}");
+                assert_eq!(text.matches(row.name).count(), 1, "the name appears once: {text}");
+            }
+            other => panic!("{}: not a parameter error: {other}", row.name),
+        }
         assert_eq!((row.get)(&m), v, "a refused value leaves {}", row.name);
     }
 }

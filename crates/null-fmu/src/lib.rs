@@ -8,7 +8,7 @@
 //! (5000/6000); an output reads the input of the same index.
 #![allow(unsafe_code)] // export_fmi2! generates the extern "C" entry points
 
-use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, StepOutcome, Variable};
+use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, ModelError, StepOutcome, Variable};
 
 pub const N_REAL: u32 = 64;
 pub const N_INT: u32 = 4;
@@ -62,44 +62,44 @@ impl FmiModel for NullFmu {
         &[]
     }
 
-    fn instantiate(_ctx: &InstantiateContext) -> Result<Self, String> {
+    fn instantiate(_ctx: &InstantiateContext) -> Result<Self, ModelError> {
         Ok(NullFmu { real: [0.0; N_REAL as usize], int: [0; N_INT as usize], boolean: [false; N_BOOL as usize] })
     }
 
-    fn get_real(&self, r: u32) -> Result<f64, String> {
-        index(r, OUT_REAL, N_REAL).or(index(r, IN_REAL, N_REAL)).map(|i| self.real[i]).ok_or_else(|| format!("no Real {r}"))
+    fn get_real(&self, r: u32) -> Result<f64, ModelError> {
+        index(r, OUT_REAL, N_REAL).or(index(r, IN_REAL, N_REAL)).map(|i| self.real[i]).ok_or_else(|| format!("no Real {r}").into())
     }
-    fn set_real(&mut self, r: u32, value: f64) -> Result<(), String> {
+    fn set_real(&mut self, r: u32, value: f64) -> Result<(), ModelError> {
         let i = index(r, IN_REAL, N_REAL).ok_or_else(|| format!("Real {r} cannot be set"))?;
         self.real[i] = value;
         Ok(())
     }
-    fn get_integer(&self, r: u32) -> Result<i32, String> {
-        index(r, OUT_INT, N_INT).or(index(r, IN_INT, N_INT)).map(|i| self.int[i]).ok_or_else(|| format!("no Integer {r}"))
+    fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
+        index(r, OUT_INT, N_INT).or(index(r, IN_INT, N_INT)).map(|i| self.int[i]).ok_or_else(|| format!("no Integer {r}").into())
     }
-    fn set_integer(&mut self, r: u32, value: i32) -> Result<(), String> {
+    fn set_integer(&mut self, r: u32, value: i32) -> Result<(), ModelError> {
         let i = index(r, IN_INT, N_INT).ok_or_else(|| format!("Integer {r} cannot be set"))?;
         self.int[i] = value;
         Ok(())
     }
-    fn get_boolean(&self, r: u32) -> Result<bool, String> {
-        index(r, OUT_BOOL, N_BOOL).or(index(r, IN_BOOL, N_BOOL)).map(|i| self.boolean[i]).ok_or_else(|| format!("no Boolean {r}"))
+    fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
+        index(r, OUT_BOOL, N_BOOL).or(index(r, IN_BOOL, N_BOOL)).map(|i| self.boolean[i]).ok_or_else(|| format!("no Boolean {r}").into())
     }
-    fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), String> {
+    fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), ModelError> {
         let i = index(r, IN_BOOL, N_BOOL).ok_or_else(|| format!("Boolean {r} cannot be set"))?;
         self.boolean[i] = value;
         Ok(())
     }
-    fn get_string(&self, r: u32) -> Result<&str, String> {
-        Err(format!("no String {r}"))
+    fn get_string(&self, r: u32) -> Result<&str, ModelError> {
+        Err(format!("no String {r}").into())
     }
-    fn set_string(&mut self, r: u32, _value: &str) -> Result<(), String> {
-        Err(format!("no String {r}"))
+    fn set_string(&mut self, r: u32, _value: &str) -> Result<(), ModelError> {
+        Err(format!("no String {r}").into())
     }
-    fn enter_initialization(&mut self, _start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), String> {
+    fn enter_initialization(&mut self, _start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), ModelError> {
         Ok(())
     }
-    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), String> {
+    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
         Ok(())
     }
     fn do_step(&mut self, _t: f64, _h: f64, _log: &mut Logger) -> StepOutcome {
