@@ -12,6 +12,7 @@
 use crate::control::{ascending_law, injection_law, roll_only_law, Gains, LoopInputs};
 use crate::frames::{GeographicAngles, StartAngles};
 use crate::guidance::{DesiredAngles, Guidance, GuidanceInputs, GuidanceOutput, GuidanceParams, InjectionLaw, LawKind, Phase};
+use crate::validation::InvalidParameter;
 use crate::vehicle::actuators::{Commands, Deflections};
 
 /// All controller parameters.
@@ -62,13 +63,17 @@ pub fn default_gains() -> Gains {
 }
 
 impl ControllerParams {
-    pub fn validate(&self) -> Result<(), String> {
+    /// Checks every parameter; the error names it as its FMU variable.
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
         self.guidance.validate()?;
-        self.ascent_gains.validate().map_err(|e| e.replacen("control.", "control.ascent.", 1))?;
-        self.injection_gains.validate().map_err(|e| e.replacen("control.", "control.injection.", 1))?;
+        self.ascent_gains.validate().map_err(|e| e.renamed("control.", "control.ascent."))?;
+        self.injection_gains.validate().map_err(|e| e.renamed("control.", "control.injection."))?;
         for (i, s) in self.stage_gain_scale.iter().enumerate() {
             if !s.is_finite() || *s < 0.0 {
-                return Err(format!("control.stage_gain_scale[{}]: must be finite and non-negative (got {s})", i + 1));
+                return Err(InvalidParameter::new(
+                    format!("control.stage_gain_scale[{}]", i + 1),
+                    format!("must be finite and non-negative (got {s})"),
+                ));
             }
         }
         Ok(())
@@ -147,14 +152,20 @@ impl Controller {
 
     /// One sample: guidance, then the phase's command law. Injection law 2 needs the
     /// navigation inputs; the error names the missing or bad input.
-    pub fn try_sample(&mut self, m: &ControllerInputs, navigation: Option<&NavigationInputs>) -> Result<ControllerOutputs, String> {
+    pub fn try_sample(&mut self, m: &ControllerInputs, navigation: Option<&NavigationInputs>) -> Result<ControllerOutputs, InvalidParameter> {
         let semi_major_axis_m = match (self.params.guidance.injection_law, navigation) {
             (InjectionLaw::TimedRaise, _) => None,
             (InjectionLaw::ClosedLoop, None) => {
-                return Err("orbit.semi_major_axis: injection law 2 (guidance.injection_law) needs the semi-major axis input".into())
+                return Err(InvalidParameter::new(
+                    "orbit.semi_major_axis",
+                    "injection law 2 (guidance.injection_law) needs the semi-major axis input",
+                ))
             }
             (InjectionLaw::ClosedLoop, Some(n)) if !n.semi_major_axis_m.is_finite() => {
-                return Err(format!("orbit.semi_major_axis: must be finite (got {})", n.semi_major_axis_m))
+                return Err(InvalidParameter::new(
+                    "orbit.semi_major_axis",
+                    format!("must be finite (got {})", n.semi_major_axis_m),
+                ))
             }
             (InjectionLaw::ClosedLoop, Some(n)) => Some(n.semi_major_axis_m),
         };
@@ -284,11 +295,11 @@ mod tests {
         let m = pitch_over_inputs();
         let mut c = Controller::new(params);
         assert_eq!(
-            c.try_sample(&m, None).unwrap_err(),
+            c.try_sample(&m, None).unwrap_err().to_string(),
             "orbit.semi_major_axis: injection law 2 (guidance.injection_law) needs the semi-major axis input"
         );
         let nan = NavigationInputs { semi_major_axis_m: f64::NAN };
-        assert_eq!(c.try_sample(&m, Some(&nan)).unwrap_err(), "orbit.semi_major_axis: must be finite (got NaN)");
+        assert_eq!(c.try_sample(&m, Some(&nan)).unwrap_err().to_string(), "orbit.semi_major_axis: must be finite (got NaN)");
         let before = c;
         assert_eq!(c.sample(&m), before.outputs);
         assert_eq!(c, before, "no sample taken");

@@ -85,8 +85,8 @@
 use nalgebra::Vector3;
 
 use crate::environment::constants::EARTH_EQUATORIAL_RADIUS_M;
-
-use crate::frames::{body_from_geographic, body_from_start, start_from_geographic, GeographicAngles, StartAngles};
+use crate::frames::{body_from_geographic, body_from_start, start_from_geographic, wrap_pi, GeographicAngles, StartAngles};
+use crate::validation::InvalidParameter;
 
 /// The end-of-mission test arms once the eccentricity is below this in the circularisation.
 pub const CUTOFF_WINDOW_ECCENTRICITY: f64 = 0.05;
@@ -178,11 +178,11 @@ impl InjectionLaw {
     }
 
     /// The law of an FMU Integer value; the error names the parameter.
-    pub fn from_index(i: i32) -> Result<InjectionLaw, String> {
+    pub fn from_index(i: i32) -> Result<InjectionLaw, InvalidParameter> {
         match i {
             1 => Ok(InjectionLaw::TimedRaise),
             2 => Ok(InjectionLaw::ClosedLoop),
-            _ => Err(format!("guidance.injection_law: must be 1 (the paper's timed raise) or 2 (closed loop on the target orbit) (got {i})")),
+            _ => Err(InvalidParameter::new("guidance.injection_law", format!("must be 1 (the paper's timed raise) or 2 (closed loop on the target orbit) (got {i})"))),
         }
     }
 }
@@ -303,7 +303,7 @@ impl Default for GuidanceParams {
 
 impl GuidanceParams {
     /// Checks the parameters; the error names the parameter (as its FMU variable).
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
         let all = [
             ("guidance.t1", self.t1_s),
             ("guidance.t2", self.t2_s),
@@ -329,80 +329,80 @@ impl GuidanceParams {
         ];
         for (name, v) in all {
             if !v.is_finite() {
-                return Err(format!("{name}: must be finite (got {v})"));
+                return Err(InvalidParameter::new(name, format!("must be finite (got {v})")));
             }
         }
         if self.t1_s < 0.0 {
-            return Err(format!("guidance.t1: must not be negative (got {})", self.t1_s));
+            return Err(InvalidParameter::new("guidance.t1", format!("must not be negative (got {})", self.t1_s)));
         }
         if self.t2_s <= self.t1_s {
-            return Err(format!("guidance.t2: must be after guidance.t1 = {} s (got {})", self.t1_s, self.t2_s));
+            return Err(InvalidParameter::new("guidance.t2", format!("must be after guidance.t1 = {} s (got {})", self.t1_s, self.t2_s)));
         }
         for (name, v) in [("guidance.delta1", self.delta1_s), ("guidance.delta2", self.delta2_s), ("guidance.delta3", self.delta3_s)] {
             if v < 0.0 {
-                return Err(format!("{name}: must not be negative (got {v})"));
+                return Err(InvalidParameter::new(name, format!("must not be negative (got {v})")));
             }
         }
         for (name, v) in [("guidance.theta0", self.theta0_rad), ("guidance.theta1", self.theta1_rad)] {
             if !(0.0..=std::f64::consts::FRAC_PI_2 + 1e-12).contains(&v) {
-                return Err(format!("{name}: must be within [0, 90] deg (got {} deg)", v.to_degrees()));
+                return Err(InvalidParameter::new(name, format!("must be within [0, 90] deg (got {} deg)", v.to_degrees())));
             }
         }
         if !(0.0..=std::f64::consts::PI).contains(&self.target_inclination_rad) {
-            return Err(format!(
-                "guidance.target_inclination: must be within [0, 180] deg (got {} deg)",
+            return Err(InvalidParameter::new("guidance.target_inclination", format!(
+                "must be within [0, 180] deg (got {} deg)",
                 self.target_inclination_rad.to_degrees()
-            ));
+            )));
         }
         if self.site_latitude_rad.abs() >= 89f64.to_radians() {
-            return Err(format!("guidance.site_latitude: must be within +-89 deg (got {} deg)", self.site_latitude_rad.to_degrees()));
+            return Err(InvalidParameter::new("guidance.site_latitude", format!("must be within +-89 deg (got {} deg)", self.site_latitude_rad.to_degrees())));
         }
         if self.launch_azimuth_rad.abs() > std::f64::consts::PI {
-            return Err(format!("guidance.launch_azimuth: must be within +-180 deg (got {} deg)", self.launch_azimuth_rad.to_degrees()));
+            return Err(InvalidParameter::new("guidance.launch_azimuth", format!("must be within +-180 deg (got {} deg)", self.launch_azimuth_rad.to_degrees())));
         }
         if !(MIN_TARGET_ALTITUDE_M..=MAX_TARGET_ALTITUDE_M).contains(&self.target_altitude_m) {
-            return Err(format!(
-                "guidance.target_altitude: must be within [{}, {}] km (got {} km)",
+            return Err(InvalidParameter::new("guidance.target_altitude", format!(
+                "must be within [{}, {}] km (got {} km)",
                 MIN_TARGET_ALTITUDE_M / 1e3,
                 MAX_TARGET_ALTITUDE_M / 1e3,
                 self.target_altitude_m / 1e3
-            ));
+            )));
         }
         if self.k3 < 0.0 {
-            return Err(format!("guidance.k3: must not be negative (got {})", self.k3));
+            return Err(InvalidParameter::new("guidance.k3", format!("must not be negative (got {})", self.k3)));
         }
         if !(self.cutoff_eccentricity > 0.0 && self.cutoff_eccentricity < 1.0) {
-            return Err(format!("guidance.cutoff_eccentricity: must be in (0, 1) (got {})", self.cutoff_eccentricity));
+            return Err(InvalidParameter::new("guidance.cutoff_eccentricity", format!("must be in (0, 1) (got {})", self.cutoff_eccentricity)));
         }
         if !(self.terminal_eccentricity > self.cutoff_eccentricity && self.terminal_eccentricity < 1.0) {
-            return Err(format!(
-                "guidance.terminal_eccentricity: must be in (guidance.cutoff_eccentricity = {}, 1) (got {})",
+            return Err(InvalidParameter::new("guidance.terminal_eccentricity", format!(
+                "must be in (guidance.cutoff_eccentricity = {}, 1) (got {})",
                 self.cutoff_eccentricity, self.terminal_eccentricity
-            ));
+            )));
         }
         if self.coast_thrust_threshold_n < 0.0 {
-            return Err(format!("guidance.coast_thrust_threshold: must not be negative (got {})", self.coast_thrust_threshold_n));
+            return Err(InvalidParameter::new("guidance.coast_thrust_threshold", format!("must not be negative (got {})", self.coast_thrust_threshold_n)));
         }
         if !(self.max_injection_pitch_rad > 0.0 && self.max_injection_pitch_rad <= std::f64::consts::FRAC_PI_2) {
-            return Err(format!(
-                "guidance.max_injection_pitch: must be in (0, 90] deg (got {} deg)",
+            return Err(InvalidParameter::new("guidance.max_injection_pitch", format!(
+                "must be in (0, 90] deg (got {} deg)",
                 self.max_injection_pitch_rad.to_degrees()
-            ));
+            )));
         }
         if self.pitch_over_incidence_gain_scale < 0.0 {
-            return Err(format!(
-                "guidance.pitch_over_incidence_gain_scale: must not be negative (got {})",
+            return Err(InvalidParameter::new("guidance.pitch_over_incidence_gain_scale", format!(
+                "must not be negative (got {})",
                 self.pitch_over_incidence_gain_scale
-            ));
+            )));
         }
         if self.injection_sideslip_gain_scale < 0.0 {
-            return Err(format!(
-                "guidance.injection_sideslip_gain_scale: must not be negative (got {})",
+            return Err(InvalidParameter::new("guidance.injection_sideslip_gain_scale", format!(
+                "must not be negative (got {})",
                 self.injection_sideslip_gain_scale
-            ));
+            )));
         }
         if self.blend_time_s < 0.0 {
-            return Err(format!("guidance.blend_time: must not be negative (got {})", self.blend_time_s));
+            return Err(InvalidParameter::new("guidance.blend_time", format!("must not be negative (got {})", self.blend_time_s)));
         }
         Ok(())
     }
@@ -738,15 +738,6 @@ fn measured_angles(law: LawKind, m: &GuidanceInputs) -> DesiredAngles {
     }
 }
 
-/// Wraps an angle to (-pi, pi].
-pub fn wrap_pi(a: f64) -> f64 {
-    let two_pi = std::f64::consts::TAU;
-    let mut x = (a + std::f64::consts::PI).rem_euclid(two_pi) - std::f64::consts::PI;
-    if x <= -std::f64::consts::PI {
-        x += two_pi;
-    }
-    x
-}
 
 #[cfg(test)]
 mod tests {
@@ -768,7 +759,7 @@ mod tests {
             assert_eq!(g.update(&p, &inputs(t, 2e5, 1)).incidence_gain_scale, want, "t = {t}");
         }
         let bad = GuidanceParams { pitch_over_incidence_gain_scale: -0.1, ..GuidanceParams::default() };
-        assert_eq!(bad.validate().unwrap_err(), "guidance.pitch_over_incidence_gain_scale: must not be negative (got -0.1)");
+        assert_eq!(bad.validate().unwrap_err().to_string(), "guidance.pitch_over_incidence_gain_scale: must not be negative (got -0.1)");
     }
 
     #[test]
@@ -1077,7 +1068,7 @@ mod tests {
         assert_eq!(out.desired.pitch_rad, held);
         // A terminal eccentricity not above the cut-off one is refused, by name.
         let bad = GuidanceParams { terminal_eccentricity: 3e-4, ..GuidanceParams::default() };
-        assert!(bad.validate().unwrap_err().starts_with("guidance.terminal_eccentricity: must be in (guidance.cutoff_eccentricity"));
+        assert!(bad.validate().unwrap_err().to_string().starts_with("guidance.terminal_eccentricity: must be in (guidance.cutoff_eccentricity"));
     }
 
     /// Injection law 2: the raise (31) ends when the apogee radius a (1 + e) reaches the
@@ -1115,23 +1106,23 @@ mod tests {
         // The Integer parameter and the target altitude are checked by name.
         assert_eq!(InjectionLaw::from_index(2), Ok(InjectionLaw::ClosedLoop));
         assert_eq!(
-            InjectionLaw::from_index(3).unwrap_err(),
+            InjectionLaw::from_index(3).unwrap_err().to_string(),
             "guidance.injection_law: must be 1 (the paper's timed raise) or 2 (closed loop on the target orbit) (got 3)"
         );
         let bad = GuidanceParams { target_altitude_m: 100e3, ..p };
-        assert_eq!(bad.validate().unwrap_err(), "guidance.target_altitude: must be within [150, 2000] km (got 100 km)");
+        assert_eq!(bad.validate().unwrap_err().to_string(), "guidance.target_altitude: must be within [150, 2000] km (got 100 km)");
         let bad = GuidanceParams { target_altitude_m: f64::NAN, ..p };
-        assert!(bad.validate().unwrap_err().starts_with("guidance.target_altitude: must be finite"));
+        assert!(bad.validate().unwrap_err().to_string().starts_with("guidance.target_altitude: must be finite"));
     }
 
     #[test]
     fn parameters_are_validated_with_their_names() {
         let p = GuidanceParams { t2_s: 1.0, ..GuidanceParams::default() };
-        assert!(p.validate().unwrap_err().starts_with("guidance.t2:"));
+        assert!(p.validate().unwrap_err().to_string().starts_with("guidance.t2:"));
         let p = GuidanceParams { k3: f64::NAN, ..GuidanceParams::default() };
-        assert!(p.validate().unwrap_err().starts_with("guidance.k3: must be finite"));
+        assert!(p.validate().unwrap_err().to_string().starts_with("guidance.k3: must be finite"));
         let p = GuidanceParams { cutoff_eccentricity: 0.0, ..GuidanceParams::default() };
-        assert!(p.validate().unwrap_err().starts_with("guidance.cutoff_eccentricity"));
+        assert!(p.validate().unwrap_err().to_string().starts_with("guidance.cutoff_eccentricity"));
         assert!(GuidanceParams::default().validate().is_ok());
     }
 }

@@ -26,7 +26,7 @@ use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
-use microlauncher::fmi::types::*;
+use fmi2_export::types::*;
 use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
 
@@ -160,7 +160,7 @@ impl fmt::Display for VarType {
 }
 
 /// `causality` of a scalar variable: the FMI layer's own type.
-pub use microlauncher::fmi::Causality;
+pub use fmi2_export::Causality;
 
 /// One `ScalarVariable`.
 #[derive(Clone, Debug, PartialEq)]

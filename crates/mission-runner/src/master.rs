@@ -21,7 +21,7 @@
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
-use microlauncher::fmi::types::*;
+use fmi2_export::types::*;
 pub use microlauncher::mission::{Coupling, REFERENCE_STEP_S};
 use microlauncher::mission::{Sample, Summary};
 

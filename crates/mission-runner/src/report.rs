@@ -286,7 +286,7 @@ pub fn summary_json(r: &RunResult, info: &RunInfo) -> Result<String, serde_json:
 mod tests {
     use super::*;
     use crate::fmu::CallError;
-    use microlauncher::fmi::types::fmi2Status;
+    use fmi2_export::types::fmi2Status;
     use microlauncher::mission::Summary;
     use serde_json::{json, Value as Json};
 

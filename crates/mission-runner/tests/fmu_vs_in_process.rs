@@ -276,7 +276,7 @@ fn index_time_passes_k_h_as_the_communication_points() {
 /// of the call that failed: call, status and the log line, text intact.
 #[test]
 fn a_refused_parameter_is_a_call_error_with_the_fmus_message() {
-    use microlauncher::fmi::types::fmi2Status;
+    use fmi2_export::types::fmi2Status;
     use mission_runner::fmu::{FmuError, Instance};
     let tmp = TempDir::new("mission-runner-log").unwrap();
     let plant = Fmu::open(&fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant")).unwrap();
