@@ -17,8 +17,22 @@
 //! parameters 400-405; `vehicle.file` 450; mass table 1000 + 5 row + column; stage k
 //! (0-based) 2000 + 100 k: thrust table + 2 row + column, scalars + 90 + j; aerodynamic
 //! Mach breakpoints 3000 + row, coefficient c at 3100 + 16 c + row.
+//!
+//! Split by concern: this file holds the value references, the model struct, the
+//! `FmiModel` impl (variables, get/set dispatch, stepping) and the configuration;
+//! [`params`] the scalar parameter rows, `outputs` the output table and values,
+//! `vehicle_cells` the vehicle-table parameters and the validation path names, `state` the
+//! FMU state.
 
 pub mod params;
+mod outputs;
+mod state;
+mod vehicle_cells;
+
+pub use outputs::OUTPUTS;
+pub use state::Snapshot;
+pub use vehicle_cells::fmi_name_of_vehicle_path;
+use vehicle_cells::*;
 
 use fmi2_export::params::check_range;
 use params::{ScalarParams, VehicleScalars, REAL_PARAM_ROWS};
@@ -57,69 +71,6 @@ pub mod vr {
     pub const AERO_COEF: u32 = 3100;
 }
 
-/// Real outputs: name, unit, description. Value reference 100 + index.
-pub const OUTPUTS: [(&str, &str, &str); 39] = [
-    ("altitude", "m", "Altitude above the equatorial radius"),
-    ("speed", "m/s", "Earth-relative speed V"),
-    ("mach", "1", "Mach number"),
-    ("dynamic_pressure", "Pa", "Dynamic pressure"),
-    ("mass", "kg", "Vehicle mass"),
-    ("climb_angle", "rad", "Climb angle gamma (Fig. 5 'ga')"),
-    // The 19 values the AttitudeController reads, in the order of its inputs (vr 106-124):
-    // a master passes them to the controller as one consecutive block, as read.
-    ("attitude.start.roll", "rad", "Start-frame roll phi, relation (13) (Fig. 7 'fi')"),
-    ("attitude.start.yaw", "rad", "Start-frame yaw psi, relation (13) (Fig. 6 'ps')"),
-    ("attitude.start.pitch", "rad", "Start-frame pitch theta, relation (13) (Fig. 5 'Te')"),
-    ("attitude.geographic.roll", "rad", "Geographic roll phi_g, relation (19)"),
-    ("attitude.geographic.yaw", "rad", "Geographic yaw (heading) psi_g, positive towards west, relation (19)"),
-    ("attitude.geographic.pitch", "rad", "Geographic pitch theta_g above the horizon, relation (19)"),
-    ("rates.p", "rad/s", "Roll rate p (inertial, body axes) (Fig. 7 'p')"),
-    ("rates.q", "rad/s", "Body rate q about y (yaw channel)"),
-    ("rates.r", "rad/s", "Body rate r about z (pitch channel)"),
-    ("aero.alpha", "rad", "Incidence alpha, relation (24) (Fig. 5 'alfa')"),
-    ("aero.beta", "rad", "Sideslip beta*, relation (24) (Fig. 6 'beta')"),
-    ("actuator.delta_l", "1", "Equivalent roll RCS deflection delta_l (Fig. 7 'dl')"),
-    ("actuator.delta_m", "rad", "Yaw-channel thrust deflection delta_m (Fig. 6 'dm')"),
-    ("actuator.delta_n", "rad", "Pitch-channel thrust deflection delta_n (Fig. 5 'dn')"),
-    ("orbit.eccentricity", "1", "Osculating eccentricity"),
-    ("orbit.inclination", "rad", "Osculating inclination"),
-    ("orbit.eccentric_anomaly", "rad", "Osculating eccentric anomaly (psi of relations 31-32)"),
-    ("track_angle", "rad", "Track angle chi, positive from north towards west (Fig. 6 'hi')"),
-    ("thrust", "N", "Main-engine thrust after the ambient-pressure correction"),
-    // The others.
-    ("aero.bank", "rad", "Aerodynamic bank angle mu, relation (24)"),
-    ("orbit.semi_major_axis", "m", "Osculating semi-major axis"),
-    ("orbit.perigee_altitude", "m", "Osculating perigee altitude above the equatorial radius"),
-    ("orbit.apogee_altitude", "m", "Osculating apogee altitude above the equatorial radius (1e30 for an open orbit)"),
-    ("latitude", "rad", "Geocentric latitude"),
-    ("longitude", "rad", "Earth-fixed longitude"),
-    ("propellant_remaining", "kg", "Propellant left in the stage the vehicle is on"),
-    ("axial_acceleration", "m/s2", "Non-gravitational acceleration along the body axis"),
-    ("position_eci.x", "m", "Inertial position, x"),
-    ("position_eci.y", "m", "Inertial position, y"),
-    ("position_eci.z", "m", "Inertial position, z (Earth's axis)"),
-    ("velocity_eci.x", "m/s", "Inertial velocity, x"),
-    ("velocity_eci.y", "m/s", "Inertial velocity, y"),
-    ("velocity_eci.z", "m/s", "Inertial velocity, z"),
-];
-
-/// Columns of the mass table.
-const MASS_COLUMNS: [(&str, &str, &str); 5] = [
-    ("time", "s", "time since lift-off"),
-    ("mass", "kg", "mass"),
-    ("x_cg", "m", "centre of mass, distance from the nose"),
-    ("roll_inertia", "kg.m2", "roll moment of inertia A"),
-    ("transverse_inertia", "kg.m2", "transverse moment of inertia B = C"),
-];
-
-/// Scalars of each stage.
-const STAGE_SCALARS: [(&str, &str, &str, f64, f64); 4] = [
-    ("nozzle_exit_area", "m2", "nozzle exit area A_e (thrust loss p_a A_e)", 0.0, 100.0),
-    ("nozzle_exit_x", "m", "nozzle exit, distance from the nose (thrust arm)", -1e3, 1e3),
-    ("propellant", "kg", "loaded propellant", 0.0, 1e7),
-    ("isp", "s", "vacuum specific impulse", 1.0, 1e4),
-];
-
 /// The plant FMU model.
 #[derive(Clone, Debug)]
 pub struct LauncherPlantFmu {
@@ -155,31 +106,6 @@ fn next_plant_generation() -> u64 {
     NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
-/// What a plant FMU state holds (serialised as JSON).
-#[derive(Clone, Serialize, Deserialize)]
-pub struct Snapshot {
-    vehicle: VehicleParams,
-    real_params: Vec<f64>,
-    gravity_model: i32,
-    vehicle_file: String,
-    commands: [f64; 3],
-    cutoff_input: bool,
-    time_s: f64,
-    plant: Option<PlantSnapshot>,
-    failure: Option<String>,
-    /// The plant it was taken from; not serialised (0 after a deserialisation).
-    #[serde(skip)]
-    plant_generation: u64,
-}
-
-#[derive(Clone, Serialize, Deserialize)]
-struct PlantSnapshot {
-    time_s: f64,
-    state: Vec<f64>,
-    commands: [f64; 3],
-    cut_off_at_s: Option<f64>,
-}
-
 fn gravity_from_index(i: i32) -> Option<GravityModel> {
     match i {
         0 => Some(GravityModel::None),
@@ -191,169 +117,6 @@ fn gravity_from_index(i: i32) -> Option<GravityModel> {
 
 
 
-
-/// A cell of the vehicle tables (0-based indices).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Cell {
-    Mass { row: usize, col: usize },
-    Thrust { stage: usize, row: usize, col: usize },
-    StageScalar { stage: usize, j: usize },
-    Mach { row: usize },
-    Coefficient { c: usize, row: usize },
-}
-
-impl Cell {
-    /// The cell behind a value reference, if it is one.
-    fn from_vr(r: u32) -> Option<Cell> {
-        if (vr::MASS_TABLE..vr::MASS_TABLE + 5 * MAX_MASS_ROWS as u32).contains(&r) {
-            let k = (r - vr::MASS_TABLE) as usize;
-            return Some(Cell::Mass { row: k / 5, col: k % 5 });
-        }
-        if (vr::STAGE_BASE..vr::STAGE_BASE + 100 * MAX_STAGES as u32).contains(&r) {
-            let k = (r - vr::STAGE_BASE) as usize;
-            let (stage, j) = (k / 100, k % 100);
-            if j < 2 * MAX_THRUST_ROWS {
-                return Some(Cell::Thrust { stage, row: j / 2, col: j % 2 });
-            }
-            let j = j.checked_sub(vr::STAGE_SCALARS as usize)?;
-            return (j < STAGE_SCALARS.len()).then_some(Cell::StageScalar { stage, j });
-        }
-        if (vr::AERO_MACH..vr::AERO_MACH + MAX_MACH_ROWS as u32).contains(&r) {
-            return Some(Cell::Mach { row: (r - vr::AERO_MACH) as usize });
-        }
-        if (vr::AERO_COEF..vr::AERO_COEF + 16 * AERO_COEFFICIENTS.len() as u32).contains(&r) {
-            let k = (r - vr::AERO_COEF) as usize;
-            let (c, row) = (k / 16, k % 16);
-            return (row < MAX_MACH_ROWS).then_some(Cell::Coefficient { c, row });
-        }
-        None
-    }
-
-    fn vr(self) -> u32 {
-        match self {
-            Cell::Mass { row, col } => vr::MASS_TABLE + (5 * row + col) as u32,
-            Cell::Thrust { stage, row, col } => vr::STAGE_BASE + (100 * stage + 2 * row + col) as u32,
-            Cell::StageScalar { stage, j } => vr::STAGE_BASE + (100 * stage) as u32 + vr::STAGE_SCALARS + j as u32,
-            Cell::Mach { row } => vr::AERO_MACH + row as u32,
-            Cell::Coefficient { c, row } => vr::AERO_COEF + (16 * c + row) as u32,
-        }
-    }
-
-    /// Every cell, in value-reference order.
-    fn all() -> impl Iterator<Item = Cell> {
-        let mass = (0..MAX_MASS_ROWS).flat_map(|row| (0..5).map(move |col| Cell::Mass { row, col }));
-        let stages = (0..MAX_STAGES).flat_map(|stage| {
-            (0..MAX_THRUST_ROWS)
-                .flat_map(move |row| (0..2).map(move |col| Cell::Thrust { stage, row, col }))
-                .chain((0..STAGE_SCALARS.len()).map(move |j| Cell::StageScalar { stage, j }))
-        });
-        let mach = (0..MAX_MACH_ROWS).map(|row| Cell::Mach { row });
-        let coef = (0..AERO_COEFFICIENTS.len()).flat_map(|c| (0..MAX_MACH_ROWS).map(move |row| Cell::Coefficient { c, row }));
-        mass.chain(stages).chain(mach).chain(coef)
-    }
-
-    /// Name, unit, description and range.
-    fn meta(self) -> (String, &'static str, String, f64, f64) {
-        match self {
-            Cell::Mass { row, col } => {
-                let (n, unit, what) = MASS_COLUMNS[col];
-                (format!("vehicle.mass_table[{}].{n}", row + 1), unit, format!("Mass table row {}: {what} (Fig. 2)", row + 1), -1e9, 1e9)
-            }
-            Cell::Thrust { stage, row, col } => {
-                let (n, unit, what) = if col == 0 { ("time", "s", "time since lift-off") } else { ("thrust_vac", "N", "vacuum thrust (Fig. 3)") };
-                (
-                    format!("vehicle.stage[{}].thrust_table[{}].{n}", stage + 1, row + 1),
-                    unit,
-                    format!("Stage {} thrust table row {}: {what}", stage + 1, row + 1),
-                    -1e9,
-                    1e9,
-                )
-            }
-            Cell::StageScalar { stage, j } => {
-                let (n, unit, what, min, max) = STAGE_SCALARS[j];
-                (format!("vehicle.stage[{}].{n}", stage + 1), unit, format!("Stage {}: {what}", stage + 1), min, max)
-            }
-            Cell::Mach { row } => {
-                (format!("vehicle.aero.mach[{}]", row + 1), "1", format!("Aerodynamic tables: Mach breakpoint {}", row + 1), 0.0, 1e3)
-            }
-            Cell::Coefficient { c, row } => (
-                format!("vehicle.aero.{}[{}]", AERO_COEFFICIENTS[c], row + 1),
-                "1",
-                format!("Relation (10) coefficient {} at Mach breakpoint {} (body axes, about the moment reference point)", AERO_COEFFICIENTS[c], row + 1),
-                -1e9,
-                1e9,
-            ),
-        }
-    }
-}
-
-/// The FMI variable name for a path of [`VehicleParams::validate`]'s errors (0-based JSON
-/// indices and field names) so that a rejected parameter is reported by the name the user
-/// set it with. Paths without an FMI variable (stage names, events) are reported as fields
-/// of the vehicle file.
-pub fn fmi_name_of_vehicle_path(path: &str) -> String {
-    fn split_index(s: &str) -> Option<(&str, usize, &str)> {
-        let open = s.find('[')?;
-        let close = s[open..].find(']')? + open;
-        let i = s[open + 1..close].parse().ok()?;
-        Some((&s[..open], i, &s[close + 1..]))
-    }
-    let field = |f: &str| -> Option<&'static str> {
-        Some(match f {
-            "t_s" => "time",
-            "mass_kg" => "mass",
-            "x_cg_from_nose_m" => "x_cg",
-            "roll_inertia_kg_m2" => "roll_inertia",
-            "transverse_inertia_kg_m2" => "transverse_inertia",
-            "thrust_vac_n" => "thrust_vac",
-            "nozzle_exit_area_m2" => "nozzle_exit_area",
-            "nozzle_exit_from_nose_m" => "nozzle_exit_x",
-            "propellant_kg" => "propellant",
-            "isp_vac_s" => "isp",
-            _ => return None,
-        })
-    };
-    let mapped = (|| -> Option<String> {
-        match path {
-            "actuators.tau_roll_s" => return Some("actuator.tau_roll".into()),
-            "actuators.tau_yaw_s" => return Some("actuator.tau_yaw".into()),
-            "actuators.tau_pitch_s" => return Some("actuator.tau_pitch".into()),
-            "actuators.roll_limit" => return Some("actuator.roll_limit".into()),
-            "actuators.yaw_limit_rad" => return Some("actuator.yaw_limit".into()),
-            "actuators.pitch_limit_rad" => return Some("actuator.pitch_limit".into()),
-            "rcs.thrust_n" => return Some("rcs.thrust".into()),
-            "rcs.arm_m" => return Some("rcs.arm".into()),
-            "aero.reference_area_m2" => return Some("vehicle.aero.reference_area".into()),
-            "aero.reference_length_m" => return Some("vehicle.aero.reference_length".into()),
-            "aero.moment_reference_from_nose_m" => return Some("vehicle.aero.moment_reference_x".into()),
-            "mass_table" => return Some("vehicle.mass_table.rows".into()),
-            "aero.mach" => return Some("vehicle.aero.mach_rows".into()),
-            _ => {}
-        }
-        if let Some(rest) = path.strip_prefix("mass_table") {
-            let (_, i, f) = split_index(rest)?;
-            return Some(format!("vehicle.mass_table[{}].{}", i + 1, field(f.strip_prefix('.')?)?));
-        }
-        if let Some(rest) = path.strip_prefix("stages") {
-            let (_, k, tail) = split_index(rest)?;
-            let tail = tail.strip_prefix('.')?;
-            if let Some(t) = tail.strip_prefix("thrust_table") {
-                if t.is_empty() {
-                    return Some(format!("vehicle.stage[{}].thrust_table.rows", k + 1));
-                }
-                let (_, i, f) = split_index(t)?;
-                return Some(format!("vehicle.stage[{}].thrust_table[{}].{}", k + 1, i + 1, field(f.strip_prefix('.')?)?));
-            }
-            return Some(format!("vehicle.stage[{}].{}", k + 1, field(tail)?));
-        }
-        if let Some(rest) = path.strip_prefix("aero.") {
-            let (name, i, _) = split_index(rest)?;
-            return Some(format!("vehicle.aero.{name}[{}]", i + 1));
-        }
-        None
-    })();
-    mapped.unwrap_or_else(|| format!("vehicle file field '{path}'"))
-}
 
 impl LauncherPlantFmu {
     /// The configuration the parameters describe (not validated).
@@ -389,182 +152,13 @@ impl LauncherPlantFmu {
         Ok(())
     }
 
-    fn output(&self, i: usize) -> f64 {
-        // Before the plant exists (Initialization Mode: every output is an InitialUnknown,
-        // and masters such as libcosim read them there to initialise the controller's
-        // inputs) the outputs are those of the plant the current parameters start at
-        // lift-off; NaN only if the parameters do not make a valid plant.
-        let provisional;
-        let plant = match &self.plant {
-            Some(p) => p,
-            None => {
-                let config = self.config();
-                if config.vehicle.validate().is_err() {
-                    return f64::NAN;
-                }
-                match Plant::new(config) {
-                    Ok(p) => {
-                        provisional = p;
-                        &provisional
-                    }
-                    Err(_) => return f64::NAN,
-                }
-            }
-        };
-        output_of(plant, i)
-    }
-
     /// The command inputs.
     fn commands(&self) -> Commands {
         Commands { u_l: self.commands[0], u_m: self.commands[1], u_n: self.commands[2] }
     }
 
-    /// Recomputes [`LauncherPlantFmu::out`] from the plant (after every change of it).
-    fn refresh_out(&mut self) {
-        // In place, value by value (building the array and moving it in costs a copy).
-        match &self.plant {
-            Some(plant) => {
-                write_outputs(plant, self.out.get_or_insert([0.0; OUTPUTS.len()]));
-                self.discrete_out = [plant.outputs().stage as i32, if plant.cut_off_time_s().is_some() { fmi2True } else { fmi2False }];
-            }
-            None => self.out = None,
-        }
-    }
 }
 
-/// The Real outputs of a plant in [`OUTPUTS`] order.
-fn outputs_of(plant: &Plant) -> [f64; OUTPUTS.len()] {
-    let mut out = [0.0; OUTPUTS.len()];
-    write_outputs(plant, &mut out);
-    out
-}
-
-/// Writes the Real outputs of a plant into `out` in [`OUTPUTS`] order.
-#[inline]
-fn write_outputs(plant: &Plant, out: &mut [f64; OUTPUTS.len()]) {
-    let o = plant.outputs();
-    let s = &o.state;
-    out[0] = o.altitude_m;
-    out[1] = s.speed_m_s;
-    out[2] = o.mach;
-    out[3] = o.dynamic_pressure_pa;
-    out[4] = o.mass_kg;
-    out[5] = s.climb_gamma_rad;
-    out[6] = s.start.roll_phi_rad;
-    out[7] = s.start.yaw_psi_rad;
-    out[8] = s.start.pitch_theta_rad;
-    out[9] = s.geographic.roll_phi_g_rad;
-    out[10] = s.geographic.yaw_psi_g_rad;
-    out[11] = s.geographic.pitch_theta_g_rad;
-    out[12] = s.body_rate_rad_s.x;
-    out[13] = s.body_rate_rad_s.y;
-    out[14] = s.body_rate_rad_s.z;
-    out[15] = s.aero.incidence_alpha_rad;
-    out[16] = s.aero.sideslip_beta_rad;
-    out[17] = s.deflections.roll;
-    out[18] = s.deflections.yaw_m_rad;
-    out[19] = s.deflections.pitch_n_rad;
-    out[20] = o.orbit.eccentricity;
-    out[21] = o.orbit.inclination_rad;
-    out[22] = o.orbit.eccentric_anomaly_rad;
-    out[23] = s.track_chi_rad;
-    out[24] = o.thrust_n;
-    out[25] = s.aero.bank_mu_rad;
-    out[26] = o.orbit.semi_major_axis_m;
-    out[27] = o.orbit.perigee_altitude_m;
-    out[28] = o.orbit.apogee_altitude_m.min(1e30);
-    out[29] = s.latitude_rad;
-    out[30] = s.longitude_rad;
-    out[31] = plant.propellant_remaining_kg();
-    out[32] = o.axial_acceleration_m_s2;
-    out[33] = o.position_eci_m.x;
-    out[34] = o.position_eci_m.y;
-    out[35] = o.position_eci_m.z;
-    out[36] = o.velocity_eci_m_s.x;
-    out[37] = o.velocity_eci_m_s.y;
-    out[38] = o.velocity_eci_m_s.z;
-}
-
-/// Real output `i` ([`OUTPUTS`] order) of a plant (NaN beyond the table).
-fn output_of(plant: &Plant, i: usize) -> f64 {
-    outputs_of(plant).get(i).copied().unwrap_or(f64::NAN)
-}
-
-impl LauncherPlantFmu {
-    /// The value of a table cell.
-    fn cell_value(&self, c: Cell) -> f64 {
-        let b = &self.buffer;
-        match c {
-            Cell::Mass { row, col } => {
-                let m = &b.mass[row];
-                [m.t_s, m.mass_kg, m.x_cg_from_nose_m, m.roll_inertia_kg_m2, m.transverse_inertia_kg_m2][col]
-            }
-            Cell::Thrust { stage, row, col } => {
-                let p = &b.stages[stage].thrust[row];
-                if col == 0 { p.t_s } else { p.thrust_vac_n }
-            }
-            Cell::StageScalar { stage, j } => {
-                let s = &b.stages[stage];
-                [s.nozzle_exit_area_m2, s.nozzle_exit_from_nose_m, s.propellant_kg, s.isp_vac_s][j]
-            }
-            Cell::Mach { row } => b.mach[row],
-            Cell::Coefficient { c, row } => b.coefficients[c][row],
-        }
-    }
-
-    /// The storage of a table cell.
-    fn cell_mut(&mut self, c: Cell) -> &mut f64 {
-        let b = &mut self.buffer;
-        match c {
-            Cell::Mass { row, col } => {
-                let m = &mut b.mass[row];
-                match col {
-                    0 => &mut m.t_s,
-                    1 => &mut m.mass_kg,
-                    2 => &mut m.x_cg_from_nose_m,
-                    3 => &mut m.roll_inertia_kg_m2,
-                    _ => &mut m.transverse_inertia_kg_m2,
-                }
-            }
-            Cell::Thrust { stage, row, col } => {
-                let p = &mut b.stages[stage].thrust[row];
-                if col == 0 { &mut p.t_s } else { &mut p.thrust_vac_n }
-            }
-            Cell::StageScalar { stage, j } => {
-                let s = &mut b.stages[stage];
-                match j {
-                    0 => &mut s.nozzle_exit_area_m2,
-                    1 => &mut s.nozzle_exit_from_nose_m,
-                    2 => &mut s.propellant_kg,
-                    _ => &mut s.isp_vac_s,
-                }
-            }
-            Cell::Mach { row } => &mut b.mach[row],
-            Cell::Coefficient { c, row } => &mut b.coefficients[c][row],
-        }
-    }
-
-    fn snapshot(&self) -> Snapshot {
-        let c = |u: &Commands| [u.u_l, u.u_m, u.u_n];
-        Snapshot {
-            vehicle: self.buffer.to_params(),
-            real_params: REAL_PARAM_ROWS.iter().map(|r| (r.get)(self)).collect(),
-            gravity_model: self.gravity_model,
-            vehicle_file: self.vehicle_file.clone(),
-            commands: self.commands,
-            cutoff_input: self.cutoff_input,
-            time_s: self.time_s,
-            plant: self.plant.as_ref().map(|p| PlantSnapshot {
-                time_s: p.time_s(),
-                state: p.state_vector().iter().copied().collect(),
-                commands: c(&p.commands()),
-                cut_off_at_s: p.cut_off_time_s(),
-            }),
-            failure: self.failure.clone(),
-            plant_generation: self.plant_generation,
-        }
-    }
-}
 
 impl FmiModel for LauncherPlantFmu {
     const MODEL_NAME: &'static str = "LauncherPlant";
@@ -822,7 +416,7 @@ impl LauncherPlantFmu {
         };
         if self.cutoff_input && plant.cut_off_time_s().is_none() {
             plant.cut_off_engine();
-            // Formatted only when delivered: stepping allocates nothing (tests/alloc_free_stepping.rs).
+            // Formatted only when delivered: stepping allocates nothing (crates/models/tests/alloc_free_stepping.rs).
             if log.enabled("logEvents") {
                 log.log("logEvents", &format!("main-engine cut-off at t = {t:.3} s"));
             }
@@ -850,58 +444,6 @@ impl LauncherPlantFmu {
         }
     }
 
-    /// [`FmiModel::load_state`] before the outputs are refreshed.
-    fn restore_state(&mut self, s: &Snapshot) -> Result<(), String> {
-        if s.real_params.len() != REAL_PARAM_ROWS.len() {
-            return Err("LauncherPlant state of another version".into());
-        }
-        // Every field named (a field added later must say what a restore does with it); no
-        // `..Self::fresh()`, which would build the reference vehicle twice for nothing.
-        let mut model = LauncherPlantFmu {
-            resources: self.resources.clone(),
-            buffer: VehicleBuffer::from_params(&s.vehicle).map_err(|e| e.to_string())?,
-            scalars: self.scalars,
-            gravity_model: s.gravity_model,
-            vehicle_file: s.vehicle_file.clone(),
-            commands: s.commands,
-            cutoff_input: s.cutoff_input,
-            plant: None,
-            out: None,
-            discrete_out: [1, fmi2False],
-            time_s: s.time_s,
-            failure: s.failure.clone(),
-            plant_generation: 0,
-        };
-        for (row, v) in REAL_PARAM_ROWS.iter().zip(&s.real_params) {
-            (row.set)(&mut model, *v);
-        }
-        if let Some(p) = &s.plant {
-            if p.state.len() != STATE_LEN {
-                return Err("LauncherPlant state of another version".into());
-            }
-            // A plant is its configuration plus time, state, commands and cut-off (its
-            // frames, tables and pieces are made from the configuration alone, which does
-            // not change once it runs): a state taken from the running plant itself (a
-            // master rolling its instance back) keeps it and restores only those four, the
-            // same plant bit for bit as a new one; any other state (deserialised, or from
-            // before a reset) gets a new plant (`Plant::new` costs about 45 us;
-            // tests/python/test_fmu_state.py compares the two).
-            let keep = s.plant_generation != 0 && s.plant_generation == self.plant_generation && self.plant.is_some();
-            let mut plant = if keep {
-                debug_assert!(self.plant.as_ref().is_some_and(|running| running.config() == &model.config()));
-                model.plant_generation = self.plant_generation;
-                self.plant.take().expect("checked above")
-            } else {
-                model.plant_generation = next_plant_generation();
-                Plant::new(model.config())?
-            };
-            let state = StateVector::from_iterator(p.state.iter().copied());
-            plant.restore(p.time_s, state, Commands { u_l: p.commands[0], u_m: p.commands[1], u_n: p.commands[2] }, p.cut_off_at_s);
-            model.plant = Some(plant);
-        }
-        *self = model;
-        Ok(())
-    }
 }
 
 impl LauncherPlantFmu {
