@@ -498,7 +498,8 @@ impl LauncherPlantFmu {
         match Cell::from_vr(r) {
             Some(c) => {
                 let (name, _, _, min, max) = c.meta();
-                *self.cell_mut(c) = check_range(&name, value, min, max)?;
+                let v = check_range(&name, value, min, max)?;
+                self.set_cell(c, v);
                 Ok(())
             }
             None => Err(format!("Real variable {r} cannot be set").into()),

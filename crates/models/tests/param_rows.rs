@@ -59,3 +59,35 @@ fn controller_rows_own_their_fields() {
     assert_eq!(rows.len(), 38);
     check_rows(&rows);
 }
+
+/// Every Real parameter of the interface (the rows above and the plant's vehicle-table
+/// cells): a value set through its value reference is read back there, and no other Real
+/// parameter changes.
+fn check_every_real_parameter<M: FmiModel>() {
+    use fmi2_export::{Causality, VarKind};
+    let params: Vec<_> = M::variables().into_iter().filter(|v| v.kind == VarKind::Real && v.causality == Causality::Parameter).collect();
+    let mut m = M::instantiate(&context()).unwrap();
+    for (i, p) in params.iter().enumerate() {
+        let before: Vec<u64> = params.iter().map(|q| m.get_real(q.value_reference).unwrap().to_bits()).collect();
+        let v = other_value(p.min.unwrap(), p.max.unwrap(), f64::from_bits(before[i]));
+        m.set_real(p.value_reference, v).unwrap();
+        for (j, q) in params.iter().enumerate() {
+            let now = m.get_real(q.value_reference).unwrap();
+            if j == i {
+                assert_eq!(now, v, "{} reads back what was set", p.name);
+            } else {
+                assert_eq!(now.to_bits(), before[j], "setting {} changed {}", p.name, q.name);
+            }
+        }
+    }
+}
+
+#[test]
+fn every_plant_real_parameter_owns_its_value() {
+    check_every_real_parameter::<LauncherPlantFmu>();
+}
+
+#[test]
+fn every_controller_real_parameter_owns_its_value() {
+    check_every_real_parameter::<AttitudeControllerFmu>();
+}

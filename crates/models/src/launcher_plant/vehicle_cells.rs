@@ -4,22 +4,42 @@
 //! validation path.
 
 use super::*;
+use crate::vehicle_buffer::StageBuffer;
+use microlauncher::vehicle::tables::{MassPoint, ThrustPoint};
 
-/// Columns of the mass table.
-pub(super) const MASS_COLUMNS: [(&str, &str, &str); 5] = [
-    ("time", "s", "time since lift-off"),
-    ("mass", "kg", "mass"),
-    ("x_cg", "m", "centre of mass, distance from the nose"),
-    ("roll_inertia", "kg.m2", "roll moment of inertia A"),
-    ("transverse_inertia", "kg.m2", "transverse moment of inertia B = C"),
+/// One column of a vehicle table: its name, unit, description, range and the field of the
+/// row it reads and writes.
+pub(super) struct Column<T> {
+    pub(super) name: &'static str,
+    pub(super) unit: &'static str,
+    pub(super) what: &'static str,
+    pub(super) min: f64,
+    pub(super) max: f64,
+    pub(super) get: fn(&T) -> f64,
+    pub(super) set: fn(&mut T, f64),
+}
+
+/// Columns of the mass table (value reference `MASS_TABLE + 5 row + column`).
+pub(super) const MASS_COLUMNS: [Column<MassPoint>; 5] = [
+    Column { name: "time", unit: "s", what: "time since lift-off", min: -1e9, max: 1e9, get: |m| m.t_s, set: |m, v| m.t_s = v },
+    Column { name: "mass", unit: "kg", what: "mass", min: -1e9, max: 1e9, get: |m| m.mass_kg, set: |m, v| m.mass_kg = v },
+    Column { name: "x_cg", unit: "m", what: "centre of mass, distance from the nose", min: -1e9, max: 1e9, get: |m| m.x_cg_from_nose_m, set: |m, v| m.x_cg_from_nose_m = v },
+    Column { name: "roll_inertia", unit: "kg.m2", what: "roll moment of inertia A", min: -1e9, max: 1e9, get: |m| m.roll_inertia_kg_m2, set: |m, v| m.roll_inertia_kg_m2 = v },
+    Column { name: "transverse_inertia", unit: "kg.m2", what: "transverse moment of inertia B = C", min: -1e9, max: 1e9, get: |m| m.transverse_inertia_kg_m2, set: |m, v| m.transverse_inertia_kg_m2 = v },
 ];
 
-/// Scalars of each stage.
-pub(super) const STAGE_SCALARS: [(&str, &str, &str, f64, f64); 4] = [
-    ("nozzle_exit_area", "m2", "nozzle exit area A_e (thrust loss p_a A_e)", 0.0, 100.0),
-    ("nozzle_exit_x", "m", "nozzle exit, distance from the nose (thrust arm)", -1e3, 1e3),
-    ("propellant", "kg", "loaded propellant", 0.0, 1e7),
-    ("isp", "s", "vacuum specific impulse", 1.0, 1e4),
+/// Columns of each stage's thrust table (value reference `+ 2 row + column`).
+pub(super) const THRUST_COLUMNS: [Column<ThrustPoint>; 2] = [
+    Column { name: "time", unit: "s", what: "time since lift-off", min: -1e9, max: 1e9, get: |p| p.t_s, set: |p, v| p.t_s = v },
+    Column { name: "thrust_vac", unit: "N", what: "vacuum thrust (Fig. 3)", min: -1e9, max: 1e9, get: |p| p.thrust_vac_n, set: |p, v| p.thrust_vac_n = v },
+];
+
+/// Scalars of each stage (value reference `+ STAGE_SCALARS + j`).
+pub(super) const STAGE_SCALARS: [Column<StageBuffer>; 4] = [
+    Column { name: "nozzle_exit_area", unit: "m2", what: "nozzle exit area A_e (thrust loss p_a A_e)", min: 0.0, max: 100.0, get: |s| s.nozzle_exit_area_m2, set: |s, v| s.nozzle_exit_area_m2 = v },
+    Column { name: "nozzle_exit_x", unit: "m", what: "nozzle exit, distance from the nose (thrust arm)", min: -1e3, max: 1e3, get: |s| s.nozzle_exit_from_nose_m, set: |s, v| s.nozzle_exit_from_nose_m = v },
+    Column { name: "propellant", unit: "kg", what: "loaded propellant", min: 0.0, max: 1e7, get: |s| s.propellant_kg, set: |s, v| s.propellant_kg = v },
+    Column { name: "isp", unit: "s", what: "vacuum specific impulse", min: 1.0, max: 1e4, get: |s| s.isp_vac_s, set: |s, v| s.isp_vac_s = v },
 ];
 
 /// A cell of the vehicle tables (0-based indices).
@@ -86,22 +106,22 @@ impl Cell {
     pub(super) fn meta(self) -> (String, &'static str, String, f64, f64) {
         match self {
             Cell::Mass { row, col } => {
-                let (n, unit, what) = MASS_COLUMNS[col];
-                (format!("vehicle.mass_table[{}].{n}", row + 1), unit, format!("Mass table row {}: {what} (Fig. 2)", row + 1), -1e9, 1e9)
+                let c = &MASS_COLUMNS[col];
+                (format!("vehicle.mass_table[{}].{}", row + 1, c.name), c.unit, format!("Mass table row {}: {} (Fig. 2)", row + 1, c.what), c.min, c.max)
             }
             Cell::Thrust { stage, row, col } => {
-                let (n, unit, what) = if col == 0 { ("time", "s", "time since lift-off") } else { ("thrust_vac", "N", "vacuum thrust (Fig. 3)") };
+                let c = &THRUST_COLUMNS[col];
                 (
-                    format!("vehicle.stage[{}].thrust_table[{}].{n}", stage + 1, row + 1),
-                    unit,
-                    format!("Stage {} thrust table row {}: {what}", stage + 1, row + 1),
-                    -1e9,
-                    1e9,
+                    format!("vehicle.stage[{}].thrust_table[{}].{}", stage + 1, row + 1, c.name),
+                    c.unit,
+                    format!("Stage {} thrust table row {}: {}", stage + 1, row + 1, c.what),
+                    c.min,
+                    c.max,
                 )
             }
             Cell::StageScalar { stage, j } => {
-                let (n, unit, what, min, max) = STAGE_SCALARS[j];
-                (format!("vehicle.stage[{}].{n}", stage + 1), unit, format!("Stage {}: {what}", stage + 1), min, max)
+                let c = &STAGE_SCALARS[j];
+                (format!("vehicle.stage[{}].{}", stage + 1, c.name), c.unit, format!("Stage {}: {}", stage + 1, c.what), c.min, c.max)
             }
             Cell::Mach { row } => {
                 (format!("vehicle.aero.mach[{}]", row + 1), "1", format!("Aerodynamic tables: Mach breakpoint {}", row + 1), 0.0, 1e3)
@@ -122,7 +142,7 @@ impl Cell {
 /// set it with. Paths without an FMI variable (stage names, events) are reported as fields
 /// of the vehicle file.
 pub fn fmi_name_of_vehicle_path(path: &str) -> String {
-    pub(super) fn split_index(s: &str) -> Option<(&str, usize, &str)> {
+    fn split_index(s: &str) -> Option<(&str, usize, &str)> {
         let open = s.find('[')?;
         let close = s[open..].find(']')? + open;
         let i = s[open + 1..close].parse().ok()?;
@@ -190,52 +210,23 @@ impl LauncherPlantFmu {
     pub(super) fn cell_value(&self, c: Cell) -> f64 {
         let b = &self.buffer;
         match c {
-            Cell::Mass { row, col } => {
-                let m = &b.mass[row];
-                [m.t_s, m.mass_kg, m.x_cg_from_nose_m, m.roll_inertia_kg_m2, m.transverse_inertia_kg_m2][col]
-            }
-            Cell::Thrust { stage, row, col } => {
-                let p = &b.stages[stage].thrust[row];
-                if col == 0 { p.t_s } else { p.thrust_vac_n }
-            }
-            Cell::StageScalar { stage, j } => {
-                let s = &b.stages[stage];
-                [s.nozzle_exit_area_m2, s.nozzle_exit_from_nose_m, s.propellant_kg, s.isp_vac_s][j]
-            }
+            Cell::Mass { row, col } => (MASS_COLUMNS[col].get)(&b.mass[row]),
+            Cell::Thrust { stage, row, col } => (THRUST_COLUMNS[col].get)(&b.stages[stage].thrust[row]),
+            Cell::StageScalar { stage, j } => (STAGE_SCALARS[j].get)(&b.stages[stage]),
             Cell::Mach { row } => b.mach[row],
             Cell::Coefficient { c, row } => b.coefficients[c][row],
         }
     }
 
-    /// The storage of a table cell.
-    pub(super) fn cell_mut(&mut self, c: Cell) -> &mut f64 {
+    /// Writes a table cell (the value already checked against the cell's range).
+    pub(super) fn set_cell(&mut self, c: Cell, v: f64) {
         let b = &mut self.buffer;
         match c {
-            Cell::Mass { row, col } => {
-                let m = &mut b.mass[row];
-                match col {
-                    0 => &mut m.t_s,
-                    1 => &mut m.mass_kg,
-                    2 => &mut m.x_cg_from_nose_m,
-                    3 => &mut m.roll_inertia_kg_m2,
-                    _ => &mut m.transverse_inertia_kg_m2,
-                }
-            }
-            Cell::Thrust { stage, row, col } => {
-                let p = &mut b.stages[stage].thrust[row];
-                if col == 0 { &mut p.t_s } else { &mut p.thrust_vac_n }
-            }
-            Cell::StageScalar { stage, j } => {
-                let s = &mut b.stages[stage];
-                match j {
-                    0 => &mut s.nozzle_exit_area_m2,
-                    1 => &mut s.nozzle_exit_from_nose_m,
-                    2 => &mut s.propellant_kg,
-                    _ => &mut s.isp_vac_s,
-                }
-            }
-            Cell::Mach { row } => &mut b.mach[row],
-            Cell::Coefficient { c, row } => &mut b.coefficients[c][row],
+            Cell::Mass { row, col } => (MASS_COLUMNS[col].set)(&mut b.mass[row], v),
+            Cell::Thrust { stage, row, col } => (THRUST_COLUMNS[col].set)(&mut b.stages[stage].thrust[row], v),
+            Cell::StageScalar { stage, j } => (STAGE_SCALARS[j].set)(&mut b.stages[stage], v),
+            Cell::Mach { row } => b.mach[row] = v,
+            Cell::Coefficient { c, row } => b.coefficients[c][row] = v,
         }
     }
 }
