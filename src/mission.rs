@@ -9,6 +9,7 @@ use crate::controller::{Controller, ControllerInputs, ControllerOutputs, Control
 use crate::guidance::Phase;
 use crate::plant::{Plant, PlantConfig, PlantOutputs};
 use crate::vehicle::actuators::Commands;
+use crate::validation::InvalidParameter;
 
 /// The communication step of the reference mission [s] (defined in [`crate::timing`], where
 /// the FMU models take it from; re-exported here for the masters).
@@ -434,7 +435,7 @@ pub fn fly(
     h: f64,
     t_end: f64,
     record: impl FnMut(&Sample),
-) -> Result<Flight, String> {
+) -> Result<Flight, InvalidParameter> {
     fly_coupled(plant_config, controller_params, h, Coupling::GaussSeidel, t_end, Commands::default(), record)
 }
 
@@ -448,7 +449,7 @@ pub fn fly_with_command_bias(
     t_end: f64,
     bias: Commands,
     record: impl FnMut(&Sample),
-) -> Result<Flight, String> {
+) -> Result<Flight, InvalidParameter> {
     fly_coupled(plant_config, controller_params, h, Coupling::GaussSeidel, t_end, bias, record)
 }
 
@@ -461,7 +462,7 @@ pub fn fly_coupled(
     t_end: f64,
     bias: Commands,
     mut record: impl FnMut(&Sample),
-) -> Result<Flight, String> {
+) -> Result<Flight, InvalidParameter> {
     controller_params.validate()?;
     let mut plant = Plant::new(plant_config)?;
     let mut controller = Controller::new(controller_params);

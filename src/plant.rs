@@ -28,6 +28,7 @@ use crate::frames::{
 use crate::integration::{rk4_step_from_first_stage, substeps};
 use crate::orbit::{elements_from_state_on, OrbitalElements};
 use crate::vehicle::actuators::{Commands, Deflections};
+use crate::validation::InvalidParameter;
 use crate::vehicle::{VehicleParams, VehicleSegment};
 
 /// Initial conditions at lift-off (the paper's section VI).
@@ -171,8 +172,8 @@ impl PlantConfig {
     }
 
     /// Checks the configuration; the error names the offending field.
-    pub fn validate(&self) -> Result<(), String> {
-        self.vehicle.validate().map_err(|e| format!("vehicle.{e}"))?;
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        self.vehicle.validate().map_err(|e| InvalidParameter::new(format!("vehicle.{}", e.path), e.reason))?;
         self.earth.validate()?;
         let ic = &self.initial;
         let finite = [
@@ -186,24 +187,24 @@ impl PlantConfig {
         ];
         for (name, v) in finite {
             if !v.is_finite() {
-                return Err(format!("{name}: must be finite (got {v})"));
+                return Err(InvalidParameter::new(name, format!("must be finite (got {v})")));
             }
         }
         if ic.latitude_rad.abs() >= 89f64.to_radians() {
-            return Err(format!("initial.latitude: must be within +-89 deg (got {} deg)", ic.latitude_rad.to_degrees()));
+            return Err(InvalidParameter::new("initial.latitude", format!("must be within +-89 deg (got {} deg)", ic.latitude_rad.to_degrees())));
         }
         if ic.speed_m_s <= 0.0 {
-            return Err(format!("initial.speed: must be positive, the quasi-velocity frame needs a velocity (got {})", ic.speed_m_s));
+            return Err(InvalidParameter::new("initial.speed", format!("must be positive, the quasi-velocity frame needs a velocity (got {})", ic.speed_m_s)));
         }
         if ic.altitude_m < 0.0 {
-            return Err(format!("initial.altitude: must not be negative (got {})", ic.altitude_m));
+            return Err(InvalidParameter::new("initial.altitude", format!("must not be negative (got {})", ic.altitude_m)));
         }
         if ic.pitch_rad.abs() > 90f64.to_radians() + 1e-12 {
-            return Err(format!("initial.pitch: must be within +-90 deg (got {} deg)", ic.pitch_rad.to_degrees()));
+            return Err(InvalidParameter::new("initial.pitch", format!("must be within +-90 deg (got {} deg)", ic.pitch_rad.to_degrees())));
         }
         let threshold = self.formulation.cartesian_below_horizontal_speed_m_s;
         if !(threshold.is_finite() && threshold >= 0.0) {
-            return Err(format!("formulation.cartesian_below_horizontal_speed: must be finite and non-negative (got {threshold})"));
+            return Err(InvalidParameter::new("formulation.cartesian_below_horizontal_speed", format!("must be finite and non-negative (got {threshold})")));
         }
         if let Some(g) = &self.general_initial {
             let named = [
@@ -222,26 +223,26 @@ impl PlantConfig {
             ];
             for (name, v) in named {
                 if !v.is_finite() {
-                    return Err(format!("{name}: must be finite (got {v})"));
+                    return Err(InvalidParameter::new(name, format!("must be finite (got {v})")));
                 }
             }
             if g.geodetic_latitude_rad.abs() > 89f64.to_radians() {
-                return Err(format!(
-                    "general_initial.geodetic_latitude: must be within +-89 deg (got {} deg)",
+                return Err(InvalidParameter::new("general_initial.geodetic_latitude", format!(
+                    "must be within +-89 deg (got {} deg)",
                     g.geodetic_latitude_rad.to_degrees()
-                ));
+                )));
             }
             if g.altitude_m < 0.0 {
-                return Err(format!("general_initial.altitude: must not be negative (got {})", g.altitude_m));
+                return Err(InvalidParameter::new("general_initial.altitude", format!("must not be negative (got {})", g.altitude_m)));
             }
             if g.attitude_ypr_rad[1].abs() > 90f64.to_radians() + 1e-12 {
-                return Err(format!("general_initial.attitude_ypr[1]: the pitch must be within +-90 deg (got {} deg)", g.attitude_ypr_rad[1].to_degrees()));
+                return Err(InvalidParameter::new("general_initial.attitude_ypr[1]", format!("the pitch must be within +-90 deg (got {} deg)", g.attitude_ypr_rad[1].to_degrees())));
             }
             let horizontal = g.velocity_ned_m_s[0].hypot(g.velocity_ned_m_s[1]);
             if horizontal <= threshold && threshold == 0.0 {
-                return Err(format!(
-                    "formulation.cartesian_below_horizontal_speed: must be positive for a general start without horizontal velocity (the paper's variables have no track angle there; got {threshold})"
-                ));
+                return Err(InvalidParameter::new("formulation.cartesian_below_horizontal_speed", format!(
+                    "must be positive for a general start without horizontal velocity (the paper's variables have no track angle there; got {threshold})"
+                )));
             }
         }
         let f = &self.failure;
@@ -251,11 +252,11 @@ impl PlantConfig {
             ("failure.reentry_altitude", f.reentry_altitude_m),
         ] {
             if !v.is_finite() || v < 0.0 {
-                return Err(format!("{name}: must be finite and non-negative (got {v})"));
+                return Err(InvalidParameter::new(name, format!("must be finite and non-negative (got {v})")));
             }
         }
         if !(self.max_step_s > 0.0 && self.max_step_s <= 1.0) {
-            return Err(format!("integration.max_step: must be in (0, 1] s (got {})", self.max_step_s));
+            return Err(InvalidParameter::new("integration.max_step", format!("must be in (0, 1] s (got {})", self.max_step_s)));
         }
         Ok(())
     }
@@ -369,7 +370,7 @@ struct PieceKey {
 impl Plant {
     /// Builds the plant at lift-off. Fails with the field's name when the configuration is
     /// invalid.
-    pub fn new(config: PlantConfig) -> Result<Self, String> {
+    pub fn new(config: PlantConfig) -> Result<Self, InvalidParameter> {
         config.validate()?;
         let ic = config.initial;
         let site = match &config.general_initial {
@@ -412,7 +413,7 @@ impl Plant {
 
     /// Builds the plant at an arbitrary time and state (for verification runs that start
     /// in flight or in orbit). The launch site of `config.initial` still fixes the start frame.
-    pub fn with_state(config: PlantConfig, time_s: f64, state: PaperState) -> Result<Self, String> {
+    pub fn with_state(config: PlantConfig, time_s: f64, state: PaperState) -> Result<Self, InvalidParameter> {
         let mut plant = Plant::new(config)?;
         plant.time_s = time_s;
         plant.state = state.to_vector();

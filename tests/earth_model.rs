@@ -155,7 +155,7 @@ fn a_bad_earth_constant_is_refused_by_name() {
         let mut config = PlantConfig::reference();
         f(&mut config.earth);
         let err = Plant::new(config).unwrap_err();
-        assert!(err.starts_with(name), "{err}");
+        assert!(err.to_string().starts_with(name), "{err}");
     }
 }
 

@@ -84,17 +84,17 @@ fn a_bad_general_state_is_refused_by_name() {
         let mut g = good;
         spoil(&mut g);
         let err = Plant::new(PlantConfig::reference().with_general_start(g)).unwrap_err();
-        assert!(err.starts_with(name), "{name}: {err}");
+        assert!(err.to_string().starts_with(name), "{name}: {err}");
     }
     // From rest without the Cartesian formulation: refused, naming the setting.
     let mut config = PlantConfig::reference();
     config.general_initial = Some(good);
     let err = Plant::new(config.clone()).unwrap_err();
-    assert!(err.starts_with("formulation.cartesian_below_horizontal_speed"), "{err}");
+    assert!(err.to_string().starts_with("formulation.cartesian_below_horizontal_speed"), "{err}");
     // With a horizontal velocity the paper's variables are defined: accepted as it is.
     config.general_initial.as_mut().unwrap().velocity_ned_m_s = [0.0, 300.0, -300.0];
     assert!(Plant::new(config.clone()).is_ok());
     config.formulation.cartesian_below_horizontal_speed_m_s = -1.0;
     let err = Plant::new(config).unwrap_err();
-    assert!(err.starts_with("formulation.cartesian_below_horizontal_speed"), "{err}");
+    assert!(err.to_string().starts_with("formulation.cartesian_below_horizontal_speed"), "{err}");
 }

@@ -40,6 +40,7 @@ use nalgebra::Vector3;
 
 use super::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_GM_M3_S2, EARTH_J2, EARTH_ROTATION_RATE_RAD_S, WGS84_FLATTENING};
 use super::gravity::GravityComponents;
+use crate::validation::InvalidParameter;
 
 /// The Earth of a run: ellipsoid, gravitation and rotation. All SI.
 ///
@@ -91,7 +92,7 @@ impl EarthModel {
     }
 
     /// Checks every field; the error names it (`earth.gm`, ...) with its range.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
         let fields = [
             ("earth.gm", self.gm_m3_s2, f64::MIN_POSITIVE, f64::MAX, "positive"),
             ("earth.j2", self.j2, 0.0, 0.01, "in [0, 0.01]"),
@@ -101,10 +102,10 @@ impl EarthModel {
         ];
         for (name, v, lo, hi, range) in fields {
             if !v.is_finite() {
-                return Err(format!("{name}: must be finite (got {v})"));
+                return Err(InvalidParameter::new(name, format!("must be finite (got {v})")));
             }
             if !(lo..=hi).contains(&v) {
-                return Err(format!("{name}: must be {range} (got {v})"));
+                return Err(InvalidParameter::new(name, format!("must be {range} (got {v})")));
             }
         }
         Ok(())
@@ -259,7 +260,7 @@ mod tests {
             let mut e = EarthModel::reference();
             spoil(&mut e);
             let err = e.validate().unwrap_err();
-            assert!(err.starts_with(name), "{err}");
+            assert!(err.to_string().starts_with(name), "{err}");
         }
     }
 

@@ -1,7 +1,7 @@
-"""The libraries inside the FMUs: packed without debug information (fmu-pack runs
-`strip --strip-debug`; a master that extracts the archive at every load pays for every
-megabyte), with their symbol table kept (function names in profiles and backtraces) and
-the machine code of the library cargo built."""
+"""The libraries inside the FMUs: packed without debug information (the release profile's
+`strip = "debuginfo"`; a master that extracts the archive at every load pays for every
+megabyte), with their symbol table kept (function names in profiles and backtraces), and
+packed as cargo built them (the same machine code)."""
 
 import struct
 import zipfile
@@ -44,6 +44,5 @@ def test_the_packed_library_has_no_debug_information_and_the_built_code(fmu_path
     if not built.is_file() or built.stat().st_mtime > fmu_paths[fmu_id].stat().st_mtime:
         pytest.skip(f"{built} is missing or newer than the FMU: not the library it was packed from")
     original = elf_sections(built.read_bytes())
-    assert any(n.startswith(".debug") for n in original), "cargo's library has its debug information"
     for name in (".text", ".rodata", ".data.rel.ro", ".dynsym", ".dynstr"):
         assert sections[name] == original[name], f"{name} differs from {built}"

@@ -389,7 +389,7 @@ impl FmiModel for LauncherPlantFmu {
     fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), ModelError> {
         let config = self.config();
         config.vehicle.validate().map_err(|e| format!("{}: {}", fmi_name_of_vehicle_path(&e.path), e.reason))?;
-        let mut plant = Plant::new(config)?;
+        let mut plant = Plant::new(config).map_err(String::from)?;
         plant.set_commands(self.commands());
         log.log("logEvents", &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n));
         self.plant = Some(plant);
