@@ -44,7 +44,11 @@ fn outcome<M: FmiModel>(c: &Case) -> (String, String) {
             Value::String(s) => ("fmi2SetString", m.set_string(vr, s)),
         };
         if let Err(e) = result {
-            return (call.into(), e.to_string());
+            // As the layer logs it: the variable's name once, in the wrapper (see
+            // fmi2_export::export's value_failure).
+            let text = e.to_string();
+            let reason = text.strip_prefix(name.as_str()).and_then(|r| r.strip_prefix(": ")).unwrap_or(&text);
+            return (call.into(), reason.to_string());
         }
     }
     let sink = LogSink::without_logger("robustness", M::log_categories());
