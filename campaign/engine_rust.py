@@ -95,7 +95,7 @@ def fly(job, t_wall=None):
     t_wall = time.perf_counter() if t_wall is None else t_wall
     run, fmus = job["run"], job["fmus"]
     row = new_row(run)
-    exe = runner_path()
+    exe = Path(job["runner"]) if job.get("runner") else runner_path()  # a remote worker: the sent one
     if not exe.is_file():
         row.update(
             status="exception",

@@ -3,7 +3,7 @@
 
 .venv/bin/python campaign/run_campaign.py campaign/examples/reference_dispersion.toml
 ... --workers 2                      a local dask cluster of 2 worker processes (default)
-... --scheduler tcp://host:8786      any running dask scheduler (FMUs and code are shipped)
+... --scheduler tcp://host:8786      any running dask scheduler (code, FMUs and runner are sent as data)
 ... --serial                         in this process, no dask
 ... --runs 20 --out out/campaign/x   override the run count; where the table, summary and plots go
 ... --engine rust                    fly the runs with target/release/mission-runner (~10x faster)
@@ -15,7 +15,7 @@ import sys
 import time
 from pathlib import Path
 
-from campaign import config, engine_rust, plots, provenance, results, running
+from campaign import config, engine_rust, plots, provenance, results, running, shipping
 
 
 def main(argv=None):
@@ -80,17 +80,21 @@ def main(argv=None):
     else:
         from distributed import Client
 
-        cluster = None
+        cluster, shipped = None, None
         if a.scheduler:
             client = Client(a.scheduler)
-            running.upload_packages(client)
+            try:  # the code, the FMUs and the runner go to the workers as data; every worker checked
+                shipped = shipping.ship(client, camp)
+            except (shipping.ClusterError, OSError, TimeoutError) as e:
+                client.close()
+                partial.close()
+                print(f"run_campaign: {e}", file=sys.stderr)
+                return 2
         else:
             cluster, client = running.local_cluster(a.workers)
         try:
             workers = len(client.scheduler_info()["workers"])
-            rows = running.run_dask(
-                camp, client, progress=progress, retries=a.retries, ship_fmus=bool(a.scheduler), on_row=on_row
-            )
+            rows = running.run_dask(camp, client, progress=progress, retries=a.retries, shipped=shipped, on_row=on_row)
         finally:
             client.close()
             if cluster is not None:

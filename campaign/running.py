@@ -1,19 +1,16 @@
 """Running a campaign: its runs serially in this process or on dask.distributed (a local
 cluster or any scheduler), with a progress bar (tqdm); rows come back in index order. Each
-worker process keeps one pair of FMU instances (the fmpy engine) and resets them between runs."""
+worker process keeps one pair of FMU instances (the fmpy engine) and resets them between runs.
+On a remote scheduler the runs use what campaign.shipping sent to the workers."""
 
 from __future__ import annotations
 
 import hashlib
-import os
 import sys
-import tempfile
 import time
-from pathlib import Path
 
+from campaign import shipping
 from campaign.engines import fly, job_of
-
-PACKAGES = ("campaign", "cosim")  # what a remote worker needs besides fmpy and numpy
 
 
 class Progress:
@@ -50,33 +47,18 @@ def run_serial(camp, indices=None, progress=False, on_row=None):
     return sorted(rows, key=lambda r: r["index"])
 
 
-def _fly_with_fmus(job, blobs):
-    """Worker side for a remote scheduler: the FMU archives arrive as bytes (no shared disk)."""
-    d = Path(tempfile.gettempdir()) / "microlauncher-campaign-fmus"
-    d.mkdir(exist_ok=True)
-    fmus = {}
-    for ident, data in blobs.items():
-        p = d / f"{ident}-{hashlib.sha256(data).hexdigest()[:16]}.fmu"
-        if not p.exists():
-            tmp = p.with_suffix(f".{os.getpid()}.part")
-            tmp.write_bytes(data)
-            tmp.replace(p)
-        fmus[ident] = str(p)
-    return fly({**job, "fmus": fmus})
-
-
-def run_dask(camp, client, indices=None, progress=False, retries=2, ship_fmus=False, on_row=None):
-    """Submits every run to a dask client; rows come back in index order."""
+def run_dask(camp, client, indices=None, progress=False, retries=2, shipped=None, on_row=None):
+    """Submits every run to a dask client; rows come back in index order. `shipped`: the files
+    campaign.shipping.ship sent to the workers of a remote scheduler (the runs then use those,
+    not the client's paths); None: the workers read the campaign's paths (a local cluster)."""
     from distributed import as_completed
 
     indices = list(range(camp.runs)) if indices is None else list(indices)
     token = hashlib.sha256(f"{camp.source}:{camp.seed}:{time.time_ns()}".encode()).hexdigest()[:10]
-    if ship_fmus:
-        blobs = client.scatter({k: Path(v).read_bytes() for k, v in camp.fmus.items()}, broadcast=True)
-        blob_arg = {k: blobs[k] for k in camp.fmus}
+    if shipped is not None:
         futs = [
             client.submit(
-                _fly_with_fmus, job_of(camp, i), blob_arg, key=f"run-{token}-{i}", retries=retries, pure=False
+                shipping.fly_shipped, job_of(camp, i), shipped, key=f"run-{token}-{i}", retries=retries, pure=False
             )
             for i in indices
         ]
@@ -112,17 +94,3 @@ def local_cluster(workers=2):
             n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
         )
     return cluster, Client(cluster)
-
-
-def upload_packages(client):
-    """Remote workers unpickle campaign.engines.fly by reference: the campaign and cosim
-    packages are uploaded to them as a zip (they need fmpy and numpy installed)."""
-    import zipfile
-
-    root = Path(__file__).resolve().parents[1]
-    z = Path(tempfile.mkdtemp(prefix="campaign-pkg-")) / "microlauncher_campaign.zip"
-    with zipfile.ZipFile(z, "w") as f:
-        for pkg in PACKAGES:
-            for py in (root / pkg).glob("*.py"):
-                f.write(py, f"{pkg}/{py.name}")
-    client.upload_file(str(z))

@@ -1,0 +1,299 @@
+"""Campaigns on a real dask cluster whose workers share nothing with the client (issue 20).
+
+A `dask scheduler --host 127.0.0.1` and `dask worker tcp://127.0.0.1:PORT --nworkers 2`
+processes on the loopback address, the workers run as another user (a system user, created
+when missing) from a directory of their own, in a venv of their own (the pinned fmpy, numpy
+and dask/distributed of pyproject.toml and nothing of the project, on the system interpreter,
+cached under /var/tmp by the pins' hash), while the project's folder is made unreadable to
+them (checked; its mode restored after). Then:
+
+- the reference dispersion, 16 runs, with each engine through `run_campaign.py --scheduler`,
+  gives the rows of a `--serial` run bit for bit (wall time aside): the code, the FMUs and the
+  mission-runner binary reached the workers as data (the binary once per worker process);
+- a worker process killed in the middle of a campaign is restarted by its nanny and its run
+  flown again: the same rows;
+- a runner the workers cannot execute is refused before any run is submitted, with an error
+  that names the worker, its platform and what the runner was built for.
+
+Every process the test starts is in its own process group, stopped by the fixtures'
+finalizers (SIGTERM, then SIGKILL), also when a test fails. Needs root (useradd, chmod, the
+workers' user); `CLUSTER_RUNS=48 pytest -s tests/python/test_cluster.py` measures the
+cluster's throughput (campaign/README.md)."""
+
+import hashlib
+import json
+import os
+import pwd
+import shutil
+import signal
+import stat
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+from pathlib import Path
+
+import cloudpickle
+import pytest
+
+from campaign import config, engine_rust, running, shipping
+
+ROOT = Path(__file__).resolve().parents[2]
+USER = "microlauncher-worker"
+VENVS = Path("/var/tmp/microlauncher-cluster-venv")
+RUNS = int(os.environ.get("CLUSTER_RUNS", "16"))
+EXAMPLE = ROOT / "campaign" / "examples" / "reference_dispersion.toml"
+
+pytestmark = pytest.mark.skipif(
+    not hasattr(os, "geteuid") or os.geteuid() != 0, reason="needs root: it creates the workers' user and venv"
+)
+# the functions run in the workers (client.run) travel by value: the workers cannot import this file
+cloudpickle.register_pickle_by_value(sys.modules[__name__])
+
+
+def _as_worker(pw, cmd, **kw):
+    return subprocess.run(
+        cmd, user=pw.pw_uid, group=pw.pw_gid, extra_groups=[], capture_output=True, text=True, cwd="/", **kw
+    )
+
+
+@pytest.fixture(scope="module")
+def worker_user():
+    try:
+        return pwd.getpwnam(USER)
+    except KeyError:
+        subprocess.run(
+            ["useradd", "--system", "--no-create-home", "--home-dir", "/nonexistent", "--shell", "/usr/sbin/nologin"]
+            + [USER],
+            check=True,
+        )
+        return pwd.getpwnam(USER)
+
+
+def _interpreter(pw):
+    """A Python >= 3.11 outside /root (the project's pyenv interpreter is not readable by others)."""
+    for exe in ("/usr/bin/python3.11", "/usr/bin/python3.12", "/usr/bin/python3.13", "/usr/bin/python3"):
+        if os.access(exe, os.X_OK):
+            p = _as_worker(pw, [exe, "-c", "import sys, venv; print(sys.version_info >= (3, 11))"])
+            if p.returncode == 0 and p.stdout.strip() == "True":
+                return exe
+    pytest.fail("no Python >= 3.11 with venv that the workers' user can run (apt-get install python3-venv)")
+
+
+@pytest.fixture(scope="module")
+def worker_venv(worker_user):
+    """The workers' venv: pyproject.toml's dependencies and its campaign extra, pinned, not the
+    project; made once per (pins, interpreter) and reused."""
+    exe = _interpreter(worker_user)
+    py = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    pins = sorted(set(py["dependencies"] + py["optional-dependencies"]["campaign"]))
+    version = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True).stdout.strip()
+    key = hashlib.sha256("\n".join([exe, version, *pins]).encode()).hexdigest()[:16]
+    venv = VENVS / key
+    stamp = venv / ".complete"
+    t0 = time.perf_counter()
+    if not stamp.is_file():
+        shutil.rmtree(venv, ignore_errors=True)
+        VENVS.mkdir(parents=True, exist_ok=True)
+        VENVS.chmod(0o755)
+        subprocess.run([exe, "-m", "venv", str(venv)], check=True)
+        subprocess.run(
+            [str(venv / "bin/python"), "-m", "pip", "install", "--disable-pip-version-check", "-q", *pins], check=True
+        )
+        subprocess.run(["chmod", "-R", "a+rX", str(venv)], check=True)
+        stamp.write_text("\n".join(pins) + "\n")
+    print(f"\nworkers' venv {venv} ({version}): {time.perf_counter() - t0:.1f} s", file=sys.stderr)
+    return venv
+
+
+@pytest.fixture(scope="module")
+def private_project(worker_user):
+    """The project's folder unreadable to the workers' user for the module (mode restored)."""
+    mode = stat.S_IMODE(ROOT.stat().st_mode)
+    ROOT.chmod(0o700)
+    try:
+        for path in (ROOT, ROOT / "dist" / "LauncherPlant.fmu", engine_rust.runner_path(), ROOT / "campaign"):
+            p = _as_worker(worker_user, ["/bin/ls", "-l", str(path)])
+            assert p.returncode != 0 and "Permission denied" in p.stderr, (path, p.stdout, p.stderr)
+        yield ROOT
+    finally:
+        ROOT.chmod(mode)
+
+
+def _stop(proc, name):
+    if proc.poll() is None:
+        for sig, wait in ((signal.SIGTERM, 15), (signal.SIGKILL, 5)):
+            try:
+                os.killpg(proc.pid, sig)
+            except ProcessLookupError:
+                break
+            try:
+                proc.wait(wait)
+                break
+            except subprocess.TimeoutExpired:
+                continue
+    else:  # the leader is gone: its group (the nanny's workers) may not be
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+
+@pytest.fixture(scope="module")
+def cluster(request, worker_user, worker_venv, private_project):
+    """(scheduler address, the workers' directory): a scheduler (this venv) and two worker
+    processes under one nanny each (the workers' venv, the workers' user)."""
+    logs = Path(tempfile.mkdtemp(prefix="microlauncher-cluster-logs-"))
+    wdir = Path(tempfile.mkdtemp(prefix="microlauncher-worker-"))
+    os.chown(wdir, worker_user.pw_uid, worker_user.pw_gid)
+    request.addfinalizer(lambda: shutil.rmtree(wdir, ignore_errors=True))
+    sched_file = logs / "scheduler.json"
+    sched = subprocess.Popen(
+        [ROOT / ".venv/bin/dask", "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard"]
+        + ["--scheduler-file", str(sched_file)],
+        stdout=open(logs / "scheduler.log", "w"),
+        stderr=subprocess.STDOUT,
+        start_new_session=True,
+    )
+    request.addfinalizer(lambda: _stop(sched, "scheduler"))
+    t0 = time.perf_counter()
+    while not sched_file.is_file():
+        assert sched.poll() is None, (logs / "scheduler.log").read_text()
+        assert time.perf_counter() - t0 < 60, "no scheduler after 60 s"
+        time.sleep(0.2)
+    time.sleep(0.2)
+    address = json.loads(sched_file.read_text())["address"]
+    assert address.startswith("tcp://127.0.0.1:"), address
+    env = {
+        "PATH": f"{worker_venv}/bin:/usr/bin:/bin",
+        "HOME": str(wdir),
+        "TMPDIR": str(wdir),
+        "LANG": "C.UTF-8",
+        "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False",
+    }
+    workers = subprocess.Popen(
+        [worker_venv / "bin/dask", "worker", address, "--nworkers", "2", "--nthreads", "1", "--host", "127.0.0.1"]
+        + ["--no-dashboard", "--local-directory", str(wdir)],
+        stdout=open(logs / "workers.log", "w"),
+        stderr=subprocess.STDOUT,
+        user=worker_user.pw_uid,
+        group=worker_user.pw_gid,
+        extra_groups=[],
+        cwd=wdir,
+        env=env,
+        start_new_session=True,
+    )
+    request.addfinalizer(lambda: _stop(workers, "workers"))
+    from distributed import Client
+
+    with Client(address, timeout=60) as c:
+        try:
+            c.wait_for_workers(2, timeout=90)
+        except TimeoutError:
+            pytest.fail("2 workers did not join in 90 s: " + (logs / "workers.log").read_text()[-3000:])
+    print(f"cluster {address} up in {time.perf_counter() - t0:.1f} s", file=sys.stderr)
+    yield address, wdir
+    shutil.rmtree(logs, ignore_errors=True)
+
+
+def _campaign(out, *args):
+    p = subprocess.run(
+        [sys.executable, ROOT / "campaign/run_campaign.py", EXAMPLE, "--runs", str(RUNS), "--out", out]
+        + ["--no-plots", "--no-progress", *args],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+    )
+    assert p.returncode == 0, p.stderr[-3000:]
+    rows = [json.loads(x) for x in (Path(out) / "runs.partial.jsonl").read_text().splitlines()]
+    summary = json.loads((Path(out) / "summary.json").read_text())
+    return sorted(rows, key=lambda r: r["index"]), summary
+
+
+def _bits(rows):
+    """The rows as JSON without their wall time: floats by repr, so equal text is equal bits."""
+    return [json.dumps({k: v for k, v in r.items() if k != "wall_time"}, sort_keys=True) for r in rows]
+
+
+@pytest.mark.parametrize("engine", ["fmpy", "rust"])
+def test_cluster_rows_equal_serial(cluster, engine, tmp_path):
+    address, wdir = cluster
+    rows, s = _campaign(tmp_path / "cluster", "--engine", engine, "--scheduler", address)
+    serial, s_serial = _campaign(tmp_path / "serial", "--engine", engine, "--serial")
+    assert [r["index"] for r in rows] == list(range(RUNS))
+    assert all(r["status"] == "ok" for r in rows), [(r["status"], r["message"]) for r in rows]
+    assert s["workers"] == 2 and s["engine"] == engine
+    assert _bits(rows) == _bits(serial)
+    assert len({r["orbit.perigee_altitude"] for r in rows}) == RUNS  # the dispersions are applied
+    # the files arrived as data, each written once per worker process, under its hash
+    sent = sorted(p.relative_to(wdir).parts[-1] for p in wdir.rglob("microlauncher-files/*/*"))
+    want = ["AttitudeController.fmu", "LauncherPlant.fmu"] + (["mission-runner"] if engine == "rust" else [])
+    assert sorted(set(sent)) == want, sent
+    assert all(sent.count(n) <= 2 for n in want), sent
+    print(
+        f"\n{engine}: {RUNS} runs, cluster of 2 workers {s['missions_per_s']:.3f} missions/s "
+        f"(wall {s['wall_time_s']:.1f} s, mean run {s['mean_run_time_s']:.3f} s), serial "
+        f"{s_serial['missions_per_s']:.3f} missions/s",
+        file=sys.stderr,
+    )
+
+
+def _arm_crash(run_index, marker):
+    """In a worker: its rust engine kills the worker process when given run `run_index`, the
+    first time (the marker file says it happened), and flies as usual after."""
+    from campaign import engine_rust
+
+    fly = engine_rust.__dict__.setdefault("_fly_unarmed", engine_rust.fly)
+
+    def crashing(job, t_wall=None):
+        if job["run"]["index"] == run_index and not Path(marker).exists():
+            Path(marker).write_text(f"crashed worker pid {os.getpid()} on run {run_index}\n")
+            os._exit(13)
+        return fly(job, t_wall)
+
+    engine_rust.fly = crashing
+    return os.getpid()
+
+
+def test_a_worker_killed_mid_run_is_replaced_and_its_run_flown_again(cluster):
+    from distributed import Client
+
+    address, wdir = cluster
+    camp = config.load(EXAMPLE, overrides={"campaign": {"runs": RUNS, "engine": "rust"}})
+    marker = wdir / "crashed"
+    with Client(address, timeout=60) as client:
+        shipped = shipping.ship(client, camp)
+        pids = set(client.run(_arm_crash, 5, str(marker)).values())
+        rows = running.run_dask(camp, client, shipped=shipped)
+        assert marker.is_file(), "no worker was killed"
+        client.wait_for_workers(2, timeout=60)
+        after = set(client.run(os.getpid).values())
+    assert len(pids) == 2 and len(after) == 2 and len(pids & after) == 1, (pids, after)  # one replaced
+    assert [r["index"] for r in rows] == list(range(RUNS))
+    assert _bits(rows) == _bits(running.run_serial(camp))
+
+
+def _run_keys(dask_scheduler):
+    return [str(k) for k in dask_scheduler.tasks if str(k).startswith("run-")]
+
+
+def test_a_runner_the_workers_cannot_execute_is_refused_before_any_run(cluster, tmp_path):
+    from distributed import Client
+
+    address, _ = cluster
+    # the header of an aarch64 executable: this x86_64 worker cannot execute it
+    fake = tmp_path / "mission-runner"
+    fake.write_bytes(b"\x7fELF\x02\x01\x01" + bytes(9) + (2).to_bytes(2, "little") + (0xB7).to_bytes(2, "little"))
+    camp = config.load(EXAMPLE, overrides={"campaign": {"runs": 4, "engine": "rust"}})
+    with Client(address, timeout=60) as client:
+        workers = list(client.scheduler_info()["workers"])
+        with pytest.raises(shipping.ClusterError) as e:
+            shipping.ship(client, camp, runner=fake)
+        assert client.run_on_scheduler(_run_keys) == []
+    msg = str(e.value)
+    assert "nothing was submitted" in msg
+    for w in workers:
+        assert f"worker {w} (" in msg, msg
+    assert msg.count("lacks a platform that runs mission-runner (OSError: [Errno 8] Exec format error") == 2, msg
+    assert "the runner was built for ELF 64-bit aarch64" in msg, msg
