@@ -11,6 +11,8 @@
 
 import argparse
 import json
+import math
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -104,6 +106,7 @@ def main(argv=None):
 
     table = results.write_table(camp, rows, out / f"runs.{a.format}")
     s = results.summary(rows)
+    timed = [r["wall_time"] for r in rows if not math.isnan(r["wall_time"])]  # a run whose workers died: NaN
     s.update(
         campaign=camp.name,
         source=camp.source,
@@ -113,7 +116,7 @@ def main(argv=None):
         engine=camp.engine,
         wall_time_s=wall,
         missions_per_s=len(rows) / wall,
-        mean_run_time_s=sum(r["wall_time"] for r in rows) / len(rows),
+        mean_run_time_s=statistics.fmean(timed) if timed else math.nan,
         provenance=made_by,
     )
     (out / "summary.json").write_text(json.dumps(s, indent=2) + "\n")

@@ -11,6 +11,7 @@ import time
 
 from campaign import shipping
 from campaign.engines import fly, job_of
+from campaign.rows import new_row
 
 
 class Progress:
@@ -50,27 +51,35 @@ def run_serial(camp, indices=None, progress=False, on_row=None):
 def run_dask(camp, client, indices=None, progress=False, retries=2, shipped=None, on_row=None):
     """Submits every run to a dask client; rows come back in index order. `shipped`: the files
     campaign.shipping.ship sent to the workers of a remote scheduler (the runs then use those,
-    not the client's paths); None: the workers read the campaign's paths (a local cluster)."""
-    from distributed import as_completed
+    not the client's paths); None: the workers read the campaign's paths (a local cluster).
+
+    A worker process that dies while flying a run is replaced by its nanny and the scheduler
+    gives the run to another worker; a run whose workers all died (the scheduler's
+    `distributed.scheduler.allowed-failures`, 3 by default: 4 attempts) is a row of status
+    `exception` (message `KilledWorker: ...`, wall_time NaN) and the campaign goes on. A run
+    that raises is retried `retries` times, then the campaign stops with that exception (fly
+    never raises for a failing flight: that is a broken worker environment)."""
+    from distributed import KilledWorker, as_completed
 
     indices = list(range(camp.runs)) if indices is None else list(indices)
     token = hashlib.sha256(f"{camp.source}:{camp.seed}:{time.time_ns()}".encode()).hexdigest()[:10]
+    jobs = {f"run-{token}-{i}": job_of(camp, i) for i in indices}
     if shipped is not None:
         futs = [
-            client.submit(
-                shipping.fly_shipped, job_of(camp, i), shipped, key=f"run-{token}-{i}", retries=retries, pure=False
-            )
-            for i in indices
+            client.submit(shipping.fly_shipped, job, shipped, key=key, retries=retries, pure=False)
+            for key, job in jobs.items()
         ]
     else:
-        futs = [
-            client.submit(fly, job_of(camp, i), key=f"run-{token}-{i}", retries=retries, pure=False) for i in indices
-        ]
+        futs = [client.submit(fly, job, key=key, retries=retries, pure=False) for key, job in jobs.items()]
     bar = Progress(len(futs), progress)
     rows = []
     try:
         for fut in as_completed(futs):
-            row = fut.result()
+            try:
+                row = fut.result()
+            except KilledWorker as e:  # the run killed every worker that tried it
+                row = new_row(jobs[fut.key]["run"])
+                row.update(status="exception", message=f"KilledWorker: {e}")
             rows.append(row)
             bar.update(row)
             if on_row:

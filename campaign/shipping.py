@@ -2,15 +2,19 @@
 is a path on the client, so the workers need no shared disk and no copy of the project, only
 the pinned Python packages (fmpy, numpy, dask/distributed; campaign/README.md "On a cluster").
 
-- the `campaign` and `cosim` packages: one zip, `client.upload_file` (distributed registers it
-  as a worker plugin: a worker that joins later, or that its nanny restarts, gets it too);
-- the two FMU archives and, for the rust engine, the mission-runner binary:
-  `client.scatter(..., broadcast=True)` once per campaign, passed to every run as futures; a
-  worker process writes each file once into its local directory under the file's SHA-256
-  (`materialize`), so every later run of that process finds it there;
-- before any run is submitted, `check_workers` probes every worker (a task pinned to it):
-  fmpy and numpy importable, and the binary runs there (`mission-runner --help`); a worker that
-  lacks something makes `ClusterError` name the worker, its platform and what it lacks.
+Every file goes as a `distributed.diagnostics.plugin.UploadFile` worker plugin, registered on
+the scheduler under a name that carries the file's SHA-256: every worker writes it once into
+its local directory, and so does every worker that joins later or that its nanny restarts
+after a crash (a `client.scatter`ed copy would be lost with the last worker holding it). A
+file already registered under its hash is not sent again. The files:
+
+- the `campaign` and `cosim` packages: one zip, imported by the workers (on their sys.path);
+- the two FMU archives and, for the rust engine, the mission-runner binary (made executable
+  by the worker at its first run).
+
+Before any run is submitted, `ship` probes every worker (a task pinned to it): fmpy
+and numpy importable, the files there and the binary runs (`mission-runner --help`); a worker
+that lacks something makes `ClusterError` name the worker, its platform and what it lacks.
 """
 
 from __future__ import annotations
@@ -63,58 +67,58 @@ def package_zip(dest_dir) -> Path:
     return z
 
 
+def _registered(dask_scheduler):
+    return list(dask_scheduler.worker_plugins)
+
+
+def upload(client, path, name):
+    """Sends the file `path` to every worker (now and later) as `name` in its local directory,
+    unless a plugin of that name (the content's hash is in it) is already registered."""
+    from distributed.diagnostics.plugin import UploadFile
+
+    plugin = f"microlauncher-upload-{name}"
+    if plugin in client.run_on_scheduler(_registered):
+        return
+    with tempfile.TemporaryDirectory(prefix="campaign-upload-") as d:
+        link = Path(d) / name  # UploadFile names the file after the path's basename
+        link.symlink_to(Path(path).resolve())
+        client.register_plugin(UploadFile(str(link), load=name.endswith(".zip")), name=plugin)
+
+
 def upload_packages(client):
-    """Uploads the campaign and cosim packages to every worker (and to later ones)."""
+    """Sends the campaign and cosim packages to every worker (they import them from the zip)."""
     with tempfile.TemporaryDirectory(prefix="campaign-pkg-") as d:
-        client.upload_file(str(package_zip(d)), load=True)
+        z = package_zip(d)
+        upload(client, z, z.name)
 
 
-def cache_dir() -> Path:
-    """Where a worker process keeps the files it was sent: its dask local directory (a plain
-    process: a per-user temporary directory)."""
-    try:
-        from distributed import get_worker
+def local_paths(names: dict) -> dict:
+    """In a worker: {key: file name} -> {key: path in the worker's local directory}; the runner
+    made executable (UploadFile writes plain files)."""
+    from distributed import get_worker
 
-        base = Path(get_worker().local_directory)
-    except (ImportError, ValueError):
-        base = Path(tempfile.gettempdir()) / f"microlauncher-campaign-{os.getuid()}"
-    d = base / "microlauncher-files"
-    d.mkdir(parents=True, exist_ok=True)
-    return d
-
-
-def materialize(blobs: dict) -> dict:
-    """{key: (file name, bytes)} -> {key: path}: each file written once into cache_dir() under
-    its content hash (the runner made executable); a file already there is not written again."""
-    d = cache_dir()
-    paths = {}
-    for key, (name, data) in blobs.items():
-        p = d / hashlib.sha256(data).hexdigest()[:16] / name
-        if not p.is_file():
-            p.parent.mkdir(exist_ok=True)
-            tmp = p.with_name(f".{name}.{os.getpid()}.part")
-            tmp.write_bytes(data)
-            if key == RUNNER_KEY:
-                tmp.chmod(tmp.stat().st_mode | stat.S_IXUSR | stat.S_IXGRP | stat.S_IXOTH)
-            tmp.replace(p)
-        paths[key] = str(p)
-    return paths
+    d = Path(get_worker().local_directory)
+    paths = {k: d / n for k, n in names.items()}
+    exe = paths.get(RUNNER_KEY)
+    if exe is not None and exe.is_file() and not os.access(exe, os.X_OK):
+        exe.chmod(exe.stat().st_mode | stat.S_IXUSR | stat.S_IXGRP | stat.S_IXOTH)
+    return {k: str(p) for k, p in paths.items()}
 
 
-def fly_shipped(job, blobs):
+def fly_shipped(job, names):
     """Worker side of a run on a remote scheduler: the job with the sent files' local paths."""
     from campaign.engines import fly
 
-    paths = materialize(blobs)
+    paths = local_paths(names)
     job = {**job, "fmus": {k: paths[k] for k in job["fmus"]}}
     if RUNNER_KEY in paths:
         job["runner"] = paths[RUNNER_KEY]
     return fly(job)
 
 
-def probe(blobs):
-    """On one worker: its platform, whether it imports fmpy and numpy, and whether the sent
-    runner (if any) runs there; never raises (a dict of what it found)."""
+def probe(names):
+    """On one worker: its platform, whether it imports fmpy and numpy, has the sent files and
+    runs the sent runner (if any); never raises (a dict of what it found)."""
     found = {
         "host": socket.gethostname(),
         "platform": f"{platform.system()} {platform.machine()}",
@@ -129,9 +133,13 @@ def probe(blobs):
         except Exception as e:
             found["lacks"].append(f"the Python package {mod} ({type(e).__name__}: {e})")
     try:
-        paths = materialize(blobs)
+        paths = local_paths(names)
     except Exception as e:
-        found["lacks"].append(f"a writable local directory for the sent files ({type(e).__name__}: {e})")
+        found["lacks"].append(f"its local directory ({type(e).__name__}: {e})")
+        return found
+    missing = [p for p in paths.values() if not Path(p).is_file()]
+    if missing:
+        found["lacks"].append("the sent files " + ", ".join(missing))
         return found
     exe = paths.get(RUNNER_KEY)
     if exe is not None:
@@ -147,29 +155,29 @@ def probe(blobs):
 
 def ship(client, camp, runner=None, timeout=120):
     """Sends a campaign's code and files to the workers of `client` and checks every worker
-    can fly it; returns the blobs (futures) to pass to fly_shipped. `runner`: the binary for
+    can fly it; returns the {key: file name} to pass to fly_shipped. `runner`: the binary for
     the rust engine (default engine_rust.runner_path()). Raises ClusterError before any run is
-    submitted when a worker lacks something (or there is no worker)."""
+    submitted when a worker lacks something (or no worker joins within `timeout` s)."""
     from campaign import engine_rust
 
-    workers = list(client.scheduler_info()["workers"])
-    if not workers:
+    try:
         client.wait_for_workers(1, timeout=timeout)
-        workers = list(client.scheduler_info()["workers"])
+    except TimeoutError as e:
+        raise ClusterError(f"no worker joined the scheduler in {timeout} s (nothing was submitted)") from e
+    workers = list(client.scheduler_info()["workers"])
     upload_packages(client)
-    files = {k: (Path(v).name, Path(v).read_bytes()) for k, v in camp.fmus.items()}
+    paths = {k: Path(v) for k, v in camp.fmus.items()}
     built_for = None
     if camp.engine == "rust":
-        exe = Path(runner) if runner is not None else engine_rust.runner_path()
-        data = exe.read_bytes()
-        built_for = binary_platform(data)
-        files[RUNNER_KEY] = (exe.name, data)
-    # the data's keys carry its hash: a cluster that holds an older FMU under its identifier
-    # still gets this one
-    keyed = {f"{k}-{hashlib.sha256(v[1]).hexdigest()[:16]}": v for k, v in files.items()}
-    futs = client.scatter(keyed, broadcast=True)
-    blobs = {k: futs[key] for k, key in zip(files, keyed, strict=True)}
-    probes = [client.submit(probe, blobs, workers=[w], allow_other_workers=False, pure=False) for w in workers]
+        paths[RUNNER_KEY] = Path(runner) if runner is not None else engine_rust.runner_path()
+        with open(paths[RUNNER_KEY], "rb") as f:
+            built_for = binary_platform(f.read(64))
+    names = {}
+    for k, p in paths.items():
+        sha = hashlib.sha256(p.read_bytes()).hexdigest()[:16]
+        names[k] = f"{sha}-{p.name}"
+        upload(client, p, names[k])
+    probes = [client.submit(probe, names, workers=[w], allow_other_workers=False, pure=False) for w in workers]
     problems = []
     for w, res in zip(workers, client.gather(probes), strict=True):
         for lack in res["lacks"]:
@@ -180,4 +188,4 @@ def ship(client, camp, runner=None, timeout=120):
         raise ClusterError(
             "the campaign cannot run on this cluster (nothing was submitted):\n  " + "\n  ".join(problems)
         )
-    return blobs
+    return names

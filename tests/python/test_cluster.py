@@ -9,9 +9,10 @@ them (checked; its mode restored after). Then:
 
 - the reference dispersion, 16 runs, with each engine through `run_campaign.py --scheduler`,
   gives the rows of a `--serial` run bit for bit (wall time aside): the code, the FMUs and the
-  mission-runner binary reached the workers as data (the binary once per worker process);
-- a worker process killed in the middle of a campaign is restarted by its nanny and its run
-  flown again: the same rows;
+  mission-runner binary reached the workers as data (each file once per worker process);
+- a worker process killed in the middle of a run is replaced by its nanny and the run flown
+  again: the same row; a run that kills every worker that tries it (4 times, the scheduler's
+  allowed-failures + 1) is a row of status exception (KilledWorker) and the campaign goes on;
 - a runner the workers cannot execute is refused before any run is submitted, with an error
   that names the worker, its platform and what the runner was built for.
 
@@ -22,6 +23,7 @@ cluster's throughput (campaign/README.md)."""
 
 import hashlib
 import json
+import math
 import os
 import pwd
 import shutil
@@ -36,6 +38,7 @@ from pathlib import Path
 
 import cloudpickle
 import pytest
+from distributed.diagnostics.plugin import WorkerPlugin
 
 from campaign import config, engine_rust, running, shipping
 
@@ -226,11 +229,11 @@ def test_cluster_rows_equal_serial(cluster, engine, tmp_path):
     assert s["workers"] == 2 and s["engine"] == engine
     assert _bits(rows) == _bits(serial)
     assert len({r["orbit.perigee_altitude"] for r in rows}) == RUNS  # the dispersions are applied
-    # the files arrived as data, each written once per worker process, under its hash
-    sent = sorted(p.relative_to(wdir).parts[-1] for p in wdir.rglob("microlauncher-files/*/*"))
+    # the files arrived as data, each written once into each worker process's local directory
+    # (2 processes, none restarted yet), named after its hash
+    sent = [p.name.split("-", 1)[1] for p in wdir.glob("dask-scratch-space/worker-*/*-*") if p.is_file()]
     want = ["AttitudeController.fmu", "LauncherPlant.fmu"] + (["mission-runner"] if engine == "rust" else [])
-    assert sorted(set(sent)) == want, sent
-    assert all(sent.count(n) <= 2 for n in want), sent
+    assert sorted(n for n in sent if not n.startswith("microlauncher")) == sorted(want * 2), sent
     print(
         f"\n{engine}: {RUNS} runs, cluster of 2 workers {s['missions_per_s']:.3f} missions/s "
         f"(wall {s['wall_time_s']:.1f} s, mean run {s['mean_run_time_s']:.3f} s), serial "
@@ -239,39 +242,65 @@ def test_cluster_rows_equal_serial(cluster, engine, tmp_path):
     )
 
 
-def _arm_crash(run_index, marker):
-    """In a worker: its rust engine kills the worker process when given run `run_index`, the
-    first time (the marker file says it happened), and flies as usual after."""
-    from campaign import engine_rust
+class _KillOnRun(WorkerPlugin):
+    """In every worker, also the ones that join later: the worker process dies (os._exit) when
+    it starts executing run `index`, every time, or only the first time with a marker file
+    (written by the process that dies). No campaign code knows of it: the campaign has no
+    test hooks."""
 
-    fly = engine_rust.__dict__.setdefault("_fly_unarmed", engine_rust.fly)
+    name = "kill-on-run"
 
-    def crashing(job, t_wall=None):
-        if job["run"]["index"] == run_index and not Path(marker).exists():
-            Path(marker).write_text(f"crashed worker pid {os.getpid()} on run {run_index}\n")
+    def __init__(self, always, once, marker):
+        self.always, self.once, self.marker = always, once, marker
+
+    def transition(self, key, start, finish, **kwargs):
+        if finish != "executing" or not str(key).startswith("run-"):
+            return
+        index = int(str(key).rsplit("-", 1)[1])
+        if index == self.once and not Path(self.marker).exists():
+            Path(self.marker).write_text(f"killed worker pid {os.getpid()} on run {index}\n")
             os._exit(13)
-        return fly(job, t_wall)
+        if index == self.always:
+            with open(f"{self.marker}.always", "a") as f:
+                f.write(f"{os.getpid()}\n")
+            os._exit(13)
 
-    engine_rust.fly = crashing
-    return os.getpid()
 
-
-def test_a_worker_killed_mid_run_is_replaced_and_its_run_flown_again(cluster):
+def test_workers_killed_mid_run_are_replaced_their_runs_flown_again_or_rows(cluster):
     from distributed import Client
 
     address, wdir = cluster
     camp = config.load(EXAMPLE, overrides={"campaign": {"runs": RUNS, "engine": "rust"}})
-    marker = wdir / "crashed"
+    marker = wdir / "killed"
+    t0 = time.perf_counter()
     with Client(address, timeout=60) as client:
         shipped = shipping.ship(client, camp)
-        pids = set(client.run(_arm_crash, 5, str(marker)).values())
-        rows = running.run_dask(camp, client, shipped=shipped)
-        assert marker.is_file(), "no worker was killed"
+        before = set(client.run(os.getpid).values())
+        client.register_plugin(_KillOnRun(always=9, once=5, marker=str(marker)))
+        try:
+            rows = running.run_dask(camp, client, shipped=shipped)
+        finally:
+            client.unregister_worker_plugin(_KillOnRun.name)
         client.wait_for_workers(2, timeout=60)
         after = set(client.run(os.getpid).values())
-    assert len(pids) == 2 and len(after) == 2 and len(pids & after) == 1, (pids, after)  # one replaced
+    wall = time.perf_counter() - t0
+    deaths = Path(f"{marker}.always").read_text().split()
+    assert marker.is_file(), "run 5 did not kill its worker"
+    # run 9 killed every worker that tried it: the scheduler's allowed-failures (3) + 1
+    assert len(deaths) == 4 and len(set(deaths)) == 4, deaths
+    assert len(before) == len(after) == 2 and not before & after, (before, after)  # all replaced
     assert [r["index"] for r in rows] == list(range(RUNS))
-    assert _bits(rows) == _bits(running.run_serial(camp))
+    serial = running.run_serial(camp)
+    # run 5 was flown again: its row as the serial one; run 9 is a row of status exception
+    assert _bits(rows[:9] + rows[10:]) == _bits(serial[:9] + serial[10:])
+    r9 = rows[9]
+    assert r9["status"] == "exception" and r9["message"].startswith("KilledWorker: "), r9
+    assert "all those workers died" in r9["message"], r9["message"]
+    assert {k: r9[k] for k in ("index", "point", "misalignment.angle")} == {
+        k: serial[9][k] for k in ("index", "point", "misalignment.angle")
+    }
+    assert math.isnan(r9["wall_time"]) and math.isnan(r9["orbit.perigee_altitude"])
+    print(f"\n{RUNS} runs with 5 worker deaths: {wall:.1f} s", file=sys.stderr)
 
 
 def _run_keys(dask_scheduler):
