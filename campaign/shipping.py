@@ -13,7 +13,8 @@ file already registered under its hash is not sent again. The files:
   by the worker at its first run).
 
 Before any run is submitted, `ship` probes every worker (a task pinned to it): fmpy
-and numpy importable, the files there and the binary runs (`mission-runner --help`); a worker
+and numpy importable, the FMUs have binaries for its platform (fmpy.platform), the files are
+there and the binary runs (`mission-runner --help`); a worker
 that lacks something makes `ClusterError` name the worker, its platform and what it lacks.
 """
 
@@ -32,7 +33,7 @@ from pathlib import Path
 
 PACKAGES = ("campaign", "cosim")  # the project's Python code a worker imports
 NEEDED = ("fmpy", "numpy")  # the Python packages a worker must have besides distributed
-RUNNER_KEY = "mission-runner"  # the blob of the rust engine's binary (the FMUs: their model identifiers)
+RUNNER_KEY = "mission-runner"  # the key of the rust engine's binary among the files (the FMUs: their identifiers)
 
 _ELF_MACHINES = {0x03: "x86", 0x28: "arm", 0x3E: "x86_64", 0xB7: "aarch64", 0xF3: "riscv", 0x15: "ppc64"}
 
@@ -51,10 +52,16 @@ def binary_platform(data: bytes) -> str:
     return f"ELF {bits} {_ELF_MACHINES.get(machine, f'machine 0x{machine:x}')}"
 
 
+def fmu_binaries(path) -> set:
+    """The FMI platforms an FMU archive has binaries for ({"linux64"})."""
+    with zipfile.ZipFile(path) as z:
+        return {n.split("/")[1] for n in z.namelist() if n.startswith("binaries/") and n.count("/") >= 2}
+
+
 def package_zip(dest_dir) -> Path:
     """The campaign and cosim packages (their .py files) as one zip in dest_dir, named after
-    its content (microlauncher_campaign_<sha256 prefix>.zip: a worker process restarted with
-    an older zip on its path still finds the new one under another name)."""
+    its content (microlauncher_campaign_<sha256 prefix>.zip): changed code is another file
+    and another plugin, never a rewrite of a zip a worker has on its sys.path."""
     root = Path(__file__).resolve().parents[1]
     files = [(py, f"{pkg}/{py.name}") for pkg in PACKAGES for py in sorted((root / pkg).glob("*.py"))]
     h = hashlib.sha256()
@@ -73,23 +80,44 @@ def _registered(dask_scheduler):
 
 def upload(client, path, name):
     """Sends the file `path` to every worker (now and later) as `name` in its local directory,
-    unless a plugin of that name (the content's hash is in it) is already registered."""
+    unless a plugin of that name (the content's hash is in it) is already registered; True
+    when it was sent."""
     from distributed.diagnostics.plugin import UploadFile
 
     plugin = f"microlauncher-upload-{name}"
     if plugin in client.run_on_scheduler(_registered):
-        return
+        return False
     with tempfile.TemporaryDirectory(prefix="campaign-upload-") as d:
         link = Path(d) / name  # UploadFile names the file after the path's basename
         link.symlink_to(Path(path).resolve())
         client.register_plugin(UploadFile(str(link), load=name.endswith(".zip")), name=plugin)
+    return True
+
+
+def _forgetter():
+    """A function that drops the campaign and cosim modules from a worker's sys.modules (the
+    next run imports them from the newest zip, first on sys.path). Made here as a closure so
+    that it travels by value: the worker's own copy of this module may be the old one."""
+
+    def forget(packages=PACKAGES):
+        import sys
+
+        gone = [m for m in sys.modules if m.split(".")[0] in packages]
+        for m in gone:
+            del sys.modules[m]
+        return len(gone)
+
+    return forget
 
 
 def upload_packages(client):
-    """Sends the campaign and cosim packages to every worker (they import them from the zip)."""
+    """Sends the campaign and cosim packages to every worker (they import them from the zip).
+    When this code is new to the scheduler, the workers forget the modules they imported
+    before (an older campaign's code), so that every run and the probe use this one."""
     with tempfile.TemporaryDirectory(prefix="campaign-pkg-") as d:
         z = package_zip(d)
-        upload(client, z, z.name)
+        if upload(client, z, z.name):
+            client.run(_forgetter())
 
 
 def local_paths(names: dict) -> dict:
@@ -132,6 +160,7 @@ def probe(names):
             found["versions"][mod] = importlib.import_module(mod).__version__
         except Exception as e:
             found["lacks"].append(f"the Python package {mod} ({type(e).__name__}: {e})")
+    found["fmi_platform"] = importlib.import_module("fmpy").platform if "fmpy" in found["versions"] else None
     try:
         paths = local_paths(names)
     except Exception as e:
@@ -172,6 +201,7 @@ def ship(client, camp, runner=None, timeout=120):
         paths[RUNNER_KEY] = Path(runner) if runner is not None else engine_rust.runner_path()
         with open(paths[RUNNER_KEY], "rb") as f:
             built_for = binary_platform(f.read(64))
+    fmu_platforms = {k: sorted(fmu_binaries(p)) for k, p in paths.items() if k != RUNNER_KEY}
     names = {}
     for k, p in paths.items():
         sha = hashlib.sha256(p.read_bytes()).hexdigest()[:16]
@@ -180,7 +210,13 @@ def ship(client, camp, runner=None, timeout=120):
     probes = [client.submit(probe, names, workers=[w], allow_other_workers=False, pure=False) for w in workers]
     problems = []
     for w, res in zip(workers, client.gather(probes), strict=True):
-        for lack in res["lacks"]:
+        lacks = list(res["lacks"])
+        for k, have in fmu_platforms.items():
+            if res["fmi_platform"] is not None and res["fmi_platform"] not in have:
+                lacks.append(
+                    f"FMU binaries for its platform {res['fmi_platform']} ({k} has {', '.join(have) or 'none'})"
+                )
+        for lack in lacks:
             what = f"worker {w} ({res['host']}, {res['platform']}, {res['libc']}, Python {res['python']})"
             built = f"; the runner was built for {built_for}" if built_for and "mission-runner" in lack else ""
             problems.append(f"{what} lacks {lack}{built}")

@@ -34,6 +34,7 @@ import sys
 import tempfile
 import time
 import tomllib
+import zipfile
 from pathlib import Path
 
 import cloudpickle
@@ -326,3 +327,58 @@ def test_a_runner_the_workers_cannot_execute_is_refused_before_any_run(cluster, 
         assert f"worker {w} (" in msg, msg
     assert msg.count("lacks a platform that runs mission-runner (OSError: [Errno 8] Exec format error") == 2, msg
     assert "the runner was built for ELF 64-bit aarch64" in msg, msg
+
+
+def test_fmus_without_binaries_for_the_workers_platform_are_refused_before_any_run(cluster, tmp_path):
+    from distributed import Client
+
+    address, _ = cluster
+    camp = config.load(EXAMPLE, overrides={"campaign": {"runs": 4}})
+    # the plant with its binaries under darwin64 only: these linux64 workers cannot load it
+    fake = tmp_path / "LauncherPlant.fmu"
+    with zipfile.ZipFile(camp.fmus["LauncherPlant"]) as src, zipfile.ZipFile(fake, "w") as dst:
+        for item in src.infolist():
+            dst.writestr(item.filename.replace("binaries/linux64/", "binaries/darwin64/"), src.read(item))
+    camp.fmus["LauncherPlant"] = fake
+    with Client(address, timeout=60) as client:
+        with pytest.raises(shipping.ClusterError) as e:
+            shipping.ship(client, camp)
+        assert client.run_on_scheduler(_run_keys) == []
+    msg = str(e.value)
+    assert msg.count("lacks FMU binaries for its platform linux64 (LauncherPlant has darwin64)") == 2, msg
+    assert "AttitudeController" not in msg, msg
+
+
+def _code_in_worker():
+    """(campaign._stamp.TOKEN or None, the zip campaign.shipping was imported from)."""
+    import importlib
+
+    code = importlib.import_module("campaign.shipping")
+    try:
+        token = importlib.import_module("campaign._stamp").TOKEN
+    except ImportError:
+        token = None
+    return token, Path(code.__file__).parent.parent.name
+
+
+def test_changed_campaign_code_replaces_the_code_the_workers_imported(cluster, monkeypatch):
+    from distributed import Client
+
+    address, _ = cluster
+    real = shipping.package_zip
+    token = f"{time.time_ns()}"
+
+    def changed(d):  # the packages and one more module: other code, another zip
+        z = real(d)
+        with zipfile.ZipFile(z, "a") as f:
+            f.writestr("campaign/_stamp.py", f"TOKEN = {token!r}\n")
+        return z.rename(z.with_name(f"microlauncher_campaign_{token}.zip"))
+
+    with Client(address, timeout=60) as client:
+        shipping.upload_packages(client)
+        with tempfile.TemporaryDirectory() as d:
+            today = real(d).name
+        assert set(client.run(_code_in_worker).values()) == {(None, today)}  # imported, this code
+        monkeypatch.setattr(shipping, "package_zip", changed)
+        shipping.upload_packages(client)
+        assert set(client.run(_code_in_worker).values()) == {(token, f"microlauncher_campaign_{token}.zip")}
