@@ -76,13 +76,21 @@ def worker_user():
 
 
 def _interpreter(pw):
-    """A Python >= 3.11 outside /root (the project's pyenv interpreter is not readable by others)."""
-    for exe in ("/usr/bin/python3.11", "/usr/bin/python3.12", "/usr/bin/python3.13", "/usr/bin/python3"):
-        if os.access(exe, os.X_OK):
-            p = _as_worker(pw, [exe, "-c", "import sys, venv; print(sys.version_info >= (3, 11))"])
-            if p.returncode == 0 and p.stdout.strip() == "True":
-                return exe
-    pytest.fail("no Python >= 3.11 with venv that the workers' user can run (apt-get install python3-venv)")
+    """A Python of the client's minor version (functions travel pickled by value) with venv
+    and ensurepip outside /root (the project's pyenv interpreter is not readable by others);
+    Debian's python3-venv is installed when it is missing."""
+    minor = f"{sys.version_info[0]}.{sys.version_info[1]}"
+    check = f"import sys, venv, ensurepip; print('%d.%d' % sys.version_info[:2] == {minor!r})"
+    for attempt in range(2):
+        for exe in (f"/usr/bin/python{minor}", "/usr/bin/python3"):
+            if os.access(exe, os.X_OK):
+                p = _as_worker(pw, [exe, "-c", check])
+                if p.returncode == 0 and p.stdout.strip() == "True":
+                    return exe
+        if attempt == 0 and shutil.which("apt-get"):
+            subprocess.run(["apt-get", "update", "-q"], check=False)
+            subprocess.run(["apt-get", "install", "-y", "-q", "python3-venv"], check=False)
+    pytest.fail(f"no /usr/bin/python{minor} with venv and ensurepip that the workers' user can run")
 
 
 @pytest.fixture(scope="module")
