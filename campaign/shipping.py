@@ -8,7 +8,9 @@ its local directory, and so does every worker that joins later or that its nanny
 after a crash (a `client.scatter`ed copy would be lost with the last worker holding it). A
 file already registered under its hash is not sent again. The files:
 
-- the `campaign` and `cosim` packages: one zip, imported by the workers (on their sys.path);
+- the `campaign` and `cosim` packages: one zip, imported by the workers (on their sys.path),
+  and sent to the scheduler as well (a SchedulerUploadFile plugin: the scheduler unpickles
+  the tasks, whose functions are campaign.shipping's);
 - the two FMU archives and, for the rust engine, the mission-runner binary (made executable
   by the worker at its first run).
 
@@ -74,23 +76,23 @@ def package_zip(dest_dir) -> Path:
     return z
 
 
-def _registered(dask_scheduler):
-    return list(dask_scheduler.worker_plugins)
-
-
 def upload(client, path, name):
     """Sends the file `path` to every worker (now and later) as `name` in its local directory,
     unless a plugin of that name (the content's hash is in it) is already registered; True
     when it was sent."""
-    from distributed.diagnostics.plugin import UploadFile
+    from distributed.diagnostics.plugin import SchedulerUploadFile, UploadFile
 
     plugin = f"microlauncher-upload-{name}"
-    if plugin in client.run_on_scheduler(_registered):
+    # a lambda travels by value (the scheduler may not have this package yet)
+    if plugin in client.run_on_scheduler(lambda dask_scheduler: list(dask_scheduler.worker_plugins)):
         return False
+    code = name.endswith(".zip")
     with tempfile.TemporaryDirectory(prefix="campaign-upload-") as d:
         link = Path(d) / name  # UploadFile names the file after the path's basename
         link.symlink_to(Path(path).resolve())
-        client.register_plugin(UploadFile(str(link), load=name.endswith(".zip")), name=plugin)
+        if code:  # the scheduler unpickles the tasks: it imports campaign.shipping too
+            client.register_plugin(SchedulerUploadFile(str(link), load=True), name=plugin)
+        client.register_plugin(UploadFile(str(link), load=code), name=plugin)
     return True
 
 
@@ -118,6 +120,7 @@ def upload_packages(client):
         z = package_zip(d)
         if upload(client, z, z.name):
             client.run(_forgetter())
+            client.run_on_scheduler(_forgetter())
 
 
 def local_paths(names: dict) -> dict:

@@ -1,8 +1,8 @@
 """Campaigns on a real dask cluster whose workers share nothing with the client (issue 20).
 
 A `dask scheduler --host 127.0.0.1` and `dask worker tcp://127.0.0.1:PORT --nworkers 2`
-processes on the loopback address, the workers run as another user (a system user, created
-when missing) from a directory of their own, in a venv of their own (the pinned fmpy, numpy
+processes on the loopback address, the scheduler and the workers run as another user (a
+system user, created when missing) from a directory of their own, in a venv of their own (the pinned fmpy, numpy
 and dask/distributed of pyproject.toml and nothing of the project, on the system interpreter,
 cached under /var/tmp by the pins' hash), while the project's folder is made unreadable to
 them (checked; its mode restored after). Then:
@@ -154,18 +154,31 @@ def _stop(proc, name):
 
 @pytest.fixture(scope="module")
 def cluster(request, worker_user, worker_venv, private_project):
-    """(scheduler address, the workers' directory): a scheduler (this venv) and two worker
-    processes under one nanny each (the workers' venv, the workers' user)."""
+    """(scheduler address, the workers' directory): a scheduler and two worker processes under
+    one nanny each, all in the workers' venv, as the workers' user."""
     logs = Path(tempfile.mkdtemp(prefix="microlauncher-cluster-logs-"))
     wdir = Path(tempfile.mkdtemp(prefix="microlauncher-worker-"))
     os.chown(wdir, worker_user.pw_uid, worker_user.pw_gid)
     request.addfinalizer(lambda: shutil.rmtree(wdir, ignore_errors=True))
-    sched_file = logs / "scheduler.json"
+    sched_file = wdir / "scheduler.json"
+    env = {
+        "PATH": f"{worker_venv}/bin:/usr/bin:/bin",
+        "HOME": str(wdir),
+        "TMPDIR": str(wdir),
+        "LANG": "C.UTF-8",
+        "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False",
+    }
+    # the scheduler too runs in the workers' venv, as their user: it needs distributed only
     sched = subprocess.Popen(
-        [ROOT / ".venv/bin/dask", "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard"]
+        [worker_venv / "bin/dask", "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard"]
         + ["--scheduler-file", str(sched_file)],
         stdout=open(logs / "scheduler.log", "w"),
         stderr=subprocess.STDOUT,
+        user=worker_user.pw_uid,
+        group=worker_user.pw_gid,
+        extra_groups=[],
+        cwd=wdir,
+        env=env,
         start_new_session=True,
     )
     request.addfinalizer(lambda: _stop(sched, "scheduler"))
@@ -177,13 +190,6 @@ def cluster(request, worker_user, worker_venv, private_project):
     time.sleep(0.2)
     address = json.loads(sched_file.read_text())["address"]
     assert address.startswith("tcp://127.0.0.1:"), address
-    env = {
-        "PATH": f"{worker_venv}/bin:/usr/bin:/bin",
-        "HOME": str(wdir),
-        "TMPDIR": str(wdir),
-        "LANG": "C.UTF-8",
-        "DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False",
-    }
     workers = subprocess.Popen(
         [worker_venv / "bin/dask", "worker", address, "--nworkers", "2", "--nthreads", "1", "--host", "127.0.0.1"]
         + ["--no-dashboard", "--local-directory", str(wdir)],
