@@ -84,7 +84,12 @@ def main(argv=None):
 
         cluster, shipped = None, None
         if a.scheduler:
-            client = Client(a.scheduler)
+            try:
+                client = Client(a.scheduler)
+            except (OSError, TimeoutError) as e:
+                partial.close()
+                print(f"run_campaign: --scheduler {a.scheduler}: cannot connect ({e})", file=sys.stderr)
+                return 2
             try:  # the code, the FMUs and the runner go to the workers as data; every worker checked
                 shipped = shipping.ship(client, camp)
             except (shipping.ClusterError, OSError, TimeoutError) as e:
