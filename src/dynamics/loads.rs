@@ -5,8 +5,10 @@
 //! forces, so any disagreement between them is in the equations of motion or the
 //! kinematics, which is what the oracle is there to check.
 //!
-//! Aerodynamics: relation (10) about the model's moment reference point, transferred to the
-//! centre of mass. Thrust and RCS: relations (11)-(12), with the ambient-pressure
+//! Aerodynamics: the vehicle's [`VehicleParams::aero_model`]: relation (10) about the
+//! model's moment reference point, transferred to the centre of mass (the default), or the
+//! table model of [`crate::vehicle::table_aero`] (coefficients at alpha, beta, alphaT and
+//! Mach, its moment reference centre of the current stage). Thrust and RCS: relations (11)-(12), with the ambient-pressure
 //! correction `T = T_vac - p_a A_e`.
 
 use nalgebra::Vector3;
@@ -15,7 +17,7 @@ use crate::environment::atmosphere::{us76, AtmosphereSample};
 use crate::vehicle::actuators::Deflections;
 use crate::vehicle::propulsion::{thrust_loads, thrust_n};
 use crate::vehicle::aerodynamics::AeroCoefficients;
-use crate::vehicle::{MassProperties, VehicleParams, VehicleSegment};
+use crate::vehicle::{AeroModelChoice, MassProperties, VehicleParams, VehicleSegment};
 
 pub use super::aero_tables::AeroTables;
 
@@ -92,23 +94,36 @@ where
     let mach = v / atmosphere.speed_of_sound_m_s;
     let dynamic_pressure_pa = 0.5 * atmosphere.density_kg_m3 * v * v;
 
-    let aero_model = &vehicle.aero;
-    let rate_scale = aero_model.reference_length_m / v.max(MIN_SPEED_FOR_RATES_M_S);
-    let w = input.body_rate_rad_s * rate_scale;
     let thrust_vac = segment.thrust_vac_n(t);
     let burning = thrust_vac > 0.0;
-    let lim = AERO_POLYNOMIAL_ANGLE_LIMIT_RAD;
-    let coefficients = coefficients_at(
-        mach,
-        input.alpha_rad.clamp(-lim, lim),
-        input.beta_rad.clamp(-lim, lim),
-        w.x,
-        w.y,
-        w.z,
-        burning,
-    );
-    let (aero_force_body_n, aero_moment) =
-        aero_model.loads_about_cg(&coefficients, dynamic_pressure_pa, mass.x_cg_from_nose_m);
+    let (aero_force_body_n, aero_moment) = match &vehicle.aero_model {
+        AeroModelChoice::Relation10 => {
+            let aero_model = &vehicle.aero;
+            let rate_scale = aero_model.reference_length_m / v.max(MIN_SPEED_FOR_RATES_M_S);
+            let w = input.body_rate_rad_s * rate_scale;
+            let lim = AERO_POLYNOMIAL_ANGLE_LIMIT_RAD;
+            let coefficients = coefficients_at(
+                mach,
+                input.alpha_rad.clamp(-lim, lim),
+                input.beta_rad.clamp(-lim, lim),
+                w.x,
+                w.y,
+                w.z,
+                burning,
+            );
+            aero_model.loads_about_cg(&coefficients, dynamic_pressure_pa, mass.x_cg_from_nose_m)
+        }
+        // The table model: no angle limit (its tables hold their end values), the stage
+        // configuration of the table piece (constant on it, as the plant's stage output).
+        AeroModelChoice::Tables(tables) => tables.loads_about_cg(
+            input.alpha_rad,
+            input.beta_rad,
+            mach,
+            dynamic_pressure_pa,
+            vehicle.stage_number(segment.t_start_s),
+            mass.x_cg_from_nose_m,
+        ),
+    };
 
     let thrust = if burning {
         thrust_n(thrust_vac, atmosphere.pressure_pa, segment.nozzle_exit_area_m2())
@@ -146,4 +161,75 @@ pub fn body_rate_derivative(mass: &MassProperties, moment_body_n_m: &Vector3<f64
         moment_body_n_m.y / b + k * w.z * w.x,
         moment_body_n_m.z / b - k * w.x * w.y,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vehicle::table_aero::{Coefficient, ForceCoefficients, MomentCoefficients, MomentReference, SideForceAxes, TableAeroModel};
+
+    fn input(alpha_rad: f64, beta_rad: f64) -> LoadsInput {
+        LoadsInput {
+            table_time_s: 0.0,
+            altitude_m: 2000.0,
+            airspeed_m_s: 300.0,
+            alpha_rad,
+            beta_rad,
+            body_rate_rad_s: Vector3::new(0.01, -0.02, 0.03),
+            deflections: Deflections::default(),
+        }
+    }
+
+    /// The reference vehicle with a table sphere (CD = 0.1 in wind axes) and no thrust.
+    fn sphere_vehicle() -> VehicleParams {
+        let mut v = VehicleParams::reference();
+        for s in &mut v.stages {
+            s.thrust_table.iter_mut().for_each(|p| p.thrust_vac_n = 0.0);
+        }
+        v.aero_model = AeroModelChoice::Tables(Box::new(TableAeroModel {
+            reference_area_m2: 0.5,
+            reference_length_m: 1.0,
+            reference_span_m: 1.0,
+            moment_reference: vec![MomentReference { from_stage: 1, x_from_nose_m: 0.0 }],
+            forces: ForceCoefficients::Wind { cd: Coefficient::Constant(0.1), cy: Coefficient::default(), cl: Coefficient::default(), cy_axes: SideForceAxes::Wind },
+            moments: MomentCoefficients::default(),
+        }));
+        v.validate().unwrap();
+        v
+    }
+
+    #[test]
+    fn the_table_sphere_pulls_against_the_air_relative_velocity() {
+        let v = sphere_vehicle();
+        let segment = v.segment(0.0);
+        let air = us76(2000.0);
+        for &(a, b) in &[(0.0, 0.0), (0.7, 0.0), (0.0, -0.4), (0.785, 0.3)] {
+            let l = body_loads(&v, &segment, &input(a, b));
+            let v_hat = Vector3::new(a.cos() * b.cos(), -a.sin() * b.cos(), b.sin());
+            let drag = 0.5 * air.density_kg_m3 * 300.0 * 300.0 * 0.5 * 0.1;
+            assert!((l.aero_force_body_n + v_hat * drag).norm() <= 1e-12 * drag, "{}", l.aero_force_body_n);
+            // No thrust: the force is the drag. It acts at the reference centre (the nose),
+            // which lies x_cg ahead of the centre of mass: the moment is r x F, r = (x_cg, 0, 0).
+            assert_eq!(l.force_body_n, l.aero_force_body_n);
+            let r = Vector3::new(l.mass.x_cg_from_nose_m, 0.0, 0.0);
+            assert!((l.moment_body_n_m - r.cross(&l.aero_force_body_n)).norm() <= 1e-12 * drag * r.norm());
+        }
+    }
+
+    #[test]
+    fn relation_10_stays_the_default_model() {
+        let v = VehicleParams::reference();
+        assert!(v.aero_model.is_relation_10());
+        let segment = v.segment(0.0);
+        let tables = AeroTables::new(&v.aero);
+        let direct = body_loads(&v, &segment, &input(0.05, -0.03));
+        let tabulated = body_loads_tabulated(&v, &tables, &segment, &input(0.05, -0.03));
+        assert_eq!(direct.aero_force_body_n, tabulated.aero_force_body_n);
+        // Relation (10)'s normal force at positive alpha is along +y (the cross-flow).
+        assert!(direct.aero_force_body_n.y > 0.0);
+        // The same vehicle with the table sphere: different loads (the choice is honoured).
+        let s = sphere_vehicle();
+        let with_tables = body_loads_tabulated(&s, &tables, &s.segment(0.0), &input(0.05, -0.03));
+        assert!(with_tables.aero_force_body_n.y < 0.0 && with_tables.aero_force_body_n.x < 0.0);
+    }
 }

@@ -29,6 +29,7 @@
 pub mod actuators;
 pub mod aerodynamics;
 pub mod propulsion;
+pub mod table_aero;
 pub mod tables;
 
 use std::fmt;
@@ -39,6 +40,7 @@ use serde::{Deserialize, Serialize};
 pub use actuators::{Actuators, Commands, Deflections};
 pub use aerodynamics::{AeroCoefficients, AeroModel};
 pub use propulsion::{thrust_loads, thrust_n, RollRcs, Stage, G0_M_S2};
+pub use table_aero::{AeroModelChoice, TableAeroModel};
 pub use tables::{LinearPiece, MassPoint, Outside, ThrustPoint};
 
 /// Largest allowed excess of a stage's burned propellant over its load (0.5 %).
@@ -187,7 +189,12 @@ pub struct VehicleParams {
     /// Stages, bottom first.
     pub stages: Vec<Stage>,
     pub events: Vec<StageEvent>,
+    /// Relation (10)'s coefficients (the loads use them unless `aero_model` chooses tables).
     pub aero: AeroModel,
+    /// Which aerodynamic model the loads use: relation (10) with `aero` (the default, left
+    /// out of the JSON then) or a table model ([`table_aero`]).
+    #[serde(default, skip_serializing_if = "AeroModelChoice::is_relation_10")]
+    pub aero_model: AeroModelChoice,
     pub actuators: Actuators,
     pub rcs: RollRcs,
 }
@@ -449,6 +456,7 @@ impl VehicleParams {
             stages,
             events,
             aero: AeroModel::reference(),
+            aero_model: AeroModelChoice::Relation10,
             actuators: Actuators::reference(),
             rcs: RollRcs::reference(),
         }
@@ -573,6 +581,8 @@ impl VehicleParams {
                 finite(&format!("aero.{name}[{i}]"), x)?;
             }
         }
+
+        self.aero_model.validate(self.stages.len())?;
 
         // Actuators and RCS.
         let c = &self.actuators;
