@@ -230,6 +230,10 @@ mod tests {
         // The same vehicle with the table sphere: different loads (the choice is honoured).
         let s = sphere_vehicle();
         let with_tables = body_loads_tabulated(&s, &tables, &s.segment(0.0), &input(0.05, -0.03));
-        assert!(with_tables.aero_force_body_n.y < 0.0 && with_tables.aero_force_body_n.x < 0.0);
+        let (a, b) = (0.05f64, -0.03f64);
+        let v_hat = Vector3::new(a.cos() * b.cos(), -a.sin() * b.cos(), b.sin());
+        let along = |f: Vector3<f64>| f.cross(&v_hat).norm() / f.norm();
+        assert!(along(with_tables.aero_force_body_n) < 1e-15 && with_tables.aero_force_body_n.dot(&v_hat) < 0.0);
+        assert!(along(direct.aero_force_body_n) > 0.1, "relation (10) has a normal force");
     }
 }

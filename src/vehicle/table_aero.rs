@@ -557,9 +557,10 @@ mod tests {
             let expected = wind_to_body_coefficients(0.3, 0.0, 0.5, a, b) + Vector3::new(0.0, 0.2, 0.0);
             assert!((f - expected).norm() < 1e-15);
         }
-        // At beta = 90 deg a body side force is along body y, a wind one along -x.
+        // At beta = 90 deg a body side force is along body y (a wind one would be along -x),
+        // beside the drag along -y and the lift along -z.
         let (f, _) = m.body_coefficients(0.0, 90f64.to_radians(), 1.0);
-        assert!((f - Vector3::new(0.0, -0.3 + 0.2, 0.0)).norm() < 1e-15, "{f}");
+        assert!((f - Vector3::new(0.0, -0.3 + 0.2, -0.5)).norm() < 1e-15, "{f}");
     }
 
     fn sphere(cd: f64) -> TableAeroModel {
