@@ -13,7 +13,8 @@
 //! the sims' values there, the floors 0.05 m (altitude), 0.005 m/s (NED velocity), 1e-6 deg
 //! (latitude, longitude). The README gives no floor for Mach and dynamic pressure; the test
 //! uses the ones the velocity floor implies at the start (0.005 m/s over the sea-level speed
-//! of sound 340.294 m/s: 1.5e-5; rho V 0.005 m/s = 1.225 * 431 * 0.005: 2.6 Pa).
+//! of sound 340.294 m/s: 1.5e-5; rho V 0.005 m/s = 1.225 * 431 * 0.005: 2.6 Pa), and for
+//! the aerodynamic body force 2.6 Pa S CD = 4.7e-3 N.
 //!
 //! The Earth is the case's: WGS-84, GM = 3.986004418e14 m^3/s^2, J2 = 1.08262982e-3,
 //! Omega = 7.292115e-5 rad/s; the atmosphere US 1976 at the height above the ellipsoid.
@@ -31,7 +32,10 @@ use microlauncher::vehicle::{AeroModelChoice, VehicleParams};
 const FT_M: f64 = 0.3048;
 const SLUG_KG: f64 = 14.593_902_9;
 const SLUG_FT2_KG_M2: f64 = 1.355_817_95;
-const LBF_FT2_PA: f64 = 4.448_221_62 / (FT_M * FT_M);
+const LBF_N: f64 = 4.448_221_62;
+const LBF_FT2_PA: f64 = LBF_N / (FT_M * FT_M);
+/// The dynamic-pressure floor (2.6 Pa) times S CD: the body-force floor [N].
+const AERO_FORCE_FLOOR_N: f64 = 2.6 * 0.196_349_5 * FT_M * FT_M * 0.1;
 
 /// One NESC CSV: its column names and rows.
 struct Table {
@@ -128,7 +132,7 @@ fn atmos_09_eastward_cannonball_lies_inside_the_nesc_band() {
 
     // (column, our value, unit factor to SI, floor in SI)
     type Probe = fn(&Plant) -> f64;
-    let quantities: [(&str, Probe, f64, f64); 8] = [
+    let quantities: [(&str, Probe, f64, f64); 11] = [
         ("altitudeMsl_ft", |p| p.outputs().altitude_m, FT_M, 0.05),
         ("latitude_deg", |p| p.outputs().geodetic_latitude_rad.to_degrees(), 1.0, 1e-6),
         ("longitude_deg", |p| p.outputs().state.longitude_rad.to_degrees(), 1.0, 1e-6),
@@ -137,6 +141,12 @@ fn atmos_09_eastward_cannonball_lies_inside_the_nesc_band() {
         ("feVelocity_ft_s_Z", |p| p.outputs().velocity_ned_m_s.z, FT_M, 0.005),
         ("mach", |p| p.outputs().mach, 1.0, 1.5e-5),
         ("dynamicPressure_lbf_ft2", |p| p.outputs().dynamic_pressure_pa, LBF_FT2_PA, 2.6),
+        // The drag in body axes (x nose, y right, z down): checks the axes of the table
+        // model, which the NED quantities above cannot see (the drag along the velocity
+        // gives them in any axes).
+        ("aero_bodyForce_lbf_X", |p| p.evaluate_now().loads.aero_force_body_n.x, LBF_N, AERO_FORCE_FLOOR_N),
+        ("aero_bodyForce_lbf_Y", |p| p.evaluate_now().loads.aero_force_body_n.y, LBF_N, AERO_FORCE_FLOOR_N),
+        ("aero_bodyForce_lbf_Z", |p| p.evaluate_now().loads.aero_force_body_n.z, LBF_N, AERO_FORCE_FLOOR_N),
     ];
     let n = quantities.len();
     let mut worst = vec![Worst::default(); n];

@@ -26,11 +26,20 @@
 //! ## Axes
 //!
 //! The coefficients are in the aeronautical (DAVE-ML, NESC) body axes: x towards the nose,
-//! y to the right, z down; alpha = atan(w/u), beta = asin(v/V). The plant's body axes
-//! (relation (21): the velocity is `V [c_a c_b, -s_a c_b, s_b]`) are x towards the nose,
-//! y "up", z "right", so the plant's alpha and beta are the aeronautical ones and a vector
-//! `(a_x, a_y, a_z)` in aeronautical axes is `(a_x, -a_z, a_y)` in the plant's
-//! ([`aeronautical_to_plant`]).
+//! y to the right, z down, with `alpha = atan2(w, u)` and `beta = asin(v / V)` for the
+//! air-relative velocity `(u, v, w)` in those axes. These are the plant's body axes (the
+//! attitude relative to north-east-down, [`crate::plant::GeneralInitialState`]: (0, 0, 0) is
+//! x north, z down), so forces and moments need no change of axes; but the plant's angles
+//! of relation (21), velocity `V [c_a c_b, -s_a c_b, s_b]`, are another pair: the plant's
+//! alpha is an angle in the body x-y plane, its beta the angle out of it (towards z). The
+//! tables are evaluated at the aeronautical angles ([`aeronautical_angles`]):
+//!
+//! ```text
+//! alpha_A = atan2(s_b, c_a c_b),   beta_A = asin(-s_a c_b)
+//! ```
+//!
+//! (found by NESC Atmos_09: yaw 90 deg, velocity 45 deg above the horizon eastwards, is the
+//! plant's beta = -45 deg, alpha = 0, and the aeronautical alpha = -45 deg, beta = 0).
 //!
 //! Wind to aeronautical body axes (the body-from-wind matrix, alpha then beta):
 //!
@@ -343,10 +352,13 @@ pub struct TableAeroModel {
     pub moments: MomentCoefficients,
 }
 
-/// The plant's body axes from aeronautical ones: `(a_x, a_y, a_z) -> (a_x, -a_z, a_y)`.
+/// The aeronautical angle of attack and sideslip [rad] of the plant's alpha and beta
+/// (relation (21)): `(atan2(s_b, c_a c_b), asin(-s_a c_b))`.
 #[inline]
-pub fn aeronautical_to_plant(a: Vector3<f64>) -> Vector3<f64> {
-    Vector3::new(a.x, -a.z, a.y)
+pub fn aeronautical_angles(alpha_rad: f64, beta_rad: f64) -> (f64, f64) {
+    let (s_a, c_a) = alpha_rad.sin_cos();
+    let (s_b, c_b) = beta_rad.sin_cos();
+    (s_b.atan2(c_a * c_b), (-s_a * c_b).clamp(-1.0, 1.0).asin())
 }
 
 /// Wind-axis coefficients (CD, CY, CL) as aeronautical body-axis ones (CX, CY, CZ).
@@ -373,8 +385,8 @@ impl TableAeroModel {
         x
     }
 
-    /// Force and moment coefficients in aeronautical body axes at the plant's alpha and
-    /// beta [rad] and Mach.
+    /// Force and moment coefficients in body axes at the aeronautical angle of attack and
+    /// sideslip [rad] ([`aeronautical_angles`]) and Mach.
     pub fn body_coefficients(&self, alpha_rad: f64, beta_rad: f64, mach: f64) -> (Vector3<f64>, Vector3<f64>) {
         let inputs = AeroInputs::new(alpha_rad, beta_rad, mach);
         let force = match &self.forces {
@@ -391,9 +403,9 @@ impl TableAeroModel {
         (force, Vector3::new(m.cl.evaluate(&inputs), m.cm.evaluate(&inputs), m.cn.evaluate(&inputs)))
     }
 
-    /// Aerodynamic force [N] and moment about the centre of mass [N m] in the plant's body
-    /// axes, at dynamic pressure `q_pa`, on stage `stage` with the centre of mass
-    /// `x_cg_from_nose_m` from the nose.
+    /// Aerodynamic force [N] and moment about the centre of mass [N m] in body axes, at the
+    /// plant's alpha and beta of relation (21) [rad], Mach, dynamic pressure `q_pa`, on stage
+    /// `stage` with the centre of mass `x_cg_from_nose_m` from the nose.
     pub fn loads_about_cg(
         &self,
         alpha_rad: f64,
@@ -403,11 +415,12 @@ impl TableAeroModel {
         stage: u32,
         x_cg_from_nose_m: f64,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        let (cf, cm) = self.body_coefficients(alpha_rad, beta_rad, mach);
+        let (alpha_a, beta_a) = aeronautical_angles(alpha_rad, beta_rad);
+        let (cf, cm) = self.body_coefficients(alpha_a, beta_a, mach);
         let qs = q_pa * self.reference_area_m2;
-        let force = aeronautical_to_plant(cf * qs);
+        let force = cf * qs;
         let (b, c) = (self.reference_span_m, self.reference_length_m);
-        let moment_ref = aeronautical_to_plant(Vector3::new(cm.x * qs * b, cm.y * qs * c, cm.z * qs * b));
+        let moment_ref = Vector3::new(cm.x * qs * b, cm.y * qs * c, cm.z * qs * b);
         // r: the reference centre relative to the centre of mass, body x (towards the nose).
         let r = Vector3::new(x_cg_from_nose_m - self.moment_reference_from_nose_m(stage), 0.0, 0.0);
         (force, moment_ref + r.cross(&force))
@@ -593,8 +606,8 @@ mod tests {
 
     #[test]
     fn moments_about_the_reference_centre_and_their_transfer_to_the_centre_of_mass() {
-        // Body-axis normal force CZ = -1 (up in aeronautical axes, +y in the plant's) at a
-        // reference centre 1 m ahead of the centre of mass, plus Cm = 0.5 and Cn = 0.25.
+        // Body-axis normal force CZ = -1 (along -z, "up") at a reference centre 1 m ahead of
+        // the centre of mass, plus Cl = 0.1, Cm = 0.5 and Cn = 0.25.
         let mut m = sphere(0.0);
         m.forces = ForceCoefficients::Body { cx: Coefficient::default(), cy: Coefficient::default(), cz: Coefficient::Constant(-1.0) };
         m.moments = MomentCoefficients { cl: Coefficient::Constant(0.1), cm: Coefficient::Constant(0.5), cn: Coefficient::Constant(0.25) };
@@ -603,16 +616,33 @@ mod tests {
         m.moment_reference = vec![MomentReference { from_stage: 1, x_from_nose_m: 3.0 }, MomentReference { from_stage: 2, x_from_nose_m: 1.0 }];
         let (q, s) = (100.0, m.reference_area_m2);
         let (f, moment) = m.loads_about_cg(0.0, 0.0, 0.5, q, 1, 4.0);
-        assert!((f - Vector3::new(0.0, q * s, 0.0)).norm() < 1e-12);
-        // Aeronautical (L, M, N) = q S (4 * 0.1, 2 * 0.5, 4 * 0.25) -> plant (L, -N, M); the
-        // force +y at r = +1 m along x adds r x F = (0, 0, q S).
-        let expected = Vector3::new(0.4, -1.0, 1.0 + 1.0) * (q * s);
+        assert!((f - Vector3::new(0.0, 0.0, -q * s)).norm() < 1e-12);
+        // (L, M, N) = q S (b 0.1, c 0.5, b 0.25) = q S (0.4, 1, 1); the force -z at
+        // r = +1 m along x adds r x F = (0, q S, 0): a nose-up pitch moment.
+        let expected = Vector3::new(0.4, 1.0 + 1.0, 1.0) * (q * s);
         assert!((moment - expected).norm() < 1e-12, "{moment} against {expected}");
         // On stage 2 (and after) the reference centre is 1 m from the nose: r = 3 m.
         assert_eq!(m.moment_reference_from_nose_m(2), 1.0);
         assert_eq!(m.moment_reference_from_nose_m(3), 1.0);
         let (_, moment2) = m.loads_about_cg(0.0, 0.0, 0.5, q, 2, 4.0);
-        assert!((moment2 - Vector3::new(0.4, -1.0, 1.0 + 3.0) * (q * s)).norm() < 1e-12);
+        assert!((moment2 - Vector3::new(0.4, 1.0 + 3.0, 1.0) * (q * s)).norm() < 1e-12);
+    }
+
+    #[test]
+    fn the_plants_angles_as_aeronautical_ones() {
+        // The velocity direction of relation (21) and of the aeronautical angles agree.
+        for &(a, b) in &[(0.0, 0.0), (0.3, 0.0), (0.0, -0.785), (0.7, 0.4), (-2.8, 1.1), (3.0, -0.2)] {
+            let (aa, ba) = aeronautical_angles(a, b);
+            let plant = Vector3::new(f64::cos(a) * f64::cos(b), -f64::sin(a) * f64::cos(b), f64::sin(b));
+            let aero = Vector3::new(aa.cos() * ba.cos(), ba.sin(), aa.sin() * ba.cos());
+            assert!((plant - aero).norm() < 1e-15, "{a} {b}: {plant} {aero}");
+        }
+        // Atmos_09's start: the plant's beta = -45 deg (w < 0, climbing) is alpha_A = -45 deg.
+        let (aa, ba) = aeronautical_angles(0.0, -45f64.to_radians());
+        assert!((aa.to_degrees() + 45.0).abs() < 1e-13 && ba.abs() < 1e-16);
+        // A plant alpha of 30 deg (v < 0: the air from the left) is beta_A = -30 deg.
+        let (aa, ba) = aeronautical_angles(30f64.to_radians(), 0.0);
+        assert!(aa == 0.0 && (ba.to_degrees() + 30.0).abs() < 1e-13);
     }
 
     #[test]
