@@ -21,11 +21,15 @@
 
 mod common;
 
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::path::{Path, PathBuf};
 
 use common::without_aerodynamics;
 use microlauncher::plant::{GeneralInitialState, Plant, PlantConfig};
-use microlauncher::vehicle::table_aero::{Coefficient, ForceCoefficients, MomentCoefficients, MomentReference, SideForceAxes, TableAeroModel};
+use microlauncher::vehicle::table_aero::{
+    AeroInput, Coefficient, ForceCoefficients, MomentCoefficients, MomentReference, SideForceAxes, Table1, Table2, TableAeroModel,
+};
 use microlauncher::vehicle::tables::{MassPoint, ThrustPoint};
 use microlauncher::vehicle::{AeroModelChoice, VehicleParams};
 
@@ -206,4 +210,89 @@ fn atmos_09_eastward_cannonball_lies_inside_the_nesc_band() {
         assert!(worst[q].ratio <= 1.0, "{column}: outside the NESC band at {} s: {:?}", worst[q].at_s, worst[q]);
     }
     println!("references: {}", sims.iter().map(|s| s.name.as_str()).collect::<Vec<_>>().join(", "));
+}
+
+/// Counts the heap allocations made on the counting thread (the stepping with table
+/// aerodynamics must make none, like relation (10)'s: tests/alloc_free_stepping.rs).
+struct Counting;
+
+thread_local! {
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn note() {
+    if COUNTING.try_with(|c| c.get()).unwrap_or(false) {
+        let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
+    }
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        note();
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
+        note();
+        unsafe { System.alloc_zeroed(l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        note();
+        unsafe { System.realloc(p, l, n) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn stepping_with_table_aerodynamics_allocates_nothing() {
+    // The cannonball with every kind of coefficient: a 1-D CD in alphaT, a 2-D CL in Mach
+    // and alpha, a body-axis side force in beta, 2-D moments.
+    let mut v = cannonball();
+    let t2 = |scale: f64| {
+        Coefficient::Table2(Table2 {
+            inputs: [AeroInput::Mach, AeroInput::AlphaDeg],
+            breakpoints: [vec![0.3, 0.8, 1.2, 2.0], vec![-20.0, 0.0, 20.0]],
+            values: vec![vec![-scale, 0.0, scale]; 4],
+        })
+    };
+    if let AeroModelChoice::Tables(t) = &mut v.aero_model {
+        t.forces = ForceCoefficients::Wind {
+            cd: Coefficient::Table1(Table1 { input: AeroInput::AlphaTotalDeg, breakpoints: vec![0.0, 10.0, 60.0], values: vec![0.1, 0.2, 0.6] }),
+            cy: Coefficient::Table1(Table1 { input: AeroInput::BetaDeg, breakpoints: vec![-10.0, 10.0], values: vec![0.05, -0.05] }),
+            cl: t2(0.3),
+            cy_axes: SideForceAxes::Body,
+        };
+        t.moments = MomentCoefficients { cl: Coefficient::Constant(0.0), cm: t2(-0.01), cn: Coefficient::Constant(0.0) };
+    }
+    let start = GeneralInitialState {
+        geodetic_latitude_rad: 0.0,
+        longitude_rad: 0.0,
+        altitude_m: 0.0,
+        velocity_ned_m_s: [0.0, 1000.0 * FT_M, -1000.0 * FT_M],
+        attitude_ypr_rad: [90f64.to_radians(), 0.0, 0.0],
+        body_rate_wrt_earth_rad_s: [0.0; 3],
+    };
+    let mut config = PlantConfig::reference().with_general_start(start);
+    config.vehicle = v;
+    config.max_step_s = 0.01;
+    config.failure.tumbling_incidence_rad = std::f64::consts::PI;
+    let mut plant = Plant::new(config).expect("a valid vehicle");
+    plant.step(0.1).unwrap();
+    ALLOCATIONS.with(|n| n.set(0));
+    COUNTING.with(|c| c.set(true));
+    let mut result = Ok(());
+    for _ in 0..100 {
+        result = result.and(plant.step(0.1).map(|_| ()));
+    }
+    COUNTING.with(|c| c.set(false));
+    let allocations = ALLOCATIONS.with(|n| n.get());
+    result.unwrap();
+    let out = plant.outputs();
+    println!("after 10.1 s with tables: Mach {:.4}, NED velocity {:?}, {allocations} allocations", out.mach, out.velocity_ned_m_s);
+    assert_eq!(allocations, 0, "allocations in 100 steps with table aerodynamics");
 }
