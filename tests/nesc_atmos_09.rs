@@ -86,15 +86,48 @@ fn cannonball() -> VehicleParams {
     v.stages[0].thrust_table = vec![ThrustPoint { t_s: 0.0, thrust_vac_n: 0.0 }];
     v.stages[0].propellant_kg = 0.0;
     v.events.clear();
+    let s_m2 = 0.196_349_5 * FT_M * FT_M;
+    // No chord in the file: the diameter of the reference area (6 in), as the converter does.
+    let d_m = (4.0 * s_m2 / std::f64::consts::PI).sqrt();
     v.aero_model = AeroModelChoice::Tables(Box::new(TableAeroModel {
-        reference_area_m2: 0.196_349_5 * FT_M * FT_M,
-        reference_length_m: 0.5 * FT_M,
-        reference_span_m: 0.5 * FT_M,
+        reference_area_m2: s_m2,
+        reference_length_m: d_m,
+        reference_span_m: d_m,
         moment_reference: vec![MomentReference { from_stage: 1, x_from_nose_m: 0.0 }],
-        forces: ForceCoefficients::Wind { cd: Coefficient::Constant(0.1), cy: Coefficient::Constant(0.0), cl: Coefficient::Constant(0.0), cy_axes: SideForceAxes::Wind },
-        moments: MomentCoefficients::default(),
+        // The file's CY is aeroBodyForceCoefficient_Y, a body-axis side force (zero here).
+        forces: ForceCoefficients::Wind { cd: Coefficient::Constant(0.1), cy: Coefficient::Constant(0.0), cl: Coefficient::Constant(0.0), cy_axes: SideForceAxes::Body },
+        moments: MomentCoefficients { cl: Coefficient::Constant(0.0), cm: Coefficient::Constant(0.0), cn: Coefficient::Constant(0.0) },
     }));
     v
+}
+
+/// `scripts/dml_to_vehicle.py` converts `cannonball_aero.dml` into exactly the model flown
+/// here, and the vehicle file it writes (the reference vehicle as the base) passes
+/// validation. Skipped with a message when python3 or the NESC models are absent.
+#[test]
+fn the_converted_cannonball_is_the_model_flown() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let dml = root.join("../shared/reference/nesc/models/cannonball_aero.dml");
+    if !dml.is_file() {
+        eprintln!("SKIPPED: {} is absent", dml.display());
+        return;
+    }
+    let out = match std::process::Command::new("python3")
+        .arg(root.join("scripts/dml_to_vehicle.py"))
+        .arg(&dml)
+        .arg("--base")
+        .arg(root.join("resources/reference_vehicle.json"))
+        .output()
+    {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("SKIPPED: python3 not runnable: {e}");
+            return;
+        }
+    };
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let vehicle = VehicleParams::from_json_str(&String::from_utf8(out.stdout).unwrap()).expect("a valid vehicle");
+    assert_eq!(vehicle.aero_model, cannonball().aero_model);
 }
 
 /// Worst deviation of one quantity from the band's centre, against the allowed one.
