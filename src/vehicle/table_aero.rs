@@ -107,7 +107,7 @@ pub struct AeroInputs {
 }
 
 impl AeroInputs {
-    /// From the plant's alpha and beta [rad] and Mach.
+    /// From the aeronautical angle of attack and sideslip [rad] ([`aeronautical_angles`]) and Mach.
     pub fn new(alpha_rad: f64, beta_rad: f64, mach: f64) -> Self {
         AeroInputs { alpha_deg: alpha_rad.to_degrees(), beta_deg: beta_rad.to_degrees(), mach }
     }
