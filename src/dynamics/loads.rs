@@ -28,25 +28,25 @@ pub const MIN_SPEED_FOR_RATES_M_S: f64 = 1.0;
 /// Relation (10) is a small-angle polynomial: its alpha^3, alpha^4 terms grow without
 /// bound, so at the large angles of a tumbling coast (where the dynamic pressure is tiny
 /// but not zero) it would produce forces no body has. The angles entering the polynomial
-/// are held at +-this value [rad]; the loads are unchanged below it (the powered flight
+/// are held at +-this value \[rad\]; the loads are unchanged below it (the powered flight
 /// stays below 15 deg of incidence).
 pub const AERO_POLYNOMIAL_ANGLE_LIMIT_RAD: f64 = 0.3490658503988659; // 20 deg
 
 /// What the loads depend on.
 #[derive(Clone, Copy, Debug)]
 pub struct LoadsInput {
-    /// Time on the vehicle's tables [s] (the mission time until an engine cut-off).
+    /// Time on the vehicle's tables \[s\] (the mission time until an engine cut-off).
     pub table_time_s: f64,
-    /// Geometric height above the reference ellipsoid [m] (the atmosphere's altitude;
+    /// Geometric height above the reference ellipsoid \[m\] (the atmosphere's altitude;
     /// `environment::earth::EarthModel::height_above_ellipsoid_m`).
     pub altitude_m: f64,
-    /// Speed relative to the air (Earth-relative, no wind) [m/s].
+    /// Speed relative to the air (Earth-relative, no wind) \[m/s\].
     pub airspeed_m_s: f64,
-    /// Incidence alpha [rad] (velocity in body axes is V [c_a c_b, -s_a c_b, s_b]).
+    /// Incidence alpha \[rad\] (velocity in body axes is V [c_a c_b, -s_a c_b, s_b]).
     pub alpha_rad: f64,
-    /// Sideslip beta* [rad].
+    /// Sideslip beta* \[rad\].
     pub beta_rad: f64,
-    /// Body rates p, q, r relative to inertial space, body axes [rad/s].
+    /// Body rates p, q, r relative to inertial space, body axes \[rad/s\].
     pub body_rate_rad_s: Vector3<f64>,
     /// Actuator deflections.
     pub deflections: Deflections,
@@ -55,14 +55,14 @@ pub struct LoadsInput {
 /// The loads and the quantities computed on the way.
 #[derive(Clone, Copy, Debug)]
 pub struct BodyLoads {
-    /// Total force (aerodynamic + thrust), body axes [N].
+    /// Total force (aerodynamic + thrust), body axes \[N\].
     pub force_body_n: Vector3<f64>,
-    /// Total moment about the centre of mass, body axes [N m].
+    /// Total moment about the centre of mass, body axes \[N m\].
     pub moment_body_n_m: Vector3<f64>,
-    /// Aerodynamic force alone, body axes [N].
+    /// Aerodynamic force alone, body axes \[N\].
     pub aero_force_body_n: Vector3<f64>,
     pub mass: MassProperties,
-    /// Main-engine thrust after the ambient-pressure correction [N].
+    /// Main-engine thrust after the ambient-pressure correction \[N\].
     pub thrust_n: f64,
     pub atmosphere: AtmosphereSample,
     pub mach: f64,
@@ -150,7 +150,7 @@ where
 }
 
 /// Relation (9): rigid-body rotation with A the roll inertia and B = C the transverse one,
-/// body axes. Returns d(p, q, r)/dt [rad/s^2]. (The variable-mass terms are neglected, as in
+/// body axes. Returns d(p, q, r)/dt \[rad/s^2\]. (The variable-mass terms are neglected, as in
 /// the paper.)
 pub fn body_rate_derivative(mass: &MassProperties, moment_body_n_m: &Vector3<f64>, w: &Vector3<f64>) -> Vector3<f64> {
     let a = mass.roll_inertia_kg_m2;

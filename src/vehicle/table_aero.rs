@@ -88,13 +88,13 @@ impl AeroModelChoice {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum AeroInput {
-    /// Angle of attack alpha [deg].
+    /// Angle of attack alpha \[deg\].
     AlphaDeg,
-    /// Angle of sideslip beta [deg].
+    /// Angle of sideslip beta \[deg\].
     BetaDeg,
-    /// Total angle of attack alphaT = sqrt(alpha^2 + beta^2) [deg].
+    /// Total angle of attack alphaT = sqrt(alpha^2 + beta^2) \[deg\].
     AlphaTotalDeg,
-    /// Mach number [-].
+    /// Mach number \[-\].
     Mach,
 }
 
@@ -107,7 +107,7 @@ pub struct AeroInputs {
 }
 
 impl AeroInputs {
-    /// From the aeronautical angle of attack and sideslip [rad] ([`aeronautical_angles`]) and Mach.
+    /// From the aeronautical angle of attack and sideslip \[rad\] ([`aeronautical_angles`]) and Mach.
     pub fn new(alpha_rad: f64, beta_rad: f64, mach: f64) -> Self {
         AeroInputs { alpha_deg: alpha_rad.to_degrees(), beta_deg: beta_rad.to_degrees(), mach }
     }
@@ -331,7 +331,7 @@ pub struct MomentCoefficients {
 #[serde(deny_unknown_fields)]
 pub struct MomentReference {
     pub from_stage: u32,
-    /// Distance from the nose along the body axis [m] (increasing aft).
+    /// Distance from the nose along the body axis \[m\] (increasing aft).
     pub x_from_nose_m: f64,
 }
 
@@ -339,11 +339,11 @@ pub struct MomentReference {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TableAeroModel {
-    /// Reference area S [m^2].
+    /// Reference area S \[m^2\].
     pub reference_area_m2: f64,
-    /// Longitudinal reference length c (pitch moment) [m].
+    /// Longitudinal reference length c (pitch moment) \[m\].
     pub reference_length_m: f64,
-    /// Lateral reference length b (roll and yaw moments) [m].
+    /// Lateral reference length b (roll and yaw moments) \[m\].
     pub reference_span_m: f64,
     /// Moment reference centres, `from_stage` strictly increasing from 1.
     pub moment_reference: Vec<MomentReference>,
@@ -352,7 +352,7 @@ pub struct TableAeroModel {
     pub moments: MomentCoefficients,
 }
 
-/// The aeronautical angle of attack and sideslip [rad] of the plant's alpha and beta
+/// The aeronautical angle of attack and sideslip \[rad\] of the plant's alpha and beta
 /// (relation (21)): `(atan2(s_b, c_a c_b), asin(-s_a c_b))`.
 #[inline]
 pub fn aeronautical_angles(alpha_rad: f64, beta_rad: f64) -> (f64, f64) {
@@ -386,7 +386,7 @@ impl TableAeroModel {
     }
 
     /// Force and moment coefficients in body axes at the aeronautical angle of attack and
-    /// sideslip [rad] ([`aeronautical_angles`]) and Mach.
+    /// sideslip \[rad\] ([`aeronautical_angles`]) and Mach.
     pub fn body_coefficients(&self, alpha_rad: f64, beta_rad: f64, mach: f64) -> (Vector3<f64>, Vector3<f64>) {
         let inputs = AeroInputs::new(alpha_rad, beta_rad, mach);
         let force = match &self.forces {
@@ -403,8 +403,8 @@ impl TableAeroModel {
         (force, Vector3::new(m.cl.evaluate(&inputs), m.cm.evaluate(&inputs), m.cn.evaluate(&inputs)))
     }
 
-    /// Aerodynamic force [N] and moment about the centre of mass [N m] in body axes, at the
-    /// plant's alpha and beta of relation (21) [rad], Mach, dynamic pressure `q_pa`, on stage
+    /// Aerodynamic force \[N\] and moment about the centre of mass \[N m\] in body axes, at the
+    /// plant's alpha and beta of relation (21) \[rad\], Mach, dynamic pressure `q_pa`, on stage
     /// `stage` with the centre of mass `x_cg_from_nose_m` from the nose.
     pub fn loads_about_cg(
         &self,
