@@ -18,6 +18,7 @@
 //!
 //! The Earth is the case's: WGS-84, GM = 3.986004418e14 m^3/s^2, J2 = 1.08262982e-3,
 //! Omega = 7.292115e-5 rad/s; the atmosphere US 1976 at the height above the ellipsoid.
+#![allow(unsafe_code)] // a counting global allocator: the stepping must allocate nothing
 
 mod common;
 
