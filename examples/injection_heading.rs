@@ -39,9 +39,11 @@ fn main() {
         let out = controller.sample(&controller_inputs(&o));
         summary.push(&Sample::from_parts(&o, plant.propellant_remaining_kg(), &out));
         if matches!(out.phase, Phase::RaiseSemiMajorAxis | Phase::Circularisation) && k % 500 == 0 {
-            let v_g = plant.frames().geographic_from_eci(o.state.latitude_rad, o.state.longitude_rad, o.time_s) * o.velocity_eci_m_s;
+            let v_g = plant.frames().geographic_from_eci(o.state.latitude_rad, o.state.longitude_rad, o.time_s)
+                * o.velocity_eci_m_s;
             let chi_inertial = (-v_g.z).atan2(v_g.x);
-            let latitude = latitude_from_attitudes(&o.state.start, &o.state.geographic, g.site_latitude_rad, g.launch_azimuth_rad);
+            let latitude =
+                latitude_from_attitudes(&o.state.start, &o.state.geographic, g.site_latitude_rad, g.launch_azimuth_rad);
             let estimate = inertial_track_angle(o.orbit.inclination_rad, latitude, o.state.track_chi_rad);
             println!(
                 "{:9.2} {:5} {:8.4} {:13.4} {:18.2e} {:19.4} {:18.4}",

@@ -20,11 +20,35 @@ fn mix(h: &mut u64, x: u64) {
 
 fn sample_bits(s: &Sample) -> Vec<u64> {
     let mut v = vec![
-        s.time_s, s.altitude_m, s.speed_m_s, s.mach, s.dynamic_pressure_pa, s.mass_kg, s.thrust_n, s.propellant_kg,
-        s.climb_angle_rad, s.pitch_rad, s.pitch_desired_rad, s.alpha_rad, s.yaw_rad, s.yaw_desired_rad, s.beta_rad,
-        s.track_angle_rad, s.roll_rate_rad_s, s.roll_rad, s.delta_l, s.delta_m_rad, s.delta_n_rad,
-        s.geographic_pitch_rad, s.geographic_yaw_rad, s.geographic_roll_rad, s.semi_major_axis_m, s.eccentricity,
-        s.inclination_rad, s.perigee_altitude_m, s.apogee_altitude_m,
+        s.time_s,
+        s.altitude_m,
+        s.speed_m_s,
+        s.mach,
+        s.dynamic_pressure_pa,
+        s.mass_kg,
+        s.thrust_n,
+        s.propellant_kg,
+        s.climb_angle_rad,
+        s.pitch_rad,
+        s.pitch_desired_rad,
+        s.alpha_rad,
+        s.yaw_rad,
+        s.yaw_desired_rad,
+        s.beta_rad,
+        s.track_angle_rad,
+        s.roll_rate_rad_s,
+        s.roll_rad,
+        s.delta_l,
+        s.delta_m_rad,
+        s.delta_n_rad,
+        s.geographic_pitch_rad,
+        s.geographic_yaw_rad,
+        s.geographic_roll_rad,
+        s.semi_major_axis_m,
+        s.eccentricity,
+        s.inclination_rad,
+        s.perigee_altitude_m,
+        s.apogee_altitude_m,
     ]
     .into_iter()
     .map(f64::to_bits)
@@ -38,7 +62,8 @@ fn main() {
     let t_end: f64 = std::env::args().nth(1).map_or(680.0, |a| a.parse().expect("seconds"));
     let mut hash = 0xcbf29ce484222325u64;
     let mut n = 0usize;
-    let h_step: f64 = std::env::var("STEP").map_or(microlauncher::mission::REFERENCE_STEP_S, |v| v.parse().expect("STEP in s"));
+    let h_step: f64 =
+        std::env::var("STEP").map_or(microlauncher::mission::REFERENCE_STEP_S, |v| v.parse().expect("STEP in s"));
     let flight = fly(PlantConfig::reference(), ControllerParams::default(), h_step, t_end, |s| {
         for x in sample_bits(s) {
             mix(&mut hash, x);
@@ -48,12 +73,22 @@ fn main() {
     .expect("valid configuration");
     let c = flight.summary.at_cut_off.expect("the mission reaches the cut-off");
     println!("samples {n}, fingerprint {hash:016x}");
-    println!("cut-off t = {:.2} s: perigee {:.6} km, apogee {:.6} km, e {:.9}, i {:.9} deg", c.time_s,
-        c.perigee_altitude_m / 1e3, c.apogee_altitude_m / 1e3, c.eccentricity, c.inclination_rad.to_degrees());
+    println!(
+        "cut-off t = {:.2} s: perigee {:.6} km, apogee {:.6} km, e {:.9}, i {:.9} deg",
+        c.time_s,
+        c.perigee_altitude_m / 1e3,
+        c.apogee_altitude_m / 1e3,
+        c.eccentricity,
+        c.inclination_rad.to_degrees()
+    );
     if let Some(m) = flight.summary.mean_elements {
         println!("orbit averaged over the revolution after the cut-off: mean altitude {:.6} km, perigee {:.6} km, apogee {:.6} km, e {:.9}, i {:.9} deg",
             m.mean_altitude_m / 1e3, m.perigee_altitude_m / 1e3, m.apogee_altitude_m / 1e3, m.eccentricity, m.inclination_rad.to_degrees());
     }
     let x = flight.plant.state_vector();
-    println!("final state (t = {}): {}", flight.plant.time_s(), x.iter().map(|v| format!("{:016x}", v.to_bits())).collect::<Vec<_>>().join(" "));
+    println!(
+        "final state (t = {}): {}",
+        flight.plant.time_s(),
+        x.iter().map(|v| format!("{:016x}", v.to_bits())).collect::<Vec<_>>().join(" ")
+    );
 }

@@ -12,7 +12,9 @@ fn main() {
         writeln!(f, "{}", Sample::CSV_HEADER).unwrap();
     }
     let mut plant = PlantConfig::reference();
-    if let Ok(az) = std::env::var("AZIMUTH_DEG") { plant.initial.azimuth_rad = az.parse::<f64>().unwrap().to_radians(); }
+    if let Ok(az) = std::env::var("AZIMUTH_DEG") {
+        plant.initial.azimuth_rad = az.parse::<f64>().unwrap().to_radians();
+    }
     let params = ControllerParams::default();
     let t0 = std::time::Instant::now();
     let flight = fly(plant, params, 0.01, 6600.0, |s| {
@@ -24,6 +26,8 @@ fn main() {
     })
     .expect("valid configuration");
     println!("{}", flight.summary.report());
-    if let Some(e) = flight.failure { println!("FAILURE: {e}"); }
+    if let Some(e) = flight.failure {
+        println!("FAILURE: {e}");
+    }
     println!("wall time {:.3} s", t0.elapsed().as_secs_f64());
 }

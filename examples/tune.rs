@@ -19,15 +19,17 @@
 
 use microlauncher::controller::ControllerParams;
 use microlauncher::mission::fly_with_command_bias;
-use microlauncher::vehicle::actuators::Commands;
 use microlauncher::plant::PlantConfig;
+use microlauncher::vehicle::actuators::Commands;
 use microlauncher::vehicle::VehicleParams;
 fn main() {
     let args: Vec<f64> = std::env::args().skip(1).map(|a| a.parse().unwrap()).collect();
     let (thrust, az, k3) = (args[0], args[1], args[2]);
     let p2 = args.get(3).copied().unwrap_or(1000.0);
     let mut pc = PlantConfig::reference();
-    if p2 > 0.0 { pc.vehicle = VehicleParams::reference_family(p2, thrust); }
+    if p2 > 0.0 {
+        pc.vehicle = VehicleParams::reference_family(p2, thrust);
+    }
     if let Ok(tb) = std::env::var("BOOST_S") {
         // scratch: stage-1 boost of tb s at the boost thrust, sustain thrust so that the
         // same propellant burns by 75 s
@@ -54,7 +56,11 @@ fn main() {
     if let Ok(k) = std::env::var("CN_SCALE") {
         let k: f64 = k.parse().unwrap();
         let a = &mut pc.vehicle.aero;
-        for v in [&mut a.b1, &mut a.b2, &mut a.b3, &mut a.d1, &mut a.d2, &mut a.d3] { for x in v.iter_mut() { *x *= k; } }
+        for v in [&mut a.b1, &mut a.b2, &mut a.b3, &mut a.d1, &mut a.d2, &mut a.d3] {
+            for x in v.iter_mut() {
+                *x *= k;
+            }
+        }
     }
     if let Ok(k) = std::env::var("ETA") {
         let k: f64 = k.parse().unwrap();
@@ -62,8 +68,11 @@ fn main() {
         for i in 0..a.b1.len() {
             let arm = a.d1[i] / a.b1[i];
             a.b1[i] = -(2.0 + k * (-a.b1[i] - 2.0));
-            a.b2[i] *= k; a.b3[i] *= k;
-            a.d1[i] = a.b1[i] * arm; a.d2[i] = a.b2[i] * arm; a.d3[i] = a.b3[i] * arm;
+            a.b2[i] *= k;
+            a.b3[i] *= k;
+            a.d1[i] = a.b1[i] * arm;
+            a.d2[i] = a.b2[i] * arm;
+            a.d3[i] = a.b3[i] * arm;
         }
     }
     pc.vehicle.validate().unwrap();
@@ -71,12 +80,27 @@ fn main() {
     let mut cp = ControllerParams::default();
     cp.guidance.k3 = k3;
     let envf = |k: &str| std::env::var(k).ok().map(|v| v.parse::<f64>().unwrap());
-    if let Some(v) = envf("KA") { cp.ascent_gains.k_alpha = v; cp.ascent_gains.k_beta = v; }
-    if let Some(v) = envf("KP") { cp.ascent_gains.k_pitch = v; cp.ascent_gains.k_yaw = v; }
-    if let Some(v) = envf("KQ") { cp.ascent_gains.k_q = v; cp.ascent_gains.k_r = v; }
-    if let Some(v) = envf("S2") { cp.stage_gain_scale[1] = v; }
-    if let Some(mp) = args.get(4) { cp.guidance.max_injection_pitch_rad = mp.to_radians(); }
-    if let Some(c) = args.get(5) { cp.guidance.cutoff_eccentricity = *c; }
+    if let Some(v) = envf("KA") {
+        cp.ascent_gains.k_alpha = v;
+        cp.ascent_gains.k_beta = v;
+    }
+    if let Some(v) = envf("KP") {
+        cp.ascent_gains.k_pitch = v;
+        cp.ascent_gains.k_yaw = v;
+    }
+    if let Some(v) = envf("KQ") {
+        cp.ascent_gains.k_q = v;
+        cp.ascent_gains.k_r = v;
+    }
+    if let Some(v) = envf("S2") {
+        cp.stage_gain_scale[1] = v;
+    }
+    if let Some(mp) = args.get(4) {
+        cp.guidance.max_injection_pitch_rad = mp.to_radians();
+    }
+    if let Some(c) = args.get(5) {
+        cp.guidance.cutoff_eccentricity = *c;
+    }
     let dump = std::env::var("DUMP").is_ok();
     let mut last_phase = 0;
     let (mut hmin, mut hmax, mut t8) = (f64::INFINITY, f64::NEG_INFINITY, f64::NAN);
@@ -113,8 +137,33 @@ fn main() {
     println!("  ALPHA: at 17 s {:.3} deg, max in the gravity turn above 1 kPa {:.3} deg at {:.2} s; pitch errors after 3 s {:.3} {:.3} {:.3}; TVC max {:.2}", a17.to_degrees(), amax.to_degrees(), amax_t, pe[2], pe[3], pe[4], tvc);
     let l = &s.last;
     let end = s.phase_changes.iter().find(|p| p.1 == 8).map(|p| p.0).unwrap_or(f64::NAN);
-    if let Some(m) = f.summary.mean_elements { println!("  MEAN: alt {:.2} km, rp {:.2} ra {:.2} diff {:.2} km, e {:.6}, i {:.3}", m.mean_altitude_m/1e3, m.perigee_altitude_m/1e3, m.apogee_altitude_m/1e3, (m.apogee_altitude_m-m.perigee_altitude_m)/1e3, m.eccentricity, m.inclination_rad.to_degrees()); }
-    println!("  revolution after cut-off: altitude {:.2} .. {:.2} km, mean {:.2} km, spread {:.2} km", hmin / 1e3, hmax / 1e3, 0.5 * (hmin + hmax) / 1e3, (hmax - hmin) / 1e3);
-    println!("T3={thrust} az={az} k3={k3} p2={p2} maxp={:?}:", args.get(4)); println!(" end {end:.1} s perigee {:.1} apogee {:.1} mean {:.1} km e {:.5} i {:.3} prop {:.1} {}",
-        l.perigee_altitude_m/1e3, l.apogee_altitude_m/1e3, s.mean_altitude_m()/1e3, l.eccentricity, l.inclination_rad.to_degrees(), l.propellant_kg, f.failure.unwrap_or_default());
+    if let Some(m) = f.summary.mean_elements {
+        println!(
+            "  MEAN: alt {:.2} km, rp {:.2} ra {:.2} diff {:.2} km, e {:.6}, i {:.3}",
+            m.mean_altitude_m / 1e3,
+            m.perigee_altitude_m / 1e3,
+            m.apogee_altitude_m / 1e3,
+            (m.apogee_altitude_m - m.perigee_altitude_m) / 1e3,
+            m.eccentricity,
+            m.inclination_rad.to_degrees()
+        );
+    }
+    println!(
+        "  revolution after cut-off: altitude {:.2} .. {:.2} km, mean {:.2} km, spread {:.2} km",
+        hmin / 1e3,
+        hmax / 1e3,
+        0.5 * (hmin + hmax) / 1e3,
+        (hmax - hmin) / 1e3
+    );
+    println!("T3={thrust} az={az} k3={k3} p2={p2} maxp={:?}:", args.get(4));
+    println!(
+        " end {end:.1} s perigee {:.1} apogee {:.1} mean {:.1} km e {:.5} i {:.3} prop {:.1} {}",
+        l.perigee_altitude_m / 1e3,
+        l.apogee_altitude_m / 1e3,
+        s.mean_altitude_m() / 1e3,
+        l.eccentricity,
+        l.inclination_rad.to_degrees(),
+        l.propellant_kg,
+        f.failure.unwrap_or_default()
+    );
 }

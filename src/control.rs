@@ -11,10 +11,10 @@
 //! drive (rad for the nozzle, the dimensionless RCS level for roll). The gains are in
 //! rad/rad and rad/(rad/s).
 
-use crate::frames::{GeographicAngles, StartAngles};
 use crate::frames::wrap_pi;
-use crate::validation::InvalidParameter;
+use crate::frames::{GeographicAngles, StartAngles};
 use crate::guidance::DesiredAngles;
+use crate::validation::InvalidParameter;
 use crate::vehicle::actuators::{Commands, Deflections};
 
 /// The gains k_u of relation (26).
@@ -127,7 +127,8 @@ pub fn ascending_law(g: &Gains, a: &StartAngles, d: &DesiredAngles, l: &LoopInpu
 
 /// Relation (29): injection phases, geographic 2-3-1 angles.
 pub fn injection_law(g: &Gains, a: &GeographicAngles, d: &DesiredAngles, l: &LoopInputs) -> Commands {
-    let s = signals(g, a.roll_phi_g_rad - d.roll_rad, a.pitch_theta_g_rad - d.pitch_rad, a.yaw_psi_g_rad - d.yaw_rad, l);
+    let s =
+        signals(g, a.roll_phi_g_rad - d.roll_rad, a.pitch_theta_g_rad - d.pitch_rad, a.yaw_psi_g_rad - d.yaw_rad, l);
     let (sphi, cphi) = a.roll_phi_g_rad.sin_cos();
     let (sth, cth) = a.pitch_theta_g_rad.sin_cos();
     Commands {
@@ -147,7 +148,18 @@ mod tests {
     use super::*;
 
     fn gains() -> Gains {
-        Gains { k_roll: 2.0, k_pitch: 3.0, k_yaw: 5.0, k_p: 7.0, k_q: 11.0, k_r: 13.0, k_alpha: 17.0, k_beta: 19.0, k_delta_n: 23.0, k_delta_m: 29.0 }
+        Gains {
+            k_roll: 2.0,
+            k_pitch: 3.0,
+            k_yaw: 5.0,
+            k_p: 7.0,
+            k_q: 11.0,
+            k_r: 13.0,
+            k_alpha: 17.0,
+            k_beta: 19.0,
+            k_delta_n: 23.0,
+            k_delta_m: 29.0,
+        }
     }
 
     fn loop_inputs() -> LoopInputs {

@@ -11,7 +11,9 @@
 
 use crate::control::{ascending_law, injection_law, roll_only_law, Gains, LoopInputs};
 use crate::frames::{GeographicAngles, StartAngles};
-use crate::guidance::{DesiredAngles, Guidance, GuidanceInputs, GuidanceOutput, GuidanceParams, InjectionLaw, LawKind, Phase};
+use crate::guidance::{
+    DesiredAngles, Guidance, GuidanceInputs, GuidanceOutput, GuidanceParams, InjectionLaw, LawKind, Phase,
+};
 use crate::validation::InvalidParameter;
 use crate::vehicle::actuators::{Commands, Deflections};
 
@@ -152,7 +154,11 @@ impl Controller {
 
     /// One sample: guidance, then the phase's command law. Injection law 2 needs the
     /// navigation inputs; the error names the missing or bad input.
-    pub fn try_sample(&mut self, m: &ControllerInputs, navigation: Option<&NavigationInputs>) -> Result<ControllerOutputs, InvalidParameter> {
+    pub fn try_sample(
+        &mut self,
+        m: &ControllerInputs,
+        navigation: Option<&NavigationInputs>,
+    ) -> Result<ControllerOutputs, InvalidParameter> {
         let semi_major_axis_m = match (self.params.guidance.injection_law, navigation) {
             (InjectionLaw::TimedRaise, _) => None,
             (InjectionLaw::ClosedLoop, None) => {
@@ -218,13 +224,18 @@ impl Controller {
                 let gains = Gains { k_beta: a.k_beta * g.sideslip_gain_scale, ..*a };
                 injection_law(&scaled(&gains, scale), &m.geographic, &g.desired, &loop_inputs)
             }
-            LawKind::RollOnlyStart => roll_only_law(&p.ascent_gains, m.start.roll_phi_rad, g.desired.roll_rad, m.p_rad_s),
+            LawKind::RollOnlyStart => {
+                roll_only_law(&p.ascent_gains, m.start.roll_phi_rad, g.desired.roll_rad, m.p_rad_s)
+            }
             // After the cut-off the orbit is reached: the RCS only damps the roll rate (the
             // geographic roll is not held, since the uncontrolled vehicle turns through the
             // vertical where the geographic angles are degenerate).
-            LawKind::RollOnlyGeographic => roll_only_law(&Gains { k_roll: 0.0, ..p.injection_gains }, 0.0, 0.0, m.p_rad_s),
+            LawKind::RollOnlyGeographic => {
+                roll_only_law(&Gains { k_roll: 0.0, ..p.injection_gains }, 0.0, 0.0, m.p_rad_s)
+            }
         };
-        self.outputs = ControllerOutputs { commands, cut_off: g.cut_off, phase: g.phase, law: g.law, desired: g.desired };
+        self.outputs =
+            ControllerOutputs { commands, cut_off: g.cut_off, phase: g.phase, law: g.law, desired: g.desired };
         Ok(self.outputs)
     }
 }
@@ -275,7 +286,11 @@ mod tests {
         let b = Controller::new(by_gains).sample(&m);
         assert_eq!(a.phase, Phase::PitchOver);
         assert!((a.commands.u_n - b.commands.u_n).abs() < 1e-15 && (a.commands.u_m - b.commands.u_m).abs() < 1e-15);
-        let full = Controller::new(ControllerParams { guidance: GuidanceParams { pitch_over_incidence_gain_scale: 1.0, ..scaled_params.guidance }, ..scaled_params }).sample(&m);
+        let full = Controller::new(ControllerParams {
+            guidance: GuidanceParams { pitch_over_incidence_gain_scale: 1.0, ..scaled_params.guidance },
+            ..scaled_params
+        })
+        .sample(&m);
         assert!((full.commands.u_n - a.commands.u_n).abs() > 1e-3, "the factor changes the pitch command");
         // In the constant-pitch phase the factor has no effect.
         let m = ControllerInputs { time_s: 10.0, ..m };
@@ -299,7 +314,10 @@ mod tests {
             "orbit.semi_major_axis: injection law 2 (guidance.injection_law) needs the semi-major axis input"
         );
         let nan = NavigationInputs { semi_major_axis_m: f64::NAN };
-        assert_eq!(c.try_sample(&m, Some(&nan)).unwrap_err().to_string(), "orbit.semi_major_axis: must be finite (got NaN)");
+        assert_eq!(
+            c.try_sample(&m, Some(&nan)).unwrap_err().to_string(),
+            "orbit.semi_major_axis: must be finite (got NaN)"
+        );
         let before = c;
         assert_eq!(c.sample(&m), before.outputs);
         assert_eq!(c, before, "no sample taken");

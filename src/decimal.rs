@@ -83,7 +83,6 @@ mod tests {
         assert_eq!(ours, std, "x = {x:e} ({:#x}), {p} decimals", x.to_bits());
     }
 
-
     #[test]
     fn equals_the_standard_formatter_on_random_values_of_every_magnitude() {
         let mut r = Rng(0x9e37_79b9_7f4a_7c15);
@@ -116,9 +115,35 @@ mod tests {
 
     #[test]
     fn equals_the_standard_formatter_on_special_values() {
-        for x in [0.0, -0.0, 1e-300, -1e-300, 0.5, 1.5, 2.5, -0.5, 0.05, 0.15, 0.25, 0.35, 9.9995, 99.5, 1e12, -1e12, 4e15, 9.5e15,
-            1e16, 1e300, f64::MAX, f64::MIN_POSITIVE, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 650.88, 6_871_000.123_456_7]
-        {
+        for x in [
+            0.0,
+            -0.0,
+            1e-300,
+            -1e-300,
+            0.5,
+            1.5,
+            2.5,
+            -0.5,
+            0.05,
+            0.15,
+            0.25,
+            0.35,
+            9.9995,
+            99.5,
+            1e12,
+            -1e12,
+            4e15,
+            9.5e15,
+            1e16,
+            1e300,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            650.88,
+            6_871_000.123_456_7,
+        ] {
             for p in 0..10 {
                 check(x, p);
             }

@@ -149,9 +149,15 @@ pub fn geographic_from_ecef(lat_rad: f64, lon_rad: f64) -> Matrix3<f64> {
     let (sl, cl) = lat_rad.sin_cos();
     let (so, co) = lon_rad.sin_cos();
     Matrix3::new(
-        -sl * co, -sl * so, cl, // north
-        cl * co, cl * so, sl, // up
-        -so, co, 0.0, // east
+        -sl * co,
+        -sl * so,
+        cl, // north
+        cl * co,
+        cl * so,
+        sl, // up
+        -so,
+        co,
+        0.0, // east
     )
 }
 
@@ -242,9 +248,15 @@ mod tests {
         let (ss, cs) = a.yaw_psi_g_rad.sin_cos();
         let (st, ct) = a.pitch_theta_g_rad.sin_cos();
         let paper = Matrix3::new(
-            cs * ct, st, -ss * ct,
-            ss * sp - cs * st * cp, ct * cp, cs * sp + ss * st * cp,
-            ss * cp + cs * st * sp, -ct * sp, cs * cp - ss * st * sp,
+            cs * ct,
+            st,
+            -ss * ct,
+            ss * sp - cs * st * cp,
+            ct * cp,
+            cs * sp + ss * st * cp,
+            ss * cp + cs * st * sp,
+            -ct * sp,
+            cs * cp - ss * st * sp,
         );
         // The paper prints row 3 column 1 as "s psi s phi + c psi s theta s phi"; the product
         // of the elementary rotations gives s psi c phi + c psi s theta s phi (the printed

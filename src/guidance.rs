@@ -85,7 +85,9 @@
 use nalgebra::Vector3;
 
 use crate::environment::constants::EARTH_EQUATORIAL_RADIUS_M;
-use crate::frames::{body_from_geographic, body_from_start, start_from_geographic, wrap_pi, GeographicAngles, StartAngles};
+use crate::frames::{
+    body_from_geographic, body_from_start, start_from_geographic, wrap_pi, GeographicAngles, StartAngles,
+};
 use crate::validation::InvalidParameter;
 
 /// The end-of-mission test arms once the eccentricity is below this in the circularisation.
@@ -182,7 +184,10 @@ impl InjectionLaw {
         match i {
             1 => Ok(InjectionLaw::TimedRaise),
             2 => Ok(InjectionLaw::ClosedLoop),
-            _ => Err(InvalidParameter::new("guidance.injection_law", format!("must be 1 (the paper's timed raise) or 2 (closed loop on the target orbit) (got {i})"))),
+            _ => Err(InvalidParameter::new(
+                "guidance.injection_law",
+                format!("must be 1 (the paper's timed raise) or 2 (closed loop on the target orbit) (got {i})"),
+            )),
         }
     }
 }
@@ -336,73 +341,102 @@ impl GuidanceParams {
             return Err(InvalidParameter::new("guidance.t1", format!("must not be negative (got {})", self.t1_s)));
         }
         if self.t2_s <= self.t1_s {
-            return Err(InvalidParameter::new("guidance.t2", format!("must be after guidance.t1 = {} s (got {})", self.t1_s, self.t2_s)));
+            return Err(InvalidParameter::new(
+                "guidance.t2",
+                format!("must be after guidance.t1 = {} s (got {})", self.t1_s, self.t2_s),
+            ));
         }
-        for (name, v) in [("guidance.delta1", self.delta1_s), ("guidance.delta2", self.delta2_s), ("guidance.delta3", self.delta3_s)] {
+        for (name, v) in
+            [("guidance.delta1", self.delta1_s), ("guidance.delta2", self.delta2_s), ("guidance.delta3", self.delta3_s)]
+        {
             if v < 0.0 {
                 return Err(InvalidParameter::new(name, format!("must not be negative (got {v})")));
             }
         }
         for (name, v) in [("guidance.theta0", self.theta0_rad), ("guidance.theta1", self.theta1_rad)] {
             if !(0.0..=std::f64::consts::FRAC_PI_2 + 1e-12).contains(&v) {
-                return Err(InvalidParameter::new(name, format!("must be within [0, 90] deg (got {} deg)", v.to_degrees())));
+                return Err(InvalidParameter::new(
+                    name,
+                    format!("must be within [0, 90] deg (got {} deg)", v.to_degrees()),
+                ));
             }
         }
         if !(0.0..=std::f64::consts::PI).contains(&self.target_inclination_rad) {
-            return Err(InvalidParameter::new("guidance.target_inclination", format!(
-                "must be within [0, 180] deg (got {} deg)",
-                self.target_inclination_rad.to_degrees()
-            )));
+            return Err(InvalidParameter::new(
+                "guidance.target_inclination",
+                format!("must be within [0, 180] deg (got {} deg)", self.target_inclination_rad.to_degrees()),
+            ));
         }
         if self.site_latitude_rad.abs() >= 89f64.to_radians() {
-            return Err(InvalidParameter::new("guidance.site_latitude", format!("must be within +-89 deg (got {} deg)", self.site_latitude_rad.to_degrees())));
+            return Err(InvalidParameter::new(
+                "guidance.site_latitude",
+                format!("must be within +-89 deg (got {} deg)", self.site_latitude_rad.to_degrees()),
+            ));
         }
         if self.launch_azimuth_rad.abs() > std::f64::consts::PI {
-            return Err(InvalidParameter::new("guidance.launch_azimuth", format!("must be within +-180 deg (got {} deg)", self.launch_azimuth_rad.to_degrees())));
+            return Err(InvalidParameter::new(
+                "guidance.launch_azimuth",
+                format!("must be within +-180 deg (got {} deg)", self.launch_azimuth_rad.to_degrees()),
+            ));
         }
         if !(MIN_TARGET_ALTITUDE_M..=MAX_TARGET_ALTITUDE_M).contains(&self.target_altitude_m) {
-            return Err(InvalidParameter::new("guidance.target_altitude", format!(
-                "must be within [{}, {}] km (got {} km)",
-                MIN_TARGET_ALTITUDE_M / 1e3,
-                MAX_TARGET_ALTITUDE_M / 1e3,
-                self.target_altitude_m / 1e3
-            )));
+            return Err(InvalidParameter::new(
+                "guidance.target_altitude",
+                format!(
+                    "must be within [{}, {}] km (got {} km)",
+                    MIN_TARGET_ALTITUDE_M / 1e3,
+                    MAX_TARGET_ALTITUDE_M / 1e3,
+                    self.target_altitude_m / 1e3
+                ),
+            ));
         }
         if self.k3 < 0.0 {
             return Err(InvalidParameter::new("guidance.k3", format!("must not be negative (got {})", self.k3)));
         }
         if !(self.cutoff_eccentricity > 0.0 && self.cutoff_eccentricity < 1.0) {
-            return Err(InvalidParameter::new("guidance.cutoff_eccentricity", format!("must be in (0, 1) (got {})", self.cutoff_eccentricity)));
+            return Err(InvalidParameter::new(
+                "guidance.cutoff_eccentricity",
+                format!("must be in (0, 1) (got {})", self.cutoff_eccentricity),
+            ));
         }
         if !(self.terminal_eccentricity > self.cutoff_eccentricity && self.terminal_eccentricity < 1.0) {
-            return Err(InvalidParameter::new("guidance.terminal_eccentricity", format!(
-                "must be in (guidance.cutoff_eccentricity = {}, 1) (got {})",
-                self.cutoff_eccentricity, self.terminal_eccentricity
-            )));
+            return Err(InvalidParameter::new(
+                "guidance.terminal_eccentricity",
+                format!(
+                    "must be in (guidance.cutoff_eccentricity = {}, 1) (got {})",
+                    self.cutoff_eccentricity, self.terminal_eccentricity
+                ),
+            ));
         }
         if self.coast_thrust_threshold_n < 0.0 {
-            return Err(InvalidParameter::new("guidance.coast_thrust_threshold", format!("must not be negative (got {})", self.coast_thrust_threshold_n)));
+            return Err(InvalidParameter::new(
+                "guidance.coast_thrust_threshold",
+                format!("must not be negative (got {})", self.coast_thrust_threshold_n),
+            ));
         }
         if !(self.max_injection_pitch_rad > 0.0 && self.max_injection_pitch_rad <= std::f64::consts::FRAC_PI_2) {
-            return Err(InvalidParameter::new("guidance.max_injection_pitch", format!(
-                "must be in (0, 90] deg (got {} deg)",
-                self.max_injection_pitch_rad.to_degrees()
-            )));
+            return Err(InvalidParameter::new(
+                "guidance.max_injection_pitch",
+                format!("must be in (0, 90] deg (got {} deg)", self.max_injection_pitch_rad.to_degrees()),
+            ));
         }
         if self.pitch_over_incidence_gain_scale < 0.0 {
-            return Err(InvalidParameter::new("guidance.pitch_over_incidence_gain_scale", format!(
-                "must not be negative (got {})",
-                self.pitch_over_incidence_gain_scale
-            )));
+            return Err(InvalidParameter::new(
+                "guidance.pitch_over_incidence_gain_scale",
+                format!("must not be negative (got {})", self.pitch_over_incidence_gain_scale),
+            ));
         }
         if self.injection_sideslip_gain_scale < 0.0 {
-            return Err(InvalidParameter::new("guidance.injection_sideslip_gain_scale", format!(
-                "must not be negative (got {})",
-                self.injection_sideslip_gain_scale
-            )));
+            return Err(InvalidParameter::new(
+                "guidance.injection_sideslip_gain_scale",
+                format!("must not be negative (got {})", self.injection_sideslip_gain_scale),
+            ));
         }
         if self.blend_time_s < 0.0 {
-            return Err(InvalidParameter::new("guidance.blend_time", format!("must not be negative (got {})", self.blend_time_s)));
+            return Err(InvalidParameter::new(
+                "guidance.blend_time",
+                format!("must not be negative (got {})", self.blend_time_s),
+            ));
         }
         Ok(())
     }
@@ -492,7 +526,12 @@ pub fn delta2_inclination(k3: f64, inclination_rad: f64, target_inclination_rad:
 /// `z_S = A_SG0 (cos phi_0, sin phi_0, 0)` there (`A_SG0` the rotation by the launch azimuth
 /// of [`start_from_geographic`], phi_0 the site latitude); its up component in the local
 /// frame is the sine of the latitude.
-pub fn latitude_from_attitudes(start: &StartAngles, geographic: &GeographicAngles, site_latitude_rad: f64, launch_azimuth_rad: f64) -> f64 {
+pub fn latitude_from_attitudes(
+    start: &StartAngles,
+    geographic: &GeographicAngles,
+    site_latitude_rad: f64,
+    launch_azimuth_rad: f64,
+) -> f64 {
     let a_gs = body_from_geographic(geographic).transpose() * body_from_start(start);
     let (s0, c0) = site_latitude_rad.sin_cos();
     let axis_s = start_from_geographic(launch_azimuth_rad) * Vector3::new(c0, s0, 0.0);
@@ -568,22 +607,39 @@ impl Guidance {
         self.phase = self.next_phase(p, m, powered);
 
         let (law, target) = match self.phase {
-            Phase::Vertical => (LawKind::Ascending, DesiredAngles { roll_rad: p.roll_rad, yaw_rad: p.yaw_ascent_rad, pitch_rad: p.theta0_rad }),
+            Phase::Vertical => (
+                LawKind::Ascending,
+                DesiredAngles { roll_rad: p.roll_rad, yaw_rad: p.yaw_ascent_rad, pitch_rad: p.theta0_rad },
+            ),
             Phase::PitchOver => {
                 let f = ((t - p.t1_s) / (p.t2_s - p.t1_s)).clamp(0.0, 1.0);
                 let pitch = p.theta0_rad + f * (p.theta1_rad - p.theta0_rad);
-                (LawKind::Ascending, DesiredAngles { roll_rad: p.roll_rad, yaw_rad: p.yaw_ascent_rad, pitch_rad: pitch })
+                (
+                    LawKind::Ascending,
+                    DesiredAngles { roll_rad: p.roll_rad, yaw_rad: p.yaw_ascent_rad, pitch_rad: pitch },
+                )
             }
-            Phase::ConstantPitch => (LawKind::Ascending, DesiredAngles { roll_rad: p.roll_rad, yaw_rad: p.yaw_ascent_rad, pitch_rad: p.theta1_rad }),
+            Phase::ConstantPitch => (
+                LawKind::Ascending,
+                DesiredAngles { roll_rad: p.roll_rad, yaw_rad: p.yaw_ascent_rad, pitch_rad: p.theta1_rad },
+            ),
             Phase::GravityTurn => (
                 LawKind::Ascending,
-                DesiredAngles { roll_rad: p.roll_rad, yaw_rad: p.yaw_ascent_rad, pitch_rad: m.start.pitch_theta_rad - m.alpha_rad },
+                DesiredAngles {
+                    roll_rad: p.roll_rad,
+                    yaw_rad: p.yaw_ascent_rad,
+                    pitch_rad: m.start.pitch_theta_rad - m.alpha_rad,
+                },
             ),
             // Roll only: the pitch and yaw are not controlled; their "desired" values are the
             // measured ones (no error), which is also what the outputs then show.
             Phase::Coast => (
                 LawKind::RollOnlyStart,
-                DesiredAngles { roll_rad: p.roll_rad, yaw_rad: m.start.yaw_psi_rad, pitch_rad: m.start.pitch_theta_rad },
+                DesiredAngles {
+                    roll_rad: p.roll_rad,
+                    yaw_rad: m.start.yaw_psi_rad,
+                    pitch_rad: m.start.pitch_theta_rad,
+                },
             ),
             Phase::RaiseSemiMajorAxis | Phase::Circularisation => {
                 let d1 = if self.phase == Phase::RaiseSemiMajorAxis {
@@ -593,14 +649,16 @@ impl Guidance {
                 };
                 let d1 = d1.clamp(-p.max_injection_pitch_rad, p.max_injection_pitch_rad);
                 let d2 = delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad);
-                let latitude = latitude_from_attitudes(&m.start, &m.geographic, p.site_latitude_rad, p.launch_azimuth_rad);
+                let latitude =
+                    latitude_from_attitudes(&m.start, &m.geographic, p.site_latitude_rad, p.launch_azimuth_rad);
                 let chi_inertial = inertial_track_angle(m.inclination_rad, latitude, m.track_chi_rad);
                 let mut target = injection_desired_angles(d1, d2, chi_inertial, p.roll_rad);
                 if self.terminal(p) {
                     // Terminal guidance: the in-plane direction is held at the desired pitch
                     // of the previous sample (the value of (32) when the eccentricity fell
                     // below `terminal_eccentricity`); the yaw of (34)-(35) goes on.
-                    target.pitch_rad = m.previous_desired.pitch_rad - self.blend_fade(p, t) * self.blend_offset.pitch_rad;
+                    target.pitch_rad =
+                        m.previous_desired.pitch_rad - self.blend_fade(p, t) * self.blend_offset.pitch_rad;
                 }
                 (LawKind::Injection, target)
             }
@@ -663,7 +721,9 @@ impl Guidance {
     /// decision does not flip back) and the previous sample already used the injection law
     /// (its desired pitch is the geographic pitch to hold).
     pub fn terminal(&self, p: &GuidanceParams) -> bool {
-        self.phase == Phase::Circularisation && self.min_eccentricity < p.terminal_eccentricity && self.last_law == Some(LawKind::Injection)
+        self.phase == Phase::Circularisation
+            && self.min_eccentricity < p.terminal_eccentricity
+            && self.last_law == Some(LawKind::Injection)
     }
 
     fn next_phase(&mut self, p: &GuidanceParams, m: &GuidanceInputs, powered: bool) -> Phase {
@@ -738,7 +798,6 @@ fn measured_angles(law: LawKind, m: &GuidanceInputs) -> DesiredAngles {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -748,7 +807,13 @@ mod tests {
     }
 
     fn inputs(t: f64, thrust: f64, stage: i32) -> GuidanceInputs {
-        GuidanceInputs { time_s: t, thrust_n: thrust, stage, start: StartAngles { pitch_theta_rad: deg(90.0), ..Default::default() }, ..Default::default() }
+        GuidanceInputs {
+            time_s: t,
+            thrust_n: thrust,
+            stage,
+            start: StartAngles { pitch_theta_rad: deg(90.0), ..Default::default() },
+            ..Default::default()
+        }
     }
 
     #[test]
@@ -759,7 +824,10 @@ mod tests {
             assert_eq!(g.update(&p, &inputs(t, 2e5, 1)).incidence_gain_scale, want, "t = {t}");
         }
         let bad = GuidanceParams { pitch_over_incidence_gain_scale: -0.1, ..GuidanceParams::default() };
-        assert_eq!(bad.validate().unwrap_err().to_string(), "guidance.pitch_over_incidence_gain_scale: must not be negative (got -0.1)");
+        assert_eq!(
+            bad.validate().unwrap_err().to_string(),
+            "guidance.pitch_over_incidence_gain_scale: must not be negative (got -0.1)"
+        );
     }
 
     #[test]
@@ -788,12 +856,23 @@ mod tests {
     /// The phase changes of a flight sampled at step h with the time of each point from
     /// `time(n)`: the stage-2 burn ends at point `burnout_n`, stage 3 burns from the
     /// injection on. Returns (point index, new phase) at every change.
-    fn phase_changes(p: &GuidanceParams, n_end: usize, burnout_n: usize, time: impl Fn(usize) -> f64) -> Vec<(usize, Phase)> {
+    fn phase_changes(
+        p: &GuidanceParams,
+        n_end: usize,
+        burnout_n: usize,
+        time: impl Fn(usize) -> f64,
+    ) -> Vec<(usize, Phase)> {
         let mut g = Guidance::default();
         let mut changes = Vec::new();
         let mut last = None;
         for n in 0..=n_end {
-            let (thrust, stage) = if n < burnout_n { (5e4, 2) } else if g.phase >= Phase::RaiseSemiMajorAxis { (1500.0, 3) } else { (0.0, 3) };
+            let (thrust, stage) = if n < burnout_n {
+                (5e4, 2)
+            } else if g.phase >= Phase::RaiseSemiMajorAxis {
+                (1500.0, 3)
+            } else {
+                (0.0, 3)
+            };
             let mut m = inputs(time(n), thrust, stage);
             m.eccentricity = 0.5;
             let phase = g.update(p, &m).phase;
@@ -941,7 +1020,8 @@ mod tests {
         g.update(&p, &inputs(100.0, 5e4, 2));
         g.update(&p, &inputs(141.5, 0.0, 2));
         let mut m = inputs(233.2, 1500.0, 3);
-        m.geographic = GeographicAngles { roll_phi_g_rad: deg(2.0), yaw_psi_g_rad: deg(-9.0), pitch_theta_g_rad: deg(12.0) };
+        m.geographic =
+            GeographicAngles { roll_phi_g_rad: deg(2.0), yaw_psi_g_rad: deg(-9.0), pitch_theta_g_rad: deg(12.0) };
         m.eccentricity = 0.6;
         m.eccentric_anomaly_rad = deg(150.0);
         m.track_chi_rad = deg(-6.0);
@@ -964,7 +1044,9 @@ mod tests {
     /// frame at (lat, lon) at mission time t, any body attitude.
     #[test]
     fn the_latitude_follows_from_the_start_and_geographic_attitudes() {
-        use crate::frames::{geographic_angles_from_matrix, geographic_from_ecef, rot_x, rot_y, rot_z, start_angles_from_matrix};
+        use crate::frames::{
+            geographic_angles_from_matrix, geographic_from_ecef, rot_x, rot_y, rot_z, start_angles_from_matrix,
+        };
         let omega = 7.292115e-5;
         for (lat0, lon0, az, lat, lon, t) in [
             (0.0, -52.8, 8.0, 17.3, -49.0, 420.0),
@@ -999,7 +1081,14 @@ mod tests {
             // An Earth-relative track angle: the inertial one with some eastward speed removed.
             let chi_rel = (-(vg.z - 0.06)).atan2(vg.x);
             let got = inertial_track_angle(i, lat, chi_rel);
-            assert!(wrap_pi(got - chi_i).abs() < 1e-9, "i {} u {}: {} for {}", i.to_degrees(), u.to_degrees(), got.to_degrees(), chi_i.to_degrees());
+            assert!(
+                wrap_pi(got - chi_i).abs() < 1e-9,
+                "i {} u {}: {} for {}",
+                i.to_degrees(),
+                u.to_degrees(),
+                got.to_degrees(),
+                chi_i.to_degrees()
+            );
         }
     }
 
@@ -1062,20 +1151,35 @@ mod tests {
         // The yaw is still (34)-(35): a change of the inclination moves it.
         m.inclination_rad += deg(0.01);
         let out = step(&mut g, &mut m, 0.004, -120.0);
-        let chi = inertial_track_angle(m.inclination_rad, latitude_from_attitudes(&m.start, &m.geographic, 0.0, p.launch_azimuth_rad), 0.0);
+        let chi = inertial_track_angle(
+            m.inclination_rad,
+            latitude_from_attitudes(&m.start, &m.geographic, 0.0, p.launch_azimuth_rad),
+            0.0,
+        );
         let expected = chi + delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad) * chi.cos();
-        assert!((out.desired.yaw_rad - expected).abs() < 1e-12 && delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad) != 0.0);
+        assert!(
+            (out.desired.yaw_rad - expected).abs() < 1e-12
+                && delta2_inclination(p.k3, m.inclination_rad, p.target_inclination_rad) != 0.0
+        );
         assert_eq!(out.desired.pitch_rad, held);
         // A terminal eccentricity not above the cut-off one is refused, by name.
         let bad = GuidanceParams { terminal_eccentricity: 3e-4, ..GuidanceParams::default() };
-        assert!(bad.validate().unwrap_err().to_string().starts_with("guidance.terminal_eccentricity: must be in (guidance.cutoff_eccentricity"));
+        assert!(bad
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .starts_with("guidance.terminal_eccentricity: must be in (guidance.cutoff_eccentricity"));
     }
 
     /// Injection law 2: the raise (31) ends when the apogee radius a (1 + e) reaches the
     /// target radius, not after Delta3; law 1 ignores the semi-major axis.
     #[test]
     fn law_2_ends_the_raise_on_the_target_apogee() {
-        let p = GuidanceParams { injection_law: InjectionLaw::ClosedLoop, target_altitude_m: 500e3, ..GuidanceParams::default() };
+        let p = GuidanceParams {
+            injection_law: InjectionLaw::ClosedLoop,
+            target_altitude_m: 500e3,
+            ..GuidanceParams::default()
+        };
         let r_t = EARTH_EQUATORIAL_RADIUS_M + 500e3;
         let e = 0.5;
         let mut g = Guidance::default();
@@ -1110,7 +1214,10 @@ mod tests {
             "guidance.injection_law: must be 1 (the paper's timed raise) or 2 (closed loop on the target orbit) (got 3)"
         );
         let bad = GuidanceParams { target_altitude_m: 100e3, ..p };
-        assert_eq!(bad.validate().unwrap_err().to_string(), "guidance.target_altitude: must be within [150, 2000] km (got 100 km)");
+        assert_eq!(
+            bad.validate().unwrap_err().to_string(),
+            "guidance.target_altitude: must be within [150, 2000] km (got 100 km)"
+        );
         let bad = GuidanceParams { target_altitude_m: f64::NAN, ..p };
         assert!(bad.validate().unwrap_err().to_string().starts_with("guidance.target_altitude: must be finite"));
     }

@@ -28,7 +28,13 @@ where
 /// [`rk4_step`] with its first stage `k1 = f(t, x)` given (the caller evaluated it
 /// already); the same operations in the same order, so the same bits.
 #[inline]
-pub fn rk4_step_from_first_stage<const N: usize, F>(f: &mut F, t: f64, x: &SVector<f64, N>, h: f64, k1: SVector<f64, N>) -> SVector<f64, N>
+pub fn rk4_step_from_first_stage<const N: usize, F>(
+    f: &mut F,
+    t: f64,
+    x: &SVector<f64, N>,
+    h: f64,
+    k1: SVector<f64, N>,
+) -> SVector<f64, N>
 where
     F: FnMut(f64, &SVector<f64, N>) -> SVector<f64, N>,
 {
@@ -54,7 +60,8 @@ pub fn substeps(t0: f64, t1: f64, max_step: f64, breakpoints: &[f64]) -> Substep
     debug_assert!(max_step > 0.0 && t1 >= t0);
     let eps = TIME_EPSILON_REL * t1.abs().max(1.0);
     let first = breakpoints.partition_point(|&b| b <= t0 + eps);
-    let mut it = Substeps { breakpoints, next_bp: first, t1, eps, max_step, piece_start: t0, piece_end: t0, h: 0.0, i: 0, n: 0 };
+    let mut it =
+        Substeps { breakpoints, next_bp: first, t1, eps, max_step, piece_start: t0, piece_end: t0, h: 0.0, i: 0, n: 0 };
     it.open_piece(t0);
     it
 }

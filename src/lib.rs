@@ -26,20 +26,20 @@
 //! the two FMU models are `launcher-models`, the XML and the packing `fmu-pack` (all under
 //! `crates/`).
 
-#[cfg(test)]
-mod test_rng;
-pub mod environment;
-pub mod vehicle;
-pub mod frames;
-pub mod dynamics;
-pub mod integration;
-pub mod orbit;
-pub mod plant;
-pub mod guidance;
 pub mod control;
 pub mod controller;
 pub mod decimal;
+pub mod dynamics;
+pub mod environment;
+pub mod frames;
+pub mod guidance;
+pub mod integration;
 pub mod mission;
-pub mod verification;
+pub mod orbit;
+pub mod plant;
+#[cfg(test)]
+mod test_rng;
 pub mod timing;
 pub mod validation;
+pub mod vehicle;
+pub mod verification;

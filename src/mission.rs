@@ -8,8 +8,8 @@
 use crate::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams, NavigationInputs};
 use crate::guidance::Phase;
 use crate::plant::{Plant, PlantConfig, PlantOutputs};
-use crate::vehicle::actuators::Commands;
 use crate::validation::InvalidParameter;
+use crate::vehicle::actuators::Commands;
 
 /// The communication step of the reference mission [s] (defined in [`crate::timing`], where
 /// the FMU models take it from; re-exported here for the masters).
@@ -322,7 +322,13 @@ impl Summary {
             self.cut_off_s = Some(s.time_s);
             self.at_cut_off = Some(*s);
             let period = crate::orbit::period_s(s.semi_major_axis_m.max(1.0));
-            self.mean = MeanAccumulator { start_s: s.time_s, period_s: period, min_alt: f64::INFINITY, max_alt: f64::NEG_INFINITY, ..Default::default() };
+            self.mean = MeanAccumulator {
+                start_s: s.time_s,
+                period_s: period,
+                min_alt: f64::INFINITY,
+                max_alt: f64::NEG_INFINITY,
+                ..Default::default()
+            };
         }
         if self.cut_off_s.is_some() && !self.mean.done {
             self.accumulate_mean(s);
@@ -372,7 +378,8 @@ impl Summary {
     /// Mean orbit altitude [m]: of the averaged elements when available, else of the
     /// last osculating elements.
     pub fn mean_altitude_m(&self) -> f64 {
-        self.mean_elements.map_or(0.5 * (self.last.perigee_altitude_m + self.last.apogee_altitude_m), |m| m.mean_altitude_m)
+        self.mean_elements
+            .map_or(0.5 * (self.last.perigee_altitude_m + self.last.apogee_altitude_m), |m| m.mean_altitude_m)
     }
 
     /// The human-readable report the main job prints.
@@ -394,24 +401,41 @@ impl Summary {
             out.push_str(&format!("Mach 1 at t = {t:.2} s\n"));
         }
         let (q, tq, hq, mq) = self.max_dynamic_pressure;
-        out.push_str(&format!("Maximum dynamic pressure {:.1} kPa at t = {tq:.2} s, altitude {:.2} km, Mach {mq:.2}\n", q / 1e3, hq / 1e3));
+        out.push_str(&format!(
+            "Maximum dynamic pressure {:.1} kPa at t = {tq:.2} s, altitude {:.2} km, Mach {mq:.2}\n",
+            q / 1e3,
+            hq / 1e3
+        ));
         let l = self.at_cut_off.as_ref().unwrap_or(&self.last);
         out.push_str(&format!("Orbit at the cut-off, osculating (t = {:.2} s)\n", l.time_s));
         out.push_str(&format!("  perigee altitude  {:10.3} km\n", l.perigee_altitude_m / 1e3));
         out.push_str(&format!("  apogee altitude   {:10.3} km\n", l.apogee_altitude_m / 1e3));
-        out.push_str(&format!("  mean altitude     {:10.3} km\n", 0.5 * (l.perigee_altitude_m + l.apogee_altitude_m) / 1e3));
+        out.push_str(&format!(
+            "  mean altitude     {:10.3} km\n",
+            0.5 * (l.perigee_altitude_m + l.apogee_altitude_m) / 1e3
+        ));
         out.push_str(&format!("  eccentricity      {:10.6}\n", l.eccentricity));
         out.push_str(&format!("  inclination       {:10.4} deg\n", l.inclination_rad.to_degrees()));
         out.push_str(&format!("  propellant left   {:10.3} kg (stage {})\n", l.propellant_kg, l.stage));
         if let Some(m) = &self.mean_elements {
-            out.push_str(&format!("Final orbit, averaged over the revolution after the cut-off ({:.0} s)\n", m.window_s));
+            out.push_str(&format!(
+                "Final orbit, averaged over the revolution after the cut-off ({:.0} s)\n",
+                m.window_s
+            ));
             out.push_str(&format!("  mean altitude     {:10.3} km\n", m.mean_altitude_m / 1e3));
             out.push_str(&format!("  perigee altitude  {:10.3} km\n", m.perigee_altitude_m / 1e3));
             out.push_str(&format!("  apogee altitude   {:10.3} km\n", m.apogee_altitude_m / 1e3));
-            out.push_str(&format!("  apogee - perigee  {:10.3} km\n", (m.apogee_altitude_m - m.perigee_altitude_m) / 1e3));
+            out.push_str(&format!(
+                "  apogee - perigee  {:10.3} km\n",
+                (m.apogee_altitude_m - m.perigee_altitude_m) / 1e3
+            ));
             out.push_str(&format!("  eccentricity      {:10.6}\n", m.eccentricity));
             out.push_str(&format!("  inclination       {:10.4} deg\n", m.inclination_rad.to_degrees()));
-            out.push_str(&format!("  altitude flown    {:10.3} .. {:.3} km\n", m.min_altitude_m / 1e3, m.max_altitude_m / 1e3));
+            out.push_str(&format!(
+                "  altitude flown    {:10.3} .. {:.3} km\n",
+                m.min_altitude_m / 1e3,
+                m.max_altitude_m / 1e3
+            ));
         }
         out
     }
@@ -491,7 +515,11 @@ pub fn fly_coupled(
         if held.cut_off {
             plant.cut_off_engine();
         }
-        let next = if gauss_seidel { held } else { controller.try_sample(&controller_inputs(&o), Some(&navigation_inputs(&o)))? };
+        let next = if gauss_seidel {
+            held
+        } else {
+            controller.try_sample(&controller_inputs(&o), Some(&navigation_inputs(&o)))?
+        };
         if let Err(e) = plant.step(h) {
             failure = Some(e.to_string());
             break;

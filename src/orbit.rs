@@ -34,7 +34,12 @@ pub fn elements_from_state(r_eci_m: &Vector3<f64>, v_eci_m_s: &Vector3<f64>) -> 
 
 /// Elements of the osculating orbit through `r_eci_m`, `v_eci_m_s` for the gravitational
 /// parameter `gm_m3_s2` [m^3/s^2], the altitudes above `equatorial_radius_m` [m].
-pub fn elements_from_state_on(gm_m3_s2: f64, equatorial_radius_m: f64, r_eci_m: &Vector3<f64>, v_eci_m_s: &Vector3<f64>) -> OrbitalElements {
+pub fn elements_from_state_on(
+    gm_m3_s2: f64,
+    equatorial_radius_m: f64,
+    r_eci_m: &Vector3<f64>,
+    v_eci_m_s: &Vector3<f64>,
+) -> OrbitalElements {
     let mu = gm_m3_s2;
     let r = r_eci_m.norm();
     let v2 = v_eci_m_s.norm_squared();

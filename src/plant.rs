@@ -27,8 +27,8 @@ use crate::frames::{
 };
 use crate::integration::{rk4_step_from_first_stage, substeps};
 use crate::orbit::{elements_from_state_on, OrbitalElements};
-use crate::vehicle::actuators::{Commands, Deflections};
 use crate::validation::InvalidParameter;
+use crate::vehicle::actuators::{Commands, Deflections};
 use crate::vehicle::{VehicleParams, VehicleSegment};
 
 /// Initial conditions at lift-off (the paper's section VI).
@@ -94,7 +94,12 @@ pub struct GeneralInitialState {
 impl GeneralInitialState {
     /// At rest on the ellipsoid at `geodetic_latitude_rad`, `longitude_rad`, `altitude_m`
     /// with the attitude `attitude_ypr_rad`.
-    pub fn at_rest(geodetic_latitude_rad: f64, longitude_rad: f64, altitude_m: f64, attitude_ypr_rad: [f64; 3]) -> Self {
+    pub fn at_rest(
+        geodetic_latitude_rad: f64,
+        longitude_rad: f64,
+        altitude_m: f64,
+        attitude_ypr_rad: [f64; 3],
+    ) -> Self {
         GeneralInitialState {
             geodetic_latitude_rad,
             longitude_rad,
@@ -166,7 +171,8 @@ impl PlantConfig {
     pub fn with_general_start(mut self, start: GeneralInitialState) -> Self {
         self.general_initial = Some(start);
         if self.formulation.cartesian_below_horizontal_speed_m_s == 0.0 {
-            self.formulation.cartesian_below_horizontal_speed_m_s = crate::dynamics::rhs::CARTESIAN_BELOW_HORIZONTAL_SPEED_M_S;
+            self.formulation.cartesian_below_horizontal_speed_m_s =
+                crate::dynamics::rhs::CARTESIAN_BELOW_HORIZONTAL_SPEED_M_S;
         }
         self
     }
@@ -191,20 +197,35 @@ impl PlantConfig {
             }
         }
         if ic.latitude_rad.abs() >= 89f64.to_radians() {
-            return Err(InvalidParameter::new("initial.latitude", format!("must be within +-89 deg (got {} deg)", ic.latitude_rad.to_degrees())));
+            return Err(InvalidParameter::new(
+                "initial.latitude",
+                format!("must be within +-89 deg (got {} deg)", ic.latitude_rad.to_degrees()),
+            ));
         }
         if ic.speed_m_s <= 0.0 {
-            return Err(InvalidParameter::new("initial.speed", format!("must be positive, the quasi-velocity frame needs a velocity (got {})", ic.speed_m_s)));
+            return Err(InvalidParameter::new(
+                "initial.speed",
+                format!("must be positive, the quasi-velocity frame needs a velocity (got {})", ic.speed_m_s),
+            ));
         }
         if ic.altitude_m < 0.0 {
-            return Err(InvalidParameter::new("initial.altitude", format!("must not be negative (got {})", ic.altitude_m)));
+            return Err(InvalidParameter::new(
+                "initial.altitude",
+                format!("must not be negative (got {})", ic.altitude_m),
+            ));
         }
         if ic.pitch_rad.abs() > 90f64.to_radians() + 1e-12 {
-            return Err(InvalidParameter::new("initial.pitch", format!("must be within +-90 deg (got {} deg)", ic.pitch_rad.to_degrees())));
+            return Err(InvalidParameter::new(
+                "initial.pitch",
+                format!("must be within +-90 deg (got {} deg)", ic.pitch_rad.to_degrees()),
+            ));
         }
         let threshold = self.formulation.cartesian_below_horizontal_speed_m_s;
         if !(threshold.is_finite() && threshold >= 0.0) {
-            return Err(InvalidParameter::new("formulation.cartesian_below_horizontal_speed", format!("must be finite and non-negative (got {threshold})")));
+            return Err(InvalidParameter::new(
+                "formulation.cartesian_below_horizontal_speed",
+                format!("must be finite and non-negative (got {threshold})"),
+            ));
         }
         if let Some(g) = &self.general_initial {
             let named = [
@@ -227,16 +248,22 @@ impl PlantConfig {
                 }
             }
             if g.geodetic_latitude_rad.abs() > 89f64.to_radians() {
-                return Err(InvalidParameter::new("general_initial.geodetic_latitude", format!(
-                    "must be within +-89 deg (got {} deg)",
-                    g.geodetic_latitude_rad.to_degrees()
-                )));
+                return Err(InvalidParameter::new(
+                    "general_initial.geodetic_latitude",
+                    format!("must be within +-89 deg (got {} deg)", g.geodetic_latitude_rad.to_degrees()),
+                ));
             }
             if g.altitude_m < 0.0 {
-                return Err(InvalidParameter::new("general_initial.altitude", format!("must not be negative (got {})", g.altitude_m)));
+                return Err(InvalidParameter::new(
+                    "general_initial.altitude",
+                    format!("must not be negative (got {})", g.altitude_m),
+                ));
             }
             if g.attitude_ypr_rad[1].abs() > 90f64.to_radians() + 1e-12 {
-                return Err(InvalidParameter::new("general_initial.attitude_ypr[1]", format!("the pitch must be within +-90 deg (got {} deg)", g.attitude_ypr_rad[1].to_degrees())));
+                return Err(InvalidParameter::new(
+                    "general_initial.attitude_ypr[1]",
+                    format!("the pitch must be within +-90 deg (got {} deg)", g.attitude_ypr_rad[1].to_degrees()),
+                ));
             }
             let horizontal = g.velocity_ned_m_s[0].hypot(g.velocity_ned_m_s[1]);
             if horizontal <= threshold && threshold == 0.0 {
@@ -256,7 +283,10 @@ impl PlantConfig {
             }
         }
         if !(self.max_step_s > 0.0 && self.max_step_s <= 1.0) {
-            return Err(InvalidParameter::new("integration.max_step", format!("must be in (0, 1] s (got {})", self.max_step_s)));
+            return Err(InvalidParameter::new(
+                "integration.max_step",
+                format!("must be in (0, 1] s (got {})", self.max_step_s),
+            ));
         }
         Ok(())
     }
@@ -374,10 +404,18 @@ impl Plant {
         config.validate()?;
         let ic = config.initial;
         let site = match &config.general_initial {
-            None => LaunchSite { latitude_rad: ic.latitude_rad, longitude_rad: ic.longitude_rad, azimuth_rad: ic.azimuth_rad },
+            None => LaunchSite {
+                latitude_rad: ic.latitude_rad,
+                longitude_rad: ic.longitude_rad,
+                azimuth_rad: ic.azimuth_rad,
+            },
             Some(g) => {
                 let p = config.earth.position_from_geodetic(g.geodetic_latitude_rad, g.longitude_rad, g.altitude_m);
-                LaunchSite { latitude_rad: p.z.atan2(p.x.hypot(p.y)), longitude_rad: g.longitude_rad, azimuth_rad: g.attitude_ypr_rad[0] }
+                LaunchSite {
+                    latitude_rad: p.z.atan2(p.x.hypot(p.y)),
+                    longitude_rad: g.longitude_rad,
+                    azimuth_rad: g.attitude_ypr_rad[0],
+                }
             }
         };
         let frames = LaunchFrames::with_rotation_rate(site, config.earth.rotation_rate_rad_s);
@@ -509,7 +547,11 @@ impl Plant {
     pub fn propellant_remaining_kg(&self) -> f64 {
         let stage = self.stage() as usize;
         let t_table = self.cut_off_at_s.unwrap_or(self.time_s);
-        self.config.vehicle.stages.get(stage.wrapping_sub(1)).map_or(0.0, |s| s.propellant_kg - s.burned_propellant_until_kg(t_table))
+        self.config
+            .vehicle
+            .stages
+            .get(stage.wrapping_sub(1))
+            .map_or(0.0, |s| s.propellant_kg - s.burned_propellant_until_kg(t_table))
     }
 
     /// Integrates exactly to `time + h` with the commands held. On failure the plant keeps
@@ -583,14 +625,21 @@ impl Plant {
         // Wrapping the angles (two fmod calls) cannot make them exceed the limit when they are
         // already inside it by more than the wrap's rounding (the usual case: skip it).
         let margin = 1e-9;
-        if x[17].abs().max(x[16].abs()) < lim.tumbling_incidence_rad - margin && lim.tumbling_incidence_rad < std::f64::consts::PI {
+        if x[17].abs().max(x[16].abs()) < lim.tumbling_incidence_rad - margin
+            && lim.tumbling_incidence_rad < std::f64::consts::PI
+        {
             return self.check_decay(altitude_m, t_s);
         }
         let (alpha, beta) = (crate::frames::wrap_pi(x[17]), crate::frames::wrap_pi(x[16]));
         if alpha.abs().max(beta.abs()) > lim.tumbling_incidence_rad {
             let q = 0.5 * crate::environment::atmosphere::us76(altitude_m).density_kg_m3 * x[0] * x[0];
             if q > lim.tumbling_min_dynamic_pressure_pa {
-                return Err(FlightFailure::Tumbling { time_s: t_s, incidence_rad: alpha, sideslip_rad: beta, dynamic_pressure_pa: q });
+                return Err(FlightFailure::Tumbling {
+                    time_s: t_s,
+                    incidence_rad: alpha,
+                    sideslip_rad: beta,
+                    dynamic_pressure_pa: q,
+                });
             }
         }
         self.check_decay(altitude_m, t_s)
@@ -629,13 +678,16 @@ impl Plant {
         if geographic_slaved {
             s.geographic = self.frames.geographic_angles_from_start(&s, t_s);
         } else if start_singular {
-            let a_bi = body_from_geographic(&s.geographic) * self.frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, t_s);
+            let a_bi = body_from_geographic(&s.geographic)
+                * self.frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, t_s);
             s.start = start_angles_from_matrix(&(a_bi * self.frames.start_from_eci.transpose()));
         }
         if aero_singular {
             let a_bi = body_from_start(&s.start) * self.frames.start_from_eci;
             let a_bg = a_bi * self.frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, t_s).transpose();
-            s.aero = aero_angles_from_matrix(&(a_bg * velocity_from_geographic(s.climb_gamma_rad, s.track_chi_rad).transpose()));
+            s.aero = aero_angles_from_matrix(
+                &(a_bg * velocity_from_geographic(s.climb_gamma_rad, s.track_chi_rad).transpose()),
+            );
         }
         *x = s.to_vector();
     }
@@ -692,7 +744,12 @@ impl Plant {
             thrust_n: loads.thrust_n,
             stage: self.stage(),
             engine_cut_off: self.cut_off_at_s.is_some(),
-            orbit: elements_from_state_on(earth.gm_m3_s2, earth.equatorial_radius_m, &position_eci_m, &velocity_eci_m_s),
+            orbit: elements_from_state_on(
+                earth.gm_m3_s2,
+                earth.equatorial_radius_m,
+                &position_eci_m,
+                &velocity_eci_m_s,
+            ),
             position_eci_m,
             velocity_eci_m_s,
             axial_acceleration_m_s2: loads.force_body_n.x / loads.mass.mass_kg,
@@ -720,7 +777,11 @@ fn piece_table(vehicle: &VehicleParams, breakpoints: &[f64]) -> Vec<VehicleSegme
     // end (breakpoints one ulp apart); `segment` takes the piece after a breakpoint.
     probes.extend(breakpoints.windows(2).map(|w| {
         let mid = 0.5 * (w[0] + w[1]);
-        if mid < w[1] { mid } else { w[0] }
+        if mid < w[1] {
+            mid
+        } else {
+            w[0]
+        }
     }));
     if let Some(&b) = breakpoints.last() {
         probes.push(b + 1.0);
@@ -751,8 +812,10 @@ pub fn initial_state(ic: &InitialConditions, frames: &LaunchFrames, earth: &Eart
     s.geographic = frames.geographic_angles_from_start(&s, 0.0);
     // The aerodynamic angles come from the attitude matrix itself: at exactly vertical
     // flight the geographic angles are degenerate and would lose the roll/heading split.
-    let a_bg = a_bs * frames.start_from_eci * frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, 0.0).transpose();
-    s.aero = aero_angles_from_matrix(&(a_bg * velocity_from_geographic(s.climb_gamma_rad, s.track_chi_rad).transpose()));
+    let a_bg =
+        a_bs * frames.start_from_eci * frames.geographic_from_eci(s.latitude_rad, s.longitude_rad, 0.0).transpose();
+    s.aero =
+        aero_angles_from_matrix(&(a_bg * velocity_from_geographic(s.climb_gamma_rad, s.track_chi_rad).transpose()));
     s
 }
 
@@ -767,9 +830,15 @@ pub fn general_initial_state(g: &GeneralInitialState, frames: &LaunchFrames, ear
     let (sl, cl) = g.geodetic_latitude_rad.sin_cos();
     let (so, co) = g.longitude_rad.sin_cos();
     let a_ned_i = nalgebra::Matrix3::new(
-        -sl * co, -sl * so, cl, // north
-        -so, co, 0.0, // east
-        -cl * co, -cl * so, -sl, // down
+        -sl * co,
+        -sl * so,
+        cl, // north
+        -so,
+        co,
+        0.0, // east
+        -cl * co,
+        -cl * so,
+        -sl, // down
     );
     let [vn, ve, vd] = g.velocity_ned_m_s;
     let omega = earth.rotation_vector_rad_s();
@@ -952,7 +1021,11 @@ mod tests {
             fresh.step(h).unwrap();
             assert_eq!(kept.time_s().to_bits(), fresh.time_s().to_bits());
             for i in 0..crate::dynamics::STATE_LEN {
-                assert_eq!(kept.state_vector()[i].to_bits(), fresh.state_vector()[i].to_bits(), "component {i} at step {k}");
+                assert_eq!(
+                    kept.state_vector()[i].to_bits(),
+                    fresh.state_vector()[i].to_bits(),
+                    "component {i} at step {k}"
+                );
             }
             t = kept.time_s();
             k += 1;
@@ -977,15 +1050,24 @@ mod tests {
     /// frame, as the state (V, gamma, chi, mu, beta*, alpha) describes them.
     fn velocity_and_attitude(x: &StateVector) -> (Vector3<f64>, nalgebra::Matrix3<f64>) {
         let a_vg = velocity_from_geographic(x[1], x[2]);
-        let a_bv = body_from_velocity(&AeroAngles { bank_mu_rad: x[15], sideslip_beta_rad: x[16], incidence_alpha_rad: x[17] });
+        let a_bv = body_from_velocity(&AeroAngles {
+            bank_mu_rad: x[15],
+            sideslip_beta_rad: x[16],
+            incidence_alpha_rad: x[17],
+        });
         (a_vg.transpose() * Vector3::new(x[0], 0.0, 0.0), a_bv * a_vg)
     }
 
     #[test]
     fn a_climb_angle_past_the_vertical_is_mapped_to_the_same_velocity_and_attitude() {
-        for (gamma_deg, chi_deg, mu_deg) in
-            [(90.5, 8.0, 0.0), (120.0, -30.0, 170.0), (179.0, 175.0, -100.0), (-95.0, 60.0, 45.0), (-170.0, -179.0, 3.0), (270.5, 8.0, 0.0)]
-        {
+        for (gamma_deg, chi_deg, mu_deg) in [
+            (90.5, 8.0, 0.0),
+            (120.0, -30.0, 170.0),
+            (179.0, 175.0, -100.0),
+            (-95.0, 60.0, 45.0),
+            (-170.0, -179.0, 3.0),
+            (270.5, 8.0, 0.0),
+        ] {
             let mut x = StateVector::zeros();
             x[0] = 123.4;
             x[1] = f64::to_radians(gamma_deg);
@@ -1006,7 +1088,11 @@ mod tests {
         let mut x = StateVector::zeros();
         x[1] = 1.2;
         x[2] = 0.3;
-        let y = { let mut y = x; keep_climb_angle_on_principal_branch(&mut y); y };
+        let y = {
+            let mut y = x;
+            keep_climb_angle_on_principal_branch(&mut y);
+            y
+        };
         assert_eq!(x, y);
     }
 }

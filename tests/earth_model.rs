@@ -128,7 +128,11 @@ fn the_plant_flies_in_the_air_above_the_ellipsoid() {
     let plant = Plant::with_state(config, 10.0, s).unwrap();
     let o = plant.outputs();
     let g = earth.geodetic_from_axial(s.radius_m * lat.cos(), s.radius_m * lat.sin());
-    println!("altitude above the ellipsoid {:.3} m, geodetic latitude {:.6} deg", o.altitude_m, o.geodetic_latitude_rad.to_degrees());
+    println!(
+        "altitude above the ellipsoid {:.3} m, geodetic latitude {:.6} deg",
+        o.altitude_m,
+        o.geodetic_latitude_rad.to_degrees()
+    );
     assert_eq!(o.altitude_m, g.height_m);
     // r - r_ellipsoid(60 deg geocentric) = 200 + 16 058.6 m; along the normal the height is 0.07 m less.
     assert!((o.altitude_m - 16_258.6).abs() < 0.1, "{}", o.altitude_m);

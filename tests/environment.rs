@@ -1,8 +1,8 @@
 //! Integration checks of the public `environment` API (paths, re-exports, headline values).
 
 use microlauncher::environment::{
-    self, earth_rotation_vector_rad_s, geometric_altitude_m, geopotential_altitude_m, j2_gravity,
-    j2_gravity_cartesian, j2_potential_m2_s2, us76, AtmosphereSample, GravityComponents,
+    self, earth_rotation_vector_rad_s, geometric_altitude_m, geopotential_altitude_m, j2_gravity, j2_gravity_cartesian,
+    j2_potential_m2_s2, us76, AtmosphereSample, GravityComponents,
 };
 use nalgebra::Vector3;
 

@@ -48,8 +48,19 @@ fn ground_tumbling_and_decay_messages() {
     assert!(time_s > 1.0 && time_s <= 1.01, "{time_s}");
     assert_eq!(e.to_string(), format!("ground impact at t = {time_s:.3} s"));
     // Displays of the other kinds.
-    let t = FlightFailure::Tumbling { time_s: 10.275, incidence_rad: -0.8, sideslip_rad: 0.1, dynamic_pressure_pa: 31430.0 };
-    assert_eq!(t.to_string(), "tumbling at t = 10.275 s: incidence -45.8 deg, sideslip 5.7 deg at a dynamic pressure of 31.43 kPa");
+    let t = FlightFailure::Tumbling {
+        time_s: 10.275,
+        incidence_rad: -0.8,
+        sideslip_rad: 0.1,
+        dynamic_pressure_pa: 31430.0,
+    };
+    assert_eq!(
+        t.to_string(),
+        "tumbling at t = 10.275 s: incidence -45.8 deg, sideslip 5.7 deg at a dynamic pressure of 31.43 kPa"
+    );
     let d = FlightFailure::OrbitDecay { time_s: 843.04, altitude_m: 99_990.0 };
-    assert_eq!(d.to_string(), "orbit decayed into the atmosphere: altitude 100.0 km at t = 843.040 s after the cut-off");
+    assert_eq!(
+        d.to_string(),
+        "orbit decayed into the atmosphere: altitude 100.0 km at t = 843.040 s after the cut-off"
+    );
 }

@@ -33,7 +33,12 @@ fn the_plant_starts_where_and_how_the_general_state_says() {
     let plant = Plant::new(PlantConfig::reference().with_general_start(start)).unwrap();
     let o = plant.outputs();
     let s = plant.state();
-    println!("geodetic latitude {:.12} deg, altitude {:.9} m, NED velocity {:?}", o.geodetic_latitude_rad.to_degrees(), o.altitude_m, o.velocity_ned_m_s);
+    println!(
+        "geodetic latitude {:.12} deg, altitude {:.9} m, NED velocity {:?}",
+        o.geodetic_latitude_rad.to_degrees(),
+        o.altitude_m,
+        o.velocity_ned_m_s
+    );
     assert!((o.geodetic_latitude_rad - lat).abs() < 1e-12);
     assert!((s.longitude_rad - lon).abs() < 1e-12);
     assert!((o.altitude_m - 30.0).abs() < 1e-7, "{}", o.altitude_m);

@@ -56,7 +56,12 @@ fn reference_mission_reaches_the_papers_orbit_and_halving_the_step_changes_it_by
     let half = reference_flight(REFERENCE_STEP_S / 2.0, 6500.0, None);
     let mh = half.summary.mean_elements.expect("a revolution after the cut-off");
     let shift = (mh.mean_altitude_m - m.mean_altitude_m).abs();
-    println!("10 ms step: mean altitude {:.3} km (20 ms: {:.3} km), shift {:.3} km", mh.mean_altitude_m / 1e3, m.mean_altitude_m / 1e3, shift / 1e3);
+    println!(
+        "10 ms step: mean altitude {:.3} km (20 ms: {:.3} km), shift {:.3} km",
+        mh.mean_altitude_m / 1e3,
+        m.mean_altitude_m / 1e3,
+        shift / 1e3
+    );
     assert!(shift < 1e3, "halving the step moved the mean altitude by {shift} m");
 }
 
@@ -74,11 +79,16 @@ fn the_papers_observations_of_figures_5_to_7() {
         }
     }
     let since_phase_start = |s: &Sample| {
-        let start = starts.iter().filter(|(p, t)| *p == s.phase && *t <= s.time_s).map(|x| x.1).fold(f64::NEG_INFINITY, f64::max);
+        let start = starts
+            .iter()
+            .filter(|(p, t)| *p == s.phase && *t <= s.time_s)
+            .map(|x| x.1)
+            .fold(f64::NEG_INFINITY, f64::max);
         s.time_s - start
     };
     let mut worst_pitch = [0.0f64; 9];
-    let (mut worst_alpha_gt, mut worst_alpha_entry, mut worst_roll_ascent, mut worst_roll_injection) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let (mut worst_alpha_gt, mut worst_alpha_entry, mut worst_roll_ascent, mut worst_roll_injection) =
+        (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     let (mut worst_beta_ascent, mut beta_injection_sum, mut n_injection) = (0.0f64, 0.0f64, 0usize);
     let (mut worst_tvc, mut settled_tvc, mut gt_tvc_sum, mut n_gt) = (0.0f64, 0.0f64, 0.0f64, 0usize);
     for s in &samples {
@@ -117,7 +127,10 @@ fn the_papers_observations_of_figures_5_to_7() {
     println!("pitch error after 3 s per phase {worst_pitch:?} deg; incidence in the gravity turn (q > 1 kPa) {worst_alpha_gt:.3} deg; roll ascent {worst_roll_ascent:.4} deg, injection {worst_roll_injection:.3} deg; sideslip ascent max {worst_beta_ascent:.3} deg, injection mean {mean_beta_injection:.3} deg; TVC max {:.3} deg, settled {settled_tvc:.3} deg", worst_tvc.to_degrees());
     // Pitch follows the desired pitch within 1 deg once each ascending phase has settled
     // (3 s), the pitch-over ramp included (rate feed-forward).
-    assert!(worst_pitch[1] < 0.01 && worst_pitch[2] < 1.0 && worst_pitch[3] < 1.0 && worst_pitch[4] < 1.0, "{worst_pitch:?}");
+    assert!(
+        worst_pitch[1] < 0.01 && worst_pitch[2] < 1.0 && worst_pitch[3] < 1.0 && worst_pitch[4] < 1.0,
+        "{worst_pitch:?}"
+    );
     // Incidence below 2 deg in the gravity turn while the dynamic pressure exceeds 1 kPa,
     // its entry included (the constant-pitch phase hands over about 1.7 deg, which the
     // gravity-turn law removes within 0.3 s).
@@ -183,7 +196,10 @@ fn without_its_attitude_loop_the_unstable_vehicle_diverges_in_the_pitch_over() {
         g.k_beta = 0.0;
     }
     let mut worst_alpha = 0.0f64;
-    let flight = fly(PlantConfig::reference(), params, REFERENCE_STEP_S, 60.0, |s| worst_alpha = worst_alpha.max(s.alpha_rad.abs().to_degrees())).unwrap();
+    let flight = fly(PlantConfig::reference(), params, REFERENCE_STEP_S, 60.0, |s| {
+        worst_alpha = worst_alpha.max(s.alpha_rad.abs().to_degrees())
+    })
+    .unwrap();
     println!("open attitude loop: max incidence {worst_alpha:.1} deg, failure {:?}", flight.failure);
     assert!(worst_alpha > 20.0 || flight.failure.is_some());
 }
@@ -203,9 +219,16 @@ fn a_thrust_misalignment_in_either_channel_still_reaches_orbit() {
     for (u_m, u_n) in [(0.0, b), (0.0, -b), (b, 0.0), (-b, 0.0)] {
         let mut max_climb = f64::NEG_INFINITY;
         let bias = Commands { u_l: 0.0, u_m, u_n };
-        let flight = fly_with_command_bias(PlantConfig::reference(), ControllerParams::default(), REFERENCE_STEP_S, 700.0, bias, |s| {
-            max_climb = max_climb.max(s.climb_angle_rad.abs());
-        })
+        let flight = fly_with_command_bias(
+            PlantConfig::reference(),
+            ControllerParams::default(),
+            REFERENCE_STEP_S,
+            700.0,
+            bias,
+            |s| {
+                max_climb = max_climb.max(s.climb_angle_rad.abs());
+            },
+        )
         .unwrap();
         assert!(flight.failure.is_none(), "{bias:?}: {:?}", flight.failure);
         let c = flight.summary.at_cut_off.expect("a cut-off");
@@ -245,7 +268,14 @@ fn the_csv_rows_are_the_standard_formatters_text() {
     }
     let mut samples = Vec::new();
     reference_flight(REFERENCE_STEP_S, 700.0, Some(&mut samples));
-    let odd = Sample { altitude_m: f64::NAN, speed_m_s: f64::INFINITY, mach: -0.0, thrust_n: f64::NEG_INFINITY, eccentricity: -1e-9, ..samples[100] };
+    let odd = Sample {
+        altitude_m: f64::NAN,
+        speed_m_s: f64::INFINITY,
+        mach: -0.0,
+        thrust_n: f64::NEG_INFINITY,
+        eccentricity: -1e-9,
+        ..samples[100]
+    };
     let open_orbit = Sample { apogee_altitude_m: f64::INFINITY, ..samples[200] };
     samples.extend([odd, open_orbit]);
     for s in &samples {

@@ -43,7 +43,11 @@ impl Table {
         let columns: Vec<String> = lines.next().expect("a header").split(',').map(|c| c.trim().to_string()).collect();
         let rows = lines
             .filter(|l| !l.trim().is_empty())
-            .map(|l| l.split(',').map(|v| v.trim().parse::<f64>().unwrap_or_else(|e| panic!("{}: '{v}': {e}", path.display()))).collect())
+            .map(|l| {
+                l.split(',')
+                    .map(|v| v.trim().parse::<f64>().unwrap_or_else(|e| panic!("{}: '{v}': {e}", path.display())))
+                    .collect()
+            })
             .collect();
         Table { name: path.file_name().unwrap().to_string_lossy().into_owned(), columns, rows }
     }
@@ -67,7 +71,13 @@ fn dropped_sphere() -> VehicleParams {
     let i = 3.6 * SLUG_FT2_KG_M2;
     v.name = "NESC Atmos_01 sphere".into();
     v.payload_kg = m;
-    v.mass_table = vec![MassPoint { t_s: 0.0, mass_kg: m, x_cg_from_nose_m: 0.0, roll_inertia_kg_m2: i, transverse_inertia_kg_m2: i }];
+    v.mass_table = vec![MassPoint {
+        t_s: 0.0,
+        mass_kg: m,
+        x_cg_from_nose_m: 0.0,
+        roll_inertia_kg_m2: i,
+        transverse_inertia_kg_m2: i,
+    }];
     v.stages.truncate(1);
     v.stages[0].thrust_table = vec![ThrustPoint { t_s: 0.0, thrust_vac_n: 0.0 }];
     v.stages[0].propellant_kg = 0.0;
@@ -92,12 +102,17 @@ fn atmos_01_dropped_sphere_lies_inside_the_nesc_band() {
         eprintln!("SKIPPED: the NESC reference folder {} is absent", folder.display());
         return;
     }
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(&folder).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|x| x == "csv")).collect();
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(&folder)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "csv"))
+        .collect();
     paths.sort();
     let sims: Vec<Table> = paths.iter().map(|p| Table::read(p)).collect();
     assert_eq!(sims.len(), 6, "six NESC simulations in {}", folder.display());
 
-    let mut config = PlantConfig::reference().with_general_start(GeneralInitialState::at_rest(0.0, 0.0, 30_000.0 * FT_M, [0.0; 3]));
+    let mut config =
+        PlantConfig::reference().with_general_start(GeneralInitialState::at_rest(0.0, 0.0, 30_000.0 * FT_M, [0.0; 3]));
     config.vehicle = dropped_sphere();
     config.earth.j2 = 1.082_629_82e-3;
     config.max_step_s = 0.01;

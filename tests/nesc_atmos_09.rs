@@ -29,7 +29,8 @@ use std::path::{Path, PathBuf};
 use common::without_aerodynamics;
 use microlauncher::plant::{GeneralInitialState, Plant, PlantConfig};
 use microlauncher::vehicle::table_aero::{
-    AeroInput, Coefficient, ForceCoefficients, MomentCoefficients, MomentReference, SideForceAxes, Table1, Table2, TableAeroModel,
+    AeroInput, Coefficient, ForceCoefficients, MomentCoefficients, MomentReference, SideForceAxes, Table1, Table2,
+    TableAeroModel,
 };
 use microlauncher::vehicle::tables::{MassPoint, ThrustPoint};
 use microlauncher::vehicle::{AeroModelChoice, VehicleParams};
@@ -56,7 +57,11 @@ impl Table {
         let columns: Vec<String> = lines.next().expect("a header").split(',').map(|c| c.trim().to_string()).collect();
         let rows = lines
             .filter(|l| !l.trim().is_empty())
-            .map(|l| l.split(',').map(|v| v.trim().parse::<f64>().unwrap_or_else(|e| panic!("{}: '{v}': {e}", path.display()))).collect())
+            .map(|l| {
+                l.split(',')
+                    .map(|v| v.trim().parse::<f64>().unwrap_or_else(|e| panic!("{}: '{v}': {e}", path.display())))
+                    .collect()
+            })
             .collect();
         Table { name: path.file_name().unwrap().to_string_lossy().into_owned(), columns, rows }
     }
@@ -82,7 +87,13 @@ fn cannonball() -> VehicleParams {
     let i = 3.6 * SLUG_FT2_KG_M2;
     v.name = "NESC Atmos_09 cannonball".into();
     v.payload_kg = m;
-    v.mass_table = vec![MassPoint { t_s: 0.0, mass_kg: m, x_cg_from_nose_m: 0.0, roll_inertia_kg_m2: i, transverse_inertia_kg_m2: i }];
+    v.mass_table = vec![MassPoint {
+        t_s: 0.0,
+        mass_kg: m,
+        x_cg_from_nose_m: 0.0,
+        roll_inertia_kg_m2: i,
+        transverse_inertia_kg_m2: i,
+    }];
     v.stages.truncate(1);
     v.stages[0].thrust_table = vec![ThrustPoint { t_s: 0.0, thrust_vac_n: 0.0 }];
     v.stages[0].propellant_kg = 0.0;
@@ -96,8 +107,17 @@ fn cannonball() -> VehicleParams {
         reference_span_m: d_m,
         moment_reference: vec![MomentReference { from_stage: 1, x_from_nose_m: 0.0 }],
         // The file's CY is aeroBodyForceCoefficient_Y, a body-axis side force (zero here).
-        forces: ForceCoefficients::Wind { cd: Coefficient::Constant(0.1), cy: Coefficient::Constant(0.0), cl: Coefficient::Constant(0.0), cy_axes: SideForceAxes::Body },
-        moments: MomentCoefficients { cl: Coefficient::Constant(0.0), cm: Coefficient::Constant(0.0), cn: Coefficient::Constant(0.0) },
+        forces: ForceCoefficients::Wind {
+            cd: Coefficient::Constant(0.1),
+            cy: Coefficient::Constant(0.0),
+            cl: Coefficient::Constant(0.0),
+            cy_axes: SideForceAxes::Body,
+        },
+        moments: MomentCoefficients {
+            cl: Coefficient::Constant(0.0),
+            cm: Coefficient::Constant(0.0),
+            cn: Coefficient::Constant(0.0),
+        },
     }));
     v
 }
@@ -148,7 +168,11 @@ fn atmos_09_eastward_cannonball_lies_inside_the_nesc_band() {
         eprintln!("SKIPPED: the NESC reference folder {} is absent", folder.display());
         return;
     }
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(&folder).unwrap().map(|e| e.unwrap().path()).filter(|p| p.extension().is_some_and(|x| x == "csv")).collect();
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(&folder)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "csv"))
+        .collect();
     paths.sort();
     let sims: Vec<Table> = paths.iter().map(|p| Table::read(p)).collect();
     assert_eq!(sims.len(), 6, "six NESC simulations in {}", folder.display());
@@ -296,12 +320,21 @@ fn stepping_with_table_aerodynamics_allocates_nothing() {
     };
     if let AeroModelChoice::Tables(t) = &mut v.aero_model {
         t.forces = ForceCoefficients::Wind {
-            cd: Coefficient::Table1(Table1 { input: AeroInput::AlphaTotalDeg, breakpoints: vec![0.0, 10.0, 60.0], values: vec![0.1, 0.2, 0.6] }),
-            cy: Coefficient::Table1(Table1 { input: AeroInput::BetaDeg, breakpoints: vec![-10.0, 10.0], values: vec![0.05, -0.05] }),
+            cd: Coefficient::Table1(Table1 {
+                input: AeroInput::AlphaTotalDeg,
+                breakpoints: vec![0.0, 10.0, 60.0],
+                values: vec![0.1, 0.2, 0.6],
+            }),
+            cy: Coefficient::Table1(Table1 {
+                input: AeroInput::BetaDeg,
+                breakpoints: vec![-10.0, 10.0],
+                values: vec![0.05, -0.05],
+            }),
             cl: t2(0.3),
             cy_axes: SideForceAxes::Body,
         };
-        t.moments = MomentCoefficients { cl: Coefficient::Constant(0.0), cm: t2(-0.01), cn: Coefficient::Constant(0.0) };
+        t.moments =
+            MomentCoefficients { cl: Coefficient::Constant(0.0), cm: t2(-0.01), cn: Coefficient::Constant(0.0) };
     }
     let start = GeneralInitialState {
         geodetic_latitude_rad: 0.0,
@@ -327,6 +360,9 @@ fn stepping_with_table_aerodynamics_allocates_nothing() {
     let allocations = ALLOCATIONS.with(|n| n.get());
     result.unwrap();
     let out = plant.outputs();
-    println!("after 10.1 s with tables: Mach {:.4}, NED velocity {:?}, {allocations} allocations", out.mach, out.velocity_ned_m_s);
+    println!(
+        "after 10.1 s with tables: Mach {:.4}, NED velocity {:?}, {allocations} allocations",
+        out.mach, out.velocity_ned_m_s
+    );
     assert_eq!(allocations, 0, "allocations in 100 steps with table aerodynamics");
 }

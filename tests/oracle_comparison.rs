@@ -38,10 +38,10 @@ use microlauncher::frames::{
 };
 use microlauncher::frames::{rot_x, rot_y, rot_z};
 use microlauncher::plant::{inertial_state, paper_state_from_inertial, Plant, PlantConfig};
-use nalgebra::{Matrix3, Vector3};
 use microlauncher::vehicle::actuators::Commands;
 use microlauncher::vehicle::VehicleParams;
 use microlauncher::verification::cartesian::{Oracle, OracleState};
+use nalgebra::{Matrix3, Vector3};
 
 /// Worst disagreements over a run (the angles in degrees, wrapped differences).
 #[derive(Debug, Default)]
@@ -153,7 +153,6 @@ const ORBIT_BOUNDS: Bounds = Bounds {
     beta_deg: 1.1e-9,
 };
 
-
 fn wrap(a: f64) -> f64 {
     microlauncher::frames::wrap_pi(a)
 }
@@ -173,7 +172,14 @@ fn fly_both_from(mut plant: Plant, t_end: f64, h: f64, law: &dyn Fn(&Measured) -
     let mut t = plant.time_s();
     let vehicle = plant.config().vehicle.clone();
     let gravity = plant.config().formulation.gravity;
-    let mut oracle = Oracle::on(plant.config().earth, vehicle, gravity, plant.config().max_step_s, t, OracleState::from_paper(&plant.state(), &frames, t));
+    let mut oracle = Oracle::on(
+        plant.config().earth,
+        vehicle,
+        gravity,
+        plant.config().max_step_s,
+        t,
+        OracleState::from_paper(&plant.state(), &frames, t),
+    );
     let mut d = Disagreement::default();
     let n = ((t_end - t) / h).round() as usize;
     for _ in 0..n {
@@ -268,7 +274,13 @@ fn open_loop_60_s_with_prescribed_deflections() {
     // A pitch-over doublet between 2 and 4 s, then small zero-mean oscillations in all
     // three channels (the vehicle turns by about 1 rad/s^2 per 0.05 rad of deflection).
     let law = |m: &Measured| {
-        let doublet = if (2.0..3.0).contains(&m.t_s) { -0.005 } else if (3.0..4.0).contains(&m.t_s) { 0.005 } else { 0.0 };
+        let doublet = if (2.0..3.0).contains(&m.t_s) {
+            -0.005
+        } else if (3.0..4.0).contains(&m.t_s) {
+            0.005
+        } else {
+            0.0
+        };
         Commands {
             u_l: 0.5 * (0.5 * m.t_s).cos(),
             u_m: 0.001 * (0.7 * m.t_s).cos(),
@@ -280,7 +292,11 @@ fn open_loop_60_s_with_prescribed_deflections() {
     assert!(d.path_km > 10.0, "the vehicle flew {} km", d.path_km);
     // The flight really left the vertical and turned in all three axes.
     let s = plant.state();
-    assert!((s.start.pitch_theta_rad.to_degrees() - 90.0).abs() > 5.0, "pitch {}", s.start.pitch_theta_rad.to_degrees());
+    assert!(
+        (s.start.pitch_theta_rad.to_degrees() - 90.0).abs() > 5.0,
+        "pitch {}",
+        s.start.pitch_theta_rad.to_degrees()
+    );
     assert!(s.start.roll_phi_rad.abs().to_degrees() > 1.0, "roll {}", s.start.roll_phi_rad.to_degrees());
     assert!((s.climb_gamma_rad.to_degrees() - 90.0).abs() > 5.0, "climb angle {}", s.climb_gamma_rad.to_degrees());
     assert!(d.geographic_samples > 100, "geographic angles compared {} times", d.geographic_samples);
@@ -307,7 +323,10 @@ fn open_loop_with_aerodynamics_from_flight() {
     // The incidence grew (the vehicle is unstable), so the aerodynamic loads mattered.
     let s = plant.state();
     let dalpha = (s.aero.incidence_alpha_rad - alpha0).to_degrees();
-    println!("incidence moved by {dalpha:.3} deg in 1 s, dynamic pressure {:.1} kPa", plant.outputs().dynamic_pressure_pa / 1e3);
+    println!(
+        "incidence moved by {dalpha:.3} deg in 1 s, dynamic pressure {:.1} kPa",
+        plant.outputs().dynamic_pressure_pa / 1e3
+    );
     assert!(dalpha.abs() > 0.5, "{:?}", s.aero);
 }
 
@@ -359,7 +378,11 @@ fn a_revolution_on_an_80_deg_orbit_past_60_deg_of_latitude() {
     assert!(d.path_km > 45_000.0, "{} km", d.path_km);
     assert!(d.geographic_samples == 6000 && d.heading_samples == 6000, "{d:?}");
     let s = plant.state();
-    assert!(s.aero.incidence_alpha_rad.abs() > 0.5f64.to_radians() && s.aero.bank_mu_rad.abs() > 10f64.to_radians(), "{:?}", s.aero);
+    assert!(
+        s.aero.incidence_alpha_rad.abs() > 0.5f64.to_radians() && s.aero.bank_mu_rad.abs() > 10f64.to_radians(),
+        "{:?}",
+        s.aero
+    );
 }
 
 #[test]
@@ -433,7 +456,8 @@ fn a_vertical_rise_tilts_with_the_earths_rotation_as_in_the_oracle() {
         let mut plant = Plant::new(config).unwrap();
         let frames = *plant.frames();
         let vehicle = plant.config().vehicle.clone();
-        let mut oracle = Oracle::new(vehicle, GravityModel::J2, h, 0.0, OracleState::from_paper(&plant.state(), &frames, 0.0));
+        let mut oracle =
+            Oracle::new(vehicle, GravityModel::J2, h, 0.0, OracleState::from_paper(&plant.state(), &frames, 0.0));
         for k in 1..=3500 {
             plant.step(h).unwrap();
             oracle.step(h);
@@ -443,12 +467,18 @@ fn a_vertical_rise_tilts_with_the_earths_rotation_as_in_the_oracle() {
             let t = k as f64 * h;
             let o = oracle.state();
             let v = o.velocity_rel_earth_eci_m_s();
-            let tilt_oracle = std::f64::consts::FRAC_PI_2 - (o.position_eci_m.dot(&v) / (o.position_eci_m.norm() * v.norm())).asin();
+            let tilt_oracle =
+                std::f64::consts::FRAC_PI_2 - (o.position_eci_m.dot(&v) / (o.position_eci_m.norm() * v.norm())).asin();
             let tilt_plant = std::f64::consts::FRAC_PI_2 - plant.state().climb_gamma_rad;
             let d = (tilt_plant - tilt_oracle).abs();
-            println!("azimuth {azimuth_deg} deg, t = {t:.0} s: tilt {tilt_plant:.3e} rad, oracle {tilt_oracle:.3e} rad");
+            println!(
+                "azimuth {azimuth_deg} deg, t = {t:.0} s: tilt {tilt_plant:.3e} rad, oracle {tilt_oracle:.3e} rad"
+            );
             assert!(tilt_oracle > 5e-4, "the oracle's tilt at {t} s: {tilt_oracle}");
-            assert!(tilt_plant <= tilt_oracle + 1e-4, "azimuth {azimuth_deg}: the plant tilts more than the oracle at {t} s");
+            assert!(
+                tilt_plant <= tilt_oracle + 1e-4,
+                "azimuth {azimuth_deg}: the plant tilts more than the oracle at {t} s"
+            );
             if azimuth_deg != 0.0 {
                 assert!(d <= 2e-4, "azimuth {azimuth_deg} deg at {t} s: {tilt_plant} against {tilt_oracle}");
                 if k == 3500 {
@@ -474,17 +504,32 @@ fn a_vertical_rise_tilts_with_the_earths_rotation_as_in_the_oracle() {
 fn a_vertical_rise_due_north_from_rest_tilts_with_the_earths_rotation_as_in_the_oracle() {
     use microlauncher::plant::GeneralInitialState;
     let h = 0.02;
-    let from_rest = PlantConfig::reference().with_general_start(GeneralInitialState::at_rest(0.0, 0.0, 1.0, [0.0, 90f64.to_radians(), 0.0]));
+    let from_rest = PlantConfig::reference().with_general_start(GeneralInitialState::at_rest(
+        0.0,
+        0.0,
+        1.0,
+        [0.0, 90f64.to_radians(), 0.0],
+    ));
     let mut paper_start = PlantConfig::reference();
     paper_start.initial.azimuth_rad = 0.0;
     paper_start.formulation.cartesian_below_horizontal_speed_m_s = 1.0;
-    for (label, mut config, bounds) in [("from rest", from_rest, TILT_BOUNDS_FROM_REST_RAD), ("paper start, azimuth 0", paper_start, TILT_BOUNDS_PAPER_START_RAD)] {
+    for (label, mut config, bounds) in [
+        ("from rest", from_rest, TILT_BOUNDS_FROM_REST_RAD),
+        ("paper start, azimuth 0", paper_start, TILT_BOUNDS_PAPER_START_RAD),
+    ] {
         config.vehicle = without_aerodynamics(VehicleParams::reference());
         config.max_step_s = h;
         let mut plant = Plant::new(config).unwrap();
         let frames = *plant.frames();
         let c = plant.config().clone();
-        let mut oracle = Oracle::on(c.earth, c.vehicle.clone(), GravityModel::J2, h, 0.0, OracleState::from_paper(&plant.state(), &frames, 0.0));
+        let mut oracle = Oracle::on(
+            c.earth,
+            c.vehicle.clone(),
+            GravityModel::J2,
+            h,
+            0.0,
+            OracleState::from_paper(&plant.state(), &frames, 0.0),
+        );
         let mut measured = Vec::new();
         for k in 1..=3500 {
             plant.step(h).unwrap();
@@ -495,7 +540,8 @@ fn a_vertical_rise_due_north_from_rest_tilts_with_the_earths_rotation_as_in_the_
             let t = k as f64 * h;
             let o = oracle.state();
             let v = o.velocity_rel_earth_on(&c.earth);
-            let tilt_oracle = std::f64::consts::FRAC_PI_2 - (o.position_eci_m.dot(&v) / (o.position_eci_m.norm() * v.norm())).asin();
+            let tilt_oracle =
+                std::f64::consts::FRAC_PI_2 - (o.position_eci_m.dot(&v) / (o.position_eci_m.norm() * v.norm())).asin();
             let s = plant.state();
             let tilt_plant = std::f64::consts::FRAC_PI_2 - s.climb_gamma_rad;
             let d = (tilt_plant - tilt_oracle).abs();
@@ -509,7 +555,11 @@ fn a_vertical_rise_due_north_from_rest_tilts_with_the_earths_rotation_as_in_the_
             }
             if k == 3500 {
                 assert!(v_h > 1.0, "{label}: the paper's variables at 70 s ({v_h} m/s)");
-                assert!((s.track_chi_rad.to_degrees() - 90.0).abs() < 0.5, "{label}: westward, chi {}", s.track_chi_rad.to_degrees());
+                assert!(
+                    (s.track_chi_rad.to_degrees() - 90.0).abs() < 0.5,
+                    "{label}: westward, chi {}",
+                    s.track_chi_rad.to_degrees()
+                );
             }
         }
         println!("{label}: tilt differences {:?}", measured.iter().map(|d| format!("{d:.2e}")).collect::<Vec<_>>());
@@ -534,7 +584,14 @@ fn a_vertical_shot_flies_through_rest_as_in_the_oracle() {
     let mut plant = Plant::new(config).unwrap();
     let frames = *plant.frames();
     let c = plant.config().clone();
-    let mut oracle = Oracle::on(c.earth, c.vehicle.clone(), GravityModel::J2, h, 0.0, OracleState::from_paper(&plant.state(), &frames, 0.0));
+    let mut oracle = Oracle::on(
+        c.earth,
+        c.vehicle.clone(),
+        GravityModel::J2,
+        h,
+        0.0,
+        OracleState::from_paper(&plant.state(), &frames, 0.0),
+    );
     let (mut worst_r, mut worst_v, mut slowest) = (0.0f64, 0.0f64, f64::INFINITY);
     let mut rising = true;
     let mut apex_s = 0.0;

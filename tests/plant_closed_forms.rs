@@ -21,7 +21,14 @@ fn launch_frames() -> LaunchFrames {
 
 /// A circular orbit through the equator at altitude `h`, inclination `i`, at mission time
 /// `t0`, with the body along the inertial velocity and turning with the orbital rate.
-fn orbit_plant(vehicle: VehicleParams, gravity: GravityModel, h_m: f64, incl_rad: f64, t0: f64, max_step: f64) -> Plant {
+fn orbit_plant(
+    vehicle: VehicleParams,
+    gravity: GravityModel,
+    h_m: f64,
+    incl_rad: f64,
+    t0: f64,
+    max_step: f64,
+) -> Plant {
     let mut config = PlantConfig::reference();
     config.vehicle = vehicle;
     config.formulation.gravity = gravity;

@@ -54,8 +54,16 @@ fn fly_to_the_end_of_the_coast(coast_s: f64) -> Terminal {
     }
     let (cut_off_s, rates_at_cut_off_deg_s, deflections_at_cut_off_deg) = cut.unwrap();
     let coast_max_rate_deg_s = rates_after.iter().map(|x| x.1).fold(0.0, f64::max);
-    let coast_last_1000_s_max_rate_deg_s = rates_after.iter().filter(|x| x.0 >= coast_s - 1000.0).map(|x| x.1).fold(0.0, f64::max);
-    Terminal { cut_off_s, rates_at_cut_off_deg_s, deflections_at_cut_off_deg, coast_max_rate_deg_s, coast_last_1000_s_max_rate_deg_s, coast_s }
+    let coast_last_1000_s_max_rate_deg_s =
+        rates_after.iter().filter(|x| x.0 >= coast_s - 1000.0).map(|x| x.1).fold(0.0, f64::max);
+    Terminal {
+        cut_off_s,
+        rates_at_cut_off_deg_s,
+        deflections_at_cut_off_deg,
+        coast_max_rate_deg_s,
+        coast_last_1000_s_max_rate_deg_s,
+        coast_s,
+    }
 }
 
 #[test]
@@ -74,10 +82,19 @@ fn the_stage_leaves_the_burn_steady_and_the_coast_stays_quiet() {
     // (RATE_HISTORY=1 prints the rates every 200 s of the coast.)
     let rate_at_cut_off = t.rates_at_cut_off_deg_s.iter().fold(0.0f64, |a, &b| a.max(b));
     assert!(rate_at_cut_off < 0.2, "{:?}", t.rates_at_cut_off_deg_s);
-    assert!(t.deflections_at_cut_off_deg[0] < 0.0005 && t.deflections_at_cut_off_deg[1] < 0.0005, "{:?}", t.deflections_at_cut_off_deg);
+    assert!(
+        t.deflections_at_cut_off_deg[0] < 0.0005 && t.deflections_at_cut_off_deg[1] < 0.0005,
+        "{:?}",
+        t.deflections_at_cut_off_deg
+    );
     // No rate grows during the coast: the largest over 5700 s is within 0.007 deg/s of the
     // one at the cut-off (3x the gravity-gradient drift), and below 0.2 deg/s (the
     // requirement is 0.5).
-    assert!(t.coast_max_rate_deg_s <= rate_at_cut_off + 0.007, "{} vs {} at the cut-off", t.coast_max_rate_deg_s, rate_at_cut_off);
+    assert!(
+        t.coast_max_rate_deg_s <= rate_at_cut_off + 0.007,
+        "{} vs {} at the cut-off",
+        t.coast_max_rate_deg_s,
+        rate_at_cut_off
+    );
     assert!(t.coast_max_rate_deg_s < 0.2, "{}", t.coast_max_rate_deg_s);
 }

@@ -73,7 +73,8 @@ fn with_stage2_extra(row: MassProperties) -> MassProperties {
     let m = row.mass_kg + dm;
     let x = (row.mass_kg * row.x_cg_from_nose_m + dm * xp) / m;
     let own = dm * (l * l / 12.0 + r * r / 4.0);
-    let b = row.transverse_inertia_kg_m2 + row.mass_kg * (row.x_cg_from_nose_m - x).powi(2) + own + dm * (xp - x).powi(2);
+    let b =
+        row.transverse_inertia_kg_m2 + row.mass_kg * (row.x_cg_from_nose_m - x).powi(2) + own + dm * (xp - x).powi(2);
     props(m, x, row.roll_inertia_kg_m2 + 0.5 * dm * r * r, b)
 }
 
@@ -128,7 +129,8 @@ fn reference_vehicle_json_is_current() {
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
         std::fs::write(&path, &json).unwrap();
     }
-    let stored = std::fs::read_to_string(&path).expect("resources/reference_vehicle.json (UPDATE_GOLDEN=1 regenerates)");
+    let stored =
+        std::fs::read_to_string(&path).expect("resources/reference_vehicle.json (UPDATE_GOLDEN=1 regenerates)");
     assert!(stored == json, "resources/reference_vehicle.json is stale: rerun with UPDATE_GOLDEN=1");
     assert_eq!(VehicleParams::from_json_file(&path).unwrap(), reference());
 }
@@ -229,10 +231,7 @@ fn error_times_decreasing() {
     assert_eq!(e.to_string(), "mass_table[3].t_s: times must not decrease (74.0 after 75.0)");
     let mut v = reference();
     v.stages[0].thrust_table[2].t_s = 9.5;
-    assert_eq!(
-        err(&v),
-        ("stages[0].thrust_table[2].t_s".into(), "times must not decrease (9.5 after 10.0)".into())
-    );
+    assert_eq!(err(&v), ("stages[0].thrust_table[2].t_s".into(), "times must not decrease (9.5 after 10.0)".into()));
 }
 
 #[test]
@@ -368,7 +367,10 @@ fn error_overlapping_burns() {
     let mut v = reference();
     v.stages[1].thrust_table.insert(0, ThrustPoint { t_s: T_IGN2, thrust_vac_n: 0.0 });
     v.stages[1].thrust_table.insert(0, ThrustPoint { t_s: 70.0, thrust_vac_n: 0.0 });
-    assert_eq!(err(&v), ("stages[1].thrust_table".into(), format!("burn 70.0..{T_BO2:?} s overlaps stages[0] (0.0..75.0 s)")));
+    assert_eq!(
+        err(&v),
+        ("stages[1].thrust_table".into(), format!("burn 70.0..{T_BO2:?} s overlaps stages[0] (0.0..75.0 s)"))
+    );
 }
 
 // --- tables, segments, events ---------------------------------------------------------
@@ -377,10 +379,7 @@ fn error_overlapping_burns() {
 fn breakpoints() {
     assert_eq!((T_IGN2, T_BO2, T_SEP2, T_IGN3), (76.0, 129.0, 130.0, 220.7));
     assert!(close(t_bo3(), 669.11, 0.01), "{}", t_bo3());
-    assert_eq!(
-        reference().breakpoint_times(),
-        vec![0.0, 10.0, 75.0, T_IGN2, T_BO2, T_SEP2, T_IGN3, t_bo3()]
-    );
+    assert_eq!(reference().breakpoint_times(), vec![0.0, 10.0, 75.0, T_IGN2, T_BO2, T_SEP2, T_IGN3, t_bo3()]);
 }
 
 #[test]
@@ -458,7 +457,15 @@ fn mass_properties_at_a_few_times() {
     assert!(close(m.mass_kg, 308.26, 0.01));
     assert!(800.0 > t_bo3());
     let m = v.mass_properties(800.0);
-    assert_eq!(m, MassProperties { mass_kg: 114.0, x_cg_from_nose_m: 2.11, roll_inertia_kg_m2: 9.0, transverse_inertia_kg_m2: 59.0 });
+    assert_eq!(
+        m,
+        MassProperties {
+            mass_kg: 114.0,
+            x_cg_from_nose_m: 2.11,
+            roll_inertia_kg_m2: 9.0,
+            transverse_inertia_kg_m2: 59.0
+        }
+    );
     let m = v.mass_properties(-1.0);
     assert_eq!(m.mass_kg, l.mass_kg);
     // Slope during the stage-1 second phase equals the propellant flow within 0.05 %.

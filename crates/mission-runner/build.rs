@@ -5,5 +5,10 @@
 
 fn main() {
     println!("cargo:rerun-if-changed=src/logger_shim.c");
-    cc::Build::new().file("src/logger_shim.c").warnings(true).extra_warnings(true).warnings_into_errors(true).compile("mission_runner_logger_shim");
+    cc::Build::new()
+        .file("src/logger_shim.c")
+        .warnings(true)
+        .extra_warnings(true)
+        .warnings_into_errors(true)
+        .compile("mission_runner_logger_shim");
 }

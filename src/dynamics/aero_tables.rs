@@ -11,7 +11,9 @@
 //! a grid that includes the breakpoints, both ends and NaN. The model itself (the table,
 //! its interpolation and the polynomial) stays defined in [`crate::vehicle::aerodynamics`].
 
-use crate::vehicle::aerodynamics::{hermite_slope, mach_interval, relation_10, AeroCoefficients, AeroModel, AERO_VECTORS};
+use crate::vehicle::aerodynamics::{
+    hermite_slope, mach_interval, relation_10, AeroCoefficients, AeroModel, AERO_VECTORS,
+};
 
 /// An [`AeroModel`]'s Mach tables with the Hermite slopes precomputed, node-major (one row
 /// of 17 values and one of 17 slopes per Mach breakpoint).
@@ -130,14 +132,33 @@ mod tests {
     fn a_single_breakpoint_table_is_constant() {
         let mut m = AeroModel::reference();
         for v in [
-            &mut m.mach, &mut m.a1, &mut m.a2, &mut m.a3, &mut m.a4, &mut m.a13, &mut m.b1, &mut m.b2, &mut m.b3, &mut m.b4,
-            &mut m.c1, &mut m.c2, &mut m.c3, &mut m.c5, &mut m.d1, &mut m.d2, &mut m.d3, &mut m.d4,
+            &mut m.mach,
+            &mut m.a1,
+            &mut m.a2,
+            &mut m.a3,
+            &mut m.a4,
+            &mut m.a13,
+            &mut m.b1,
+            &mut m.b2,
+            &mut m.b3,
+            &mut m.b4,
+            &mut m.c1,
+            &mut m.c2,
+            &mut m.c3,
+            &mut m.c5,
+            &mut m.d1,
+            &mut m.d2,
+            &mut m.d3,
+            &mut m.d4,
         ] {
             v.truncate(1);
         }
         let t = AeroTables::new(&m);
         for mach in [-1.0, 0.0, 3.0, f64::NAN] {
-            assert!(same(&m.coefficients(mach, 0.1, 0.05, 0.0, 0.01, 0.0, true), &t.coefficients(mach, 0.1, 0.05, 0.0, 0.01, 0.0, true)));
+            assert!(same(
+                &m.coefficients(mach, 0.1, 0.05, 0.0, 0.01, 0.0, true),
+                &t.coefficients(mach, 0.1, 0.05, 0.0, 0.01, 0.0, true)
+            ));
         }
     }
 }

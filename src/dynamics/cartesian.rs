@@ -117,7 +117,11 @@ pub fn evaluate_cartesian(t_s: f64, c: &CartesianVector, ctx: &RhsContext) -> (C
     let v_body = a_bi * v_rel;
     let airspeed = v_body.norm();
     // Relation (21): V_body = V [c_a c_b, -s_a c_b, s_b].
-    let (alpha, beta) = if airspeed > 0.0 { ((-v_body.y).atan2(v_body.x), (v_body.z / airspeed).clamp(-1.0, 1.0).asin()) } else { (0.0, 0.0) };
+    let (alpha, beta) = if airspeed > 0.0 {
+        ((-v_body.y).atan2(v_body.x), (v_body.z / airspeed).clamp(-1.0, 1.0).asin())
+    } else {
+        (0.0, 0.0)
+    };
     let loads = body_loads_tabulated(
         ctx.vehicle,
         ctx.aero,
@@ -132,7 +136,8 @@ pub fn evaluate_cartesian(t_s: f64, c: &CartesianVector, ctx: &RhsContext) -> (C
             deflections,
         },
     );
-    let accel = a_bi.transpose() * (loads.force_body_n / loads.mass.mass_kg) + gravitation_eci(ctx.settings.gravity, earth, &r);
+    let accel =
+        a_bi.transpose() * (loads.force_body_n / loads.mass.mass_kg) + gravitation_eci(ctx.settings.gravity, earth, &r);
     let w_dot = body_rate_derivative(&loads.mass, &loads.moment_body_n_m, &w);
     let q = Quaternion::new(c[6], c[7], c[8], c[9]);
     let q_dot = q * Quaternion::new(0.0, w.x, w.y, w.z) * 0.5;

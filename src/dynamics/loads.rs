@@ -15,8 +15,8 @@ use nalgebra::Vector3;
 
 use crate::environment::atmosphere::{us76, AtmosphereSample};
 use crate::vehicle::actuators::Deflections;
-use crate::vehicle::propulsion::{thrust_loads, thrust_n};
 use crate::vehicle::aerodynamics::AeroCoefficients;
+use crate::vehicle::propulsion::{thrust_loads, thrust_n};
 use crate::vehicle::{AeroModelChoice, MassProperties, VehicleParams, VehicleSegment};
 
 pub use super::aero_tables::AeroTables;
@@ -72,17 +72,31 @@ pub struct BodyLoads {
 
 /// Forces and moments in body axes about the current centre of mass.
 pub fn body_loads(vehicle: &VehicleParams, segment: &VehicleSegment, input: &LoadsInput) -> BodyLoads {
-    body_loads_with(vehicle, segment, input, |mach, a, b, p, q, r, burning| vehicle.aero.coefficients(mach, a, b, p, q, r, burning))
+    body_loads_with(vehicle, segment, input, |mach, a, b, p, q, r, burning| {
+        vehicle.aero.coefficients(mach, a, b, p, q, r, burning)
+    })
 }
 
 /// [`body_loads`] with relation (10) from tables prepared once ([`AeroTables`], made from
 /// `vehicle.aero`): the same result, bit for bit, at a fraction of the cost (the plant's path).
-pub fn body_loads_tabulated(vehicle: &VehicleParams, aero: &AeroTables, segment: &VehicleSegment, input: &LoadsInput) -> BodyLoads {
-    body_loads_with(vehicle, segment, input, |mach, a, b, p, q, r, burning| aero.coefficients(mach, a, b, p, q, r, burning))
+pub fn body_loads_tabulated(
+    vehicle: &VehicleParams,
+    aero: &AeroTables,
+    segment: &VehicleSegment,
+    input: &LoadsInput,
+) -> BodyLoads {
+    body_loads_with(vehicle, segment, input, |mach, a, b, p, q, r, burning| {
+        aero.coefficients(mach, a, b, p, q, r, burning)
+    })
 }
 
 #[inline(always)]
-fn body_loads_with<F>(vehicle: &VehicleParams, segment: &VehicleSegment, input: &LoadsInput, coefficients_at: F) -> BodyLoads
+fn body_loads_with<F>(
+    vehicle: &VehicleParams,
+    segment: &VehicleSegment,
+    input: &LoadsInput,
+    coefficients_at: F,
+) -> BodyLoads
 where
     F: Fn(f64, f64, f64, f64, f64, f64, bool) -> AeroCoefficients,
 {
@@ -125,11 +139,8 @@ where
         ),
     };
 
-    let thrust = if burning {
-        thrust_n(thrust_vac, atmosphere.pressure_pa, segment.nozzle_exit_area_m2())
-    } else {
-        0.0
-    };
+    let thrust =
+        if burning { thrust_n(thrust_vac, atmosphere.pressure_pa, segment.nozzle_exit_area_m2()) } else { 0.0 };
     // x_T: body x-coordinate of the nozzle exit relative to the centre of mass (negative).
     let x_thrust_body_m = mass.x_cg_from_nose_m - segment.nozzle_exit_from_nose_m();
     let d = input.deflections;
@@ -156,17 +167,15 @@ pub fn body_rate_derivative(mass: &MassProperties, moment_body_n_m: &Vector3<f64
     let a = mass.roll_inertia_kg_m2;
     let b = mass.transverse_inertia_kg_m2;
     let k = 1.0 - a / b;
-    Vector3::new(
-        moment_body_n_m.x / a,
-        moment_body_n_m.y / b + k * w.z * w.x,
-        moment_body_n_m.z / b - k * w.x * w.y,
-    )
+    Vector3::new(moment_body_n_m.x / a, moment_body_n_m.y / b + k * w.z * w.x, moment_body_n_m.z / b - k * w.x * w.y)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::vehicle::table_aero::{Coefficient, ForceCoefficients, MomentCoefficients, MomentReference, SideForceAxes, TableAeroModel};
+    use crate::vehicle::table_aero::{
+        Coefficient, ForceCoefficients, MomentCoefficients, MomentReference, SideForceAxes, TableAeroModel,
+    };
 
     fn input(alpha_rad: f64, beta_rad: f64) -> LoadsInput {
         LoadsInput {
@@ -191,7 +200,12 @@ mod tests {
             reference_length_m: 1.0,
             reference_span_m: 1.0,
             moment_reference: vec![MomentReference { from_stage: 1, x_from_nose_m: 0.0 }],
-            forces: ForceCoefficients::Wind { cd: Coefficient::Constant(0.1), cy: Coefficient::default(), cl: Coefficient::default(), cy_axes: SideForceAxes::Wind },
+            forces: ForceCoefficients::Wind {
+                cd: Coefficient::Constant(0.1),
+                cy: Coefficient::default(),
+                cl: Coefficient::default(),
+                cy_axes: SideForceAxes::Wind,
+            },
             moments: MomentCoefficients::default(),
         }));
         v.validate().unwrap();

@@ -109,8 +109,8 @@ impl LaunchFrames {
 
     /// The frames of `site` on an Earth turning at `earth_rotation_rate_rad_s` [rad/s].
     pub fn with_rotation_rate(site: LaunchSite, earth_rotation_rate_rad_s: f64) -> Self {
-        let start_from_eci = start_from_geographic(site.azimuth_rad)
-            * geographic_from_ecef(site.latitude_rad, site.longitude_rad);
+        let start_from_eci =
+            start_from_geographic(site.azimuth_rad) * geographic_from_ecef(site.latitude_rad, site.longitude_rad);
         let earth_rate_start_rad_s = start_from_eci * Vector3::new(0.0, 0.0, earth_rotation_rate_rad_s);
         LaunchFrames { site, start_from_eci, earth_rate_start_rad_s, earth_rotation_rate_rad_s }
     }
@@ -152,7 +152,13 @@ impl GravityModel {
 
     /// [`GravityModel::radial_north_m_s2`] from the sine and cosine of the latitude.
     #[inline]
-    pub fn radial_north_sc_m_s2(self, earth: &EarthModel, radius_m: f64, sin_latitude: f64, cos_latitude: f64) -> (f64, f64) {
+    pub fn radial_north_sc_m_s2(
+        self,
+        earth: &EarthModel,
+        radius_m: f64,
+        sin_latitude: f64,
+        cos_latitude: f64,
+    ) -> (f64, f64) {
         match self {
             GravityModel::None => (0.0, 0.0),
             GravityModel::PointMass => (-earth.gm_m3_s2 / (radius_m * radius_m), 0.0),
@@ -284,11 +290,8 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
     let g_g = Vector3::new(g_north, g_radial, 0.0);
     let centrifugal_g = Vector3::new(-sp, cp, 0.0) * (omega * omega * r * cp);
     let v_g = Vector3::new(v * cg * cc, v * sg, -v * cg * sc);
-    let coriolis_g = Vector3::new(
-        -2.0 * omega * sp * v_g.z,
-        2.0 * omega * cp * v_g.z,
-        -2.0 * omega * (cp * v_g.y - sp * v_g.x),
-    );
+    let coriolis_g =
+        Vector3::new(-2.0 * omega * sp * v_g.z, 2.0 * omega * cp * v_g.z, -2.0 * omega * (cp * v_g.y - sp * v_g.x));
     let a_vg = velocity_from_geographic_sc((sg, cg), (sc, cc));
     let (s_mu, c_mu) = s.aero.bank_mu_rad.sin_cos();
     let (s_b, c_b) = s.aero.sideslip_beta_rad.sin_cos();
@@ -361,9 +364,21 @@ pub fn evaluate(t_s: f64, x: &StateVector, ctx: &RhsContext) -> Evaluation {
         longitude_rad: lon_rate,
         radius_m: radius_rate,
         body_rate_rad_s: rate_dot,
-        start: crate::frames::StartAngles { roll_phi_rad: roll_rate, yaw_psi_rad: yaw_rate, pitch_theta_rad: pitch_rate },
-        geographic: GeographicAngles { roll_phi_g_rad: g_roll_rate, yaw_psi_g_rad: g_yaw_rate, pitch_theta_g_rad: g_pitch_rate },
-        aero: crate::frames::AeroAngles { bank_mu_rad: mu_rate, sideslip_beta_rad: beta_rate, incidence_alpha_rad: alpha_rate },
+        start: crate::frames::StartAngles {
+            roll_phi_rad: roll_rate,
+            yaw_psi_rad: yaw_rate,
+            pitch_theta_rad: pitch_rate,
+        },
+        geographic: GeographicAngles {
+            roll_phi_g_rad: g_roll_rate,
+            yaw_psi_g_rad: g_yaw_rate,
+            pitch_theta_g_rad: g_pitch_rate,
+        },
+        aero: crate::frames::AeroAngles {
+            bank_mu_rad: mu_rate,
+            sideslip_beta_rad: beta_rate,
+            incidence_alpha_rad: alpha_rate,
+        },
         deflections: d_rate,
     }
     .to_vector();

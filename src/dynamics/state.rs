@@ -84,11 +84,7 @@ impl PaperState {
             radius_m: x[5],
             body_rate_rad_s: Vector3::new(x[6], x[7], x[8]),
             start: StartAngles { roll_phi_rad: x[9], yaw_psi_rad: x[10], pitch_theta_rad: x[11] },
-            geographic: GeographicAngles {
-                roll_phi_g_rad: x[12],
-                yaw_psi_g_rad: x[13],
-                pitch_theta_g_rad: x[14],
-            },
+            geographic: GeographicAngles { roll_phi_g_rad: x[12], yaw_psi_g_rad: x[13], pitch_theta_g_rad: x[14] },
             aero: AeroAngles { bank_mu_rad: x[15], sideslip_beta_rad: x[16], incidence_alpha_rad: x[17] },
             deflections: Deflections { roll: x[18], yaw_m_rad: x[19], pitch_n_rad: x[20] },
         }
@@ -96,9 +92,27 @@ impl PaperState {
 
     /// Names of the vector components, in order (for logs and error messages).
     pub const NAMES: [&'static str; STATE_LEN] = [
-        "speed", "climb_angle", "track_angle", "latitude", "longitude", "radius", "p", "q", "r",
-        "start.roll", "start.yaw", "start.pitch", "geographic.roll", "geographic.yaw",
-        "geographic.pitch", "bank", "sideslip", "incidence", "delta_l", "delta_m", "delta_n",
+        "speed",
+        "climb_angle",
+        "track_angle",
+        "latitude",
+        "longitude",
+        "radius",
+        "p",
+        "q",
+        "r",
+        "start.roll",
+        "start.yaw",
+        "start.pitch",
+        "geographic.roll",
+        "geographic.yaw",
+        "geographic.pitch",
+        "bank",
+        "sideslip",
+        "incidence",
+        "delta_l",
+        "delta_m",
+        "delta_n",
     ];
 }
 

@@ -69,8 +69,7 @@
 use std::sync::OnceLock;
 
 use super::constants::{
-    AIR_GAS_CONSTANT_J_KG_K, AIR_HEAT_CAPACITY_RATIO, STANDARD_GRAVITY_M_S2,
-    US76_GEOPOTENTIAL_RADIUS_M,
+    AIR_GAS_CONSTANT_J_KG_K, AIR_HEAT_CAPACITY_RATIO, STANDARD_GRAVITY_M_S2, US76_GEOPOTENTIAL_RADIUS_M,
 };
 
 /// US-76 sea-level temperature `T0` \[K\].
@@ -135,8 +134,8 @@ const LAPSE_RATES_K_M: [f64; 7] = [-6.5e-3, 0.0, 1.0e-3, 2.8e-3, 0.0, -2.8e-3, -
 /// US-76 Table 8: `M / M0` at geometric 80.0, 80.5, ..., 86.0 km. The last node is
 /// replaced at run time by `T7 / T_M(86 km)` (see the module docs).
 const MOLECULAR_WEIGHT_RATIO: [f64; 13] = [
-    1.000000, 0.999996, 0.999989, 0.999971, 0.999941, 0.999909, 0.999870, 0.999829, 0.999786,
-    0.999741, 0.999694, 0.999641, 0.999579,
+    1.000000, 0.999996, 0.999989, 0.999971, 0.999941, 0.999909, 0.999870, 0.999829, 0.999786, 0.999741, 0.999694,
+    0.999641, 0.999579,
 ];
 
 /// Start \[m\] and spacing \[m\] of the Table 8 nodes.

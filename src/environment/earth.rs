@@ -38,7 +38,9 @@
 
 use nalgebra::Vector3;
 
-use super::constants::{EARTH_EQUATORIAL_RADIUS_M, EARTH_GM_M3_S2, EARTH_J2, EARTH_ROTATION_RATE_RAD_S, WGS84_FLATTENING};
+use super::constants::{
+    EARTH_EQUATORIAL_RADIUS_M, EARTH_GM_M3_S2, EARTH_J2, EARTH_ROTATION_RATE_RAD_S, WGS84_FLATTENING,
+};
 use super::gravity::GravityComponents;
 use crate::validation::InvalidParameter;
 

@@ -35,6 +35,5 @@ pub use atmosphere::{geometric_altitude_m, geopotential_altitude_m, us76, Atmosp
 pub use constants::*;
 pub use earth::{EarthModel, Geodetic};
 pub use gravity::{
-    earth_rotation_vector_rad_s, j2_gravity, j2_gravity_cartesian, j2_potential_m2_s2,
-    GravityComponents,
+    earth_rotation_vector_rad_s, j2_gravity, j2_gravity_cartesian, j2_potential_m2_s2, GravityComponents,
 };

@@ -205,7 +205,6 @@ impl Default for VehicleParams {
     }
 }
 
-
 fn mp(t_s: f64, mass_kg: f64, x_cg: f64, a: f64, b: f64) -> MassPoint {
     MassPoint { t_s, mass_kg, x_cg_from_nose_m: x_cg, roll_inertia_kg_m2: a, transverse_inertia_kg_m2: b }
 }
@@ -375,7 +374,9 @@ impl VehicleParams {
         let (thrust2, isp2, t_ign2, burn2) = (51_700.0, 290.0, 75.0 + STAGE1_SEPARATION_COAST_S, stage2_burn_s);
         let propellant2 = thrust2 / (isp2 * g0) * burn2;
         let extra2 = propellant2 - 1000.0;
-        let with_extra = |row: MassPoint| add_point_mass(row, extra2, STAGE2_GRAIN_CENTROID_M, STAGE2_GRAIN_LENGTH_M, STAGE2_GRAIN_RADIUS_M);
+        let with_extra = |row: MassPoint| {
+            add_point_mass(row, extra2, STAGE2_GRAIN_CENTROID_M, STAGE2_GRAIN_LENGTH_M, STAGE2_GRAIN_RADIUS_M)
+        };
         let lift_off = with_extra(mp(0.0, 6195.0, 7.50, 526.0, 43295.0));
         let burnout1 = with_extra(mp(75.0, 1995.0, 4.97, 202.0, 13664.0));
         let m10 = lift_off.mass_kg - 10.0 * t1a / (isp1 * g0);

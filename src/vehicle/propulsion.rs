@@ -194,7 +194,7 @@ mod tests {
         assert!((f.y + t * d.cos() * (2.0 * d).sin()).abs() < 1e-9);
         assert!((m.z - xt * f.y).abs() < 1e-9 && (m.y + xt * f.z).abs() < 1e-9);
         assert!((m.x - 4.0).abs() < 1e-12); // 20 N * 0.4 m * 0.5
-        // r x F identity.
+                                            // r x F identity.
         let r = Vector3::new(xt, 0.0, 0.0);
         let rf = r.cross(&f);
         assert!((rf.y - m.y).abs() < 1e-9 && (rf.z - m.z).abs() < 1e-9);

@@ -208,7 +208,11 @@ impl Coefficient {
                 if t.values.len() != t.breakpoints.len() {
                     return Err(VehicleError::new(
                         format!("{p}.values"),
-                        format!("length {} differs from the breakpoints' length {}", t.values.len(), t.breakpoints.len()),
+                        format!(
+                            "length {} differs from the breakpoints' length {}",
+                            t.values.len(),
+                            t.breakpoints.len()
+                        ),
                     ));
                 }
                 for (i, &v) in t.values.iter().enumerate() {
@@ -227,14 +231,22 @@ impl Coefficient {
                 if t.values.len() != t.breakpoints[0].len() {
                     return Err(VehicleError::new(
                         format!("{p}.values"),
-                        format!("{} rows differ from the first breakpoints' length {}", t.values.len(), t.breakpoints[0].len()),
+                        format!(
+                            "{} rows differ from the first breakpoints' length {}",
+                            t.values.len(),
+                            t.breakpoints[0].len()
+                        ),
                     ));
                 }
                 for (i, row) in t.values.iter().enumerate() {
                     if row.len() != t.breakpoints[1].len() {
                         return Err(VehicleError::new(
                             format!("{p}.values[{i}]"),
-                            format!("length {} differs from the second breakpoints' length {}", row.len(), t.breakpoints[1].len()),
+                            format!(
+                                "length {} differs from the second breakpoints' length {}",
+                                row.len(),
+                                t.breakpoints[1].len()
+                            ),
                         ));
                     }
                     for (j, &v) in row.iter().enumerate() {
@@ -390,14 +402,20 @@ impl TableAeroModel {
     pub fn body_coefficients(&self, alpha_rad: f64, beta_rad: f64, mach: f64) -> (Vector3<f64>, Vector3<f64>) {
         let inputs = AeroInputs::new(alpha_rad, beta_rad, mach);
         let force = match &self.forces {
-            ForceCoefficients::Wind { cd, cy, cl, cy_axes: SideForceAxes::Wind } => {
-                wind_to_body_coefficients(cd.evaluate(&inputs), cy.evaluate(&inputs), cl.evaluate(&inputs), alpha_rad, beta_rad)
-            }
+            ForceCoefficients::Wind { cd, cy, cl, cy_axes: SideForceAxes::Wind } => wind_to_body_coefficients(
+                cd.evaluate(&inputs),
+                cy.evaluate(&inputs),
+                cl.evaluate(&inputs),
+                alpha_rad,
+                beta_rad,
+            ),
             ForceCoefficients::Wind { cd, cy, cl, cy_axes: SideForceAxes::Body } => {
                 wind_to_body_coefficients(cd.evaluate(&inputs), 0.0, cl.evaluate(&inputs), alpha_rad, beta_rad)
                     + Vector3::new(0.0, cy.evaluate(&inputs), 0.0)
             }
-            ForceCoefficients::Body { cx, cy, cz } => Vector3::new(cx.evaluate(&inputs), cy.evaluate(&inputs), cz.evaluate(&inputs)),
+            ForceCoefficients::Body { cx, cy, cz } => {
+                Vector3::new(cx.evaluate(&inputs), cy.evaluate(&inputs), cz.evaluate(&inputs))
+            }
         };
         let m = &self.moments;
         (force, Vector3::new(m.cl.evaluate(&inputs), m.cm.evaluate(&inputs), m.cn.evaluate(&inputs)))
@@ -435,7 +453,10 @@ impl TableAeroModel {
             ("reference_span_m", self.reference_span_m),
         ] {
             if !(v.is_finite() && v > 0.0) {
-                return Err(VehicleError::new(format!("{p}.{name}"), format!("must be finite and positive (got {v:?})")));
+                return Err(VehicleError::new(
+                    format!("{p}.{name}"),
+                    format!("must be finite and positive (got {v:?})"),
+                ));
             }
         }
         if self.moment_reference.is_empty() {
@@ -444,7 +465,10 @@ impl TableAeroModel {
         for (i, r) in self.moment_reference.iter().enumerate() {
             let q = format!("{p}.moment_reference[{i}]");
             if i == 0 && r.from_stage != 1 {
-                return Err(VehicleError::new(format!("{q}.from_stage"), format!("the first entry must be from stage 1 (got {})", r.from_stage)));
+                return Err(VehicleError::new(
+                    format!("{q}.from_stage"),
+                    format!("the first entry must be from stage 1 (got {})", r.from_stage),
+                ));
             }
             if i > 0 && r.from_stage <= self.moment_reference[i - 1].from_stage {
                 return Err(VehicleError::new(format!("{q}.from_stage"), "must increase strictly"));
@@ -521,7 +545,11 @@ mod tests {
 
     #[test]
     fn a_1d_table_in_the_total_angle_of_attack() {
-        let c = Coefficient::Table1(Table1 { input: AeroInput::AlphaTotalDeg, breakpoints: vec![0.0, 10.0], values: vec![0.2, 0.4] });
+        let c = Coefficient::Table1(Table1 {
+            input: AeroInput::AlphaTotalDeg,
+            breakpoints: vec![0.0, 10.0],
+            values: vec![0.2, 0.4],
+        });
         // alphaT = hypot(3, 4) = 5 deg: halfway.
         let x = AeroInputs { alpha_deg: 3.0, beta_deg: -4.0, mach: 1.0 };
         assert!(close(c.evaluate(&x), 0.3, 1e-15));
@@ -582,7 +610,12 @@ mod tests {
             reference_length_m: 0.1524,
             reference_span_m: 0.1524,
             moment_reference: vec![MomentReference { from_stage: 1, x_from_nose_m: 0.0 }],
-            forces: ForceCoefficients::Wind { cd: Coefficient::Constant(cd), cy: Coefficient::default(), cl: Coefficient::default(), cy_axes: SideForceAxes::Wind },
+            forces: ForceCoefficients::Wind {
+                cd: Coefficient::Constant(cd),
+                cy: Coefficient::default(),
+                cl: Coefficient::default(),
+                cy_axes: SideForceAxes::Wind,
+            },
             moments: MomentCoefficients::default(),
         }
     }
@@ -609,11 +642,22 @@ mod tests {
         // Body-axis normal force CZ = -1 (along -z, "up") at a reference centre 1 m ahead of
         // the centre of mass, plus Cl = 0.1, Cm = 0.5 and Cn = 0.25.
         let mut m = sphere(0.0);
-        m.forces = ForceCoefficients::Body { cx: Coefficient::default(), cy: Coefficient::default(), cz: Coefficient::Constant(-1.0) };
-        m.moments = MomentCoefficients { cl: Coefficient::Constant(0.1), cm: Coefficient::Constant(0.5), cn: Coefficient::Constant(0.25) };
+        m.forces = ForceCoefficients::Body {
+            cx: Coefficient::default(),
+            cy: Coefficient::default(),
+            cz: Coefficient::Constant(-1.0),
+        };
+        m.moments = MomentCoefficients {
+            cl: Coefficient::Constant(0.1),
+            cm: Coefficient::Constant(0.5),
+            cn: Coefficient::Constant(0.25),
+        };
         m.reference_length_m = 2.0;
         m.reference_span_m = 4.0;
-        m.moment_reference = vec![MomentReference { from_stage: 1, x_from_nose_m: 3.0 }, MomentReference { from_stage: 2, x_from_nose_m: 1.0 }];
+        m.moment_reference = vec![
+            MomentReference { from_stage: 1, x_from_nose_m: 3.0 },
+            MomentReference { from_stage: 2, x_from_nose_m: 1.0 },
+        ];
         let (q, s) = (100.0, m.reference_area_m2);
         let (f, moment) = m.loads_about_cg(0.0, 0.0, 0.5, q, 1, 4.0);
         assert!((f - Vector3::new(0.0, 0.0, -q * s)).norm() < 1e-12);
@@ -650,24 +694,42 @@ mod tests {
         let err = |m: &TableAeroModel| m.validate(2).unwrap_err().path;
         let mut m = sphere(0.1);
         assert!(m.validate(1).is_ok());
-        m.forces = ForceCoefficients::Wind { cd: grid(), cy: Coefficient::Constant(f64::NAN), cl: Coefficient::default(), cy_axes: SideForceAxes::Body };
+        m.forces = ForceCoefficients::Wind {
+            cd: grid(),
+            cy: Coefficient::Constant(f64::NAN),
+            cl: Coefficient::default(),
+            cy_axes: SideForceAxes::Body,
+        };
         assert_eq!(err(&m), "aero_model.forces.wind.cy.constant");
         let mut t = match grid() {
             Coefficient::Table2(t) => t,
             _ => unreachable!(),
         };
         t.breakpoints[1][2] = 0.0;
-        m.forces = ForceCoefficients::Body { cx: Coefficient::Table2(t.clone()), cy: Coefficient::default(), cz: Coefficient::default() };
+        m.forces = ForceCoefficients::Body {
+            cx: Coefficient::Table2(t.clone()),
+            cy: Coefficient::default(),
+            cz: Coefficient::default(),
+        };
         assert_eq!(err(&m), "aero_model.forces.body.cx.table2.breakpoints[1][2]");
         t.breakpoints[1][2] = 10.0;
         t.values[1].pop();
-        m.forces = ForceCoefficients::Body { cx: Coefficient::Table2(t.clone()), cy: Coefficient::default(), cz: Coefficient::default() };
+        m.forces = ForceCoefficients::Body {
+            cx: Coefficient::Table2(t.clone()),
+            cy: Coefficient::default(),
+            cz: Coefficient::default(),
+        };
         assert_eq!(err(&m), "aero_model.forces.body.cx.table2.values[1]");
         t.values.pop();
-        m.forces = ForceCoefficients::Body { cx: Coefficient::Table2(t), cy: Coefficient::default(), cz: Coefficient::default() };
+        m.forces = ForceCoefficients::Body {
+            cx: Coefficient::Table2(t),
+            cy: Coefficient::default(),
+            cz: Coefficient::default(),
+        };
         assert_eq!(err(&m), "aero_model.forces.body.cx.table2.values");
         let mut m = sphere(0.1);
-        m.moments.cm = Coefficient::Table1(Table1 { input: AeroInput::AlphaDeg, breakpoints: vec![0.0, 1.0], values: vec![0.0] });
+        m.moments.cm =
+            Coefficient::Table1(Table1 { input: AeroInput::AlphaDeg, breakpoints: vec![0.0, 1.0], values: vec![0.0] });
         assert_eq!(err(&m), "aero_model.moments.cm.table1.values");
         m.moments.cm = Coefficient::Table1(Table1 { input: AeroInput::AlphaDeg, breakpoints: vec![], values: vec![] });
         assert_eq!(err(&m), "aero_model.moments.cm.table1.breakpoints");
@@ -677,7 +739,10 @@ mod tests {
         let mut m = sphere(0.1);
         m.moment_reference[0].from_stage = 2;
         assert_eq!(err(&m), "aero_model.moment_reference[0].from_stage");
-        m.moment_reference = vec![MomentReference { from_stage: 1, x_from_nose_m: 0.0 }, MomentReference { from_stage: 3, x_from_nose_m: 0.0 }];
+        m.moment_reference = vec![
+            MomentReference { from_stage: 1, x_from_nose_m: 0.0 },
+            MomentReference { from_stage: 3, x_from_nose_m: 0.0 },
+        ];
         assert_eq!(err(&m), "aero_model.moment_reference[1].from_stage");
         m.moment_reference.clear();
         assert_eq!(err(&m), "aero_model.moment_reference");
@@ -695,7 +760,9 @@ mod tests {
         let back: AeroModelChoice = serde_json::from_str(&serde_json::to_string(&m).unwrap()).unwrap();
         assert_eq!(back, m);
         let AeroModelChoice::Tables(t) = &m else { panic!("tables") };
-        assert!(matches!(t.forces, ForceCoefficients::Wind { cy: Coefficient::Constant(c), cy_axes: SideForceAxes::Wind, .. } if c == 0.0));
+        assert!(
+            matches!(t.forces, ForceCoefficients::Wind { cy: Coefficient::Constant(c), cy_axes: SideForceAxes::Wind, .. } if c == 0.0)
+        );
         let r: AeroModelChoice = serde_json::from_str(r#"{"kind": "relation10"}"#).unwrap();
         assert!(r.is_relation_10());
         let unknown = serde_json::from_str::<AeroModelChoice>(&json.replace("\"cl\"", "\"lift\"")).unwrap_err();

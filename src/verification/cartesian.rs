@@ -252,7 +252,11 @@ pub fn oracle_evaluate(
     let gravity = oracle_gravity(gravity_model, earth, &s.position_eci_m);
     let accel = a_bi.transpose() * loads.force_body_n / loads.mass.mass_kg + gravity;
     // Full Euler equation with J = diag(A, B, B).
-    let j = Vector3::new(loads.mass.roll_inertia_kg_m2, loads.mass.transverse_inertia_kg_m2, loads.mass.transverse_inertia_kg_m2);
+    let j = Vector3::new(
+        loads.mass.roll_inertia_kg_m2,
+        loads.mass.transverse_inertia_kg_m2,
+        loads.mass.transverse_inertia_kg_m2,
+    );
     let w = s.body_rate_rad_s;
     let jw = w.component_mul(&j);
     let w_dot = (loads.moment_body_n_m - w.cross(&jw)).component_div(&j);
@@ -289,14 +293,36 @@ pub struct Oracle {
 
 impl Oracle {
     /// An oracle on the reference Earth.
-    pub fn new(vehicle: VehicleParams, gravity: GravityModel, max_step_s: f64, time_s: f64, state: OracleState) -> Self {
+    pub fn new(
+        vehicle: VehicleParams,
+        gravity: GravityModel,
+        max_step_s: f64,
+        time_s: f64,
+        state: OracleState,
+    ) -> Self {
         Oracle::on(EarthModel::reference(), vehicle, gravity, max_step_s, time_s, state)
     }
 
     /// An oracle on `earth`.
-    pub fn on(earth: EarthModel, vehicle: VehicleParams, gravity: GravityModel, max_step_s: f64, time_s: f64, state: OracleState) -> Self {
+    pub fn on(
+        earth: EarthModel,
+        vehicle: VehicleParams,
+        gravity: GravityModel,
+        max_step_s: f64,
+        time_s: f64,
+        state: OracleState,
+    ) -> Self {
         let breakpoints = vehicle.breakpoint_times();
-        Oracle { vehicle, breakpoints, max_step_s, time_s, state: state.to_vector(), commands: Commands::default(), gravity, earth }
+        Oracle {
+            vehicle,
+            breakpoints,
+            max_step_s,
+            time_s,
+            state: state.to_vector(),
+            commands: Commands::default(),
+            gravity,
+            earth,
+        }
     }
 
     pub fn state(&self) -> OracleState {

@@ -3,7 +3,6 @@
 //! does not depend on the controller under test).
 #![allow(dead_code)]
 
-
 use microlauncher::dynamics::PaperState;
 use microlauncher::frames::start_angles_from_matrix;
 use microlauncher::vehicle::actuators::Commands;
@@ -15,8 +14,8 @@ use nalgebra::Vector3;
 pub fn without_aerodynamics(mut v: VehicleParams) -> VehicleParams {
     let a = &mut v.aero;
     for c in [
-        &mut a.a1, &mut a.a2, &mut a.a3, &mut a.a4, &mut a.a13, &mut a.b1, &mut a.b2, &mut a.b3, &mut a.b4,
-        &mut a.c1, &mut a.c2, &mut a.c3, &mut a.c5, &mut a.d1, &mut a.d2, &mut a.d3, &mut a.d4,
+        &mut a.a1, &mut a.a2, &mut a.a3, &mut a.a4, &mut a.a13, &mut a.b1, &mut a.b2, &mut a.b3, &mut a.b4, &mut a.c1,
+        &mut a.c2, &mut a.c3, &mut a.c5, &mut a.d1, &mut a.d2, &mut a.d3, &mut a.d4,
     ] {
         c.iter_mut().for_each(|x| *x = 0.0);
     }

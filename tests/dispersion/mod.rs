@@ -129,7 +129,9 @@ pub fn fly_dispersion(runs: usize, law: InjectionLaw, seed: u64) -> Dispersion {
         match (flight.failure, flight.summary.at_cut_off) {
             (Some(e), _) => d.failures.push(format!("run {i}: flight failure {e}")),
             (None, None) => d.failures.push(format!("run {i}: no end of mission by 900 s")),
-            (None, Some(c)) if c.perigee_altitude_m < 150e3 => d.failures.push(format!("run {i}: perigee {:.1} km", c.perigee_altitude_m / 1e3)),
+            (None, Some(c)) if c.perigee_altitude_m < 150e3 => {
+                d.failures.push(format!("run {i}: perigee {:.1} km", c.perigee_altitude_m / 1e3))
+            }
             (None, Some(c)) => d.runs.push(Run {
                 perigee_km: c.perigee_altitude_m / 1e3,
                 apogee_km: c.apogee_altitude_m / 1e3,

@@ -9,9 +9,7 @@
 //! makes it return a discard.
 #![allow(unsafe_code)] // export_fmi2! generates the extern "C" entry points
 
-use fmi2_export::{
-    DefaultExperiment, FmiModel, InstantiateContext, Logger, ModelError, StepOutcome, Variable,
-};
+use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, ModelError, StepOutcome, Variable};
 
 /// Value references (unique across all types).
 pub mod vr {
@@ -89,8 +87,20 @@ impl FmiModel for TestModel {
         use vr::*;
         vec![
             Variable::real("time", TIME).independent().unit("s").description("Simulation time"),
-            Variable::real("k", K).parameter().start_real(4.0).unit("N/m").min(1e-6).max(1e6).description("Spring stiffness"),
-            Variable::real("c", C).tunable_parameter().start_real(0.4).unit("N.s/m").min(0.0).max(1e6).description("Damping"),
+            Variable::real("k", K)
+                .parameter()
+                .start_real(4.0)
+                .unit("N/m")
+                .min(1e-6)
+                .max(1e6)
+                .description("Spring stiffness"),
+            Variable::real("c", C)
+                .tunable_parameter()
+                .start_real(0.4)
+                .unit("N.s/m")
+                .min(0.0)
+                .max(1e6)
+                .description("Damping"),
             Variable::real("m", M).parameter().start_real(1.0).unit("kg").min(1e-6).max(1e6).description("Mass"),
             Variable::real("x0", X0).parameter().start_real(1.0).unit("m").description("Initial position"),
             Variable::real("v0", V0).parameter().start_real(0.0).unit("m/s").description("Initial velocity"),
@@ -100,9 +110,18 @@ impl FmiModel for TestModel {
             Variable::real("a", A).output(&[F]).unit("m/s2").description("Acceleration (feed-through of F)"),
             Variable::integer("steps", STEPS).output(&[]).description("Communication steps taken"),
             Variable::string("label", LABEL).parameter().start_string("spring").description("A free text"),
-            Variable::boolean("test.panicOnStep", PANIC).parameter().start_boolean(false).description("Panic in do_step (test)"),
-            Variable::boolean("test.discardOnStep", DISCARD).parameter().start_boolean(false).description("Discard do_step (test)"),
-            Variable::real("omega", OMEGA).calculated_parameter().unit("rad/s").description("Undamped natural frequency"),
+            Variable::boolean("test.panicOnStep", PANIC)
+                .parameter()
+                .start_boolean(false)
+                .description("Panic in do_step (test)"),
+            Variable::boolean("test.discardOnStep", DISCARD)
+                .parameter()
+                .start_boolean(false)
+                .description("Discard do_step (test)"),
+            Variable::real("omega", OMEGA)
+                .calculated_parameter()
+                .unit("rad/s")
+                .description("Undamped natural frequency"),
             Variable::integer("maxSteps", MAX_STEPS).parameter().start_integer(1_000_000).min(1.0).max(2_000_000_000.0),
         ]
     }
@@ -213,7 +232,12 @@ impl FmiModel for TestModel {
         Ok(())
     }
 
-    fn enter_initialization(&mut self, start_time: f64, _stop: Option<f64>, log: &mut Logger) -> Result<(), ModelError> {
+    fn enter_initialization(
+        &mut self,
+        start_time: f64,
+        _stop: Option<f64>,
+        log: &mut Logger,
+    ) -> Result<(), ModelError> {
         self.t_s = start_time;
         log.log("logModel", &format!("entering initialization at t = {start_time} s; 100% ready"));
         Ok(())
@@ -268,7 +292,8 @@ impl FmiModel for TestModel {
 
 impl TestModel {
     fn write_state(&self, out: &mut Vec<u8>) {
-        for x in [self.t_s, self.k_n_m, self.c_n_s_m, self.m_kg, self.x0_m, self.v0_m_s, self.f_n, self.x_m, self.v_m_s] {
+        for x in [self.t_s, self.k_n_m, self.c_n_s_m, self.m_kg, self.x0_m, self.v0_m_s, self.f_n, self.x_m, self.v_m_s]
+        {
             out.extend_from_slice(&x.to_le_bytes());
         }
         out.extend_from_slice(&self.steps.to_le_bytes());

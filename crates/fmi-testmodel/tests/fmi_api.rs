@@ -68,7 +68,13 @@ fn unknown_and_mistyped_value_references_are_errors() {
 
 // ---- Instantiation -----------------------------------------------------------------------------
 
-fn instantiate(rec: &Recorder, name: Option<&str>, ty: fmi2Type, guid: Option<&str>, res: Option<&str>) -> fmi2Component {
+fn instantiate(
+    rec: &Recorder,
+    name: Option<&str>,
+    ty: fmi2Type,
+    guid: Option<&str>,
+    res: Option<&str>,
+) -> fmi2Component {
     let cb = callbacks(rec);
     let (n, g, r) = (name.map(cs), guid.map(cs), res.map(cs));
     let p = |s: &Option<std::ffi::CString>| s.as_ref().map_or(null(), |s| s.as_ptr());
@@ -90,7 +96,10 @@ fn instantiate_refusals_return_null_and_log() {
         let c = instantiate(&rec, name, ty, guid, None);
         assert!(c.is_null(), "{needle}");
         let lines = rec.lines.lock().unwrap();
-        assert!(lines.iter().any(|l| l.status == fmi2Error as i32 && l.msg.contains(needle) && l.fmt == "%s"), "{needle}: {lines:?}");
+        assert!(
+            lines.iter().any(|l| l.status == fmi2Error as i32 && l.msg.contains(needle) && l.fmt == "%s"),
+            "{needle}: {lines:?}"
+        );
     }
     // NULL callback struct or NULL logger: NULL, nothing to log through.
     unsafe {
@@ -444,7 +453,10 @@ fn serialized_fmu_state_round_trips_across_instances() {
         let mut c = Fmu::new();
         assert_eq!(fmi2SetFMUstate(c.c, rb), fmi2Error);
         assert!(c.logged(fmi2Error, &["not one of this instance's states"]));
-        c.c = { fmi2FreeInstance(c.c); null_mut() };
+        c.c = {
+            fmi2FreeInstance(c.c);
+            null_mut()
+        };
     }
     a.time = t_saved;
     b.time = t_saved;

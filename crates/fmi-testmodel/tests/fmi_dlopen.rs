@@ -7,7 +7,15 @@ use common::{callbacks, cs, Recorder, GUID};
 use fmi2_export::types::*;
 use std::ffi::{c_void, CString};
 
-type Instantiate = unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;
+type Instantiate = unsafe extern "C" fn(
+    fmi2String,
+    fmi2Type,
+    fmi2String,
+    fmi2String,
+    *const fmi2CallbackFunctions,
+    fmi2Boolean,
+    fmi2Boolean,
+) -> fmi2Component;
 type Setup = unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
 type NoArg = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 type DoStep = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
@@ -75,7 +83,9 @@ fn thousand_load_step_free_unload_cycles_do_not_grow() {
     let after = rss_pages();
     let lines = rec.lines.lock().unwrap();
     assert_eq!(lines.len(), 2 * 1050);
-    assert!(lines.iter().all(|l| l.fmt == "%s" && l.name == "dl" && (l.msg.contains("fmi2DoStep") || l.msg.contains("fmi2Terminate"))));
+    assert!(lines
+        .iter()
+        .all(|l| l.fmt == "%s" && l.name == "dl" && (l.msg.contains("fmi2DoStep") || l.msg.contains("fmi2Terminate"))));
     // 1000 leaked instances would be far above this (several hundred kB at least).
     assert!(after.saturating_sub(before) < 256, "RSS grew by {} pages", after - before);
 }

@@ -4,8 +4,8 @@
 
 use std::collections::HashMap;
 
-use fmi_testmodel::TestModel;
 use fmi2_export::FmiModel;
+use fmi_testmodel::TestModel;
 use fmu_pack::model_description::write_model_description;
 use quick_xml::events::Event;
 use quick_xml::{Reader, XmlVersion};
@@ -90,7 +90,12 @@ fn model_description_is_structurally_sound() {
     assert_eq!(md.root["variableNamingConvention"], "structured");
     assert_eq!(md.root["numberOfEventIndicators"], "0");
     assert_eq!(md.cosim["modelIdentifier"], TestModel::MODEL_IDENTIFIER);
-    for flag in ["canHandleVariableCommunicationStepSize", "canGetAndSetFMUstate", "canSerializeFMUstate", "canNotUseMemoryManagementFunctions"] {
+    for flag in [
+        "canHandleVariableCommunicationStepSize",
+        "canGetAndSetFMUstate",
+        "canSerializeFMUstate",
+        "canNotUseMemoryManagementFunctions",
+    ] {
         assert_eq!(md.cosim[flag], "true", "{flag}");
     }
     for key in ["startTime", "stopTime", "stepSize"] {
@@ -119,7 +124,9 @@ fn model_description_is_structurally_sound() {
         let initial = a.get("initial").map(String::as_str);
         let start = v.ty_attrs.contains_key("start");
         let calculated = initial == Some("calculated")
-            || (initial.is_none() && matches!(causality, "output" | "local" | "calculatedParameter") && variability != "constant");
+            || (initial.is_none()
+                && matches!(causality, "output" | "local" | "calculatedParameter")
+                && variability != "constant");
         if causality == "input" || causality == "parameter" || matches!(initial, Some("exact" | "approx")) {
             assert!(start, "{name}: start missing");
         }
@@ -150,7 +157,8 @@ fn model_description_is_structurally_sound() {
         .filter(|(_, v)| {
             let c = v.attrs["causality"].as_str();
             let init = v.attrs.get("initial").map(String::as_str);
-            (c == "output" && v.attrs["variability"] != "constant" && init != Some("exact")) || c == "calculatedParameter"
+            (c == "output" && v.attrs["variability"] != "constant" && init != Some("exact"))
+                || c == "calculatedParameter"
         })
         .map(|(i, _)| i + 1)
         .collect();
@@ -160,7 +168,9 @@ fn model_description_is_structurally_sound() {
 
     // Dependencies: x, v, steps on nothing; a on F.
     let index_of = |n: &str| md.vars.iter().position(|v| v.attrs["name"] == n).unwrap() + 1;
-    let deps_of = |n: &str| md.outputs.iter().find(|u| u["index"] == index_of(n).to_string()).unwrap().get("dependencies").cloned();
+    let deps_of = |n: &str| {
+        md.outputs.iter().find(|u| u["index"] == index_of(n).to_string()).unwrap().get("dependencies").cloned()
+    };
     assert_eq!(deps_of("x").as_deref(), Some(""));
     assert_eq!(deps_of("v").as_deref(), Some(""));
     assert_eq!(deps_of("steps").as_deref(), Some(""));

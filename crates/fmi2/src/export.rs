@@ -13,8 +13,8 @@ use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::instance::{
-    access, deserialize_snapshot, free_instance_handle, instance_mut, into_instance_handle, resource_path, Func, Instance,
-    State,
+    access, deserialize_snapshot, free_instance_handle, instance_mut, into_instance_handle, resource_path, Func,
+    Instance, State,
 };
 use super::logging::{sanitized_cstring, LogSink};
 use super::model::{FmiModel, InstantiateContext, ModelError, StepOutcome};
@@ -68,7 +68,11 @@ fn panic_text(p: &(dyn Any + Send)) -> String {
 /// # Safety
 /// `c` must be NULL or a live handle of an `Instance<M>`.
 #[inline(always)]
-unsafe fn guarded<M: FmiModel>(c: fmi2Component, f: Func, body: impl FnOnce(&mut Instance<M>) -> Outcome) -> fmi2Status {
+unsafe fn guarded<M: FmiModel>(
+    c: fmi2Component,
+    f: Func,
+    body: impl FnOnce(&mut Instance<M>) -> Outcome,
+) -> fmi2Status {
     // SAFETY: per the contract.
     let Some(inst) = (unsafe { instance_mut::<M>(c) }) else {
         return fmi2Error; // No instance: nothing to log through.
@@ -117,7 +121,11 @@ fn guarded_failure<M: FmiModel>(
             let _ = catch_unwind(AssertUnwindSafe(|| {
                 inst.sink.status(
                     fmi2Error,
-                    &format!("{}: the model panicked: {text} (state {}); instance is now in state Error", f.name(), state_before.name()),
+                    &format!(
+                        "{}: the model panicked: {text} (state {}); instance is now in state Error",
+                        f.name(),
+                        state_before.name()
+                    ),
                 )
             }));
             fmi2Error
@@ -225,7 +233,10 @@ pub unsafe fn fmi2_instantiate<M: FmiModel>(
             Err(e) => return refuse(e),
         };
         if fmu_type != fmi2CoSimulation {
-            return refuse(format!("fmuType {fmu_type} requested, {} supports only fmi2CoSimulation (1)", M::MODEL_IDENTIFIER));
+            return refuse(format!(
+                "fmuType {fmu_type} requested, {} supports only fmi2CoSimulation (1)",
+                M::MODEL_IDENTIFIER
+            ));
         }
         // SAFETY: per the contract.
         match unsafe { str_in(guid, "fmuGUID") } {
@@ -237,7 +248,9 @@ pub unsafe fn fmi2_instantiate<M: FmiModel>(
             None
         } else {
             // SAFETY: per the contract.
-            match unsafe { str_in(resource_location, "fmuResourceLocation") }.and_then(|u| resource_path(u).map_err(|e| e.to_string())) {
+            match unsafe { str_in(resource_location, "fmuResourceLocation") }
+                .and_then(|u| resource_path(u).map_err(|e| e.to_string()))
+            {
                 Ok(p) => Some(p),
                 Err(e) => {
                     sink.status(fmi2Warning, &format!("fmi2Instantiate: {e}; continuing without resources"));
@@ -245,7 +258,12 @@ pub unsafe fn fmi2_instantiate<M: FmiModel>(
                 }
             }
         };
-        let ctx = InstantiateContext { instance_name: name, resource_location: resource, visible: visible != 0, logging_on: logging_on != 0 };
+        let ctx = InstantiateContext {
+            instance_name: name,
+            resource_location: resource,
+            visible: visible != 0,
+            logging_on: logging_on != 0,
+        };
         // The instance takes the sink; refusals below log through a second, borrowed view.
         let probe = LogSink::new(Some(logger), cb.componentEnvironment, sink.name.clone(), &[], true);
         match Instance::<M>::new(sink, ctx) {
@@ -547,7 +565,12 @@ fn input_block<M: FmiModel>(m: &mut M) -> &mut [f64] {
 /// # Safety
 /// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
 #[inline]
-pub unsafe fn fmi2_get_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn fmi2_get_real<M: FmiModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::GetReal, |inst| {
@@ -619,7 +642,12 @@ fn discrete_block_get(block: &[i32], first: u32, vrs: &[u32], out: &mut [i32]) -
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
-pub unsafe fn fmi2_get_string<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn fmi2_get_string<M: FmiModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::GetString, |inst| {
@@ -689,7 +717,12 @@ macro_rules! setter {
 /// # Safety
 /// Per the FMI 2.0 standard: `vr` and `value` point to `nvr` elements (or NULL, refused).
 #[inline]
-pub unsafe fn fmi2_set_real<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe fn fmi2_set_real<M: FmiModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::SetReal, |inst| {
@@ -745,7 +778,8 @@ fn set_real_checked<M: FmiModel>(inst: &mut Instance<M>, vrs: &[u32], vals: &[f6
         if a & settable == 0 {
             return Err(settable_failure(inst, r, VarKind::Real));
         }
-        let result = if x.is_finite() { inst.model.set_real(r, x) } else { Err(ModelError::Other(non_finite_message(x))) };
+        let result =
+            if x.is_finite() { inst.model.set_real(r, x) } else { Err(ModelError::Other(non_finite_message(x))) };
         if let Err(e) = result {
             return Err(value_failure(inst, r, e));
         }
@@ -761,7 +795,12 @@ setter!(/// `fmi2SetBoolean` (any non-zero is true).
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
-pub unsafe fn fmi2_set_string<M: FmiModel>(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe fn fmi2_set_string<M: FmiModel>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::SetString, |inst| {
@@ -830,7 +869,11 @@ pub unsafe fn fmi2_free_fmu_state<M: FmiModel>(c: fmi2Component, state: *mut fmi
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
-pub unsafe fn fmi2_serialized_fmu_state_size<M: FmiModel>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn fmi2_serialized_fmu_state_size<M: FmiModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::SerializedFMUstateSize, |inst| {
@@ -845,7 +888,12 @@ pub unsafe fn fmi2_serialized_fmu_state_size<M: FmiModel>(c: fmi2Component, stat
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
-pub unsafe fn fmi2_serialize_fmu_state<M: FmiModel>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn fmi2_serialize_fmu_state<M: FmiModel>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::SerializeFMUstate, |inst| {
@@ -934,7 +982,12 @@ pub fn time_tolerance(t: f64) -> f64 {
 /// # Safety
 /// Per the FMI 2.0 standard.
 #[inline]
-pub unsafe fn fmi2_do_step<M: FmiModel>(c: fmi2Component, tc: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
+pub unsafe fn fmi2_do_step<M: FmiModel>(
+    c: fmi2Component,
+    tc: fmi2Real,
+    h: fmi2Real,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::DoStep, |inst| {
@@ -977,7 +1030,11 @@ pub unsafe fn fmi2_do_step<M: FmiModel>(c: fmi2Component, tc: fmi2Real, h: fmi2R
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
-pub unsafe fn fmi2_get_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe fn fmi2_get_status<M: FmiModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::GetStatus, |_| {
@@ -993,7 +1050,11 @@ pub unsafe fn fmi2_get_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKin
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
-pub unsafe fn fmi2_get_real_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn fmi2_get_real_status<M: FmiModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::GetRealStatus, |inst| {
@@ -1011,7 +1072,11 @@ pub unsafe fn fmi2_get_real_status<M: FmiModel>(c: fmi2Component, kind: fmi2Stat
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
-pub unsafe fn fmi2_get_integer_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe fn fmi2_get_integer_status<M: FmiModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::GetIntegerStatus, |_| {
@@ -1027,7 +1092,11 @@ pub unsafe fn fmi2_get_integer_status<M: FmiModel>(c: fmi2Component, kind: fmi2S
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
-pub unsafe fn fmi2_get_boolean_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn fmi2_get_boolean_status<M: FmiModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::GetBooleanStatus, |inst| {
@@ -1045,7 +1114,11 @@ pub unsafe fn fmi2_get_boolean_status<M: FmiModel>(c: fmi2Component, kind: fmi2S
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
-pub unsafe fn fmi2_get_string_status<M: FmiModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn fmi2_get_string_status<M: FmiModel>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     // SAFETY: per the contract.
     unsafe {
         guarded::<M>(c, Func::GetStringStatus, |_| {

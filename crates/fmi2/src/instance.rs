@@ -383,7 +383,16 @@ impl<M: FmiModel> Instance<M> {
         let index = VrIndex::new(&vars);
         check_blocks::<M>(&index).map_err(|e| format!("invalid value-reference block of {}: {e}", M::MODEL_NAME))?;
         let model = fresh_model::<M>(&ctx, &vars)?;
-        Ok(Instance { sink, ctx, model, vars, index, layer: LayerState::fresh(), strings: Vec::new(), live_states: Vec::new() })
+        Ok(Instance {
+            sink,
+            ctx,
+            model,
+            vars,
+            index,
+            layer: LayerState::fresh(),
+            strings: Vec::new(),
+            live_states: Vec::new(),
+        })
     }
 
     pub fn state(&self) -> State {

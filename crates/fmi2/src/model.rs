@@ -168,7 +168,12 @@ pub trait FmiModel: Sized + Send + 'static {
     fn set_string(&mut self, vr: u32, value: &str) -> Result<(), ModelError>;
 
     /// `fmi2EnterInitializationMode`, after `fmi2SetupExperiment` (stop time if defined).
-    fn enter_initialization(&mut self, start_time: f64, stop_time: Option<f64>, log: &mut Logger) -> Result<(), ModelError>;
+    fn enter_initialization(
+        &mut self,
+        start_time: f64,
+        stop_time: Option<f64>,
+        log: &mut Logger,
+    ) -> Result<(), ModelError>;
     /// `fmi2ExitInitializationMode`: validate the parameters (the error names the variable)
     /// and compute the outputs at the start time.
     fn exit_initialization(&mut self, log: &mut Logger) -> Result<(), ModelError>;

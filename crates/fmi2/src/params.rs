@@ -145,7 +145,10 @@ mod tests {
         assert_eq!(e.to_string(), "k: must be finite (got NaN)");
         assert_eq!(m.k, 2.0, "a refused value leaves the field");
         let v = row.variable(&m);
-        assert_eq!((v.name.as_ref(), v.value_reference, v.min, v.max, v.unit), ("k", 7, Some(0.0), Some(2.0), Some("s")));
+        assert_eq!(
+            (v.name.as_ref(), v.value_reference, v.min, v.max, v.unit),
+            ("k", 7, Some(0.0), Some(2.0), Some("s"))
+        );
         assert_eq!(v.start, crate::variables::Start::Real(2.0));
     }
 }

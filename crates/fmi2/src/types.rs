@@ -60,14 +60,8 @@ pub const fmi2Terminated: fmi2StatusKind = 3;
 /// logger may be a non-variadic `extern "C" fn(env, name, status, category, fmt, text)` cast
 /// to this type: on x86_64 System V (and AArch64 Linux) a variadic call with this fixed
 /// argument shape passes the same registers as the non-variadic one.
-pub type fmi2CallbackLogger = unsafe extern "C" fn(
-    fmi2ComponentEnvironment,
-    fmi2String,
-    fmi2Status,
-    fmi2String,
-    fmi2String,
-    ...
-);
+pub type fmi2CallbackLogger =
+    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
 pub type fmi2CallbackAllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
 pub type fmi2CallbackFreeMemory = unsafe extern "C" fn(*mut c_void);
 pub type fmi2StepFinished = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2Status);

@@ -366,9 +366,7 @@ pub fn is_structured_name(name: &str) -> bool {
         while !rest.is_empty() {
             let Some(inner) = rest.strip_prefix('[') else { return false };
             let Some(close) = inner.find(']') else { return false };
-            let ok = inner[..close]
-                .split(',')
-                .all(|n| !n.is_empty() && n.chars().all(|c| c.is_ascii_digit()));
+            let ok = inner[..close].split(',').all(|n| !n.is_empty() && n.chars().all(|c| c.is_ascii_digit()));
             if !ok {
                 return false;
             }
@@ -422,11 +420,16 @@ pub fn validate_variables(vars: &[Variable]) -> Result<(), TableError> {
                 (C::Input, _) | (C::Independent, _) => &[],
                 (_, V::Constant) => &[Initial::Exact],
                 (C::Parameter, _) => &[Initial::Exact],
-                (C::CalculatedParameter, _) | (C::Local, V::Fixed | V::Tunable) => &[Initial::Approx, Initial::Calculated],
+                (C::CalculatedParameter, _) | (C::Local, V::Fixed | V::Tunable) => {
+                    &[Initial::Approx, Initial::Calculated]
+                }
                 _ => &[Initial::Exact, Initial::Approx, Initial::Calculated],
             };
             if !allowed.contains(&i) {
-                errs.push(format!("{n}: initial {:?} is illegal for causality {:?} / variability {:?}", i, v.causality, v.variability));
+                errs.push(format!(
+                    "{n}: initial {:?} is illegal for causality {:?} / variability {:?}",
+                    i, v.causality, v.variability
+                ));
             }
         }
         if v.kind == VarKind::Real && v.causality == C::Independent && v.start != Start::None {

@@ -147,7 +147,12 @@ fn documentation<M: FmiModel>(summary: &str) -> String {
 
 /// Checks an archive entry name against checklist 2.
 fn check_entry_name(name: &str) -> Result<()> {
-    if name.is_empty() || name.starts_with('/') || name.starts_with('.') || name.contains('\\') || name.split('/').any(|p| p.is_empty() || p == "." || p == "..") {
+    if name.is_empty()
+        || name.starts_with('/')
+        || name.starts_with('.')
+        || name.contains('\\')
+        || name.split('/').any(|p| p.is_empty() || p == "." || p == "..")
+    {
         bail!("illegal archive entry name {name:?}");
     }
     Ok(())
@@ -158,7 +163,11 @@ fn pack<M: FmiModel>(out: &Path, lib_dir: &Path, spec: &Spec) -> Result<PathBuf>
     let xml = write_model_description::<M>();
     let lib_path = lib_dir.join(format!("lib{}.so", spec.cargo_lib));
     if !lib_path.is_file() {
-        bail!("{}: not found (build it first: cargo build --release -p {})", lib_path.display(), spec.cargo_lib.replace('_', "-"));
+        bail!(
+            "{}: not found (build it first: cargo build --release -p {})",
+            lib_path.display(),
+            spec.cargo_lib.replace('_', "-")
+        );
     }
     let lib = fs::read(&lib_path).with_context(|| lib_path.display().to_string())?;
     let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
@@ -201,7 +210,8 @@ fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<()> {
 
 /// `<out>/LauncherSystem.ssp` around the two packed FMUs.
 fn pack_ssp(out: &Path, fmus: &[PathBuf]) -> Result<PathBuf> {
-    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![("SystemStructure.ssd".into(), fmu_pack::ssp::system_structure()?.into_bytes(), 0o644)];
+    let mut entries: Vec<(String, Vec<u8>, u32)> =
+        vec![("SystemStructure.ssd".into(), fmu_pack::ssp::system_structure()?.into_bytes(), 0o644)];
     for (name, xml) in fmu_pack::ssp::parameter_sets()? {
         entries.push((name, xml.into_bytes(), 0o644));
     }

@@ -66,12 +66,8 @@ pub fn model_structure(vars: &[Variable]) -> (Vec<Unknown>, Vec<Unknown>) {
             ix
         })
     };
-    let parameters: Vec<usize> = vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Parameter)
-        .map(|(i, _)| i + 1)
-        .collect();
+    let parameters: Vec<usize> =
+        vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Parameter).map(|(i, _)| i + 1).collect();
     let mut outputs = Vec::new();
     let mut initial = Vec::new();
     for (i, v) in vars.iter().enumerate() {
@@ -136,8 +132,7 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, XmlError> {
         ("canGetAndSetFMUstate", "true"),
         ("canSerializeFMUstate", "true"),
         ("canNotUseMemoryManagementFunctions", "true"),
-    ])))
-    ?;
+    ])))?;
 
     // Units actually used, in first-use order.
     let mut units: Vec<&str> = Vec::new();
@@ -152,7 +147,16 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, XmlError> {
             let b = base_unit(u).ok_or_else(|| XmlError::UndeclaredUnit(u.to_string()))?;
             w.write_event(Event::Start(BytesStart::new("Unit").with_attributes([("name", *u)])))?;
             let mut bu = BytesStart::new("BaseUnit");
-            let exps = [("kg", b.kg), ("m", b.m), ("s", b.s), ("A", b.a), ("K", b.k), ("mol", b.mol), ("cd", b.cd), ("rad", b.rad)];
+            let exps = [
+                ("kg", b.kg),
+                ("m", b.m),
+                ("s", b.s),
+                ("A", b.a),
+                ("K", b.k),
+                ("mol", b.mol),
+                ("cd", b.cd),
+                ("rad", b.rad),
+            ];
             for (name, e) in exps {
                 if e != 0 {
                     bu.push_attribute((name, e.to_string().as_str()));
@@ -170,8 +174,9 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, XmlError> {
 
     w.write_event(Event::Start(BytesStart::new("LogCategories")))?;
     for (name, desc) in STANDARD_CATEGORIES.iter().chain(M::log_categories()) {
-        w.write_event(Event::Empty(BytesStart::new("Category").with_attributes([("name", *name), ("description", *desc)])))
-            ?;
+        w.write_event(Event::Empty(
+            BytesStart::new("Category").with_attributes([("name", *name), ("description", *desc)]),
+        ))?;
     }
     w.write_event(Event::End(BytesEnd::new("LogCategories")))?;
 

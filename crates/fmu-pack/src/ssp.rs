@@ -177,11 +177,16 @@ pub fn system_structure() -> Result<String, XmlError> {
         for v in &c.vars {
             let kind = match v.causality {
                 Causality::Output => "output",
-                Causality::Input if conns.iter().any(|k| k.end_element == c.name && k.end_connector == v.name) => "input",
+                Causality::Input if conns.iter().any(|k| k.end_element == c.name && k.end_connector == v.name) => {
+                    "input"
+                }
                 Causality::Parameter if bound.iter().any(|b| b.name == v.name) => "parameter",
                 _ => continue,
             };
-            start(&mut w, BytesStart::new("ssd:Connector").with_attributes([("name", v.name.as_ref()), ("kind", kind)]))?;
+            start(
+                &mut w,
+                BytesStart::new("ssd:Connector").with_attributes([("name", v.name.as_ref()), ("kind", kind)]),
+            )?;
             empty(&mut w, type_element(v.kind, "ssc"))?;
             end(&mut w, "ssd:Connector")?;
         }
@@ -215,7 +220,8 @@ pub fn system_structure() -> Result<String, XmlError> {
     let (t0, t1, h) = (fmt_real(START_TIME), fmt_real(STOP_TIME), fmt_real(STEP_SIZE));
     start(
         &mut w,
-        BytesStart::new("ssd:DefaultExperiment").with_attributes([("startTime", t0.as_str()), ("stopTime", t1.as_str())]),
+        BytesStart::new("ssd:DefaultExperiment")
+            .with_attributes([("startTime", t0.as_str()), ("stopTime", t1.as_str())]),
     )?;
     start(&mut w, BytesStart::new("ssd:Annotations"))?;
     start(&mut w, BytesStart::new("ssc:Annotation").with_attributes([("type", "com.opensimulationplatform")]))?;

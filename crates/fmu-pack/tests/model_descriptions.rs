@@ -9,7 +9,22 @@ use launcher_models::launcher_plant::LauncherPlantFmu;
 #[test]
 fn launcher_plant_model_description_is_current() {
     let xml = write_model_description::<LauncherPlantFmu>();
-    for name in ["altitude", "speed", "mach", "dynamic_pressure", "mass", "thrust", "orbit.semi_major_axis", "orbit.eccentricity", "orbit.inclination", "orbit.perigee_altitude", "orbit.apogee_altitude", "command.u_l", "command.u_m", "command.u_n"] {
+    for name in [
+        "altitude",
+        "speed",
+        "mach",
+        "dynamic_pressure",
+        "mass",
+        "thrust",
+        "orbit.semi_major_axis",
+        "orbit.eccentricity",
+        "orbit.inclination",
+        "orbit.perigee_altitude",
+        "orbit.apogee_altitude",
+        "command.u_l",
+        "command.u_m",
+        "command.u_n",
+    ] {
         assert!(xml.contains(&format!("name=\"{name}\"")), "{name} missing");
     }
 }

@@ -95,7 +95,14 @@ fn main() {
 fn part_one(reps: usize) {
     // ---- 1. right-hand side, RK4 step, arithmetic floor --------------------------------
     // A representative state: 40 s into the reference ascent (near maximum dynamic pressure).
-    let flight = fly(PlantConfig::reference(), ControllerParams::default(), microlauncher::mission::REFERENCE_STEP_S, 40.0, |_| {}).unwrap();
+    let flight = fly(
+        PlantConfig::reference(),
+        ControllerParams::default(),
+        microlauncher::mission::REFERENCE_STEP_S,
+        40.0,
+        |_| {},
+    )
+    .unwrap();
     let plant: Plant = flight.plant;
     let x = *plant.state_vector();
     let t = plant.time_s();
@@ -170,7 +177,8 @@ fn part_two(reps: usize) {
     let run_fmus = || -> (f64, f64, usize) {
         // Extraction, dlopen, instantiation and initialisation are not timed: only the
         // stepping loop (Master::run), as for the in-process side.
-        let mut master = Master::new(vec![Fmu::open(&plant_fmu).unwrap(), Fmu::open(&ctrl_fmu).unwrap()], &opts).unwrap();
+        let mut master =
+            Master::new(vec![Fmu::open(&plant_fmu).unwrap(), Fmu::open(&ctrl_fmu).unwrap()], &opts).unwrap();
         master.initialise(&opts).unwrap();
         let t0 = Instant::now();
         let r = master.run(&opts, |_, s| {
@@ -202,13 +210,30 @@ fn part_two(reps: usize) {
         fmu_s = fmu_s.min(b);
     }
     ratios.sort_by(f64::total_cmp);
-    println!("2. Reference mission to the cut-off ({t_cut:.2} s simulated, {steps} communication steps of {:.0} ms)", opts.step * 1e3);
-    println!("   in-process (mission::fly)      {:10.1} ms   {:8.0} x real time   {:6.1} us per simulated second", in_s * 1e3, t_cut / in_s, in_s * 1e6 / t_cut);
-    println!("   two FMUs through the C API     {:10.1} ms   {:8.0} x real time   {:6.1} us per simulated second", fmu_s * 1e3, t_cut / fmu_s, fmu_s * 1e6 / t_cut);
+    println!(
+        "2. Reference mission to the cut-off ({t_cut:.2} s simulated, {steps} communication steps of {:.0} ms)",
+        opts.step * 1e3
+    );
+    println!(
+        "   in-process (mission::fly)      {:10.1} ms   {:8.0} x real time   {:6.1} us per simulated second",
+        in_s * 1e3,
+        t_cut / in_s,
+        in_s * 1e6 / t_cut
+    );
+    println!(
+        "   two FMUs through the C API     {:10.1} ms   {:8.0} x real time   {:6.1} us per simulated second",
+        fmu_s * 1e3,
+        t_cut / fmu_s,
+        fmu_s * 1e6 / t_cut
+    );
     println!(
         "   FMI boundary overhead          {:+9.1} % (best against best; median of the {reps} paired runs {:+.1} %; goal <= +10 %)",
         (fmu_s / in_s - 1.0) * 100.0,
         (ratios[ratios.len() / 2] - 1.0) * 100.0
     );
-    println!("   per communication step         {:10.2} us in-process, {:.2} us through the FMUs", in_s * 1e6 / steps as f64, fmu_s * 1e6 / steps as f64);
+    println!(
+        "   per communication step         {:10.2} us in-process, {:.2} us through the FMUs",
+        in_s * 1e6 / steps as f64,
+        fmu_s * 1e6 / steps as f64
+    );
 }

@@ -12,7 +12,14 @@ fn main() {
     let n: usize = std::env::args().nth(1).map_or(100_000, |a| a.parse().unwrap());
     let repo = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
     let opts = RunOptions::default();
-    let master = Master::new(vec![Fmu::open(&repo.join("dist/LauncherPlant.fmu")).unwrap(), Fmu::open(&repo.join("dist/AttitudeController.fmu")).unwrap()], &opts).unwrap();
+    let master = Master::new(
+        vec![
+            Fmu::open(&repo.join("dist/LauncherPlant.fmu")).unwrap(),
+            Fmu::open(&repo.join("dist/AttitudeController.fmu")).unwrap(),
+        ],
+        &opts,
+    )
+    .unwrap();
     master.initialise(&opts).unwrap();
     let (plant, ctrl) = (&master.instances[0], &master.instances[1]);
     let what = std::env::args().nth(2).unwrap_or_default();

@@ -196,7 +196,9 @@ fn attributes(e: &quick_xml::events::BytesStart) -> Result<HashMap<String, Strin
     let mut m = HashMap::new();
     for a in e.attributes() {
         let a = a.map_err(|err| ModelDescriptionError::Attribute(err.to_string()))?;
-        let v = a.normalized_value(XmlVersion::Implicit1_0).map_err(|err| ModelDescriptionError::AttributeValue(err.to_string()))?;
+        let v = a
+            .normalized_value(XmlVersion::Implicit1_0)
+            .map_err(|err| ModelDescriptionError::AttributeValue(err.to_string()))?;
         m.insert(a.key.as_ref().to_string(), v.into_owned());
     }
     Ok(m)
@@ -214,7 +216,9 @@ impl ModelDescription {
         // `None`: the attribute is absent).
         let mut output_dependencies: Vec<Option<Vec<usize>>> = Vec::new();
         loop {
-            let ev = r.read_event().map_err(|e| ModelDescriptionError::Xml { position: r.buffer_position(), message: e.to_string() })?;
+            let ev = r
+                .read_event()
+                .map_err(|e| ModelDescriptionError::Xml { position: r.buffer_position(), message: e.to_string() })?;
             let (e, empty) = match &ev {
                 Event::Start(e) => (e.clone(), false),
                 Event::Empty(e) => (e.clone(), true),
@@ -236,22 +240,30 @@ impl ModelDescription {
                 ("", "fmiModelDescription") => {
                     md.fmi_version = a.get("fmiVersion").cloned().unwrap_or_default();
                     md.model_name = a.get("modelName").cloned().unwrap_or_default();
-                    md.guid = a.get("guid").cloned().ok_or(ModelDescriptionError::MissingAttribute { element: "fmiModelDescription", attribute: "guid" })?;
+                    md.guid = a.get("guid").cloned().ok_or(ModelDescriptionError::MissingAttribute {
+                        element: "fmiModelDescription",
+                        attribute: "guid",
+                    })?;
                 }
                 ("fmiModelDescription", "CoSimulation") => {
-                    md.model_identifier = a
-                        .get("modelIdentifier")
-                        .cloned()
-                        .ok_or(ModelDescriptionError::MissingAttribute { element: "CoSimulation", attribute: "modelIdentifier" })?;
+                    md.model_identifier =
+                        a.get("modelIdentifier").cloned().ok_or(ModelDescriptionError::MissingAttribute {
+                            element: "CoSimulation",
+                            attribute: "modelIdentifier",
+                        })?;
                 }
                 ("LogCategories", "Category") => md.log_categories.extend(a.get("name").cloned()),
-                ("fmiModelDescription", "DefaultExperiment") => md.default_step = a.get("stepSize").and_then(|s| s.parse().ok()),
+                ("fmiModelDescription", "DefaultExperiment") => {
+                    md.default_step = a.get("stepSize").and_then(|s| s.parse().ok())
+                }
                 ("Outputs", "Unknown") if path.iter().rev().nth(1).map(String::as_str) == Some("ModelStructure") => {
                     let deps = match a.get("dependencies") {
                         None => None,
                         Some(text) => Some(
                             text.split_whitespace()
-                                .map(|i| i.parse::<usize>().map_err(|_| ModelDescriptionError::BadDependency(i.to_string())))
+                                .map(|i| {
+                                    i.parse::<usize>().map_err(|_| ModelDescriptionError::BadDependency(i.to_string()))
+                                })
                                 .collect::<Result<Vec<_>, _>>()?,
                         ),
                     };
@@ -273,17 +285,20 @@ impl ModelDescription {
                         other => return Err(ModelDescriptionError::UnknownType(other.to_string())),
                     };
                     let sv = pending.take().ok_or(ModelDescriptionError::TwoTypeElements)?;
-                    let var_name =
-                        sv.get("name").cloned().ok_or(ModelDescriptionError::MissingAttribute { element: "ScalarVariable", attribute: "name" })?;
+                    let var_name = sv.get("name").cloned().ok_or(ModelDescriptionError::MissingAttribute {
+                        element: "ScalarVariable",
+                        attribute: "name",
+                    })?;
                     let vr = sv
                         .get("valueReference")
                         .and_then(|v| v.parse().ok())
                         .ok_or_else(|| ModelDescriptionError::BadValueReference { variable: var_name.clone() })?;
                     let causality_text = sv.get("causality").map_or("local", String::as_str);
-                    let causality = Causality::parse(causality_text).ok_or_else(|| ModelDescriptionError::UnknownCausality {
-                        variable: var_name.clone(),
-                        causality: causality_text.to_string(),
-                    })?;
+                    let causality =
+                        Causality::parse(causality_text).ok_or_else(|| ModelDescriptionError::UnknownCausality {
+                            variable: var_name.clone(),
+                            causality: causality_text.to_string(),
+                        })?;
                     md.variables.push(ScalarVariable {
                         name: var_name,
                         value_reference: vr,
@@ -335,19 +350,32 @@ impl ModelDescription {
 
 type FnStr = unsafe extern "C" fn() -> *const c_char;
 type FnSetDebugLogging = unsafe extern "C" fn(fmi2Component, fmi2Boolean, usize, *const fmi2String) -> fmi2Status;
-type FnInstantiate =
-    unsafe extern "C" fn(fmi2String, fmi2Type, fmi2String, fmi2String, *const fmi2CallbackFunctions, fmi2Boolean, fmi2Boolean) -> fmi2Component;
+type FnInstantiate = unsafe extern "C" fn(
+    fmi2String,
+    fmi2Type,
+    fmi2String,
+    fmi2String,
+    *const fmi2CallbackFunctions,
+    fmi2Boolean,
+    fmi2Boolean,
+) -> fmi2Component;
 type FnFree = unsafe extern "C" fn(fmi2Component);
-type FnSetup = unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
+type FnSetup =
+    unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
 type FnComp = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 type FnGetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status;
-type FnGetInteger = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Integer) -> fmi2Status;
-type FnGetBoolean = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Boolean) -> fmi2Status;
+type FnGetInteger =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Integer) -> fmi2Status;
+type FnGetBoolean =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Boolean) -> fmi2Status;
 type FnGetString = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2String) -> fmi2Status;
 type FnSetReal = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status;
-type FnSetInteger = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status;
-type FnSetBoolean = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Boolean) -> fmi2Status;
-type FnSetString = unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2String) -> fmi2Status;
+type FnSetInteger =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status;
+type FnSetBoolean =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Boolean) -> fmi2Status;
+type FnSetString =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2String) -> fmi2Status;
 type FnGetState = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
 type FnSetState = unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status;
 type FnFreeState = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
@@ -363,10 +391,20 @@ type FnDirDeriv = unsafe extern "C" fn(
     *const fmi2Real,
     *mut fmi2Real,
 ) -> fmi2Status;
-type FnSetInputDerivs =
-    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer, *const fmi2Real) -> fmi2Status;
-type FnGetOutputDerivs =
-    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer, *mut fmi2Real) -> fmi2Status;
+type FnSetInputDerivs = unsafe extern "C" fn(
+    fmi2Component,
+    *const fmi2ValueReference,
+    usize,
+    *const fmi2Integer,
+    *const fmi2Real,
+) -> fmi2Status;
+type FnGetOutputDerivs = unsafe extern "C" fn(
+    fmi2Component,
+    *const fmi2ValueReference,
+    usize,
+    *const fmi2Integer,
+    *mut fmi2Real,
+) -> fmi2Status;
 type FnDoStep = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
 type FnGetStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status;
 type FnGetRealStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status;
@@ -435,7 +473,8 @@ fn open_library(path: &Path) -> Result<libloading::Library, FmuError> {
 /// `T` must be the C type of the symbol, and the pointer must not be called after `lib`
 /// is closed ([`Functions`]).
 unsafe fn symbol<T: Copy>(lib: &libloading::Library, path: &Path, name: &'static str) -> Result<T, FmuError> {
-    let missing = |e| FmuError::MissingSymbol { path: path.to_path_buf(), symbol: name.trim_end_matches('\0'), source: e };
+    let missing =
+        |e| FmuError::MissingSymbol { path: path.to_path_buf(), symbol: name.trim_end_matches('\0'), source: e };
     // SAFETY: the caller guarantees that T is the symbol's type.
     let s: libloading::Symbol<T> = unsafe { lib.get(name.as_bytes()) }.map_err(missing)?;
     Ok(*s)
@@ -579,7 +618,13 @@ fn c_str_or(p: *const c_char, default: &str) -> String {
 }
 
 /// The Rust side of the logger, which the C shim calls with the formatted text.
-type ForwardFn = unsafe extern "C" fn(env: *const c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char);
+type ForwardFn = unsafe extern "C" fn(
+    env: *const c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+);
 
 /// The component environment an [`Instance`] registers: the shim (`src/logger_shim.c`,
 /// `struct mission_runner_logger_env`, whose layout the first field matches) calls
@@ -594,14 +639,27 @@ extern "C" {
     /// `src/logger_shim.c`: the `fmi2CallbackLogger` registered with every instance. It
     /// formats `message` with the variadic arguments (`vsnprintf`) and calls the
     /// [`LoggerEnv`]'s `forward` with the text; `env` must be NULL or a live [`LoggerEnv`].
-    fn mission_runner_fmi2_logger(env: fmi2ComponentEnvironment, instance: fmi2String, status: fmi2Status, category: fmi2String, message: fmi2String, ...);
+    fn mission_runner_fmi2_logger(
+        env: fmi2ComponentEnvironment,
+        instance: fmi2String,
+        status: fmi2Status,
+        category: fmi2String,
+        message: fmi2String,
+        ...
+    );
 }
 
 /// Where the shim sends a formatted message: the [`LogBuffer`] of the [`LoggerEnv`] `env`.
 ///
 /// # Safety
 /// `env` is a live [`LoggerEnv`]; the strings are NULL or NUL-terminated.
-unsafe extern "C" fn forward_log_message(env: *const c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char) {
+unsafe extern "C" fn forward_log_message(
+    env: *const c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
     if env.is_null() {
         return;
     }
@@ -664,18 +722,21 @@ impl Fmu {
             let stem = path.file_stem().map_or("fmu".into(), |s| s.to_string_lossy().into_owned());
             let tmp = TempDir::new(&format!("mission-runner-{stem}"))?;
             let file = std::fs::File::open(path).map_err(|e| FmuError::Io { path: path.to_path_buf(), source: e })?;
-            let mut archive = zip::ZipArchive::new(file).map_err(|e| FmuError::NotZip { path: path.to_path_buf(), source: e })?;
+            let mut archive =
+                zip::ZipArchive::new(file).map_err(|e| FmuError::NotZip { path: path.to_path_buf(), source: e })?;
             archive.extract(tmp.path()).map_err(|e| FmuError::Extract { path: path.to_path_buf(), source: e })?;
             (tmp.path().to_path_buf(), Some(tmp))
         };
         let md_path = dir.join("modelDescription.xml");
         let xml = std::fs::read_to_string(&md_path).map_err(|e| FmuError::Io { path: md_path.clone(), source: e })?;
-        let md = ModelDescription::parse(&xml).map_err(|e| FmuError::ModelDescription { path: md_path.clone(), source: e })?;
+        let md = ModelDescription::parse(&xml)
+            .map_err(|e| FmuError::ModelDescription { path: md_path.clone(), source: e })?;
         let so = dir.join("binaries").join("linux64").join(format!("{}.so", md.model_identifier));
         let lib = open_library(&so)?;
         let fns = Functions::load(&lib, &so)?;
         // SAFETY: both return static NUL-terminated strings.
-        let (platform, version) = unsafe { (c_str_or((fns.get_types_platform)(), ""), c_str_or((fns.get_version)(), "")) };
+        let (platform, version) =
+            unsafe { (c_str_or((fns.get_types_platform)(), ""), c_str_or((fns.get_version)(), "")) };
         if platform != "default" || version != "2.0" {
             return Err(FmuError::Platform { path: so, platform, version });
         }
@@ -750,10 +811,21 @@ impl Instance {
         // SAFETY: valid strings and callbacks; the FMU copies what it keeps (the layer
         // copies the callback struct; the LoggerEnv box lives as long as the instance).
         let comp = unsafe {
-            (fmu.fns.instantiate)(n.as_ptr(), fmi2CoSimulation, guid.as_ptr(), uri_ptr, &callbacks, fmi2False, if logging_on { fmi2True } else { fmi2False })
+            (fmu.fns.instantiate)(
+                n.as_ptr(),
+                fmi2CoSimulation,
+                guid.as_ptr(),
+                uri_ptr,
+                &callbacks,
+                fmi2False,
+                if logging_on { fmi2True } else { fmi2False },
+            )
         };
         if comp.is_null() {
-            return Err(FmuError::InstantiateFailed { model_identifier: fmu.md.model_identifier.clone(), log: log.buffer.take() });
+            return Err(FmuError::InstantiateFailed {
+                model_identifier: fmu.md.model_identifier.clone(),
+                log: log.buffer.take(),
+            });
         }
         Ok(Instance { fmu, name: name.to_string(), comp, log })
     }
@@ -796,7 +868,16 @@ impl Instance {
 
     pub fn setup_experiment(&self, start: f64, stop: Option<f64>) -> Result<(), Box<CallError>> {
         // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.fns.setup_experiment)(self.comp, fmi2False, 0.0, start, stop.is_some() as fmi2Boolean, stop.unwrap_or(0.0)) };
+        let s = unsafe {
+            (self.fmu.fns.setup_experiment)(
+                self.comp,
+                fmi2False,
+                0.0,
+                start,
+                stop.is_some() as fmi2Boolean,
+                stop.unwrap_or(0.0),
+            )
+        };
         self.check(|| "fmi2SetupExperiment".into(), s).map(|_| ())
     }
 
@@ -899,7 +980,10 @@ impl Instance {
 
     /// The variable called `name`.
     fn variable(&self, name: &str) -> Result<ScalarVariable, FmuError> {
-        self.md().variable(name).cloned().ok_or_else(|| FmuError::NoVariable { instance: self.name.clone(), name: name.to_string() })
+        self.md()
+            .variable(name)
+            .cloned()
+            .ok_or_else(|| FmuError::NoVariable { instance: self.name.clone(), name: name.to_string() })
     }
 
     /// Reads one variable by name.
@@ -930,7 +1014,13 @@ impl Instance {
     pub fn set_from_text(&self, name: &str, text: &str) -> Result<(), FmuError> {
         let v = self.variable(name)?;
         let r = [v.value_reference];
-        let bad = |expected| FmuError::BadValue { name: name.to_string(), ty: v.ty, causality: v.causality.name(), text: text.to_string(), expected };
+        let bad = |expected| FmuError::BadValue {
+            name: name.to_string(),
+            ty: v.ty,
+            causality: v.causality.name(),
+            text: text.to_string(),
+            expected,
+        };
         match v.ty {
             VarType::Real => {
                 let x: f64 = text.trim().parse().map_err(|_| bad("a number"))?;
@@ -948,7 +1038,9 @@ impl Instance {
                 };
                 Ok(self.set_boolean(&r, &[x])?)
             }
-            VarType::String if text.contains('\0') => Err(FmuError::Nul { what: "String value", text: text.to_string() }),
+            VarType::String if text.contains('\0') => {
+                Err(FmuError::Nul { what: "String value", text: text.to_string() })
+            }
             VarType::String => Ok(self.set_string(&r, &[text])?),
         }
     }
@@ -984,12 +1076,37 @@ mod tests {
         // SAFETY: a live LoggerEnv, NUL-terminated strings, and arguments of the types the
         // conversions read (%s a string, %d an int, %g a double, %u an unsigned int).
         unsafe {
-            logger(env.as_env(), c"plant".as_ptr(), fmi2Status::fmi2Warning, c"logEvents".as_ptr(), c"%s %d %g".as_ptr(), c"stage".as_ptr(), 2 as c_int, 0.5f64);
-            logger(env.as_env(), c"plant".as_ptr(), fmi2Status::fmi2OK, c"logAll".as_ptr(), c"%s".as_ptr(), c"100% ready".as_ptr());
-            logger(env.as_env(), c"ctrl".as_ptr(), fmi2Status::fmi2Error, c"logStatusError".as_ptr(), c"#r12# = %.3e at step %u".as_ptr(), -1.25e-7f64, 40u32);
+            logger(
+                env.as_env(),
+                c"plant".as_ptr(),
+                fmi2Status::fmi2Warning,
+                c"logEvents".as_ptr(),
+                c"%s %d %g".as_ptr(),
+                c"stage".as_ptr(),
+                2 as c_int,
+                0.5f64,
+            );
+            logger(
+                env.as_env(),
+                c"plant".as_ptr(),
+                fmi2Status::fmi2OK,
+                c"logAll".as_ptr(),
+                c"%s".as_ptr(),
+                c"100% ready".as_ptr(),
+            );
+            logger(
+                env.as_env(),
+                c"ctrl".as_ptr(),
+                fmi2Status::fmi2Error,
+                c"logStatusError".as_ptr(),
+                c"#r12# = %.3e at step %u".as_ptr(),
+                -1.25e-7f64,
+                40u32,
+            );
         }
         let lines = env.buffer.take();
-        let got: Vec<(&str, &str, &str, &str)> = lines.iter().map(|l| (l.instance.as_str(), l.status, l.category.as_str(), l.message.as_str())).collect();
+        let got: Vec<(&str, &str, &str, &str)> =
+            lines.iter().map(|l| (l.instance.as_str(), l.status, l.category.as_str(), l.message.as_str())).collect();
         assert_eq!(
             got,
             [
@@ -1007,9 +1124,24 @@ mod tests {
         // SAFETY: as above; a NULL environment and a NULL message are what a faulty FMU
         // may send, and the shim must ignore the one and log an empty text for the other.
         unsafe {
-            LOGGER(env.as_env(), c"plant".as_ptr(), fmi2Status::fmi2OK, c"logAll".as_ptr(), c"[%s] %d".as_ptr(), long.as_ptr(), 7 as c_int);
+            LOGGER(
+                env.as_env(),
+                c"plant".as_ptr(),
+                fmi2Status::fmi2OK,
+                c"logAll".as_ptr(),
+                c"[%s] %d".as_ptr(),
+                long.as_ptr(),
+                7 as c_int,
+            );
             LOGGER(env.as_env(), std::ptr::null(), fmi2Status::fmi2OK, std::ptr::null(), std::ptr::null());
-            LOGGER(std::ptr::null_mut(), c"plant".as_ptr(), fmi2Status::fmi2OK, c"logAll".as_ptr(), c"%s".as_ptr(), c"lost".as_ptr());
+            LOGGER(
+                std::ptr::null_mut(),
+                c"plant".as_ptr(),
+                fmi2Status::fmi2OK,
+                c"logAll".as_ptr(),
+                c"%s".as_ptr(),
+                c"lost".as_ptr(),
+            );
         }
         let lines = env.buffer.take();
         assert_eq!(lines.len(), 2);
@@ -1033,16 +1165,29 @@ mod tests {
 
     #[test]
     fn model_description_errors_name_what_is_wrong() {
-        let doc = |body: &str| format!(r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="2.0" modelName="M" guid="g"><CoSimulation modelIdentifier="M"/><ModelVariables>{body}</ModelVariables></fmiModelDescription>"#);
+        let doc = |body: &str| {
+            format!(
+                r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="2.0" modelName="M" guid="g"><CoSimulation modelIdentifier="M"/><ModelVariables>{body}</ModelVariables></fmiModelDescription>"#
+            )
+        };
         let err = |xml: &str| ModelDescription::parse(xml).unwrap_err();
         assert_eq!(
             err(&doc(r#"<ScalarVariable name="x" valueReference="1" causality="sideways"><Real/></ScalarVariable>"#)),
             ModelDescriptionError::UnknownCausality { variable: "x".into(), causality: "sideways".into() }
         );
-        assert_eq!(err(&doc(r#"<ScalarVariable name="x" causality="output"><Real/></ScalarVariable>"#)), ModelDescriptionError::BadValueReference { variable: "x".into() });
+        assert_eq!(
+            err(&doc(r#"<ScalarVariable name="x" causality="output"><Real/></ScalarVariable>"#)),
+            ModelDescriptionError::BadValueReference { variable: "x".into() }
+        );
         let twice = r#"<ScalarVariable name="x" valueReference="1"><Real/></ScalarVariable>"#;
         assert_eq!(err(&doc(&twice.repeat(2))), ModelDescriptionError::DuplicateVariable("x".into()));
-        assert_eq!(err(&doc(r#"<ScalarVariable name="x" valueReference="1"/>"#)).to_string(), r#"ScalarVariable Some("x") has no type element"#);
-        assert_eq!(err(&doc("").replace(r#"fmiVersion="2.0""#, r#"fmiVersion="3.0""#)), ModelDescriptionError::FmiVersion("3.0".into()));
+        assert_eq!(
+            err(&doc(r#"<ScalarVariable name="x" valueReference="1"/>"#)).to_string(),
+            r#"ScalarVariable Some("x") has no type element"#
+        );
+        assert_eq!(
+            err(&doc("").replace(r#"fmiVersion="2.0""#, r#"fmiVersion="3.0""#)),
+            ModelDescriptionError::FmiVersion("3.0".into())
+        );
     }
 }

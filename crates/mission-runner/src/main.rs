@@ -207,7 +207,9 @@ const CSV_QUEUE_BATCHES: usize = 16;
 /// header first) into `file` and flushes it when the sender is dropped. The stepping loop
 /// only copies each recorded sample into the queue; the formatting, which costs about as
 /// much as a quarter of the stepping, runs beside it.
-fn csv_writer(file: std::fs::File) -> (std::sync::mpsc::SyncSender<Vec<Sample>>, std::thread::JoinHandle<std::io::Result<()>>) {
+fn csv_writer(
+    file: std::fs::File,
+) -> (std::sync::mpsc::SyncSender<Vec<Sample>>, std::thread::JoinHandle<std::io::Result<()>>) {
     let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<Sample>>(CSV_QUEUE_BATCHES);
     let handle = std::thread::spawn(move || -> std::io::Result<()> {
         let mut csv = std::io::BufWriter::new(file);
@@ -392,7 +394,8 @@ fn run(args: &Args, opts: &RunOptions) -> anyhow::Result<bool> {
     println!(
         "Stopped at t = {sim:.2} s ({}), {} communication steps",
         match &result.stop_reason {
-            StopReason::EndOfMissionCoast { end_of_mission_s } => format!("end of mission at {end_of_mission_s:.2} s + {} s coast", opts.coast),
+            StopReason::EndOfMissionCoast { end_of_mission_s } =>
+                format!("end of mission at {end_of_mission_s:.2} s + {} s coast", opts.coast),
             StopReason::StopTime => "stop time".into(),
             StopReason::StepFailed => "a DoStep failed".into(),
         },
@@ -458,16 +461,39 @@ mod tests {
     fn without_options_the_run_is_the_library_default() {
         let a = parse(&[]).unwrap();
         let (o, d) = (a.run_options(), RunOptions::default());
-        assert_eq!((o.step, o.coupling, o.stop, o.coast, o.echo_events, o.index_time), (d.step, d.coupling, d.stop, d.coast, false, false));
+        assert_eq!(
+            (o.step, o.coupling, o.stop, o.coast, o.echo_events, o.index_time),
+            (d.step, d.coupling, d.stop, d.coast, false, false)
+        );
         assert!(o.sets.is_empty() && o.bias.is_none());
-        assert_eq!((a.plant.to_str(), a.controller.to_str(), a.out.to_str()), (Some("dist/LauncherPlant.fmu"), Some("dist/AttitudeController.fmu"), Some("out")));
+        assert_eq!(
+            (a.plant.to_str(), a.controller.to_str(), a.out.to_str()),
+            (Some("dist/LauncherPlant.fmu"), Some("dist/AttitudeController.fmu"), Some("out"))
+        );
         assert_eq!(a.csv_every, 0.1);
         assert!(!a.no_csv && !a.quiet && !a.verbose && a.final_outputs.is_empty());
     }
 
     #[test]
     fn options_take_their_values_separate_or_after_an_equals_sign_and_set_repeats() {
-        let a = parse(&["--set", "a=1", "--set=b= 2", "--set", " c =x=y", "--step=0.01", "--coupling", "jacobi", "--final-output", "mass", "--final-output=stage", "-v", "-q", "--index-time", "--no-csv"]).unwrap();
+        let a = parse(&[
+            "--set",
+            "a=1",
+            "--set=b= 2",
+            "--set",
+            " c =x=y",
+            "--step=0.01",
+            "--coupling",
+            "jacobi",
+            "--final-output",
+            "mass",
+            "--final-output=stage",
+            "-v",
+            "-q",
+            "--index-time",
+            "--no-csv",
+        ])
+        .unwrap();
         let o = a.run_options();
         assert_eq!(o.sets, [("a".to_string(), "1".to_string()), ("b".into(), " 2".into()), ("c".into(), "x=y".into())]);
         assert_eq!((o.step, o.coupling, o.echo_events, o.index_time), (0.01, Coupling::Jacobi, true, true));

@@ -115,10 +115,16 @@ pub fn connect(mds: &[&ModelDescription]) -> Result<Vec<Connection>, ConnectErro
                 .iter()
                 .enumerate()
                 .filter(|(from, _)| *from != to)
-                .filter_map(|(from, m)| m.variable(&input.name).filter(|v| v.causality == Causality::Output).map(|v| (from, v)))
+                .filter_map(|(from, m)| {
+                    m.variable(&input.name).filter(|v| v.causality == Causality::Output).map(|v| (from, v))
+                })
                 .collect();
             match sources.as_slice() {
-                [] => problems.push(ConnectionProblem::NotConnected { fmu: md.model_identifier.clone(), input: input.name.clone(), ty: input.ty }),
+                [] => problems.push(ConnectionProblem::NotConnected {
+                    fmu: md.model_identifier.clone(),
+                    input: input.name.clone(),
+                    ty: input.ty,
+                }),
                 [(from, out)] if out.ty != input.ty => problems.push(ConnectionProblem::TypeMismatch {
                     fmu: md.model_identifier.clone(),
                     input: input.name.clone(),
@@ -239,7 +245,8 @@ impl Outputs {
             o.by_name.insert(v.name.clone(), (ty, i));
         }
         real.sort_by_key(|v| v.value_reference);
-        let is_real = |vr: fmi2ValueReference| md.variables.iter().any(|v| v.value_reference == vr && v.ty == VarType::Real);
+        let is_real =
+            |vr: fmi2ValueReference| md.variables.iter().any(|v| v.value_reference == vr && v.ty == VarType::Real);
         for v in real {
             let r = v.value_reference;
             if let Some(&last) = o.real_vrs.last() {
@@ -258,7 +265,11 @@ impl Outputs {
             o.index.insert((VarType::Real, r), i);
             o.by_name.insert(v.name.clone(), (VarType::Real, i));
         }
-        *counts = ValueCounts { real: o.at.0 + o.real_vrs.len(), int: o.at.1 + o.int_vrs.len(), boolean: o.at.2 + o.bool_vrs.len() };
+        *counts = ValueCounts {
+            real: o.at.0 + o.real_vrs.len(),
+            int: o.at.1 + o.int_vrs.len(),
+            boolean: o.at.2 + o.bool_vrs.len(),
+        };
         o
     }
 
@@ -337,7 +348,8 @@ impl Inputs {
             }
         }
         // Set in value-reference order (an FMU can take consecutive ones as one copy).
-        let mut real: Vec<(fmi2ValueReference, usize)> = i.real_vrs.iter().copied().zip(i.real_src.iter().copied()).collect();
+        let mut real: Vec<(fmi2ValueReference, usize)> =
+            i.real_vrs.iter().copied().zip(i.real_src.iter().copied()).collect();
         real.sort_by_key(|&(vr, _)| vr);
         (i.real_vrs, i.real_src) = real.into_iter().unzip();
         i.real = vec![0.0; i.real_vrs.len()];
@@ -377,9 +389,17 @@ impl Inputs {
         let int_vrs = &self.int_vrs;
         // SAFETY (both): every index of int_src and bool_src is inside its slice (this
         // function's contract).
-        unsafe { send_if_changed(&mut self.int, &self.int_src, &values.int, &mut self.int_sent, |v| inst.set_integer(int_vrs, v))? };
+        unsafe {
+            send_if_changed(&mut self.int, &self.int_src, &values.int, &mut self.int_sent, |v| {
+                inst.set_integer(int_vrs, v)
+            })?
+        };
         let bool_vrs = &self.bool_vrs;
-        unsafe { send_if_changed(&mut self.boolean, &self.bool_src, &values.boolean, &mut self.bool_sent, |v| inst.set_boolean(bool_vrs, v))? };
+        unsafe {
+            send_if_changed(&mut self.boolean, &self.bool_src, &values.boolean, &mut self.bool_sent, |v| {
+                inst.set_boolean(bool_vrs, v)
+            })?
+        };
         if !self.string_vrs.is_empty() {
             let s: Vec<&str> = self.string_src.iter().map(|&(f, k)| outputs[f].string[k].as_str()).collect();
             inst.set_string(&self.string_vrs, &s)?;
@@ -529,7 +549,42 @@ fn fill_sample(s: &mut Sample, t: f64, r: impl Fn(usize) -> f64, i: impl Fn(usiz
     s.velocity_eci_m_s[2] = r(33);
     // Every field of Sample is named here (no `..`): a field added to Sample fails to
     // compile until it is filled above.
-    let Sample { time_s: _, phase: _, stage: _, altitude_m: _, speed_m_s: _, mach: _, dynamic_pressure_pa: _, mass_kg: _, thrust_n: _, propellant_kg: _, climb_angle_rad: _, pitch_rad: _, pitch_desired_rad: _, alpha_rad: _, yaw_rad: _, yaw_desired_rad: _, beta_rad: _, track_angle_rad: _, roll_rate_rad_s: _, roll_rad: _, delta_l: _, delta_m_rad: _, delta_n_rad: _, geographic_pitch_rad: _, geographic_yaw_rad: _, geographic_roll_rad: _, angle_set: _, semi_major_axis_m: _, eccentricity: _, inclination_rad: _, perigee_altitude_m: _, apogee_altitude_m: _, position_eci_m: _, velocity_eci_m_s: _ } = s;
+    let Sample {
+        time_s: _,
+        phase: _,
+        stage: _,
+        altitude_m: _,
+        speed_m_s: _,
+        mach: _,
+        dynamic_pressure_pa: _,
+        mass_kg: _,
+        thrust_n: _,
+        propellant_kg: _,
+        climb_angle_rad: _,
+        pitch_rad: _,
+        pitch_desired_rad: _,
+        alpha_rad: _,
+        yaw_rad: _,
+        yaw_desired_rad: _,
+        beta_rad: _,
+        track_angle_rad: _,
+        roll_rate_rad_s: _,
+        roll_rad: _,
+        delta_l: _,
+        delta_m_rad: _,
+        delta_n_rad: _,
+        geographic_pitch_rad: _,
+        geographic_yaw_rad: _,
+        geographic_roll_rad: _,
+        angle_set: _,
+        semi_major_axis_m: _,
+        eccentricity: _,
+        inclination_rad: _,
+        perigee_altitude_m: _,
+        apogee_altitude_m: _,
+        position_eci_m: _,
+        velocity_eci_m_s: _,
+    } = s;
 }
 
 /// The guidance phase of the end of the mission (cut-off).
@@ -566,7 +621,16 @@ pub struct RunOptions {
 
 impl Default for RunOptions {
     fn default() -> Self {
-        RunOptions { step: REFERENCE_STEP_S, coupling: Coupling::GaussSeidel, stop: 7000.0, coast: 5700.0, sets: Vec::new(), echo_events: false, bias: None, index_time: false }
+        RunOptions {
+            step: REFERENCE_STEP_S,
+            coupling: Coupling::GaussSeidel,
+            stop: 7000.0,
+            coast: 5700.0,
+            sets: Vec::new(),
+            echo_events: false,
+            bias: None,
+            index_time: false,
+        }
     }
 }
 
@@ -654,13 +718,17 @@ pub struct Master {
 }
 
 /// The Gauss-Seidel order of [`Master::order`].
-fn gauss_seidel_order(mds: &[&ModelDescription], connections: &[Connection]) -> Result<(Vec<usize>, Vec<usize>), AlgebraicLoop> {
+fn gauss_seidel_order(
+    mds: &[&ModelDescription],
+    connections: &[Connection],
+) -> Result<(Vec<usize>, Vec<usize>), AlgebraicLoop> {
     let direct: Vec<usize> = (0..mds.len()).filter(|&i| !mds[i].feedthrough).collect();
     let mut left: Vec<usize> = (0..mds.len()).filter(|&i| mds[i].feedthrough).collect();
     let mut ordered = Vec::new();
     while !left.is_empty() {
         // The next one: no input from a feedthrough FMU not yet ordered.
-        let ready = left.iter().position(|&f| !connections.iter().any(|c| c.to == f && c.from != f && left.contains(&c.from)));
+        let ready =
+            left.iter().position(|&f| !connections.iter().any(|c| c.to == f && c.from != f && left.contains(&c.from)));
         let Some(k) = ready else {
             return Err(AlgebraicLoop { fmus: left.iter().map(|&i| mds[i].model_identifier.clone()).collect() });
         };
@@ -699,8 +767,10 @@ impl Master {
         let values = Values::zeroed(counts);
         let inputs: Vec<Inputs> = (0..mds.len()).map(|to| Inputs::new(to, &connections, &outputs)).collect();
         let find = |name: &'static str, want: VarType| -> Result<usize, MasterError> {
-            let hits: Vec<usize> =
-                outputs.iter().filter_map(|o| o.by_name.get(name).filter(|(t, _)| *t == want).map(|(_, i)| *i)).collect();
+            let hits: Vec<usize> = outputs
+                .iter()
+                .filter_map(|o| o.by_name.get(name).filter(|(t, _)| *t == want).map(|(_, i)| *i))
+                .collect();
             match hits.as_slice() {
                 [one] => Ok(*one),
                 [] => Err(MasterError::MissingRecordOutput { name, ty: want }),
@@ -719,7 +789,9 @@ impl Master {
         let mut inputs = inputs;
         let mut bias = None;
         if let Some(b) = &opts.bias {
-            let to_of = |name: &str| connections.iter().find(|c| c.name == name && c.ty == VarType::Real).map(|c| (c.to, c.to_vr));
+            let to_of = |name: &str| {
+                connections.iter().find(|c| c.name == name && c.ty == VarType::Real).map(|c| (c.to, c.to_vr))
+            };
             let (Some((to, vr_m)), Some((to_n, vr_n))) = (to_of("command.u_m"), to_of("command.u_n")) else {
                 return Err(MasterError::BiasWithoutInputs);
             };
@@ -741,10 +813,17 @@ impl Master {
         // its slice of `values` (boxed: its length is fixed from here on).
         let (nr, ni, nb) = (values.real.len(), values.int.len(), values.boolean.len());
         let inputs_ok = inputs.iter().all(|i: &Inputs| {
-            i.real_src.iter().all(|&k| k < nr) && i.int_src.iter().all(|&k| k < ni) && i.bool_src.iter().all(|&k| k < nb)
+            i.real_src.iter().all(|&k| k < nr)
+                && i.int_src.iter().all(|&k| k < ni)
+                && i.bool_src.iter().all(|&k| k < nb)
         });
         let bias_ok = bias.as_ref().is_none_or(|(_, k, _)| *k < ni);
-        if !(inputs_ok && bias_ok && real_src.iter().all(|&k| k < nr) && int_src.iter().all(|&k| k < ni) && phase_src < ni) {
+        if !(inputs_ok
+            && bias_ok
+            && real_src.iter().all(|&k| k < nr)
+            && int_src.iter().all(|&k| k < ni)
+            && phase_src < ni)
+        {
             return Err(MasterError::IndexOutOfRange);
         }
         let order = gauss_seidel_order(&refs, &connections);
@@ -763,9 +842,17 @@ impl Master {
             for inst in &self.instances {
                 let Some(v) = inst.md().variable(name) else { continue };
                 if v.causality != Causality::Parameter {
-                    return Err(MasterError::SetNotParameter { name: name.clone(), instance: inst.name.clone(), causality: v.causality.name() });
+                    return Err(MasterError::SetNotParameter {
+                        name: name.clone(),
+                        instance: inst.name.clone(),
+                        causality: v.causality.name(),
+                    });
                 }
-                inst.set_from_text(name, value).map_err(|e| MasterError::SetFailed { name: name.clone(), value: value.clone(), source: Box::new(e) })?;
+                inst.set_from_text(name, value).map_err(|e| MasterError::SetFailed {
+                    name: name.clone(),
+                    value: value.clone(),
+                    source: Box::new(e),
+                })?;
                 found = true;
             }
             if !found {
@@ -788,7 +875,13 @@ impl Master {
     pub fn initialise(&self, opts: &RunOptions) -> Result<(), MasterError> {
         for inst in &self.instances {
             if opts.echo_events {
-                let cats: Vec<&str> = inst.md().log_categories.iter().map(String::as_str).filter(|c| matches!(*c, "logEvents" | "logPhases")).collect();
+                let cats: Vec<&str> = inst
+                    .md()
+                    .log_categories
+                    .iter()
+                    .map(String::as_str)
+                    .filter(|c| matches!(*c, "logEvents" | "logPhases"))
+                    .collect();
                 if !cats.is_empty() {
                     inst.set_debug_logging(true, &cats)?;
                 }
@@ -922,7 +1015,15 @@ impl Master {
                 k += 1;
             }
         }
-        Ok(RunResult { summary, stop_reason, failure, extremes, at_end_of_mission: at_end, steps: k, wall_s: wall.elapsed().as_secs_f64() })
+        Ok(RunResult {
+            summary,
+            stop_reason,
+            failure,
+            extremes,
+            at_end_of_mission: at_end,
+            steps: k,
+            wall_s: wall.elapsed().as_secs_f64(),
+        })
     }
 
     /// `fmi2Terminate` on every instance (they are freed when the master is dropped).
@@ -942,11 +1043,16 @@ mod tests {
         let mut index = 0;
         let mut unknowns = String::new();
         for (k, n) in ins.iter().enumerate() {
-            vars += &format!(r#"<ScalarVariable name="{n}" valueReference="{k}" causality="input"><Real start="0"/></ScalarVariable>"#);
+            vars += &format!(
+                r#"<ScalarVariable name="{n}" valueReference="{k}" causality="input"><Real start="0"/></ScalarVariable>"#
+            );
             index += 1;
         }
         for (k, (n, deps)) in outs.iter().enumerate() {
-            vars += &format!(r#"<ScalarVariable name="{n}" valueReference="{}" causality="output"><Real/></ScalarVariable>"#, 100 + k);
+            vars += &format!(
+                r#"<ScalarVariable name="{n}" valueReference="{}" causality="output"><Real/></ScalarVariable>"#,
+                100 + k
+            );
             index += 1;
             unknowns += &match deps {
                 Some(d) => format!(r#"<Unknown index="{index}" dependencies="{d}"/>"#),

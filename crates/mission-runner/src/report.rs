@@ -29,9 +29,17 @@ pub fn extremes_text(r: &RunResult) -> String {
     let mut out = String::new();
     match &r.extremes {
         Some(e) => {
-            let _ = writeln!(out, "Altitude over the coast after cut-off (t = {:.2} .. {:.2} s, {:.1} s)", e.from_s, e.to_s, e.to_s - e.from_s);
-            let _ = writeln!(out, "  minimum altitude  {:10.3} km at t = {:.2} s", e.min_altitude_m / 1e3, e.min_time_s);
-            let _ = writeln!(out, "  maximum altitude  {:10.3} km at t = {:.2} s", e.max_altitude_m / 1e3, e.max_time_s);
+            let _ = writeln!(
+                out,
+                "Altitude over the coast after cut-off (t = {:.2} .. {:.2} s, {:.1} s)",
+                e.from_s,
+                e.to_s,
+                e.to_s - e.from_s
+            );
+            let _ =
+                writeln!(out, "  minimum altitude  {:10.3} km at t = {:.2} s", e.min_altitude_m / 1e3, e.min_time_s);
+            let _ =
+                writeln!(out, "  maximum altitude  {:10.3} km at t = {:.2} s", e.max_altitude_m / 1e3, e.max_time_s);
             let _ = writeln!(out, "  mean (min+max)/2  {:10.3} km", e.mean_m() / 1e3);
             let _ = writeln!(out, "  spread max-min    {:10.3} km", e.spread_m() / 1e3);
         }
@@ -55,7 +63,6 @@ pub struct RunInfo<'a> {
     /// The final value of each reported output (`None`: could not be read).
     pub final_outputs: &'a [(String, Option<Value>)],
 }
-
 
 /// `(name, value)` pairs written as one JSON object in their order (duplicates included,
 /// as given: `--set` repeated writes each).
@@ -247,10 +254,20 @@ pub fn summary_json(r: &RunResult, info: &RunInfo) -> Result<String, serde_json:
     let (q, tq, hq, mq) = s.max_dynamic_pressure;
     let doc = SummaryJson {
         fmus: Fmus { plant: info.plant_fmu, controller: info.controller_fmu },
-        options: Options { step_s: info.step_s, coupling: info.coupling, stop_s: info.stop_s, coast_s: info.coast_s, set: Pairs(info.sets) },
+        options: Options {
+            step_s: info.step_s,
+            coupling: info.coupling,
+            stop_s: info.stop_s,
+            coast_s: info.coast_s,
+            set: Pairs(info.sets),
+        },
         stop_reason,
         failure: r.failure.as_ref().map(ToString::to_string),
-        failure_detail: r.failure.as_ref().map(|f| FailureDetail { call: &f.call, status: status_name(f.status), log: f.log.iter().map(LogEntry::from).collect() }),
+        failure_detail: r.failure.as_ref().map(|f| FailureDetail {
+            call: &f.call,
+            status: status_name(f.status),
+            log: f.log.iter().map(LogEntry::from).collect(),
+        }),
         end_time_s: sim,
         steps: r.steps,
         samples: s.samples,
@@ -260,7 +277,11 @@ pub fn summary_json(r: &RunResult, info: &RunInfo) -> Result<String, serde_json:
         phase_changes: s
             .phase_changes
             .iter()
-            .map(|&(time_s, phase)| PhaseChange { time_s, phase, name: Phase::from_index(phase).map_or("?", |x| x.name()) })
+            .map(|&(time_s, phase)| PhaseChange {
+                time_s,
+                phase,
+                name: Phase::from_index(phase).map_or("?", |x| x.name()),
+            })
             .collect(),
         stage_changes: s.stage_changes.iter().map(|&(time_s, stage)| StageChange { time_s, stage }).collect(),
         thrust_changes: s.thrust_changes.iter().map(|&(time_s, burning)| ThrustChange { time_s, burning }).collect(),
@@ -329,9 +350,21 @@ mod tests {
             failure: Some(CallError {
                 call: "LauncherPlant: fmi2DoStep(t = 3, h = 0.02)".into(),
                 status: fmi2Status::fmi2Discard,
-                log: vec![LogLine { instance: "LauncherPlant".into(), status: "fmi2Discard", category: "logStatusDiscard".into(), message: message.into() }],
+                log: vec![LogLine {
+                    instance: "LauncherPlant".into(),
+                    status: "fmi2Discard",
+                    category: "logStatusDiscard".into(),
+                    message: message.into(),
+                }],
             }),
-            extremes: Some(Extremes { from_s: 3.0, to_s: 3.0, min_altitude_m: 3000.0, min_time_s: 3.0, max_altitude_m: 3000.0, max_time_s: 3.0 }),
+            extremes: Some(Extremes {
+                from_s: 3.0,
+                to_s: 3.0,
+                min_altitude_m: 3000.0,
+                min_time_s: 3.0,
+                max_altitude_m: 3000.0,
+                max_time_s: 3.0,
+            }),
             at_end_of_mission: Some(at_end),
             steps: 150,
             wall_s: 0.5,
@@ -345,7 +378,16 @@ mod tests {
             ("orbit.apogee_altitude".to_string(), Some(Value::Real(f64::NAN))),
             ("missing".to_string(), None),
         ];
-        let info = RunInfo { step_s: 0.02, coupling: "gauss-seidel", stop_s: 7000.0, coast_s: 0.0, sets: &sets, plant_fmu: "dist/P.fmu", controller_fmu: "dir with \"quotes\"", final_outputs: &finals };
+        let info = RunInfo {
+            step_s: 0.02,
+            coupling: "gauss-seidel",
+            stop_s: 7000.0,
+            coast_s: 0.0,
+            sets: &sets,
+            plant_fmu: "dist/P.fmu",
+            controller_fmu: "dir with \"quotes\"",
+            final_outputs: &finals,
+        };
         let text = summary_json(&r, &info).unwrap();
         assert!(text.ends_with("}\n"));
         let doc: Json = serde_json::from_str(&text).unwrap();
@@ -359,20 +401,29 @@ mod tests {
         let (q, tq, hq, mq) = summary.max_dynamic_pressure;
         let want = [
             ("fmus", json!({"plant": "dist/P.fmu", "controller": "dir with \"quotes\""})),
-            ("options", json!({"step_s": 0.02, "coupling": "gauss-seidel", "stop_s": 7000.0, "coast_s": 0.0, "set": {"guidance.k3": "2", "a\"b": "x\\y"}})),
+            (
+                "options",
+                json!({"step_s": 0.02, "coupling": "gauss-seidel", "stop_s": 7000.0, "coast_s": 0.0, "set": {"guidance.k3": "2", "a\"b": "x\\y"}}),
+            ),
             ("stop_reason", json!("step_failed")),
             ("failure", json!(r.failure.as_ref().unwrap().to_string())),
-            ("failure_detail", json!({"call": "LauncherPlant: fmi2DoStep(t = 3, h = 0.02)", "status": "fmi2Discard",
-                "log": [{"instance": "LauncherPlant", "status": "fmi2Discard", "category": "logStatusDiscard", "message": message}]})),
+            (
+                "failure_detail",
+                json!({"call": "LauncherPlant: fmi2DoStep(t = 3, h = 0.02)", "status": "fmi2Discard",
+                "log": [{"instance": "LauncherPlant", "status": "fmi2Discard", "category": "logStatusDiscard", "message": message}]}),
+            ),
             ("end_time_s", json!(3.0)),
             ("steps", json!(150)),
             ("samples", json!(3)),
             ("wall_time_s", json!(0.5)),
             ("real_time_factor", json!(6.0)),
             ("end_of_mission_s", json!(3.0)),
-            ("phase_changes", json!([{"time_s": 0.0, "phase": 1, "name": Phase::from_index(1).unwrap().name()},
+            (
+                "phase_changes",
+                json!([{"time_s": 0.0, "phase": 1, "name": Phase::from_index(1).unwrap().name()},
                                      {"time_s": 1.5, "phase": 2, "name": Phase::from_index(2).unwrap().name()},
-                                     {"time_s": 3.0, "phase": 8, "name": Phase::from_index(8).unwrap().name()}])),
+                                     {"time_s": 3.0, "phase": 8, "name": Phase::from_index(8).unwrap().name()}]),
+            ),
             ("stage_changes", json!([{"time_s": 0.0, "stage": 1}, {"time_s": 3.0, "stage": 2}])),
             ("thrust_changes", json!([{"time_s": 0.0, "burning": true}, {"time_s": 3.0, "burning": false}])),
             ("mach_one_s", json!(1.5)),
@@ -385,9 +436,15 @@ mod tests {
             ("final_phase", json!(8)),
             ("max_abs_alpha", json!(summary.max_abs_alpha_rad)),
             ("max_abs_beta", json!(summary.max_abs_beta_rad)),
-            ("final_outputs", json!({"mass": 897.0, "stage": 2, "engine.cutoff": true, "label": "two\nlines", "orbit.apogee_altitude": null, "missing": null})),
-            ("altitude_extremes_after_cutoff", json!({"from_s": 3.0, "to_s": 3.0, "min_altitude_m": 3000.0, "min_time_s": 3.0,
-                "max_altitude_m": 3000.0, "max_time_s": 3.0, "mean_altitude_m": 3000.0, "spread_m": 0.0})),
+            (
+                "final_outputs",
+                json!({"mass": 897.0, "stage": 2, "engine.cutoff": true, "label": "two\nlines", "orbit.apogee_altitude": null, "missing": null}),
+            ),
+            (
+                "altitude_extremes_after_cutoff",
+                json!({"from_s": 3.0, "to_s": 3.0, "min_altitude_m": 3000.0, "min_time_s": 3.0,
+                "max_altitude_m": 3000.0, "max_time_s": 3.0, "mean_altitude_m": 3000.0, "spread_m": 0.0}),
+            ),
         ];
         let obj = doc.as_object().unwrap();
         assert_eq!(obj.len(), want.len(), "the keys: {:?}", obj.keys().collect::<Vec<_>>());

@@ -15,9 +15,9 @@ use std::path::{Path, PathBuf};
 use microlauncher::controller::ControllerParams;
 use microlauncher::mission::{fly, fly_coupled, Coupling, Sample, REFERENCE_STEP_S};
 use microlauncher::plant::PlantConfig;
+use microlauncher::vehicle::actuators::Commands;
 use mission_runner::fmu::{Fmu, TempDir};
 use mission_runner::master::{connect, CommandBias, ConnectionProblem, Master, RunOptions};
-use microlauncher::vehicle::actuators::Commands;
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap()
@@ -39,7 +39,8 @@ fn fmu_dir(root: &Path, id: &str, lib: &str) -> PathBuf {
     std::fs::copy(cdylib(lib), d.join(format!("binaries/linux64/{id}.so"))).unwrap();
     if id == "LauncherPlant" {
         std::fs::create_dir_all(d.join("resources")).unwrap();
-        std::fs::copy(repo().join("resources/reference_vehicle.json"), d.join("resources/reference_vehicle.json")).unwrap();
+        std::fs::copy(repo().join("resources/reference_vehicle.json"), d.join("resources/reference_vehicle.json"))
+            .unwrap();
     }
     d
 }
@@ -85,7 +86,11 @@ fn run_fmus(plant: &Path, controller: &Path, stop: f64) -> (Vec<Sample>, mission
     run_fmus_with(plant, controller, &RunOptions { stop, ..RunOptions::default() })
 }
 
-fn run_fmus_with(plant: &Path, controller: &Path, opts: &RunOptions) -> (Vec<Sample>, mission_runner::master::RunResult) {
+fn run_fmus_with(
+    plant: &Path,
+    controller: &Path,
+    opts: &RunOptions,
+) -> (Vec<Sample>, mission_runner::master::RunResult) {
     let opts = opts.clone();
     let mut master = Master::new(vec![Fmu::open(plant).unwrap(), Fmu::open(controller).unwrap()], &opts).unwrap();
     master.initialise(&opts).unwrap();
@@ -106,10 +111,19 @@ fn compare(fmu: &[Sample], reference: &[Sample]) {
                 identical += 1;
                 continue;
             }
-            println!("not bit-identical: {name} at t = {}: FMU {x:e} ({:#x}), in-process {y:e} ({:#x})", b.time_s, x.to_bits(), y.to_bits());
+            println!(
+                "not bit-identical: {name} at t = {}: FMU {x:e} ({:#x}), in-process {y:e} ({:#x})",
+                b.time_s,
+                x.to_bits(),
+                y.to_bits()
+            );
             assert!(!x.is_nan() && !y.is_nan(), "{name} at t = {}: FMU {x}, in-process {y}", b.time_s);
             // A non-finite value on either side that is not bit-identical is a failure.
-            let rel = if x.is_finite() && y.is_finite() { (x - y).abs() / x.abs().max(y.abs()).max(1e-300) } else { f64::INFINITY };
+            let rel = if x.is_finite() && y.is_finite() {
+                (x - y).abs() / x.abs().max(y.abs()).max(1e-300)
+            } else {
+                f64::INFINITY
+            };
             if rel > worst {
                 worst = rel;
                 worst_at = format!("{name} at t = {}: FMU {x:e}, in-process {y:e}", b.time_s);
@@ -122,7 +136,9 @@ fn compare(fmu: &[Sample], reference: &[Sample]) {
 
 fn reference(stop: f64) -> (Vec<Sample>, microlauncher::mission::Summary) {
     let mut samples = Vec::new();
-    let flight = fly(PlantConfig::reference(), ControllerParams::default(), REFERENCE_STEP_S, stop, |s| samples.push(*s)).unwrap();
+    let flight =
+        fly(PlantConfig::reference(), ControllerParams::default(), REFERENCE_STEP_S, stop, |s| samples.push(*s))
+            .unwrap();
     assert!(flight.failure.is_none());
     (samples, flight.summary)
 }
@@ -153,7 +169,16 @@ fn the_jacobi_coupling_equals_the_in_process_one_too() {
     let opts = RunOptions { stop: 30.0, step: 0.01, coupling: Coupling::Jacobi, ..RunOptions::default() };
     let (fmu, r) = run_fmus_with(&plant, &controller, &opts);
     let mut reference = Vec::new();
-    let flight = fly_coupled(PlantConfig::reference(), ControllerParams::default(), 0.01, Coupling::Jacobi, 30.0, Commands::default(), |s| reference.push(*s)).unwrap();
+    let flight = fly_coupled(
+        PlantConfig::reference(),
+        ControllerParams::default(),
+        0.01,
+        Coupling::Jacobi,
+        30.0,
+        Commands::default(),
+        |s| reference.push(*s),
+    )
+    .unwrap();
     assert_eq!(fmu.len(), 3001);
     compare(&fmu, &reference);
     assert_eq!(r.summary, flight.summary, "the summaries differ");
@@ -162,7 +187,16 @@ fn the_jacobi_coupling_equals_the_in_process_one_too() {
     let pitch_over = |s: &microlauncher::mission::Summary| s.phase_changes.iter().find(|p| p.1 == 2).unwrap().0;
     assert!((pitch_over(&flight.summary) - 2.01).abs() < 1e-9, "{}", pitch_over(&flight.summary));
     let mut gauss_seidel = Vec::new();
-    let gs = fly_coupled(PlantConfig::reference(), ControllerParams::default(), 0.01, Coupling::GaussSeidel, 3.0, Commands::default(), |s| gauss_seidel.push(*s)).unwrap();
+    let gs = fly_coupled(
+        PlantConfig::reference(),
+        ControllerParams::default(),
+        0.01,
+        Coupling::GaussSeidel,
+        3.0,
+        Commands::default(),
+        |s| gauss_seidel.push(*s),
+    )
+    .unwrap();
     assert!((pitch_over(&gs.summary) - 2.0).abs() < 1e-9, "{}", pitch_over(&gs.summary));
 }
 
@@ -190,13 +224,24 @@ fn every_input_is_connected_and_a_missing_output_is_reported() {
     let plant = Fmu::open(&fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant")).unwrap();
     let controller = Fmu::open(&fmu_dir(tmp.path(), "AttitudeController", "attitude_controller")).unwrap();
     let c = connect(&[&plant.md, &controller.md]).unwrap();
-    let n_inputs = plant.md.variables.iter().chain(&controller.md.variables).filter(|v| v.causality == mission_runner::fmu::Causality::Input).count();
+    let n_inputs = plant
+        .md
+        .variables
+        .iter()
+        .chain(&controller.md.variables)
+        .filter(|v| v.causality == mission_runner::fmu::Causality::Input)
+        .count();
     assert_eq!(c.len(), n_inputs);
     assert!(c.iter().any(|c| c.name == "engine.cutoff" && c.from == 1 && c.to == 0));
     assert!(c.iter().any(|c| c.name == "stage" && c.from == 0 && c.to == 1));
     // The controller alone: none of its inputs has a source.
     let e = connect(&[&controller.md]).unwrap_err();
-    assert!(e.problems.iter().all(|p| matches!(p, ConnectionProblem::NotConnected { fmu, .. } if fmu == "AttitudeController")), "{e}");
+    assert!(
+        e.problems
+            .iter()
+            .all(|p| matches!(p, ConnectionProblem::NotConnected { fmu, .. } if fmu == "AttitudeController")),
+        "{e}"
+    );
     let text = e.to_string();
     assert!(text.contains("AttitudeController.rates.p") && text.contains("not connected"), "{text}");
 }
@@ -226,7 +271,9 @@ fn the_whole_default_mission_is_identical_up_to_its_end() {
     let r = master.run(&opts, |_, s| fmu.push(*s)).unwrap();
     let mut reference = Vec::new();
     let t_end = r.summary.last.time_s;
-    let flight = fly(PlantConfig::reference(), ControllerParams::default(), opts.step, opts.stop, |s| reference.push(*s)).unwrap();
+    let flight =
+        fly(PlantConfig::reference(), ControllerParams::default(), opts.step, opts.stop, |s| reference.push(*s))
+            .unwrap();
     // Both end at the same sample: the end of the coast, or the same failure.
     println!("FMU run ended at t = {t_end} s ({:?}); in-process: {:?}", r.stop_reason, flight.failure);
     assert_eq!(r.failure.is_some(), flight.failure.is_some());
@@ -240,12 +287,16 @@ fn a_command_bias_acts_only_in_its_stages_and_a_zero_one_changes_nothing() {
     let plant = fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant");
     let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
     let base = RunOptions { stop: 80.0, ..RunOptions::default() };
-    let with = |u_m: f64, u_n: f64, stages: Option<Vec<i32>>| RunOptions { bias: Some(CommandBias { u_m, u_n, stages }), ..base.clone() };
+    let with = |u_m: f64, u_n: f64, stages: Option<Vec<i32>>| RunOptions {
+        bias: Some(CommandBias { u_m, u_n, stages }),
+        ..base.clone()
+    };
     let (none, r) = run_fmus_with(&plant, &controller, &base);
     // the nominal commands are never -0.0 here, so x + 0.0 is x: bit-identical
     let (zero, _) = run_fmus_with(&plant, &controller, &with(0.0, 0.0, None));
     compare(&zero, &none);
-    let bits = |v: &[Sample]| v.iter().flat_map(|s| fields(s).into_iter().map(|(_, x)| x.to_bits())).collect::<Vec<_>>();
+    let bits =
+        |v: &[Sample]| v.iter().flat_map(|s| fields(s).into_iter().map(|(_, x)| x.to_bits())).collect::<Vec<_>>();
     assert_eq!(bits(&zero), bits(&none));
     // a stage-2 bias: nothing changes before the stage-1 separation at 75 s, then it acts
     let (late, _) = run_fmus_with(&plant, &controller, &with(1e-3, -1e-3, Some(vec![2])));
@@ -256,7 +307,10 @@ fn a_command_bias_acts_only_in_its_stages_and_a_zero_one_changes_nothing() {
     let (all, _) = run_fmus_with(&plant, &controller, &with(1e-3, 0.0, None));
     assert_ne!(bits(&all[..split]), bits(&none[..split]));
     // the incidence maxima: powered, q >= 1 kPa
-    let want = none.iter().filter(|s| s.thrust_n > 0.0 && s.dynamic_pressure_pa >= 1000.0).fold(0.0_f64, |m, s| m.max(s.alpha_rad.abs()));
+    let want = none
+        .iter()
+        .filter(|s| s.thrust_n > 0.0 && s.dynamic_pressure_pa >= 1000.0)
+        .fold(0.0_f64, |m, s| m.max(s.alpha_rad.abs()));
     assert!(want > 0.0 && r.summary.max_abs_alpha_rad == want);
 }
 
@@ -265,7 +319,8 @@ fn index_time_passes_k_h_as_the_communication_points() {
     let tmp = TempDir::new("mission-runner-test").unwrap();
     let plant = fmu_dir(tmp.path(), "LauncherPlant", "launcher_plant");
     let controller = fmu_dir(tmp.path(), "AttitudeController", "attitude_controller");
-    let (v, _) = run_fmus_with(&plant, &controller, &RunOptions { stop: 10.0, index_time: true, ..RunOptions::default() });
+    let (v, _) =
+        run_fmus_with(&plant, &controller, &RunOptions { stop: 10.0, index_time: true, ..RunOptions::default() });
     assert_eq!(v.len(), 501);
     for (k, s) in v.iter().enumerate() {
         assert_eq!(s.time_s.to_bits(), (k as f64 * REFERENCE_STEP_S).to_bits());
@@ -288,7 +343,12 @@ fn a_refused_parameter_is_a_call_error_with_the_fmus_message() {
     let l = &c.log[0];
     assert_eq!((l.instance.as_str(), l.status, l.category.as_str()), ("LauncherPlant", "fmi2Error", "logStatusError"));
     assert!(l.message.contains("initial.latitude") && l.message.contains("500"), "{}", l.message);
-    assert!(e.to_string().starts_with("LauncherPlant: fmi2SetReal returned fmi2Error\n    [LauncherPlant] fmi2Error logStatusError: "), "{e}");
+    assert!(
+        e.to_string().starts_with(
+            "LauncherPlant: fmi2SetReal returned fmi2Error\n    [LauncherPlant] fmi2Error logStatusError: "
+        ),
+        "{e}"
+    );
     // A value the variable's type cannot take is refused before any call, naming it.
     let e = inst.set_from_text("initial.latitude", "north").unwrap_err();
     assert_eq!(e.to_string(), "initial.latitude is Real parameter: cannot read \"north\" as a number");

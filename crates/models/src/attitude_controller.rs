@@ -28,12 +28,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use microlauncher::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
-use fmi2_export::types::{fmi2False, fmi2True};
 use fmi2_export::params::{self, RealParam};
+use fmi2_export::types::{fmi2False, fmi2True};
 use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, ModelError, StepOutcome, Variable};
-use microlauncher::guidance::{Guidance, LawKind, Phase};
+use microlauncher::controller::{Controller, ControllerInputs, ControllerOutputs, ControllerParams};
 use microlauncher::frames::{GeographicAngles, StartAngles};
+use microlauncher::guidance::{Guidance, LawKind, Phase};
 use microlauncher::vehicle::actuators::{Commands, Deflections};
 
 /// Value references.
@@ -426,9 +426,17 @@ impl FmiModel for AttitudeControllerFmu {
                 .start_boolean(p.pitch_rate_feed_forward)
                 .description("Feed the desired pitch rate of the pitch-over forward into the rate signals u_q, u_r (false: exactly relation (26))"),
         );
-        v.push(Variable::boolean("engine.cutoff", vr::CUTOFF).output(&all_inputs).description("Main-engine cut-off command (end of mission)"));
+        v.push(
+            Variable::boolean("engine.cutoff", vr::CUTOFF)
+                .output(&all_inputs)
+                .description("Main-engine cut-off command (end of mission)"),
+        );
         v.push(Variable::integer("guidance.phase", vr::PHASE).output(&all_inputs).description("Guidance phase: 1 vertical, 2 pitch-over, 3 constant pitch, 4 gravity turn, 5 coast, 6 semi-major-axis raise, 7 circularisation, 8 end of mission"));
-        v.push(Variable::integer("guidance.angle_set", vr::ANGLE_SET).output(&all_inputs).description("Angle set of the command law: 1 start frame (27), 2 geographic (29)"));
+        v.push(
+            Variable::integer("guidance.angle_set", vr::ANGLE_SET)
+                .output(&all_inputs)
+                .description("Angle set of the command law: 1 start frame (27), 2 geographic (29)"),
+        );
         let defaults = Self::fresh();
         for rows in PARAM_GROUPS {
             v.extend(rows.iter().map(|r| r.variable(&defaults)));
@@ -437,7 +445,12 @@ impl FmiModel for AttitudeControllerFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        DefaultExperiment { start_time: 0.0, stop_time: 700.0, step_size: microlauncher::timing::REFERENCE_STEP_S, tolerance: None }
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 700.0,
+            step_size: microlauncher::timing::REFERENCE_STEP_S,
+            tolerance: None,
+        }
     }
 
     fn log_categories() -> &'static [(&'static str, &'static str)] {
@@ -559,7 +572,12 @@ impl FmiModel for AttitudeControllerFmu {
         Err(format!("String variable {r} cannot be set").into())
     }
 
-    fn enter_initialization(&mut self, start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), ModelError> {
+    fn enter_initialization(
+        &mut self,
+        start_time: f64,
+        _stop_time: Option<f64>,
+        _log: &mut Logger,
+    ) -> Result<(), ModelError> {
         if start_time != 0.0 {
             return Err(format!("start time must be 0 (lift-off), got {start_time} s").into());
         }
@@ -589,7 +607,15 @@ impl FmiModel for AttitudeControllerFmu {
         self.uncommitted = None;
         let out = self.controller.outputs;
         if out.phase != before && log.enabled("logPhases") {
-            log.log("logPhases", &format!("t = {t:.3} s: phase {} ({}){}", out.phase.index(), out.phase.name(), if out.cut_off { ", cut-off" } else { "" }));
+            log.log(
+                "logPhases",
+                &format!(
+                    "t = {t:.3} s: phase {} ({}){}",
+                    out.phase.index(),
+                    out.phase.name(),
+                    if out.cut_off { ", cut-off" } else { "" }
+                ),
+            );
         }
         self.time_s = t + h;
         StepOutcome::Ok
@@ -600,11 +626,20 @@ impl FmiModel for AttitudeControllerFmu {
     crate::fmi_state_as_json!(Snapshot, "an AttitudeController");
 
     fn load_state(&mut self, s: &Snapshot) -> Result<(), ModelError> {
-        if s.guidance.len() != GUIDANCE_ROWS.len() || s.ascent.len() != ASCENT_GAIN_ROWS.len() || s.injection.len() != INJECTION_GAIN_ROWS.len() || s.inputs.len() != REAL_INPUTS.len() + 1 || s.outputs.len() != REAL_OUTPUTS.len() {
+        if s.guidance.len() != GUIDANCE_ROWS.len()
+            || s.ascent.len() != ASCENT_GAIN_ROWS.len()
+            || s.injection.len() != INJECTION_GAIN_ROWS.len()
+            || s.inputs.len() != REAL_INPUTS.len() + 1
+            || s.outputs.len() != REAL_OUTPUTS.len()
+        {
             return Err("AttitudeController state of another version".into());
         }
         let mut model = self.clone();
-        for (rows, values) in [(&GUIDANCE_ROWS[..], &s.guidance), (&ASCENT_GAIN_ROWS[..], &s.ascent), (&INJECTION_GAIN_ROWS[..], &s.injection)] {
+        for (rows, values) in [
+            (&GUIDANCE_ROWS[..], &s.guidance),
+            (&ASCENT_GAIN_ROWS[..], &s.ascent),
+            (&INJECTION_GAIN_ROWS[..], &s.injection),
+        ] {
             for (row, v) in rows.iter().zip(values) {
                 (row.set)(&mut model, *v);
             }
@@ -624,7 +659,11 @@ impl FmiModel for AttitudeControllerFmu {
             injection_start_s: mm.injection_start_s,
             stage2_burning_seen: mm.stage2_burning_seen,
             min_eccentricity: mm.min_eccentricity.unwrap_or(f64::INFINITY),
-            blend_offset: microlauncher::guidance::DesiredAngles { roll_rad: mm.blend[0], yaw_rad: mm.blend[1], pitch_rad: mm.blend[2] },
+            blend_offset: microlauncher::guidance::DesiredAngles {
+                roll_rad: mm.blend[0],
+                yaw_rad: mm.blend[1],
+                pitch_rad: mm.blend[2],
+            },
             blend_start_s: mm.blend_start_s,
             last_law: mm.last_law.map(law_from_code).transpose()?,
         };
@@ -633,7 +672,11 @@ impl FmiModel for AttitudeControllerFmu {
             cut_off: s.outputs_cut_off,
             phase: phase(s.outputs_phase)?,
             law: law_from_code(s.outputs_law)?,
-            desired: microlauncher::guidance::DesiredAngles { roll_rad: s.outputs[3], yaw_rad: s.outputs[4], pitch_rad: s.outputs[5] },
+            desired: microlauncher::guidance::DesiredAngles {
+                roll_rad: s.outputs[3],
+                yaw_rad: s.outputs[4],
+                pitch_rad: s.outputs[5],
+            },
         };
         model.controller = Controller { params: model.params, guidance, outputs };
         model.refresh_out();

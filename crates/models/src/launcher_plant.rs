@@ -24,8 +24,8 @@
 //! `vehicle_cells` the vehicle-table parameters and the validation path names, `state` the
 //! FMU state.
 
-pub mod params;
 mod outputs;
+pub mod params;
 mod state;
 mod vehicle_cells;
 
@@ -40,10 +40,12 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use super::vehicle_buffer::{VehicleBuffer, AERO_COEFFICIENTS, MAX_MACH_ROWS, MAX_MASS_ROWS, MAX_STAGES, MAX_THRUST_ROWS};
-use microlauncher::dynamics::{GravityModel, StateVector, STATE_LEN};
+use super::vehicle_buffer::{
+    VehicleBuffer, AERO_COEFFICIENTS, MAX_MACH_ROWS, MAX_MASS_ROWS, MAX_STAGES, MAX_THRUST_ROWS,
+};
 use fmi2_export::types::{fmi2False, fmi2True};
 use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, ModelError, StepOutcome, Variable};
+use microlauncher::dynamics::{GravityModel, StateVector, STATE_LEN};
 use microlauncher::environment::earth::EarthModel;
 use microlauncher::plant::{Plant, PlantConfig};
 use microlauncher::vehicle::actuators::Commands;
@@ -116,9 +118,6 @@ fn gravity_from_index(i: i32) -> Option<GravityModel> {
     }
 }
 
-
-
-
 impl LauncherPlantFmu {
     /// The configuration the parameters describe (not validated).
     pub fn config(&self) -> PlantConfig {
@@ -155,7 +154,8 @@ impl LauncherPlantFmu {
         };
         let v = VehicleParams::from_json_file(&resolved)
             .map_err(|e| format!("vehicle.file: cannot use '{}': {e}", resolved.display()))?;
-        let buffer = VehicleBuffer::from_params(&v).map_err(|e| format!("vehicle.file: '{}': {e}", resolved.display()))?;
+        let buffer =
+            VehicleBuffer::from_params(&v).map_err(|e| format!("vehicle.file: '{}': {e}", resolved.display()))?;
         self.buffer = buffer;
         self.scalars.vehicle = VehicleScalars::of(&v);
         Ok(())
@@ -165,9 +165,7 @@ impl LauncherPlantFmu {
     fn commands(&self) -> Commands {
         Commands { u_l: self.commands[0], u_m: self.commands[1], u_n: self.commands[2] }
     }
-
 }
-
 
 impl FmiModel for LauncherPlantFmu {
     const MODEL_NAME: &'static str = "LauncherPlant";
@@ -189,11 +187,37 @@ impl FmiModel for LauncherPlantFmu {
             v.push(var);
         }
         v.push(Variable::integer("stage", vr::STAGE).output(&[]).description("Stage the vehicle is on (1, 2, 3)"));
-        v.push(Variable::boolean("engine.is_cut_off", vr::IS_CUT_OFF).output(&[]).description("The main engine has been cut off"));
-        v.push(Variable::real("command.u_l", vr::U_L).input().start_real(0.0).description("Roll command u_l, relation (27)/(29)"));
-        v.push(Variable::real("command.u_m", vr::U_M).input().start_real(0.0).unit("rad").description("Yaw-channel command u_m (drives delta_m)"));
-        v.push(Variable::real("command.u_n", vr::U_N).input().start_real(0.0).unit("rad").description("Pitch-channel command u_n (drives delta_n)"));
-        v.push(Variable::boolean("engine.cutoff", vr::CUTOFF).input().start_boolean(false).description("Cut the main engine off (irreversible) at the start of the next step"));
+        v.push(
+            Variable::boolean("engine.is_cut_off", vr::IS_CUT_OFF)
+                .output(&[])
+                .description("The main engine has been cut off"),
+        );
+        v.push(
+            Variable::real("command.u_l", vr::U_L)
+                .input()
+                .start_real(0.0)
+                .description("Roll command u_l, relation (27)/(29)"),
+        );
+        v.push(
+            Variable::real("command.u_m", vr::U_M)
+                .input()
+                .start_real(0.0)
+                .unit("rad")
+                .description("Yaw-channel command u_m (drives delta_m)"),
+        );
+        v.push(
+            Variable::real("command.u_n", vr::U_N)
+                .input()
+                .start_real(0.0)
+                .unit("rad")
+                .description("Pitch-channel command u_n (drives delta_n)"),
+        );
+        v.push(
+            Variable::boolean("engine.cutoff", vr::CUTOFF)
+                .input()
+                .start_boolean(false)
+                .description("Cut the main engine off (irreversible) at the start of the next step"),
+        );
         v.extend(REAL_PARAM_ROWS.iter().map(|r| r.variable(&defaults)));
         v.push(
             Variable::integer("vehicle.mass_table.rows", vr::MASS_ROWS)
@@ -239,7 +263,12 @@ impl FmiModel for LauncherPlantFmu {
         probe.buffer = buffer;
         for c in Cell::all() {
             let (name, unit, desc, min, max) = c.meta();
-            let mut var = Variable::real(name, c.vr()).parameter().start_real(probe.cell_value(c)).min(min).max(max).description(desc);
+            let mut var = Variable::real(name, c.vr())
+                .parameter()
+                .start_real(probe.cell_value(c))
+                .min(min)
+                .max(max)
+                .description(desc);
             if unit != "1" {
                 var = var.unit(unit);
             }
@@ -249,7 +278,12 @@ impl FmiModel for LauncherPlantFmu {
     }
 
     fn default_experiment() -> DefaultExperiment {
-        DefaultExperiment { start_time: 0.0, stop_time: 700.0, step_size: microlauncher::timing::REFERENCE_STEP_S, tolerance: None }
+        DefaultExperiment {
+            start_time: 0.0,
+            stop_time: 700.0,
+            step_size: microlauncher::timing::REFERENCE_STEP_S,
+            tolerance: None,
+        }
     }
 
     fn log_categories() -> &'static [(&'static str, &'static str)] {
@@ -270,13 +304,21 @@ impl FmiModel for LauncherPlantFmu {
     const INTEGER_OUTPUT_BLOCK_LEN: usize = 1;
     #[inline]
     fn integer_output_block(&self) -> &[i32] {
-        if self.out.is_some() { &self.discrete_out[..1] } else { &[] }
+        if self.out.is_some() {
+            &self.discrete_out[..1]
+        } else {
+            &[]
+        }
     }
     const BOOLEAN_OUTPUT_BLOCK_FIRST: u32 = vr::IS_CUT_OFF;
     const BOOLEAN_OUTPUT_BLOCK_LEN: usize = 1;
     #[inline]
     fn boolean_output_block(&self) -> &[i32] {
-        if self.out.is_some() { &self.discrete_out[1..] } else { &[] }
+        if self.out.is_some() {
+            &self.discrete_out[1..]
+        } else {
+            &[]
+        }
     }
     const REAL_INPUT_BLOCK_FIRST: u32 = vr::U_L;
     const REAL_INPUT_BLOCK_LEN: usize = 3;
@@ -325,8 +367,12 @@ impl FmiModel for LauncherPlantFmu {
             }
         };
         match r {
-            vr::MASS_ROWS => self.buffer.mass_rows = in_range("vehicle.mass_table.rows", value, 1, MAX_MASS_ROWS as i32)?,
-            vr::MACH_ROWS => self.buffer.mach_rows = in_range("vehicle.aero.mach_rows", value, 1, MAX_MACH_ROWS as i32)?,
+            vr::MASS_ROWS => {
+                self.buffer.mass_rows = in_range("vehicle.mass_table.rows", value, 1, MAX_MASS_ROWS as i32)?
+            }
+            vr::MACH_ROWS => {
+                self.buffer.mach_rows = in_range("vehicle.aero.mach_rows", value, 1, MAX_MACH_ROWS as i32)?
+            }
             vr::GRAVITY_MODEL => self.gravity_model = in_range("integration.gravity_model", value, 0, 2)? as i32,
             _ if (vr::THRUST_ROWS..vr::THRUST_ROWS + MAX_STAGES as u32).contains(&r) => {
                 let k = (r - vr::THRUST_ROWS) as usize;
@@ -378,7 +424,12 @@ impl FmiModel for LauncherPlantFmu {
         }
     }
 
-    fn enter_initialization(&mut self, start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), ModelError> {
+    fn enter_initialization(
+        &mut self,
+        start_time: f64,
+        _stop_time: Option<f64>,
+        _log: &mut Logger,
+    ) -> Result<(), ModelError> {
         if start_time != 0.0 {
             return Err(format!("start time must be 0 (lift-off), got {start_time} s").into());
         }
@@ -391,7 +442,10 @@ impl FmiModel for LauncherPlantFmu {
         config.vehicle.validate().map_err(|e| format!("{}: {}", fmi_name_of_vehicle_path(&e.path), e.reason))?;
         let mut plant = Plant::new(config).map_err(String::from)?;
         plant.set_commands(self.commands());
-        log.log("logEvents", &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n));
+        log.log(
+            "logEvents",
+            &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n),
+        );
         self.plant = Some(plant);
         self.plant_generation = next_plant_generation();
         self.refresh_out();
@@ -441,7 +495,13 @@ impl LauncherPlantFmu {
                 }
                 if log.enabled("logStep") {
                     let o = plant.outputs();
-                    log.log("logStep", &format!("t = {:.3} s, altitude {:.1} m, speed {:.2} m/s", self.time_s, o.altitude_m, o.state.speed_m_s));
+                    log.log(
+                        "logStep",
+                        &format!(
+                            "t = {:.3} s, altitude {:.1} m, speed {:.2} m/s",
+                            self.time_s, o.altitude_m, o.state.speed_m_s
+                        ),
+                    );
                 }
                 StepOutcome::Ok
             }
@@ -452,7 +512,6 @@ impl LauncherPlantFmu {
             }
         }
     }
-
 }
 
 impl LauncherPlantFmu {
@@ -644,7 +703,11 @@ mod tests {
         let after = m.out.unwrap();
 
         m.load_state(&saved).unwrap();
-        assert_eq!((tables(&m), m.plant_generation), (first_tables, first_generation), "the running plant was not kept");
+        assert_eq!(
+            (tables(&m), m.plant_generation),
+            (first_tables, first_generation),
+            "the running plant was not kept"
+        );
         for k in 50..80 {
             step(&mut m, &mut log, k);
         }

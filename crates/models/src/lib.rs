@@ -23,7 +23,8 @@ macro_rules! fmi_state_as_json {
             serde_json::to_writer(out, state).expect("serialisable snapshot");
         }
         fn decode_state(bytes: &[u8]) -> Result<$snapshot, fmi2_export::ModelError> {
-            serde_json::from_slice(bytes).map_err(|e| fmi2_export::ModelError::Other(format!(concat!("not ", $what, " state: {}"), e)))
+            serde_json::from_slice(bytes)
+                .map_err(|e| fmi2_export::ModelError::Other(format!(concat!("not ", $what, " state: {}"), e)))
         }
     };
 }

@@ -55,7 +55,10 @@ const ZERO_MASS: MassPoint =
 const ZERO_THRUST: ThrustPoint = ThrustPoint { t_s: 0.0, thrust_vac_n: 0.0 };
 
 fn aero_vectors(a: &AeroModel) -> [&Vec<f64>; 17] {
-    [&a.a1, &a.a2, &a.a3, &a.a4, &a.a13, &a.b1, &a.b2, &a.b3, &a.b4, &a.c1, &a.c2, &a.c3, &a.c5, &a.d1, &a.d2, &a.d3, &a.d4]
+    [
+        &a.a1, &a.a2, &a.a3, &a.a4, &a.a13, &a.b1, &a.b2, &a.b3, &a.b4, &a.c1, &a.c2, &a.c3, &a.c5, &a.d1, &a.d2,
+        &a.d3, &a.d4,
+    ]
 }
 
 fn aero_vectors_mut(a: &mut AeroModel) -> [&mut Vec<f64>; 17] {
@@ -70,13 +73,22 @@ impl VehicleBuffer {
     /// not fit.
     pub fn from_params(v: &VehicleParams) -> Result<Self, VehicleError> {
         if v.mass_table.len() > MAX_MASS_ROWS {
-            return Err(VehicleError::new("mass_table", format!("{} rows, the FMU holds at most {MAX_MASS_ROWS}", v.mass_table.len())));
+            return Err(VehicleError::new(
+                "mass_table",
+                format!("{} rows, the FMU holds at most {MAX_MASS_ROWS}", v.mass_table.len()),
+            ));
         }
         if v.stages.len() > MAX_STAGES {
-            return Err(VehicleError::new("stages", format!("{} stages, the FMU holds at most {MAX_STAGES}", v.stages.len())));
+            return Err(VehicleError::new(
+                "stages",
+                format!("{} stages, the FMU holds at most {MAX_STAGES}", v.stages.len()),
+            ));
         }
         if v.aero.mach.len() > MAX_MACH_ROWS {
-            return Err(VehicleError::new("aero.mach", format!("{} Mach rows, the FMU holds at most {MAX_MACH_ROWS}", v.aero.mach.len())));
+            return Err(VehicleError::new(
+                "aero.mach",
+                format!("{} Mach rows, the FMU holds at most {MAX_MACH_ROWS}", v.aero.mach.len()),
+            ));
         }
         let mut mass = [ZERO_MASS; MAX_MASS_ROWS];
         mass[..v.mass_table.len()].clone_from_slice(&v.mass_table);
@@ -111,7 +123,10 @@ impl VehicleBuffer {
         let mut coefficients = [[0.0; MAX_MACH_ROWS]; 17];
         for (k, vec) in aero_vectors(&v.aero).iter().enumerate() {
             if vec.len() > MAX_MACH_ROWS {
-                return Err(VehicleError::new(format!("aero.{}", AERO_COEFFICIENTS[k]), "more values than Mach rows the FMU holds"));
+                return Err(VehicleError::new(
+                    format!("aero.{}", AERO_COEFFICIENTS[k]),
+                    "more values than Mach rows the FMU holds",
+                ));
             }
             coefficients[k][..vec.len()].copy_from_slice(vec);
         }

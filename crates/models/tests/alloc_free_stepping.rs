@@ -77,13 +77,19 @@ fn allocations_in<R>(f: impl FnOnce() -> R) -> (usize, R) {
     (ALLOCATIONS.with(|n| n.get()), r)
 }
 
-extern "C" fn logger(_env: *mut c_void, _name: *const c_char, status: i32, _cat: *const c_char, _fmt: *const c_char, msg: *const c_char) {
+extern "C" fn logger(
+    _env: *mut c_void,
+    _name: *const c_char,
+    status: i32,
+    _cat: *const c_char,
+    _fmt: *const c_char,
+    msg: *const c_char,
+) {
     // Only error/discard/warning messages get here (debug logging is off for OK messages);
     // none is expected.
     let text = unsafe { std::ffi::CStr::from_ptr(msg) }.to_string_lossy();
     panic!("unexpected log message (status {status}): {text}");
 }
-
 
 /// One direction of the coupling, per type: (output vrs of `from`, input vrs of `to`).
 #[derive(Default)]
@@ -115,7 +121,11 @@ fn links<From: FmiModel, To: FmiModel>() -> Links {
 }
 
 fn outputs<M: FmiModel>(kind: VarKind) -> Vec<u32> {
-    M::variables().into_iter().filter(|v| v.causality == Causality::Output && v.kind == kind).map(|v| v.value_reference).collect()
+    M::variables()
+        .into_iter()
+        .filter(|v| v.causality == Causality::Output && v.kind == kind)
+        .map(|v| v.value_reference)
+        .collect()
 }
 
 /// Buffers sized once; the transfer itself only reads and writes them.
@@ -142,8 +152,14 @@ impl Transfer {
                 assert_eq!(e::fmi2_set_integer::<B>(b, l.int.1.as_ptr(), l.int.1.len(), self.int.as_ptr()), fmi2OK);
             }
             if !l.boolean.0.is_empty() {
-                assert_eq!(e::fmi2_get_boolean::<A>(a, l.boolean.0.as_ptr(), l.boolean.0.len(), self.boolean.as_mut_ptr()), fmi2OK);
-                assert_eq!(e::fmi2_set_boolean::<B>(b, l.boolean.1.as_ptr(), l.boolean.1.len(), self.boolean.as_ptr()), fmi2OK);
+                assert_eq!(
+                    e::fmi2_get_boolean::<A>(a, l.boolean.0.as_ptr(), l.boolean.0.len(), self.boolean.as_mut_ptr()),
+                    fmi2OK
+                );
+                assert_eq!(
+                    e::fmi2_set_boolean::<B>(b, l.boolean.1.as_ptr(), l.boolean.1.len(), self.boolean.as_ptr()),
+                    fmi2OK
+                );
             }
         }
     }
@@ -157,7 +173,10 @@ fn stepping_getting_and_setting_allocate_nothing_after_initialisation() {
     let to_ctrl = links::<Plant, Ctrl>();
     let to_plant = links::<Ctrl, Plant>();
     assert!(!to_ctrl.real.0.is_empty() && !to_ctrl.int.0.is_empty(), "plant -> controller carries Reals and the stage");
-    assert!(!to_plant.real.0.is_empty() && !to_plant.boolean.0.is_empty(), "controller -> plant carries the commands and the cut-off");
+    assert!(
+        !to_plant.real.0.is_empty() && !to_plant.boolean.0.is_empty(),
+        "controller -> plant carries the commands and the cut-off"
+    );
     let (mut a, mut b) = (Transfer::new(&to_ctrl), Transfer::new(&to_plant));
     // Every output of both FMUs, read each step as a recording master does.
     let plant_real = outputs::<Plant>(VarKind::Real);
@@ -167,8 +186,14 @@ fn stepping_getting_and_setting_allocate_nothing_after_initialisation() {
     let ctrl_int = outputs::<Ctrl>(VarKind::Integer);
     let (mut pr, mut pi, mut pb) = (vec![0.0; plant_real.len()], vec![0; plant_int.len()], vec![0; plant_bool.len()]);
     let (mut cr, mut ci) = (vec![0.0; ctrl_real.len()], vec![0; ctrl_int.len()]);
-    let phase_index = ctrl_int.iter().position(|&r| Ctrl::variables().iter().any(|v| v.value_reference == r && v.name == "guidance.phase")).unwrap();
-    let stage_index = plant_int.iter().position(|&r| Plant::variables().iter().any(|v| v.value_reference == r && v.name == "stage")).unwrap();
+    let phase_index = ctrl_int
+        .iter()
+        .position(|&r| Ctrl::variables().iter().any(|v| v.value_reference == r && v.name == "guidance.phase"))
+        .unwrap();
+    let stage_index = plant_int
+        .iter()
+        .position(|&r| Plant::variables().iter().any(|v| v.value_reference == r && v.name == "stage"))
+        .unwrap();
 
     let h = 0.01;
     let mut t = 0.0;
@@ -179,9 +204,18 @@ fn stepping_getting_and_setting_allocate_nothing_after_initialisation() {
             b.run::<Ctrl, Plant>(&to_plant, ctrl, plant);
             assert_eq!(e::fmi2_do_step::<Plant>(plant, t, h, 1), fmi2OK);
             assert_eq!(e::fmi2_do_step::<Ctrl>(ctrl, t, h, 1), fmi2OK);
-            assert_eq!(e::fmi2_get_real::<Plant>(plant, plant_real.as_ptr(), plant_real.len(), pr.as_mut_ptr()), fmi2OK);
-            assert_eq!(e::fmi2_get_integer::<Plant>(plant, plant_int.as_ptr(), plant_int.len(), pi.as_mut_ptr()), fmi2OK);
-            assert_eq!(e::fmi2_get_boolean::<Plant>(plant, plant_bool.as_ptr(), plant_bool.len(), pb.as_mut_ptr()), fmi2OK);
+            assert_eq!(
+                e::fmi2_get_real::<Plant>(plant, plant_real.as_ptr(), plant_real.len(), pr.as_mut_ptr()),
+                fmi2OK
+            );
+            assert_eq!(
+                e::fmi2_get_integer::<Plant>(plant, plant_int.as_ptr(), plant_int.len(), pi.as_mut_ptr()),
+                fmi2OK
+            );
+            assert_eq!(
+                e::fmi2_get_boolean::<Plant>(plant, plant_bool.as_ptr(), plant_bool.len(), pb.as_mut_ptr()),
+                fmi2OK
+            );
             assert_eq!(e::fmi2_get_real::<Ctrl>(ctrl, ctrl_real.as_ptr(), ctrl_real.len(), cr.as_mut_ptr()), fmi2OK);
             assert_eq!(e::fmi2_get_integer::<Ctrl>(ctrl, ctrl_int.as_ptr(), ctrl_int.len(), ci.as_mut_ptr()), fmi2OK);
         });

@@ -12,14 +12,22 @@ use std::ffi::{c_char, c_void};
 
 mod common;
 use common::fmi::{callbacks, instantiate};
-use microlauncher::controller::{Controller, ControllerInputs, ControllerParams};
 use fmi2_export::export as e;
 use fmi2_export::types::fmi2Status::*;
 use fmi2_export::types::*;
-use microlauncher::frames::{GeographicAngles, StartAngles};
 use launcher_models::attitude_controller::{vr, AttitudeControllerFmu as Ctrl};
+use microlauncher::controller::{Controller, ControllerInputs, ControllerParams};
+use microlauncher::frames::{GeographicAngles, StartAngles};
 
-extern "C" fn quiet(_env: *mut c_void, _name: *const c_char, _status: i32, _cat: *const c_char, _fmt: *const c_char, _msg: *const c_char) {}
+extern "C" fn quiet(
+    _env: *mut c_void,
+    _name: *const c_char,
+    _status: i32,
+    _cat: *const c_char,
+    _fmt: *const c_char,
+    _msg: *const c_char,
+) {
+}
 
 const H: f64 = 0.02;
 

@@ -26,7 +26,14 @@ thread_local! {
     static MESSAGES: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
 }
 
-extern "C" fn logger(_env: *mut c_void, _name: *const c_char, _status: i32, _cat: *const c_char, _fmt: *const c_char, msg: *const c_char) {
+extern "C" fn logger(
+    _env: *mut c_void,
+    _name: *const c_char,
+    _status: i32,
+    _cat: *const c_char,
+    _fmt: *const c_char,
+    msg: *const c_char,
+) {
     let text = unsafe { CStr::from_ptr(msg) }.to_string_lossy().into_owned();
     MESSAGES.with(|m| m.borrow_mut().push(text));
 }
@@ -34,7 +41,6 @@ extern "C" fn logger(_env: *mut c_void, _name: *const c_char, _status: i32, _cat
 fn last_message() -> String {
     MESSAGES.with(|m| m.borrow().last().cloned().unwrap_or_default())
 }
-
 
 fn get<M: FmiModel>(c: fmi2Component, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
     let mut out = vec![f64::NAN; vrs.len()];
@@ -50,7 +56,11 @@ fn set<M: FmiModel>(c: fmi2Component, vrs: &[u32], vals: &[f64]) -> fmi2Status {
 }
 
 fn real_vrs<M: FmiModel>(causality: Causality) -> Vec<u32> {
-    let mut v: Vec<u32> = M::variables().into_iter().filter(|v| v.causality == causality && v.kind == VarKind::Real).map(|v| v.value_reference).collect();
+    let mut v: Vec<u32> = M::variables()
+        .into_iter()
+        .filter(|v| v.causality == causality && v.kind == VarKind::Real)
+        .map(|v| v.value_reference)
+        .collect();
     v.sort_unstable();
     v
 }
@@ -233,13 +243,23 @@ fn get_bools<M: FmiModel>(c: fmi2Component, vrs: &[u32]) -> Vec<i32> {
 /// Returns the block values.
 fn discrete_blocks_match<M: FmiModel>(c: fmi2Component) -> (Vec<i32>, Vec<i32>) {
     let other = |kind: VarKind, first: u32, len: usize| {
-        M::variables().into_iter().find(|v| v.kind == kind && !(first..first + len as u32).contains(&v.value_reference)).unwrap().value_reference
+        M::variables()
+            .into_iter()
+            .find(|v| v.kind == kind && !(first..first + len as u32).contains(&v.value_reference))
+            .unwrap()
+            .value_reference
     };
-    let int_block: Vec<u32> = (0..M::INTEGER_OUTPUT_BLOCK_LEN as u32).map(|k| M::INTEGER_OUTPUT_BLOCK_FIRST + k).collect();
-    let bool_block: Vec<u32> = (0..M::BOOLEAN_OUTPUT_BLOCK_LEN as u32).map(|k| M::BOOLEAN_OUTPUT_BLOCK_FIRST + k).collect();
+    let int_block: Vec<u32> =
+        (0..M::INTEGER_OUTPUT_BLOCK_LEN as u32).map(|k| M::INTEGER_OUTPUT_BLOCK_FIRST + k).collect();
+    let bool_block: Vec<u32> =
+        (0..M::BOOLEAN_OUTPUT_BLOCK_LEN as u32).map(|k| M::BOOLEAN_OUTPUT_BLOCK_FIRST + k).collect();
     let mut results = Vec::new();
     for (block, outside, get) in [
-        (&int_block, other(VarKind::Integer, M::INTEGER_OUTPUT_BLOCK_FIRST, int_block.len()), get_ints::<M> as fn(fmi2Component, &[u32]) -> Vec<i32>),
+        (
+            &int_block,
+            other(VarKind::Integer, M::INTEGER_OUTPUT_BLOCK_FIRST, int_block.len()),
+            get_ints::<M> as fn(fmi2Component, &[u32]) -> Vec<i32>,
+        ),
         (&bool_block, other(VarKind::Boolean, M::BOOLEAN_OUTPUT_BLOCK_FIRST, bool_block.len()), get_bools::<M>),
     ] {
         assert!(!block.is_empty());
@@ -274,8 +294,10 @@ fn discrete_output_blocks_equal_the_per_value_path() {
     let feedback = real_vrs::<Ctrl>(Causality::Input);
     // The plant output of each controller input, by name.
     let name_of = |r: u32| Ctrl::variables().into_iter().find(|v| v.value_reference == r).unwrap().name;
-    let feedback_src: Vec<u32> =
-        feedback.iter().map(|&r| Plant::variables().into_iter().find(|v| v.name == name_of(r)).unwrap().value_reference).collect();
+    let feedback_src: Vec<u32> = feedback
+        .iter()
+        .map(|&r| Plant::variables().into_iter().find(|v| v.name == name_of(r)).unwrap().value_reference)
+        .collect();
     let commands_out = [cvr::OUTPUT, cvr::OUTPUT + 1, cvr::OUTPUT + 2];
     let commands_in = [pvr::U_L, pvr::U_L + 1, pvr::U_L + 2];
     let (h, mut t) = (0.02, 0.0);
@@ -310,7 +332,10 @@ fn discrete_output_blocks_equal_the_per_value_path() {
     assert_eq!(stages.into_iter().collect::<Vec<_>>(), [1, 2, 3]);
     assert_eq!(phases.into_iter().collect::<Vec<_>>(), [1, 2, 3, 4, 5, 6, 7, 8]);
     assert_eq!(angle_sets.into_iter().collect::<Vec<_>>(), [1, 2]);
-    assert!(seen.iter().any(|((_, plant_cut), (_, ctrl_cut))| plant_cut[0] == fmi2True && ctrl_cut[0] == fmi2True), "the cut-off seen by both");
+    assert!(
+        seen.iter().any(|((_, plant_cut), (_, ctrl_cut))| plant_cut[0] == fmi2True && ctrl_cut[0] == fmi2True),
+        "the cut-off seen by both"
+    );
     free::<Plant>(plant);
     free::<Ctrl>(ctrl);
 }

@@ -15,7 +15,11 @@ fn context() -> InstantiateContext {
 /// A value inside the row's range that differs from `current`.
 fn other_value(row_min: f64, row_max: f64, current: f64) -> f64 {
     let candidate = row_min + 0.37 * (row_max.min(1e6) - row_min);
-    if candidate != current { candidate } else { row_min + 0.61 * (row_max.min(1e6) - row_min) }
+    if candidate != current {
+        candidate
+    } else {
+        row_min + 0.61 * (row_max.min(1e6) - row_min)
+    }
 }
 
 fn check_rows<M: FmiModel>(rows: &[&RealParam<M>]) {
@@ -28,7 +32,13 @@ fn check_rows<M: FmiModel>(rows: &[&RealParam<M>]) {
         assert_eq!(m.get_real(row.value_reference).unwrap(), v, "{} through get_real", row.name);
         for (j, other) in rows.iter().enumerate() {
             if j != i {
-                assert_eq!((other.get)(&m).to_bits(), before[j].to_bits(), "setting {} changed {}", row.name, other.name);
+                assert_eq!(
+                    (other.get)(&m).to_bits(),
+                    before[j].to_bits(),
+                    "setting {} changed {}",
+                    row.name,
+                    other.name
+                );
             }
         }
         let bad = row.max * 2.0 + 1.0;
@@ -65,7 +75,8 @@ fn controller_rows_own_their_fields() {
 /// parameter changes.
 fn check_every_real_parameter<M: FmiModel>() {
     use fmi2_export::{Causality, VarKind};
-    let params: Vec<_> = M::variables().into_iter().filter(|v| v.kind == VarKind::Real && v.causality == Causality::Parameter).collect();
+    let params: Vec<_> =
+        M::variables().into_iter().filter(|v| v.kind == VarKind::Real && v.causality == Causality::Parameter).collect();
     let mut m = M::instantiate(&context()).unwrap();
     for (i, p) in params.iter().enumerate() {
         let before: Vec<u64> = params.iter().map(|q| m.get_real(q.value_reference).unwrap().to_bits()).collect();

@@ -67,7 +67,10 @@ impl FmiModel for NullFmu {
     }
 
     fn get_real(&self, r: u32) -> Result<f64, ModelError> {
-        index(r, OUT_REAL, N_REAL).or(index(r, IN_REAL, N_REAL)).map(|i| self.real[i]).ok_or_else(|| format!("no Real {r}").into())
+        index(r, OUT_REAL, N_REAL)
+            .or(index(r, IN_REAL, N_REAL))
+            .map(|i| self.real[i])
+            .ok_or_else(|| format!("no Real {r}").into())
     }
     fn set_real(&mut self, r: u32, value: f64) -> Result<(), ModelError> {
         let i = index(r, IN_REAL, N_REAL).ok_or_else(|| format!("Real {r} cannot be set"))?;
@@ -75,7 +78,10 @@ impl FmiModel for NullFmu {
         Ok(())
     }
     fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
-        index(r, OUT_INT, N_INT).or(index(r, IN_INT, N_INT)).map(|i| self.int[i]).ok_or_else(|| format!("no Integer {r}").into())
+        index(r, OUT_INT, N_INT)
+            .or(index(r, IN_INT, N_INT))
+            .map(|i| self.int[i])
+            .ok_or_else(|| format!("no Integer {r}").into())
     }
     fn set_integer(&mut self, r: u32, value: i32) -> Result<(), ModelError> {
         let i = index(r, IN_INT, N_INT).ok_or_else(|| format!("Integer {r} cannot be set"))?;
@@ -83,7 +89,10 @@ impl FmiModel for NullFmu {
         Ok(())
     }
     fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
-        index(r, OUT_BOOL, N_BOOL).or(index(r, IN_BOOL, N_BOOL)).map(|i| self.boolean[i]).ok_or_else(|| format!("no Boolean {r}").into())
+        index(r, OUT_BOOL, N_BOOL)
+            .or(index(r, IN_BOOL, N_BOOL))
+            .map(|i| self.boolean[i])
+            .ok_or_else(|| format!("no Boolean {r}").into())
     }
     fn set_boolean(&mut self, r: u32, value: bool) -> Result<(), ModelError> {
         let i = index(r, IN_BOOL, N_BOOL).ok_or_else(|| format!("Boolean {r} cannot be set"))?;
@@ -96,7 +105,12 @@ impl FmiModel for NullFmu {
     fn set_string(&mut self, r: u32, _value: &str) -> Result<(), ModelError> {
         Err(format!("no String {r}").into())
     }
-    fn enter_initialization(&mut self, _start_time: f64, _stop_time: Option<f64>, _log: &mut Logger) -> Result<(), ModelError> {
+    fn enter_initialization(
+        &mut self,
+        _start_time: f64,
+        _stop_time: Option<f64>,
+        _log: &mut Logger,
+    ) -> Result<(), ModelError> {
         Ok(())
     }
     fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {

@@ -12,11 +12,11 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
-pub use fmi_testmodel::fmi2_exports::*;
-pub use fmi_testmodel::{vr, TestModel};
 pub use fmi2_export::types::fmi2Status::{self, *};
 pub use fmi2_export::types::*;
 pub use fmi2_export::FmiModel;
+pub use fmi_testmodel::fmi2_exports::*;
+pub use fmi_testmodel::{vr, TestModel};
 
 #[derive(Debug, Clone)]
 pub struct Line {
@@ -38,7 +38,14 @@ fn opt_str(p: *const c_char) -> Option<String> {
     (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
 
-extern "C" fn record(env: *mut c_void, name: *const c_char, status: i32, category: *const c_char, fmt: *const c_char, msg: *const c_char) {
+extern "C" fn record(
+    env: *mut c_void,
+    name: *const c_char,
+    status: i32,
+    category: *const c_char,
+    fmt: *const c_char,
+    msg: *const c_char,
+) {
     // SAFETY: env is the Recorder this harness registered.
     let rec = unsafe { &*(env as *const Recorder) };
     let line = Line {
@@ -87,7 +94,8 @@ pub enum St {
 }
 
 impl St {
-    pub const ALL: [St; 6] = [St::Instantiated, St::InitializationMode, St::StepComplete, St::StepFailed, St::Terminated, St::Error];
+    pub const ALL: [St; 6] =
+        [St::Instantiated, St::InitializationMode, St::StepComplete, St::StepFailed, St::Terminated, St::Error];
     pub fn name(self) -> &'static str {
         match self {
             St::Instantiated => "Instantiated",
@@ -121,7 +129,9 @@ impl Fmu {
         let guid = cs(GUID);
         let res = cs("file:///tmp/fmi%20testmodel/resources");
         // SAFETY: valid arguments.
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), &cb, fmi2False, on as i32) };
+        let c = unsafe {
+            fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), &cb, fmi2False, on as i32)
+        };
         assert!(!c.is_null(), "instantiate failed: {:?}", rec.lines.lock().unwrap());
         let mut f = Fmu { c, rec, snap: null_mut(), time: 0.0 };
         let mut s = null_mut();
@@ -166,7 +176,10 @@ impl Fmu {
     /// Setup (optional stop time), enter and exit initialization.
     pub fn init(&mut self, stop: Option<f64>) {
         unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, fmi2False, 0.0, 0.0, stop.is_some() as i32, stop.unwrap_or(0.0)), fmi2OK);
+            assert_eq!(
+                fmi2SetupExperiment(self.c, fmi2False, 0.0, 0.0, stop.is_some() as i32, stop.unwrap_or(0.0)),
+                fmi2OK
+            );
             assert_eq!(fmi2EnterInitializationMode(self.c), fmi2OK);
             assert_eq!(fmi2ExitInitializationMode(self.c), fmi2OK, "{:?}", self.lines());
         }

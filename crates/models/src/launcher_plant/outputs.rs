@@ -76,14 +76,14 @@ impl LauncherPlantFmu {
         output_of(plant, i)
     }
 
-
     /// Recomputes [`LauncherPlantFmu::out`] from the plant (after every change of it).
     pub(super) fn refresh_out(&mut self) {
         // In place, value by value (building the array and moving it in costs a copy).
         match &self.plant {
             Some(plant) => {
                 write_outputs(plant, self.out.get_or_insert([0.0; OUTPUTS.len()]));
-                self.discrete_out = [plant.outputs().stage as i32, if plant.cut_off_time_s().is_some() { fmi2True } else { fmi2False }];
+                self.discrete_out =
+                    [plant.outputs().stage as i32, if plant.cut_off_time_s().is_some() { fmi2True } else { fmi2False }];
             }
             None => self.out = None,
         }

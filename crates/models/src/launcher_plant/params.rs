@@ -109,29 +109,165 @@ macro_rules! row {
 pub const REAL_PARAM_ROWS: [Row; 25] = [
     row!(0, "initial.latitude", "rad", "Geocentric latitude of the pad", -1.55, 1.55, initial.latitude_rad),
     row!(1, "initial.longitude", "rad", "Longitude of the pad", -7.0, 7.0, initial.longitude_rad),
-    row!(2, "initial.azimuth", "rad", "Launch azimuth from north towards east (start-frame x axis)", -7.0, 7.0, initial.azimuth_rad),
+    row!(
+        2,
+        "initial.azimuth",
+        "rad",
+        "Launch azimuth from north towards east (start-frame x axis)",
+        -7.0,
+        7.0,
+        initial.azimuth_rad
+    ),
     row!(3, "initial.altitude", "m", "Altitude at lift-off", 0.0, 1e5, initial.altitude_m),
-    row!(4, "initial.speed", "m/s", "Earth-relative speed along the axis at lift-off (must be > 0)", 1e-6, 1e4, initial.speed_m_s),
-    row!(5, "initial.pitch", "rad", "Start-frame pitch at lift-off (pi/2: vertical)", -FRAC_PI_2, FRAC_PI_2, initial.pitch_rad),
+    row!(
+        4,
+        "initial.speed",
+        "m/s",
+        "Earth-relative speed along the axis at lift-off (must be > 0)",
+        1e-6,
+        1e4,
+        initial.speed_m_s
+    ),
+    row!(
+        5,
+        "initial.pitch",
+        "rad",
+        "Start-frame pitch at lift-off (pi/2: vertical)",
+        -FRAC_PI_2,
+        FRAC_PI_2,
+        initial.pitch_rad
+    ),
     row!(6, "integration.max_step", "s", "Largest internal RK4 step", 1e-5, 1.0, max_step_s),
-    row!(7, "integration.track_regularisation_speed", "m/s", "Horizontal-speed scale of the track-angle regularisation at the vertical", 1e-9, 10.0, formulation.track_regularisation_speed_m_s),
-    row!(8, "integration.geographic_sync_pitch", "rad", "Geographic angles slaved to the attitude matrix above this |pitch|", 0.5, FRAC_PI_2, formulation.geographic_sync_above_pitch_rad),
-    row!(9, "vehicle.aero.reference_area", "m2", "Aerodynamic reference area S_ref", 1e-6, 1e3, vehicle.aero_reference_area_m2),
-    row!(10, "vehicle.aero.reference_length", "m", "Aerodynamic reference length L_ref", 1e-6, 1e3, vehicle.aero_reference_length_m),
-    row!(11, "vehicle.aero.moment_reference_x", "m", "Moment reference point, distance from the nose", -1e3, 1e3, vehicle.moment_reference_from_nose_m),
+    row!(
+        7,
+        "integration.track_regularisation_speed",
+        "m/s",
+        "Horizontal-speed scale of the track-angle regularisation at the vertical",
+        1e-9,
+        10.0,
+        formulation.track_regularisation_speed_m_s
+    ),
+    row!(
+        8,
+        "integration.geographic_sync_pitch",
+        "rad",
+        "Geographic angles slaved to the attitude matrix above this |pitch|",
+        0.5,
+        FRAC_PI_2,
+        formulation.geographic_sync_above_pitch_rad
+    ),
+    row!(
+        9,
+        "vehicle.aero.reference_area",
+        "m2",
+        "Aerodynamic reference area S_ref",
+        1e-6,
+        1e3,
+        vehicle.aero_reference_area_m2
+    ),
+    row!(
+        10,
+        "vehicle.aero.reference_length",
+        "m",
+        "Aerodynamic reference length L_ref",
+        1e-6,
+        1e3,
+        vehicle.aero_reference_length_m
+    ),
+    row!(
+        11,
+        "vehicle.aero.moment_reference_x",
+        "m",
+        "Moment reference point, distance from the nose",
+        -1e3,
+        1e3,
+        vehicle.moment_reference_from_nose_m
+    ),
     row!(12, "actuator.tau_roll", "s", "Roll RCS time constant tau_dl, relation (36)", 1e-4, 100.0, vehicle.tau_roll_s),
     row!(13, "actuator.tau_yaw", "s", "Yaw TVC time constant tau_dm, relation (36)", 1e-4, 100.0, vehicle.tau_yaw_s),
-    row!(14, "actuator.tau_pitch", "s", "Pitch TVC time constant tau_dn, relation (36)", 1e-4, 100.0, vehicle.tau_pitch_s),
-    row!(15, "actuator.roll_limit", "", "Limit of the equivalent roll deflection delta_l", 1e-9, 1e3, vehicle.roll_limit),
-    row!(16, "actuator.yaw_limit", "rad", "Limit of the yaw nozzle deflection delta_m", 1e-9, 1.5, vehicle.yaw_limit_rad),
-    row!(17, "actuator.pitch_limit", "rad", "Limit of the pitch nozzle deflection delta_n", 1e-9, 1.5, vehicle.pitch_limit_rad),
+    row!(
+        14,
+        "actuator.tau_pitch",
+        "s",
+        "Pitch TVC time constant tau_dn, relation (36)",
+        1e-4,
+        100.0,
+        vehicle.tau_pitch_s
+    ),
+    row!(
+        15,
+        "actuator.roll_limit",
+        "",
+        "Limit of the equivalent roll deflection delta_l",
+        1e-9,
+        1e3,
+        vehicle.roll_limit
+    ),
+    row!(
+        16,
+        "actuator.yaw_limit",
+        "rad",
+        "Limit of the yaw nozzle deflection delta_m",
+        1e-9,
+        1.5,
+        vehicle.yaw_limit_rad
+    ),
+    row!(
+        17,
+        "actuator.pitch_limit",
+        "rad",
+        "Limit of the pitch nozzle deflection delta_n",
+        1e-9,
+        1.5,
+        vehicle.pitch_limit_rad
+    ),
     row!(18, "rcs.thrust", "N", "Roll RCS thrust T_r, relation (12)", 0.0, 1e6, vehicle.rcs_thrust_n),
     row!(19, "rcs.arm", "m", "Roll RCS arm d, relation (12)", 0.0, 100.0, vehicle.rcs_arm_m),
-    row!(20, "integration.start_resync_yaw", "rad", "Start-frame angles re-initialised from the geographic ones above this |yaw|", 0.5, FRAC_PI_2, formulation.start_resync_above_yaw_rad),
-    row!(21, "integration.aero_resync_sideslip", "rad", "Aerodynamic angles re-initialised from the attitude above this |sideslip|", 0.5, FRAC_PI_2, formulation.aero_resync_above_sideslip_rad),
-    row!(22, "failure.tumbling_incidence", "rad", "Flight failure (Discard): |incidence| or |sideslip| above this under dynamic pressure", 0.0, PI, failure.tumbling_incidence_rad),
-    row!(23, "failure.tumbling_min_dynamic_pressure", "Pa", "Dynamic pressure above which a large incidence is a loss of control", 0.0, 1e7, failure.tumbling_min_dynamic_pressure_pa),
-    row!(24, "failure.reentry_altitude", "m", "Flight failure (Discard): altitude below this after the cut-off (0: no check)", 0.0, 1e6, failure.reentry_altitude_m),
+    row!(
+        20,
+        "integration.start_resync_yaw",
+        "rad",
+        "Start-frame angles re-initialised from the geographic ones above this |yaw|",
+        0.5,
+        FRAC_PI_2,
+        formulation.start_resync_above_yaw_rad
+    ),
+    row!(
+        21,
+        "integration.aero_resync_sideslip",
+        "rad",
+        "Aerodynamic angles re-initialised from the attitude above this |sideslip|",
+        0.5,
+        FRAC_PI_2,
+        formulation.aero_resync_above_sideslip_rad
+    ),
+    row!(
+        22,
+        "failure.tumbling_incidence",
+        "rad",
+        "Flight failure (Discard): |incidence| or |sideslip| above this under dynamic pressure",
+        0.0,
+        PI,
+        failure.tumbling_incidence_rad
+    ),
+    row!(
+        23,
+        "failure.tumbling_min_dynamic_pressure",
+        "Pa",
+        "Dynamic pressure above which a large incidence is a loss of control",
+        0.0,
+        1e7,
+        failure.tumbling_min_dynamic_pressure_pa
+    ),
+    row!(
+        24,
+        "failure.reentry_altitude",
+        "m",
+        "Flight failure (Discard): altitude below this after the cut-off (0: no check)",
+        0.0,
+        1e6,
+        failure.reentry_altitude_m
+    ),
 ];
 
 /// The row of value reference `r`, if it is a scalar Real parameter.

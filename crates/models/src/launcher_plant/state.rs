@@ -96,7 +96,12 @@ impl LauncherPlantFmu {
                 Plant::new(model.config())?
             };
             let state = StateVector::from_iterator(p.state.iter().copied());
-            plant.restore(p.time_s, state, Commands { u_l: p.commands[0], u_m: p.commands[1], u_n: p.commands[2] }, p.cut_off_at_s);
+            plant.restore(
+                p.time_s,
+                state,
+                Commands { u_l: p.commands[0], u_m: p.commands[1], u_n: p.commands[2] },
+                p.cut_off_at_s,
+            );
             model.plant = Some(plant);
         }
         *self = model;

@@ -21,25 +21,113 @@ pub(super) struct Column<T> {
 
 /// Columns of the mass table (value reference `MASS_TABLE + 5 row + column`).
 pub(super) const MASS_COLUMNS: [Column<MassPoint>; 5] = [
-    Column { name: "time", unit: "s", what: "time since lift-off", min: -1e9, max: 1e9, get: |m| m.t_s, set: |m, v| m.t_s = v },
-    Column { name: "mass", unit: "kg", what: "mass", min: -1e9, max: 1e9, get: |m| m.mass_kg, set: |m, v| m.mass_kg = v },
-    Column { name: "x_cg", unit: "m", what: "centre of mass, distance from the nose", min: -1e9, max: 1e9, get: |m| m.x_cg_from_nose_m, set: |m, v| m.x_cg_from_nose_m = v },
-    Column { name: "roll_inertia", unit: "kg.m2", what: "roll moment of inertia A", min: -1e9, max: 1e9, get: |m| m.roll_inertia_kg_m2, set: |m, v| m.roll_inertia_kg_m2 = v },
-    Column { name: "transverse_inertia", unit: "kg.m2", what: "transverse moment of inertia B = C", min: -1e9, max: 1e9, get: |m| m.transverse_inertia_kg_m2, set: |m, v| m.transverse_inertia_kg_m2 = v },
+    Column {
+        name: "time",
+        unit: "s",
+        what: "time since lift-off",
+        min: -1e9,
+        max: 1e9,
+        get: |m| m.t_s,
+        set: |m, v| m.t_s = v,
+    },
+    Column {
+        name: "mass",
+        unit: "kg",
+        what: "mass",
+        min: -1e9,
+        max: 1e9,
+        get: |m| m.mass_kg,
+        set: |m, v| m.mass_kg = v,
+    },
+    Column {
+        name: "x_cg",
+        unit: "m",
+        what: "centre of mass, distance from the nose",
+        min: -1e9,
+        max: 1e9,
+        get: |m| m.x_cg_from_nose_m,
+        set: |m, v| m.x_cg_from_nose_m = v,
+    },
+    Column {
+        name: "roll_inertia",
+        unit: "kg.m2",
+        what: "roll moment of inertia A",
+        min: -1e9,
+        max: 1e9,
+        get: |m| m.roll_inertia_kg_m2,
+        set: |m, v| m.roll_inertia_kg_m2 = v,
+    },
+    Column {
+        name: "transverse_inertia",
+        unit: "kg.m2",
+        what: "transverse moment of inertia B = C",
+        min: -1e9,
+        max: 1e9,
+        get: |m| m.transverse_inertia_kg_m2,
+        set: |m, v| m.transverse_inertia_kg_m2 = v,
+    },
 ];
 
 /// Columns of each stage's thrust table (value reference `+ 2 row + column`).
 pub(super) const THRUST_COLUMNS: [Column<ThrustPoint>; 2] = [
-    Column { name: "time", unit: "s", what: "time since lift-off", min: -1e9, max: 1e9, get: |p| p.t_s, set: |p, v| p.t_s = v },
-    Column { name: "thrust_vac", unit: "N", what: "vacuum thrust (Fig. 3)", min: -1e9, max: 1e9, get: |p| p.thrust_vac_n, set: |p, v| p.thrust_vac_n = v },
+    Column {
+        name: "time",
+        unit: "s",
+        what: "time since lift-off",
+        min: -1e9,
+        max: 1e9,
+        get: |p| p.t_s,
+        set: |p, v| p.t_s = v,
+    },
+    Column {
+        name: "thrust_vac",
+        unit: "N",
+        what: "vacuum thrust (Fig. 3)",
+        min: -1e9,
+        max: 1e9,
+        get: |p| p.thrust_vac_n,
+        set: |p, v| p.thrust_vac_n = v,
+    },
 ];
 
 /// Scalars of each stage (value reference `+ STAGE_SCALARS + j`).
 pub(super) const STAGE_SCALARS: [Column<StageBuffer>; 4] = [
-    Column { name: "nozzle_exit_area", unit: "m2", what: "nozzle exit area A_e (thrust loss p_a A_e)", min: 0.0, max: 100.0, get: |s| s.nozzle_exit_area_m2, set: |s, v| s.nozzle_exit_area_m2 = v },
-    Column { name: "nozzle_exit_x", unit: "m", what: "nozzle exit, distance from the nose (thrust arm)", min: -1e3, max: 1e3, get: |s| s.nozzle_exit_from_nose_m, set: |s, v| s.nozzle_exit_from_nose_m = v },
-    Column { name: "propellant", unit: "kg", what: "loaded propellant", min: 0.0, max: 1e7, get: |s| s.propellant_kg, set: |s, v| s.propellant_kg = v },
-    Column { name: "isp", unit: "s", what: "vacuum specific impulse", min: 1.0, max: 1e4, get: |s| s.isp_vac_s, set: |s, v| s.isp_vac_s = v },
+    Column {
+        name: "nozzle_exit_area",
+        unit: "m2",
+        what: "nozzle exit area A_e (thrust loss p_a A_e)",
+        min: 0.0,
+        max: 100.0,
+        get: |s| s.nozzle_exit_area_m2,
+        set: |s, v| s.nozzle_exit_area_m2 = v,
+    },
+    Column {
+        name: "nozzle_exit_x",
+        unit: "m",
+        what: "nozzle exit, distance from the nose (thrust arm)",
+        min: -1e3,
+        max: 1e3,
+        get: |s| s.nozzle_exit_from_nose_m,
+        set: |s, v| s.nozzle_exit_from_nose_m = v,
+    },
+    Column {
+        name: "propellant",
+        unit: "kg",
+        what: "loaded propellant",
+        min: 0.0,
+        max: 1e7,
+        get: |s| s.propellant_kg,
+        set: |s, v| s.propellant_kg = v,
+    },
+    Column {
+        name: "isp",
+        unit: "s",
+        what: "vacuum specific impulse",
+        min: 1.0,
+        max: 1e4,
+        get: |s| s.isp_vac_s,
+        set: |s, v| s.isp_vac_s = v,
+    },
 ];
 
 /// A cell of the vehicle tables (0-based indices).
@@ -98,7 +186,8 @@ impl Cell {
                 .chain((0..STAGE_SCALARS.len()).map(move |j| Cell::StageScalar { stage, j }))
         });
         let mach = (0..MAX_MACH_ROWS).map(|row| Cell::Mach { row });
-        let coef = (0..AERO_COEFFICIENTS.len()).flat_map(|c| (0..MAX_MACH_ROWS).map(move |row| Cell::Coefficient { c, row }));
+        let coef =
+            (0..AERO_COEFFICIENTS.len()).flat_map(|c| (0..MAX_MACH_ROWS).map(move |row| Cell::Coefficient { c, row }));
         mass.chain(stages).chain(mach).chain(coef)
     }
 
@@ -107,7 +196,13 @@ impl Cell {
         match self {
             Cell::Mass { row, col } => {
                 let c = &MASS_COLUMNS[col];
-                (format!("vehicle.mass_table[{}].{}", row + 1, c.name), c.unit, format!("Mass table row {}: {} (Fig. 2)", row + 1, c.what), c.min, c.max)
+                (
+                    format!("vehicle.mass_table[{}].{}", row + 1, c.name),
+                    c.unit,
+                    format!("Mass table row {}: {} (Fig. 2)", row + 1, c.what),
+                    c.min,
+                    c.max,
+                )
             }
             Cell::Thrust { stage, row, col } => {
                 let c = &THRUST_COLUMNS[col];
@@ -121,15 +216,29 @@ impl Cell {
             }
             Cell::StageScalar { stage, j } => {
                 let c = &STAGE_SCALARS[j];
-                (format!("vehicle.stage[{}].{}", stage + 1, c.name), c.unit, format!("Stage {}: {}", stage + 1, c.what), c.min, c.max)
+                (
+                    format!("vehicle.stage[{}].{}", stage + 1, c.name),
+                    c.unit,
+                    format!("Stage {}: {}", stage + 1, c.what),
+                    c.min,
+                    c.max,
+                )
             }
-            Cell::Mach { row } => {
-                (format!("vehicle.aero.mach[{}]", row + 1), "1", format!("Aerodynamic tables: Mach breakpoint {}", row + 1), 0.0, 1e3)
-            }
+            Cell::Mach { row } => (
+                format!("vehicle.aero.mach[{}]", row + 1),
+                "1",
+                format!("Aerodynamic tables: Mach breakpoint {}", row + 1),
+                0.0,
+                1e3,
+            ),
             Cell::Coefficient { c, row } => (
                 format!("vehicle.aero.{}[{}]", AERO_COEFFICIENTS[c], row + 1),
                 "1",
-                format!("Relation (10) coefficient {} at Mach breakpoint {} (body axes, about the moment reference point)", AERO_COEFFICIENTS[c], row + 1),
+                format!(
+                    "Relation (10) coefficient {} at Mach breakpoint {} (body axes, about the moment reference point)",
+                    AERO_COEFFICIENTS[c],
+                    row + 1
+                ),
                 -1e9,
                 1e9,
             ),
@@ -192,7 +301,12 @@ pub fn fmi_name_of_vehicle_path(path: &str) -> String {
                     return Some(format!("vehicle.stage[{}].thrust_table.rows", k + 1));
                 }
                 let (_, i, f) = split_index(t)?;
-                return Some(format!("vehicle.stage[{}].thrust_table[{}].{}", k + 1, i + 1, field(f.strip_prefix('.')?)?));
+                return Some(format!(
+                    "vehicle.stage[{}].thrust_table[{}].{}",
+                    k + 1,
+                    i + 1,
+                    field(f.strip_prefix('.')?)?
+                ));
             }
             return Some(format!("vehicle.stage[{}].{}", k + 1, field(tail)?));
         }
