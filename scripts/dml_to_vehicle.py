@@ -141,7 +141,10 @@ def convert(path, moment_reference=None, reference_length_m=None, reference_span
         if alpha and beta and math_el is not None and _math_is_alpha_total(math_el, alpha, beta):
             inputs[vid] = "alpha_total_deg"
 
-    breakpoints = {b.get("bpID"): _numbers(b.find("d:bpVals", NS).text, f"breakpointDef {b.get('bpID')}") for b in root.findall(".//d:breakpointDef", NS)}
+    breakpoints = {
+        b.get("bpID"): _numbers(b.find("d:bpVals", NS).text, f"breakpointDef {b.get('bpID')}")
+        for b in root.findall(".//d:breakpointDef", NS)
+    }
 
     # Tables by output variable.
     tables = {}
@@ -153,7 +156,9 @@ def convert(path, moment_reference=None, reference_length_m=None, reference_span
             if ref.get("varID") not in inputs:
                 raise DmlError(f"function {fname}: input '{ref.get('varID')}' is not alpha, beta, alphaT or Mach")
             if ref.get("extrapolate", "neither") != "neither":
-                raise DmlError(f"function {fname}: extrapolate='{ref.get('extrapolate')}' (only 'neither', clamping, is read)")
+                raise DmlError(
+                    f"function {fname}: extrapolate='{ref.get('extrapolate')}' (only 'neither', clamping, is read)"
+                )
             interp = ref.get("interpolate", "linear")
             if interp != "linear":
                 raise DmlError(f"function {fname}: interpolate='{interp}' (only linear is read)")
@@ -173,7 +178,7 @@ def convert(path, moment_reference=None, reference_length_m=None, reference_span
             n0, n1 = len(bps[0]), len(bps[1])
             if len(data) != n0 * n1:
                 raise DmlError(f"function {fname}: {len(data)} values for {n0} x {n1} breakpoints")
-            rows = [data[i * n1:(i + 1) * n1] for i in range(n0)]
+            rows = [data[i * n1 : (i + 1) * n1] for i in range(n0)]
             tables[dep] = {"table2": {"inputs": names, "breakpoints": bps, "values": rows}}
         else:
             raise DmlError(f"function {fname}: {len(bps)} inputs (1 or 2 are read)")

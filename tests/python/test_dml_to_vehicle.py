@@ -72,7 +72,10 @@ def test_twostage_tables_are_the_xml_values():
     assert cm["breakpoints"] == [-20.0, 0.0, 20.0] and cm["values"] == [0.6, 0.0, -0.6]
     assert cn["input"] == "beta_deg" and cn["values"] == data_table(text, "YawingMomentCoefficient_fcn")
     assert m["moments"]["cl"] == {"constant": 0.0}
-    assert m["moment_reference"] == [{"from_stage": 1, "x_from_nose_m": 16.91879}, {"from_stage": 2, "x_from_nose_m": 4.79798}]
+    assert m["moment_reference"] == [
+        {"from_stage": 1, "x_from_nose_m": 16.91879},
+        {"from_stage": 2, "x_from_nose_m": 4.79798},
+    ]
 
 
 def test_base_vehicle_gets_the_model(tmp_path):
@@ -83,7 +86,9 @@ def test_base_vehicle_gets_the_model(tmp_path):
     base = json.loads((ROOT / "resources" / "reference_vehicle.json").read_text())
     assert v["aero_model"]["forces"]["wind"]["cd"] == {"constant": 0.1}
     assert v["name"] == "Example cannonball aerodynamic model"
-    assert {k: x for k, x in v.items() if k not in ("aero_model", "name")} == {k: x for k, x in base.items() if k != "name"}
+    assert {k: x for k, x in v.items() if k not in ("aero_model", "name")} == {
+        k: x for k, x in base.items() if k != "name"
+    }
 
 
 def test_a_model_outside_the_subset_is_refused(tmp_path):

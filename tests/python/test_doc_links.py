@@ -187,8 +187,7 @@ def test_github_slugs():
         "Sampling rate and coupling": "sampling-rate-and-coupling",
         "Robustness: what is guaranteed and how it is tested": "robustness-what-is-guaranteed-and-how-it-is-tested",
         "Dispersion campaigns (Monte Carlo and sweeps)": "dispersion-campaigns-monte-carlo-and-sweeps",
-        "libcosim (Open Simulation Platform; `pip install libcosimpy==0.0.6`, ships its native library)":
-            "libcosim-open-simulation-platform-pip-install-libcosimpy006-ships-its-native-library",
+        "libcosim (Open Simulation Platform; `pip install libcosimpy==0.0.6`, ships its native library)": "libcosim-open-simulation-platform-pip-install-libcosimpy006-ships-its-native-library",
         "Engines: fmpy and rust": "engines-fmpy-and-rust",
         "fmpy's SSP runner (Jacobi, so at 10 ms)": "fmpys-ssp-runner-jacobi-so-at-10-ms",
         "`v_ned_m_s` and **bold** [a link](x.md)": "v_ned_m_s-and-bold-a-link",
@@ -211,18 +210,24 @@ def test_the_checker_reports_broken_links_and_anchors():
             "[outside](../shared/paper.md)\n"
             "[url](https://example.org/x) `[in code](nowhere.md)`\n"
             "```\n[in a block](nowhere.md)\n```\n"
-            "<img src=\"docs/img/gone.png\">\n"
+            '<img src="docs/img/gone.png">\n'
             "[ref]: docs/gone.md\n"
-            "# Top\n"),
+            "# Top\n"
+        ),
         "docs/a.md": "# A\n\n## Second part\n\n[up](../README.md#top) [dir](img) [bad up](../README.md#nope)\n",
     }
     tracked = ["README.md", "docs/a.md", "docs/img/x.png"]
     problems = check_links(texts, tracked)
     joined = "\n".join(problems)
     assert len(problems) == 6, joined
-    for needle in ("README.md:2: (docs/missing.md)", "README.md:3: (docs/a.md#no-such-heading)",
-                   "README.md:4: (../shared/paper.md) leaves the repository", "README.md:9: (docs/img/gone.png)",
-                   "README.md:10: (docs/gone.md)", "docs/a.md:5: (../README.md#nope)"):
+    for needle in (
+        "README.md:2: (docs/missing.md)",
+        "README.md:3: (docs/a.md#no-such-heading)",
+        "README.md:4: (../shared/paper.md) leaves the repository",
+        "README.md:9: (docs/img/gone.png)",
+        "README.md:10: (docs/gone.md)",
+        "docs/a.md:5: (../README.md#nope)",
+    ):
         assert needle in joined, (needle, joined)
     # The same files with the broken links removed pass.
     texts["README.md"] = "\n".join(texts["README.md"].split("\n")[:1] + ["# Top", ""])
