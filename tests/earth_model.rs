@@ -148,7 +148,9 @@ fn the_plant_flies_in_the_air_above_the_ellipsoid() {
 /// spoiled one at a time is refused with the field's name.
 #[test]
 fn a_bad_earth_constant_is_refused_by_name() {
-    let spoil: [(&str, fn(&mut EarthModel)); 5] = [
+    /// A variable's name and a change that makes it invalid.
+    type Spoil = (&'static str, fn(&mut EarthModel));
+    let spoil: [Spoil; 5] = [
         ("earth.gm", |e| e.gm_m3_s2 = -1.0),
         ("earth.j2", |e| e.j2 = f64::NAN),
         ("earth.equatorial_radius", |e| e.equatorial_radius_m = 0.0),

@@ -77,7 +77,9 @@ fn at_rest_the_angles_are_the_bodys_and_the_first_step_flies() {
 #[test]
 fn a_bad_general_state_is_refused_by_name() {
     let good = GeneralInitialState::at_rest(0.1, 0.2, 10.0, [0.0, 0.5, 0.0]);
-    let cases: [(&str, fn(&mut GeneralInitialState)); 6] = [
+    /// A variable's name and a change that makes it invalid.
+    type Spoil = (&'static str, fn(&mut GeneralInitialState));
+    let cases: [Spoil; 6] = [
         ("general_initial.geodetic_latitude", |g| g.geodetic_latitude_rad = 89.5f64.to_radians()),
         ("general_initial.geodetic_latitude", |g| g.geodetic_latitude_rad = f64::NAN),
         ("general_initial.altitude", |g| g.altitude_m = -1.0),

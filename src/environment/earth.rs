@@ -246,7 +246,9 @@ mod tests {
     #[test]
     fn the_reference_validates_and_every_field_is_checked_by_name() {
         assert_eq!(EarthModel::reference().validate(), Ok(()));
-        let bad: [(&str, fn(&mut EarthModel)); 10] = [
+        /// A variable's name and a change that makes it invalid.
+        type Spoil = (&'static str, fn(&mut EarthModel));
+        let bad: [Spoil; 10] = [
             ("earth.gm", |e| e.gm_m3_s2 = 0.0),
             ("earth.gm", |e| e.gm_m3_s2 = f64::NAN),
             ("earth.j2", |e| e.j2 = -1e-3),

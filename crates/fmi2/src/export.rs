@@ -447,13 +447,11 @@ fn settable_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, kind: VarKind) -> 
     }
 }
 
-/// The message of a value the model refused, with the variable's name.
-#[cold]
-#[inline(never)]
 /// The log line of a refused value: the variable's name once, then the reason (a model's
 /// error that starts with the same name, as [`crate::params::ParamError`] does, loses that
 /// prefix), e.g. `initial.pitch (vr 305): 2 is outside its range [-1.57, 1.57]`.
 #[cold]
+#[inline(never)]
 fn value_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, e: ModelError) -> Fail {
     let name = inst.index_of(vr).map_or("?", |i| inst.vars[i].name.as_ref());
     let text = e.to_string();
