@@ -51,7 +51,7 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="altitude" valueReference="100" description="Altitude above the equatorial radius" causality="output" variability="continuous">
+    <ScalarVariable name="altitude" valueReference="100" description="Height above the WGS-84 ellipsoid (geometric; the atmosphere&apos;s altitude)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 3 -->

@@ -77,14 +77,38 @@ pub const REAL_INPUTS: [(&str, &str, &str); 18] = [
 /// about the attitude loop).
 pub const THRUST_INPUT: (&str, &str, &str) = ("thrust", "N", "Main-engine thrust (zero: coast)");
 
-/// Real outputs: name, unit, description.
-pub const REAL_OUTPUTS: [(&str, &str, &str); 6] = [
-    ("command.u_l", "1", "Roll command u_l"),
-    ("command.u_m", "rad", "Yaw-channel command u_m"),
-    ("command.u_n", "rad", "Pitch-channel command u_n"),
-    ("guidance.desired.roll", "rad", "Desired roll of the active angle set"),
-    ("guidance.desired.yaw", "rad", "Desired yaw of the active angle set"),
-    ("guidance.desired.pitch", "rad", "Desired pitch of the active angle set (Fig. 5 'Ted')"),
+/// One Real output: its FMI name, unit, description and how to read it off the sample in
+/// force. The row's index i is its place in the output block and its value reference 200 + i.
+pub struct OutputRow {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub value: fn(&ControllerOutputs) -> f64,
+}
+
+/// The Real outputs, value reference 200 + index.
+pub const REAL_OUTPUTS: [OutputRow; 6] = [
+    OutputRow { name: "command.u_l", unit: "1", description: "Roll command u_l", value: |o| o.commands.u_l },
+    OutputRow { name: "command.u_m", unit: "rad", description: "Yaw-channel command u_m", value: |o| o.commands.u_m },
+    OutputRow { name: "command.u_n", unit: "rad", description: "Pitch-channel command u_n", value: |o| o.commands.u_n },
+    OutputRow {
+        name: "guidance.desired.roll",
+        unit: "rad",
+        description: "Desired roll of the active angle set",
+        value: |o| o.desired.roll_rad,
+    },
+    OutputRow {
+        name: "guidance.desired.yaw",
+        unit: "rad",
+        description: "Desired yaw of the active angle set",
+        value: |o| o.desired.yaw_rad,
+    },
+    OutputRow {
+        name: "guidance.desired.pitch",
+        unit: "rad",
+        description: "Desired pitch of the active angle set (Fig. 5 'Ted')",
+        value: |o| o.desired.pitch_rad,
+    },
 ];
 
 /// The Real parameters: one row each (name, value reference, unit, description, range and
@@ -319,15 +343,7 @@ impl AttitudeControllerFmu {
     }
 
     fn output_value(&self, i: usize) -> f64 {
-        let o = &self.controller.outputs;
-        match i {
-            0 => o.commands.u_l,
-            1 => o.commands.u_m,
-            2 => o.commands.u_n,
-            3 => o.desired.roll_rad,
-            4 => o.desired.yaw_rad,
-            _ => o.desired.pitch_rad,
-        }
+        (REAL_OUTPUTS[i].value)(&self.controller.outputs)
     }
 
     /// The controller (for tests).
@@ -413,7 +429,7 @@ impl FmiModel for AttitudeControllerFmu {
         v.push(Variable::integer("stage", vr::STAGE).input().start_integer(1).description("Stage the vehicle is on"));
         // Direct feedthrough (module doc): every output depends on every input.
         let all_inputs: Vec<u32> = (0..=REAL_INPUTS.len() as u32).map(|i| vr::INPUT + i).chain([vr::STAGE]).collect();
-        for (i, (name, unit, desc)) in REAL_OUTPUTS.iter().enumerate() {
+        for (i, OutputRow { name, unit, description: desc, .. }) in REAL_OUTPUTS.iter().enumerate() {
             let mut var = Variable::real(*name, vr::OUTPUT + i as u32).output(&all_inputs).description(*desc);
             if *unit != "1" {
                 var = var.unit(unit);

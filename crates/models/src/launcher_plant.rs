@@ -179,10 +179,10 @@ impl FmiModel for LauncherPlantFmu {
         let defaults = Self::fresh(None);
         let mut v = Vec::with_capacity(700);
         v.push(Variable::real("time", vr::TIME).independent().unit("s").description("Mission time since lift-off"));
-        for (i, (name, unit, desc)) in OUTPUTS.iter().enumerate() {
-            let mut var = Variable::real(*name, vr::OUTPUT + i as u32).output(&[]).description(*desc);
-            if *unit != "1" {
-                var = var.unit(unit);
+        for (i, row) in OUTPUTS.iter().enumerate() {
+            let mut var = Variable::real(row.name, vr::OUTPUT + i as u32).output(&[]).description(row.description);
+            if row.unit != "1" {
+                var = var.unit(row.unit);
             }
             v.push(var);
         }
@@ -673,7 +673,7 @@ mod tests {
         };
         let block = m.out.unwrap();
         let mut distinct = std::collections::BTreeSet::new();
-        for (i, (name, _, _)) in super::OUTPUTS.iter().enumerate() {
+        for (i, name) in super::OUTPUTS.iter().map(|row| row.name).enumerate() {
             assert_eq!(block[i].to_bits(), by_name(name).to_bits(), "output {i} {name}");
             assert_eq!(m.get_real(super::vr::OUTPUT + i as u32).unwrap().to_bits(), block[i].to_bits(), "{name}");
             distinct.insert(block[i].to_bits());

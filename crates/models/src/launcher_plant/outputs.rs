@@ -4,51 +4,79 @@
 
 use super::*;
 
-/// Real outputs: name, unit, description. Value reference 100 + index.
-pub const OUTPUTS: [(&str, &str, &str); 39] = [
-    ("altitude", "m", "Altitude above the equatorial radius"),
-    ("speed", "m/s", "Earth-relative speed V"),
-    ("mach", "1", "Mach number"),
-    ("dynamic_pressure", "Pa", "Dynamic pressure"),
-    ("mass", "kg", "Vehicle mass"),
-    ("climb_angle", "rad", "Climb angle gamma (Fig. 5 'ga')"),
+/// One Real output: its FMI name, unit, description and how to read it off the running
+/// plant. The row's index i is its place in the output block and its value reference
+/// `100 + i`; the variables, the output block and the docs all come from [`OUTPUTS`].
+pub struct OutputRow {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub description: &'static str,
+    pub value: fn(&Plant) -> f64,
+}
+
+/// Declares the Real outputs once, as rows `{ name, unit, description, |plant| value }`, and
+/// makes from them both [`OUTPUTS`] (the variables, the docs) and [`write_outputs`], which
+/// evaluates the same value expressions inline (no call through the rows' function pointers
+/// on the stepping path).
+macro_rules! output_table {
+    ($({ $name:literal, $unit:literal, $desc:literal, |$p:ident| $value:expr }),* $(,)?) => {
+        /// The Real outputs, value reference 100 + index.
+        pub const OUTPUTS: [OutputRow; [$($name),*].len()] =
+            [$(OutputRow { name: $name, unit: $unit, description: $desc, value: |$p| $value }),*];
+
+        /// Writes the Real outputs of a plant into `out` in [`OUTPUTS`] order.
+        #[inline]
+        pub(super) fn write_outputs(plant: &Plant, out: &mut [f64; OUTPUTS.len()]) {
+            let mut slots = out.iter_mut();
+            $(*slots.next().expect("one slot per row") = { let $p = plant; $value };)*
+        }
+    };
+}
+
+output_table! {
+    { "altitude", "m", "Height above the WGS-84 ellipsoid (geometric; the atmosphere's altitude)", |p| p.outputs().altitude_m },
+    { "speed", "m/s", "Earth-relative speed V", |p| p.outputs().state.speed_m_s },
+    { "mach", "1", "Mach number", |p| p.outputs().mach },
+    { "dynamic_pressure", "Pa", "Dynamic pressure", |p| p.outputs().dynamic_pressure_pa },
+    { "mass", "kg", "Vehicle mass", |p| p.outputs().mass_kg },
+    { "climb_angle", "rad", "Climb angle gamma (Fig. 5 'ga')", |p| p.outputs().state.climb_gamma_rad },
     // The 19 values the AttitudeController reads, in the order of its inputs (vr 106-124):
     // a master passes them to the controller as one consecutive block, as read.
-    ("attitude.start.roll", "rad", "Start-frame roll phi, relation (13) (Fig. 7 'fi')"),
-    ("attitude.start.yaw", "rad", "Start-frame yaw psi, relation (13) (Fig. 6 'ps')"),
-    ("attitude.start.pitch", "rad", "Start-frame pitch theta, relation (13) (Fig. 5 'Te')"),
-    ("attitude.geographic.roll", "rad", "Geographic roll phi_g, relation (19)"),
-    ("attitude.geographic.yaw", "rad", "Geographic yaw (heading) psi_g, positive towards west, relation (19)"),
-    ("attitude.geographic.pitch", "rad", "Geographic pitch theta_g above the horizon, relation (19)"),
-    ("rates.p", "rad/s", "Roll rate p (inertial, body axes) (Fig. 7 'p')"),
-    ("rates.q", "rad/s", "Body rate q about y (yaw channel)"),
-    ("rates.r", "rad/s", "Body rate r about z (pitch channel)"),
-    ("aero.alpha", "rad", "Incidence alpha, relation (24) (Fig. 5 'alfa')"),
-    ("aero.beta", "rad", "Sideslip beta*, relation (24) (Fig. 6 'beta')"),
-    ("actuator.delta_l", "1", "Equivalent roll RCS deflection delta_l (Fig. 7 'dl')"),
-    ("actuator.delta_m", "rad", "Yaw-channel thrust deflection delta_m (Fig. 6 'dm')"),
-    ("actuator.delta_n", "rad", "Pitch-channel thrust deflection delta_n (Fig. 5 'dn')"),
-    ("orbit.eccentricity", "1", "Osculating eccentricity"),
-    ("orbit.inclination", "rad", "Osculating inclination"),
-    ("orbit.eccentric_anomaly", "rad", "Osculating eccentric anomaly (psi of relations 31-32)"),
-    ("track_angle", "rad", "Track angle chi, positive from north towards west (Fig. 6 'hi')"),
-    ("thrust", "N", "Main-engine thrust after the ambient-pressure correction"),
+    { "attitude.start.roll", "rad", "Start-frame roll phi, relation (13) (Fig. 7 'fi')", |p| p.outputs().state.start.roll_phi_rad },
+    { "attitude.start.yaw", "rad", "Start-frame yaw psi, relation (13) (Fig. 6 'ps')", |p| p.outputs().state.start.yaw_psi_rad },
+    { "attitude.start.pitch", "rad", "Start-frame pitch theta, relation (13) (Fig. 5 'Te')", |p| p.outputs().state.start.pitch_theta_rad },
+    { "attitude.geographic.roll", "rad", "Geographic roll phi_g, relation (19)", |p| p.outputs().state.geographic.roll_phi_g_rad },
+    { "attitude.geographic.yaw", "rad", "Geographic yaw (heading) psi_g, positive towards west, relation (19)", |p| p.outputs().state.geographic.yaw_psi_g_rad },
+    { "attitude.geographic.pitch", "rad", "Geographic pitch theta_g above the horizon, relation (19)", |p| p.outputs().state.geographic.pitch_theta_g_rad },
+    { "rates.p", "rad/s", "Roll rate p (inertial, body axes) (Fig. 7 'p')", |p| p.outputs().state.body_rate_rad_s.x },
+    { "rates.q", "rad/s", "Body rate q about y (yaw channel)", |p| p.outputs().state.body_rate_rad_s.y },
+    { "rates.r", "rad/s", "Body rate r about z (pitch channel)", |p| p.outputs().state.body_rate_rad_s.z },
+    { "aero.alpha", "rad", "Incidence alpha, relation (24) (Fig. 5 'alfa')", |p| p.outputs().state.aero.incidence_alpha_rad },
+    { "aero.beta", "rad", "Sideslip beta*, relation (24) (Fig. 6 'beta')", |p| p.outputs().state.aero.sideslip_beta_rad },
+    { "actuator.delta_l", "1", "Equivalent roll RCS deflection delta_l (Fig. 7 'dl')", |p| p.outputs().state.deflections.roll },
+    { "actuator.delta_m", "rad", "Yaw-channel thrust deflection delta_m (Fig. 6 'dm')", |p| p.outputs().state.deflections.yaw_m_rad },
+    { "actuator.delta_n", "rad", "Pitch-channel thrust deflection delta_n (Fig. 5 'dn')", |p| p.outputs().state.deflections.pitch_n_rad },
+    { "orbit.eccentricity", "1", "Osculating eccentricity", |p| p.outputs().orbit.eccentricity },
+    { "orbit.inclination", "rad", "Osculating inclination", |p| p.outputs().orbit.inclination_rad },
+    { "orbit.eccentric_anomaly", "rad", "Osculating eccentric anomaly (psi of relations 31-32)", |p| p.outputs().orbit.eccentric_anomaly_rad },
+    { "track_angle", "rad", "Track angle chi, positive from north towards west (Fig. 6 'hi')", |p| p.outputs().state.track_chi_rad },
+    { "thrust", "N", "Main-engine thrust after the ambient-pressure correction", |p| p.outputs().thrust_n },
     // The others.
-    ("aero.bank", "rad", "Aerodynamic bank angle mu, relation (24)"),
-    ("orbit.semi_major_axis", "m", "Osculating semi-major axis"),
-    ("orbit.perigee_altitude", "m", "Osculating perigee altitude above the equatorial radius"),
-    ("orbit.apogee_altitude", "m", "Osculating apogee altitude above the equatorial radius (1e30 for an open orbit)"),
-    ("latitude", "rad", "Geocentric latitude"),
-    ("longitude", "rad", "Earth-fixed longitude"),
-    ("propellant_remaining", "kg", "Propellant left in the stage the vehicle is on"),
-    ("axial_acceleration", "m/s2", "Non-gravitational acceleration along the body axis"),
-    ("position_eci.x", "m", "Inertial position, x"),
-    ("position_eci.y", "m", "Inertial position, y"),
-    ("position_eci.z", "m", "Inertial position, z (Earth's axis)"),
-    ("velocity_eci.x", "m/s", "Inertial velocity, x"),
-    ("velocity_eci.y", "m/s", "Inertial velocity, y"),
-    ("velocity_eci.z", "m/s", "Inertial velocity, z"),
-];
+    { "aero.bank", "rad", "Aerodynamic bank angle mu, relation (24)", |p| p.outputs().state.aero.bank_mu_rad },
+    { "orbit.semi_major_axis", "m", "Osculating semi-major axis", |p| p.outputs().orbit.semi_major_axis_m },
+    { "orbit.perigee_altitude", "m", "Osculating perigee altitude above the equatorial radius", |p| p.outputs().orbit.perigee_altitude_m },
+    { "orbit.apogee_altitude", "m", "Osculating apogee altitude above the equatorial radius (1e30 for an open orbit)", |p| p.outputs().orbit.apogee_altitude_m.min(1e30) },
+    { "latitude", "rad", "Geocentric latitude", |p| p.outputs().state.latitude_rad },
+    { "longitude", "rad", "Earth-fixed longitude", |p| p.outputs().state.longitude_rad },
+    { "propellant_remaining", "kg", "Propellant left in the stage the vehicle is on", |p| p.propellant_remaining_kg() },
+    { "axial_acceleration", "m/s2", "Non-gravitational acceleration along the body axis", |p| p.outputs().axial_acceleration_m_s2 },
+    { "position_eci.x", "m", "Inertial position, x", |p| p.outputs().position_eci_m.x },
+    { "position_eci.y", "m", "Inertial position, y", |p| p.outputs().position_eci_m.y },
+    { "position_eci.z", "m", "Inertial position, z (Earth's axis)", |p| p.outputs().position_eci_m.z },
+    { "velocity_eci.x", "m/s", "Inertial velocity, x", |p| p.outputs().velocity_eci_m_s.x },
+    { "velocity_eci.y", "m/s", "Inertial velocity, y", |p| p.outputs().velocity_eci_m_s.y },
+    { "velocity_eci.z", "m/s", "Inertial velocity, z", |p| p.outputs().velocity_eci_m_s.z },
+}
 
 impl LauncherPlantFmu {
     pub(super) fn output(&self, i: usize) -> f64 {
@@ -95,52 +123,6 @@ pub(super) fn outputs_of(plant: &Plant) -> [f64; OUTPUTS.len()] {
     let mut out = [0.0; OUTPUTS.len()];
     write_outputs(plant, &mut out);
     out
-}
-
-/// Writes the Real outputs of a plant into `out` in [`OUTPUTS`] order.
-#[inline]
-pub(super) fn write_outputs(plant: &Plant, out: &mut [f64; OUTPUTS.len()]) {
-    let o = plant.outputs();
-    let s = &o.state;
-    out[0] = o.altitude_m;
-    out[1] = s.speed_m_s;
-    out[2] = o.mach;
-    out[3] = o.dynamic_pressure_pa;
-    out[4] = o.mass_kg;
-    out[5] = s.climb_gamma_rad;
-    out[6] = s.start.roll_phi_rad;
-    out[7] = s.start.yaw_psi_rad;
-    out[8] = s.start.pitch_theta_rad;
-    out[9] = s.geographic.roll_phi_g_rad;
-    out[10] = s.geographic.yaw_psi_g_rad;
-    out[11] = s.geographic.pitch_theta_g_rad;
-    out[12] = s.body_rate_rad_s.x;
-    out[13] = s.body_rate_rad_s.y;
-    out[14] = s.body_rate_rad_s.z;
-    out[15] = s.aero.incidence_alpha_rad;
-    out[16] = s.aero.sideslip_beta_rad;
-    out[17] = s.deflections.roll;
-    out[18] = s.deflections.yaw_m_rad;
-    out[19] = s.deflections.pitch_n_rad;
-    out[20] = o.orbit.eccentricity;
-    out[21] = o.orbit.inclination_rad;
-    out[22] = o.orbit.eccentric_anomaly_rad;
-    out[23] = s.track_chi_rad;
-    out[24] = o.thrust_n;
-    out[25] = s.aero.bank_mu_rad;
-    out[26] = o.orbit.semi_major_axis_m;
-    out[27] = o.orbit.perigee_altitude_m;
-    out[28] = o.orbit.apogee_altitude_m.min(1e30);
-    out[29] = s.latitude_rad;
-    out[30] = s.longitude_rad;
-    out[31] = plant.propellant_remaining_kg();
-    out[32] = o.axial_acceleration_m_s2;
-    out[33] = o.position_eci_m.x;
-    out[34] = o.position_eci_m.y;
-    out[35] = o.position_eci_m.z;
-    out[36] = o.velocity_eci_m_s.x;
-    out[37] = o.velocity_eci_m_s.y;
-    out[38] = o.velocity_eci_m_s.z;
 }
 
 /// Real output `i` ([`OUTPUTS`] order) of a plant (NaN beyond the table).
