@@ -454,9 +454,14 @@ fn settable_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, kind: VarKind) -> 
 #[inline(never)]
 fn value_failure<M: FmiModel>(inst: &Instance<M>, vr: u32, e: ModelError) -> Fail {
     let name = inst.index_of(vr).map_or("?", |i| inst.vars[i].name.as_ref());
-    let text = e.to_string();
-    let reason = text.strip_prefix(name).and_then(|r| r.strip_prefix(": ")).unwrap_or(&text);
-    Fail::Error(format!("{name} (vr {vr}): {reason}"))
+    Fail::Error(refusal_line(name, vr, &e.to_string()))
+}
+
+/// `name (vr N): reason`, with a leading `name: ` of `text` dropped (the name once).
+#[cold]
+fn refusal_line(name: &str, vr: u32, text: &str) -> String {
+    let reason = text.strip_prefix(name).and_then(|r| r.strip_prefix(": ")).unwrap_or(text);
+    format!("{name} (vr {vr}): {reason}")
 }
 
 macro_rules! getter {
@@ -655,7 +660,7 @@ pub unsafe fn fmi2_get_string<M: FmiModel>(
             let mut strings = Vec::with_capacity(nvr);
             for &r in vrs {
                 let v = inst.variable(r, VarKind::String)?;
-                let s = inst.model.get_string(r).map_err(|e| format!("{} (vr {r}): {e}", v.name))?;
+                let s = inst.model.get_string(r).map_err(|e| refusal_line(&v.name, r, &e.to_string()))?;
                 strings.push(sanitized_cstring(s));
             }
             for (o, s) in out.iter_mut().zip(&strings) {
@@ -808,8 +813,8 @@ pub unsafe fn fmi2_set_string<M: FmiModel>(
                 let v = inst.variable(r, VarKind::String)?;
                 inst.check_settable(v)?;
                 let name = v.name.clone();
-                let s = str_in(p, "value[]").map_err(|e| format!("{name} (vr {r}): {e}"))?;
-                inst.model.set_string(r, s).map_err(|e| format!("{name} (vr {r}): {e}"))?;
+                let s = str_in(p, "value[]").map_err(|e| refusal_line(&name, r, &e.to_string()))?;
+                inst.model.set_string(r, s).map_err(|e| refusal_line(&name, r, &e.to_string()))?;
             }
             status_of(fmi2OK)
         })
