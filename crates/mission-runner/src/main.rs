@@ -21,8 +21,9 @@ use mission_runner::report::{extremes_text, summary_json, RunInfo, FINAL_OUTPUTS
 /// Flies the reference mission: couples the LauncherPlant and AttitudeController FMUs
 /// (FMI 2.0 Co-Simulation, through their C API) with a fixed-step master.
 #[derive(Parser, Debug)]
-// allow_negative_numbers: `--bias-u-n -1e-3` is a value (the campaign passes negative biases),
-// and `--step -1` is refused as a value, not as an unknown option.
+// allow_negative_numbers: `--step -1` is refused as a value, not as an unknown option. The
+// bias options also allow hyphen values: the negative-number rule alone took Python's repr of
+// a small negative bias ("-9.87e-05", as the campaign passes it) for the short option -9.
 #[command(name = "mission-runner", allow_negative_numbers = true, group(ArgGroup::new("bias").multiple(true).args(["bias_u_m", "bias_u_n"])))]
 struct Args {
     /// LauncherPlant FMU (.fmu file or extracted directory)
@@ -55,10 +56,10 @@ struct Args {
     sets: Vec<(String, String)>,
     /// Add a constant bias to the plant's command.u_m input (from the controller's output)
     /// [default: none]; with --bias-u-n: a thrust misalignment
-    #[arg(long, value_name = "RAD", value_parser = finite)]
+    #[arg(long, value_name = "RAD", value_parser = finite, allow_hyphen_values = true)]
     bias_u_m: Option<f64>,
     /// The same for command.u_n [default: none]
-    #[arg(long, value_name = "RAD", value_parser = finite)]
+    #[arg(long, value_name = "RAD", value_parser = finite, allow_hyphen_values = true)]
     bias_u_n: Option<f64>,
     /// Apply the bias only while the plant's stage output is in LIST, e.g. 1,2,3
     /// [default: all stages]
@@ -507,6 +508,10 @@ mod tests {
         assert_eq!(o.bias, Some(CommandBias { u_m: 1e-3, u_n: 0.0, stages: Some(vec![2, 3]) }));
         let o = parse(&["--bias-u-m", "-0.5", "--bias-u-n", " 2e-4 "]).unwrap().run_options();
         assert_eq!(o.bias, Some(CommandBias { u_m: -0.5, u_n: 2e-4, stages: None }));
+        // Python's repr of a small negative bias, as the campaign's rust engine passes it:
+        // clap's negative-number rule alone took "-9.87e-05" for the short option -9.
+        let o = parse(&["--bias-u-m", "-9.87e-05", "--bias-u-n", "-1.5e-10"]).unwrap().run_options();
+        assert_eq!(o.bias, Some(CommandBias { u_m: -9.87e-05, u_n: -1.5e-10, stages: None }));
         let (kind, text) = error(&["--bias-stages", "1"]);
         assert_eq!(kind, ErrorKind::MissingRequiredArgument, "{text}");
         assert!(text.contains("--bias-u-m") && text.contains("--bias-u-n"), "{text}");
