@@ -24,80 +24,25 @@ mod common;
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use common::without_aerodynamics;
+use common::nesc::{fly_inside_the_band, references, sphere, Quantity, FT_M, LBF_N};
 use microlauncher::plant::{GeneralInitialState, Plant, PlantConfig};
 use microlauncher::vehicle::table_aero::{
     AeroInput, Coefficient, ForceCoefficients, MomentCoefficients, MomentReference, SideForceAxes, Table1, Table2,
     TableAeroModel,
 };
-use microlauncher::vehicle::tables::{MassPoint, ThrustPoint};
 use microlauncher::vehicle::{AeroModelChoice, VehicleParams};
 
-const FT_M: f64 = 0.3048;
-const SLUG_KG: f64 = 14.593_902_9;
-const SLUG_FT2_KG_M2: f64 = 1.355_817_95;
-const LBF_N: f64 = 4.448_221_62;
 const LBF_FT2_PA: f64 = LBF_N / (FT_M * FT_M);
 /// The dynamic-pressure floor (2.6 Pa) times S CD: the body-force floor [N].
 const AERO_FORCE_FLOOR_N: f64 = 2.6 * 0.196_349_5 * FT_M * FT_M * 0.1;
-
-/// One NESC CSV: its column names and rows.
-struct Table {
-    name: String,
-    columns: Vec<String>,
-    rows: Vec<Vec<f64>>,
-}
-
-impl Table {
-    fn read(path: &Path) -> Table {
-        let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-        let mut lines = text.lines();
-        let columns: Vec<String> = lines.next().expect("a header").split(',').map(|c| c.trim().to_string()).collect();
-        let rows = lines
-            .filter(|l| !l.trim().is_empty())
-            .map(|l| {
-                l.split(',')
-                    .map(|v| v.trim().parse::<f64>().unwrap_or_else(|e| panic!("{}: '{v}': {e}", path.display())))
-                    .collect()
-            })
-            .collect();
-        Table { name: path.file_name().unwrap().to_string_lossy().into_owned(), columns, rows }
-    }
-
-    /// The value of `column` at time `t_s` (a row within 1e-5 s), if the sim writes it there.
-    fn at(&self, column: &str, t_s: f64) -> Option<f64> {
-        let c = self.columns.iter().position(|n| n == column)?;
-        let t = self.columns.iter().position(|n| n == "time")?;
-        self.rows.iter().find(|r| (r[t] - t_s).abs() < 1e-5).and_then(|r| r.get(c).copied())
-    }
-}
-
-fn case_folder() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/reference/nesc/Atmos_09_EastwardCannonball")
-}
 
 /// The case's cannonball as a vehicle of the library: one stage whose thrust table is
 /// zero, one mass-table row, no events, the table model with CD = 0.1 in wind axes
 /// (`cannonball_aero.dml`: SWING = 0.1963495 ft^2, CL = CY = 0, CD = 0.1, no moments).
 fn cannonball() -> VehicleParams {
-    let mut v = without_aerodynamics(VehicleParams::reference());
-    let m = SLUG_KG;
-    let i = 3.6 * SLUG_FT2_KG_M2;
-    v.name = "NESC Atmos_09 cannonball".into();
-    v.payload_kg = m;
-    v.mass_table = vec![MassPoint {
-        t_s: 0.0,
-        mass_kg: m,
-        x_cg_from_nose_m: 0.0,
-        roll_inertia_kg_m2: i,
-        transverse_inertia_kg_m2: i,
-    }];
-    v.stages.truncate(1);
-    v.stages[0].thrust_table = vec![ThrustPoint { t_s: 0.0, thrust_vac_n: 0.0 }];
-    v.stages[0].propellant_kg = 0.0;
-    v.events.clear();
+    let mut v = sphere("NESC Atmos_09 cannonball");
     let s_m2 = 0.196_349_5 * FT_M * FT_M;
     // No chord in the file: the diameter of the reference area (6 in), as the converter does.
     let d_m = (4.0 * s_m2 / std::f64::consts::PI).sqrt();
@@ -151,31 +96,9 @@ fn the_converted_cannonball_is_the_model_flown() {
     assert_eq!(vehicle.aero_model, cannonball().aero_model);
 }
 
-/// Worst deviation of one quantity from the band's centre, against the allowed one.
-#[derive(Debug, Default, Clone, Copy)]
-struct Worst {
-    deviation: f64,
-    allowed: f64,
-    /// The largest deviation / allowed ratio, and where.
-    ratio: f64,
-    at_s: f64,
-}
-
 #[test]
 fn atmos_09_eastward_cannonball_lies_inside_the_nesc_band() {
-    let folder = case_folder();
-    if !folder.is_dir() {
-        eprintln!("SKIPPED: the NESC reference folder {} is absent", folder.display());
-        return;
-    }
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(&folder)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "csv"))
-        .collect();
-    paths.sort();
-    let sims: Vec<Table> = paths.iter().map(|p| Table::read(p)).collect();
-    assert_eq!(sims.len(), 6, "six NESC simulations in {}", folder.display());
+    let Some(sims) = references("Atmos_09_EastwardCannonball") else { return };
 
     let start = GeneralInitialState {
         geodetic_latitude_rad: 0.0,
@@ -192,56 +115,53 @@ fn atmos_09_eastward_cannonball_lies_inside_the_nesc_band() {
     config.failure.tumbling_incidence_rad = std::f64::consts::PI; // a sphere: the incidence means nothing
     let mut plant = Plant::new(config).expect("the cannonball is a valid vehicle");
 
-    // (column, our value, unit factor to SI, floor in SI)
-    type Probe = fn(&Plant) -> f64;
-    let quantities: [(&str, Probe, f64, f64); 11] = [
-        ("altitudeMsl_ft", |p| p.outputs().altitude_m, FT_M, 0.05),
-        ("latitude_deg", |p| p.outputs().geodetic_latitude_rad.to_degrees(), 1.0, 1e-6),
-        ("longitude_deg", |p| p.outputs().state.longitude_rad.to_degrees(), 1.0, 1e-6),
-        ("feVelocity_ft_s_X", |p| p.outputs().velocity_ned_m_s.x, FT_M, 0.005),
-        ("feVelocity_ft_s_Y", |p| p.outputs().velocity_ned_m_s.y, FT_M, 0.005),
-        ("feVelocity_ft_s_Z", |p| p.outputs().velocity_ned_m_s.z, FT_M, 0.005),
-        ("mach", |p| p.outputs().mach, 1.0, 1.5e-5),
-        ("dynamicPressure_lbf_ft2", |p| p.outputs().dynamic_pressure_pa, LBF_FT2_PA, 2.6),
+    let quantities = [
+        Quantity { column: "altitudeMsl_ft", ours: |p| p.outputs().altitude_m, unit: FT_M, floor: 0.05 },
+        Quantity {
+            column: "latitude_deg",
+            ours: |p| p.outputs().geodetic_latitude_rad.to_degrees(),
+            unit: 1.0,
+            floor: 1e-6,
+        },
+        Quantity {
+            column: "longitude_deg",
+            ours: |p| p.outputs().state.longitude_rad.to_degrees(),
+            unit: 1.0,
+            floor: 1e-6,
+        },
+        Quantity { column: "feVelocity_ft_s_X", ours: |p| p.outputs().velocity_ned_m_s.x, unit: FT_M, floor: 0.005 },
+        Quantity { column: "feVelocity_ft_s_Y", ours: |p| p.outputs().velocity_ned_m_s.y, unit: FT_M, floor: 0.005 },
+        Quantity { column: "feVelocity_ft_s_Z", ours: |p| p.outputs().velocity_ned_m_s.z, unit: FT_M, floor: 0.005 },
+        Quantity { column: "mach", ours: |p| p.outputs().mach, unit: 1.0, floor: 1.5e-5 },
+        Quantity {
+            column: "dynamicPressure_lbf_ft2",
+            ours: |p| p.outputs().dynamic_pressure_pa,
+            unit: LBF_FT2_PA,
+            floor: 2.6,
+        },
         // The drag in body axes (x nose, y right, z down): checks the axes of the table
         // model, which the NED quantities above cannot see (the drag along the velocity
         // gives them in any axes).
-        ("aero_bodyForce_lbf_X", |p| p.evaluate_now().loads.aero_force_body_n.x, LBF_N, AERO_FORCE_FLOOR_N),
-        ("aero_bodyForce_lbf_Y", |p| p.evaluate_now().loads.aero_force_body_n.y, LBF_N, AERO_FORCE_FLOOR_N),
-        ("aero_bodyForce_lbf_Z", |p| p.evaluate_now().loads.aero_force_body_n.z, LBF_N, AERO_FORCE_FLOOR_N),
+        Quantity {
+            column: "aero_bodyForce_lbf_X",
+            ours: |p| p.evaluate_now().loads.aero_force_body_n.x,
+            unit: LBF_N,
+            floor: AERO_FORCE_FLOOR_N,
+        },
+        Quantity {
+            column: "aero_bodyForce_lbf_Y",
+            ours: |p| p.evaluate_now().loads.aero_force_body_n.y,
+            unit: LBF_N,
+            floor: AERO_FORCE_FLOOR_N,
+        },
+        Quantity {
+            column: "aero_bodyForce_lbf_Z",
+            ours: |p| p.evaluate_now().loads.aero_force_body_n.z,
+            unit: LBF_N,
+            floor: AERO_FORCE_FLOOR_N,
+        },
     ];
-    let n = quantities.len();
-    let mut worst = vec![Worst::default(); n];
-    let mut compared = vec![0usize; n];
-    // The largest |ours - sim| per quantity and simulation (printed: which sims we fly with).
-    let mut per_sim = vec![vec![0.0f64; sims.len()]; n];
-    for k in 0..=300 {
-        let t = k as f64 * 0.1;
-        if k > 0 {
-            plant.step(0.1).unwrap_or_else(|e| panic!("{e}"));
-        }
-        assert!((plant.time_s() - t).abs() < 1e-9);
-        for (q, (column, ours, unit, floor)) in quantities.iter().enumerate() {
-            let ours_now = ours(&plant);
-            for (k, sim) in sims.iter().enumerate() {
-                if let Some(v) = sim.at(column, t) {
-                    per_sim[q][k] = per_sim[q][k].max((ours_now - v * unit).abs());
-                }
-            }
-            let values: Vec<f64> = sims.iter().filter_map(|s| s.at(column, t)).map(|v| v * unit).collect();
-            if values.len() < 2 {
-                continue;
-            }
-            let (lo, hi) = values.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
-            let (mid, width) = (0.5 * (lo + hi), hi - lo);
-            let allowed = width.max(*floor);
-            let deviation = (ours(&plant) - mid).abs();
-            compared[q] += 1;
-            if deviation / allowed > worst[q].ratio || compared[q] == 1 {
-                worst[q] = Worst { deviation, allowed, ratio: deviation / allowed, at_s: t };
-            }
-        }
-    }
+    fly_inside_the_band(&mut plant, &sims, &quantities);
     let out = plant.outputs();
     println!(
         "at 30 s: altitude {:.4} m, NED velocity ({:.6}, {:.6}, {:.6}) m/s, latitude {:.6e} deg, longitude {:.6e} deg, Mach {:.6}, q {:.3} Pa",
@@ -254,20 +174,6 @@ fn atmos_09_eastward_cannonball_lies_inside_the_nesc_band() {
         out.mach,
         out.dynamic_pressure_pa,
     );
-    for (q, (column, ..)) in quantities.iter().enumerate() {
-        let w = worst[q];
-        println!(
-            "{column:<24} compared {:>3} times; worst |ours - mid| / allowed = {:.3} at {:.1} s ({:.3e} against {:.3e}, SI)",
-            compared[q], w.ratio, w.at_s, w.deviation, w.allowed
-        );
-        let each: Vec<String> = per_sim[q].iter().map(|d| format!("{d:.2e}")).collect();
-        println!("{:<24} largest |ours - sim 01..06| (SI; 0 where a sim does not write it): {}", "", each.join(", "));
-    }
-    for (q, (column, ..)) in quantities.iter().enumerate() {
-        assert!(compared[q] >= 300, "{column}: only {} reference times", compared[q]);
-        assert!(worst[q].ratio <= 1.0, "{column}: outside the NESC band at {} s: {:?}", worst[q].at_s, worst[q]);
-    }
-    println!("references: {}", sims.iter().map(|s| s.name.as_str()).collect::<Vec<_>>().join(", "));
 }
 
 /// Counts the heap allocations made on the counting thread (the stepping with table

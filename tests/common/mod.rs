@@ -3,6 +3,8 @@
 //! does not depend on the controller under test).
 #![allow(dead_code)]
 
+pub mod nesc;
+
 use microlauncher::dynamics::PaperState;
 use microlauncher::frames::start_angles_from_matrix;
 use microlauncher::vehicle::actuators::Commands;
