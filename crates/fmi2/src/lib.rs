@@ -29,7 +29,10 @@ pub mod types;
 pub mod variables;
 
 pub use logging::Logger;
-pub use model::{DefaultExperiment, FileError, FmiModel, InstantiateContext, ModelError, StepOutcome};
+pub use model::{
+    DefaultExperiment, EventInfo, FileError, FmiModel, InstantiateContext, IntegratorStepEnd, ModelError,
+    ModelExchange, StepOutcome,
+};
 pub use variables::{Causality, Initial, Start, VarKind, Variability, Variable};
 
 /// Exports the 34 FMI 2.0 Co-Simulation functions for a model type, as

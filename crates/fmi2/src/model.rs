@@ -297,3 +297,85 @@ macro_rules! fmi_state_as_bytes {
         }
     };
 }
+
+/// What `fmi2NewDiscreteStates` reports after one pass of event iteration (the fields of
+/// `fmi2EventInfo`; the layer writes them into the master's struct). Times in seconds.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EventInfo {
+    /// Another pass is needed: the master calls `fmi2NewDiscreteStates` again.
+    pub new_discrete_states_needed: bool,
+    /// The model cannot go on (a flight failure): the master stops; the reason was logged.
+    pub terminate_simulation: bool,
+    /// The nominals of the continuous states changed at this event.
+    pub nominals_of_continuous_states_changed: bool,
+    /// The continuous states were changed at this event (a re-initialisation): the master
+    /// reads them again with `fmi2GetContinuousStates` and restarts its integrator.
+    pub values_of_continuous_states_changed: bool,
+    /// The next time event, if one is known (`nextEventTimeDefined`, `nextEventTime`).
+    pub next_event_time: Option<f64>,
+}
+
+/// What `fmi2CompletedIntegratorStep` reports.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct IntegratorStepEnd {
+    /// The model asks for event mode now (a step event: e.g. a state it keeps on a branch).
+    pub enter_event_mode: bool,
+    /// The model cannot go on (a flight failure): the master stops; the reason was logged.
+    pub terminate_simulation: bool,
+}
+
+/// A model that is also an FMI 2.0 Model Exchange FMU (the master's solver integrates its
+/// continuous states). The layer keeps the ME state machine (FMI 2.0.5 section 3.2.3:
+/// Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated), checks
+/// NULLs, array lengths (`nx`, `ni` must equal the constants below) and states before calling
+/// in, exactly as for the Co-Simulation functions; a model only computes.
+///
+/// The continuous states are variables of [`FmiModel::variables`] whose derivatives are Real
+/// variables declared with [`Variable::derivative_of`]; their order in
+/// `<ModelStructure><Derivatives>` (the order of those derivative variables in the table) is
+/// the order of the state vector of `fmi2GetContinuousStates`/`fmi2SetContinuousStates`/
+/// `fmi2GetDerivatives`.
+pub trait ModelExchange: FmiModel {
+    /// `numberOfContinuousStates` (nx).
+    const CONTINUOUS_STATES: usize;
+    /// `numberOfEventIndicators` (ni).
+    const EVENT_INDICATORS: usize;
+
+    /// `fmi2SetTime` (continuous-time or event mode; the layer checks the time is finite).
+    fn set_time(&mut self, t: f64);
+    /// `fmi2SetContinuousStates`: `x.len() == CONTINUOUS_STATES`, all finite (the layer
+    /// refuses a non-finite value, naming the state).
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError>;
+    /// `fmi2GetContinuousStates` into `x` (`x.len() == CONTINUOUS_STATES`).
+    fn get_continuous_states(&self, x: &mut [f64]);
+    /// `fmi2GetNominalsOfContinuousStates` into `nominal` (positive; 1 by default).
+    fn get_nominals_of_continuous_states(&self, nominal: &mut [f64]) {
+        nominal.fill(1.0);
+    }
+    /// `fmi2GetDerivatives` at the time, states and inputs set (`dx.len() == CONTINUOUS_STATES`).
+    /// A state where the model has no derivative (a non-finite result) is an error naming it.
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), ModelError>;
+    /// `fmi2GetEventIndicators` into `z` (`z.len() == EVENT_INDICATORS`): an event happens
+    /// where one changes sign.
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), ModelError>;
+    /// `fmi2EnterEventMode` (nothing by default).
+    fn enter_event_mode(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
+    /// One pass of `fmi2NewDiscreteStates`: handle the events due now (time events, state
+    /// events whose indicators changed sign, discrete inputs set in event mode), change the
+    /// discrete and, if needed, the continuous states. Also called once right after
+    /// `fmi2ExitInitializationMode` by the master's event iteration.
+    fn new_discrete_states(&mut self, log: &mut Logger) -> Result<EventInfo, ModelError>;
+    /// `fmi2EnterContinuousTimeMode` (nothing by default).
+    fn enter_continuous_time_mode(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
+        Ok(())
+    }
+    /// `fmi2CompletedIntegratorStep` after an accepted integrator step.
+    /// `no_set_fmu_state_prior` is the master's promise not to restore an earlier FMU state.
+    fn completed_integrator_step(
+        &mut self,
+        no_set_fmu_state_prior: bool,
+        log: &mut Logger,
+    ) -> Result<IntegratorStepEnd, ModelError>;
+}

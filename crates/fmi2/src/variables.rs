@@ -123,6 +123,10 @@ pub struct Variable {
     /// communication points. `None` writes no attribute ("depends on all knowns");
     /// `Some(vec![])` writes `dependencies=""` (depends on none, checklist 9).
     pub dependencies: Option<Vec<u32>>,
+    /// Model Exchange: the value reference of the continuous-time state this Real variable is
+    /// the time derivative of (the `derivative` attribute; such a variable is listed in
+    /// `<ModelStructure><Derivatives>`). `None` for every other variable.
+    pub derivative: Option<u32>,
 }
 
 impl Variable {
@@ -140,6 +144,7 @@ impl Variable {
             min: None,
             max: None,
             dependencies: None,
+            derivative: None,
         }
     }
     /// A Real variable, by default a continuous local without start.
@@ -241,6 +246,11 @@ impl Variable {
     }
     pub fn max(mut self, v: f64) -> Self {
         self.max = Some(v);
+        self
+    }
+    /// Model Exchange: this Real variable is the time derivative of the state `state_vr`.
+    pub fn derivative_of(mut self, state_vr: u32) -> Self {
+        self.derivative = Some(state_vr);
         self
     }
 
