@@ -31,7 +31,7 @@ pub mod variables;
 pub use logging::Logger;
 pub use model::{
     DefaultExperiment, EventInfo, FileError, FmiModel, InstantiateContext, IntegratorStepEnd, ModelError,
-    ModelExchange, StepOutcome,
+    ModelExchange, ModelExchangeInfo, StepOutcome,
 };
 pub use variables::{Causality, Initial, Start, VarKind, Variability, Variable};
 

@@ -133,6 +133,13 @@ pub trait FmiModel: Sized + Send + 'static {
     const DESCRIPTION: &'static str;
     /// `generationTool`.
     const GENERATION_TOOL: &'static str = concat!("microlauncher ", env!("CARGO_PKG_VERSION"));
+    /// Whether the model is also a Model Exchange FMU, as the packer (`<ModelExchange>`,
+    /// `numberOfEventIndicators`) sees it without a [`ModelExchange`] bound: `None` (the
+    /// default) for a Co-Simulation-only model; a model that implements [`ModelExchange`]
+    /// writes `const MODEL_EXCHANGE: Option<ModelExchangeInfo> = Some(ModelExchangeInfo::of::<Self>());`.
+    /// The export macro checks at compile time that this agrees with the form it was called
+    /// with (`export_fmi2!(M)` requires `None`, `export_fmi2!(M, model_exchange)` `Some`).
+    const MODEL_EXCHANGE: Option<ModelExchangeInfo> = None;
 
     /// The interface table (see [`crate::variables`] for the ownership decision). Must
     /// be deterministic; it is called once per instance and once per XML generation.
@@ -324,6 +331,30 @@ pub struct IntegratorStepEnd {
     pub terminate_simulation: bool,
 }
 
+/// The facts of a [`ModelExchange`] model that the packer and the export macro read through
+/// [`FmiModel::MODEL_EXCHANGE`] (made by [`ModelExchangeInfo::of`], never by hand).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ModelExchangeInfo {
+    /// `numberOfContinuousStates` ([`ModelExchange::CONTINUOUS_STATES`]).
+    pub continuous_states: usize,
+    /// `numberOfEventIndicators` ([`ModelExchange::EVENT_INDICATORS`]).
+    pub event_indicators: usize,
+    /// `completedIntegratorStepNotNeeded="false"` when true
+    /// ([`ModelExchange::COMPLETED_INTEGRATOR_STEP_NEEDED`]).
+    pub completed_integrator_step_needed: bool,
+}
+
+impl ModelExchangeInfo {
+    /// The info of `M`, from its [`ModelExchange`] constants.
+    pub const fn of<M: ModelExchange>() -> Self {
+        ModelExchangeInfo {
+            continuous_states: M::CONTINUOUS_STATES,
+            event_indicators: M::EVENT_INDICATORS,
+            completed_integrator_step_needed: M::COMPLETED_INTEGRATOR_STEP_NEEDED,
+        }
+    }
+}
+
 /// A model that is also an FMI 2.0 Model Exchange FMU (the master's solver integrates its
 /// continuous states). The layer keeps the ME state machine (FMI 2.0.5 section 3.2.3:
 /// Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated), checks
@@ -340,6 +371,16 @@ pub trait ModelExchange: FmiModel {
     const CONTINUOUS_STATES: usize;
     /// `numberOfEventIndicators` (ni).
     const EVENT_INDICATORS: usize;
+    /// Whether the model needs `fmi2CompletedIntegratorStep` after every accepted integrator
+    /// step (`completedIntegratorStepNotNeeded` is its negation); true by default.
+    const COMPLETED_INTEGRATOR_STEP_NEEDED: bool = true;
+
+    /// Called by the layer right after [`FmiModel::instantiate`] (and after each `fmi2Reset`,
+    /// once the start values are written) when the instance was made with fmuType
+    /// `fmi2ModelExchange`: a model whose Co-Simulation step does more than the master's
+    /// integration will (its own integrator's bookkeeping) can switch that off here. Nothing
+    /// by default.
+    fn instantiated_for_model_exchange(&mut self) {}
 
     /// `fmi2SetTime` (continuous-time or event mode; the layer checks the time is finite).
     fn set_time(&mut self, t: f64);
