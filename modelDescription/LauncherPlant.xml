@@ -53,7 +53,7 @@
   <DefaultExperiment startTime="0" stopTime="700" stepSize="0.02"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="time" valueReference="0" description="Mission time since lift-off" causality="independent" variability="continuous">
+    <ScalarVariable name="time" valueReference="0" description="Mission time since lift-off" causality="local" variability="continuous">
       <Real unit="s"/>
     </ScalarVariable>
     <!-- index 2 -->

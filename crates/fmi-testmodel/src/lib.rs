@@ -1,7 +1,21 @@
-//! A small model for testing the generic FMI 2.0 Co-Simulation layer of `microlauncher`:
-//! a damped spring-mass `m x'' + c x' + k x = F`, integrated with fixed-step RK4
-//! (internal step at most 1 ms, shortened so that each communication step ends exactly on
-//! `t + h`). SI units throughout.
+//! A small model for testing the generic FMI 2.0 layer of `microlauncher`, both as
+//! Co-Simulation and as Model Exchange: a damped spring-mass
+//! `m x'' + c x' + k x = s F + F_step(t)` with a wall at `x = wall.x` that it bounces off
+//! (`v := -e v`, coefficient of restitution `wall.e`). `s` is -1 while the Boolean input
+//! `force.reverse` is set (a discrete input: set in Event Mode under Model Exchange), and
+//! `F_step` is `force.step` from the time `force.stepTime` on (a time event). SI units
+//! throughout. The defaults (wall 10 m below, no step force) leave the plain oscillator.
+//!
+//! - Co-Simulation: fixed-step RK4 (internal step at most 1 ms, shortened so that each
+//!   communication step ends exactly on `t + h`); a sub-step that contains `force.stepTime`
+//!   is split there, one that ends behind the wall is bisected to the contact time (60
+//!   halvings), where the bounce is applied.
+//! - Model Exchange: states `x`, `v` with derivatives `v` and `a`; event indicator
+//!   `x - wall.x` (a bounce where it reaches 0 moving towards the wall); `nextEventTime` is
+//!   `force.stepTime` until the step force is on. Each `fmi2NewDiscreteStates` pass handles
+//!   one event (the time event first) and asks for another pass while one is still due, so
+//!   that the event iteration is exercised. A bounce that leaves less than 1e-6 m/s while
+//!   the wall is pushed into ends the simulation (`terminateSimulation`; CS: a discard).
 //!
 //! Beyond the physics it carries what the layer tests need: a String parameter, an Integer
 //! output (steps taken), a tunable parameter, a calculated parameter, and two Boolean test
@@ -9,7 +23,10 @@
 //! makes it return a discard.
 #![allow(unsafe_code)] // export_fmi2! generates the extern "C" entry points
 
-use fmi2_export::{DefaultExperiment, FmiModel, InstantiateContext, Logger, ModelError, StepOutcome, Variable};
+use fmi2_export::{
+    DefaultExperiment, EventInfo, FmiModel, InstantiateContext, IntegratorStepEnd, Logger, ModelError, ModelExchange,
+    ModelExchangeInfo, StepOutcome, Variable,
+};
 
 /// Value references (unique across all types).
 pub mod vr {
@@ -29,7 +46,17 @@ pub mod vr {
     pub const DISCARD: u32 = 13;
     pub const OMEGA: u32 = 14;
     pub const MAX_STEPS: u32 = 15;
+    pub const WALL_X: u32 = 16;
+    pub const WALL_E: u32 = 17;
+    pub const STEP_TIME: u32 = 18;
+    pub const STEP_FORCE: u32 = 19;
+    pub const BOUNCES: u32 = 20;
+    pub const REVERSE: u32 = 21;
 }
+
+/// The bounce that leaves less than this speed (m/s) while the wall is pushed into is a
+/// mass at rest on the wall: the end of the simulation.
+const REST_SPEED_M_S: f64 = 1e-6;
 
 /// Internal integration step bound, s.
 const DT_MAX_S: f64 = 1e-3;
@@ -51,11 +78,78 @@ pub struct TestModel {
     label: String,
     panic_on_step: bool,
     discard_on_step: bool,
+    wall_x_m: f64,
+    wall_e: f64,
+    step_time_s: f64,
+    step_force_n: f64,
+    /// The step force is on (a discrete state, switched at the time event).
+    step_on: bool,
+    bounces: i32,
+    reverse: bool,
 }
 
 impl TestModel {
+    /// The external force now, N.
+    fn force(&self) -> f64 {
+        let f = if self.reverse { -self.f_n } else { self.f_n };
+        if self.step_on {
+            f + self.step_force_n
+        } else {
+            f
+        }
+    }
+
     fn accel(&self, x: f64, v: f64) -> f64 {
-        (self.f_n - self.c_n_s_m * v - self.k_n_m * x) / self.m_kg
+        (self.force() - self.c_n_s_m * v - self.k_n_m * x) / self.m_kg
+    }
+
+    /// Whether the mass is at or behind the wall, moving into it.
+    fn bounce_due(&self) -> bool {
+        self.x_m <= self.wall_x_m && self.v_m_s < 0.0
+    }
+
+    /// `v := -e v`; `Err` when that leaves the mass at rest on the wall it is pushed into.
+    fn bounce(&mut self) -> Result<(), String> {
+        self.v_m_s = -self.wall_e * self.v_m_s;
+        self.x_m = self.wall_x_m;
+        self.bounces += 1;
+        if self.v_m_s < REST_SPEED_M_S && self.accel(self.x_m, 0.0) <= 0.0 {
+            return Err(format!(
+                "the mass rests on the wall at x = {} m after {} bounces (t = {} s)",
+                self.wall_x_m, self.bounces, self.t_s
+            ));
+        }
+        Ok(())
+    }
+
+    /// One RK4 sub-step of `dt` from `t`, landing on a bounce inside it (bisected) and
+    /// applying it. `Err`: the mass came to rest on the wall.
+    fn substep(&mut self, t: f64, dt: f64) -> Result<(), String> {
+        let (x, v) = (self.x_m, self.v_m_s);
+        self.rk4(dt);
+        if !(self.bounce_due() && x > self.wall_x_m) {
+            return Ok(());
+        }
+        // Bisect the contact time in (0, dt]: behind the wall at `hi`, in front at `lo`.
+        let (mut lo, mut hi) = (0.0, dt);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            (self.x_m, self.v_m_s) = (x, v);
+            self.rk4(mid);
+            if self.x_m <= self.wall_x_m {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        (self.x_m, self.v_m_s) = (x, v);
+        self.rk4(hi);
+        self.t_s = t + hi;
+        self.bounce()?;
+        if dt > hi {
+            self.rk4(dt - hi);
+        }
+        Ok(())
     }
 
     fn rk4(&mut self, dt: f64) {
@@ -82,6 +176,7 @@ impl FmiModel for TestModel {
     const MODEL_IDENTIFIER: &'static str = "fmi_testmodel";
     const GUID: &'static str = "{6c1b0a52-3f0e-4d0b-9a57-3a2f3b1c0d01}";
     const DESCRIPTION: &'static str = "Damped spring-mass test model of the microlauncher FMI layer";
+    const MODEL_EXCHANGE: Option<ModelExchangeInfo> = Some(ModelExchangeInfo::of::<Self>());
 
     fn variables() -> Vec<Variable> {
         use vr::*;
@@ -105,9 +200,17 @@ impl FmiModel for TestModel {
             Variable::real("x0", X0).parameter().start_real(1.0).unit("m").description("Initial position"),
             Variable::real("v0", V0).parameter().start_real(0.0).unit("m/s").description("Initial velocity"),
             Variable::real("F", F).input().start_real(0.0).unit("N").description("External force, 100% along x"),
-            Variable::real("x", X).output(&[]).unit("m").description("Position (a state)"),
-            Variable::real("v", V).output(&[]).unit("m/s").description("Velocity (a state)"),
-            Variable::real("a", A).output(&[F]).unit("m/s2").description("Acceleration (feed-through of F)"),
+            Variable::real("x", X).output(&[X]).unit("m").description("Position (a state)"),
+            Variable::real("v", V)
+                .output(&[V])
+                .derivative_of(X)
+                .unit("m/s")
+                .description("Velocity (a state, the derivative of x)"),
+            Variable::real("a", A)
+                .output(&[F, X, V])
+                .derivative_of(V)
+                .unit("m/s2")
+                .description("Acceleration, the derivative of v (feed-through of F)"),
             Variable::integer("steps", STEPS).output(&[]).description("Communication steps taken"),
             Variable::string("label", LABEL).parameter().start_string("spring").description("A free text"),
             Variable::boolean("test.panicOnStep", PANIC)
@@ -123,6 +226,35 @@ impl FmiModel for TestModel {
                 .unit("rad/s")
                 .description("Undamped natural frequency"),
             Variable::integer("maxSteps", MAX_STEPS).parameter().start_integer(1_000_000).min(1.0).max(2_000_000_000.0),
+            Variable::real("wall.x", WALL_X)
+                .parameter()
+                .start_real(-10.0)
+                .unit("m")
+                .min(-1e6)
+                .max(1e6)
+                .description("Position of the wall the mass bounces off (at or below x0)"),
+            Variable::real("wall.e", WALL_E)
+                .parameter()
+                .start_real(0.8)
+                .unit("1")
+                .min(0.0)
+                .max(1.0)
+                .description("Coefficient of restitution of the wall"),
+            Variable::real("force.stepTime", STEP_TIME)
+                .parameter()
+                .start_real(1e6)
+                .unit("s")
+                .description("Time from which force.step acts (a time event)"),
+            Variable::real("force.step", STEP_FORCE)
+                .parameter()
+                .start_real(0.0)
+                .unit("N")
+                .description("Force added from force.stepTime on"),
+            Variable::integer("bounces", BOUNCES).output(&[]).description("Bounces off the wall so far"),
+            Variable::boolean("force.reverse", REVERSE)
+                .input()
+                .start_boolean(false)
+                .description("Reverse the input force F (a discrete input)"),
         ]
     }
 
@@ -151,6 +283,13 @@ impl FmiModel for TestModel {
             label: String::new(),
             panic_on_step: false,
             discard_on_step: false,
+            wall_x_m: f64::NAN,
+            wall_e: f64::NAN,
+            step_time_s: f64::NAN,
+            step_force_n: f64::NAN,
+            step_on: false,
+            bounces: 0,
+            reverse: false,
         })
     }
 
@@ -167,6 +306,10 @@ impl FmiModel for TestModel {
             vr::V => self.v_m_s,
             vr::A => self.accel(self.x_m, self.v_m_s),
             vr::OMEGA => (self.k_n_m / self.m_kg).sqrt(),
+            vr::WALL_X => self.wall_x_m,
+            vr::WALL_E => self.wall_e,
+            vr::STEP_TIME => self.step_time_s,
+            vr::STEP_FORCE => self.step_force_n,
             _ => return Err(format!("no Real variable {r}").into()),
         })
     }
@@ -179,6 +322,10 @@ impl FmiModel for TestModel {
             vr::X0 => self.x0_m = Self::finite("x0", v)?,
             vr::V0 => self.v0_m_s = Self::finite("v0", v)?,
             vr::F => self.f_n = Self::finite("F", v)?,
+            vr::WALL_X => self.wall_x_m = Self::finite("wall.x", v)?,
+            vr::WALL_E => self.wall_e = Self::finite("wall.e", v)?,
+            vr::STEP_TIME => self.step_time_s = Self::finite("force.stepTime", v)?,
+            vr::STEP_FORCE => self.step_force_n = Self::finite("force.step", v)?,
             _ => return Err(format!("Real variable {r} cannot be set").into()),
         }
         Ok(())
@@ -188,6 +335,7 @@ impl FmiModel for TestModel {
         match r {
             vr::STEPS => Ok(self.steps),
             vr::MAX_STEPS => Ok(self.max_steps),
+            vr::BOUNCES => Ok(self.bounces),
             _ => Err(format!("no Integer variable {r}").into()),
         }
     }
@@ -204,6 +352,7 @@ impl FmiModel for TestModel {
         match r {
             vr::PANIC => Ok(self.panic_on_step),
             vr::DISCARD => Ok(self.discard_on_step),
+            vr::REVERSE => Ok(self.reverse),
             _ => Err(format!("no Boolean variable {r}").into()),
         }
     }
@@ -212,6 +361,7 @@ impl FmiModel for TestModel {
         match r {
             vr::PANIC => self.panic_on_step = v,
             vr::DISCARD => self.discard_on_step = v,
+            vr::REVERSE => self.reverse = v,
             _ => return Err(format!("Boolean variable {r} cannot be set").into()),
         }
         Ok(())
@@ -254,12 +404,20 @@ impl FmiModel for TestModel {
         check("k", self.k_n_m, 1e-6, 1e6)?;
         check("c", self.c_n_s_m, 0.0, 1e6)?;
         check("m", self.m_kg, 1e-6, 1e6)?;
+        check("wall.e", self.wall_e, 0.0, 1.0)?;
         if self.max_steps < 1 {
             return Err(format!("parameter maxSteps = {} must be >= 1", self.max_steps).into());
+        }
+        if self.x0_m < self.wall_x_m {
+            return Err(
+                format!("parameter x0 = {} m is behind the wall at wall.x = {} m", self.x0_m, self.wall_x_m).into()
+            );
         }
         self.x_m = self.x0_m;
         self.v_m_s = self.v0_m_s;
         self.steps = 0;
+        self.bounces = 0;
+        self.step_on = self.t_s >= self.step_time_s;
         log.log("logModel", "initialized");
         Ok(())
     }
@@ -276,8 +434,22 @@ impl FmiModel for TestModel {
         }
         let n = (h / DT_MAX_S).ceil().max(1.0) as u64;
         let dt = h / n as f64;
-        for _ in 0..n {
-            self.rk4(dt);
+        for i in 0..n {
+            let t0 = t + i as f64 * dt;
+            // The time event: a sub-step that contains force.stepTime is split there.
+            let split = !self.step_on && self.step_time_s > t0 && self.step_time_s < t0 + dt;
+            let first = if split { self.step_time_s - t0 } else { dt };
+            if let Err(e) = self.substep(t0, first) {
+                return StepOutcome::Discard(e);
+            }
+            if split || (!self.step_on && self.step_time_s <= t0 + dt) {
+                self.step_on = true;
+            }
+            if split {
+                if let Err(e) = self.substep(self.step_time_s, dt - first) {
+                    return StepOutcome::Discard(e);
+                }
+            }
         }
         self.t_s = t + h;
         self.steps += 1;
@@ -292,20 +464,37 @@ impl FmiModel for TestModel {
 
 impl TestModel {
     fn write_state(&self, out: &mut Vec<u8>) {
-        for x in [self.t_s, self.k_n_m, self.c_n_s_m, self.m_kg, self.x0_m, self.v0_m_s, self.f_n, self.x_m, self.v_m_s]
-        {
+        for x in [
+            self.t_s,
+            self.k_n_m,
+            self.c_n_s_m,
+            self.m_kg,
+            self.x0_m,
+            self.v0_m_s,
+            self.f_n,
+            self.x_m,
+            self.v_m_s,
+            self.wall_x_m,
+            self.wall_e,
+            self.step_time_s,
+            self.step_force_n,
+        ] {
             out.extend_from_slice(&x.to_le_bytes());
         }
         out.extend_from_slice(&self.steps.to_le_bytes());
         out.extend_from_slice(&self.max_steps.to_le_bytes());
+        out.extend_from_slice(&self.bounces.to_le_bytes());
         out.push(self.panic_on_step as u8);
         out.push(self.discard_on_step as u8);
+        out.push(self.step_on as u8);
+        out.push(self.reverse as u8);
         out.extend_from_slice(&(self.label.len() as u64).to_le_bytes());
         out.extend_from_slice(self.label.as_bytes());
     }
 
     fn read_state(&mut self, b: &[u8]) -> Result<(), String> {
-        const FIXED: usize = 9 * 8 + 4 + 4 + 2 + 8;
+        const REALS: usize = 13;
+        const FIXED: usize = REALS * 8 + 3 * 4 + 4 + 8;
         if b.len() < FIXED {
             return Err(format!("state of {} bytes, at least {FIXED} expected", b.len()));
         }
@@ -326,14 +515,87 @@ impl TestModel {
             f_n: f(6),
             x_m: f(7),
             v_m_s: f(8),
-            steps: i32_at(72),
-            max_steps: i32_at(76),
-            panic_on_step: b[80] != 0,
-            discard_on_step: b[81] != 0,
+            wall_x_m: f(9),
+            wall_e: f(10),
+            step_time_s: f(11),
+            step_force_n: f(12),
+            steps: i32_at(REALS * 8),
+            max_steps: i32_at(REALS * 8 + 4),
+            bounces: i32_at(REALS * 8 + 8),
+            panic_on_step: b[REALS * 8 + 12] != 0,
+            discard_on_step: b[REALS * 8 + 13] != 0,
+            step_on: b[REALS * 8 + 14] != 0,
+            reverse: b[REALS * 8 + 15] != 0,
             label,
         };
         Ok(())
     }
 }
 
-fmi2_export::export_fmi2!(TestModel);
+impl ModelExchange for TestModel {
+    const CONTINUOUS_STATES: usize = 2;
+    const EVENT_INDICATORS: usize = 1;
+
+    fn set_time(&mut self, t: f64) {
+        self.t_s = t;
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
+        (self.x_m, self.v_m_s) = (x[0], x[1]);
+        Ok(())
+    }
+
+    fn get_continuous_states(&self, x: &mut [f64]) {
+        x[0] = self.x_m;
+        x[1] = self.v_m_s;
+    }
+
+    fn get_nominals_of_continuous_states(&self, nominal: &mut [f64]) {
+        // The amplitude and the speed it gives: x0 (or 1 m), omega x0.
+        let x = self.x0_m.abs().max(1.0);
+        nominal[0] = x;
+        nominal[1] = (self.k_n_m / self.m_kg).sqrt() * x;
+    }
+
+    fn get_derivatives(&mut self, dx: &mut [f64]) -> Result<(), ModelError> {
+        dx[0] = self.v_m_s;
+        dx[1] = self.accel(self.x_m, self.v_m_s);
+        Ok(())
+    }
+
+    fn get_event_indicators(&mut self, z: &mut [f64]) -> Result<(), ModelError> {
+        z[0] = self.x_m - self.wall_x_m;
+        Ok(())
+    }
+
+    fn new_discrete_states(&mut self, log: &mut Logger) -> Result<EventInfo, ModelError> {
+        let mut info = EventInfo::default();
+        if !self.step_on && self.t_s >= self.step_time_s {
+            self.step_on = true;
+            log.log("logModel", &format!("t = {} s: force.step = {} N on", self.t_s, self.step_force_n));
+        } else if self.bounce_due() {
+            info.values_of_continuous_states_changed = true;
+            if let Err(e) = self.bounce() {
+                log.log("logModel", &e);
+                info.terminate_simulation = true;
+                return Ok(info);
+            }
+            log.log("logModel", &format!("t = {} s: bounce {}, v = {} m/s", self.t_s, self.bounces, self.v_m_s));
+        }
+        info.new_discrete_states_needed = self.bounce_due();
+        info.next_event_time = (!self.step_on).then_some(self.step_time_s);
+        Ok(info)
+    }
+
+    fn completed_integrator_step(
+        &mut self,
+        _no_set_fmu_state_prior: bool,
+        _log: &mut Logger,
+    ) -> Result<IntegratorStepEnd, ModelError> {
+        // A step that ended behind the wall (an integrator without root finding) asks for
+        // the event at once.
+        Ok(IntegratorStepEnd { enter_event_mode: self.bounce_due(), terminate_simulation: false })
+    }
+}
+
+fmi2_export::export_fmi2!(TestModel, model_exchange);

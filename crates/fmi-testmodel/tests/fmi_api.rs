@@ -89,7 +89,7 @@ fn instantiate_refusals_return_null_and_log() {
         (Some("a"), fmi2CoSimulation, None, "fmuGUID is NULL"),
         (None, fmi2CoSimulation, Some(GUID), "instanceName is NULL"),
         (Some(""), fmi2CoSimulation, Some(GUID), "instanceName is empty"),
-        (Some("a"), fmi2ModelExchange, Some(GUID), "fmuType"),
+        (Some("a"), 2, Some(GUID), "fmuType 2 requested"),
     ];
     for (name, ty, guid, needle) in cases {
         let rec = Recorder::default();

@@ -1,11 +1,12 @@
-//! The shared library exports all 34 fmi2 functions (checklist 3), checked with `nm` on the
-//! cdylib cargo built next to this test (and on the release build if present).
+//! The shared library exports all 44 fmi2 functions (checklist 3): the 34 common and
+//! Co-Simulation ones and the 10 of Model Exchange (the test model is both), checked with
+//! `nm` on the cdylib cargo built next to this test (and on the release build if present).
 #![allow(unsafe_code)] // FMI C ABI: calls the layer's extern "C" entry points
 
 use std::path::PathBuf;
 use std::process::Command;
 
-const NAMES: [&str; 34] = [
+const NAMES: [&str; 44] = [
     "fmi2GetTypesPlatform",
     "fmi2GetVersion",
     "fmi2SetDebugLogging",
@@ -40,6 +41,16 @@ const NAMES: [&str; 34] = [
     "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus",
     "fmi2GetStringStatus",
+    "fmi2EnterEventMode",
+    "fmi2NewDiscreteStates",
+    "fmi2EnterContinuousTimeMode",
+    "fmi2CompletedIntegratorStep",
+    "fmi2SetTime",
+    "fmi2SetContinuousStates",
+    "fmi2GetDerivatives",
+    "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates",
+    "fmi2GetNominalsOfContinuousStates",
 ];
 
 fn libraries() -> Vec<PathBuf> {
@@ -54,7 +65,7 @@ fn libraries() -> Vec<PathBuf> {
 }
 
 #[test]
-fn all_34_functions_are_exported() {
+fn all_44_functions_are_exported() {
     if Command::new("nm").arg("--version").output().is_err() {
         eprintln!("skipped: nm is not installed");
         return;
@@ -74,10 +85,10 @@ fn all_34_functions_are_exported() {
             .filter(|(kind, name)| *kind == "T" && name.starts_with("fmi2"))
             .map(|(_, name)| name)
             .collect();
-        assert_eq!(exported.len(), 34, "{}: {exported:?}", lib.display());
+        assert_eq!(exported.len(), NAMES.len(), "{}: {exported:?}", lib.display());
         for n in NAMES {
             assert!(exported.contains(&n), "{}: {n} missing", lib.display());
         }
-        eprintln!("{}: 34 fmi2 functions exported", lib.display());
+        eprintln!("{}: {} fmi2 functions exported", lib.display(), NAMES.len());
     }
 }

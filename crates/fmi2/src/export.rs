@@ -14,16 +14,16 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::instance::{
     access, deserialize_snapshot, free_instance_handle, instance_mut, into_instance_handle, resource_path, Func,
-    Instance, State,
+    Instance, Interface, MeSide, State,
 };
 use super::logging::{sanitized_cstring, LogSink};
-use super::model::{FmiModel, InstantiateContext, ModelError, StepOutcome};
+use super::model::{FmiModel, InstantiateContext, ModelError, ModelExchange, StepOutcome};
 use super::types::fmi2Status::*;
 use super::types::*;
 use super::variables::VarKind;
 
 /// How a body fails.
-enum Fail {
+pub(crate) enum Fail {
     /// `fmi2Discard`; the body has already set the state it leaves the instance in.
     Discard(String),
     /// `fmi2Error`; the wrapper moves the instance to Error.
@@ -46,7 +46,7 @@ impl From<ModelError> for Fail {
     }
 }
 
-type Outcome = Result<fmi2Status, Fail>;
+pub(crate) type Outcome = Result<fmi2Status, Fail>;
 
 fn panic_text(p: &(dyn Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
@@ -68,7 +68,7 @@ fn panic_text(p: &(dyn Any + Send)) -> String {
 /// # Safety
 /// `c` must be NULL or a live handle of an `Instance<M>`.
 #[inline(always)]
-unsafe fn guarded<M: FmiModel>(
+pub(crate) unsafe fn guarded<M: FmiModel>(
     c: fmi2Component,
     f: Func,
     body: impl FnOnce(&mut Instance<M>) -> Outcome,
@@ -85,12 +85,27 @@ unsafe fn guarded<M: FmiModel>(
         if !f.allowed_in(inst.state()) {
             return Err(Fail::Error("illegal call sequence".to_string()));
         }
+        // Folds away where the function's state mask alone decides (see Func::checks_interface).
+        if f.checks_interface() && f.interface() != Some(inst.interface()) {
+            return Err(Fail::Error(wrong_interface(inst.interface())));
+        }
         body(inst)
     }));
     match result {
         Ok(Ok(status)) => status,
         other => guarded_failure(inst, f, state_before, other),
     }
+}
+
+/// The message of a function of the other interface.
+#[cold]
+#[inline(never)]
+fn wrong_interface(instance: Interface) -> String {
+    let other = match instance {
+        Interface::CoSimulation => Interface::ModelExchange,
+        Interface::ModelExchange => Interface::CoSimulation,
+    };
+    format!("a function of {} only; this instance was instantiated as {}", other.name(), instance.name())
 }
 
 /// What [`guarded`] does when the body failed or panicked: log, and move the instance to
@@ -137,7 +152,7 @@ fn guarded_failure<M: FmiModel>(
 ///
 /// # Safety
 /// A non-NULL `p` must point to `n` readable values.
-unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fail> {
+pub(crate) unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fail> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -155,7 +170,7 @@ unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], 
 ///
 /// # Safety
 /// A non-NULL `p` must point to `n` writable values.
-unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Fail> {
+pub(crate) unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Fail> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -181,7 +196,7 @@ unsafe fn str_in<'a>(p: *const c_char, what: &str) -> Result<&'a str, String> {
     unsafe { CStr::from_ptr(p) }.to_str().map_err(|_| format!("{what} is not valid UTF-8"))
 }
 
-fn status_of(s: fmi2Status) -> Outcome {
+pub(crate) fn status_of(s: fmi2Status) -> Outcome {
     Ok(s)
 }
 
@@ -199,7 +214,8 @@ pub fn fmi2_get_version() -> *const c_char {
 
 // ---- Creation and destruction ------------------------------------------------------------
 
-/// `fmi2Instantiate`. NULL on any refusal (logged when a logger is available).
+/// `fmi2Instantiate` of a Co-Simulation-only model (`export_fmi2!(M)`): `fmuType` must be
+/// `fmi2CoSimulation`. NULL on any refusal (logged when a logger is available).
 ///
 /// # Safety
 /// Pointer arguments must be NULL or valid per the FMI 2.0 standard.
@@ -211,6 +227,48 @@ pub unsafe fn fmi2_instantiate<M: FmiModel>(
     functions: *const fmi2CallbackFunctions,
     visible: fmi2Boolean,
     logging_on: fmi2Boolean,
+) -> fmi2Component {
+    // SAFETY: per the contract.
+    unsafe { instantiate::<M>(instance_name, fmu_type, guid, resource_location, functions, visible, logging_on, None) }
+}
+
+/// `fmi2Instantiate` of a model that is also Model Exchange (`export_fmi2!(M,
+/// model_exchange)`): `fmuType` `fmi2CoSimulation` or `fmi2ModelExchange`. NULL on any
+/// refusal (logged when a logger is available).
+///
+/// # Safety
+/// Pointer arguments must be NULL or valid per the FMI 2.0 standard.
+pub unsafe fn fmi2_instantiate_me<M: ModelExchange>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let me = MeSide::<M> { nx: M::CONTINUOUS_STATES, on_instantiate: M::instantiated_for_model_exchange };
+    // SAFETY: per the contract.
+    unsafe {
+        instantiate::<M>(instance_name, fmu_type, guid, resource_location, functions, visible, logging_on, Some(me))
+    }
+}
+
+/// The body of both `fmi2Instantiate`s; `me`: the model's Model Exchange side, if it has one
+/// (see [`Instance::new`]).
+///
+/// # Safety
+/// Pointer arguments must be NULL or valid per the FMI 2.0 standard.
+#[allow(clippy::too_many_arguments)] // the C function's six arguments and the model's ME side
+unsafe fn instantiate<M: FmiModel>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+    me: Option<MeSide<M>>,
 ) -> fmi2Component {
     let r = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: NULL-checked; valid per the contract otherwise. Copied (checklist 19).
@@ -232,12 +290,22 @@ pub unsafe fn fmi2_instantiate<M: FmiModel>(
             Ok(n) => n.to_string(),
             Err(e) => return refuse(e),
         };
-        if fmu_type != fmi2CoSimulation {
-            return refuse(format!(
-                "fmuType {fmu_type} requested, {} supports only fmi2CoSimulation (1)",
-                M::MODEL_IDENTIFIER
-            ));
-        }
+        let me = match (fmu_type, me) {
+            (t, _) if t == fmi2CoSimulation => None,
+            (t, Some(me)) if t == fmi2ModelExchange => Some(me),
+            (t, Some(_)) => {
+                return refuse(format!(
+                    "fmuType {t} requested, {} supports fmi2ModelExchange (0) and fmi2CoSimulation (1)",
+                    M::MODEL_IDENTIFIER
+                ))
+            }
+            (t, None) => {
+                return refuse(format!(
+                    "fmuType {t} requested, {} supports only fmi2CoSimulation (1)",
+                    M::MODEL_IDENTIFIER
+                ))
+            }
+        };
         // SAFETY: per the contract.
         match unsafe { str_in(guid, "fmuGUID") } {
             Ok(g) if g == M::GUID => {}
@@ -266,9 +334,13 @@ pub unsafe fn fmi2_instantiate<M: FmiModel>(
         };
         // The instance takes the sink; refusals below log through a second, borrowed view.
         let probe = LogSink::new(Some(logger), cb.componentEnvironment, sink.name.clone(), &[], true);
-        match Instance::<M>::new(sink, ctx) {
+        match Instance::<M>::new(sink, ctx, me) {
             Ok(inst) => {
-                inst.sink.emit(fmi2OK, "logAll", &format!("fmi2Instantiate: {} instantiated", M::MODEL_IDENTIFIER));
+                inst.sink.emit(
+                    fmi2OK,
+                    "logAll",
+                    &format!("fmi2Instantiate: {} instantiated as {}", M::MODEL_IDENTIFIER, inst.interface().name()),
+                );
                 into_instance_handle(Box::new(inst))
             }
             Err(e) => {
@@ -378,7 +450,9 @@ pub unsafe fn fmi2_enter_initialization_mode<M: FmiModel>(c: fmi2Component) -> f
     }
 }
 
-/// `fmi2ExitInitializationMode`: the model validates its parameters here.
+/// `fmi2ExitInitializationMode`: the model validates its parameters here. A Co-Simulation
+/// instance goes to StepComplete, a Model Exchange one to EventMode (the master's event
+/// iteration at the start time follows).
 ///
 /// # Safety
 /// Per the FMI 2.0 standard.
@@ -390,7 +464,10 @@ pub unsafe fn fmi2_exit_initialization_mode<M: FmiModel>(c: fmi2Component) -> fm
             let mut log = super::logging::Logger::new(sink);
             model.exit_initialization(&mut log)?;
             let worst = log.worst();
-            inst.set_state(State::StepComplete);
+            inst.set_state(match inst.interface() {
+                Interface::CoSimulation => State::StepComplete,
+                Interface::ModelExchange => State::EventMode,
+            });
             status_of(worst)
         })
     }
@@ -537,7 +614,7 @@ fn block_run(vrs: &[u32], first: u32, len: usize) -> Option<usize> {
 /// Whether every value is finite, by one branch-free pass (the exponent field all ones
 /// carries into the sign bit when 2^52 is added to it).
 #[inline(always)]
-fn all_finite(vals: &[f64]) -> bool {
+pub(crate) fn all_finite(vals: &[f64]) -> bool {
     const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
     let carry = vals.iter().fold(0u64, |c, x| c | (x.to_bits() & EXPONENT).wrapping_add(1 << 52));
     carry >> 63 == 0

@@ -1,12 +1,24 @@
 //! The instance behind an `fmi2Component`, its state machine, FMU-state snapshots and
 //! their serialization, and the two raw-pointer conversions (one place each).
 //!
-//! ## State machine (FMI 2.0 section 4.2.4, as masks in the manner of the Reference FMUs)
+//! ## State machines (FMI 2.0.5 sections 3.2.3 and 4.2.4, as masks in the manner of the Reference FMUs)
+//! One machine per interface, sharing Instantiated, InitializationMode, Terminated, Error and
+//! Fatal: a Co-Simulation instance leaves initialization to StepComplete (and StepFailed
+//! after a discarded step), a Model Exchange instance to EventMode, from where
+//! `fmi2EnterContinuousTimeMode` and `fmi2EnterEventMode` alternate it with
+//! ContinuousTimeMode. Which interface an instance has ([`Interface`]) is fixed by
+//! `fmi2Instantiate`; the functions of the other interface are refused (the ME functions on a
+//! CS instance, `fmi2GetStatus` and the like on an ME one) even in the shared states.
 //! `StepInProgress`/`StepCanceled` never occur (no asynchronous `fmi2DoStep`). Any call that
 //! returns `fmi2Error` moves the instance to `Error` (the spec: "the simulation cannot be
 //! continued"); from there only `fmi2Reset`, `fmi2SetFMUstate` and `fmi2FreeInstance` are
 //! accepted (checklist 23; the spec would also allow the getters and
 //! `fmi2SetDebugLogging`, this layer is stricter on purpose). See [`Func::mask`].
+//!
+//! Which variables `fmi2Set*` may write where ([`Variable`]'s `settable_*`): Instantiated:
+//! non-constant with initial exact or approx, and inputs; InitializationMode: initial exact,
+//! and inputs; StepComplete and EventMode: inputs and tunable parameters; ContinuousTimeMode:
+//! continuous (Real) inputs only (`fmi2SetInteger`/`Boolean`/`String` are refused there).
 
 use std::ffi::CString;
 use std::path::PathBuf;
@@ -16,30 +28,55 @@ use super::model::{FmiModel, InstantiateContext};
 use super::types::*;
 use super::variables::{validate_variables, Start, VarKind, Variable};
 
-/// The layer's view of where the instance is in the co-simulation state machine.
+/// Which FMI interface an instance was made for (`fmuType` of `fmi2Instantiate`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    CoSimulation,
+    ModelExchange,
+}
+
+impl Interface {
+    /// The `fmi2Type` constant's name, for log lines.
+    pub fn name(self) -> &'static str {
+        match self {
+            Interface::CoSimulation => "fmi2CoSimulation",
+            Interface::ModelExchange => "fmi2ModelExchange",
+        }
+    }
+}
+
+/// The layer's view of where the instance is in its state machine (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
     Instantiated,
     InitializationMode,
+    /// Co-Simulation: at a communication point.
     StepComplete,
-    /// After `fmi2DoStep` returned `fmi2Discard`.
+    /// Co-Simulation: after `fmi2DoStep` returned `fmi2Discard`.
     StepFailed,
+    /// Model Exchange: event iteration (after initialization and `fmi2EnterEventMode`).
+    EventMode,
+    /// Model Exchange: the master's integrator between events.
+    ContinuousTimeMode,
     Terminated,
     Error,
     Fatal,
 }
 
 impl State {
-    pub const ALL: [State; 7] = [
+    pub const ALL: [State; 9] = [
         State::Instantiated,
         State::InitializationMode,
         State::StepComplete,
         State::StepFailed,
+        State::EventMode,
+        State::ContinuousTimeMode,
         State::Terminated,
         State::Error,
         State::Fatal,
     ];
-    pub const fn bit(self) -> u8 {
+    /// The state's bit in [`Func::mask`].
+    pub const fn bit(self) -> u16 {
         match self {
             State::Instantiated => 1,
             State::InitializationMode => 2,
@@ -48,6 +85,8 @@ impl State {
             State::Terminated => 16,
             State::Error => 32,
             State::Fatal => 64,
+            State::EventMode => 128,
+            State::ContinuousTimeMode => 256,
         }
     }
     pub fn name(self) -> &'static str {
@@ -56,25 +95,48 @@ impl State {
             State::InitializationMode => "InitializationMode",
             State::StepComplete => "StepComplete",
             State::StepFailed => "StepFailed",
+            State::EventMode => "EventMode",
+            State::ContinuousTimeMode => "ContinuousTimeMode",
             State::Terminated => "Terminated",
             State::Error => "Error",
             State::Fatal => "Fatal",
         }
     }
+    /// The state's byte in a serialized FMU state.
     fn code(self) -> u8 {
-        self.bit()
+        match self {
+            State::Instantiated => 1,
+            State::InitializationMode => 2,
+            State::StepComplete => 3,
+            State::StepFailed => 4,
+            State::Terminated => 5,
+            State::Error => 6,
+            State::Fatal => 7,
+            State::EventMode => 8,
+            State::ContinuousTimeMode => 9,
+        }
     }
     fn from_code(c: u8) -> Option<State> {
         State::ALL.into_iter().find(|s| s.code() == c)
     }
+    /// Whether an instance of `interface` can be in this state.
+    pub fn belongs_to(self, interface: Interface) -> bool {
+        match self {
+            State::StepComplete | State::StepFailed => interface == Interface::CoSimulation,
+            State::EventMode | State::ContinuousTimeMode => interface == Interface::ModelExchange,
+            _ => true,
+        }
+    }
 }
 
-const INST: u8 = State::Instantiated.bit();
-const INIT: u8 = State::InitializationMode.bit();
-const DONE: u8 = State::StepComplete.bit();
-const FAIL: u8 = State::StepFailed.bit();
-const TERM: u8 = State::Terminated.bit();
-const ERR: u8 = State::Error.bit();
+const INST: u16 = State::Instantiated.bit();
+const INIT: u16 = State::InitializationMode.bit();
+const DONE: u16 = State::StepComplete.bit();
+const FAIL: u16 = State::StepFailed.bit();
+const TERM: u16 = State::Terminated.bit();
+const ERR: u16 = State::Error.bit();
+const EVT: u16 = State::EventMode.bit();
+const CONT: u16 = State::ContinuousTimeMode.bit();
 
 /// The fmi2 functions that take an instance, for the state masks and log lines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -110,10 +172,20 @@ pub enum Func {
     GetIntegerStatus,
     GetBooleanStatus,
     GetStringStatus,
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
 }
 
 impl Func {
-    pub const ALL: [Func; 31] = [
+    pub const ALL: [Func; 41] = [
         Func::SetDebugLogging,
         Func::FreeInstance,
         Func::SetupExperiment,
@@ -145,6 +217,16 @@ impl Func {
         Func::GetIntegerStatus,
         Func::GetBooleanStatus,
         Func::GetStringStatus,
+        Func::EnterEventMode,
+        Func::NewDiscreteStates,
+        Func::EnterContinuousTimeMode,
+        Func::CompletedIntegratorStep,
+        Func::SetTime,
+        Func::SetContinuousStates,
+        Func::GetDerivatives,
+        Func::GetEventIndicators,
+        Func::GetContinuousStates,
+        Func::GetNominalsOfContinuousStates,
     ];
 
     /// The C name, for log lines.
@@ -181,27 +263,76 @@ impl Func {
             Func::GetIntegerStatus => "fmi2GetIntegerStatus",
             Func::GetBooleanStatus => "fmi2GetBooleanStatus",
             Func::GetStringStatus => "fmi2GetStringStatus",
+            Func::EnterEventMode => "fmi2EnterEventMode",
+            Func::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Func::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            Func::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            Func::SetTime => "fmi2SetTime",
+            Func::SetContinuousStates => "fmi2SetContinuousStates",
+            Func::GetDerivatives => "fmi2GetDerivatives",
+            Func::GetEventIndicators => "fmi2GetEventIndicators",
+            Func::GetContinuousStates => "fmi2GetContinuousStates",
+            Func::GetNominalsOfContinuousStates => "fmi2GetNominalsOfContinuousStates",
         }
     }
 
-    /// The states in which the function is accepted (bit set of [`State::bit`]).
-    pub const fn mask(self) -> u8 {
+    /// The interface the function belongs to (`None`: both). A function of the other
+    /// interface is refused even in a state whose bit its mask has (the shared states).
+    pub const fn interface(self) -> Option<Interface> {
         match self {
-            Func::SetDebugLogging => INST | INIT | DONE | FAIL | TERM,
-            Func::FreeInstance => INST | INIT | DONE | FAIL | TERM | ERR | State::Fatal.bit(),
+            Func::DoStep
+            | Func::CancelStep
+            | Func::GetStatus
+            | Func::GetRealStatus
+            | Func::GetIntegerStatus
+            | Func::GetBooleanStatus
+            | Func::GetStringStatus
+            | Func::SetRealInputDerivatives
+            | Func::GetRealOutputDerivatives => Some(Interface::CoSimulation),
+            Func::EnterEventMode
+            | Func::NewDiscreteStates
+            | Func::EnterContinuousTimeMode
+            | Func::CompletedIntegratorStep
+            | Func::SetTime
+            | Func::SetContinuousStates
+            | Func::GetDerivatives
+            | Func::GetEventIndicators
+            | Func::GetContinuousStates
+            | Func::GetNominalsOfContinuousStates => Some(Interface::ModelExchange),
+            _ => None,
+        }
+    }
+
+    /// The states in which the function is accepted (bit set of [`State::bit`]): the FMI
+    /// 2.0.5 state tables of both interfaces (sections 3.2.3 and 4.2.4), without the Error
+    /// column but for fmi2Reset, fmi2SetFMUstate and fmi2FreeInstance (module docs).
+    pub const fn mask(self) -> u16 {
+        match self {
+            Func::SetDebugLogging => INST | INIT | DONE | FAIL | EVT | CONT | TERM,
+            Func::FreeInstance => INST | INIT | DONE | FAIL | EVT | CONT | TERM | ERR | State::Fatal.bit(),
             Func::SetupExperiment | Func::EnterInitializationMode => INST,
             Func::ExitInitializationMode => INIT,
-            Func::Terminate => DONE | FAIL,
-            Func::Reset => INST | INIT | DONE | FAIL | TERM | ERR,
-            Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString => INIT | DONE | FAIL | TERM,
-            Func::SetReal | Func::SetInteger | Func::SetBoolean | Func::SetString => INST | INIT | DONE,
+            Func::Terminate => DONE | FAIL | EVT | CONT,
+            Func::Reset => INST | INIT | DONE | FAIL | EVT | CONT | TERM | ERR,
+            Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString => {
+                INIT | DONE | FAIL | EVT | CONT | TERM
+            }
+            Func::SetReal => INST | INIT | DONE | EVT | CONT,
+            Func::SetInteger | Func::SetBoolean | Func::SetString => INST | INIT | DONE | EVT,
             Func::GetFMUstate
             | Func::FreeFMUstate
             | Func::SerializedFMUstateSize
             | Func::SerializeFMUstate
-            | Func::DeSerializeFMUstate => INST | INIT | DONE | FAIL | TERM,
-            Func::SetFMUstate => INST | INIT | DONE | FAIL | TERM | ERR,
+            | Func::DeSerializeFMUstate => INST | INIT | DONE | FAIL | EVT | CONT | TERM,
+            Func::SetFMUstate => INST | INIT | DONE | FAIL | EVT | CONT | TERM | ERR,
             Func::DoStep => DONE,
+            Func::EnterEventMode => EVT | CONT,
+            Func::NewDiscreteStates | Func::EnterContinuousTimeMode => EVT,
+            Func::CompletedIntegratorStep | Func::SetContinuousStates => CONT,
+            Func::SetTime => EVT | CONT,
+            Func::GetEventIndicators | Func::GetContinuousStates => INIT | EVT | CONT | TERM,
+            Func::GetDerivatives => EVT | CONT | TERM,
+            Func::GetNominalsOfContinuousStates => INST | EVT | CONT | TERM,
             Func::GetStatus
             | Func::GetRealStatus
             | Func::GetIntegerStatus
@@ -223,11 +354,21 @@ impl Func {
     pub fn allowed_in(self, s: State) -> bool {
         self.mask() & s.bit() != 0
     }
+
+    /// Whether the function must check the instance's interface: it belongs to one
+    /// interface and is allowed in a state both interfaces share. (`fmi2DoStep` needs no
+    /// check: StepComplete is a Co-Simulation state.)
+    pub const fn checks_interface(self) -> bool {
+        self.interface().is_some() && self.mask() & (INST | INIT | TERM | ERR | State::Fatal.bit()) != 0
+    }
 }
 
 /// The layer's part of an FMU state: everything besides the model's own bytes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct LayerState {
+    /// The instance's interface (fixed at instantiation; an FMU state of one interface is
+    /// refused by an instance of the other).
+    pub interface: Interface,
     pub state: State,
     pub time: f64,
     pub start_time: f64,
@@ -237,8 +378,9 @@ pub(crate) struct LayerState {
 }
 
 impl LayerState {
-    fn fresh() -> Self {
+    fn fresh(interface: Interface) -> Self {
         LayerState {
+            interface,
             state: State::Instantiated,
             time: 0.0,
             start_time: 0.0,
@@ -287,6 +429,8 @@ pub(crate) mod access {
     use super::super::variables::{VarKind, Variable};
     use super::State;
 
+    const _: () = assert!(KIND_MASK & (INSTANTIATED | INITIALIZATION | STEP_OR_EVENT | CONTINUOUS_TIME) == 0);
+
     /// Set for every value reference of the table (0: unknown).
     pub const KNOWN: u8 = 0x80;
     const KIND_SHIFT: u32 = 4;
@@ -299,11 +443,23 @@ pub(crate) mod access {
         KNOWN | ((kind as u8) << KIND_SHIFT)
     }
 
+    /// Settable in Instantiated.
+    pub const INSTANTIATED: u8 = 0x01;
+    /// Settable in InitializationMode.
+    pub const INITIALIZATION: u8 = 0x02;
+    /// Settable in StepComplete and in EventMode (inputs and tunable parameters).
+    pub const STEP_OR_EVENT: u8 = 0x04;
+    /// Settable in ContinuousTimeMode (continuous inputs).
+    pub const CONTINUOUS_TIME: u8 = 0x08;
+
     /// The bit of `byte` that says "settable in state `s`" (0 for states where nothing is).
     #[inline]
     pub const fn settable_bit(s: State) -> u8 {
         match s {
-            State::Instantiated | State::InitializationMode | State::StepComplete => s.bit(),
+            State::Instantiated => INSTANTIATED,
+            State::InitializationMode => INITIALIZATION,
+            State::StepComplete | State::EventMode => STEP_OR_EVENT,
+            State::ContinuousTimeMode => CONTINUOUS_TIME,
             _ => 0,
         }
     }
@@ -311,13 +467,16 @@ pub(crate) mod access {
     pub fn of(v: &Variable) -> u8 {
         let mut b = want(v.kind);
         if v.settable_when_instantiated() {
-            b |= State::Instantiated.bit();
+            b |= INSTANTIATED;
         }
         if v.settable_in_initialization() {
-            b |= State::InitializationMode.bit();
+            b |= INITIALIZATION;
         }
         if v.settable_at_step() {
-            b |= State::StepComplete.bit();
+            b |= STEP_OR_EVENT;
+        }
+        if v.settable_in_continuous_time() {
+            b |= CONTINUOUS_TIME;
         }
         b
     }
@@ -373,26 +532,94 @@ pub struct Instance<M: FmiModel> {
     pub(crate) strings: Vec<CString>,
     /// The FMU states allocated for this instance and not yet freed; freed with it.
     live_states: Vec<*mut Snapshot<M::State>>,
+    /// Model Exchange only: the indices in [`Instance::vars`] of the continuous states and
+    /// of their derivatives, in state-vector order (for the messages naming them), and the
+    /// model's [`crate::ModelExchange::instantiated_for_model_exchange`], run again after
+    /// `fmi2Reset`.
+    pub(crate) me: Option<MeTable<M>>,
+}
+
+/// What `fmi2Instantiate` knows of a Model Exchange model: its `CONTINUOUS_STATES` and its
+/// [`crate::ModelExchange::instantiated_for_model_exchange`].
+pub(crate) struct MeSide<M> {
+    pub nx: usize,
+    pub on_instantiate: fn(&mut M),
+}
+
+/// See [`Instance::me`].
+pub(crate) struct MeTable<M> {
+    pub states: Vec<usize>,
+    pub derivatives: Vec<usize>,
+    pub on_instantiate: fn(&mut M),
+}
+
+/// The continuous states of a variable table, in state-vector order: for each derivative
+/// variable (table order, [`Variable::derivative`]) the (state, derivative) indices; checked
+/// against the model's `CONTINUOUS_STATES`.
+pub(crate) fn state_vector(vars: &[Variable], expected: usize) -> Result<(Vec<usize>, Vec<usize>), String> {
+    let mut states = Vec::with_capacity(expected);
+    let mut derivatives = Vec::with_capacity(expected);
+    for (i, v) in vars.iter().enumerate() {
+        if let Some(s) = v.derivative {
+            let k = vars
+                .iter()
+                .position(|w| w.value_reference == s)
+                .ok_or_else(|| format!("{}: derivative of value reference {s}, which is no variable", v.name))?;
+            states.push(k);
+            derivatives.push(i);
+        }
+    }
+    if states.len() != expected {
+        return Err(format!(
+            "the table declares {} derivative variables, numberOfContinuousStates is {expected}",
+            states.len()
+        ));
+    }
+    Ok((states, derivatives))
 }
 
 impl<M: FmiModel> Instance<M> {
-    /// Creates the model and writes the table's start values (see [`crate::variables`]).
-    pub(crate) fn new(sink: LogSink, ctx: InstantiateContext) -> Result<Self, String> {
+    /// Creates the model and writes the table's start values (see [`crate::variables`]); for
+    /// a Model Exchange instance (`me`: the model's `CONTINUOUS_STATES` and its
+    /// `instantiated_for_model_exchange`) also finds the state vector in the table and runs
+    /// the model's hook.
+    pub(crate) fn new(sink: LogSink, ctx: InstantiateContext, me: Option<MeSide<M>>) -> Result<Self, String> {
         let vars = M::variables();
         validate_variables(&vars).map_err(|e| format!("invalid variable table of {}: {e}", M::MODEL_NAME))?;
         let index = VrIndex::new(&vars);
         check_blocks::<M>(&index).map_err(|e| format!("invalid value-reference block of {}: {e}", M::MODEL_NAME))?;
-        let model = fresh_model::<M>(&ctx, &vars)?;
+        let me = match me {
+            None => None,
+            Some(MeSide { nx, on_instantiate }) => {
+                let (states, derivatives) = state_vector(&vars, nx)
+                    .map_err(|e| format!("invalid continuous states of {}: {e}", M::MODEL_NAME))?;
+                Some(MeTable { states, derivatives, on_instantiate })
+            }
+        };
+        let mut model = fresh_model::<M>(&ctx, &vars)?;
+        let interface = match &me {
+            Some(t) => {
+                (t.on_instantiate)(&mut model);
+                Interface::ModelExchange
+            }
+            None => Interface::CoSimulation,
+        };
         Ok(Instance {
             sink,
             ctx,
             model,
             vars,
             index,
-            layer: LayerState::fresh(),
+            layer: LayerState::fresh(interface),
             strings: Vec::new(),
             live_states: Vec::new(),
+            me,
         })
+    }
+
+    /// The instance's interface.
+    pub fn interface(&self) -> Interface {
+        self.layer.interface
     }
 
     pub fn state(&self) -> State {
@@ -403,10 +630,14 @@ impl<M: FmiModel> Instance<M> {
         self.layer.state = s;
     }
 
-    /// Back to the just-instantiated state: model re-created with its start values, time 0.
+    /// Back to the just-instantiated state: model re-created with its start values, time 0
+    /// (and, for Model Exchange, the model's hook run again).
     pub(crate) fn reset(&mut self) -> Result<(), String> {
         self.model = fresh_model::<M>(&self.ctx, &self.vars)?;
-        self.layer = LayerState::fresh();
+        if let Some(t) = &self.me {
+            (t.on_instantiate)(&mut self.model);
+        }
+        self.layer = LayerState::fresh(self.layer.interface);
         self.strings.clear();
         Ok(())
     }
@@ -444,7 +675,8 @@ impl<M: FmiModel> Instance<M> {
         let ok = match self.layer.state {
             State::Instantiated => v.settable_when_instantiated(),
             State::InitializationMode => v.settable_in_initialization(),
-            State::StepComplete => v.settable_at_step(),
+            State::StepComplete | State::EventMode => v.settable_at_step(),
+            State::ContinuousTimeMode => v.settable_in_continuous_time(),
             _ => false,
         };
         if ok {
@@ -518,6 +750,13 @@ impl<M: FmiModel> Instance<M> {
         // (not part of `self`), freed only by `free_state` or the instance's drop, neither
         // of which can run during this call; so borrowing it beside `&mut self.model` is sound.
         let snap = unsafe { &*p };
+        if snap.layer.interface != self.layer.interface {
+            return Err(format!(
+                "the FMU state was taken of an {} instance, this one is {}",
+                snap.layer.interface.name(),
+                self.layer.interface.name()
+            ));
+        }
         self.model.load_state(&snap.model).map_err(|e| e.to_string())?;
         self.layer = snap.layer;
         self.strings.clear();
@@ -557,11 +796,12 @@ impl<M: FmiModel> Drop for Instance<M> {
 
 /// The model's fast-path blocks ([`FmiModel::REAL_OUTPUT_BLOCK_FIRST`],
 /// [`FmiModel::INTEGER_OUTPUT_BLOCK_FIRST`], [`FmiModel::REAL_INPUT_BLOCK_FIRST`]) cover only
-/// variables of their type, and the input block only Real inputs (settable in Instantiated,
-/// Initialization Mode and Step Complete).
+/// variables of their type, and the input block only continuous Real inputs (settable in
+/// every state `fmi2SetReal` is allowed in: Instantiated, Initialization Mode, Step Complete,
+/// Event Mode and Continuous-Time Mode).
 fn check_blocks<M: FmiModel>(index: &VrIndex) -> Result<(), String> {
     let real = access::want(VarKind::Real);
-    let input = real | State::Instantiated.bit() | State::InitializationMode.bit() | State::StepComplete.bit();
+    let input = real | access::INSTANTIATED | access::INITIALIZATION | access::STEP_OR_EVENT | access::CONTINUOUS_TIME;
     for (first, len, kind, what) in [
         (M::REAL_OUTPUT_BLOCK_FIRST, M::REAL_OUTPUT_BLOCK_LEN, VarKind::Real, "Real"),
         (M::INTEGER_OUTPUT_BLOCK_FIRST, M::INTEGER_OUTPUT_BLOCK_LEN, VarKind::Integer, "Integer"),
@@ -576,7 +816,7 @@ fn check_blocks<M: FmiModel>(index: &VrIndex) -> Result<(), String> {
     for k in 0..M::REAL_INPUT_BLOCK_LEN as u32 {
         let vr = M::REAL_INPUT_BLOCK_FIRST + k;
         if index.access(vr) & input != input {
-            return Err(format!("input block: value reference {vr} is not a Real input"));
+            return Err(format!("input block: value reference {vr} is not a continuous Real input"));
         }
     }
     Ok(())
@@ -640,8 +880,8 @@ unsafe fn free_state_handle<S>(p: *mut Snapshot<S>) {
 
 /// Magic of a serialized FMU state of this layer.
 pub const STATE_MAGIC: [u8; 8] = *b"MLFMI2ST";
-/// Version of the serialized layout.
-pub const STATE_VERSION: u32 = 1;
+/// Version of the serialized layout (2: the interface byte and the Model Exchange states).
+pub const STATE_VERSION: u32 = 2;
 /// Header: magic (8), version (u32), GUID hash (u64), payload length (u64); little-endian.
 pub const STATE_HEADER_LEN: usize = 8 + 4 + 8 + 8;
 
@@ -661,6 +901,10 @@ pub(crate) fn serialize_snapshot<M: FmiModel>(s: &Snapshot<M::State>) -> Vec<u8>
     out.extend_from_slice(&0u64.to_le_bytes());
     debug_assert_eq!(out.len(), STATE_HEADER_LEN);
     let l = &s.layer;
+    out.push(match l.interface {
+        Interface::CoSimulation => 0,
+        Interface::ModelExchange => 1,
+    });
     out.push(l.state.code());
     out.extend_from_slice(&l.time.to_le_bytes());
     out.extend_from_slice(&l.start_time.to_le_bytes());
@@ -703,7 +947,15 @@ pub(crate) fn deserialize_snapshot<M: FmiModel>(bytes: &[u8]) -> Result<Snapshot
         return Err(format!("serialized FMU state declares {len} payload bytes, {} given", b.len()));
     }
     let mut p = &b[..len as usize];
+    let interface = match take(&mut p, 1)?[0] {
+        0 => Interface::CoSimulation,
+        1 => Interface::ModelExchange,
+        _ => return Err("serialized FMU state has an unknown interface code".into()),
+    };
     let state = State::from_code(take(&mut p, 1)?[0]).ok_or("serialized FMU state has an unknown state code")?;
+    if !state.belongs_to(interface) {
+        return Err(format!("serialized FMU state has state {} for an {} instance", state.name(), interface.name()));
+    }
     if matches!(state, State::Error | State::Fatal) {
         return Err("serialized FMU state was taken in an error state".into());
     }
@@ -714,7 +966,15 @@ pub(crate) fn deserialize_snapshot<M: FmiModel>(bytes: &[u8]) -> Result<Snapshot
     let last_successful_time = f64_of(&mut p)?;
     let discarded = take(&mut p, 1)?[0] != 0;
     Ok(Snapshot::new(
-        LayerState { state, time, start_time, stop_time: has_stop.then_some(stop), last_successful_time, discarded },
+        LayerState {
+            interface,
+            state,
+            time,
+            start_time,
+            stop_time: has_stop.then_some(stop),
+            last_successful_time,
+            discarded,
+        },
         M::decode_state(p).map_err(|e| e.to_string())?,
     ))
 }
@@ -795,6 +1055,26 @@ mod tests {
             assert_eq!(in_error, expected, "{} in Error", f.name());
         }
         assert_eq!(Func::ALL.iter().filter(|f| f.unsupported()).count(), 4);
+        // A function's mask holds only states of its interface.
+        for f in Func::ALL {
+            for s in State::ALL {
+                if let Some(i) = f.interface() {
+                    if f.allowed_in(s) {
+                        assert!(s.belongs_to(i), "{} in {}", f.name(), s.name());
+                    }
+                }
+            }
+        }
+        assert!(Func::SetReal.allowed_in(State::ContinuousTimeMode));
+        assert!(!Func::SetInteger.allowed_in(State::ContinuousTimeMode));
+        assert!(Func::SetInteger.allowed_in(State::EventMode));
+    }
+
+    #[test]
+    fn state_codes_round_trip() {
+        for s in State::ALL {
+            assert_eq!(State::from_code(s.code()), Some(s));
+        }
     }
 
     #[test]

@@ -15,12 +15,16 @@
 //! - [`params`]: declarative Real parameter rows (name, range, field access) and the range
 //!   check with its one message ([`params::ParamError`]).
 //! - [`instance`]: instance, state machine, FMU-state snapshots, resource URIs.
-//! - [`export`]: the generic bodies of the 34 functions.
+//! - [`export`]: the generic bodies of the 34 functions common to both interfaces and of
+//!   Co-Simulation.
+//! - [`export_me`]: the generic bodies of the 10 Model Exchange functions.
 //!
-//! A model crate (a thin `cdylib`) writes `fmi2_export::export_fmi2!(MyModel);` once.
+//! A model crate (a thin `cdylib`) writes `fmi2_export::export_fmi2!(MyModel);` once (or
+//! `fmi2_export::export_fmi2!(MyModel, model_exchange);` for a [`ModelExchange`] model).
 #![allow(unsafe_code)]
 
 pub mod export;
+pub mod export_me;
 pub mod instance;
 pub mod logging;
 pub mod model;
@@ -35,16 +39,108 @@ pub use model::{
 };
 pub use variables::{Causality, Initial, Start, VarKind, Variability, Variable};
 
-/// Exports the 34 FMI 2.0 Co-Simulation functions for a model type, as
-/// `#[no_mangle] pub unsafe extern "C" fn fmi2...` in a module `fmi2_exports` of the calling
-/// crate, each a one-line call into [`export`]. Use it once per cdylib.
+/// Exports the FMI 2.0 functions for a model type, as `#[no_mangle] pub unsafe extern "C" fn
+/// fmi2...` in a module `fmi2_exports` of the calling crate, each a one-line call into
+/// [`export`] (and [`export_me`]). Use it once per cdylib:
+/// - `export_fmi2!(M);` for a Co-Simulation-only model: the 34 functions of
+///   `fmi2FunctionTypes.h` common to both interfaces and of Co-Simulation; `fmi2Instantiate`
+///   accepts only `fmi2CoSimulation`. `M::MODEL_EXCHANGE` must be `None` (a compile-time check).
+/// - `export_fmi2!(M, model_exchange);` for `M: ModelExchange`: the same 34 and the 10 Model
+///   Exchange functions; `fmi2Instantiate` accepts both types. `M::MODEL_EXCHANGE` must be
+///   `Some(ModelExchangeInfo::of::<M>())` (checked at compile time), so the packer writes
+///   `<ModelExchange>` exactly for the models that export it.
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
+        const _: () = assert!(
+            <$model as $crate::FmiModel>::MODEL_EXCHANGE.is_none(),
+            "the model declares MODEL_EXCHANGE: export it with export_fmi2!(M, model_exchange)"
+        );
+        $crate::__export_fmi2_module!($model, fmi2_instantiate, {});
+    };
+    ($model:ty, model_exchange) => {
+        const _: () = assert!(
+            $crate::ModelExchangeInfo::declared_by::<$model>(),
+            "export_fmi2!(M, model_exchange) needs const MODEL_EXCHANGE = Some(ModelExchangeInfo::of::<Self>())"
+        );
+        $crate::__export_fmi2_module!($model, fmi2_instantiate_me, {
+            use $crate::export_me as me;
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                unsafe { me::fmi2_enter_event_mode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+                unsafe { me::fmi2_new_discrete_states::<M>(c, info) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                unsafe { me::fmi2_enter_continuous_time_mode::<M>(c) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                no_prior: fmi2Boolean,
+                enter_event_mode: *mut fmi2Boolean,
+                terminate: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                unsafe { me::fmi2_completed_integrator_step::<M>(c, no_prior, enter_event_mode, terminate) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+                unsafe { me::fmi2_set_time::<M>(c, t) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                x: *const fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { me::fmi2_set_continuous_states::<M>(c, x, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status {
+                unsafe { me::fmi2_get_derivatives::<M>(c, dx, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                z: *mut fmi2Real,
+                ni: usize,
+            ) -> fmi2Status {
+                unsafe { me::fmi2_get_event_indicators::<M>(c, z, ni) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { me::fmi2_get_continuous_states::<M>(c, x, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { me::fmi2_get_nominals_of_continuous_states::<M>(c, x, nx) }
+            }
+        });
+    };
+}
+
+/// The module `fmi2_exports` of [`export_fmi2!`]: the common and Co-Simulation functions,
+/// `fmi2Instantiate` calling `export::$instantiate`, and the extra items given.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __export_fmi2_module {
+    ($model:ty, $instantiate:ident, { $($extra:tt)* }) => {
         #[doc(hidden)]
         type __Fmi2ExportedModel = $model;
 
-        /// The FMI 2.0 Co-Simulation entry points (generated by `export_fmi2!`).
+        /// The FMI 2.0 entry points (generated by `export_fmi2!`).
         #[allow(non_snake_case, clippy::missing_safety_doc)]
         pub mod fmi2_exports {
             use super::__Fmi2ExportedModel as M;
@@ -79,7 +175,7 @@ macro_rules! export_fmi2 {
                 visible: fmi2Boolean,
                 logging: fmi2Boolean,
             ) -> fmi2Component {
-                unsafe { e::fmi2_instantiate::<M>(name, ty, guid, res, f, visible, logging) }
+                unsafe { e::$instantiate::<M>(name, ty, guid, res, f, visible, logging) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
@@ -307,6 +403,8 @@ macro_rules! export_fmi2 {
             ) -> fmi2Status {
                 unsafe { e::fmi2_get_string_status::<M>(c, k, v) }
             }
+
+            $($extra)*
         }
     };
 }

@@ -353,6 +353,19 @@ impl ModelExchangeInfo {
             completed_integrator_step_needed: M::COMPLETED_INTEGRATOR_STEP_NEEDED,
         }
     }
+
+    /// Whether `M`'s [`FmiModel::MODEL_EXCHANGE`] is `Some` of its own constants (the check
+    /// `export_fmi2!(M, model_exchange)` makes at compile time).
+    pub const fn declared_by<M: ModelExchange>() -> bool {
+        match M::MODEL_EXCHANGE {
+            Some(i) => {
+                i.continuous_states == M::CONTINUOUS_STATES
+                    && i.event_indicators == M::EVENT_INDICATORS
+                    && i.completed_integrator_step_needed == M::COMPLETED_INTEGRATOR_STEP_NEEDED
+            }
+            None => false,
+        }
+    }
 }
 
 /// A model that is also an FMI 2.0 Model Exchange FMU (the master's solver integrates its

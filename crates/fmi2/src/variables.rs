@@ -119,9 +119,12 @@ pub struct Variable {
     /// Inclusive bounds, Real and Integer only; written as `min`/`max`.
     pub min: Option<f64>,
     pub max: Option<f64>,
-    /// Outputs only: value references of the inputs this output depends on at
-    /// communication points. `None` writes no attribute ("depends on all knowns");
-    /// `Some(vec![])` writes `dependencies=""` (depends on none, checklist 9).
+    /// Outputs only: value references of the knowns this output depends on: the inputs (at
+    /// communication points and in Model Exchange) and, for a Model Exchange model, the
+    /// continuous states (variables some [`Variable::derivative`] names; a Co-Simulation
+    /// master ignores them, see `fmu_pack::model_description`). `None` writes no attribute
+    /// ("depends on all knowns"); `Some(vec![])` writes `dependencies=""` (depends on none,
+    /// checklist 9).
     pub dependencies: Option<Vec<u32>>,
     /// Model Exchange: the value reference of the continuous-time state this Real variable is
     /// the time derivative of (the `derivative` attribute; such a variable is listed in
@@ -284,11 +287,17 @@ impl Variable {
         self.variability != Variability::Constant
             && (self.causality == Causality::Input || self.effective_initial() == Some(Initial::Exact))
     }
-    /// Whether `fmi2Set*` may write this variable at a communication point: inputs and
-    /// tunable parameters.
+    /// Whether `fmi2Set*` may write this variable at a communication point (Co-Simulation)
+    /// or in Event Mode (Model Exchange): inputs and tunable parameters.
     pub fn settable_at_step(&self) -> bool {
         self.causality == Causality::Input
             || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+    }
+    /// Whether `fmi2SetReal` may write this variable in Continuous-Time Mode (Model
+    /// Exchange): continuous inputs only (discrete inputs and tunable parameters change at
+    /// events, in Event Mode).
+    pub fn settable_in_continuous_time(&self) -> bool {
+        self.causality == Causality::Input && self.variability == Variability::Continuous
     }
 }
 
@@ -522,16 +531,46 @@ pub fn validate_variables(vars: &[Variable]) -> Result<(), TableError> {
         if v.dependencies.is_some() && v.causality != C::Output {
             errs.push(format!("{n}: dependencies are only declared for outputs"));
         }
+        if v.derivative.is_some() && !(v.kind == VarKind::Real && v.variability == V::Continuous) {
+            errs.push(format!("{n}: only a continuous Real variable can be a derivative"));
+        }
+    }
+    // Derivatives (Model Exchange): each names a continuous Real state that is not itself
+    // a parameter, input or the independent variable, at most once.
+    let mut states_seen = std::collections::HashSet::new();
+    for v in vars.iter().filter(|v| v.derivative.is_some()) {
+        let s = v.derivative.unwrap_or_default();
+        match vars.iter().find(|w| w.value_reference == s) {
+            Some(w) if w.value_reference == v.value_reference => {
+                errs.push(format!("{}: cannot be its own derivative", v.name))
+            }
+            Some(w)
+                if w.kind != VarKind::Real
+                    || w.variability != V::Continuous
+                    || matches!(w.causality, C::Parameter | C::CalculatedParameter | C::Input | C::Independent) =>
+            {
+                errs.push(format!("{}: derivative of {}, which is not a continuous-time state", v.name, w.name))
+            }
+            Some(_) => {
+                if !states_seen.insert(s) {
+                    errs.push(format!("{}: a second derivative of the state with value reference {s}", v.name));
+                }
+            }
+            None => errs.push(format!("{}: derivative of {s}, which is not a value reference", v.name)),
+        }
     }
     if independents > 1 {
         errs.push("more than one independent variable".to_string());
     }
-    // Dependencies must name inputs (the knowns at communication points in CS).
+    // Dependencies must name knowns: inputs (the knowns at communication points in CS) or
+    // continuous states (Model Exchange).
+    let is_state = |vr: u32| vars.iter().any(|w| w.derivative == Some(vr));
     for v in vars {
         for d in v.dependencies.iter().flatten() {
             match vars.iter().find(|w| w.value_reference == *d) {
-                Some(w) if w.causality == C::Input => {}
-                Some(w) => errs.push(format!("{}: dependency {} ({}) is not an input", v.name, d, w.name)),
+                Some(w) if w.causality == C::Input || is_state(w.value_reference) => {}
+                Some(w) => errs
+                    .push(format!("{}: dependency {} ({}) is not an input or a continuous state", v.name, d, w.name)),
                 None => errs.push(format!("{}: dependency {} is not a value reference", v.name, d)),
             }
         }
@@ -579,6 +618,7 @@ mod tests {
             Variable::real("w", 9).calculated_parameter(),
             Variable::real("table.f[1]", 10).parameter().start_real(1.0),
             Variable::real("c", 11).output(&[]).variability(Variability::Constant).start_real(3.0),
+            Variable::real("dy", 12).derivative_of(5).output(&[]),
         ]
     }
 
@@ -611,6 +651,15 @@ mod tests {
             (Variable::real("z", 1).output(&[]), "already used"),
             (Variable::real("t2", 100).independent(), "more than one"),
             (Variable::real("a", 100).parameter().start_real(f64::NAN), "finite"),
+            (Variable::real("der_x", 100).derivative_of(999), "not a value reference"),
+            (Variable::real("der_x", 100).derivative_of(100), "its own derivative"),
+            (Variable::real("der_x", 100).derivative_of(1), "not a continuous-time state"),
+            (
+                Variable::real("der_x", 100).derivative_of(4).variability(Variability::Discrete),
+                "only a continuous Real",
+            ),
+            (Variable::integer("der_x", 100).derivative_of(4), "only a continuous Real"),
+            (Variable::real("der_y", 100).derivative_of(5), "a second derivative"),
         ];
         for (v, needle) in cases {
             let mut t = good();

@@ -1,14 +1,33 @@
-//! Generates `modelDescription.xml` (FMI 2.0, Co-Simulation only) from a model's
-//! [`FmiModel`] metadata and variable table, with quick-xml.
+//! Generates `modelDescription.xml` (FMI 2.0) from a model's [`FmiModel`] metadata and
+//! variable table, with quick-xml: `<CoSimulation>` for every model, and `<ModelExchange>`
+//! before it (with `numberOfEventIndicators`, the `derivative` attributes and
+//! `<Derivatives>`) for a model whose [`FmiModel::MODEL_EXCHANGE`] is `Some`.
 //!
-//! `ModelStructure` (checklist 8, 9):
+//! `ModelStructure` (checklist 8, 9; FMI 2.0.5 section 2.2.8):
 //! - `Outputs`: every variable with causality output, in table order, by 1-based index,
-//!   with `dependencies` as the 1-based indices of the declared input value references
-//!   (`dependencies=""` when the table says `Some(vec![])`, no attribute when `None`).
+//!   with `dependencies` as the 1-based indices of the declared knowns (inputs, and for
+//!   Model Exchange the continuous states; `dependencies=""` when the table says
+//!   `Some(vec![])`, no attribute when `None`).
+//! - `Derivatives`: every variable with a `derivative` attribute, in table order (the order
+//!   of the state vector), with the declared dependencies of an output, none otherwise.
 //! - `InitialUnknowns`: exactly the outputs whose effective `initial` is approx or
-//!   calculated, and the calculated parameters, sorted, without duplicates. An output with
-//!   declared dependencies depends at initialization on those inputs and on the parameters
-//!   (the knowns of Initialization Mode); otherwise no attribute is written.
+//!   calculated, the calculated parameters, and the continuous states and their
+//!   derivatives whose initial is approx or calculated, sorted, without duplicates. An
+//!   output with declared dependencies depends at initialization on its declared inputs
+//!   and on the parameters (the knowns of Initialization Mode; the states are unknowns
+//!   there); otherwise no attribute is written.
+//!
+//! The independent variable (`causality="independent"` in the table, the model's time) is
+//! written as `causality="local"`: the FMI Library up to 2.0.3 (libcosim, OMSimulator, the
+//! FMU Compliance Checker) gives the independent variable no default `initial` and so
+//! demands a `start` attribute the standard forbids for it ("Start attribute is required
+//! for this causality, variability and initial combination", modelon-community/fmi-library
+//! issue 21, fixed in its pull request 129), while fmpy's validation refuses the `start`
+//! and any `initial` on it. A continuous local without `initial` (calculated) is read the
+//! same by every importer: not settable, its value the model's time; the name and value
+//! reference stay, and time is the implicit independent variable (FMI 2.0.5 section 2.2.7:
+//! "If no variable is defined as independent, it is implicitly present with name = time
+//! and unit = s").
 
 use std::io::Cursor;
 
@@ -55,41 +74,73 @@ fn join(ix: &[usize]) -> String {
 /// One `<Unknown>`: 1-based index, and dependencies as 1-based indices (None: no attribute).
 pub type Unknown = (usize, Option<Vec<usize>>);
 
-/// The `<Unknown>` lists `(Outputs, InitialUnknowns)`.
-pub fn model_structure(vars: &[Variable]) -> (Vec<Unknown>, Vec<Unknown>) {
+/// The `<Unknown>` lists of `<ModelStructure>`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ModelStructure {
+    pub outputs: Vec<Unknown>,
+    pub derivatives: Vec<Unknown>,
+    pub initial_unknowns: Vec<Unknown>,
+}
+
+/// The `<ModelStructure>` lists of a table (see the module documentation).
+pub fn model_structure(vars: &[Variable]) -> ModelStructure {
     let index_of = |vr: u32| vars.iter().position(|v| v.value_reference == vr).map(|i| i + 1);
-    let deps_of = |v: &Variable| -> Option<Vec<usize>> {
-        v.dependencies.as_ref().map(|d| {
-            let mut ix: Vec<usize> = d.iter().filter_map(|&vr| index_of(vr)).collect();
-            ix.sort_unstable();
-            ix.dedup();
-            ix
-        })
+    let sorted = |mut ix: Vec<usize>| {
+        ix.sort_unstable();
+        ix.dedup();
+        ix
     };
+    let deps_of = |v: &Variable| -> Option<Vec<usize>> {
+        v.dependencies.as_ref().map(|d| sorted(d.iter().filter_map(|&vr| index_of(vr)).collect()))
+    };
+    let is_input = |vr: u32| vars.iter().any(|w| w.value_reference == vr && w.causality == Causality::Input);
     let parameters: Vec<usize> =
         vars.iter().enumerate().filter(|(_, v)| v.causality == Causality::Parameter).map(|(i, _)| i + 1).collect();
-    let mut outputs = Vec::new();
-    let mut initial = Vec::new();
+    let calculated = |v: &Variable| matches!(v.effective_initial(), Some(Initial::Approx | Initial::Calculated));
+    let mut ms = ModelStructure::default();
     for (i, v) in vars.iter().enumerate() {
         match v.causality {
             Causality::Output => {
-                outputs.push((i + 1, deps_of(v)));
-                if matches!(v.effective_initial(), Some(Initial::Approx | Initial::Calculated)) {
-                    let d = deps_of(v).map(|mut d| {
-                        d.extend(&parameters);
-                        d.sort_unstable();
-                        d.dedup();
-                        d
+                ms.outputs.push((i + 1, deps_of(v)));
+                if calculated(v) {
+                    let d = v.dependencies.as_ref().map(|d| {
+                        let inputs = d.iter().filter(|&&vr| is_input(vr)).filter_map(|&vr| index_of(vr));
+                        sorted(inputs.chain(parameters.iter().copied()).collect())
                     });
-                    initial.push((i + 1, d));
+                    ms.initial_unknowns.push((i + 1, d));
                 }
             }
-            Causality::CalculatedParameter => initial.push((i + 1, None)),
+            Causality::CalculatedParameter => ms.initial_unknowns.push((i + 1, None)),
             _ => {}
         }
+        if let Some(state) = v.derivative {
+            ms.derivatives.push((i + 1, deps_of(v)));
+            // The state and its derivative are initial unknowns when calculated (the
+            // outputs among them are listed already).
+            for (k, w) in [(index_of(state), vars.iter().find(|w| w.value_reference == state)), (Some(i + 1), Some(v))]
+            {
+                if let (Some(k), Some(w)) = (k, w) {
+                    if calculated(w)
+                        && w.causality != Causality::Output
+                        && !ms.initial_unknowns.iter().any(|u| u.0 == k)
+                    {
+                        ms.initial_unknowns.push((k, None));
+                    }
+                }
+            }
+        }
     }
-    initial.sort_by_key(|(i, _)| *i);
-    (outputs, initial)
+    ms.initial_unknowns.sort_by_key(|(i, _)| *i);
+    ms
+}
+
+/// The `causality` attribute written for a variable: its own, but `local` for the
+/// independent variable (see the module documentation).
+pub fn xml_causality(v: &Variable) -> &'static str {
+    match v.causality {
+        Causality::Independent => Causality::Local.name(),
+        c => c.name(),
+    }
 }
 
 /// Why an XML document could not be written.
@@ -114,7 +165,8 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, XmlError> {
     let mut w = Writer::new_with_indent(Cursor::new(Vec::new()), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
 
-    let n_events = "0";
+    let me = M::MODEL_EXCHANGE;
+    let n_events = me.map_or(0, |i| i.event_indicators).to_string();
     let root = BytesStart::new("fmiModelDescription").with_attributes([
         ("fmiVersion", "2.0"),
         ("modelName", M::MODEL_NAME),
@@ -122,9 +174,19 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, XmlError> {
         ("description", M::DESCRIPTION),
         ("generationTool", M::GENERATION_TOOL),
         ("variableNamingConvention", "structured"),
-        ("numberOfEventIndicators", n_events),
+        ("numberOfEventIndicators", n_events.as_str()),
     ]);
     w.write_event(Event::Start(root))?;
+
+    if let Some(info) = me {
+        w.write_event(Event::Empty(BytesStart::new("ModelExchange").with_attributes([
+            ("modelIdentifier", M::MODEL_IDENTIFIER),
+            ("completedIntegratorStepNotNeeded", if info.completed_integrator_step_needed { "false" } else { "true" }),
+            ("canGetAndSetFMUstate", "true"),
+            ("canSerializeFMUstate", "true"),
+            ("canNotUseMemoryManagementFunctions", "true"),
+        ])))?;
+    }
 
     w.write_event(Event::Empty(BytesStart::new("CoSimulation").with_attributes([
         ("modelIdentifier", M::MODEL_IDENTIFIER),
@@ -198,7 +260,7 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, XmlError> {
         if !v.description.is_empty() {
             sv.push_attribute(("description", v.description.as_ref()));
         }
-        sv.push_attribute(("causality", v.causality.name()));
+        sv.push_attribute(("causality", xml_causality(v)));
         sv.push_attribute(("variability", variability_str(v.variability)));
         if let Some(init) = v.initial {
             sv.push_attribute(("initial", initial_str(init)));
@@ -225,6 +287,10 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, XmlError> {
         if let Some(hi) = v.max {
             ty.push_attribute(("max", bound(hi).as_str()));
         }
+        if let Some(state) = v.derivative {
+            let ix = vars.iter().position(|w| w.value_reference == state).map_or(0, |i| i + 1);
+            ty.push_attribute(("derivative", ix.to_string().as_str()));
+        }
         if let Some(s) = &start {
             ty.push_attribute(("start", s.as_str()));
         }
@@ -233,9 +299,11 @@ pub fn try_write_model_description<M: FmiModel>() -> Result<String, XmlError> {
     }
     w.write_event(Event::End(BytesEnd::new("ModelVariables")))?;
 
-    let (outputs, initial) = model_structure(&vars);
+    let ms = model_structure(&vars);
     w.write_event(Event::Start(BytesStart::new("ModelStructure")))?;
-    for (tag, list) in [("Outputs", &outputs), ("InitialUnknowns", &initial)] {
+    for (tag, list) in
+        [("Outputs", &ms.outputs), ("Derivatives", &ms.derivatives), ("InitialUnknowns", &ms.initial_unknowns)]
+    {
         if list.is_empty() {
             continue;
         }
@@ -294,8 +362,31 @@ mod tests {
             Variable::real("q", 6).calculated_parameter(),
             Variable::real("y4", 7).output_depending_on_all(),
         ];
-        let (o, i) = model_structure(&vars);
-        assert_eq!(o, vec![(4, Some(vec![2])), (5, Some(vec![])), (6, Some(vec![])), (8, None)]);
-        assert_eq!(i, vec![(4, Some(vec![2, 3])), (5, Some(vec![3])), (7, None), (8, None)]);
+        let ms = model_structure(&vars);
+        assert_eq!(ms.outputs, vec![(4, Some(vec![2])), (5, Some(vec![])), (6, Some(vec![])), (8, None)]);
+        assert_eq!(ms.initial_unknowns, vec![(4, Some(vec![2, 3])), (5, Some(vec![3])), (7, None), (8, None)]);
+        assert!(ms.derivatives.is_empty());
+    }
+
+    #[test]
+    fn structure_lists_of_model_exchange() {
+        // States s1 (an output) and s2 (a local), derivatives ds1 (output) and ds2 (local).
+        let vars = vec![
+            Variable::real("time", 0).independent(),
+            Variable::real("u", 1).input().start_real(0.0),
+            Variable::real("p", 2).parameter().start_real(1.0),
+            Variable::real("s1", 3).output(&[3]),
+            Variable::real("s2", 4).local(),
+            Variable::real("ds1", 5).output(&[1, 4]).derivative_of(3),
+            Variable::real("ds2", 6).derivative_of(4),
+        ];
+        validate_variables(&vars).unwrap();
+        let ms = model_structure(&vars);
+        assert_eq!(ms.outputs, vec![(4, Some(vec![4])), (6, Some(vec![2, 5]))]);
+        assert_eq!(ms.derivatives, vec![(6, Some(vec![2, 5])), (7, None)]);
+        // s1 at initialization: the parameters only; ds1: u and the parameters; s2, ds2: all.
+        assert_eq!(ms.initial_unknowns, vec![(4, Some(vec![3])), (5, None), (6, Some(vec![2, 3])), (7, None)]);
+        assert_eq!(xml_causality(&vars[0]), "local");
+        assert_eq!(xml_causality(&vars[1]), "input");
     }
 }
