@@ -110,7 +110,7 @@ impl TestModel {
 
     /// `v := -e v`; `Err` when that leaves the mass at rest on the wall it is pushed into.
     fn bounce(&mut self) -> Result<(), String> {
-        self.v_m_s = -self.wall_e * self.v_m_s;
+        self.v_m_s *= -self.wall_e;
         self.x_m = self.wall_x_m;
         self.bounces += 1;
         if self.v_m_s < REST_SPEED_M_S && self.accel(self.x_m, 0.0) <= 0.0 {
