@@ -417,7 +417,9 @@ impl FmiModel for TestModel {
         self.v_m_s = self.v0_m_s;
         self.steps = 0;
         self.bounces = 0;
-        self.step_on = self.t_s >= self.step_time_s;
+        // Off until the time event, even one due at the start time (the first event
+        // iteration, or the first Co-Simulation sub-step, switches it on).
+        self.step_on = false;
         log.log("logModel", "initialized");
         Ok(())
     }
@@ -436,16 +438,20 @@ impl FmiModel for TestModel {
         let dt = h / n as f64;
         for i in 0..n {
             let t0 = t + i as f64 * dt;
-            // The time event: a sub-step that contains force.stepTime is split there.
-            let split = !self.step_on && self.step_time_s > t0 && self.step_time_s < t0 + dt;
+            // The time event: on from a sub-step that starts at or after force.stepTime; a
+            // sub-step that contains it is split there.
+            if !self.step_on && self.step_time_s <= t0 {
+                self.step_on = true;
+            }
+            let split = !self.step_on && self.step_time_s < t0 + dt;
             let first = if split { self.step_time_s - t0 } else { dt };
             if let Err(e) = self.substep(t0, first) {
                 return StepOutcome::Discard(e);
             }
-            if split || (!self.step_on && self.step_time_s <= t0 + dt) {
+            if split {
                 self.step_on = true;
             }
-            if split {
+            if split && dt > first {
                 if let Err(e) = self.substep(self.step_time_s, dt - first) {
                     return StepOutcome::Discard(e);
                 }

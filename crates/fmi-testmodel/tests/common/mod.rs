@@ -123,15 +123,24 @@ impl Fmu {
     }
 
     pub fn with_logging(on: bool) -> Fmu {
+        Fmu::of_type(fmi2CoSimulation, on)
+    }
+
+    /// A Model Exchange instance.
+    pub fn new_me() -> Fmu {
+        Fmu::of_type(fmi2ModelExchange, false)
+    }
+
+    /// An instance of `fmu_type` (its `snap` is of the same interface).
+    pub fn of_type(fmu_type: fmi2Type, on: bool) -> Fmu {
         let rec = Box::new(Recorder::default());
         let cb = callbacks(&rec);
         let name = cs("inst1");
         let guid = cs(GUID);
         let res = cs("file:///tmp/fmi%20testmodel/resources");
         // SAFETY: valid arguments.
-        let c = unsafe {
-            fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), &cb, fmi2False, on as i32)
-        };
+        let c =
+            unsafe { fmi2Instantiate(name.as_ptr(), fmu_type, guid.as_ptr(), res.as_ptr(), &cb, fmi2False, on as i32) };
         assert!(!c.is_null(), "instantiate failed: {:?}", rec.lines.lock().unwrap());
         let mut f = Fmu { c, rec, snap: null_mut(), time: 0.0 };
         let mut s = null_mut();
