@@ -369,12 +369,15 @@ fn null_pointers_are_errors_naming_the_argument() {
     }
 }
 
+/// A call of an ME function with a length argument.
+type LengthCall<'a> = &'a dyn Fn(&Fmu) -> fmi2Status;
+
 #[test]
 fn wrong_lengths_are_errors_naming_the_function_and_both_lengths() {
     for n in [0usize, 1, 3, 100] {
         let mut buf = vec![0.5; n + 1];
         let p = buf.as_mut_ptr();
-        let calls: [(&str, &dyn Fn(&Fmu) -> fmi2Status, &str); 5] = [
+        let calls: [(&str, LengthCall, &str); 5] = [
             ("fmi2SetContinuousStates", &|f| unsafe { fmi2SetContinuousStates(f.c, p, n) }, "nx"),
             ("fmi2GetContinuousStates", &|f| unsafe { fmi2GetContinuousStates(f.c, p, n) }, "nx"),
             ("fmi2GetDerivatives", &|f| unsafe { fmi2GetDerivatives(f.c, p, n) }, "nx"),
