@@ -30,6 +30,7 @@ from conftest import (
     TERMINATED,
     CallbackFunctions,
 )
+from slave_helpers import ME_FUNCTIONS, EventInfo, bind_model_exchange, has_model_exchange, testmodel_dir
 
 NULL = None
 
@@ -81,14 +82,17 @@ def test_02_zip_entry_names_deflate_no_zip64_no_links(fmu_paths, fmu_id):
 
 
 @ids_param()
-def test_03_all_34_functions_exported_and_no_other_fmi2_names(raw):
-    for name in FMI2_FUNCTIONS:
+def test_03_all_34_functions_exported_and_no_other_fmi2_names(raw, xml_roots, fmu_id):
+    """The 34 common and Co-Simulation functions, and the 10 Model Exchange ones exactly when
+    the modelDescription declares <ModelExchange>."""
+    expected = set(FMI2_FUNCTIONS) | (set(ME_FUNCTIONS) if has_model_exchange(xml_roots[fmu_id]) else set())
+    for name in expected:
         assert hasattr(raw.lib, name), name
     out = subprocess.run(["nm", "-D", "--defined-only", str(raw.lib_path)], capture_output=True, text=True, check=True)
     exported = {
         line.split()[-1] for line in out.stdout.splitlines() if line.split() and line.split()[-1].startswith("fmi2")
     }
-    assert exported == set(FMI2_FUNCTIONS)
+    assert exported == expected
 
 
 # ---- modelDescription.xml --------------------------------------------------------------
@@ -778,3 +782,160 @@ def test_27_logging_on_and_set_debug_logging_honoured(raw, fmu_id):
         assert raw.fmi2DoStep(c, 0.05 * k, 0.05, 1) == OK
     assert raw.messages and {m["category"] for m in raw.messages} == {cat.decode()}
     raw.fmi2FreeInstance(c)
+
+
+# ---- Model Exchange ----------------------------------------------------------------------
+# The layer's ME functions through fmpy's own ME master, on the layer's test model (a
+# spring-mass with a wall, crates/fmi-testmodel), against the closed form; and on the dist
+# FMUs that declare <ModelExchange> (skipped with a message for those that do not).
+
+
+@pytest.fixture(scope="module")
+def testmodel(tmp_path_factory):
+    return str(testmodel_dir(tmp_path_factory.mktemp("fmi_testmodel")))
+
+
+def damped(k, c, m, force, x0, v0, t):
+    """The closed form of m x'' + c x' + k x = force from (x0, v0), after t (numpy or float)."""
+    import numpy as np
+
+    w0 = math.sqrt(k / m)
+    zeta = c / (2.0 * math.sqrt(k * m))
+    wd = w0 * math.sqrt(1.0 - zeta * zeta)
+    xe = force / k
+    a = x0 - xe
+    b = (v0 + zeta * w0 * a) / wd
+    e, s, co = np.exp(-zeta * w0 * t), np.sin(wd * t), np.cos(wd * t)
+    return xe + e * (a * co + b * s), e * ((-zeta * w0 * a + wd * b) * co + (-zeta * w0 * b - wd * a) * s)
+
+
+def test_me_testmodel_validates_for_both_interfaces(testmodel):
+    from fmpy import read_model_description
+    from fmpy.validation import validate_fmu
+
+    assert validate_fmu(testmodel) == []
+    md = read_model_description(testmodel)
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.numberOfEventIndicators == 1 and md.numberOfContinuousStates == 2
+    assert [d.variable.name for d in md.derivatives] == ["v", "a"]
+    assert [d.variable.derivative.name for d in md.derivatives] == ["x", "v"]
+
+
+def test_me_testmodel_cvode_and_euler_match_the_closed_form(testmodel):
+    """CVODE (rtol 1e-10): 7.7e-9 m over 10 s; explicit Euler, first order: 0.0387 m at
+    10 ms, 0.0189 at 5 ms, 0.0093 at 2.5 ms (the error halves with the step)."""
+    import numpy as np
+    from fmpy import simulate_fmu
+
+    r = simulate_fmu(
+        testmodel, fmi_type="ModelExchange", solver="CVode", stop_time=10.0, output_interval=0.01,
+        output=["x", "v"], relative_tolerance=1e-10,
+    )  # fmt: skip
+    x, v = damped(4.0, 0.4, 1.0, 0.0, 1.0, 0.0, r["time"])
+    err = float(np.max(np.abs(r["x"] - x)))
+    print(f"\nfmpy ME CVode: worst |x error| {err:.2e} m")
+    assert len(r) == 1001 and err < 2e-8
+    errors = []
+    for h in (0.01, 0.005, 0.0025):
+        r = simulate_fmu(
+            testmodel, fmi_type="ModelExchange", solver="Euler", stop_time=10.0, step_size=h, output_interval=h,
+            output=["x"],
+        )  # fmt: skip
+        x, _ = damped(4.0, 0.4, 1.0, 0.0, 1.0, 0.0, r["time"])
+        errors.append(float(np.max(np.abs(r["x"] - x))))
+    print(f"fmpy ME Euler: worst |x error| {errors} m at 10, 5, 2.5 ms")
+    assert 0.03 < errors[0] < 0.05
+    assert all(1.9 < a / b < 2.1 for a, b in zip(errors, errors[1:], strict=False)), errors
+
+
+def test_me_testmodel_state_and_time_events_under_cvode(testmodel):
+    """The wall (a state event, CVODE's root finding on the event indicator) and the step
+    force (a time event, nextEventTime): 5.4e-9 m and 3.6e-9 m from the closed form."""
+    from fmpy import simulate_fmu
+
+    common = dict(fmi_type="ModelExchange", solver="CVode", output_interval=0.01, relative_tolerance=1e-10)
+    r = simulate_fmu(
+        testmodel, stop_time=3.0, output=["x", "v", "bounces"], start_values={"c": 0.0, "wall.x": -0.5}, **common
+    )
+    t_bounce = math.pi / 3.0  # x = cos 2t reaches -0.5
+    x, v = damped(4.0, 0.0, 1.0, 0.0, -0.5, 0.8 * 2.0 * math.sin(2.0 * t_bounce), 3.0 - t_bounce)
+    print(f"\nfmpy ME CVode bounce: x error {r['x'][-1] - x:.2e} m, v error {r['v'][-1] - v:.2e} m/s")
+    assert r["bounces"][-1] == 1
+    assert abs(r["x"][-1] - x) < 1.5e-8 and abs(r["v"][-1] - v) < 6e-8
+    r = simulate_fmu(
+        testmodel, stop_time=4.0, output=["x", "v"], start_values={"force.stepTime": 1.5, "force.step": 2.0}, **common
+    )
+    x1, v1 = damped(4.0, 0.4, 1.0, 0.0, 1.0, 0.0, 1.5)
+    x, v = damped(4.0, 0.4, 1.0, 2.0, x1, v1, 2.5)
+    print(f"fmpy ME CVode time event: x error {r['x'][-1] - x:.2e} m, v error {r['v'][-1] - v:.2e} m/s")
+    assert abs(r["x"][-1] - x) < 1e-8 and abs(r["v"][-1] - v) < 4e-8
+
+
+def test_me_testmodel_euler_finds_the_bounce_after_the_step(testmodel):
+    """Euler has no root finding: the event indicator's sign change is seen at the end of a
+    step (fmi2CompletedIntegratorStep asks for the event there), so x(3 s) is off by
+    1.9 mm at 1 ms and 1.2 mm at 0.5 ms."""
+    from fmpy import simulate_fmu
+
+    t_bounce = math.pi / 3.0
+    x, _ = damped(4.0, 0.0, 1.0, 0.0, -0.5, 0.8 * 2.0 * math.sin(2.0 * t_bounce), 3.0 - t_bounce)
+    errs = []
+    for h in (1e-3, 5e-4):
+        r = simulate_fmu(
+            testmodel, fmi_type="ModelExchange", solver="Euler", stop_time=3.0, step_size=h, output_interval=h,
+            output=["x", "bounces"], start_values={"c": 0.0, "wall.x": -0.5},
+        )  # fmt: skip
+        assert r["bounces"][-1] == 1
+        errs.append(abs(r["x"][-1] - x))
+    assert 1.5e-3 < errs[0] < 2.5e-3 and 0.9e-3 < errs[1] < 1.5e-3, errs
+
+
+@ids_param()
+def test_me_dist_fmus_through_the_model_exchange_functions(raw, xml_roots, fmu_id):
+    """For an FMU that declares <ModelExchange>: instantiated as fmi2ModelExchange it goes
+    through initialization, the event iteration and Continuous-Time Mode, with nx states
+    and derivatives that are finite; instantiated as fmi2CoSimulation it refuses the ME
+    functions."""
+    if not has_model_exchange(xml_roots[fmu_id]):
+        pytest.skip(f"{fmu_id}.fmu declares no <ModelExchange> (Co-Simulation only)")
+    assert bind_model_exchange(raw.lib), "ME functions missing"
+    root = xml_roots[fmu_id]
+    nx = len(root.find("ModelStructure").find("Derivatives").findall("Unknown"))
+    ni = int(root.get("numberOfEventIndicators"))
+    c = raw.instantiate(fmu_type=0)
+    assert c, raw.messages[-3:]
+    raw.initialize(c)
+    info = EventInfo()
+    for _ in range(10):
+        assert raw.fmi2NewDiscreteStates(c, byref(info)) == OK, raw.messages[-3:]
+        if not info.newDiscreteStatesNeeded:
+            break
+    assert not info.newDiscreteStatesNeeded and not info.terminateSimulation
+    assert raw.fmi2EnterContinuousTimeMode(c) == OK
+    x, dx, z = (c_double * nx)(), (c_double * nx)(), (c_double * max(ni, 1))()
+    assert raw.fmi2GetContinuousStates(c, x, nx) == OK
+    assert raw.fmi2SetTime(c, 0.0) == OK
+    assert raw.fmi2SetContinuousStates(c, x, nx) == OK
+    assert raw.fmi2GetDerivatives(c, dx, nx) == OK
+    assert raw.fmi2GetEventIndicators(c, z, ni) == OK
+    assert all(math.isfinite(v) for v in list(x) + list(dx) + list(z)[:ni])
+    assert raw.fmi2GetDerivatives(c, dx, nx + 1) == ERROR
+    assert any(f"nx = {nx + 1} given, {nx} expected" in m["msg"] for m in raw.messages), raw.messages[-2:]
+    raw.fmi2FreeInstance(c)
+    c = raw.instantiate(fmu_type=1)
+    raw.initialize(c)
+    assert raw.fmi2GetContinuousStates(c, x, nx) == ERROR
+    assert any("a function of fmi2ModelExchange only" in m["msg"] for m in raw.messages), raw.messages[-2:]
+    raw.fmi2FreeInstance(c)
+
+
+@ids_param()
+def test_me_dist_fmus_refuse_model_exchange_when_co_simulation_only(raw, xml_roots, fmu_id):
+    if has_model_exchange(xml_roots[fmu_id]):
+        pytest.skip(f"{fmu_id}.fmu declares <ModelExchange>")
+    raw.messages.clear()
+    assert not raw.instantiate(fmu_type=0)
+    assert any(
+        m["status"] == ERROR and "fmuType 0 requested" in m["msg"] and "only fmi2CoSimulation" in m["msg"]
+        for m in raw.messages
+    ), raw.messages
