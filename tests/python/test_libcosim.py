@@ -23,9 +23,41 @@ STEP_NS = 10_000_000  # 10 ms: libcosim times are integer nanoseconds
 def _quiet():
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
-    # FMI Library logs "Start attribute is required ..." for the independent variable `time`
-    # (a known FMIL bug, modelon-community/fmi-library#21) at error level: harmless.
     log_output_level(CosimLogLevel.FATAL)
+
+
+# Loads both FMUs into one execution with libcosim logging at WARNING and above (its FMI
+# Library parses each modelDescription.xml), in a child process: libcosim's log goes to the
+# process's own stderr, not through Python.
+_LOAD_BOTH = """
+import sys
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimSlave import CosimLocalSlave
+log_output_level(CosimLogLevel.WARNING)
+ex = CosimExecution.from_step_size(step_size=10_000_000)
+for i, path in enumerate(sys.argv[1:]):
+    assert ex.add_local_slave(CosimLocalSlave(fmu_path=path, instance_name=f"s{i}")) == i
+print("loaded", len(sys.argv) - 1)
+"""
+
+
+def test_libcosim_loads_both_fmus_without_an_error_line(fmu_paths):
+    """FMI Library 2.0.3 (inside libcosim) logged "Start attribute is required for this
+    causality, variability and initial combination" at error level for the explicit
+    independent variable `time` (modelon-community/fmi-library#21): it gives an independent
+    variable no default initial, so it wants the start value the standard forbids. The
+    packer writes the model's time as a continuous local (fmu_pack::model_description),
+    which FMIL and fmpy both accept; no warning or error line is left."""
+    import subprocess
+    import sys
+
+    paths = [str(fmu_paths[i]) for i in ("LauncherPlant", "AttitudeController")]
+    run = subprocess.run([sys.executable, "-c", _LOAD_BOTH, *paths], capture_output=True, text=True, timeout=120)
+    out = run.stdout + run.stderr
+    assert run.returncode == 0 and "loaded 2" in run.stdout, out[-2000:]
+    bad = [line for line in out.splitlines() if "[error]" in line or "[warning]" in line or "[fatal]" in line]
+    assert not bad, bad
 
 
 def variables(execution, index):
