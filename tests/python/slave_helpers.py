@@ -106,7 +106,7 @@ def bind_model_exchange(lib):
     return True
 
 
-def testmodel_dir(out_dir):
+def build_testmodel_dir(out_dir):
     """Builds the layer's test model (crates/fmi-testmodel: a spring-mass with a wall, CS
     and ME) and writes its extracted FMU into `out_dir`; returns the directory."""
     import subprocess

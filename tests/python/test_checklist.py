@@ -30,7 +30,7 @@ from conftest import (
     TERMINATED,
     CallbackFunctions,
 )
-from slave_helpers import ME_FUNCTIONS, EventInfo, bind_model_exchange, has_model_exchange, testmodel_dir
+from slave_helpers import ME_FUNCTIONS, EventInfo, bind_model_exchange, build_testmodel_dir, has_model_exchange
 
 NULL = None
 
@@ -792,7 +792,7 @@ def test_27_logging_on_and_set_debug_logging_honoured(raw, fmu_id):
 
 @pytest.fixture(scope="module")
 def testmodel(tmp_path_factory):
-    return str(testmodel_dir(tmp_path_factory.mktemp("fmi_testmodel")))
+    return str(build_testmodel_dir(tmp_path_factory.mktemp("fmi_testmodel")))
 
 
 def damped(k, c, m, force, x0, v0, t):

@@ -19,6 +19,14 @@ that status (the layer cannot log for a NULL instance, nor for fmi2Instantiate w
 master gave no logger). Every logger call uses the format "%s", a non-NULL category and the
 master's componentEnvironment.
 
+A second machine (MeFuzz) does the same over the Model Exchange interface: instances of the
+layer's test model (crates/fmi-testmodel, built here) and of every dist FMU that declares
+<ModelExchange>, made with fmuType 0 or 1, driven through initialization and event
+iteration into Continuous-Time Mode, then random calls of the ten ME functions (correct,
+zero, short-by-one, long-by-one and huge nx/ni with NULL or adequately sized arrays; NaN,
+infinite and huge times and states; NULL event-info and flag pointers) mixed with the
+getters, setters, mode changes, resets and FMU states. Its invariant is FmiFuzz's.
+
 Quick run (in ./run-tests): QUICK_EXAMPLES examples of up to 40 calls, about 30 s,
 derandomized (the same cases every run). Long run: FUZZ_LONG=1 [FUZZ_MINUTES=20]
 .venv/bin/python -m pytest tests/python/test_fuzz_api.py -s  (random seed, runs for the
@@ -39,7 +47,8 @@ from hypothesis import HealthCheck, Phase, settings
 from hypothesis import strategies as st
 from hypothesis.stateful import RuleBasedStateMachine, initialize, rule, run_state_machine_as_test
 
-from conftest import DISCARD, ENV_SENTINEL, ERROR, FATAL, IDS, OK, PENDING, ROOT, WARNING, CallbackFunctions
+from conftest import DISCARD, ENV_SENTINEL, ERROR, FATAL, IDS, OK, PENDING, ROOT, WARNING, CallbackFunctions, Raw
+from slave_helpers import ME_FUNCTIONS, EventInfo, bind_model_exchange, build_testmodel_dir, has_model_exchange
 
 FUZZ_LONG = os.environ.get("FUZZ_LONG", "") not in ("", "0")
 FUZZ_MINUTES = float(os.environ.get("FUZZ_MINUTES", "20"))
@@ -252,7 +261,9 @@ class FmiFuzz(RuleBasedStateMachine):
         ptr = self.call(fmu_id, "fmi2Instantiate", None, name, fmu_type, guid, res, cb, visible, logging_on)
         self.logger_given = False
         if ptr:
-            assert cb_kind == "ok" and name not in (None, b"") and fmu_type == 1 and guid == raw.guid.encode()
+            me = raw.md.modelExchange is not None
+            assert cb_kind == "ok" and name not in (None, b"") and guid == raw.guid.encode()
+            assert fmu_type == 1 or (fmu_type == 0 and me), (fmu_type, me)
             self.handles.append(Handle(fmu_id, ptr))
             if len(self.handles) > MAX_LIVE:
                 h = self.handles.pop(0)
@@ -591,7 +602,7 @@ class FmiFuzz(RuleBasedStateMachine):
             # Keep the header valid and replace one number of the JSON payload by something wild.
             import re
 
-            text = bytes(b[28 + 35 :])  # header 28 bytes, layer part 35
+            text = bytes(b[28 + 36 :])  # header 28 bytes, layer part 36
             nums = list(re.finditer(rb"-?\d+(\.\d+)?(e-?\d+)?", text))
             if nums:
                 m = nums[data.draw(st.integers(0, len(nums) - 1))]
@@ -614,7 +625,7 @@ class FmiFuzz(RuleBasedStateMachine):
                     )
                 )
                 text = text[: m.start()] + repl + text[m.end() :]
-                payload = bytes(b[28 : 28 + 35]) + text
+                payload = bytes(b[28 : 28 + 36]) + text
                 b = bytearray(b[:20]) + len(payload).to_bytes(8, "little") + payload
         return bytes(b)
 
@@ -679,3 +690,233 @@ def test_fuzz_api_quick(raws):
 def test_fuzz_api_long(raws):
     f = run_fuzzer(raws, 500, FUZZ_MINUTES * 60, derandomize=False)
     assert f["functions_called"] == 34
+
+
+# ---- Model Exchange ------------------------------------------------------------------------
+
+
+class MeFuzz(RuleBasedStateMachine):
+    """See the module documentation. `raws`: {key: conftest.Raw} with the ME functions bound."""
+
+    raws = None
+
+    def __init__(self):
+        super().__init__()
+        self.handles = []
+        self.blobs = {k: [] for k in self.raws}
+        self.logger_given = False
+        for r in self.raws.values():
+            r.messages.clear()
+        STATS["me_examples"] += 1
+
+    call = FmiFuzz.call
+    pick = FmiFuzz.pick
+
+    def key_of(self, data, h):
+        return h.fmu_id if h is not None else data.draw(st.sampled_from(sorted(self.raws)), label="fmu")
+
+    def nx_ni(self, key):
+        md = self.raws[key].md
+        return len(md.derivatives), md.numberOfEventIndicators
+
+    def new_instance(self, key, fmu_type):
+        raw = self.raws[key]
+        ptr = self.call(
+            key, "fmi2Instantiate", None, b"me", fmu_type, raw.guid.encode(), raw.resource_uri.encode(),
+            byref(raw.callbacks), 0, 0,
+        )  # fmt: skip
+        assert ptr, raw.messages[-3:]
+        self.handles.append(Handle(key, ptr))
+        if len(self.handles) > MAX_LIVE:
+            old = self.handles.pop(0)
+            self.call(old.fmu_id, "fmi2FreeInstance", old, old.ptr)
+
+    @initialize()
+    def one_model_exchange_instance_of_each(self):
+        for key in sorted(self.raws):
+            self.new_instance(key, 0)
+
+    @rule(data=st.data())
+    def instantiate(self, data):
+        key = data.draw(st.sampled_from(sorted(self.raws)), label="fmu")
+        self.new_instance(key, data.draw(st.sampled_from([0, 0, 0, 1]), label="fmuType"))
+
+    @rule(data=st.data())
+    def free_instance(self, data):
+        h = self.pick(data)
+        key = self.key_of(data, h)
+        self.call(key, "fmi2FreeInstance", h, None if h is None else h.ptr)
+        if h is not None:
+            self.handles.remove(h)
+
+    @rule(data=st.data())
+    def into_continuous_time(self, data):
+        """The happy path: reset, initialization, event iteration, Continuous-Time Mode."""
+        h = self.pick(data, allow_null=False)
+        if h is None or self.call(h.fmu_id, "fmi2Reset", h, h.ptr) != OK:
+            return
+        self.call(h.fmu_id, "fmi2SetupExperiment", h, h.ptr, 0, 0.0, 0.0, 0, 0.0)
+        self.call(h.fmu_id, "fmi2EnterInitializationMode", h, h.ptr)
+        self.call(h.fmu_id, "fmi2ExitInitializationMode", h, h.ptr)
+        info = EventInfo()
+        for _ in range(data.draw(st.integers(0, 3), label="passes")):
+            self.call(h.fmu_id, "fmi2NewDiscreteStates", h, h.ptr, byref(info))
+        if data.draw(st.booleans(), label="enter CT"):
+            self.call(h.fmu_id, "fmi2EnterContinuousTimeMode", h, h.ptr)
+
+    @rule(data=st.data())
+    def lifecycle(self, data):
+        h = self.pick(data)
+        key = self.key_of(data, h)
+        f = data.draw(
+            st.sampled_from(["fmi2Terminate", "fmi2Reset", "fmi2EnterEventMode", "fmi2EnterContinuousTimeMode"]),
+            label="function",
+        )
+        self.call(key, f, h, None if h is None else h.ptr)
+
+    @rule(data=st.data())
+    def vectors(self, data):
+        """fmi2Set/GetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators,
+        fmi2GetNominalsOfContinuousStates with any length and NULL or adequate arrays."""
+        h = self.pick(data)
+        key = self.key_of(data, h)
+        c = None if h is None else h.ptr
+        nx, ni = self.nx_ni(key)
+        f = data.draw(
+            st.sampled_from(
+                [
+                    "fmi2SetContinuousStates",
+                    "fmi2GetContinuousStates",
+                    "fmi2GetDerivatives",
+                    "fmi2GetEventIndicators",
+                    "fmi2GetNominalsOfContinuousStates",
+                ]
+            ),
+            label="function",
+        )
+        right = ni if f == "fmi2GetEventIndicators" else nx
+        n = data.draw(st.sampled_from([right, right, right, 0, max(right - 1, 0), right + 1, 2**40]), label="n")
+        if n > 64 or data.draw(st.integers(0, 9), label="null?") == 0:
+            arr = None
+        else:
+            arr = (c_double * max(n, 1))(*data.draw(st.lists(FLOATS, min_size=max(n, 1), max_size=max(n, 1))))
+        self.call(key, f, h, c, arr, n)
+
+    @rule(data=st.data())
+    def set_time(self, data):
+        h = self.pick(data)
+        key = self.key_of(data, h)
+        self.call(key, "fmi2SetTime", h, None if h is None else h.ptr, data.draw(FLOATS, label="time"))
+
+    @rule(data=st.data())
+    def events(self, data):
+        h = self.pick(data)
+        key = self.key_of(data, h)
+        c = None if h is None else h.ptr
+        if data.draw(st.booleans(), label="which"):
+            info = EventInfo()
+            self.call(key, "fmi2NewDiscreteStates", h, c, None if data.draw(st.integers(0, 5)) == 0 else byref(info))
+        else:
+            enter, term = c_int(7), c_int(7)
+            a = None if data.draw(st.integers(0, 5)) == 0 else byref(enter)
+            b = None if data.draw(st.integers(0, 5)) == 0 else byref(term)
+            self.call(key, "fmi2CompletedIntegratorStep", h, c, data.draw(I32, label="noSetPrior"), a, b)
+
+    @rule(data=st.data())
+    def values(self, data):
+        """fmi2SetReal/fmi2SetBoolean/fmi2GetReal on the model's own value references (any
+        mode: the settability rules of Event and Continuous-Time Mode)."""
+        h = self.pick(data)
+        key = self.key_of(data, h)
+        c = None if h is None else h.ptr
+        md = self.raws[key].md
+        kind = data.draw(st.sampled_from(["Real", "Real", "Boolean"]), label="type")
+        own = [v.valueReference for v in md.modelVariables if v.type == kind] or [0]
+        vrs = data.draw(st.lists(st.one_of(st.sampled_from(own), U32), min_size=1, max_size=4), label="vrs")
+        arr = (c_uint * len(vrs))(*vrs)
+        if kind == "Boolean":
+            vals = (c_int * len(vrs))(*data.draw(st.lists(I32, min_size=len(vrs), max_size=len(vrs))))
+            self.call(key, "fmi2SetBoolean", h, c, arr, len(vrs), vals)
+        elif data.draw(st.booleans(), label="set?"):
+            vals = (c_double * len(vrs))(*data.draw(st.lists(FLOATS, min_size=len(vrs), max_size=len(vrs))))
+            self.call(key, "fmi2SetReal", h, c, arr, len(vrs), vals)
+        else:
+            self.call(key, "fmi2GetReal", h, c, arr, len(vrs), (c_double * len(vrs))())
+
+    @rule(data=st.data())
+    def fmu_states(self, data):
+        """Get, set, serialize and deserialize (seen, flipped, truncated, of another model)."""
+        h = self.pick(data, allow_null=False)
+        if h is None:
+            return
+        key, c = h.fmu_id, h.ptr
+        f = data.draw(st.sampled_from(["roundtrip", "blob", "set"]), label="fmu state")
+        if f == "roundtrip":
+            s = c_void_p()
+            if self.call(key, "fmi2GetFMUstate", h, c, byref(s)) != OK:
+                return
+            size = c_size_t()
+            if self.call(key, "fmi2SerializedFMUstateSize", h, c, s, byref(size)) == OK:
+                buf = create_string_buffer(size.value)
+                if self.call(key, "fmi2SerializeFMUstate", h, c, s, buf, size.value) == OK:
+                    self.blobs[key].append(buf.raw)
+                    del self.blobs[key][:-4]
+            if data.draw(st.booleans(), label="restore"):
+                self.call(key, "fmi2SetFMUstate", h, c, s)
+            self.call(key, "fmi2FreeFMUstate", h, c, byref(s))
+        else:
+            pool = [b for blobs in self.blobs.values() for b in blobs]
+            if not pool:
+                return
+            b = bytearray(data.draw(st.sampled_from(pool), label="blob"))
+            if data.draw(st.booleans(), label="mutate"):
+                i = data.draw(st.integers(0, len(b) - 1))
+                b[i] ^= 1 << data.draw(st.integers(0, 7))
+            b = bytes(b[: data.draw(st.integers(0, len(b)), label="length")])
+            s = c_void_p()
+            if self.call(key, "fmi2DeSerializeFMUstate", h, c, b, len(b), byref(s)) == OK:
+                if f == "set":
+                    self.call(key, "fmi2SetFMUstate", h, c, s)
+                self.call(key, "fmi2FreeFMUstate", h, c, byref(s))
+
+    def teardown(self):
+        for h in self.handles:
+            self.call(h.fmu_id, "fmi2FreeInstance", h, h.ptr)
+        self.handles.clear()
+
+
+@pytest.fixture(scope="module")
+def me_raws(raws, xml_roots, tmp_path_factory):
+    """The test model and every dist FMU with <ModelExchange>, ME functions bound."""
+    from fmpy import read_model_description
+
+    d = build_testmodel_dir(tmp_path_factory.mktemp("fmi_testmodel"))
+    tm = Raw("fmi_testmodel", d, read_model_description(str(d)))
+    out = {"fmi_testmodel": tm}
+    out.update({i: raws[i] for i in IDS if has_model_exchange(xml_roots[i])})
+    for r in out.values():
+        assert bind_model_exchange(r.lib)
+    return out
+
+
+def test_fuzz_model_exchange_quick(me_raws):
+    MeFuzz.raws = me_raws
+    STATS.clear(), BY_FUNCTION.clear(), BY_STATUS.clear()
+    t0 = time.monotonic()
+    s = settings(
+        max_examples=int(os.environ.get("FUZZ_ME_EXAMPLES", "150")),
+        stateful_step_count=40,
+        deadline=None,
+        database=None,
+        derandomize=not FUZZ_LONG,
+        suppress_health_check=list(HealthCheck),
+        phases=[Phase.explicit, Phase.generate, Phase.shrink],
+        print_blob=True,
+    )
+    run_state_machine_as_test(MeFuzz, settings=s)
+    me_called = sorted(f for f in BY_FUNCTION if f in ME_FUNCTIONS)
+    print(
+        f"\nME fuzz over {sorted(me_raws)}: {STATS['me_examples']} examples, {STATS['calls']} calls in "
+        f"{time.monotonic() - t0:.1f} s; statuses {dict(sorted(BY_STATUS.items()))}; no finding"
+    )
+    assert me_called == sorted(ME_FUNCTIONS), me_called
