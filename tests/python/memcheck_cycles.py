@@ -1,9 +1,14 @@
 """Run under valgrind memcheck by test_memcheck.py: CYCLES cycles of dlopen / instantiate /
 initialise / step / FMU state get-serialize-deserialize-set-free / an error and reset /
-terminate / free / dlclose of both FMU libraries, through plain ctypes (no fmpy or numpy,
-to keep the interpreter small under valgrind).
+terminate / free / dlclose of each FMU library given, through plain ctypes (no fmpy or
+numpy, to keep the interpreter small under valgrind). For an FMU whose modelDescription
+declares <ModelExchange> each cycle also runs a Model Exchange instance: initialization,
+event iteration, Continuous-Time Mode, explicit Euler steps through fmi2SetTime /
+fmi2SetContinuousStates / fmi2GetDerivatives / fmi2GetEventIndicators /
+fmi2CompletedIntegratorStep, an event, an FMU-state round trip, two logged errors (a NaN
+state, a wrong nx) and a reset.
 
-Usage: memcheck_cycles.py UNZIPDIR_PLANT UNZIPDIR_CONTROLLER [CYCLES]"""
+Usage: memcheck_cycles.py UNZIPDIR... [CYCLES]"""
 
 import _ctypes
 import ctypes
@@ -33,7 +38,91 @@ def log(env, name, status, category, fmt, msg):
 CB = Callbacks(logger=LOGGER(log))
 
 
+class EventInfo(Structure):
+    _fields_ = [
+        ("newDiscreteStatesNeeded", c_int),
+        ("terminateSimulation", c_int),
+        ("nominalsOfContinuousStatesChanged", c_int),
+        ("valuesOfContinuousStatesChanged", c_int),
+        ("nextEventTimeDefined", c_int),
+        ("nextEventTime", c_double),
+    ]
+
+
+def me_cycle(lib, root, unzipdir):
+    """The Model Exchange part of a cycle (see the module documentation); returns the number
+    of errors it logged on purpose."""
+    P = c_void_p
+    D = POINTER(c_double)
+    for f, args in [
+        ("fmi2EnterEventMode", [P]),
+        ("fmi2NewDiscreteStates", [P, POINTER(EventInfo)]),
+        ("fmi2EnterContinuousTimeMode", [P]),
+        ("fmi2CompletedIntegratorStep", [P, c_int, POINTER(c_int), POINTER(c_int)]),
+        ("fmi2SetTime", [P, c_double]),
+        ("fmi2SetContinuousStates", [P, D, c_size_t]),
+        ("fmi2GetDerivatives", [P, D, c_size_t]),
+        ("fmi2GetEventIndicators", [P, D, c_size_t]),
+        ("fmi2GetContinuousStates", [P, D, c_size_t]),
+        ("fmi2GetNominalsOfContinuousStates", [P, D, c_size_t]),
+    ]:
+        getattr(lib, f).restype, getattr(lib, f).argtypes = c_int, args
+    nx = len(root.find("ModelStructure").find("Derivatives").findall("Unknown"))
+    ni = int(root.get("numberOfEventIndicators"))
+    c = lib.fmi2Instantiate(
+        b"memcheck-me", 0, root.get("guid").encode(), (unzipdir / "resources").as_uri().encode(), byref(CB), 0, 1
+    )
+    assert c
+    assert lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == 0
+    assert lib.fmi2EnterInitializationMode(c) == 0
+    assert lib.fmi2ExitInitializationMode(c) == 0
+    info = EventInfo()
+
+    def iterate():
+        for _ in range(10):
+            assert lib.fmi2NewDiscreteStates(c, byref(info)) == 0
+            if not info.newDiscreteStatesNeeded:
+                break
+        assert lib.fmi2EnterContinuousTimeMode(c) == 0
+
+    iterate()
+    x, dx, z = (c_double * nx)(), (c_double * nx)(), (c_double * max(ni, 1))()
+    nominal = (c_double * nx)()
+    assert lib.fmi2GetNominalsOfContinuousStates(c, nominal, nx) == 0
+    assert lib.fmi2GetContinuousStates(c, x, nx) == 0
+    enter, term = c_int(0), c_int(0)
+    t, h = 0.0, 1e-3
+    for _ in range(5):
+        assert lib.fmi2SetTime(c, t) == 0
+        assert lib.fmi2SetContinuousStates(c, x, nx) == 0
+        assert lib.fmi2GetDerivatives(c, dx, nx) == 0
+        assert lib.fmi2GetEventIndicators(c, z, ni) == 0
+        for i in range(nx):
+            x[i] += h * dx[i]
+        t += h
+        assert lib.fmi2CompletedIntegratorStep(c, 1, byref(enter), byref(term)) == 0
+    assert lib.fmi2EnterEventMode(c) == 0
+    iterate()
+    st, size = c_void_p(None), c_size_t()
+    assert lib.fmi2GetFMUstate(c, byref(st)) == 0
+    assert lib.fmi2SerializedFMUstateSize(c, st, byref(size)) == 0
+    buf = ctypes.create_string_buffer(size.value)
+    assert lib.fmi2SerializeFMUstate(c, st, buf, size.value) == 0
+    st2 = c_void_p(None)
+    assert lib.fmi2DeSerializeFMUstate(c, buf, size.value, byref(st2)) == 0
+    assert lib.fmi2SetFMUstate(c, st2) == 0
+    assert lib.fmi2FreeFMUstate(c, byref(st)) == 0
+    x[0] = float("nan")
+    assert lib.fmi2SetContinuousStates(c, x, nx) == 3  # logged, naming the state
+    assert lib.fmi2SetFMUstate(c, st2) == 0  # out of Error
+    assert lib.fmi2GetDerivatives(c, dx, nx + 1) == 3  # a wrong nx, logged
+    assert lib.fmi2Reset(c) == 0
+    lib.fmi2FreeInstance(c)  # frees st2 too
+    return 2
+
+
 def cycle(unzipdir):
+    """One cycle of an FMU; returns the number of errors it logged on purpose."""
     root = ET.parse(unzipdir / "modelDescription.xml").getroot()
     ident = root.find("CoSimulation").get("modelIdentifier")
     vrs = {sv.get("name"): int(sv.get("valueReference")) for sv in root.iter("ScalarVariable")}
@@ -111,22 +200,29 @@ def cycle(unzipdir):
     assert lib.fmi2Reset(c) == 0
     assert lib.fmi2Terminate(c) == 3  # illegal in Instantiated: logged
     lib.fmi2FreeInstance(c)
+    errors = 3 if ident == "LauncherPlant" else 2
+    if root.find("ModelExchange") is not None:
+        errors += me_cycle(lib, root, unzipdir)
     handle = lib._handle
     del lib
     _ctypes.dlclose(handle)
+    return errors
 
 
 def main():
-    dirs = [pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])]
-    n = int(sys.argv[3]) if len(sys.argv) > 3 else 100
+    args = sys.argv[1:]
+    n = int(args.pop()) if args and args[-1].isdigit() else 100
+    dirs = [pathlib.Path(a) for a in args]
+    expected = 0
     for _ in range(n):
         for d in dirs:
-            cycle(d)
-    assert LOGGED.count(3) == 5 * n, LOGGED.count(3)  # 3 logged errors of the plant, 2 of the controller
+            expected += cycle(d)
+    assert LOGGED.count(3) == expected, (LOGGED.count(3), expected)
     maps = open("/proc/self/maps").read()
     for d in dirs:
         assert str(d) not in maps, f"{d} still mapped after dlclose"
-    print(f"memcheck_cycles: {n} cycles of both FMUs done")
+    me = sum(ET.parse(d / "modelDescription.xml").getroot().find("ModelExchange") is not None for d in dirs)
+    print(f"memcheck_cycles: {n} cycles of {len(dirs)} FMUs ({me} also as Model Exchange) done")
 
 
 if __name__ == "__main__":

@@ -10,8 +10,11 @@ after dlclose). Asserted on the report:
   in one of our libraries (LauncherPlant.so, AttitudeController.so). The interpreter's own
   noise (uninitialised values inside libpython, its leaks at exit) is not ours and is
   counted, not asserted.
+The layer's test model (crates/fmi-testmodel, built here) runs the same cycle beside them,
+and its Model Exchange cycle (memcheck_cycles.me_cycle), as does every dist FMU that
+declares <ModelExchange>.
 MEMCHECK_CYCLES sets the number of cycles: 50 by default (about 80 s of CPU: valgrind
-retranslates both libraries after every dlopen, about 1.4 s a cycle), 100 for the full run."""
+retranslates the libraries after every dlopen, about 1.4 s a cycle), 100 for the full run."""
 
 import os
 import shutil
@@ -24,6 +27,7 @@ import pytest
 from fmpy import extract
 
 from conftest import IDS
+from slave_helpers import build_testmodel_dir
 
 CYCLES = int(os.environ.get("MEMCHECK_CYCLES", "50"))
 ANYWHERE = {
@@ -36,7 +40,15 @@ ANYWHERE = {
     "InvalidMemPool",
     "FishyValue",
 }
-OURS = ("LauncherPlant.so", "AttitudeController.so", "liblauncher_plant", "libattitude_controller")
+OURS = (
+    "LauncherPlant.so",
+    "AttitudeController.so",
+    "fmi_testmodel.so",
+    "liblauncher_plant",
+    "libattitude_controller",
+    "libfmi_testmodel",
+    "fmi2_export",
+)
 
 
 def frames_of(err):
@@ -52,6 +64,7 @@ def frames_of(err):
 )
 def test_cycles_under_memcheck(fmu_paths, tmp_path):
     dirs = [extract(str(fmu_paths[i]), unzipdir=str(tmp_path / i)) for i in IDS]
+    dirs.append(str(build_testmodel_dir(tmp_path / "fmi_testmodel")))
     report = tmp_path / "memcheck.xml"
     env = dict(os.environ, PYTHONMALLOC="malloc")
     cmd = [
@@ -73,7 +86,7 @@ def test_cycles_under_memcheck(fmu_paths, tmp_path):
     run = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=600)
     elapsed = time.monotonic() - t0
     assert run.returncode == 0, run.stdout[-2000:] + run.stderr[-2000:]
-    assert f"{CYCLES} cycles of both FMUs done" in run.stdout
+    assert f"{CYCLES} cycles of 3 FMUs" in run.stdout, run.stdout[-500:]
     root = ET.parse(report).getroot()
     errors = root.findall("error")
     kinds = {}
@@ -85,5 +98,6 @@ def test_cycles_under_memcheck(fmu_paths, tmp_path):
         ours = any(any(o in obj or o in fl for o in OURS) for obj, _, fl in frames)
         if kind in ANYWHERE or ours:
             bad.append((kind, e.findtext("what") or e.findtext("xwhat/text"), frames[:8]))
-    print(f"\nmemcheck: {CYCLES} cycles of both FMUs in {elapsed:.0f} s; report error kinds {kinds}; ours: {len(bad)}")
+    summary = run.stdout.strip().splitlines()[-1]
+    print(f"\nmemcheck: {summary} in {elapsed:.0f} s; report error kinds {kinds}; ours: {len(bad)}")
     assert not bad, bad[:3]
