@@ -54,14 +54,15 @@ pub enum State {
     StepComplete,
     /// Co-Simulation: after `fmi2DoStep` returned `fmi2Discard`.
     StepFailed,
+    Terminated,
+    Error,
+    Fatal,
     /// Model Exchange: event iteration (after initialization and `fmi2EnterEventMode`).
     EventMode,
     /// Model Exchange: the master's integrator between events.
     ContinuousTimeMode,
-    Terminated,
-    Error,
-    Fatal,
 }
+// (In this order, each state's [`State::bit`] is 1 << its discriminant.)
 
 impl State {
     pub const ALL: [State; 9] = [
@@ -76,6 +77,7 @@ impl State {
         State::Fatal,
     ];
     /// The state's bit in [`Func::mask`].
+    #[inline]
     pub const fn bit(self) -> u16 {
         match self {
             State::Instantiated => 1,
@@ -278,6 +280,7 @@ impl Func {
 
     /// The interface the function belongs to (`None`: both). A function of the other
     /// interface is refused even in a state whose bit its mask has (the shared states).
+    #[inline]
     pub const fn interface(self) -> Option<Interface> {
         match self {
             Func::DoStep
@@ -306,6 +309,7 @@ impl Func {
     /// The states in which the function is accepted (bit set of [`State::bit`]): the FMI
     /// 2.0.5 state tables of both interfaces (sections 3.2.3 and 4.2.4), without the Error
     /// column but for fmi2Reset, fmi2SetFMUstate and fmi2FreeInstance (module docs).
+    #[inline]
     pub const fn mask(self) -> u16 {
         match self {
             Func::SetDebugLogging => INST | INIT | DONE | FAIL | EVT | CONT | TERM,
@@ -347,10 +351,12 @@ impl Func {
     }
 
     /// Whether the function is one this FMU does not support (always `fmi2Error`).
+    #[inline]
     pub const fn unsupported(self) -> bool {
         self.mask() == 0
     }
 
+    #[inline]
     pub fn allowed_in(self, s: State) -> bool {
         self.mask() & s.bit() != 0
     }
@@ -358,6 +364,7 @@ impl Func {
     /// Whether the function must check the instance's interface: it belongs to one
     /// interface and is allowed in a state both interfaces share. (`fmi2DoStep` needs no
     /// check: StepComplete is a Co-Simulation state.)
+    #[inline]
     pub const fn checks_interface(self) -> bool {
         self.interface().is_some() && self.mask() & (INST | INIT | TERM | ERR | State::Fatal.bit()) != 0
     }
@@ -455,13 +462,11 @@ pub(crate) mod access {
     /// The bit of `byte` that says "settable in state `s`" (0 for states where nothing is).
     #[inline]
     pub const fn settable_bit(s: State) -> u8 {
-        match s {
-            State::Instantiated => INSTANTIATED,
-            State::InitializationMode => INITIALIZATION,
-            State::StepComplete | State::EventMode => STEP_OR_EVENT,
-            State::ContinuousTimeMode => CONTINUOUS_TIME,
-            _ => 0,
-        }
+        // One load (the setters' per-call path): indexed by the discriminant, in the
+        // declaration order of `State`.
+        const BY_STATE: [u8; 9] =
+            [INSTANTIATED, INITIALIZATION, STEP_OR_EVENT, 0, 0, 0, 0, STEP_OR_EVENT, CONTINUOUS_TIME];
+        BY_STATE[s as usize]
     }
 
     pub fn of(v: &Variable) -> u8 {
@@ -618,10 +623,12 @@ impl<M: FmiModel> Instance<M> {
     }
 
     /// The instance's interface.
+    #[inline]
     pub fn interface(&self) -> Interface {
         self.layer.interface
     }
 
+    #[inline]
     pub fn state(&self) -> State {
         self.layer.state
     }
@@ -1068,6 +1075,22 @@ mod tests {
         assert!(Func::SetReal.allowed_in(State::ContinuousTimeMode));
         assert!(!Func::SetInteger.allowed_in(State::ContinuousTimeMode));
         assert!(Func::SetInteger.allowed_in(State::EventMode));
+    }
+
+    #[test]
+    fn settable_bits_by_state() {
+        use access::*;
+        let expected = |s: State| match s {
+            State::Instantiated => INSTANTIATED,
+            State::InitializationMode => INITIALIZATION,
+            State::StepComplete | State::EventMode => STEP_OR_EVENT,
+            State::ContinuousTimeMode => CONTINUOUS_TIME,
+            _ => 0,
+        };
+        for s in State::ALL {
+            assert_eq!(settable_bit(s), expected(s), "{}", s.name());
+            assert_eq!(s.bit(), 1 << (s as u16), "{}", s.name());
+        }
     }
 
     #[test]
