@@ -11,6 +11,7 @@
 //! `tests/committed_files.rs` fails when a committed copy differs from the generator.
 
 pub mod model_description;
+pub mod model_description3;
 pub mod robustness;
 pub mod ssp;
 

@@ -183,6 +183,28 @@ fn pack<M: FmiModel>(out: &Path, lib_dir: &Path, spec: &Spec) -> Result<PathBuf>
     Ok(fmu_path)
 }
 
+/// `<out>/fmi3/<Id>.fmu`: the FMI 3.0 Co-Simulation FMU of the same library (its `fmi3*`
+/// symbols, `export_fmi3!`), under the FMI 3.0 platform tuple `binaries/x86_64-linux/`, with
+/// the FMI 3.0 model description and documentation and the same resources but the FMI 2.0
+/// README.
+fn pack3<M: fmi3_export::Fmi3Model>(out: &Path, lib_dir: &Path, spec: &Spec) -> Result<PathBuf> {
+    use fmu_pack::model_description3::{documentation3, write_model_description3};
+    let id = M::MODEL_IDENTIFIER;
+    let lib_path = lib_dir.join(format!("lib{}.so", spec.cargo_lib));
+    let lib = fs::read(&lib_path).with_context(|| lib_path.display().to_string())?;
+    let mut entries: Vec<(String, Vec<u8>, u32)> = vec![
+        ("modelDescription.xml".into(), write_model_description3::<M>().into_bytes(), 0o644),
+        (format!("binaries/x86_64-linux/{id}.so"), lib, 0o755),
+        ("documentation/index.html".into(), documentation3::<M>(spec.summary).into_bytes(), 0o644),
+    ];
+    for (name, data) in spec.resources.iter().filter(|(n, _)| n != "README.txt") {
+        entries.push((format!("resources/{name}"), data.clone(), 0o644));
+    }
+    let fmu_path = out.join("fmi3").join(format!("{id}.fmu"));
+    write_zip(&fmu_path, &entries)?;
+    Ok(fmu_path)
+}
+
 /// Writes a deterministic archive (fixed timestamps, deflated, no directory entries) through
 /// `<path>.part`, renamed when complete.
 fn write_zip(path: &Path, entries: &[(String, Vec<u8>, u32)]) -> Result<()> {
@@ -276,7 +298,9 @@ See documentation/index.html for the variable list.\n"
     let a = pack::<LauncherPlantFmu>(&out, &lib_dir, &plant)?;
     let b = pack::<AttitudeControllerFmu>(&out, &lib_dir, &controller)?;
     let ssp = pack_ssp(&out, &[a.clone(), b.clone()])?;
-    for p in [a, b, ssp] {
+    let a3 = pack3::<LauncherPlantFmu>(&out, &lib_dir, &plant)?;
+    let b3 = pack3::<AttitudeControllerFmu>(&out, &lib_dir, &controller)?;
+    for p in [a, b, ssp, a3, b3] {
         let size = fs::metadata(&p).map(|m| m.len()).unwrap_or(0);
         println!("{} ({} bytes)", display_path(&p), size);
     }

@@ -6,6 +6,7 @@
 //! come from the `microlauncher` crate; this crate only maps them onto FMI variables.
 
 pub mod attitude_controller;
+pub mod fmi3_arrays;
 pub mod launcher_plant;
 pub mod vehicle_buffer;
 
