@@ -78,6 +78,7 @@ unsafe fn guarded<M: Fmi3Model>(
         return fmi3Error; // No instance: nothing to log through.
     };
     inst.log.function.set(f.name());
+    inst.log.configuring.set(inst.state() == State3::ConfigurationMode);
     let before = inst.state();
     let result = catch_unwind(AssertUnwindSafe(|| -> Outcome {
         if f.unsupported() {
@@ -579,10 +580,10 @@ fn expand<M: Fmi3Model>(inst: &Instance3<M>, vrs: &[u32], kind: Kind3, settable:
         let v = inst.var_of(r, kind)?;
         if settable && !v.settable_in(inst.state()) {
             return Err(Fail::Error(format!(
-                "{} (vr {r}, causality {}, variability {:?}) may not be set in state {}",
+                "{} (vr {r}, causality {}, variability {}) may not be set in state {}",
                 v.name,
                 v.causality.name(),
-                v.variability,
+                format!("{:?}", v.variability).to_lowercase(),
                 inst.state().name()
             )));
         }

@@ -26,6 +26,8 @@ pub struct LogTarget {
     /// The FMI 3.0 function in progress (set by every exported function before it calls the
     /// FMI 2.0 layer).
     pub(crate) function: Cell<&'static str>,
+    /// The instance is in Configuration Mode (its FMI 2.0 instance in Instantiated).
+    pub(crate) configuring: Cell<bool>,
     pub(crate) renames: Vec<(String, String)>,
 }
 
@@ -39,7 +41,7 @@ impl LogTarget {
         env: fmi3InstanceEnvironment,
         renames: Vec<(String, String)>,
     ) -> Self {
-        LogTarget { callback, env, function: Cell::new(""), renames }
+        LogTarget { callback, env, function: Cell::new(""), configuring: Cell::new(false), renames }
     }
 
     /// The FMI 3.0 text of an FMI 2.0 layer's message (see the module documentation).
@@ -60,6 +62,9 @@ impl LogTarget {
                     s = s.replace(old.as_str(), new);
                 }
             }
+        }
+        if self.configuring.get() && s.contains("(state Instantiated)") {
+            s = s.replace("(state Instantiated)", "(state ConfigurationMode)");
         }
         for (old, new) in STATE_NAMES {
             if s.contains(old) {
