@@ -1,0 +1,601 @@
+//! The FMI 3.0 layer driven through its generic bodies (`fmi3_export::export`) on a small
+//! test model with one table: the state machine table-driven (every function in every
+//! state, the table written from the FMI 3.0 Co-Simulation state machine, section 4.2.1,
+//! with this layer's rules: no Event Mode, no Reconfiguration Mode, after Error only
+//! fmi3Reset, fmi3SetFMUState and fmi3FreeInstance), arrays over cells and structural
+//! parameters, FMU states and their bytes, the discarded step, NULLs and logging.
+#![allow(unsafe_code)] // FMI C ABI: the layer's entry points take raw pointers
+
+use std::cell::RefCell;
+use std::ffi::{c_char, c_void, CStr};
+use std::ptr::{null, null_mut};
+
+use fmi2_export::params::check_range;
+use fmi2_export::{
+    fmi_state_as_bytes, DefaultExperiment, FmiModel, InstantiateContext, Logger, ModelError, StepOutcome, VarKind,
+    Variable,
+};
+use fmi3_export::export as e;
+use fmi3_export::types::fmi3Status::*;
+use fmi3_export::types::*;
+use fmi3_export::{ArraySpec, Fmi3Model, Shape};
+
+const MAX_ROWS: usize = 4;
+const ROWS_VR: u32 = 10;
+const TABLE_VR: u32 = 100; // + 2 row + column
+const FAIL_VR: u32 = 20;
+const Y_VR: u32 = 30;
+const GAIN_VR: u32 = 40;
+
+/// y = gain * t + the sum of the table's first `rows` rows' x * y; an input `fail` makes the
+/// next step a discard.
+#[derive(Clone)]
+struct Tank {
+    rows: i32,
+    table: [[f64; 2]; MAX_ROWS],
+    gain: f64,
+    fail: bool,
+    t: f64,
+    y: f64,
+}
+
+impl Tank {
+    fn write_state(&self, out: &mut Vec<u8>) {
+        for x in [self.t, self.y] {
+            out.extend_from_slice(&x.to_le_bytes());
+        }
+    }
+    fn read_state(&mut self, b: &[u8]) -> Result<(), String> {
+        if b.len() != 16 {
+            return Err(format!("a Tank state has 16 bytes, not {}", b.len()));
+        }
+        self.t = f64::from_le_bytes(b[..8].try_into().unwrap());
+        self.y = f64::from_le_bytes(b[8..].try_into().unwrap());
+        Ok(())
+    }
+    fn sum(&self) -> f64 {
+        self.table[..self.rows as usize].iter().map(|r| r[0] * r[1]).sum()
+    }
+}
+
+impl FmiModel for Tank {
+    const MODEL_NAME: &'static str = "Tank";
+    const MODEL_IDENTIFIER: &'static str = "Tank";
+    const GUID: &'static str = "{tank-0001}";
+    const DESCRIPTION: &'static str = "test model";
+
+    fn variables() -> Vec<Variable> {
+        let mut v = vec![
+            Variable::real("time", 0).independent(),
+            Variable::integer("t.table.rows", ROWS_VR).parameter().start_integer(2).min(1.0).max(MAX_ROWS as f64),
+            Variable::boolean("fail", FAIL_VR).input().start_boolean(false),
+            Variable::real("y", Y_VR).output(&[]),
+            Variable::real("gain", GAIN_VR).tunable_parameter().start_real(1.0).min(-10.0).max(10.0),
+        ];
+        for r in 0..MAX_ROWS {
+            for (c, n) in ["x", "w"].iter().enumerate() {
+                v.push(
+                    Variable::real(format!("t.table[{}].{n}", r + 1), TABLE_VR + 2 * r as u32 + c as u32)
+                        .parameter()
+                        .start_real((r * 2 + c) as f64)
+                        .min(-100.0)
+                        .max(100.0),
+                );
+            }
+        }
+        v
+    }
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.5, tolerance: None }
+    }
+    fn log_categories() -> &'static [(&'static str, &'static str)] {
+        &[]
+    }
+    fn instantiate(_ctx: &InstantiateContext) -> Result<Self, ModelError> {
+        Ok(Tank { rows: 0, table: [[0.0; 2]; MAX_ROWS], gain: 0.0, fail: false, t: 0.0, y: 0.0 })
+    }
+    fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
+        match vr {
+            0 => Ok(self.t),
+            Y_VR => Ok(self.y),
+            GAIN_VR => Ok(self.gain),
+            r if (TABLE_VR..TABLE_VR + 2 * MAX_ROWS as u32).contains(&r) => {
+                let k = (r - TABLE_VR) as usize;
+                Ok(self.table[k / 2][k % 2])
+            }
+            _ => Err(ModelError::NoVariable { kind: VarKind::Real, vr }),
+        }
+    }
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError> {
+        match vr {
+            GAIN_VR => self.gain = check_range("gain", value, -10.0, 10.0)?,
+            r if (TABLE_VR..TABLE_VR + 2 * MAX_ROWS as u32).contains(&r) => {
+                let k = (r - TABLE_VR) as usize;
+                let name = format!("t.table[{}].{}", k / 2 + 1, ["x", "w"][k % 2]);
+                self.table[k / 2][k % 2] = check_range(&name, value, -100.0, 100.0)?;
+            }
+            _ => return Err(ModelError::NotSettable { kind: VarKind::Real, vr }),
+        }
+        Ok(())
+    }
+    fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
+        if vr == ROWS_VR {
+            Ok(self.rows)
+        } else {
+            Err(ModelError::NoVariable { kind: VarKind::Integer, vr })
+        }
+    }
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError> {
+        if vr != ROWS_VR {
+            return Err(ModelError::NotSettable { kind: VarKind::Integer, vr });
+        }
+        self.rows = check_range("t.table.rows", value as f64, 1.0, MAX_ROWS as f64)? as i32;
+        Ok(())
+    }
+    fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
+        if vr == FAIL_VR {
+            Ok(self.fail)
+        } else {
+            Err(ModelError::NoVariable { kind: VarKind::Boolean, vr })
+        }
+    }
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError> {
+        if vr != FAIL_VR {
+            return Err(ModelError::NotSettable { kind: VarKind::Boolean, vr });
+        }
+        self.fail = value;
+        Ok(())
+    }
+    fn get_string(&self, vr: u32) -> Result<&str, ModelError> {
+        Err(ModelError::NoVariable { kind: VarKind::String, vr })
+    }
+    fn set_string(&mut self, vr: u32, _value: &str) -> Result<(), ModelError> {
+        Err(ModelError::NotSettable { kind: VarKind::String, vr })
+    }
+    fn exit_initialization(&mut self, _log: &mut Logger) -> Result<(), ModelError> {
+        self.y = self.sum();
+        Ok(())
+    }
+    fn do_step(&mut self, t: f64, h: f64, _log: &mut Logger) -> StepOutcome {
+        if self.fail {
+            return StepOutcome::Discard(format!("the tank failed at t = {t}"));
+        }
+        self.t = t + h;
+        self.y = self.gain * self.t + self.sum();
+        StepOutcome::Ok
+    }
+    fmi_state_as_bytes!();
+}
+
+impl Fmi3Model for Tank {
+    const ARRAYS: &'static [ArraySpec] =
+        &[ArraySpec { name: "t.table", shape: Shape::Table, rows: "t.table.rows", rows_name: "t.table_rows" }];
+}
+
+type M = Tank;
+
+thread_local! {
+    static LOG: RefCell<Vec<(usize, fmi3Status, String, String)>> = const { RefCell::new(Vec::new()) };
+}
+
+unsafe extern "C" fn logger(
+    env: fmi3InstanceEnvironment,
+    status: fmi3Status,
+    category: fmi3String,
+    message: fmi3String,
+) {
+    let s = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
+    LOG.with(|l| l.borrow_mut().push((env as usize, status, s(category), s(message))));
+}
+
+fn take_log() -> Vec<(usize, fmi3Status, String, String)> {
+    LOG.with(|l| std::mem::take(&mut *l.borrow_mut()))
+}
+
+const ENV: usize = 0x5eed;
+
+fn instantiate() -> fmi3Instance {
+    let c = unsafe {
+        e::fmi3_instantiate_co_simulation::<M>(
+            c"tank".as_ptr(),
+            c"{tank-0001}".as_ptr(),
+            c"/tmp/tank resources/".as_ptr(),
+            0,
+            0,
+            0,
+            0,
+            null(),
+            0,
+            ENV as *mut c_void,
+            Some(logger),
+            None,
+        )
+    };
+    assert!(!c.is_null(), "{:?}", take_log());
+    c
+}
+
+/// The states of the table, in its column order.
+const STATES: [&str; 7] = ["I", "C", "N", "S", "D", "T", "E"];
+
+/// A fresh instance driven to state `s`.
+fn in_state(s: &str) -> fmi3Instance {
+    let c = instantiate();
+    unsafe {
+        match s {
+            "I" => {}
+            "C" => assert_eq!(e::fmi3_enter_configuration_mode::<M>(c), fmi3OK),
+            "N" => assert_eq!(e::fmi3_enter_initialization_mode::<M>(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK),
+            "S" | "D" | "T" => {
+                assert_eq!(e::fmi3_enter_initialization_mode::<M>(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
+                assert_eq!(e::fmi3_exit_initialization_mode::<M>(c), fmi3OK);
+                if s == "D" {
+                    assert_eq!(e::fmi3_set_boolean::<M>(c, &FAIL_VR, 1, &fmi3True, 1), fmi3OK);
+                    let (mut a, mut b, mut d, mut t) = (9u8, 9u8, 9u8, -1.0);
+                    assert_eq!(e::fmi3_do_step::<M>(c, 0.0, 0.5, 1, &mut a, &mut b, &mut d, &mut t), fmi3Discard);
+                }
+                if s == "T" {
+                    assert_eq!(e::fmi3_terminate::<M>(c), fmi3OK);
+                }
+            }
+            "E" => assert_eq!(e::fmi3_exit_initialization_mode::<M>(c), fmi3Error),
+            _ => unreachable!(),
+        }
+    }
+    take_log();
+    c
+}
+
+/// Calls `func` with valid arguments (no variables for the getters and setters).
+fn call(c: fmi3Instance, func: &str, state_bytes: &[u8]) -> fmi3Status {
+    unsafe {
+        match func {
+            "fmi3SetDebugLogging" => e::fmi3_set_debug_logging::<M>(c, 1, 0, null()),
+            "fmi3EnterInitializationMode" => e::fmi3_enter_initialization_mode::<M>(c, 0, 0.0, 0.0, 0, 0.0),
+            "fmi3ExitInitializationMode" => e::fmi3_exit_initialization_mode::<M>(c),
+            "fmi3Terminate" => e::fmi3_terminate::<M>(c),
+            "fmi3Reset" => e::fmi3_reset::<M>(c),
+            "fmi3GetFloat64" => e::fmi3_get_float64::<M>(c, null(), 0, null_mut(), 0),
+            "fmi3SetFloat64" => e::fmi3_set_float64::<M>(c, null(), 0, null(), 0),
+            "fmi3GetUInt64" => e::fmi3_get_uint64::<M>(c, null(), 0, null_mut(), 0),
+            "fmi3SetUInt64" => e::fmi3_set_uint64::<M>(c, null(), 0, null(), 0),
+            "fmi3GetFMUState" => {
+                let mut s = null_mut();
+                e::fmi3_get_fmu_state::<M>(c, &mut s)
+            }
+            "fmi3SetFMUState" => {
+                let mut s = null_mut();
+                let st = e::fmi3_deserialize_fmu_state::<M>(c, state_bytes.as_ptr(), state_bytes.len(), &mut s);
+                if st != fmi3OK {
+                    return st;
+                }
+                e::fmi3_set_fmu_state::<M>(c, s)
+            }
+            "fmi3FreeFMUState" => e::fmi3_free_fmu_state::<M>(c, null_mut()),
+            "fmi3DeserializeFMUState" => {
+                let mut s = null_mut();
+                e::fmi3_deserialize_fmu_state::<M>(c, state_bytes.as_ptr(), state_bytes.len(), &mut s)
+            }
+            "fmi3EnterConfigurationMode" => e::fmi3_enter_configuration_mode::<M>(c),
+            "fmi3ExitConfigurationMode" => e::fmi3_exit_configuration_mode::<M>(c),
+            "fmi3DoStep" => {
+                let (mut a, mut b, mut d, mut t) = (0u8, 0u8, 0u8, 0.0);
+                e::fmi3_do_step::<M>(c, 0.0, 0.5, 1, &mut a, &mut b, &mut d, &mut t)
+            }
+            "fmi3GetFloat32" => {
+                e::fmi3_no_variables::<M>(c, fmi3_export::instance::Func3::Get("fmi3GetFloat32"), "Float32", null(), 0)
+            }
+            "fmi3EnterEventMode" => e::fmi3_unsupported::<M>(c, fmi3_export::instance::Func3::EnterEventMode),
+            "fmi3GetDirectionalDerivative" => {
+                e::fmi3_unsupported::<M>(c, fmi3_export::instance::Func3::GetDirectionalDerivative)
+            }
+            other => panic!("no call for {other}"),
+        }
+    }
+}
+
+/// (function, accepted in I C N S D T E); "u": unsupported (fmi3Error everywhere).
+const TABLE: &[(&str, &str)] = &[
+    //                                 I C N S D T E
+    ("fmi3SetDebugLogging", "x x x x x x -"),
+    ("fmi3EnterInitializationMode", "x - - - - - -"),
+    ("fmi3ExitInitializationMode", "- - x - - - -"),
+    ("fmi3Terminate", "- - - x x - -"),
+    ("fmi3Reset", "x x x x x x x"),
+    ("fmi3GetFloat64", "- - x x x x -"),
+    ("fmi3SetFloat64", "x x x x - - -"),
+    ("fmi3GetUInt64", "- - x x x x -"),
+    ("fmi3SetUInt64", "x x x x - - -"),
+    ("fmi3GetFloat32", "- - x x x x -"),
+    ("fmi3GetFMUState", "x - x x x x -"),
+    ("fmi3SetFMUState", "x - x x x x -"),
+    ("fmi3FreeFMUState", "x - x x x x -"),
+    ("fmi3DeserializeFMUState", "x - x x x x -"),
+    ("fmi3EnterConfigurationMode", "x - - - - - -"),
+    ("fmi3ExitConfigurationMode", "- x - - - - -"),
+    ("fmi3DoStep", "- - - x - - -"),
+    ("fmi3EnterEventMode", "u u u u u u u"),
+    ("fmi3GetDirectionalDerivative", "u u u u u u u"),
+];
+
+fn valid_state_bytes() -> Vec<u8> {
+    let c = instantiate();
+    unsafe {
+        let mut s = null_mut();
+        assert_eq!(e::fmi3_get_fmu_state::<M>(c, &mut s), fmi3OK);
+        let mut n = 0;
+        assert_eq!(e::fmi3_serialized_fmu_state_size::<M>(c, s, &mut n), fmi3OK);
+        let mut b = vec![0u8; n];
+        assert_eq!(e::fmi3_serialize_fmu_state::<M>(c, s, b.as_mut_ptr(), n), fmi3OK);
+        e::fmi3_free_instance::<M>(c);
+        b
+    }
+}
+
+#[test]
+fn every_function_in_every_state_follows_the_table() {
+    let bytes = valid_state_bytes();
+    let mut checked = 0;
+    for (func, row) in TABLE {
+        let cells: Vec<&str> = row.split(' ').collect();
+        assert_eq!(cells.len(), STATES.len(), "{func}");
+        for (s, cell) in STATES.iter().zip(cells) {
+            let c = in_state(s);
+            let st = call(c, func, &bytes);
+            let log = take_log();
+            match cell {
+                "x" => assert!(matches!(st, fmi3OK | fmi3Warning), "{func} in {s}: {st:?} {log:?}"),
+                "-" => {
+                    assert_eq!(st, fmi3Error, "{func} in {s}");
+                    assert!(log.iter().any(|l| l.3.contains("illegal call sequence")), "{func} in {s}: {log:?}");
+                }
+                "u" => {
+                    assert_eq!(st, fmi3Error, "{func} in {s}");
+                    assert!(log.iter().any(|l| l.3.contains("not supported by Tank")), "{func} in {s}: {log:?}");
+                }
+                _ => unreachable!(),
+            }
+            // Every non-OK status came with a line of that status, through the master's environment.
+            if st != fmi3OK {
+                assert!(log.iter().any(|l| l.1 == st && l.0 == ENV), "{func} in {s}: {st:?} {log:?}");
+            }
+            unsafe { e::fmi3_free_instance::<M>(c) };
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, TABLE.len() * STATES.len());
+}
+
+#[test]
+fn a_null_instance_is_refused_and_freeing_it_does_nothing() {
+    unsafe {
+        assert_eq!(e::fmi3_enter_configuration_mode::<M>(null_mut()), fmi3Error);
+        assert_eq!(e::fmi3_get_float64::<M>(null_mut(), null(), 0, null_mut(), 0), fmi3Error);
+        let (mut a, mut b, mut d, mut t) = (0u8, 0u8, 0u8, 0.0);
+        assert_eq!(e::fmi3_do_step::<M>(null_mut(), 0.0, 0.5, 1, &mut a, &mut b, &mut d, &mut t), fmi3Error);
+        e::fmi3_free_instance::<M>(null_mut());
+    }
+}
+
+#[test]
+fn instantiation_refuses_a_wrong_token_event_mode_and_an_empty_name() {
+    for (name, token, event, expect) in [
+        (c"x", c"{other}", 0u8, "instantiationToken \"{other}\" does not match"),
+        (c"x", c"{tank-0001}", 1, "has no Event Mode"),
+        (c"", c"{tank-0001}", 0, "instanceName is empty"),
+    ] {
+        let c = unsafe {
+            e::fmi3_instantiate_co_simulation::<M>(
+                name.as_ptr(),
+                token.as_ptr(),
+                null(),
+                0,
+                0,
+                event,
+                0,
+                null(),
+                0,
+                ENV as *mut c_void,
+                Some(logger),
+                None,
+            )
+        };
+        assert!(c.is_null());
+        let log = take_log();
+        assert!(log.iter().any(|l| l.1 == fmi3Error && l.3.contains(expect)), "{log:?}");
+    }
+    // Without a logger: NULL, nothing to log through, no crash.
+    let c = unsafe {
+        e::fmi3_instantiate_co_simulation::<M>(
+            c"x".as_ptr(),
+            c"{bad}".as_ptr(),
+            null(),
+            0,
+            0,
+            0,
+            0,
+            null(),
+            0,
+            null_mut(),
+            None,
+            None,
+        )
+    };
+    assert!(c.is_null());
+}
+
+fn get_all(c: fmi3Instance) -> (u64, Vec<f64>, f64) {
+    unsafe {
+        let mut rows = 0u64;
+        assert_eq!(e::fmi3_get_uint64::<M>(c, &ROWS_VR, 1, &mut rows, 1), fmi3OK);
+        let mut table = vec![0.0; 2 * rows as usize];
+        assert_eq!(e::fmi3_get_float64::<M>(c, &TABLE_VR, 1, table.as_mut_ptr(), table.len()), fmi3OK);
+        let mut y = 0.0;
+        assert_eq!(e::fmi3_get_float64::<M>(c, &Y_VR, 1, &mut y, 1), fmi3OK);
+        (rows, table, y)
+    }
+}
+
+#[test]
+fn an_array_follows_its_structural_parameter_and_maps_onto_the_cells() {
+    let c = instantiate();
+    unsafe {
+        // The start: 2 rows of the cells' starts.
+        assert_eq!(e::fmi3_enter_configuration_mode::<M>(c), fmi3OK);
+        // Only structural parameters in Configuration Mode.
+        assert_eq!(e::fmi3_set_float64::<M>(c, &GAIN_VR, 1, &2.0, 1), fmi3Error);
+        assert!(take_log().iter().any(|l| l.3.contains(
+            "gain (vr 40, causality parameter, variability tunable) may not be set in state ConfigurationMode"
+        )));
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        assert_eq!(e::fmi3_enter_configuration_mode::<M>(c), fmi3OK);
+        assert_eq!(e::fmi3_set_uint64::<M>(c, &ROWS_VR, 1, &3, 1), fmi3OK);
+        assert_eq!(e::fmi3_exit_configuration_mode::<M>(c), fmi3OK);
+        // Three rows now: six values.
+        let table = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        assert_eq!(e::fmi3_set_float64::<M>(c, &TABLE_VR, 1, table.as_ptr(), 4), fmi3Error);
+        let log = take_log();
+        assert!(
+            log.iter().any(|l| l.3
+                == "fmi3SetFloat64: nValues is 4, the 1 variables have 6 values (t.table has 6) (state Instantiated)"),
+            "{log:?}"
+        );
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        assert_eq!(e::fmi3_enter_configuration_mode::<M>(c), fmi3OK);
+        assert_eq!(e::fmi3_set_uint64::<M>(c, &ROWS_VR, 1, &3, 1), fmi3OK);
+        assert_eq!(e::fmi3_exit_configuration_mode::<M>(c), fmi3OK);
+        // A scalar and the array in one call: 1 + 6 values.
+        let vals = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        assert_eq!(e::fmi3_set_float64::<M>(c, [GAIN_VR, TABLE_VR].as_ptr(), 2, vals.as_ptr(), 7), fmi3OK);
+        // An element out of its cell's range: the FMI 3.0 element name.
+        let bad = [1.0, 2.0, 3.0, 400.0, 5.0, 6.0];
+        assert_eq!(e::fmi3_set_float64::<M>(c, &TABLE_VR, 1, bad.as_ptr(), 6), fmi3Error);
+        let log = take_log();
+        assert!(
+            log.iter()
+                .any(|l| l.3.starts_with("fmi3SetFloat64: t.table[2,2] (vr 100, element 4): 400 is outside its range")),
+            "{log:?}"
+        );
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        assert_eq!(get_all_after_init(c, 3, &vals), (3, vals[1..].to_vec(), 1.0 * 2.0 + 3.0 * 4.0 + 5.0 * 6.0));
+        // The other cells' value references are not FMI 3.0 variables; the dimension is a UInt64.
+        let mut x = 0.0;
+        assert_eq!(e::fmi3_get_float64::<M>(c, &(TABLE_VR + 1), 1, &mut x, 1), fmi3Error);
+        assert!(take_log().iter().any(|l| l.3.contains("no Float64 variable with value reference 101")));
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        let mut i = 0i32;
+        assert_eq!(get_all_after_init(c, 2, &[1.0, 0.0, 1.0, 2.0, 3.0]).0, 2);
+        assert_eq!(e::fmi3_get_int32::<M>(c, &ROWS_VR, 1, &mut i, 1), fmi3Error);
+        assert!(take_log()
+            .iter()
+            .any(|l| l.3.contains("value reference 10 (t.table_rows) is a UInt64 variable, not Int32")));
+        e::fmi3_free_instance::<M>(c);
+    }
+}
+
+/// Configures `rows`, sets gain and table from `vals`, initializes; returns the values read.
+unsafe fn get_all_after_init(c: fmi3Instance, rows: u64, vals: &[f64]) -> (u64, Vec<f64>, f64) {
+    unsafe {
+        assert_eq!(e::fmi3_enter_configuration_mode::<M>(c), fmi3OK);
+        assert_eq!(e::fmi3_set_uint64::<M>(c, &ROWS_VR, 1, &rows, 1), fmi3OK);
+        assert_eq!(e::fmi3_exit_configuration_mode::<M>(c), fmi3OK);
+        assert_eq!(e::fmi3_set_float64::<M>(c, [GAIN_VR, TABLE_VR].as_ptr(), 2, vals.as_ptr(), vals.len()), fmi3OK);
+        assert_eq!(e::fmi3_enter_initialization_mode::<M>(c, 0, 0.0, 0.0, 0, 0.0), fmi3OK);
+        assert_eq!(e::fmi3_exit_initialization_mode::<M>(c), fmi3OK);
+        get_all(c)
+    }
+}
+
+unsafe fn step(c: fmi3Instance, t: f64) -> (fmi3Status, u8, f64) {
+    let (mut a, mut b, mut d, mut last) = (7u8, 7u8, 7u8, -1.0);
+    let st = unsafe { e::fmi3_do_step::<M>(c, t, 0.5, 0, &mut a, &mut b, &mut d, &mut last) };
+    assert_eq!((a, d), (0, 0), "eventHandlingNeeded and earlyReturn are false");
+    (st, b, last)
+}
+
+#[test]
+fn fmu_states_keep_the_dimensions_and_continue_bit_for_bit() {
+    let c = instantiate();
+    unsafe {
+        get_all_after_init(c, 3, &[0.25, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+        assert_eq!(step(c, 0.0), (fmi3OK, 0, 0.5));
+        let mut s = null_mut();
+        assert_eq!(e::fmi3_get_fmu_state::<M>(c, &mut s), fmi3OK);
+        let mut n = 0;
+        assert_eq!(e::fmi3_serialized_fmu_state_size::<M>(c, s, &mut n), fmi3OK);
+        let mut bytes = vec![0u8; n];
+        assert_eq!(e::fmi3_serialize_fmu_state::<M>(c, s, bytes.as_mut_ptr(), n - 1), fmi3Error);
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        take_log();
+        // The reset instance: 2 rows; the state has 3 and its time.
+        assert_eq!(e::fmi3_set_fmu_state::<M>(c, s), fmi3OK);
+        assert_eq!(e::fmi3_serialize_fmu_state::<M>(c, s, bytes.as_mut_ptr(), n), fmi3OK);
+        let before = get_all(c);
+        assert_eq!(before.0, 3);
+        assert_eq!(step(c, 0.5).0, fmi3OK);
+        let after = get_all(c);
+        // From the bytes, into a second instance.
+        let c2 = instantiate();
+        let mut s2 = null_mut();
+        assert_eq!(e::fmi3_deserialize_fmu_state::<M>(c2, bytes.as_ptr(), n, &mut s2), fmi3OK);
+        assert_eq!(e::fmi3_set_fmu_state::<M>(c2, s2), fmi3OK);
+        assert_eq!(get_all(c2).0, 3);
+        assert_eq!(step(c2, 0.5).0, fmi3OK);
+        assert_eq!(get_all(c2).2.to_bits(), after.2.to_bits());
+        // Foreign, truncated and flipped states are refused.
+        assert_eq!(e::fmi3_set_fmu_state::<M>(c2, s), fmi3Error);
+        assert!(take_log().iter().any(|l| l.3.contains("not one of this instance's states")));
+        assert_eq!(e::fmi3_reset::<M>(c2), fmi3OK);
+        let mut s3 = null_mut();
+        assert_eq!(e::fmi3_deserialize_fmu_state::<M>(c2, bytes.as_ptr(), 20, &mut s3), fmi3Error);
+        assert_eq!(e::fmi3_reset::<M>(c2), fmi3OK);
+        let mut flipped = bytes.clone();
+        flipped[0] ^= 1;
+        assert_eq!(e::fmi3_deserialize_fmu_state::<M>(c2, flipped.as_ptr(), n, &mut s3), fmi3Error);
+        assert!(take_log().iter().any(|l| l.3.contains("bad magic")));
+        assert!(s3.is_null());
+        assert_eq!(e::fmi3_free_fmu_state::<M>(c, &mut s), fmi3OK);
+        assert!(s.is_null());
+        e::fmi3_free_instance::<M>(c);
+        e::fmi3_free_instance::<M>(c2);
+    }
+}
+
+#[test]
+fn a_discarded_step_reports_terminate_simulation_and_the_last_successful_time() {
+    let c = instantiate();
+    unsafe {
+        get_all_after_init(c, 2, &[1.0, 0.0, 1.0, 2.0, 3.0]);
+        assert_eq!(step(c, 0.0), (fmi3OK, 0, 0.5));
+        assert_eq!(e::fmi3_set_boolean::<M>(c, &FAIL_VR, 1, &fmi3True, 1), fmi3OK);
+        take_log();
+        assert_eq!(step(c, 0.5), (fmi3Discard, 1, 0.5));
+        let log = take_log();
+        assert!(
+            log.iter().any(|l| l.1 == fmi3Discard
+                && l.3.starts_with("fmi3DoStep: step from 0.5 by 0.5 discarded: the tank failed")),
+            "{log:?}"
+        );
+        // StepDiscarded: getters yes, setters and steps no, terminate yes.
+        assert_eq!(get_all(c).2, 1.0 * 0.5 + (0.0 * 1.0 + 2.0 * 3.0));
+        assert_eq!(e::fmi3_set_float64::<M>(c, &GAIN_VR, 1, &1.0, 1), fmi3Error);
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        get_all_after_init(c, 2, &[1.0, 0.0, 1.0, 2.0, 3.0]);
+        // A wrong communication point: the FMI 2.0 layer's check, in FMI 3.0 words.
+        assert_eq!(step(c, 3.0).0, fmi3Error);
+        let log = take_log();
+        assert!(
+            log.iter().any(|l| l.3.starts_with(
+                "fmi3DoStep: currentCommunicationPoint 3.0 differs from the instance time 0.0 (state StepMode)"
+            )),
+            "{log:?}"
+        );
+        // NULL results are refused.
+        let (mut a, mut b, mut d) = (0u8, 0u8, 0u8);
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        get_all_after_init(c, 2, &[1.0, 0.0, 1.0, 2.0, 3.0]);
+        assert_eq!(e::fmi3_do_step::<M>(c, 0.0, 0.5, 0, &mut a, &mut b, &mut d, null_mut()), fmi3Error);
+        assert!(take_log().iter().any(|l| l.3.contains("lastSuccessfulTime is NULL")));
+        e::fmi3_free_instance::<M>(c);
+    }
+}
