@@ -282,3 +282,31 @@ def test_a_flight_failure_ends_the_step_with_terminate_simulation():
         print(f"flight failure at t = {t:.2f} s: {failure}")
     finally:
         s.fmu.freeInstance()
+
+
+def test_an_fmu_state_of_the_fmi3_plant_continues_bit_for_bit():
+    """fmi3GetFMUState mid-flight, serialized and deserialized into the same instance after
+    the flight went on: the restored flight repeats the first continuation bit for bit."""
+    plant, ctrl = Fmpy3Slave(PLANT3, "plant"), Fmpy3Slave(CONTROLLER3, "controller")
+    try:
+        plant.initialize()
+        ctrl.initialize()
+        master = pair(plant, ctrl)
+        master.run(REFERENCE_STEP_S, max_steps=250)
+        states = [s.fmu.getFMUState() for s in (plant, ctrl)]
+        blobs = [s.fmu.serializeFMUState(st) for s, st in zip((plant, ctrl), states, strict=True)]
+        t = master.t
+        master.run(REFERENCE_STEP_S, max_steps=250)
+        first = plant.get(SAMPLE)
+        for s, b in zip((plant, ctrl), blobs, strict=True):
+            s.fmu.setFMUState(s.fmu.deserializeFMUState(b))
+        master.t = t
+        master.run(REFERENCE_STEP_S, max_steps=250)
+        again = plant.get(SAMPLE)
+        assert [x.hex() for x in again] == [x.hex() for x in first]
+        assert len(blobs[0]) > 1000 and blobs[0][:8] == b"MLFMI3ST"
+        for s, st in zip((plant, ctrl), states, strict=True):
+            s.fmu.freeFMUState(st)
+    finally:
+        plant.free()
+        ctrl.free()

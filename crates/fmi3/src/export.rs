@@ -588,7 +588,14 @@ fn expand<M: Fmi3Model>(inst: &Instance3<M>, vrs: &[u32], kind: Kind3, settable:
             )));
         }
         match &v.backing {
-            Backing::Array { cells, .. } => out.extend_from_slice(&cells[..inst.size_of(v)]),
+            Backing::Array { cells, .. } => {
+                // size_of never exceeds the cells (the row count's range is within them).
+                let n = inst.size_of(v);
+                let run = cells.get(..n).ok_or_else(|| {
+                    Fail::Error(format!("{} (vr {r}) has {n} values, more than its {} cells", v.name, cells.len()))
+                })?;
+                out.extend_from_slice(run);
+            }
             _ => out.push(r),
         }
     }
