@@ -105,16 +105,23 @@ def start_list(fmu, name):
 
 def changed_tables():
     """The reference stage-1 thrust table with a row inserted (its first interval halved:
-    6 rows instead of 5, the same curve) and the mass table with row 1's transverse inertia
-    1 % higher: as FMI 3.0 arrays (flat, row-major) and as FMI 2.0 cells."""
+    6 rows instead of 5, the same curve), the mass table with row 1's transverse inertia
+    1 % higher and the normal-force coefficient b1 1 % higher at every Mach breakpoint: as
+    FMI 3.0 arrays (flat, row-major) and as FMI 2.0 cells."""
     thrust = start_list(PLANT3, "vehicle.stage[1].thrust_table")
     rows = [thrust[i : i + 2] for i in range(0, len(thrust), 2)]
     mid = [(rows[0][0] + rows[1][0]) / 2, (rows[0][1] + rows[1][1]) / 2]
     rows.insert(1, mid)
     mass = start_list(PLANT3, "vehicle.mass_table")
     mass[4] *= 1.01
-    fmi3 = {"vehicle.stage[1].thrust_table": [x for r in rows for x in r], "vehicle.mass_table": mass}
+    b1 = [x * 1.01 for x in start_list(PLANT3, "vehicle.aero.b1")]
+    fmi3 = {
+        "vehicle.stage[1].thrust_table": [x for r in rows for x in r],
+        "vehicle.mass_table": mass,
+        "vehicle.aero.b1": b1,
+    }
     fmi2 = {"vehicle.stage[1].thrust_table.rows": len(rows), "vehicle.mass_table[1].transverse_inertia": mass[4]}
+    fmi2.update({f"vehicle.aero.b1[{i}]": x for i, x in enumerate(b1, start=1)})
     for i, (t, f) in enumerate(rows, start=1):
         fmi2[f"vehicle.stage[1].thrust_table[{i}].time"] = t
         fmi2[f"vehicle.stage[1].thrust_table[{i}].thrust_vac"] = f
