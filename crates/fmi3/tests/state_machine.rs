@@ -477,7 +477,39 @@ fn an_array_follows_its_structural_parameter_and_maps_onto_the_cells() {
             "{log:?}"
         );
         assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        // A NaN element: refused by this layer, naming the element and its place.
+        let nan = [1.0, 2.0, f64::NAN, 4.0];
+        assert_eq!(e::fmi3_set_float64::<M>(c, &TABLE_VR, 1, nan.as_ptr(), 4), fmi3Error);
+        let log = take_log();
+        assert!(
+            log.iter().any(|l| l
+                .3
+                .starts_with("fmi3SetFloat64: t.table[2,1] (vr 100, element 3 of 4): value NaN is not finite")),
+            "{log:?}"
+        );
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        // A structural parameter outside Configuration Mode.
+        assert_eq!(e::fmi3_set_uint64::<M>(c, &ROWS_VR, 1, &3, 1), fmi3Error);
+        let log = take_log();
+        assert!(log.iter().any(|l| l.3.contains("t.table_rows (vr 10, causality structuralParameter, variability fixed) may not be set in state Instantiated")), "{log:?}");
+        // The FMI 2.0 name of the row count is rewritten in the FMI 2.0 layer's refusals.
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        assert_eq!(e::fmi3_enter_configuration_mode::<M>(c), fmi3OK);
+        assert_eq!(e::fmi3_set_uint64::<M>(c, &ROWS_VR, 1, &9, 1), fmi3Error);
+        let log = take_log();
+        assert!(
+            log.iter().any(|l| l.3
+                == "fmi3SetUInt64: t.table_rows (vr 10): 9 is outside its range [1, 4] (state ConfigurationMode)"),
+            "{log:?}"
+        );
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
         assert_eq!(get_all_after_init(c, 3, &vals), (3, vals[1..].to_vec(), 1.0 * 2.0 + 3.0 * 4.0 + 5.0 * 6.0));
+        // Scalars only, but nValues is not their count.
+        let mut two = [0.0; 2];
+        assert_eq!(e::fmi3_get_float64::<M>(c, [Y_VR, GAIN_VR].as_ptr(), 2, two.as_mut_ptr(), 1), fmi3Error);
+        assert!(take_log().iter().any(|l| l.3.contains("nValues is 1, the 2 variables have 2 values")));
+        assert_eq!(e::fmi3_reset::<M>(c), fmi3OK);
+        get_all_after_init(c, 3, &vals);
         // The other cells' value references are not FMI 3.0 variables; the dimension is a UInt64.
         let mut x = 0.0;
         assert_eq!(e::fmi3_get_float64::<M>(c, &(TABLE_VR + 1), 1, &mut x, 1), fmi3Error);
