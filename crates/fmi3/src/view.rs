@@ -272,6 +272,21 @@ fn cells_of<'v>(spec: &ArraySpec, vars: &'v [Variable]) -> Result<(Vec<&'v Varia
     }
 }
 
+/// The description of row 1's cell with its row number (a standalone `1`) as `i`:
+/// "Mach breakpoint 1 (body axes)" -> "Mach breakpoint i (body axes)".
+fn row_template(description: &str) -> String {
+    let b = description.as_bytes();
+    let mut out = String::with_capacity(description.len());
+    for (k, ch) in description.char_indices() {
+        let standalone = ch == '1'
+            && k > 0
+            && b[k - 1] == b' '
+            && b.get(k + 1).is_none_or(|c| !c.is_ascii_alphanumeric() && *c != b'.');
+        out.push(if standalone { 'i' } else { ch });
+    }
+    out
+}
+
 /// The envelope of the cells' bounds (each cell keeps its own range: the FMI 2.0 setter checks it).
 fn envelope(cells: &[&Variable]) -> (Option<f64>, Option<f64>) {
     let lo = cells.iter().map(|v| v.min).try_fold(f64::INFINITY, |a, m| m.map(|m| a.min(m)));
@@ -358,9 +373,9 @@ pub fn build(vars: &[Variable], arrays: &[ArraySpec], structural: &[&str]) -> Re
                 spec.name
             ),
             Shape::Vector => format!(
-                "{} elements ({}); the FMI 2.0 cells {}[i]; at most {max_rows}",
+                "{} elements i: {}; the FMI 2.0 cells {}[i]; at most {max_rows}",
                 spec.rows_name,
-                first.description.split(" at Mach breakpoint").next().unwrap_or(&first.description),
+                row_template(&first.description),
                 spec.name
             ),
         };
@@ -472,4 +487,19 @@ pub fn renames(vars3: &[Var3], vars: &[Variable]) -> Vec<(String, String)> {
     // Longest first, so that no name is rewritten inside a longer one.
     out.sort_by_key(|r| std::cmp::Reverse(r.0.len()));
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::row_template;
+
+    #[test]
+    fn a_row_number_becomes_i() {
+        assert_eq!(row_template("Aerodynamic tables: Mach breakpoint 1"), "Aerodynamic tables: Mach breakpoint i");
+        assert_eq!(
+            row_template("Relation (10) coefficient b1 at Mach breakpoint 1 (body axes)"),
+            "Relation (10) coefficient b1 at Mach breakpoint i (body axes)"
+        );
+        assert_eq!(row_template("gain 1.5 or 10"), "gain 1.5 or 10");
+    }
 }
