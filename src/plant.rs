@@ -13,6 +13,8 @@
 //! an engine cut-off is commanded; from then on the mass properties are frozen and the
 //! main engine gives no thrust.
 
+pub mod model_exchange;
+
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -533,8 +535,9 @@ impl Plant {
     }
 
     /// The vehicle's table piece in force at `t_s` (frozen after a cut-off). At a
-    /// breakpoint this is the piece after it.
-    fn segment_at(&self, t_s: f64) -> VehicleSegment {
+    /// breakpoint this is the piece after it. [`Plant::step`] takes a sub-step's at its
+    /// midpoint; public for the Model Exchange form's tests (the same piece, bit for bit).
+    pub fn segment_at(&self, t_s: f64) -> VehicleSegment {
         match self.cut_off_at_s {
             Some(tc) => self.piece(tc).frozen(tc),
             None => self.piece(t_s),

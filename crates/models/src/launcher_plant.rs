@@ -25,6 +25,7 @@
 //! FMU state.
 
 mod lazy_outputs;
+pub mod model_exchange;
 mod outputs;
 pub mod params;
 mod state;
@@ -114,6 +115,13 @@ pub struct LauncherPlantFmu {
     /// Which plant `plant` is ([`next_plant_generation`], 0 while there is none): a restored
     /// state taken from this very plant keeps it (see `restore_state`).
     plant_generation: u64,
+    /// The Model Exchange state (`model_exchange`), made with the plant at initialization;
+    /// `me_active` once a Model Exchange function was called (then the states, the outputs
+    /// and the FMU state are those of `me`), `me_outputs_stale` when the master changed the
+    /// time or states since the outputs were last made.
+    me: Option<microlauncher::plant::model_exchange::MeState>,
+    me_active: bool,
+    me_outputs_stale: bool,
 }
 
 /// A number no other plant of this process has had (from 1).
@@ -277,6 +285,7 @@ impl FmiModel for LauncherPlantFmu {
             }
             v.push(var);
         }
+        v.extend(model_exchange::variables());
         v
     }
 
@@ -328,6 +337,15 @@ impl FmiModel for LauncherPlantFmu {
     #[inline]
     fn real_input_block(&mut self) -> &mut [f64] {
         &mut self.commands
+    }
+
+    /// Model Exchange: the outputs of the time and states the master set, made on the first
+    /// read after it set them (nothing in Co-Simulation, whose outputs are made by each step).
+    #[inline]
+    fn update_outputs(&mut self) {
+        if self.me_outputs_stale {
+            self.me_update_outputs();
+        }
     }
 
     #[inline]
@@ -432,6 +450,9 @@ impl FmiModel for LauncherPlantFmu {
             "logEvents",
             &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n),
         );
+        self.me = Some(microlauncher::plant::model_exchange::MeState::new(&plant));
+        self.me_active = false;
+        self.me_outputs_stale = false;
         self.plant = Some(plant);
         self.plant_generation = next_plant_generation();
         self.refresh_out();
@@ -518,6 +539,9 @@ impl LauncherPlantFmu {
             time_s: 0.0,
             failure: None,
             plant_generation: 0,
+            me: None,
+            me_active: false,
+            me_outputs_stale: false,
         }
     }
 }
@@ -534,6 +558,9 @@ impl LauncherPlantFmu {
         }
         if (vr::LAZY_OUTPUT..vr::LAZY_OUTPUT + LAZY_OUTPUTS.len() as u32).contains(&r) {
             return Ok(self.lazy_output((r - vr::LAZY_OUTPUT) as usize));
+        }
+        if let Some(v) = self.me_real(r) {
+            return v;
         }
 
         match r {

@@ -2,6 +2,7 @@
 //! the model takes and restores it.
 
 use super::*;
+use microlauncher::plant::model_exchange::MeState;
 
 /// What a plant FMU state holds (serialised as JSON).
 #[derive(Clone, Serialize, Deserialize)]
@@ -18,6 +19,10 @@ pub struct Snapshot {
     time_s: f64,
     plant: Option<PlantSnapshot>,
     failure: Option<String>,
+    /// The Model Exchange state, when the instance runs as Model Exchange (states written
+    /// before it existed, and Co-Simulation ones: none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    me: Option<microlauncher::plant::model_exchange::MeSnapshot>,
     /// The plant it was taken from; not serialised (0 after a deserialisation).
     #[serde(skip)]
     plant_generation: u64,
@@ -54,6 +59,7 @@ impl LauncherPlantFmu {
                 cut_off_at_s: p.cut_off_time_s(),
             }),
             failure: self.failure.clone(),
+            me: self.me.as_ref().filter(|_| self.me_active).map(|m| m.snapshot()),
             plant_generation: self.plant_generation,
         }
     }
@@ -81,6 +87,9 @@ impl LauncherPlantFmu {
             time_s: s.time_s,
             failure: s.failure.clone(),
             plant_generation: 0,
+            me: None,
+            me_active: false,
+            me_outputs_stale: false,
         };
         for (row, v) in REAL_PARAM_ROWS.iter().zip(&s.real_params) {
             (row.set)(&mut model, *v);
@@ -112,6 +121,16 @@ impl LauncherPlantFmu {
                 Commands { u_l: p.commands[0], u_m: p.commands[1], u_n: p.commands[2] },
                 p.cut_off_at_s,
             );
+            // Model Exchange: the master's states, modes and piece (the plant is then the
+            // output view of them); otherwise the ME state of the restored plant.
+            model.me = Some(match &s.me {
+                Some(me) => {
+                    model.me_active = true;
+                    model.me_outputs_stale = true;
+                    MeState::from_snapshot(me, &plant)?
+                }
+                None => MeState::new(&plant),
+            });
             model.plant = Some(plant);
         }
         *self = model;
