@@ -1,0 +1,231 @@
+//! The LauncherPlant through the `fmi2_export::ModelExchange` trait, driven as a master
+//! would (set time and states, get derivatives and event indicators, event iteration):
+//! a fixed-step RK4 loop over the trait flies the first seconds of the reference lift-off
+//! as the Co-Simulation plant does; a flight failure ends the simulation with
+//! `terminateSimulation` and finite states; the FMU state covers the ME instance.
+
+use fmi2_export::logging::LogSink;
+use fmi2_export::{FmiModel, InstantiateContext, Logger, ModelExchange};
+use launcher_models::launcher_plant::{vr, LauncherPlantFmu, OUTPUTS};
+use microlauncher::plant::model_exchange::{ME_EVENT_INDICATORS, ME_STATE_LEN};
+use microlauncher::plant::{Plant, PlantConfig};
+use microlauncher::vehicle::actuators::Commands;
+use nalgebra::SVector;
+
+type X = SVector<f64, ME_STATE_LEN>;
+
+fn sink() -> LogSink {
+    LogSink::without_logger("me-test", LauncherPlantFmu::log_categories())
+}
+
+/// An ME instance after initialization and the initial event iteration, in continuous time.
+fn initialised(log: &mut Logger, commands: [f64; 3]) -> LauncherPlantFmu {
+    let ctx =
+        InstantiateContext { instance_name: "me".into(), resource_location: None, visible: false, logging_on: false };
+    let mut m = LauncherPlantFmu::instantiate(&ctx).unwrap();
+    for (k, u) in commands.iter().enumerate() {
+        m.set_real(vr::U_L + k as u32, *u).unwrap();
+    }
+    m.enter_initialization(0.0, None, log).unwrap();
+    m.exit_initialization(log).unwrap();
+    let info = m.new_discrete_states(log).unwrap();
+    assert!(!info.terminate_simulation && !info.new_discrete_states_needed);
+    m.enter_continuous_time_mode(log).unwrap();
+    m
+}
+
+/// A fixed-step RK4 master over the trait: steps of `h`, stopped at every time event, with
+/// the event indicators checked after each step (an event at the step's end when one
+/// changed sign) and the event iteration there. Returns `Err(time)` when the model asks to
+/// terminate.
+struct Rk4Master {
+    x: X,
+    t: f64,
+    z: [f64; ME_EVENT_INDICATORS],
+    next_event: Option<f64>,
+    events: usize,
+}
+
+impl Rk4Master {
+    fn new(m: &mut LauncherPlantFmu) -> Self {
+        let mut x = X::zeros();
+        m.get_continuous_states(x.as_mut_slice());
+        let mut z = [0.0; ME_EVENT_INDICATORS];
+        m.get_event_indicators(&mut z).unwrap();
+        let mut master = Rk4Master { x, t: 0.0, z, next_event: None, events: 0 };
+        master.next_event = m.plant().unwrap().config().vehicle.breakpoint_times().into_iter().find(|&b| b > 0.0);
+        master
+    }
+
+    fn f(m: &mut LauncherPlantFmu, t: f64, x: &X) -> X {
+        m.set_time(t);
+        m.set_continuous_states(x.as_slice()).unwrap();
+        let mut dx = X::zeros();
+        m.get_derivatives(dx.as_mut_slice()).unwrap();
+        dx
+    }
+
+    /// One step to `t + h` (the CS plant's RK4 with its operations in its order: the
+    /// step's length is the difference of its end times, as `integration::substeps` has it).
+    fn step(&mut self, m: &mut LauncherPlantFmu, log: &mut Logger, h: f64) -> Result<(), f64> {
+        let (t, x) = (self.t, self.x);
+        let t1 = t + h;
+        let h = t1 - t;
+        let half = 0.5 * h;
+        let k1 = Self::f(m, t, &x);
+        let k2 = Self::f(m, t + half, &(x + k1 * half));
+        let k3 = Self::f(m, t + half, &(x + k2 * half));
+        let k4 = Self::f(m, t + h, &(x + k3 * h));
+        self.x = x + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0);
+        self.t = t1;
+        m.set_time(self.t);
+        m.set_continuous_states(self.x.as_slice()).unwrap();
+        let end = m.completed_integrator_step(true, log).unwrap();
+        if end.terminate_simulation {
+            return Err(self.t);
+        }
+        let mut z = [0.0; ME_EVENT_INDICATORS];
+        m.get_event_indicators(&mut z).unwrap();
+        let state_event = z.iter().zip(&self.z).any(|(a, b)| (*a > 0.0) != (*b > 0.0));
+        let time_event = self.next_event.is_some_and(|te| self.t >= te - 1e-12);
+        if state_event || time_event || end.enter_event_mode {
+            self.events += 1;
+            m.enter_event_mode(log).unwrap();
+            let info = m.new_discrete_states(log).unwrap();
+            if info.terminate_simulation {
+                return Err(self.t);
+            }
+            self.next_event = info.next_event_time;
+            if info.values_of_continuous_states_changed {
+                m.get_continuous_states(self.x.as_mut_slice());
+            }
+            m.enter_continuous_time_mode(log).unwrap();
+            m.get_event_indicators(&mut z).unwrap();
+        }
+        self.z = z;
+        Ok(())
+    }
+}
+
+/// The outputs of the ME instance at its present time and states (through the getters'
+/// `update_outputs`).
+fn outputs(m: &mut LauncherPlantFmu) -> Vec<f64> {
+    m.update_outputs();
+    (0..OUTPUTS.len()).map(|i| m.get_real(vr::OUTPUT + i as u32).unwrap()).collect()
+}
+
+/// Open loop (commands 0), 4 s of the reference lift-off in 200 steps of 20 ms: the RK4
+/// loop over the ME trait gives the CS plant's paper state bit for bit, except the
+/// geographic angles (held in the ME state while slaved, re-set by the CS plant after each
+/// step), and the same outputs: the geographic angles to 1e-12 rad.
+#[test]
+fn an_rk4_loop_over_the_trait_flies_the_cs_lift_off() {
+    let s = sink();
+    let mut log = Logger::new(&s);
+    let mut m = initialised(&mut log, [0.0; 3]);
+    let mut master = Rk4Master::new(&mut m);
+    let mut cs = Plant::new(PlantConfig::reference()).unwrap();
+    cs.set_commands(Commands::default());
+    let mut worst_geographic = 0.0f64;
+    for k in 0..200 {
+        master.step(&mut m, &mut log, 0.02).unwrap();
+        cs.step(0.02).unwrap();
+        assert_eq!(master.t.to_bits(), cs.time_s().to_bits());
+        for i in (0..21).filter(|i| !(12..15).contains(i)) {
+            assert_eq!(master.x[i].to_bits(), cs.state_vector()[i].to_bits(), "step {k}, state {i}");
+        }
+        let ours = outputs(&mut m);
+        let theirs = microlauncher_outputs(&cs);
+        for (i, row) in OUTPUTS.iter().enumerate() {
+            if row.name.starts_with("attitude.geographic") {
+                worst_geographic = worst_geographic.max((ours[i] - theirs[i]).abs());
+            } else {
+                assert_eq!(ours[i].to_bits(), theirs[i].to_bits(), "step {k}, {}", row.name);
+            }
+        }
+    }
+    assert!(m.get_real(vr::OUTPUT).unwrap() > 100.0, "the vehicle climbed");
+    println!("4 s open loop: {} events, geographic angles within {worst_geographic:e} rad", master.events);
+    assert!(worst_geographic < 1e-12, "{worst_geographic:e}");
+}
+
+/// The CS plant's outputs through a CS instance of the same model would need the whole
+/// FMU; the plant's own outputs in the FMU's order are those of a plant restored to its
+/// state (the block `write_outputs` writes): read through a second model instance.
+fn microlauncher_outputs(cs: &Plant) -> Vec<f64> {
+    let s = sink();
+    let mut log = Logger::new(&s);
+    let mut m = initialised(&mut log, [0.0; 3]);
+    // The CS plant's state as the ME states (its modes are those of the state).
+    let mut x = X::zeros();
+    m.get_continuous_states(x.as_mut_slice());
+    x.fixed_rows_mut::<21>(0).copy_from(cs.state_vector());
+    m.set_time(cs.time_s());
+    m.set_continuous_states(x.as_slice()).unwrap();
+    m.enter_event_mode(&mut log).unwrap();
+    m.new_discrete_states(&mut log).unwrap();
+    outputs(&mut m)
+}
+
+/// Open loop with the commands that tumble the vehicle (the CS plant discards the step
+/// that ends at 4.60 s): the ME instance terminates at the same step with the reason
+/// logged, its states finite.
+#[test]
+fn a_tumble_terminates_the_simulation() {
+    let commands = [0.01, -0.002, 0.003];
+    let mut cs = Plant::new(PlantConfig::reference()).unwrap();
+    cs.set_commands(Commands { u_l: commands[0], u_m: commands[1], u_n: commands[2] });
+    let cs_failure = loop {
+        if let Err(f) = cs.step(0.02) {
+            break f;
+        }
+    };
+    let s = sink();
+    let mut log = Logger::new(&s);
+    let mut m = initialised(&mut log, commands);
+    let mut master = Rk4Master::new(&mut m);
+    let t_end = loop {
+        if let Err(t) = master.step(&mut m, &mut log, 0.02) {
+            break t;
+        }
+        assert!(master.t < 10.0, "no failure");
+    };
+    println!("CS: {cs_failure}; ME terminated at t = {t_end} s");
+    let microlauncher::plant::FlightFailure::Tumbling { time_s, .. } = cs_failure else {
+        panic!("the CS plant did not tumble: {cs_failure}")
+    };
+    assert_eq!(t_end.to_bits(), time_s.to_bits());
+    assert!(master.x.iter().all(|v| v.is_finite()));
+    let mut x = X::zeros();
+    m.get_continuous_states(x.as_mut_slice());
+    assert!(x.iter().all(|v| v.is_finite()));
+}
+
+/// An FMU state of the ME instance (taken mid-flight, serialised and back) restores the
+/// time, states and modes: the same derivative bit for bit.
+#[test]
+fn the_fmu_state_covers_the_model_exchange_instance() {
+    let s = sink();
+    let mut log = Logger::new(&s);
+    let mut m = initialised(&mut log, [0.001, 0.0, 0.0]);
+    let mut master = Rk4Master::new(&mut m);
+    for _ in 0..50 {
+        master.step(&mut m, &mut log, 0.02).unwrap();
+    }
+    let mut dx = X::zeros();
+    m.get_derivatives(dx.as_mut_slice()).unwrap();
+    let t_saved = m.get_real(vr::TIME).unwrap();
+    let saved = m.save_state();
+    let mut bytes = Vec::new();
+    LauncherPlantFmu::encode_state(&saved, &mut bytes);
+    for _ in 0..20 {
+        master.step(&mut m, &mut log, 0.02).unwrap();
+    }
+    for state in [saved.clone(), LauncherPlantFmu::decode_state(&bytes).unwrap()] {
+        m.load_state(&state).unwrap();
+        assert_eq!(m.get_real(vr::TIME).unwrap().to_bits(), t_saved.to_bits());
+        let mut again = X::zeros();
+        m.get_derivatives(again.as_mut_slice()).unwrap();
+        assert_eq!(again.map(f64::to_bits), dx.map(f64::to_bits));
+    }
+}
