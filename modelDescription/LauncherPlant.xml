@@ -41,6 +41,12 @@
     <Unit name="kg.m2">
       <BaseUnit kg="1" m="2"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="Messages of calls that return fmi2Error"/>
@@ -1911,6 +1917,302 @@
     <!-- index 465 -->
     <ScalarVariable name="vehicle.aero.d4[12]" valueReference="3367" description="Relation (10) coefficient d4 at Mach breakpoint 12 (body axes, about the moment reference point)" causality="parameter" variability="fixed">
       <Real min="-1000000000" max="1000000000" start="0"/>
+    </ScalarVariable>
+    <!-- index 466 -->
+    <ScalarVariable name="state.speed" valueReference="500" description="Model Exchange continuous state &apos;speed&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 467 -->
+    <ScalarVariable name="state_derivative.speed" valueReference="600" description="Time derivative of state.speed" causality="local" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 468 -->
+    <ScalarVariable name="state.climb_angle" valueReference="501" description="Model Exchange continuous state &apos;climb_angle&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 469 -->
+    <ScalarVariable name="state_derivative.climb_angle" valueReference="601" description="Time derivative of state.climb_angle" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 470 -->
+    <ScalarVariable name="state.track_angle" valueReference="502" description="Model Exchange continuous state &apos;track_angle&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 471 -->
+    <ScalarVariable name="state_derivative.track_angle" valueReference="602" description="Time derivative of state.track_angle" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 472 -->
+    <ScalarVariable name="state.latitude" valueReference="503" description="Model Exchange continuous state &apos;latitude&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 473 -->
+    <ScalarVariable name="state_derivative.latitude" valueReference="603" description="Time derivative of state.latitude" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 474 -->
+    <ScalarVariable name="state.longitude" valueReference="504" description="Model Exchange continuous state &apos;longitude&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 475 -->
+    <ScalarVariable name="state_derivative.longitude" valueReference="604" description="Time derivative of state.longitude" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 476 -->
+    <ScalarVariable name="state.radius" valueReference="505" description="Model Exchange continuous state &apos;radius&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 477 -->
+    <ScalarVariable name="state_derivative.radius" valueReference="605" description="Time derivative of state.radius" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 478 -->
+    <ScalarVariable name="state.p" valueReference="506" description="Model Exchange continuous state &apos;p&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 479 -->
+    <ScalarVariable name="state_derivative.p" valueReference="606" description="Time derivative of state.p" causality="local" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 480 -->
+    <ScalarVariable name="state.q" valueReference="507" description="Model Exchange continuous state &apos;q&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 481 -->
+    <ScalarVariable name="state_derivative.q" valueReference="607" description="Time derivative of state.q" causality="local" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 482 -->
+    <ScalarVariable name="state.r" valueReference="508" description="Model Exchange continuous state &apos;r&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 483 -->
+    <ScalarVariable name="state_derivative.r" valueReference="608" description="Time derivative of state.r" causality="local" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 484 -->
+    <ScalarVariable name="state.start.roll" valueReference="509" description="Model Exchange continuous state &apos;start.roll&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 485 -->
+    <ScalarVariable name="state_derivative.start.roll" valueReference="609" description="Time derivative of state.start.roll" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 486 -->
+    <ScalarVariable name="state.start.yaw" valueReference="510" description="Model Exchange continuous state &apos;start.yaw&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 487 -->
+    <ScalarVariable name="state_derivative.start.yaw" valueReference="610" description="Time derivative of state.start.yaw" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 488 -->
+    <ScalarVariable name="state.start.pitch" valueReference="511" description="Model Exchange continuous state &apos;start.pitch&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 489 -->
+    <ScalarVariable name="state_derivative.start.pitch" valueReference="611" description="Time derivative of state.start.pitch" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 490 -->
+    <ScalarVariable name="state.geographic.roll" valueReference="512" description="Model Exchange continuous state &apos;geographic.roll&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 491 -->
+    <ScalarVariable name="state_derivative.geographic.roll" valueReference="612" description="Time derivative of state.geographic.roll" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 492 -->
+    <ScalarVariable name="state.geographic.yaw" valueReference="513" description="Model Exchange continuous state &apos;geographic.yaw&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 493 -->
+    <ScalarVariable name="state_derivative.geographic.yaw" valueReference="613" description="Time derivative of state.geographic.yaw" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 494 -->
+    <ScalarVariable name="state.geographic.pitch" valueReference="514" description="Model Exchange continuous state &apos;geographic.pitch&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 495 -->
+    <ScalarVariable name="state_derivative.geographic.pitch" valueReference="614" description="Time derivative of state.geographic.pitch" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 496 -->
+    <ScalarVariable name="state.bank" valueReference="515" description="Model Exchange continuous state &apos;bank&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 497 -->
+    <ScalarVariable name="state_derivative.bank" valueReference="615" description="Time derivative of state.bank" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 498 -->
+    <ScalarVariable name="state.sideslip" valueReference="516" description="Model Exchange continuous state &apos;sideslip&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 499 -->
+    <ScalarVariable name="state_derivative.sideslip" valueReference="616" description="Time derivative of state.sideslip" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 500 -->
+    <ScalarVariable name="state.incidence" valueReference="517" description="Model Exchange continuous state &apos;incidence&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 501 -->
+    <ScalarVariable name="state_derivative.incidence" valueReference="617" description="Time derivative of state.incidence" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 502 -->
+    <ScalarVariable name="state.delta_l" valueReference="518" description="Model Exchange continuous state &apos;delta_l&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 503 -->
+    <ScalarVariable name="state_derivative.delta_l" valueReference="618" description="Time derivative of state.delta_l" causality="local" variability="continuous">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 504 -->
+    <ScalarVariable name="state.delta_m" valueReference="519" description="Model Exchange continuous state &apos;delta_m&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 505 -->
+    <ScalarVariable name="state_derivative.delta_m" valueReference="619" description="Time derivative of state.delta_m" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 506 -->
+    <ScalarVariable name="state.delta_n" valueReference="520" description="Model Exchange continuous state &apos;delta_n&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 507 -->
+    <ScalarVariable name="state_derivative.delta_n" valueReference="620" description="Time derivative of state.delta_n" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 508 -->
+    <ScalarVariable name="state.cartesian.position_eci.x" valueReference="521" description="Model Exchange continuous state &apos;cartesian.position_eci.x&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 509 -->
+    <ScalarVariable name="state_derivative.cartesian.position_eci.x" valueReference="621" description="Time derivative of state.cartesian.position_eci.x" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 510 -->
+    <ScalarVariable name="state.cartesian.position_eci.y" valueReference="522" description="Model Exchange continuous state &apos;cartesian.position_eci.y&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 511 -->
+    <ScalarVariable name="state_derivative.cartesian.position_eci.y" valueReference="622" description="Time derivative of state.cartesian.position_eci.y" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 512 -->
+    <ScalarVariable name="state.cartesian.position_eci.z" valueReference="523" description="Model Exchange continuous state &apos;cartesian.position_eci.z&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 513 -->
+    <ScalarVariable name="state_derivative.cartesian.position_eci.z" valueReference="623" description="Time derivative of state.cartesian.position_eci.z" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 514 -->
+    <ScalarVariable name="state.cartesian.velocity_eci.x" valueReference="524" description="Model Exchange continuous state &apos;cartesian.velocity_eci.x&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 515 -->
+    <ScalarVariable name="state_derivative.cartesian.velocity_eci.x" valueReference="624" description="Time derivative of state.cartesian.velocity_eci.x" causality="local" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 516 -->
+    <ScalarVariable name="state.cartesian.velocity_eci.y" valueReference="525" description="Model Exchange continuous state &apos;cartesian.velocity_eci.y&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 517 -->
+    <ScalarVariable name="state_derivative.cartesian.velocity_eci.y" valueReference="625" description="Time derivative of state.cartesian.velocity_eci.y" causality="local" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 518 -->
+    <ScalarVariable name="state.cartesian.velocity_eci.z" valueReference="526" description="Model Exchange continuous state &apos;cartesian.velocity_eci.z&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 519 -->
+    <ScalarVariable name="state_derivative.cartesian.velocity_eci.z" valueReference="626" description="Time derivative of state.cartesian.velocity_eci.z" causality="local" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 520 -->
+    <ScalarVariable name="state.cartesian.quaternion.w" valueReference="527" description="Model Exchange continuous state &apos;cartesian.quaternion.w&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 521 -->
+    <ScalarVariable name="state_derivative.cartesian.quaternion.w" valueReference="627" description="Time derivative of state.cartesian.quaternion.w" causality="local" variability="continuous">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 522 -->
+    <ScalarVariable name="state.cartesian.quaternion.x" valueReference="528" description="Model Exchange continuous state &apos;cartesian.quaternion.x&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 523 -->
+    <ScalarVariable name="state_derivative.cartesian.quaternion.x" valueReference="628" description="Time derivative of state.cartesian.quaternion.x" causality="local" variability="continuous">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 524 -->
+    <ScalarVariable name="state.cartesian.quaternion.y" valueReference="529" description="Model Exchange continuous state &apos;cartesian.quaternion.y&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 525 -->
+    <ScalarVariable name="state_derivative.cartesian.quaternion.y" valueReference="629" description="Time derivative of state.cartesian.quaternion.y" causality="local" variability="continuous">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 526 -->
+    <ScalarVariable name="state.cartesian.quaternion.z" valueReference="530" description="Model Exchange continuous state &apos;cartesian.quaternion.z&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 527 -->
+    <ScalarVariable name="state_derivative.cartesian.quaternion.z" valueReference="630" description="Time derivative of state.cartesian.quaternion.z" causality="local" variability="continuous">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 528 -->
+    <ScalarVariable name="state.cartesian.p" valueReference="531" description="Model Exchange continuous state &apos;cartesian.p&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 529 -->
+    <ScalarVariable name="state_derivative.cartesian.p" valueReference="631" description="Time derivative of state.cartesian.p" causality="local" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 530 -->
+    <ScalarVariable name="state.cartesian.q" valueReference="532" description="Model Exchange continuous state &apos;cartesian.q&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 531 -->
+    <ScalarVariable name="state_derivative.cartesian.q" valueReference="632" description="Time derivative of state.cartesian.q" causality="local" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 532 -->
+    <ScalarVariable name="state.cartesian.r" valueReference="533" description="Model Exchange continuous state &apos;cartesian.r&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 533 -->
+    <ScalarVariable name="state_derivative.cartesian.r" valueReference="633" description="Time derivative of state.cartesian.r" causality="local" variability="continuous">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <!-- index 534 -->
+    <ScalarVariable name="state.cartesian.delta_l" valueReference="534" description="Model Exchange continuous state &apos;cartesian.delta_l&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 535 -->
+    <ScalarVariable name="state_derivative.cartesian.delta_l" valueReference="634" description="Time derivative of state.cartesian.delta_l" causality="local" variability="continuous">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 536 -->
+    <ScalarVariable name="state.cartesian.delta_m" valueReference="535" description="Model Exchange continuous state &apos;cartesian.delta_m&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 537 -->
+    <ScalarVariable name="state_derivative.cartesian.delta_m" valueReference="635" description="Time derivative of state.cartesian.delta_m" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 538 -->
+    <ScalarVariable name="state.cartesian.delta_n" valueReference="536" description="Model Exchange continuous state &apos;cartesian.delta_n&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 539 -->
+    <ScalarVariable name="state_derivative.cartesian.delta_n" valueReference="636" description="Time derivative of state.cartesian.delta_n" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -116,7 +116,7 @@ pub struct LauncherPlantFmu {
     /// state taken from this very plant keeps it (see `restore_state`).
     plant_generation: u64,
     /// The Model Exchange state (`model_exchange`), made with the plant at initialization;
-    /// `me_active` once a Model Exchange function was called (then the states, the outputs
+    /// `me_active` for an instance made as Model Exchange (or once an ME function was called: then the states, the outputs
     /// and the FMU state are those of `me`), `me_outputs_stale` when the master changed the
     /// time or states since the outputs were last made.
     me: Option<microlauncher::plant::model_exchange::MeState>,
@@ -204,6 +204,9 @@ impl FmiModel for LauncherPlantFmu {
     const MODEL_NAME: &'static str = "LauncherPlant";
     const MODEL_IDENTIFIER: &'static str = "LauncherPlant";
     const GUID: &'static str = "{5f1d3c8e-7a2b-4c61-9e0d-1b7f4a2c9d11}";
+    /// Also a Model Exchange FMU (`model_exchange`).
+    const MODEL_EXCHANGE: Option<fmi2_export::ModelExchangeInfo> =
+        Some(fmi2_export::ModelExchangeInfo::of::<LauncherPlantFmu>());
     const DESCRIPTION: &'static str = "6DOF three-stage micro-launcher plant (translational dynamics in the quasi-velocity frame over a rotating J2 Earth, body-frame rotation, start-frame and geographic Euler angles, aerodynamic angles, polynomial aerodynamics, TVC and roll RCS with first-order actuators)";
 
     fn variables() -> Vec<Variable> {
@@ -451,7 +454,6 @@ impl FmiModel for LauncherPlantFmu {
             &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n),
         );
         self.me = Some(microlauncher::plant::model_exchange::MeState::new(&plant));
-        self.me_active = false;
         self.me_outputs_stale = false;
         self.plant = Some(plant);
         self.plant_generation = next_plant_generation();

@@ -129,6 +129,11 @@ impl ModelExchange for LauncherPlantFmu {
     const CONTINUOUS_STATES: usize = ME_STATE_LEN;
     const EVENT_INDICATORS: usize = ME_EVENT_INDICATORS;
 
+    /// From here on the states, outputs and FMU states are the master's (`me`).
+    fn instantiated_for_model_exchange(&mut self) {
+        self.me_active = true;
+    }
+
     #[inline]
     fn set_time(&mut self, t: f64) {
         if let Some(me) = self.me.as_mut() {

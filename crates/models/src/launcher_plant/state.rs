@@ -88,7 +88,8 @@ impl LauncherPlantFmu {
             failure: s.failure.clone(),
             plant_generation: 0,
             me: None,
-            me_active: false,
+            // The interface the instance was made for stays.
+            me_active: self.me_active,
             me_outputs_stale: false,
         };
         for (row, v) in REAL_PARAM_ROWS.iter().zip(&s.real_params) {
@@ -125,7 +126,6 @@ impl LauncherPlantFmu {
             // output view of them); otherwise the ME state of the restored plant.
             model.me = Some(match &s.me {
                 Some(me) => {
-                    model.me_active = true;
                     model.me_outputs_stale = true;
                     MeState::from_snapshot(me, &plant)?
                 }
