@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LauncherPlant" guid="{5f1d3c8e-7a2b-4c61-9e0d-1b7f4a2c9d11}" description="6DOF three-stage micro-launcher plant (translational dynamics in the quasi-velocity frame over a rotating J2 Earth, body-frame rotation, start-frame and geographic Euler angles, aerodynamic angles, polynomial aerodynamics, TVC and roll RCS with first-order actuators)" generationTool="microlauncher 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LauncherPlant" guid="{5f1d3c8e-7a2b-4c61-9e0d-1b7f4a2c9d11}" description="6DOF three-stage micro-launcher plant (translational dynamics in the quasi-velocity frame over a rotating J2 Earth, body-frame rotation, start-frame and geographic Euler angles, aerodynamic angles, polynomial aerodynamics, TVC and roll RCS with first-order actuators)" generationTool="microlauncher 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="8">
+  <ModelExchange modelIdentifier="LauncherPlant" completedIntegratorStepNotNeeded="false" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <CoSimulation modelIdentifier="LauncherPlant" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -1924,7 +1925,7 @@
     </ScalarVariable>
     <!-- index 467 -->
     <ScalarVariable name="state_derivative.speed" valueReference="600" description="Time derivative of state.speed" causality="local" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="466"/>
     </ScalarVariable>
     <!-- index 468 -->
     <ScalarVariable name="state.climb_angle" valueReference="501" description="Model Exchange continuous state &apos;climb_angle&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -1932,7 +1933,7 @@
     </ScalarVariable>
     <!-- index 469 -->
     <ScalarVariable name="state_derivative.climb_angle" valueReference="601" description="Time derivative of state.climb_angle" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="468"/>
     </ScalarVariable>
     <!-- index 470 -->
     <ScalarVariable name="state.track_angle" valueReference="502" description="Model Exchange continuous state &apos;track_angle&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -1940,7 +1941,7 @@
     </ScalarVariable>
     <!-- index 471 -->
     <ScalarVariable name="state_derivative.track_angle" valueReference="602" description="Time derivative of state.track_angle" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="470"/>
     </ScalarVariable>
     <!-- index 472 -->
     <ScalarVariable name="state.latitude" valueReference="503" description="Model Exchange continuous state &apos;latitude&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -1948,7 +1949,7 @@
     </ScalarVariable>
     <!-- index 473 -->
     <ScalarVariable name="state_derivative.latitude" valueReference="603" description="Time derivative of state.latitude" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="472"/>
     </ScalarVariable>
     <!-- index 474 -->
     <ScalarVariable name="state.longitude" valueReference="504" description="Model Exchange continuous state &apos;longitude&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -1956,7 +1957,7 @@
     </ScalarVariable>
     <!-- index 475 -->
     <ScalarVariable name="state_derivative.longitude" valueReference="604" description="Time derivative of state.longitude" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="474"/>
     </ScalarVariable>
     <!-- index 476 -->
     <ScalarVariable name="state.radius" valueReference="505" description="Model Exchange continuous state &apos;radius&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -1964,7 +1965,7 @@
     </ScalarVariable>
     <!-- index 477 -->
     <ScalarVariable name="state_derivative.radius" valueReference="605" description="Time derivative of state.radius" causality="local" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="476"/>
     </ScalarVariable>
     <!-- index 478 -->
     <ScalarVariable name="state.p" valueReference="506" description="Model Exchange continuous state &apos;p&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -1972,7 +1973,7 @@
     </ScalarVariable>
     <!-- index 479 -->
     <ScalarVariable name="state_derivative.p" valueReference="606" description="Time derivative of state.p" causality="local" variability="continuous">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="478"/>
     </ScalarVariable>
     <!-- index 480 -->
     <ScalarVariable name="state.q" valueReference="507" description="Model Exchange continuous state &apos;q&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -1980,7 +1981,7 @@
     </ScalarVariable>
     <!-- index 481 -->
     <ScalarVariable name="state_derivative.q" valueReference="607" description="Time derivative of state.q" causality="local" variability="continuous">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="480"/>
     </ScalarVariable>
     <!-- index 482 -->
     <ScalarVariable name="state.r" valueReference="508" description="Model Exchange continuous state &apos;r&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -1988,7 +1989,7 @@
     </ScalarVariable>
     <!-- index 483 -->
     <ScalarVariable name="state_derivative.r" valueReference="608" description="Time derivative of state.r" causality="local" variability="continuous">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="482"/>
     </ScalarVariable>
     <!-- index 484 -->
     <ScalarVariable name="state.start.roll" valueReference="509" description="Model Exchange continuous state &apos;start.roll&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -1996,7 +1997,7 @@
     </ScalarVariable>
     <!-- index 485 -->
     <ScalarVariable name="state_derivative.start.roll" valueReference="609" description="Time derivative of state.start.roll" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="484"/>
     </ScalarVariable>
     <!-- index 486 -->
     <ScalarVariable name="state.start.yaw" valueReference="510" description="Model Exchange continuous state &apos;start.yaw&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2004,7 +2005,7 @@
     </ScalarVariable>
     <!-- index 487 -->
     <ScalarVariable name="state_derivative.start.yaw" valueReference="610" description="Time derivative of state.start.yaw" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="486"/>
     </ScalarVariable>
     <!-- index 488 -->
     <ScalarVariable name="state.start.pitch" valueReference="511" description="Model Exchange continuous state &apos;start.pitch&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2012,7 +2013,7 @@
     </ScalarVariable>
     <!-- index 489 -->
     <ScalarVariable name="state_derivative.start.pitch" valueReference="611" description="Time derivative of state.start.pitch" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="488"/>
     </ScalarVariable>
     <!-- index 490 -->
     <ScalarVariable name="state.geographic.roll" valueReference="512" description="Model Exchange continuous state &apos;geographic.roll&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2020,7 +2021,7 @@
     </ScalarVariable>
     <!-- index 491 -->
     <ScalarVariable name="state_derivative.geographic.roll" valueReference="612" description="Time derivative of state.geographic.roll" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="490"/>
     </ScalarVariable>
     <!-- index 492 -->
     <ScalarVariable name="state.geographic.yaw" valueReference="513" description="Model Exchange continuous state &apos;geographic.yaw&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2028,7 +2029,7 @@
     </ScalarVariable>
     <!-- index 493 -->
     <ScalarVariable name="state_derivative.geographic.yaw" valueReference="613" description="Time derivative of state.geographic.yaw" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="492"/>
     </ScalarVariable>
     <!-- index 494 -->
     <ScalarVariable name="state.geographic.pitch" valueReference="514" description="Model Exchange continuous state &apos;geographic.pitch&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2036,7 +2037,7 @@
     </ScalarVariable>
     <!-- index 495 -->
     <ScalarVariable name="state_derivative.geographic.pitch" valueReference="614" description="Time derivative of state.geographic.pitch" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="494"/>
     </ScalarVariable>
     <!-- index 496 -->
     <ScalarVariable name="state.bank" valueReference="515" description="Model Exchange continuous state &apos;bank&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2044,7 +2045,7 @@
     </ScalarVariable>
     <!-- index 497 -->
     <ScalarVariable name="state_derivative.bank" valueReference="615" description="Time derivative of state.bank" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="496"/>
     </ScalarVariable>
     <!-- index 498 -->
     <ScalarVariable name="state.sideslip" valueReference="516" description="Model Exchange continuous state &apos;sideslip&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2052,7 +2053,7 @@
     </ScalarVariable>
     <!-- index 499 -->
     <ScalarVariable name="state_derivative.sideslip" valueReference="616" description="Time derivative of state.sideslip" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="498"/>
     </ScalarVariable>
     <!-- index 500 -->
     <ScalarVariable name="state.incidence" valueReference="517" description="Model Exchange continuous state &apos;incidence&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2060,7 +2061,7 @@
     </ScalarVariable>
     <!-- index 501 -->
     <ScalarVariable name="state_derivative.incidence" valueReference="617" description="Time derivative of state.incidence" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="500"/>
     </ScalarVariable>
     <!-- index 502 -->
     <ScalarVariable name="state.delta_l" valueReference="518" description="Model Exchange continuous state &apos;delta_l&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2068,7 +2069,7 @@
     </ScalarVariable>
     <!-- index 503 -->
     <ScalarVariable name="state_derivative.delta_l" valueReference="618" description="Time derivative of state.delta_l" causality="local" variability="continuous">
-      <Real unit="1/s"/>
+      <Real unit="1/s" derivative="502"/>
     </ScalarVariable>
     <!-- index 504 -->
     <ScalarVariable name="state.delta_m" valueReference="519" description="Model Exchange continuous state &apos;delta_m&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2076,7 +2077,7 @@
     </ScalarVariable>
     <!-- index 505 -->
     <ScalarVariable name="state_derivative.delta_m" valueReference="619" description="Time derivative of state.delta_m" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="504"/>
     </ScalarVariable>
     <!-- index 506 -->
     <ScalarVariable name="state.delta_n" valueReference="520" description="Model Exchange continuous state &apos;delta_n&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
@@ -2084,7 +2085,7 @@
     </ScalarVariable>
     <!-- index 507 -->
     <ScalarVariable name="state_derivative.delta_n" valueReference="620" description="Time derivative of state.delta_n" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="506"/>
     </ScalarVariable>
     <!-- index 508 -->
     <ScalarVariable name="state.cartesian.position_eci.x" valueReference="521" description="Model Exchange continuous state &apos;cartesian.position_eci.x&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2092,7 +2093,7 @@
     </ScalarVariable>
     <!-- index 509 -->
     <ScalarVariable name="state_derivative.cartesian.position_eci.x" valueReference="621" description="Time derivative of state.cartesian.position_eci.x" causality="local" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="508"/>
     </ScalarVariable>
     <!-- index 510 -->
     <ScalarVariable name="state.cartesian.position_eci.y" valueReference="522" description="Model Exchange continuous state &apos;cartesian.position_eci.y&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2100,7 +2101,7 @@
     </ScalarVariable>
     <!-- index 511 -->
     <ScalarVariable name="state_derivative.cartesian.position_eci.y" valueReference="622" description="Time derivative of state.cartesian.position_eci.y" causality="local" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="510"/>
     </ScalarVariable>
     <!-- index 512 -->
     <ScalarVariable name="state.cartesian.position_eci.z" valueReference="523" description="Model Exchange continuous state &apos;cartesian.position_eci.z&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2108,7 +2109,7 @@
     </ScalarVariable>
     <!-- index 513 -->
     <ScalarVariable name="state_derivative.cartesian.position_eci.z" valueReference="623" description="Time derivative of state.cartesian.position_eci.z" causality="local" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="512"/>
     </ScalarVariable>
     <!-- index 514 -->
     <ScalarVariable name="state.cartesian.velocity_eci.x" valueReference="524" description="Model Exchange continuous state &apos;cartesian.velocity_eci.x&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2116,7 +2117,7 @@
     </ScalarVariable>
     <!-- index 515 -->
     <ScalarVariable name="state_derivative.cartesian.velocity_eci.x" valueReference="624" description="Time derivative of state.cartesian.velocity_eci.x" causality="local" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="514"/>
     </ScalarVariable>
     <!-- index 516 -->
     <ScalarVariable name="state.cartesian.velocity_eci.y" valueReference="525" description="Model Exchange continuous state &apos;cartesian.velocity_eci.y&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2124,7 +2125,7 @@
     </ScalarVariable>
     <!-- index 517 -->
     <ScalarVariable name="state_derivative.cartesian.velocity_eci.y" valueReference="625" description="Time derivative of state.cartesian.velocity_eci.y" causality="local" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="516"/>
     </ScalarVariable>
     <!-- index 518 -->
     <ScalarVariable name="state.cartesian.velocity_eci.z" valueReference="526" description="Model Exchange continuous state &apos;cartesian.velocity_eci.z&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2132,7 +2133,7 @@
     </ScalarVariable>
     <!-- index 519 -->
     <ScalarVariable name="state_derivative.cartesian.velocity_eci.z" valueReference="626" description="Time derivative of state.cartesian.velocity_eci.z" causality="local" variability="continuous">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="518"/>
     </ScalarVariable>
     <!-- index 520 -->
     <ScalarVariable name="state.cartesian.quaternion.w" valueReference="527" description="Model Exchange continuous state &apos;cartesian.quaternion.w&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2140,7 +2141,7 @@
     </ScalarVariable>
     <!-- index 521 -->
     <ScalarVariable name="state_derivative.cartesian.quaternion.w" valueReference="627" description="Time derivative of state.cartesian.quaternion.w" causality="local" variability="continuous">
-      <Real unit="1/s"/>
+      <Real unit="1/s" derivative="520"/>
     </ScalarVariable>
     <!-- index 522 -->
     <ScalarVariable name="state.cartesian.quaternion.x" valueReference="528" description="Model Exchange continuous state &apos;cartesian.quaternion.x&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2148,7 +2149,7 @@
     </ScalarVariable>
     <!-- index 523 -->
     <ScalarVariable name="state_derivative.cartesian.quaternion.x" valueReference="628" description="Time derivative of state.cartesian.quaternion.x" causality="local" variability="continuous">
-      <Real unit="1/s"/>
+      <Real unit="1/s" derivative="522"/>
     </ScalarVariable>
     <!-- index 524 -->
     <ScalarVariable name="state.cartesian.quaternion.y" valueReference="529" description="Model Exchange continuous state &apos;cartesian.quaternion.y&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2156,7 +2157,7 @@
     </ScalarVariable>
     <!-- index 525 -->
     <ScalarVariable name="state_derivative.cartesian.quaternion.y" valueReference="629" description="Time derivative of state.cartesian.quaternion.y" causality="local" variability="continuous">
-      <Real unit="1/s"/>
+      <Real unit="1/s" derivative="524"/>
     </ScalarVariable>
     <!-- index 526 -->
     <ScalarVariable name="state.cartesian.quaternion.z" valueReference="530" description="Model Exchange continuous state &apos;cartesian.quaternion.z&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2164,7 +2165,7 @@
     </ScalarVariable>
     <!-- index 527 -->
     <ScalarVariable name="state_derivative.cartesian.quaternion.z" valueReference="630" description="Time derivative of state.cartesian.quaternion.z" causality="local" variability="continuous">
-      <Real unit="1/s"/>
+      <Real unit="1/s" derivative="526"/>
     </ScalarVariable>
     <!-- index 528 -->
     <ScalarVariable name="state.cartesian.p" valueReference="531" description="Model Exchange continuous state &apos;cartesian.p&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2172,7 +2173,7 @@
     </ScalarVariable>
     <!-- index 529 -->
     <ScalarVariable name="state_derivative.cartesian.p" valueReference="631" description="Time derivative of state.cartesian.p" causality="local" variability="continuous">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="528"/>
     </ScalarVariable>
     <!-- index 530 -->
     <ScalarVariable name="state.cartesian.q" valueReference="532" description="Model Exchange continuous state &apos;cartesian.q&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2180,7 +2181,7 @@
     </ScalarVariable>
     <!-- index 531 -->
     <ScalarVariable name="state_derivative.cartesian.q" valueReference="632" description="Time derivative of state.cartesian.q" causality="local" variability="continuous">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="530"/>
     </ScalarVariable>
     <!-- index 532 -->
     <ScalarVariable name="state.cartesian.r" valueReference="533" description="Model Exchange continuous state &apos;cartesian.r&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2188,7 +2189,7 @@
     </ScalarVariable>
     <!-- index 533 -->
     <ScalarVariable name="state_derivative.cartesian.r" valueReference="633" description="Time derivative of state.cartesian.r" causality="local" variability="continuous">
-      <Real unit="rad/s2"/>
+      <Real unit="rad/s2" derivative="532"/>
     </ScalarVariable>
     <!-- index 534 -->
     <ScalarVariable name="state.cartesian.delta_l" valueReference="534" description="Model Exchange continuous state &apos;cartesian.delta_l&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2196,7 +2197,7 @@
     </ScalarVariable>
     <!-- index 535 -->
     <ScalarVariable name="state_derivative.cartesian.delta_l" valueReference="634" description="Time derivative of state.cartesian.delta_l" causality="local" variability="continuous">
-      <Real unit="1/s"/>
+      <Real unit="1/s" derivative="534"/>
     </ScalarVariable>
     <!-- index 536 -->
     <ScalarVariable name="state.cartesian.delta_m" valueReference="535" description="Model Exchange continuous state &apos;cartesian.delta_m&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2204,7 +2205,7 @@
     </ScalarVariable>
     <!-- index 537 -->
     <ScalarVariable name="state_derivative.cartesian.delta_m" valueReference="635" description="Time derivative of state.cartesian.delta_m" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="536"/>
     </ScalarVariable>
     <!-- index 538 -->
     <ScalarVariable name="state.cartesian.delta_n" valueReference="536" description="Model Exchange continuous state &apos;cartesian.delta_n&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
@@ -2212,7 +2213,7 @@
     </ScalarVariable>
     <!-- index 539 -->
     <ScalarVariable name="state_derivative.cartesian.delta_n" valueReference="636" description="Time derivative of state.cartesian.delta_n" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" derivative="538"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -2272,6 +2273,45 @@
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="467"/>
+      <Unknown index="469"/>
+      <Unknown index="471"/>
+      <Unknown index="473"/>
+      <Unknown index="475"/>
+      <Unknown index="477"/>
+      <Unknown index="479"/>
+      <Unknown index="481"/>
+      <Unknown index="483"/>
+      <Unknown index="485"/>
+      <Unknown index="487"/>
+      <Unknown index="489"/>
+      <Unknown index="491"/>
+      <Unknown index="493"/>
+      <Unknown index="495"/>
+      <Unknown index="497"/>
+      <Unknown index="499"/>
+      <Unknown index="501"/>
+      <Unknown index="503"/>
+      <Unknown index="505"/>
+      <Unknown index="507"/>
+      <Unknown index="509"/>
+      <Unknown index="511"/>
+      <Unknown index="513"/>
+      <Unknown index="515"/>
+      <Unknown index="517"/>
+      <Unknown index="519"/>
+      <Unknown index="521"/>
+      <Unknown index="523"/>
+      <Unknown index="525"/>
+      <Unknown index="527"/>
+      <Unknown index="529"/>
+      <Unknown index="531"/>
+      <Unknown index="533"/>
+      <Unknown index="535"/>
+      <Unknown index="537"/>
+      <Unknown index="539"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="2" dependencies="60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 374 375 376 377 378 379 380 381 382 383 384 385 386 387 388 389 390 391 392 393 394 395 396 397 398 399 400 401 402 403 404 405 406 407 408 409 410 411 412 413 414 415 416 417 418 419 420 421 422 423 424 425 426 427 428 429 430 431 432 433 434 435 436 437 438 439 440 441 442 443 444 445 446 447 448 449 450 451 452 453 454 455 456 457 458 459 460 461 462 463 464 465"/>
       <Unknown index="3" dependencies="60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 374 375 376 377 378 379 380 381 382 383 384 385 386 387 388 389 390 391 392 393 394 395 396 397 398 399 400 401 402 403 404 405 406 407 408 409 410 411 412 413 414 415 416 417 418 419 420 421 422 423 424 425 426 427 428 429 430 431 432 433 434 435 436 437 438 439 440 441 442 443 444 445 446 447 448 449 450 451 452 453 454 455 456 457 458 459 460 461 462 463 464 465"/>
@@ -2327,6 +2367,80 @@
       <Unknown index="53" dependencies="60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 374 375 376 377 378 379 380 381 382 383 384 385 386 387 388 389 390 391 392 393 394 395 396 397 398 399 400 401 402 403 404 405 406 407 408 409 410 411 412 413 414 415 416 417 418 419 420 421 422 423 424 425 426 427 428 429 430 431 432 433 434 435 436 437 438 439 440 441 442 443 444 445 446 447 448 449 450 451 452 453 454 455 456 457 458 459 460 461 462 463 464 465"/>
       <Unknown index="54" dependencies="60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 374 375 376 377 378 379 380 381 382 383 384 385 386 387 388 389 390 391 392 393 394 395 396 397 398 399 400 401 402 403 404 405 406 407 408 409 410 411 412 413 414 415 416 417 418 419 420 421 422 423 424 425 426 427 428 429 430 431 432 433 434 435 436 437 438 439 440 441 442 443 444 445 446 447 448 449 450 451 452 453 454 455 456 457 458 459 460 461 462 463 464 465"/>
       <Unknown index="55" dependencies="60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149 150 151 152 153 154 155 156 157 158 159 160 161 162 163 164 165 166 167 168 169 170 171 172 173 174 175 176 177 178 179 180 181 182 183 184 185 186 187 188 189 190 191 192 193 194 195 196 197 198 199 200 201 202 203 204 205 206 207 208 209 210 211 212 213 214 215 216 217 218 219 220 221 222 223 224 225 226 227 228 229 230 231 232 233 234 235 236 237 238 239 240 241 242 243 244 245 246 247 248 249 250 251 252 253 254 255 256 257 258 259 260 261 262 263 264 265 266 267 268 269 270 271 272 273 274 275 276 277 278 279 280 281 282 283 284 285 286 287 288 289 290 291 292 293 294 295 296 297 298 299 300 301 302 303 304 305 306 307 308 309 310 311 312 313 314 315 316 317 318 319 320 321 322 323 324 325 326 327 328 329 330 331 332 333 334 335 336 337 338 339 340 341 342 343 344 345 346 347 348 349 350 351 352 353 354 355 356 357 358 359 360 361 362 363 364 365 366 367 368 369 370 371 372 373 374 375 376 377 378 379 380 381 382 383 384 385 386 387 388 389 390 391 392 393 394 395 396 397 398 399 400 401 402 403 404 405 406 407 408 409 410 411 412 413 414 415 416 417 418 419 420 421 422 423 424 425 426 427 428 429 430 431 432 433 434 435 436 437 438 439 440 441 442 443 444 445 446 447 448 449 450 451 452 453 454 455 456 457 458 459 460 461 462 463 464 465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
