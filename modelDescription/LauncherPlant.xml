@@ -1960,11 +1960,11 @@
       <Real unit="rad/s" derivative="474"/>
     </ScalarVariable>
     <!-- index 476 -->
-    <ScalarVariable name="state.radius" valueReference="505" description="Model Exchange continuous state &apos;radius&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
+    <ScalarVariable name="state.geocentric_altitude" valueReference="505" description="Model Exchange continuous state &apos;geocentric_altitude&apos; (the paper&apos;s formulation; held while the Cartesian one is active)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 477 -->
-    <ScalarVariable name="state_derivative.radius" valueReference="605" description="Time derivative of state.radius" causality="local" variability="continuous">
+    <ScalarVariable name="state_derivative.geocentric_altitude" valueReference="605" description="Time derivative of state.geocentric_altitude" causality="local" variability="continuous">
       <Real unit="m/s" derivative="476"/>
     </ScalarVariable>
     <!-- index 478 -->

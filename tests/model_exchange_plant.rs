@@ -41,7 +41,8 @@ fn the_derivative_is_the_cs_right_hand_side_bit_for_bit() {
             me.set_time(plant.time_s() + 1e-4 * k as f64);
             let mut dx = [0.0; ME_STATE_LEN];
             me.derivatives(&plant, commands, &mut dx).unwrap();
-            let paper = x.fixed_rows::<STATE_LEN>(0).into_owned();
+            let mut paper = x.fixed_rows::<STATE_LEN>(0).into_owned();
+            paper[5] += plant.config().earth.equatorial_radius_m; // ME state 5 is R - a
             let expected = derivative(me.time_s(), &paper, &ctx);
             for i in 0..STATE_LEN {
                 assert_eq!(dx[i].to_bits(), expected[i].to_bits(), "t_end {t_end}, k {k}, component {i}");

@@ -28,7 +28,8 @@
 //!
 //! # The continuous states
 //!
-//! [`ME_STATE_LEN`] = 37: the paper's 21 ([`PaperState`] order) then the 16 of the
+//! [`ME_STATE_LEN`] = 37: the paper's 21 ([`PaperState`] order, the radius R as the height
+//! above the equatorial radius `R - a`, [`GEOCENTRIC_ALTITUDE`]) then the 16 of the
 //! Cartesian formulation ([`crate::dynamics::cartesian::CartesianVector`] order). Each
 //! keeps one meaning: in the paper's formulation the Cartesian states are held (derivative
 //! 0) at the values of the last switch, in the Cartesian one the paper's are. While a
@@ -92,22 +93,31 @@ pub const CARTESIAN_NAMES: [&str; CARTESIAN_LEN] = [
     "cartesian.delta_n",
 ];
 
-/// The name of ME state `i` (the paper's names, then [`CARTESIAN_NAMES`]).
+/// ME state 5: the paper's radius R as the height above the equatorial radius, `R - a` [m]
+/// (its derivative is the paper's dR/dt). A master's relative tolerance then applies to
+/// the altitude: on R itself, 1e-8 of 6.4e6 m let CVODE's Newton iteration leave 3.6 mm
+/// over the first 4 s of the lift-off (38 um at 1e-10); see docs/model-exchange.md.
+pub const GEOCENTRIC_ALTITUDE: &str = "geocentric_altitude";
+
+/// The name of ME state `i` (the paper's names, with [`GEOCENTRIC_ALTITUDE`] for the
+/// radius, then [`CARTESIAN_NAMES`]).
 pub fn state_name(i: usize) -> &'static str {
-    if i < STATE_LEN {
+    if i == 5 {
+        GEOCENTRIC_ALTITUDE
+    } else if i < STATE_LEN {
         PaperState::NAMES[i]
     } else {
         CARTESIAN_NAMES[i - STATE_LEN]
     }
 }
 
-/// The nominal magnitude of each state (the master's error scaling): radius and ECI
-/// position 6.4e6 m, speeds 1e3 m/s, everything else (angles, rates, the quaternion,
+/// The nominal magnitude of each state (the master's error scaling): the height above the
+/// equatorial radius 1e5 m, the ECI position 6.4e6 m, speeds 1e3 m/s, everything else (angles, rates, the quaternion,
 /// deflections) 1.
 pub fn nominals() -> MeVector {
     let mut n = MeVector::repeat(1.0);
     n[0] = 1e3;
-    n[5] = 6.4e6;
+    n[5] = 1e5;
     for i in 0..3 {
         n[STATE_LEN + i] = 6.4e6;
         n[STATE_LEN + 3 + i] = 1e3;
@@ -156,6 +166,8 @@ pub struct MeState {
     modes: Modes,
     /// The table piece in force since the last time event (index into the plant's pieces).
     piece_index: usize,
+    /// The Earth's equatorial radius a [m]: ME state 5 is `R - a` (see [`state_name`]).
+    radius_offset_m: f64,
 }
 
 /// What an FMU state keeps of an [`MeState`] (serialisable).
@@ -174,7 +186,8 @@ impl MeState {
         let t = plant.time_s;
         let paper = plant.state;
         let mut x = MeVector::zeros();
-        x.fixed_rows_mut::<STATE_LEN>(0).copy_from(&paper);
+        let radius_offset_m = plant.config.earth.equatorial_radius_m;
+        set_paper(&mut x, &paper, radius_offset_m);
         x.fixed_rows_mut::<CARTESIAN_LEN>(STATE_LEN).copy_from(&cartesian_from_paper(&paper, &plant.frames, t));
         let f = &plant.config.formulation;
         let geographic_slaved = paper[14].abs() > f.geographic_sync_above_pitch_rad;
@@ -185,7 +198,7 @@ impl MeState {
             cartesian: f.cartesian_below_horizontal_speed_m_s > 0.0
                 && (paper[0] * paper[1].cos()).abs() < f.cartesian_below_horizontal_speed_m_s,
         };
-        MeState { time_s: t, x, modes, piece_index: piece_index_at(plant, t) }
+        MeState { time_s: t, x, modes, piece_index: piece_index_at(plant, t), radius_offset_m }
     }
 
     pub fn time_s(&self) -> f64 {
@@ -211,8 +224,15 @@ impl MeState {
         self.x.as_mut_slice().copy_from_slice(x);
     }
 
+    /// The paper's state of the ME states (the radius from the height above the equatorial
+    /// radius).
     fn paper(&self) -> StateVector {
-        self.x.fixed_rows::<STATE_LEN>(0).into_owned()
+        let mut p = self.x.fixed_rows::<STATE_LEN>(0).into_owned();
+        p[5] += self.radius_offset_m;
+        p
+    }
+    fn set_paper(&mut self, paper: &StateVector) {
+        set_paper(&mut self.x, paper, self.radius_offset_m);
     }
     fn cartesian(&self) -> CartesianVector {
         self.x.fixed_rows::<CARTESIAN_LEN>(STATE_LEN).into_owned()
@@ -385,7 +405,7 @@ impl MeState {
             let xe = self.effective_paper_state(plant, false);
             if (xe[0] * xe[1].cos()).abs() > CARTESIAN_EXIT_FACTOR * threshold {
                 // Back to the paper's variables, in the modes their angles are in.
-                self.x.fixed_rows_mut::<STATE_LEN>(0).copy_from(&xe);
+                self.set_paper(&xe);
                 self.modes = Modes {
                     cartesian: false,
                     geographic_slaved: xe[14].abs() > f.geographic_sync_above_pitch_rad,
@@ -408,7 +428,7 @@ impl MeState {
             let before = x;
             keep_climb_angle_on_principal_branch(&mut x);
             let xe = {
-                self.x.fixed_rows_mut::<STATE_LEN>(0).copy_from(&x);
+                self.set_paper(&x);
                 self.effective_paper_state(plant, true)
             };
             let hysteresis = ANGLE_MODE_HYSTERESIS_RAD;
@@ -448,7 +468,7 @@ impl MeState {
             if x != before {
                 update.states_changed = true;
             }
-            self.x.fixed_rows_mut::<STATE_LEN>(0).copy_from(&x);
+            self.set_paper(&x);
         }
         self.check_flight(plant)?;
         Ok(update)
@@ -482,8 +502,15 @@ impl MeState {
             x: MeVector::from_column_slice(&s.x),
             modes: s.modes,
             piece_index: s.piece_index,
+            radius_offset_m: plant.config.earth.equatorial_radius_m,
         })
     }
+}
+
+/// Writes the paper's state into the first 21 ME states (the radius as `R - a`).
+fn set_paper(x: &mut MeVector, paper: &StateVector, radius_offset_m: f64) {
+    x.fixed_rows_mut::<STATE_LEN>(0).copy_from(paper);
+    x[5] = paper[5] - radius_offset_m;
 }
 
 /// The index of the table piece in force at `t_s` (the one after a breakpoint at `t_s`).

@@ -115,9 +115,10 @@ fn outputs(m: &mut LauncherPlantFmu) -> Vec<f64> {
 }
 
 /// Open loop (commands 0), 4 s of the reference lift-off in 200 steps of 20 ms: the RK4
-/// loop over the ME trait gives the CS plant's paper state bit for bit, except the
-/// geographic angles (held in the ME state while slaved, re-set by the CS plant after each
-/// step), and the same outputs: the geographic angles to 1e-12 rad.
+/// loop over the ME trait gives the CS plant's paper state and outputs to rounding errors
+/// (bit for bit before ME state 5 became R - a, which rounds differently from R), except
+/// the geographic angles (held in the ME state while slaved, re-set by the CS plant after
+/// each step), whose outputs agree.
 #[test]
 fn an_rk4_loop_over_the_trait_flies_the_cs_lift_off() {
     let s = sink();
@@ -126,27 +127,44 @@ fn an_rk4_loop_over_the_trait_flies_the_cs_lift_off() {
     let mut master = Rk4Master::new(&mut m);
     let mut cs = Plant::new(PlantConfig::reference()).unwrap();
     cs.set_commands(Commands::default());
-    let mut worst_geographic = 0.0f64;
+    let mut worst_name = "";
+    let (mut worst_geographic, mut worst_radius, mut worst_relative, mut worst_output) =
+        (0.0f64, 0.0f64, 0.0f64, 0.0f64);
     for k in 0..200 {
         master.step(&mut m, &mut log, 0.02).unwrap();
         cs.step(0.02).unwrap();
         assert_eq!(master.t.to_bits(), cs.time_s().to_bits());
-        for i in (0..21).filter(|i| !(12..15).contains(i)) {
-            assert_eq!(master.x[i].to_bits(), cs.state_vector()[i].to_bits(), "step {k}, state {i}");
+        // ME state 5 is R - a: the radius's rounding differs (an ulp of R is 0.9 nm), and
+        // with it the states it feeds, by rounding errors.
+        let a = cs.config().earth.equatorial_radius_m;
+        worst_radius = worst_radius.max((master.x[5] + a - cs.state_vector()[5]).abs());
+        for i in (0..21).filter(|i| !(12..15).contains(i) && *i != 5) {
+            let scale = cs.state_vector()[i].abs().max(1.0);
+            worst_relative = worst_relative.max((master.x[i] - cs.state_vector()[i]).abs() / scale);
         }
         let ours = outputs(&mut m);
         let theirs = microlauncher_outputs(&cs);
         for (i, row) in OUTPUTS.iter().enumerate() {
+            let d = (ours[i] - theirs[i]).abs();
             if row.name.starts_with("attitude.geographic") {
-                worst_geographic = worst_geographic.max((ours[i] - theirs[i]).abs());
-            } else {
-                assert_eq!(ours[i].to_bits(), theirs[i].to_bits(), "step {k}, {}", row.name);
+                worst_geographic = worst_geographic.max(d);
+            } else if d / theirs[i].abs().max(1.0) > worst_output {
+                worst_output = d / theirs[i].abs().max(1.0);
+                worst_name = row.name;
             }
         }
     }
     assert!(m.get_real(vr::OUTPUT).unwrap() > 100.0, "the vehicle climbed");
-    println!("4 s open loop: {} events, geographic angles within {worst_geographic:e} rad", master.events);
-    assert!(worst_geographic < 1e-12, "{worst_geographic:e}");
+    println!(
+        "4 s open loop: {} events; radius within {worst_radius:e} m, the other states within {worst_relative:e} (relative), the outputs {worst_output:e} ({worst_name}), the geographic angles {worst_geographic:e} rad",
+        master.events
+    );
+    // Measured: 2.8e-9 m, 8.6e-15, 1.3e-9 (the altitude; the osculating inclination of the
+    // lift-off, e = 1 - 1e-3, as much), 5.4e-14 rad.
+    assert!(worst_radius < 8e-9, "{worst_radius:e}");
+    assert!(worst_relative < 3e-14, "{worst_relative:e}");
+    assert!(worst_output < 4e-9, "{worst_output:e} ({worst_name})");
+    assert!(worst_geographic < 2e-13, "{worst_geographic:e}");
 }
 
 /// The CS plant's outputs through a CS instance of the same model would need the whole
@@ -160,6 +178,7 @@ fn microlauncher_outputs(cs: &Plant) -> Vec<f64> {
     let mut x = X::zeros();
     m.get_continuous_states(x.as_mut_slice());
     x.fixed_rows_mut::<21>(0).copy_from(cs.state_vector());
+    x[5] -= cs.config().earth.equatorial_radius_m; // ME state 5 is R - a
     m.set_time(cs.time_s());
     m.set_continuous_states(x.as_slice()).unwrap();
     m.enter_event_mode(&mut log).unwrap();

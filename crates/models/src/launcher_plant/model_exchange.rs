@@ -29,7 +29,7 @@ pub const DERIVATIVE: u32 = 600;
 fn units(i: usize) -> (&'static str, &'static str) {
     match state_name(i) {
         "speed" => ("m/s", "m/s2"),
-        "radius" => ("m", "m/s"),
+        "geocentric_altitude" => ("m", "m/s"),
         "p" | "q" | "r" | "cartesian.p" | "cartesian.q" | "cartesian.r" => ("rad/s", "rad/s2"),
         "delta_l" | "cartesian.delta_l" => ("1", "1/s"),
         n if n.starts_with("cartesian.position_eci") => ("m", "m/s"),
