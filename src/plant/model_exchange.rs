@@ -117,7 +117,7 @@ pub fn state_name(i: usize) -> &'static str {
 pub fn nominals() -> MeVector {
     let mut n = MeVector::repeat(1.0);
     n[0] = 1e3;
-    n[5] = 1e5;
+    n[5] = 1e3;
     for i in 0..3 {
         n[STATE_LEN + i] = 6.4e6;
         n[STATE_LEN + 3 + i] = 1e3;
