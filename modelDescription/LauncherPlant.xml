@@ -2088,27 +2088,27 @@
       <Real unit="rad/s" derivative="506"/>
     </ScalarVariable>
     <!-- index 508 -->
-    <ScalarVariable name="state.cartesian.position_eci.x" valueReference="521" description="Model Exchange continuous state &apos;cartesian.position_eci.x&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+    <ScalarVariable name="state.cartesian.position_eci_from_entry.x" valueReference="521" description="Model Exchange continuous state &apos;cartesian.position_eci_from_entry.x&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 509 -->
-    <ScalarVariable name="state_derivative.cartesian.position_eci.x" valueReference="621" description="Time derivative of state.cartesian.position_eci.x" causality="local" variability="continuous">
+    <ScalarVariable name="state_derivative.cartesian.position_eci_from_entry.x" valueReference="621" description="Time derivative of state.cartesian.position_eci_from_entry.x" causality="local" variability="continuous">
       <Real unit="m/s" derivative="508"/>
     </ScalarVariable>
     <!-- index 510 -->
-    <ScalarVariable name="state.cartesian.position_eci.y" valueReference="522" description="Model Exchange continuous state &apos;cartesian.position_eci.y&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+    <ScalarVariable name="state.cartesian.position_eci_from_entry.y" valueReference="522" description="Model Exchange continuous state &apos;cartesian.position_eci_from_entry.y&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 511 -->
-    <ScalarVariable name="state_derivative.cartesian.position_eci.y" valueReference="622" description="Time derivative of state.cartesian.position_eci.y" causality="local" variability="continuous">
+    <ScalarVariable name="state_derivative.cartesian.position_eci_from_entry.y" valueReference="622" description="Time derivative of state.cartesian.position_eci_from_entry.y" causality="local" variability="continuous">
       <Real unit="m/s" derivative="510"/>
     </ScalarVariable>
     <!-- index 512 -->
-    <ScalarVariable name="state.cartesian.position_eci.z" valueReference="523" description="Model Exchange continuous state &apos;cartesian.position_eci.z&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
+    <ScalarVariable name="state.cartesian.position_eci_from_entry.z" valueReference="523" description="Model Exchange continuous state &apos;cartesian.position_eci_from_entry.z&apos; (the Cartesian formulation (below formulation.cartesian_below_horizontal_speed); held while the paper&apos;s is active)" causality="local" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 513 -->
-    <ScalarVariable name="state_derivative.cartesian.position_eci.z" valueReference="623" description="Time derivative of state.cartesian.position_eci.z" causality="local" variability="continuous">
+    <ScalarVariable name="state_derivative.cartesian.position_eci_from_entry.z" valueReference="623" description="Time derivative of state.cartesian.position_eci_from_entry.z" causality="local" variability="continuous">
       <Real unit="m/s" derivative="512"/>
     </ScalarVariable>
     <!-- index 514 -->

@@ -1,5 +1,6 @@
 """``scripts/nesc_check.py CASE_DIR [--references GLOB] [--fmu dist/LauncherPlant.fmu]
-[--plot FILE] [--json]``: flies the case through the plant FMU, compares it with every reference
+[--interface co-simulation|model-exchange] [--plot FILE] [--json]``: flies the case through the
+plant FMU (its RK4 as Co-Simulation, or fmpy's CVODE at rtol 1e-8 over it as Model Exchange), compares it with every reference
 CSV and prints per quantity the deviation at the worst ratio to the allowed one (and that
 allowed one), and the largest deviation and its time.
 
@@ -17,7 +18,7 @@ from pathlib import Path
 
 from . import case as case_mod
 from .compare import KEYS, QUANTITIES, compare, read_reference
-from .flight import fly
+from .flight import INTERFACES, fly
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -29,6 +30,12 @@ def main(argv=None):
         "--references", help="glob of the reference CSVs, relative to the working directory (default: case.references)"
     )
     p.add_argument("--fmu", default=str(ROOT / "dist" / "LauncherPlant.fmu"))
+    p.add_argument(
+        "--interface",
+        choices=INTERFACES,
+        default="co-simulation",
+        help="co-simulation: the FMU's RK4 at the output interval; model-exchange: fmpy's CVODE (rtol 1e-8) over it",
+    )
     p.add_argument("--plot", help="PNG: ours over the references and the deviation from their centre")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     a = p.parse_args(argv)
@@ -37,7 +44,7 @@ def main(argv=None):
         # --references is relative to the working directory, case.references to the case folder.
         pattern = str(Path(a.references).absolute()) if a.references else None
         refs = [read_reference(f) for f in c.reference_files(pattern)]
-        flight = fly(c, Path(a.fmu), sorted({q.output for q in QUANTITIES}))
+        flight = fly(c, Path(a.fmu), sorted({q.output for q in QUANTITIES}), a.interface)
         results = compare(flight.times, flight.outputs, refs, c.tolerances)
     except case_mod.CaseError as e:
         print(f"nesc_check: {a.case_dir}: {e}", file=sys.stderr)
@@ -52,6 +59,7 @@ def main(argv=None):
         doc = {
             "case": c.name,
             "references": [r.name for r in refs],
+            "interface": a.interface,
             "flown_to_s": flight.times[-1],
             "failure": flight.failure,
             "inside": ok,

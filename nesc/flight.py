@@ -1,6 +1,10 @@
 """A case flown through the packed LauncherPlant FMU in fmpy: no controller, the commands at
 their start value zero, one ``fmi2DoStep`` per output interval, every output the comparison
 uses read after each step (the check-case outputs 140+ are evaluated by the FMU only when read).
+
+With ``interface="model-exchange"`` the same FMU is instantiated as Model Exchange and fmpy's
+CVODE (rtol ``ME_RTOL`` = 1e-8, cosim.model_exchange) integrates it from output time to output
+time, through its time and state events; the outputs are read at each output time.
 """
 
 from __future__ import annotations
@@ -9,6 +13,10 @@ import ctypes
 from dataclasses import dataclass
 
 from .case import Case, CaseError
+
+INTERFACES = ("co-simulation", "model-exchange")
+# The relative tolerance of CVODE for the Model Exchange interface (the issue's).
+ME_RTOL = 1e-8
 
 # fmi2CallbackLogger read as six fixed arguments (the project's FMUs always log "%s", text;
 # see campaign/engine_fmpy.py for why not fmpy's logger proxy).
@@ -24,10 +32,10 @@ class Flight:
     failure: str | None  # the FMU's message when a step was refused (Discard/Error)
 
 
-def fly(case: Case, fmu_path, outputs) -> Flight:
-    """Flies ``case`` through the FMU at ``fmu_path`` and returns ``outputs`` at every output
-    time from 0 to the duration. CaseError (naming the key) for a parameter or vehicle file the
-    FMU refuses."""
+def fly(case: Case, fmu_path, outputs, interface="co-simulation") -> Flight:
+    """Flies ``case`` through the FMU at ``fmu_path`` (as Co-Simulation or Model Exchange,
+    ``interface``) and returns ``outputs`` at every output time from 0 to the duration.
+    CaseError (naming the key) for a parameter or vehicle file the FMU refuses."""
     from fmpy.fmi1 import calloc, free
     from fmpy.fmi2 import (
         fmi2CallbackAllocateMemoryTYPE,
@@ -36,6 +44,7 @@ def fly(case: Case, fmu_path, outputs) -> Flight:
         fmi2CallbackLoggerTYPE,
     )
 
+    from cosim.model_exchange import MeInstance, PlantTerminated
     from cosim.slave import FmpySlave
 
     log = []
@@ -51,7 +60,13 @@ def fly(case: Case, fmu_path, outputs) -> Flight:
     cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
     if not fmu_path.is_file():
         raise CaseError(f"--fmu: {fmu_path} does not exist (./build-fmu packs it)")
-    slave = FmpySlave(str(fmu_path), "nesc-plant", callbacks=cb)
+    if interface not in INTERFACES:
+        raise CaseError(f"--interface: {interface!r} is not one of {', '.join(INTERFACES)}")
+    me = interface == "model-exchange"
+    if me:
+        slave = MeInstance(str(fmu_path), "nesc-plant", rtol=ME_RTOL, callbacks=cb)
+    else:
+        slave = FmpySlave(str(fmu_path), "nesc-plant", callbacks=cb)
     try:
 
         def last_message():
@@ -81,6 +96,8 @@ def fly(case: Case, fmu_path, outputs) -> Flight:
                 raise CaseError(f"{where}: {last_message() if log else e}") from None
         try:
             f.exitInitializationMode()
+            if me:
+                slave.start(0.0)
         except Exception:
             raise CaseError(f"the plant refused the case's parameters: {last_message()}") from None
 
@@ -90,8 +107,11 @@ def fly(case: Case, fmu_path, outputs) -> Flight:
         for k in range(n_steps):
             t = k * case.output_interval_s
             try:
-                f.doStep(currentCommunicationPoint=t, communicationStepSize=case.output_interval_s)
-            except Exception:
+                if me:
+                    slave.integrate(t, (k + 1) * case.output_interval_s)
+                else:
+                    f.doStep(currentCommunicationPoint=t, communicationStepSize=case.output_interval_s)
+            except (PlantTerminated, Exception):
                 failure = f"at t = {t:.3f} s: {last_message()}"
                 break
             times.append((k + 1) * case.output_interval_s)

@@ -29,129 +29,12 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from cosim.model_exchange import MeInstance, PlantTerminated  # noqa: E402
+
 END_OF_MISSION_PHASE = 8
 ORBIT = ["orbit.perigee_altitude", "orbit.apogee_altitude", "orbit.inclination", "orbit.eccentricity"]
-
-
-class _HeldInputs:
-    """fmpy's CVodeSolver calls `input.apply(t)` in its root function: the inputs are held
-    (set by the master at the points), so there is nothing to apply."""
-
-    def apply(self, *_args, **_kwargs):
-        pass
-
-
-class MePlant:
-    """LauncherPlant instantiated as Model Exchange, integrated by CVODE between points."""
-
-    def __init__(self, path, rtol, max_step):
-        from fmpy import extract, read_model_description
-        from fmpy.fmi2 import FMU2Model
-
-        self.md = read_model_description(str(path))
-        self.vars = {v.name: v for v in self.md.modelVariables}
-        self.dir = extract(str(path), unzipdir=tempfile.mkdtemp(prefix="fly-me-plant-"))
-        self.fmu = FMU2Model(
-            guid=self.md.guid,
-            unzipDirectory=self.dir,
-            modelIdentifier=self.md.modelExchange.modelIdentifier,
-            instanceName="plant",
-        )
-        self.rtol, self.max_step = rtol, max_step
-        self.next_event = None
-        self.events = {"time": 0, "state": 0, "step": 0, "input": 0}
-
-    def initialize(self):
-        f = self.fmu
-        f.instantiate()
-        f.setupExperiment(startTime=0.0)
-        f.enterInitializationMode()
-        f.exitInitializationMode()
-        self._event_iteration()
-        f.enterContinuousTimeMode()
-        from fmpy.sundials import CVodeSolver
-
-        self.solver = CVodeSolver(
-            nx=self.md.numberOfContinuousStates,
-            nz=self.md.numberOfEventIndicators,
-            get_x=f.getContinuousStates,
-            set_x=f.setContinuousStates,
-            get_dx=f.getDerivatives,
-            get_z=f.getEventIndicators,
-            get_nominals=f.getNominalsOfContinuousStates,
-            set_time=f.setTime,
-            input=_HeldInputs(),
-            startTime=0.0,
-            maxStep=self.max_step,
-            relativeTolerance=self.rtol,
-            maxNumSteps=100000,
-        )
-
-    def _event_iteration(self):
-        """fmi2NewDiscreteStates until done; False when the plant terminates the flight."""
-        while True:
-            needed, terminate, _nominals, _values, defined, t_next = self.fmu.newDiscreteStates()
-            self.next_event = t_next if defined else None
-            if terminate:
-                return False
-            if not needed:
-                return True
-
-    def refs(self, names):
-        return [self.vars[n].valueReference for n in names]
-
-    def set_inputs(self, t, reals, cutoff):
-        """The commands (continuous inputs, Continuous-Time Mode) and, when it changes, the
-        discrete `engine.cutoff` in Event Mode at `t`; the solver restarts at `t`."""
-        f = self.fmu
-        f.setReal(*reals)
-        if cutoff is not None:
-            f.enterEventMode()
-            f.setBoolean(self.refs(["engine.cutoff"]), [cutoff])
-            self.events["input"] += 1
-            ok = self._event_iteration()
-            f.enterContinuousTimeMode()
-            if not ok:
-                return False
-        self.solver.reset(t)
-        return True
-
-    def integrate(self, t, t_end):
-        """From `t` to `t_end` with the plant's events; the time reached (t_end, or the time
-        the plant ended the flight, with `self.terminated` set)."""
-        f = self.fmu
-        self.terminated = False
-        while t < t_end:
-            target = t_end
-            time_event = self.next_event is not None and self.next_event <= t_end
-            if time_event:
-                target = self.next_event
-            state_event, _roots, t = self.solver.step(t, target)
-            f.setTime(t)
-            step_event, terminate = f.completedIntegratorStep()
-            if terminate:
-                self.terminated = True
-                return t
-            time_event = time_event and t >= target
-            if time_event or state_event or step_event:
-                self.events["time"] += int(time_event)
-                self.events["state"] += int(bool(state_event))
-                self.events["step"] += int(bool(step_event))
-                f.enterEventMode()
-                ok = self._event_iteration()
-                f.enterContinuousTimeMode()
-                if not ok:
-                    self.terminated = True
-                    return t
-                self.solver.reset(t)
-        return t
-
-    def free(self):
-        try:
-            self.fmu.terminate()
-            self.fmu.freeInstance()
-        finally:
-            shutil.rmtree(self.dir, ignore_errors=True)
 
 
 def fly(plant_path, controller_path, rtol=1e-8, step=0.02, stop=900.0, log=print):
@@ -159,7 +42,7 @@ def fly(plant_path, controller_path, rtol=1e-8, step=0.02, stop=900.0, log=print
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
-    plant = MePlant(plant_path, rtol, max_step=step)
+    plant = MeInstance(plant_path, "plant", rtol=rtol, max_step=step)
     cmd = read_model_description(str(controller_path))
     cvars = {v.name: v for v in cmd.modelVariables}
     cdir = extract(str(controller_path), unzipdir=tempfile.mkdtemp(prefix="fly-me-ctrl-"))
@@ -178,7 +61,7 @@ def fly(plant_path, controller_path, rtol=1e-8, step=0.02, stop=900.0, log=print
         c_in = [v for v in cmd.modelVariables if v.causality == "input"]
         p_in = [v for v in plant.md.modelVariables if v.causality == "input"]
         to_ctrl = {
-            ty: [(plant.vars[v.name].valueReference, v.valueReference) for v in c_in if v.type == ty]
+            ty: [(plant.variables[v.name].valueReference, v.valueReference) for v in c_in if v.type == ty]
             for ty in ("Real", "Integer", "Boolean")
         }
         p_real = [(cvars[v.name].valueReference, v.valueReference) for v in p_in if v.type == "Real"]
@@ -197,14 +80,15 @@ def fly(plant_path, controller_path, rtol=1e-8, step=0.02, stop=900.0, log=print
             if ctrl.getInteger([phase])[0] == END_OF_MISSION_PHASE:
                 break
             cutoff = ctrl.getBoolean([cutoff_src])[0]
-            if not plant.set_inputs(t, ([d for _, d in p_real], reals), cutoff if cutoff != cut else None):
-                raise RuntimeError(f"the plant ended the flight at the cut-off, t = {t} s")
+            discrete = {"engine.cutoff": cutoff} if cutoff != cut else None
             cut = cutoff
-            ctrl.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-            t_next = t + step
-            t_reached = plant.integrate(t, t_next)
-            if plant.terminated:
-                raise RuntimeError(f"the plant ended the flight at t = {t_reached} s (see its log)")
+            try:
+                plant.set_inputs(t, ([d for _, d in p_real], reals), discrete)
+                ctrl.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+                t_next = t + step
+                plant.integrate(t, t_next)
+            except PlantTerminated as e:
+                raise RuntimeError(f"the plant ended the flight: {e} (see its log)") from None
             t, k = t_next, k + 1
             if k % 5000 == 0:
                 log(f"t = {t:.1f} s, altitude {plant.fmu.getReal(plant.refs(['altitude']))[0] / 1e3:.1f} km")

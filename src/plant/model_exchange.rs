@@ -30,7 +30,8 @@
 //!
 //! [`ME_STATE_LEN`] = 37: the paper's 21 ([`PaperState`] order, the radius R as the height
 //! above the equatorial radius `R - a`, [`GEOCENTRIC_ALTITUDE`]) then the 16 of the
-//! Cartesian formulation ([`crate::dynamics::cartesian::CartesianVector`] order). Each
+//! Cartesian formulation ([`crate::dynamics::cartesian::CartesianVector`] order, the ECI
+//! position from the point where the formulation last began, a discrete state). Each
 //! keeps one meaning: in the paper's formulation the Cartesian states are held (derivative
 //! 0) at the values of the last switch, in the Cartesian one the paper's are. While a
 //! slaving mode is on, its three angles are held at the values they had when it began; the
@@ -75,9 +76,9 @@ pub const EVENT_INDICATOR_NAMES: [&str; ME_EVENT_INDICATORS] = [
 
 /// Names of the Cartesian states (after the paper's [`PaperState::NAMES`]).
 pub const CARTESIAN_NAMES: [&str; CARTESIAN_LEN] = [
-    "cartesian.position_eci.x",
-    "cartesian.position_eci.y",
-    "cartesian.position_eci.z",
+    "cartesian.position_eci_from_entry.x",
+    "cartesian.position_eci_from_entry.y",
+    "cartesian.position_eci_from_entry.z",
     "cartesian.velocity_eci.x",
     "cartesian.velocity_eci.y",
     "cartesian.velocity_eci.z",
@@ -111,15 +112,16 @@ pub fn state_name(i: usize) -> &'static str {
     }
 }
 
-/// The nominal magnitude of each state (the master's error scaling): the height above the
-/// equatorial radius 1e5 m, the ECI position 6.4e6 m, speeds 1e3 m/s, everything else (angles, rates, the quaternion,
+/// The nominal magnitude of each state (the master's error scaling; fmpy's absolute
+/// tolerance is rtol x nominal): the height above the equatorial radius and the Cartesian
+/// position from its entry point 1e3 m, speeds 1e3 m/s, everything else (angles, rates, the quaternion,
 /// deflections) 1.
 pub fn nominals() -> MeVector {
     let mut n = MeVector::repeat(1.0);
     n[0] = 1e3;
     n[5] = 1e3;
     for i in 0..3 {
-        n[STATE_LEN + i] = 6.4e6;
+        n[STATE_LEN + i] = 1e3;
         n[STATE_LEN + 3 + i] = 1e3;
     }
     n
@@ -168,6 +170,11 @@ pub struct MeState {
     piece_index: usize,
     /// The Earth's equatorial radius a [m]: ME state 5 is `R - a` (see [`state_name`]).
     radius_offset_m: f64,
+    /// The ECI position where the Cartesian formulation last began [m] (a discrete state):
+    /// the Cartesian position states are the position from it, so that a master's relative
+    /// tolerance applies to the distance flown, not to 6.4e6 m (fmpy's CVODE at rtol 1e-8
+    /// left NESC Atmos_01's dropped sphere 5.9 cm low after 30 s on the ECI position itself).
+    cartesian_origin_m: [f64; 3],
 }
 
 /// What an FMU state keeps of an [`MeState`] (serialisable).
@@ -175,6 +182,7 @@ pub struct MeState {
 pub struct MeSnapshot {
     pub time_s: f64,
     pub x: Vec<f64>,
+    pub cartesian_origin_m: [f64; 3],
     pub modes: Modes,
     pub piece_index: usize,
 }
@@ -188,7 +196,16 @@ impl MeState {
         let mut x = MeVector::zeros();
         let radius_offset_m = plant.config.earth.equatorial_radius_m;
         set_paper(&mut x, &paper, radius_offset_m);
-        x.fixed_rows_mut::<CARTESIAN_LEN>(STATE_LEN).copy_from(&cartesian_from_paper(&paper, &plant.frames, t));
+        let mut me = MeState {
+            time_s: t,
+            x,
+            modes: Modes::default(),
+            piece_index: piece_index_at(plant, t),
+            radius_offset_m,
+            cartesian_origin_m: [0.0; 3],
+        };
+        me.set_cartesian(&cartesian_from_paper(&paper, &plant.frames, t));
+        let x = me.x;
         let f = &plant.config.formulation;
         let geographic_slaved = paper[14].abs() > f.geographic_sync_above_pitch_rad;
         let modes = Modes {
@@ -198,7 +215,7 @@ impl MeState {
             cartesian: f.cartesian_below_horizontal_speed_m_s > 0.0
                 && (paper[0] * paper[1].cos()).abs() < f.cartesian_below_horizontal_speed_m_s,
         };
-        MeState { time_s: t, x, modes, piece_index: piece_index_at(plant, t), radius_offset_m }
+        MeState { x, modes, ..me }
     }
 
     pub fn time_s(&self) -> f64 {
@@ -234,8 +251,22 @@ impl MeState {
     fn set_paper(&mut self, paper: &StateVector) {
         set_paper(&mut self.x, paper, self.radius_offset_m);
     }
+    /// The Cartesian state of the ME states (the position from its entry point plus that point).
     fn cartesian(&self) -> CartesianVector {
-        self.x.fixed_rows::<CARTESIAN_LEN>(STATE_LEN).into_owned()
+        let mut c = self.x.fixed_rows::<CARTESIAN_LEN>(STATE_LEN).into_owned();
+        for i in 0..3 {
+            c[i] += self.cartesian_origin_m[i];
+        }
+        c
+    }
+    /// The Cartesian formulation begins at `c`: its position is the new entry point, the
+    /// position states 0.
+    fn set_cartesian(&mut self, c: &CartesianVector) {
+        self.x.fixed_rows_mut::<CARTESIAN_LEN>(STATE_LEN).copy_from(c);
+        for i in 0..3 {
+            self.cartesian_origin_m[i] = c[i];
+            self.x[STATE_LEN + i] = 0.0;
+        }
     }
 
     /// The table piece the right-hand side uses now: the interval's, or frozen at the
@@ -419,7 +450,7 @@ impl MeState {
             (x[0] * x[1].cos()).abs() < threshold
         } {
             let xe = self.effective_paper_state(plant, false);
-            self.x.fixed_rows_mut::<CARTESIAN_LEN>(STATE_LEN).copy_from(&cartesian_from_paper(&xe, frames, t));
+            self.set_cartesian(&cartesian_from_paper(&xe, frames, t));
             self.modes = Modes { cartesian: true, ..Modes::default() };
             update.states_changed = true;
         }
@@ -487,6 +518,7 @@ impl MeState {
         MeSnapshot {
             time_s: self.time_s,
             x: self.x.iter().copied().collect(),
+            cartesian_origin_m: self.cartesian_origin_m,
             modes: self.modes,
             piece_index: self.piece_index,
         }
@@ -503,6 +535,7 @@ impl MeState {
             modes: s.modes,
             piece_index: s.piece_index,
             radius_offset_m: plant.config.earth.equatorial_radius_m,
+            cartesian_origin_m: s.cartesian_origin_m,
         })
     }
 }
