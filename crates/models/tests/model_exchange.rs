@@ -130,7 +130,7 @@ fn an_rk4_loop_over_the_trait_flies_the_cs_lift_off() {
     let mut worst_name = "";
     let (mut worst_geographic, mut worst_radius, mut worst_relative, mut worst_output) =
         (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    for k in 0..200 {
+    for _ in 0..200 {
         master.step(&mut m, &mut log, 0.02).unwrap();
         cs.step(0.02).unwrap();
         assert_eq!(master.t.to_bits(), cs.time_s().to_bits());
