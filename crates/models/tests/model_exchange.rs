@@ -248,3 +248,101 @@ fn the_fmu_state_covers_the_model_exchange_instance() {
         assert_eq!(again.map(f64::to_bits), dx.map(f64::to_bits));
     }
 }
+
+/// The value reference of the plant's scalar Real parameter `name`.
+fn param(name: &str) -> u32 {
+    launcher_models::launcher_plant::params::REAL_PARAM_ROWS
+        .iter()
+        .find(|r| r.name == name)
+        .unwrap_or_else(|| panic!("{name}"))
+        .value_reference
+}
+
+/// A tumbling coast in orbit (a general start at 300 km, 7.6 km/s east, rolled by 83 deg, the
+/// engine cut off at the start, a body rate of 0.8 rad/s about y; no tumbling or decay check): the start-frame yaw
+/// and the sideslip pass 80 deg again and again, so the ME instance goes through its *start
+/// slaved* and *aero slaved* modes (events that re-initialise the angles) where the CS plant
+/// re-initialises after each sub-step. The RK4 loop over the trait at 20 ms stays with the CS
+/// plant: the inertial position and the NED attitude (both defined whatever the angle sets).
+#[test]
+fn a_tumbling_coast_goes_through_the_angle_modes_as_the_cs_plant() {
+    let s = sink();
+    let mut log = Logger::new(&s);
+    let setup = |m: &mut LauncherPlantFmu| {
+        for (name, v) in [
+            ("failure.tumbling_incidence", std::f64::consts::PI),
+            ("failure.reentry_altitude", 0.0),
+            ("initial.general.geodetic_latitude", 0.3),
+            ("initial.general.longitude", 0.1),
+            ("initial.general.altitude", 300e3),
+            ("initial.general.velocity_ned.north", 100.0),
+            ("initial.general.velocity_ned.east", 7600.0),
+            ("initial.general.velocity_ned.down", 0.0),
+            ("initial.general.attitude_ned.yaw", 1.5),
+            ("initial.general.attitude_ned.pitch", 0.02),
+            ("initial.general.attitude_ned.roll", -1.45),
+            ("initial.general.body_rate_wrt_earth.p", 0.0),
+            ("initial.general.body_rate_wrt_earth.q", 0.8),
+            ("initial.general.body_rate_wrt_earth.r", 0.0),
+        ] {
+            m.set_real(param(name), v).unwrap();
+        }
+        m.set_integer(vr::INITIAL_MODE, launcher_models::launcher_plant::INITIAL_MODE_GENERAL).unwrap();
+        m.set_boolean(vr::CUTOFF, true).unwrap();
+    };
+    let ctx =
+        InstantiateContext { instance_name: "me".into(), resource_location: None, visible: false, logging_on: false };
+    let mut m = LauncherPlantFmu::instantiate(&ctx).unwrap();
+    m.instantiated_for_model_exchange();
+    setup(&mut m);
+    m.enter_initialization(0.0, None, &mut log).unwrap();
+    m.exit_initialization(&mut log).unwrap();
+    assert!(!m.new_discrete_states(&mut log).unwrap().terminate_simulation);
+    m.enter_continuous_time_mode(&mut log).unwrap();
+    let mut cs = LauncherPlantFmu::instantiate(&ctx).unwrap();
+    setup(&mut cs);
+    cs.enter_initialization(0.0, None, &mut log).unwrap();
+    cs.exit_initialization(&mut log).unwrap();
+
+    let names = [
+        "position_eci.x",
+        "position_eci.y",
+        "position_eci.z",
+        "attitude_ned.yaw",
+        "attitude_ned.pitch",
+        "attitude_ned.roll",
+    ];
+    let vrs: Vec<u32> = names
+        .iter()
+        .map(|n| LauncherPlantFmu::variables().into_iter().find(|v| v.name == *n).unwrap().value_reference)
+        .collect();
+    let mut master = Rk4Master::new(&mut m);
+    let (mut worst_m, mut worst_rad, mut modes_seen) = (0.0f64, 0.0f64, [false; 2]);
+    for k in 0..1500 {
+        master.step(&mut m, &mut log, 0.02).unwrap();
+        assert!(matches!(cs.do_step(k as f64 * 0.02, 0.02, &mut log), fmi2_export::StepOutcome::Ok));
+        m.update_outputs();
+        for (i, &r) in vrs.iter().enumerate() {
+            let (a, b) = (m.get_real(r).unwrap(), cs.get_real(r).unwrap());
+            if i < 3 {
+                worst_m = worst_m.max((a - b).abs());
+            } else {
+                // Angles in (-pi, pi]: compared on the circle.
+                worst_rad = worst_rad.max(microlauncher::frames::wrap_pi(a - b).abs());
+            }
+        }
+        let yaw = cs.plant().unwrap().state_vector()[10].abs();
+        let sideslip = cs.plant().unwrap().state_vector()[16].abs();
+        modes_seen[0] |= yaw > 80f64.to_radians();
+        modes_seen[1] |= sideslip > 80f64.to_radians();
+    }
+    println!(
+        "30 s tumbling coast: {} events; position within {worst_m:e} m, NED attitude within {worst_rad:e} rad; psi/beta* past 80 deg: {modes_seen:?}",
+        master.events
+    );
+    assert!(modes_seen[0] && modes_seen[1], "the coast must pass both thresholds: {modes_seen:?}");
+    assert!(master.events >= 4, "{} events", master.events);
+    // Measured: 32 events, 9.3e-9 m, 3.0e-8 rad (the CS plant's re-initialisation after each
+    // sub-step against the ME modes' exact angles).
+    assert!(worst_m < 3e-8 && worst_rad < 1e-7, "{worst_m:e} m, {worst_rad:e} rad");
+}
