@@ -93,3 +93,64 @@ fn an_event_below_the_ground_is_a_ground_impact() {
     assert_eq!(e.to_string(), "ground impact at t = 0.500 s");
     assert!(me.continuous_states().iter().all(|v| v.is_finite()));
 }
+
+/// The failure indicators change sign where the CS plant's criteria do: tumbling (incidence
+/// past 45 deg above 1 kPa of dynamic pressure) at 40 s of the reference flight, ground
+/// impact below 0 m, orbit decay after a cut-off below 100 km; each event reports the
+/// CS plant's failure.
+#[test]
+fn the_failure_indicators_change_sign_at_the_cs_criteria() {
+    let plant =
+        fly(PlantConfig::reference(), ControllerParams::default(), REFERENCE_STEP_S, 40.0, |_| {}).unwrap().plant;
+    let me0 = MeState::new(&plant);
+    let mut z = [0.0; ME_EVENT_INDICATORS];
+    let with_incidence = |alpha_deg: f64| {
+        let mut me = me0;
+        let mut x = *me.continuous_states();
+        x[17] = alpha_deg.to_radians();
+        me.set_continuous_states(x.as_slice());
+        me
+    };
+    let q = plant.outputs().dynamic_pressure_pa;
+    assert!(q > 1e4, "max q: {q}");
+    for (alpha_deg, tumbling) in [(44.0, false), (46.0, true), (-46.0, true)] {
+        let mut me = with_incidence(alpha_deg);
+        me.event_indicators(&plant, &mut z);
+        assert_eq!(z[6] < 0.0, tumbling, "alpha {alpha_deg} deg: z = {}", z[6]);
+        let outcome = me.handle_event(&plant);
+        assert_eq!(outcome.is_err(), tumbling, "{outcome:?}");
+        if tumbling {
+            assert!(outcome.unwrap_err().to_string().starts_with("tumbling at t = 40.000 s"));
+        }
+    }
+    // Orbit decay: after a cut-off, below failure.reentry_altitude (100 km) at 40 s.
+    let mut cut = plant.clone();
+    cut.cut_off_engine();
+    let me = MeState::new(&cut);
+    me.event_indicators(&cut, &mut z);
+    assert!(z[7] < 0.0 && (z[7] + 100e3 - cut.outputs().altitude_m).abs() < 1e-6, "{}", z[7]);
+    let mut me = me;
+    assert!(me.handle_event(&cut).unwrap_err().to_string().starts_with("orbit decayed into the atmosphere"));
+    // Without a cut-off the decay indicator cannot change sign.
+    MeState::new(&plant).event_indicators(&plant, &mut z);
+    assert_eq!(z[7], 1.0);
+}
+
+/// While an angle set is slaved, its three states are held: their derivatives are 0 (the
+/// right-hand side and the outputs take the angles from the other representation).
+#[test]
+fn the_slaved_angle_sets_are_held() {
+    let plant = Plant::new(PlantConfig::reference()).unwrap();
+    let mut state = plant.state();
+    state.aero.sideslip_beta_rad = 85f64.to_radians();
+    state.start.yaw_psi_rad = 85f64.to_radians();
+    state.geographic.pitch_theta_g_rad = 10f64.to_radians();
+    let plant = Plant::with_state(PlantConfig::reference(), 10.0, state).unwrap();
+    let me = MeState::new(&plant);
+    let m = me.modes();
+    assert!(m.aero_slaved && m.start_slaved && !m.geographic_slaved && !m.cartesian, "{m:?}");
+    let mut dx = [1.0; ME_STATE_LEN];
+    me.derivatives(&plant, Commands::default(), &mut dx).unwrap();
+    assert!(dx[9..12].iter().chain(&dx[15..18]).all(|&d| d == 0.0), "{dx:?}");
+    assert!(dx[12..15].iter().any(|&d| d != 0.0), "the geographic angles are integrated");
+}
