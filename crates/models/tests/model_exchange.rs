@@ -346,3 +346,39 @@ fn a_tumbling_coast_goes_through_the_angle_modes_as_the_cs_plant() {
     // sub-step against the ME modes' exact angles).
     assert!(worst_m < 3e-8 && worst_rad < 1e-7, "{worst_m:e} m, {worst_rad:e} rad");
 }
+
+/// Every ME state and derivative variable reads as a number in every state a master reads
+/// variables (libcosim's observers read all of them in Initialization Mode; an error there
+/// aborted its execution): before the plant exists, those of the plant the parameters start;
+/// in Co-Simulation, those of the CS plant's state and right-hand side.
+#[test]
+fn the_state_variables_read_in_initialization_and_co_simulation() {
+    let s = sink();
+    let mut log = Logger::new(&s);
+    let ctx =
+        InstantiateContext { instance_name: "cs".into(), resource_location: None, visible: false, logging_on: false };
+    let mut m = LauncherPlantFmu::instantiate(&ctx).unwrap();
+    m.enter_initialization(0.0, None, &mut log).unwrap();
+    let read = |m: &LauncherPlantFmu| -> Vec<f64> {
+        (0..ME_STATE_LEN as u32)
+            .flat_map(|i| {
+                [
+                    launcher_models::launcher_plant::model_exchange::STATE + i,
+                    launcher_models::launcher_plant::model_exchange::DERIVATIVE + i,
+                ]
+            })
+            .map(|r| m.get_real(r).unwrap())
+            .collect()
+    };
+    let before = read(&m);
+    assert!(before.iter().all(|v| v.is_finite()), "{before:?}");
+    m.exit_initialization(&mut log).unwrap();
+    assert_eq!(read(&m), before, "the plant the parameters start is the one initialised");
+    assert!(matches!(m.do_step(0.0, 0.02, &mut log), fmi2_export::StepOutcome::Ok));
+    let after = read(&m);
+    assert_ne!(after, before);
+    // State 0 is the CS plant's speed, state 5 its R - a.
+    let plant = m.plant().unwrap();
+    assert_eq!(after[0], plant.state_vector()[0]);
+    assert_eq!(after[10], plant.state_vector()[5] - plant.config().earth.equatorial_radius_m);
+}

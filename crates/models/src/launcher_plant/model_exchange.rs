@@ -78,7 +78,11 @@ impl LauncherPlantFmu {
     }
 
     /// `fmi2GetReal` of ME state or derivative `vr` (None: not one of them). In Model
-    /// Exchange the master's states; in Co-Simulation those of the CS plant's state.
+    /// Exchange the master's states; in Co-Simulation those of the CS plant's state; before
+    /// the plant exists, those of the plant the parameters start (as the outputs: masters
+    /// such as libcosim read every variable in Initialization Mode; NaN if the parameters
+    /// make no plant). A derivative that is not finite is returned as it is (a getter is
+    /// not the place to refuse it: `fmi2GetDerivatives` does).
     pub(super) fn me_real(&self, r: u32) -> Option<Result<f64, ModelError>> {
         let (base, derivative) = if (STATE..STATE + ME_STATE_LEN as u32).contains(&r) {
             (STATE, false)
@@ -88,21 +92,31 @@ impl LauncherPlantFmu {
             return None;
         };
         let i = (r - base) as usize;
-        let Some(plant) = &self.plant else {
-            return Some(Err(ModelError::NotReady("the states exist after initialization")));
+        let provisional;
+        let plant = match &self.plant {
+            Some(p) => p,
+            None => {
+                let config = self.config();
+                match config.vehicle.validate().ok().and_then(|()| Plant::new(config).ok()) {
+                    Some(p) => {
+                        provisional = p;
+                        &provisional
+                    }
+                    None => return Some(Ok(f64::NAN)),
+                }
+            }
         };
-        let me = match (&self.me, self.me_active) {
-            (Some(me), true) => *me,
+        let me = match (&self.me, self.me_active, &self.plant) {
+            (Some(me), true, Some(_)) => *me,
             _ => MeState::new(plant),
         };
         if !derivative {
             return Some(Ok(me.continuous_states()[i]));
         }
         let mut dx = [0.0; ME_STATE_LEN];
-        Some(match me.derivatives(plant, self.commands(), &mut dx) {
-            Ok(()) => Ok(dx[i]),
-            Err(e) => Err(ModelError::Other(format!("state_derivative.{}: not finite", e.name))),
-        })
+        // Err: a non-finite component; dx holds it.
+        let _ = me.derivatives(plant, self.commands(), &mut dx);
+        Some(Ok(dx[i]))
     }
 
     /// Brings the outputs up to date with the time and states the master set (the
