@@ -25,6 +25,7 @@
 //! FMU state.
 
 mod lazy_outputs;
+pub mod model_exchange;
 mod outputs;
 pub mod params;
 mod state;
@@ -114,6 +115,13 @@ pub struct LauncherPlantFmu {
     /// Which plant `plant` is ([`next_plant_generation`], 0 while there is none): a restored
     /// state taken from this very plant keeps it (see `restore_state`).
     plant_generation: u64,
+    /// The Model Exchange state (`model_exchange`), made with the plant at initialization;
+    /// `me_active` for an instance made as Model Exchange (or once an ME function was called: then the states, the outputs
+    /// and the FMU state are those of `me`), `me_outputs_stale` when the master changed the
+    /// time or states since the outputs were last made.
+    me: Option<microlauncher::plant::model_exchange::MeState>,
+    me_active: bool,
+    me_outputs_stale: bool,
 }
 
 /// A number no other plant of this process has had (from 1).
@@ -196,6 +204,9 @@ impl FmiModel for LauncherPlantFmu {
     const MODEL_NAME: &'static str = "LauncherPlant";
     const MODEL_IDENTIFIER: &'static str = "LauncherPlant";
     const GUID: &'static str = "{5f1d3c8e-7a2b-4c61-9e0d-1b7f4a2c9d11}";
+    /// Also a Model Exchange FMU (`model_exchange`).
+    const MODEL_EXCHANGE: Option<fmi2_export::ModelExchangeInfo> =
+        Some(fmi2_export::ModelExchangeInfo::of::<LauncherPlantFmu>());
     const DESCRIPTION: &'static str = "6DOF three-stage micro-launcher plant (translational dynamics in the quasi-velocity frame over a rotating J2 Earth, body-frame rotation, start-frame and geographic Euler angles, aerodynamic angles, polynomial aerodynamics, TVC and roll RCS with first-order actuators)";
 
     fn variables() -> Vec<Variable> {
@@ -277,6 +288,7 @@ impl FmiModel for LauncherPlantFmu {
             }
             v.push(var);
         }
+        v.extend(model_exchange::variables());
         v
     }
 
@@ -328,6 +340,15 @@ impl FmiModel for LauncherPlantFmu {
     #[inline]
     fn real_input_block(&mut self) -> &mut [f64] {
         &mut self.commands
+    }
+
+    /// Model Exchange: the outputs of the time and states the master set, made on the first
+    /// read after it set them (nothing in Co-Simulation, whose outputs are made by each step).
+    #[inline]
+    fn update_outputs(&mut self) {
+        if self.me_outputs_stale {
+            self.me_update_outputs();
+        }
     }
 
     #[inline]
@@ -432,6 +453,8 @@ impl FmiModel for LauncherPlantFmu {
             "logEvents",
             &format!("lift-off: mass {:.1} kg, thrust {:.0} N", plant.outputs().mass_kg, plant.outputs().thrust_n),
         );
+        self.me = Some(microlauncher::plant::model_exchange::MeState::new(&plant));
+        self.me_outputs_stale = false;
         self.plant = Some(plant);
         self.plant_generation = next_plant_generation();
         self.refresh_out();
@@ -518,6 +541,9 @@ impl LauncherPlantFmu {
             time_s: 0.0,
             failure: None,
             plant_generation: 0,
+            me: None,
+            me_active: false,
+            me_outputs_stale: false,
         }
     }
 }
@@ -534,6 +560,9 @@ impl LauncherPlantFmu {
         }
         if (vr::LAZY_OUTPUT..vr::LAZY_OUTPUT + LAZY_OUTPUTS.len() as u32).contains(&r) {
             return Ok(self.lazy_output((r - vr::LAZY_OUTPUT) as usize));
+        }
+        if let Some(v) = self.me_real(r) {
+            return v;
         }
 
         match r {
