@@ -206,8 +206,23 @@ def test_08_model_structure_outputs_and_initial_unknowns(xml_roots, fmu_id):
         if (sv.get("causality") == "output" and effective_initial(sv) in ("approx", "calculated"))
         or sv.get("causality") == "calculatedParameter"
     ]
+    derivatives = [
+        i + 1 for i, (sv, _) in enumerate(svs) if sv.find("Real") is not None and sv.find("Real").get("derivative")
+    ]
+    if has_model_exchange(root):
+        # Model Exchange adds the continuous states (the `derivative` attributes' targets, all
+        # calculated here) and every state derivative (FMI 2.0.5 section 2.2.8).
+        states = {int(svs[i - 1][0].find("Real").get("derivative")) for i in derivatives}
+        want_iu = sorted(
+            set(want_iu)
+            | set(derivatives)
+            | {k for k in states if effective_initial(svs[k - 1][0]) in ("approx", "calculated")}
+        )
+        assert [int(u.get("index")) for u in ms.find("Derivatives").findall("Unknown")] == derivatives
+        assert len(derivatives) == len(states) > 0
+    else:
+        assert ms.find("Derivatives") is None and not derivatives
     assert iu == sorted(set(iu)) == want_iu
-    assert ms.find("Derivatives") is None
 
 
 @ids_param()
@@ -219,13 +234,25 @@ def test_09_dependencies_written_on_purpose(xml_roots, fmu_id):
     root = xml_roots[fmu_id]
     svs = root.find("ModelVariables").findall("ScalarVariable")
     inputs = [i + 1 for i, sv in enumerate(svs) if sv.get("causality") == "input"]
+    # The continuous states: the indices the `derivative` attributes name.
+    states = sorted(
+        int(sv.find("Real").get("derivative"))
+        for sv in svs
+        if sv.find("Real") is not None and sv.find("Real").get("derivative")
+    )
     ms = root.find("ModelStructure")
     unknowns = ms.find("Outputs").findall("Unknown")
     assert unknowns
     for u in unknowns:
         deps = u.get("dependencies")
         assert deps is not None, f"output index {u.get('index')}: no dependencies attribute"
-        want = "" if fmu_id == "LauncherPlant" else " ".join(map(str, inputs))
+        if fmu_id == "LauncherPlant":
+            # No input: the plant's outputs depend on its state alone; with <ModelExchange> the
+            # Real ones list exactly its continuous states (the knowns of Continuous-Time Mode).
+            real = svs[int(u.get("index")) - 1].find("Real") is not None
+            want = " ".join(map(str, states)) if real and states else ""
+        else:
+            want = " ".join(map(str, inputs))
         assert deps == want, f"output index {u.get('index')}"
         assert u.get("dependenciesKind") is None or fmu_id != "LauncherPlant"
 
@@ -236,8 +263,10 @@ def test_09_no_algebraic_loop(xml_roots):
     outputs depend on none of its inputs, so there is none."""
     fed_through = {}
     for fmu_id, root in xml_roots.items():
+        svs = root.find("ModelVariables").findall("ScalarVariable")
+        inputs = {str(i + 1) for i, sv in enumerate(svs) if sv.get("causality") == "input"}
         deps = [u.get("dependencies") for u in root.find("ModelStructure").find("Outputs").findall("Unknown")]
-        fed_through[fmu_id] = any(d is None or d.strip() for d in deps)
+        fed_through[fmu_id] = any(d is None or inputs & set(d.split()) for d in deps)
     assert fed_through == {"LauncherPlant": False, "AttitudeController": True}
 
 
@@ -465,7 +494,7 @@ def test_17_setting_rules(raw, fmu_id, xml_roots):
 
 
 @ids_param()
-def test_18_null_handling(raw):
+def test_18_null_handling(raw, xml_roots, fmu_id):
     vr = (c_uint * 1)(0)
     val = (c_double * 1)()
     # NULL instance: error (nothing to log through), FreeInstance(NULL) does nothing.
@@ -481,7 +510,11 @@ def test_18_null_handling(raw):
     assert raw.instantiate(name=b"") is None
     assert raw.fmi2Instantiate(b"x", 1, NULL, raw.resource_uri.encode(), byref(raw.callbacks), 0, 0) is None
     assert raw.fmi2Instantiate(b"x", 1, raw.guid.encode(), NULL, NULL, 0, 0) is None
-    assert raw.instantiate(fmu_type=0) is None  # Model Exchange is not offered
+    # Model Exchange is offered only by an FMU that declares it (the plant).
+    me = raw.instantiate(fmu_type=0)
+    assert (me is not None) == has_model_exchange(xml_roots[fmu_id])
+    if me is not None:
+        raw.fmi2FreeInstance(me)
     # nvr == 0 with NULL arrays is OK; NULL arrays with nvr > 0 are an error.
     c = raw.instantiate()
     raw.initialize(c)
@@ -922,10 +955,21 @@ def test_me_dist_fmus_through_the_model_exchange_functions(raw, xml_roots, fmu_i
     assert raw.fmi2GetDerivatives(c, dx, nx + 1) == ERROR
     assert any(f"nx = {nx + 1} given, {nx} expected" in m["msg"] for m in raw.messages), raw.messages[-2:]
     raw.fmi2FreeInstance(c)
+    # A Co-Simulation instance refuses the ME functions: in Initialization Mode, a state both
+    # interfaces share, for being of the other interface; in Step Complete, a CS-only state,
+    # already for the state.
     c = raw.instantiate(fmu_type=1)
-    raw.initialize(c)
+    assert raw.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == OK
+    assert raw.fmi2EnterInitializationMode(c) == OK
+    raw.messages.clear()
     assert raw.fmi2GetContinuousStates(c, x, nx) == ERROR
     assert any("a function of fmi2ModelExchange only" in m["msg"] for m in raw.messages), raw.messages[-2:]
+    raw.fmi2FreeInstance(c)
+    c = raw.instantiate(fmu_type=1)
+    raw.initialize(c)
+    raw.messages.clear()
+    assert raw.fmi2GetContinuousStates(c, x, nx) == ERROR
+    assert any("state StepComplete" in m["msg"] for m in raw.messages), raw.messages[-2:]
     raw.fmi2FreeInstance(c)
 
 

@@ -215,15 +215,21 @@ impl FmiModel for LauncherPlantFmu {
         let defaults = Self::fresh(None);
         let mut v = Vec::with_capacity(700);
         v.push(Variable::real("time", vr::TIME).independent().unit("s").description("Mission time since lift-off"));
+        // The Real outputs are functions of the continuous states alone (no input reaches them
+        // at the same instant: the plant has no direct feedthrough); for Model Exchange their
+        // knowns are those states (`ModelStructure/Outputs`, FMI 2.0.5 section 2.2.8).
+        let states: Vec<u32> =
+            (0..microlauncher::plant::model_exchange::ME_STATE_LEN as u32).map(|i| model_exchange::STATE + i).collect();
         for (i, row) in OUTPUTS.iter().enumerate() {
-            let mut var = Variable::real(row.name, vr::OUTPUT + i as u32).output(&[]).description(row.description);
+            let mut var = Variable::real(row.name, vr::OUTPUT + i as u32).output(&states).description(row.description);
             if row.unit != "1" {
                 var = var.unit(row.unit);
             }
             v.push(var);
         }
         for (i, row) in LAZY_OUTPUTS.iter().enumerate() {
-            let mut var = Variable::real(row.name, vr::LAZY_OUTPUT + i as u32).output(&[]).description(row.description);
+            let mut var =
+                Variable::real(row.name, vr::LAZY_OUTPUT + i as u32).output(&states).description(row.description);
             if row.unit != "1" {
                 var = var.unit(row.unit);
             }
