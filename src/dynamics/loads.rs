@@ -250,4 +250,38 @@ mod tests {
         assert!(along(with_tables.aero_force_body_n) < 1e-15 && with_tables.aero_force_body_n.dot(&v_hat) < 0.0);
         assert!(along(direct.aero_force_body_n) > 0.1, "relation (10) has a normal force");
     }
+
+    /// Relation (10)'s base-drag switch follows the engine: a13 s_base with s_base = 1 when
+    /// the vacuum thrust is zero (a coast) and 0 while it burns. Hand value: alpha = beta = 0,
+    /// no rates, Mach-constant a1 = -0.3 and a13 = -0.1 (every other term of C_x vanishes at
+    /// zero incidence): F_x = q S (a1 + a13) coasting, q S a1 burning, q = rho V^2 / 2 of
+    /// US-76 at 2 km, S = the reference area. Measured: equal to the last bit; allowed: 4 ulps.
+    #[test]
+    fn the_base_drag_acts_only_when_the_engine_does_not_burn() {
+        let mut burning = VehicleParams::reference();
+        let n = burning.aero.mach.len();
+        burning.aero.a1 = vec![-0.3; n];
+        burning.aero.a13 = vec![-0.1; n];
+        let mut coasting = burning.clone();
+        for s in &mut coasting.stages {
+            s.thrust_table.iter_mut().for_each(|p| p.thrust_vac_n = 0.0);
+        }
+        let still = LoadsInput { body_rate_rad_s: Vector3::zeros(), ..input(0.0, 0.0) };
+        let air = us76(2000.0);
+        let q_s = 0.5 * air.density_kg_m3 * 300.0 * 300.0 * burning.aero.reference_area_m2;
+        let tables = AeroTables::new(&burning.aero);
+        for (v, want_cx) in [(&burning, -0.3), (&coasting, -0.3 - 0.1)] {
+            let segment = v.segment(0.0);
+            assert_eq!(segment.thrust_vac_n(0.0) > 0.0, std::ptr::eq(v, &burning));
+            for l in [body_loads(v, &segment, &still), body_loads_tabulated(v, &tables, &segment, &still)] {
+                let want = q_s * want_cx;
+                assert!(
+                    (l.aero_force_body_n.x - want).abs() <= 4.0 * f64::EPSILON * want.abs(),
+                    "{} vs {want}",
+                    l.aero_force_body_n.x
+                );
+                assert_eq!((l.aero_force_body_n.y, l.aero_force_body_n.z), (0.0, 0.0));
+            }
+        }
+    }
 }
