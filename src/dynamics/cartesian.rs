@@ -180,3 +180,139 @@ pub fn cartesian_rk4_step(t_s: f64, x: &StateVector, h_s: f64, ctx: &RhsContext)
     }
     paper_from_cartesian(&c1, ctx.frames, t_s + h_s)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::dynamics::aero_tables::AeroTables;
+    use crate::dynamics::rhs::{FormulationSettings, LaunchSite};
+    use crate::environment::atmosphere::us76;
+    use crate::vehicle::actuators::Commands;
+    use crate::vehicle::table_aero::{
+        Coefficient, ForceCoefficients, MomentCoefficients, MomentReference, SideForceAxes, TableAeroModel,
+    };
+    use crate::vehicle::{AeroModelChoice, VehicleParams};
+
+    /// The Cartesian right-hand side of `vehicle` at mission time 0 in the state `c`.
+    fn rhs_of(vehicle: &VehicleParams, earth: &EarthModel, c: &CartesianVector) -> (CartesianVector, BodyLoads) {
+        let aero = AeroTables::new(&vehicle.aero);
+        let segment = vehicle.segment(0.0);
+        let frames = LaunchFrames::new(LaunchSite { latitude_rad: 0.0, longitude_rad: 0.0, azimuth_rad: 0.0 });
+        let settings = FormulationSettings::default();
+        let ctx = RhsContext {
+            vehicle,
+            aero: &aero,
+            segment: &segment,
+            frames: &frames,
+            earth,
+            settings: &settings,
+            commands: Commands::default(),
+        };
+        evaluate_cartesian(0.0, c, &ctx)
+    }
+
+    fn state(r: Vector3<f64>, v: Vector3<f64>, q_ib: UnitQuaternion<f64>, w: Vector3<f64>) -> CartesianVector {
+        let mut c = CartesianVector::zeros();
+        c.fixed_rows_mut::<3>(0).copy_from(&r);
+        c.fixed_rows_mut::<3>(3).copy_from(&v);
+        let q = q_ib.quaternion();
+        (c[6], c[7], c[8], c[9]) = (q.w, q.i, q.j, q.k);
+        c.fixed_rows_mut::<3>(10).copy_from(&w);
+        c
+    }
+
+    /// Newton's point mass, by hand: at r = (3, 4, 12) 1e6 m, |r| = 13e6 m, the field is
+    /// -mu / |r|^2 along r / |r|. No field for `None`; J2 is the Earth model's field.
+    #[test]
+    fn the_gravitation_models_in_eci() {
+        let earth = EarthModel::reference();
+        let r = Vector3::new(3e6, 4e6, 12e6);
+        let want = -Vector3::new(3.0, 4.0, 12.0) / 13.0 * (earth.gm_m3_s2 / (13e6 * 13e6));
+        let got = gravitation_eci(GravityModel::PointMass, &earth, &r);
+        // Measured 1.9e-16 relative (under an ulp); allowed 3 ulps (6.7e-16).
+        assert!((got - want).norm() <= 3.0 * f64::EPSILON * want.norm(), "{got} against {want}");
+        assert_eq!(gravitation_eci(GravityModel::None, &earth, &r), Vector3::zeros());
+        assert_eq!(gravitation_eci(GravityModel::J2, &earth, &r), earth.j2_gravity_cartesian(&r));
+    }
+
+    /// A table sphere (C_D = 0.1 in wind axes, S = 0.5 m^2, no thrust) 2 km above the equator
+    /// at (a + 2 km, 0, 0) ECI, moving 30 m/s east and 100 m/s north relative to the Earth,
+    /// in an attitude far from the velocity's: its acceleration is the drag along minus the
+    /// air-relative velocity v - Omega x r (not the inertial v), |D| = rho V^2 S C_D / 2 with
+    /// US-76 at 2 km, plus the J2 field; the position's rate is the inertial velocity. This
+    /// needs alpha and beta* read off the body-axis air velocity as relation (21) defines them.
+    #[test]
+    fn a_table_sphere_is_braked_along_its_air_relative_velocity() {
+        let earth = EarthModel::reference();
+        let mut vehicle = VehicleParams::reference();
+        for s in &mut vehicle.stages {
+            s.thrust_table.iter_mut().for_each(|p| p.thrust_vac_n = 0.0);
+        }
+        vehicle.aero_model = AeroModelChoice::Tables(Box::new(TableAeroModel {
+            reference_area_m2: 0.5,
+            reference_length_m: 1.0,
+            reference_span_m: 1.0,
+            moment_reference: vec![MomentReference { from_stage: 1, x_from_nose_m: 0.0 }],
+            forces: ForceCoefficients::Wind {
+                cd: Coefficient::Constant(0.1),
+                cy: Coefficient::default(),
+                cl: Coefficient::default(),
+                cy_axes: SideForceAxes::Wind,
+            },
+            moments: MomentCoefficients::default(),
+        }));
+        vehicle.validate().unwrap();
+        let r = Vector3::new(earth.equatorial_radius_m + 2000.0, 0.0, 0.0);
+        let v_rel = Vector3::new(0.0, 30.0, 100.0);
+        let v = v_rel + Vector3::new(0.0, earth.rotation_rate_rad_s * r.x, 0.0);
+        for q_ib in
+            [UnitQuaternion::from_euler_angles(0.3, -0.5, 1.1), UnitQuaternion::from_euler_angles(-2.0, 0.4, -0.7)]
+        {
+            let (dc, loads) = rhs_of(&vehicle, &earth, &state(r, v, q_ib, Vector3::zeros()));
+            let speed = v_rel.norm();
+            let drag_n = 0.5 * us76(2000.0).density_kg_m3 * speed * speed * 0.5 * 0.1;
+            let mass_kg = vehicle.segment(0.0).mass_properties(0.0).mass_kg;
+            let want = -v_rel / speed * (drag_n / mass_kg) + earth.j2_gravity_cartesian(&r);
+            let accel = dc.fixed_rows::<3>(3).into_owned();
+            // Measured 2.1e-15 m/s^2 (of 9.8; the drag is 0.045 and the density at the height
+            // the ellipsoid solve returns differs from 2 km's by 5e-14); allowed 6e-15.
+            assert!((accel - want).norm() <= 6e-15, "{accel} against {want}");
+            assert_eq!(dc.fixed_rows::<3>(0).into_owned(), v);
+            // Measured 4.8e-14 relative; allowed 1.5e-13.
+            assert!((loads.aero_force_body_n.norm() - drag_n).abs() <= 1.5e-13 * drag_n);
+        }
+    }
+
+    /// The inertia-rate moment (`VehicleParams::inertia_rate_moment_factor`, k = 1/2) acts on
+    /// the body rates relative to the Earth. At rest on the pad's equator (no air speed, so no
+    /// aerodynamic load; the thrust undeflected, so no thrust moment) with the body axes on the
+    /// ECI axes, w_rel = w - (0, 0, Omega), and relation (9) with the moment
+    /// M = -k (A' w_rel,x, B' w_rel,y, B' w_rel,z) is written out below.
+    #[test]
+    fn the_inertia_rate_moment_uses_the_earth_relative_rates() {
+        let earth = EarthModel::reference();
+        let mut vehicle = VehicleParams::reference();
+        vehicle.inertia_rate_moment_factor = 0.5;
+        let r = Vector3::new(earth.equatorial_radius_m + 10.0, 0.0, 0.0);
+        let v = earth.rotation_vector_rad_s().cross(&r);
+        let w = Vector3::new(0.1, -0.05, 0.02);
+        let (dc, loads) = rhs_of(&vehicle, &earth, &state(r, v, UnitQuaternion::identity(), w));
+        assert_eq!(loads.aero_force_body_n, Vector3::zeros());
+        assert!(loads.thrust_n > 0.0);
+        let segment = vehicle.segment(0.0);
+        let m = segment.mass_properties(0.0);
+        let (a, b) = (m.roll_inertia_kg_m2, m.transverse_inertia_kg_m2);
+        let w_rel = w - Vector3::new(0.0, 0.0, earth.rotation_rate_rad_s);
+        let moment = segment.inertia_rate_moment_n_m(0.5, &w_rel);
+        assert!(moment.norm() > 0.0);
+        let k = 1.0 - a / b;
+        let want = Vector3::new(moment.x / a, moment.y / b + k * w.z * w.x, moment.z / b - k * w.x * w.y);
+        let w_dot = dc.fixed_rows::<3>(10).into_owned();
+        // Measured equal to the last bit; allowed 4 ulps of each component.
+        for i in 0..3 {
+            assert!((w_dot[i] - want[i]).abs() <= 4.0 * f64::EPSILON * want[i].abs(), "{w_dot} against {want}");
+        }
+        // The quaternion's rate q (x) (0, w) / 2 at q = 1.
+        assert_eq!((dc[6], dc[7], dc[8], dc[9]), (0.0, 0.5 * w.x, 0.5 * w.y, 0.5 * w.z));
+    }
+}
