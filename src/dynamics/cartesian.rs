@@ -315,4 +315,89 @@ mod tests {
         // The quaternion's rate q (x) (0, w) / 2 at q = 1.
         assert_eq!((dc[6], dc[7], dc[8], dc[9]), (0.0, 0.5 * w.x, 0.5 * w.y, 0.5 * w.z));
     }
+
+    /// The reference vehicle without thrust and with a table model of zero coefficients: no
+    /// load but gravitation.
+    fn without_loads() -> VehicleParams {
+        let mut vehicle = VehicleParams::reference();
+        for s in &mut vehicle.stages {
+            s.thrust_table.iter_mut().for_each(|p| p.thrust_vac_n = 0.0);
+        }
+        vehicle.aero_model = AeroModelChoice::Tables(Box::new(TableAeroModel {
+            reference_area_m2: 0.5,
+            reference_length_m: 1.0,
+            reference_span_m: 1.0,
+            moment_reference: vec![MomentReference { from_stage: 1, x_from_nose_m: 0.0 }],
+            forces: ForceCoefficients::Wind {
+                cd: Coefficient::default(),
+                cy: Coefficient::default(),
+                cl: Coefficient::default(),
+                cy_axes: SideForceAxes::Wind,
+            },
+            moments: MomentCoefficients::default(),
+        }));
+        vehicle.validate().unwrap();
+        vehicle
+    }
+
+    /// One Cartesian RK4 step of a vehicle without loads (no thrust, zero aerodynamic
+    /// coefficients) from rest on the equator with zero body rates: no moment acts, so
+    /// the attitude stays fixed in inertial space and the start-frame angles (the start frame
+    /// is inertially frozen) come back as they went in. Over a grid of attitudes on the
+    /// equatorial site's start frame, with quaternion components below -0.41, and on a start
+    /// frame along the ECI axes with rotations about one or two axes, whose quaternions have
+    /// exact zero components (the step re-normalises the quaternion from its four squares).
+    #[test]
+    fn a_step_without_rates_keeps_the_attitude() {
+        use crate::dynamics::state::PaperState;
+        use crate::frames::StartAngles;
+        let earth = EarthModel::reference();
+        let vehicle = without_loads();
+        let aero = AeroTables::new(&vehicle.aero);
+        let segment = vehicle.segment(0.0);
+        let site = LaunchFrames::new(LaunchSite { latitude_rad: 0.0, longitude_rad: 0.0, azimuth_rad: 0.0 });
+        let eci_axes = LaunchFrames { start_from_eci: Matrix3::identity(), ..site };
+        let settings = FormulationSettings::default();
+        let grid = [-2.5, -1.2, 0.0, 0.7, 3.0];
+        let mut on_site = Vec::new();
+        for &roll in &grid {
+            for &yaw in &[-1.2, 0.0, 0.7] {
+                for &pitch in &grid {
+                    on_site.push((roll, yaw, pitch));
+                }
+            }
+        }
+        let on_axes = [(0.0, 0.0, 0.0), (0.7, 0.0, 0.0), (0.0, -1.2, 0.0), (0.0, 0.0, 2.5), (0.4, 0.0, -2.0)];
+        let (mut worst, mut zero_component, mut below) = (0.0f64, false, false);
+        for (frames, attitudes) in [(&site, &on_site[..]), (&eci_axes, &on_axes[..])] {
+            let ctx = RhsContext {
+                vehicle: &vehicle,
+                aero: &aero,
+                segment: &segment,
+                frames,
+                earth: &earth,
+                settings: &settings,
+                commands: Commands::default(),
+            };
+            for &(roll, yaw, pitch) in attitudes {
+                let start = StartAngles { roll_phi_rad: roll, yaw_psi_rad: yaw, pitch_theta_rad: pitch };
+                let s0 = PaperState {
+                    speed_m_s: 0.0,
+                    climb_gamma_rad: std::f64::consts::FRAC_PI_2,
+                    radius_m: earth.equatorial_radius_m + 10.0,
+                    start,
+                    ..PaperState::default()
+                };
+                let c0 = cartesian_from_paper(&s0.to_vector(), frames, 0.0);
+                zero_component |= (6..10).any(|i| c0[i] == 0.0);
+                below |= (6..10).any(|i| c0[i] < -0.41);
+                let s1 = PaperState::from_vector(&cartesian_rk4_step(0.0, &s0.to_vector(), 0.1, &ctx));
+                let d = (body_from_start(&s1.start) - body_from_start(&start)).abs().max();
+                // Measured 1.1e-15 at worst (of the matrix elements); allowed 3e-15.
+                assert!(d <= 3e-15, "start angles {start:?}: {:?} after the step ({d:e})", s1.start);
+                worst = worst.max(d);
+            }
+        }
+        assert!(zero_component && below, "the grid holds both kinds of quaternion");
+    }
 }
