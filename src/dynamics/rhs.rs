@@ -485,4 +485,27 @@ mod tests {
             }
         }
     }
+
+    /// The gravitation models in radial (outward) and north components, against the Earth
+    /// model's Cartesian J2 field (a separate formula: `a = -mu r/|r|^3 [...]` per axis)
+    /// projected by hand on r/|r| and on north = (-sin phi, 0, cos phi) at geocentric
+    /// latitudes from -69 to 80 deg; the point mass is -mu / r^2, radial; `None` is zero.
+    #[test]
+    fn the_gravity_components_are_the_cartesian_fields_projections() {
+        let earth = EarthModel::reference();
+        for radius_m in [6.36e6, 7.0e6, 4.2e7] {
+            for lat in [-1.2f64, -0.3, 0.0, 0.5, 1.4] {
+                let (s, c) = lat.sin_cos();
+                let g = earth.j2_gravity_cartesian(&Vector3::new(radius_m * c, 0.0, radius_m * s));
+                let want = (g.x * c + g.z * s, -g.x * s + g.z * c);
+                let got = GravityModel::J2.radial_north_m_s2(&earth, radius_m, lat);
+                let scale = earth.gm_m3_s2 / (radius_m * radius_m);
+                let d = (got.0 - want.0).abs().max((got.1 - want.1).abs()) / scale;
+                // Measured 4.4e-16 of mu / r^2 at worst (2 ulps); allowed 8.9e-16 (4 ulps).
+                assert!(d <= 4.0 * f64::EPSILON, "r {radius_m}, latitude {lat}: {got:?} against {want:?}");
+                assert_eq!(GravityModel::PointMass.radial_north_m_s2(&earth, radius_m, lat), (-scale, 0.0));
+                assert_eq!(GravityModel::None.radial_north_m_s2(&earth, radius_m, lat), (0.0, 0.0));
+            }
+        }
+    }
 }
