@@ -508,4 +508,49 @@ mod tests {
             }
         }
     }
+
+    /// The inertia-rate moment (`VehicleParams::inertia_rate_moment_factor`, k = 1/2) adds
+    /// M = -k (A' w_rel,x, B' w_rel,y, B' w_rel,z) to relation (9), on the body rates
+    /// relative to the Earth w_rel = w - A_BS Omega_S (A_BS = 1 with the start angles at
+    /// zero): since (9) is linear in the moment, the body-rate derivatives with k = 1/2 exceed
+    /// those with k = 0 by (M_x / A, M_y / B, M_z / B), at the lift-off state of the
+    /// reference mission with w = (0.1, -0.05, 0.02) rad/s.
+    #[test]
+    fn the_inertia_rate_moment_enters_relation_9_on_the_earth_relative_rates() {
+        let plant = crate::plant::Plant::new(PlantConfig::reference()).unwrap();
+        let config = plant.config();
+        let segment = config.vehicle.segment(0.0);
+        let mut with_moment = config.vehicle.clone();
+        with_moment.inertia_rate_moment_factor = 0.5;
+        let mut x = *plant.state_vector();
+        let w = Vector3::new(0.1, -0.05, 0.02);
+        x.fixed_rows_mut::<3>(6).copy_from(&w);
+        x.fixed_rows_mut::<3>(9).fill(0.0);
+        let rates = |vehicle: &VehicleParams| {
+            let ctx = RhsContext {
+                vehicle,
+                aero: plant.aero_tables(),
+                segment: &segment,
+                frames: plant.frames(),
+                earth: &config.earth,
+                settings: &config.formulation,
+                commands: Commands::default(),
+            };
+            derivative(0.0, &x, &ctx).fixed_rows::<3>(6).into_owned()
+        };
+        let (without, with) = (rates(&config.vehicle), rates(&with_moment));
+        let m = segment.mass_properties(0.0);
+        let moment = segment.inertia_rate_moment_n_m(0.5, &(w - plant.frames().earth_rate_start_rad_s));
+        let want = Vector3::new(
+            moment.x / m.roll_inertia_kg_m2,
+            moment.y / m.transverse_inertia_kg_m2,
+            moment.z / m.transverse_inertia_kg_m2,
+        );
+        let got = with - without;
+        assert!(want.iter().all(|v| v.abs() > 1e-6), "a moment on each axis: {want}");
+        // Measured 9.6e-16 relative at worst; allowed 3e-15.
+        for i in 0..3 {
+            assert!((got[i] - want[i]).abs() <= 3e-15 * want[i].abs(), "{got} against {want}");
+        }
+    }
 }
