@@ -231,12 +231,23 @@ fn without_its_attitude_loop_the_unstable_vehicle_diverges_in_the_pitch_over() {
 /// velocity backwards through the vertical at lift-off, the state went on with
 /// gamma > 90 deg and chi 180 deg off the direction of flight, and the injection steering
 /// (34), which heads along chi, burned stage 3 backwards (a third of the campaign's runs).
+///
+/// Measured (2026-12-20, against the unbiased flight's 498.7 x 502.3 km, i 79.9994 deg):
+/// the pitch channel (u_n, in the trajectory's plane) moves the orbit by up to 31 km
+/// (+0.1 deg: 511.7 x 533.6 km; -0.1 deg: 475.5 x 499.9 km), the yaw channel (u_m, across
+/// it) by up to 3.1 km (498.4 x 502.1 and 499.8 x 505.4 km); the inclination moves by
+/// 0.0002 deg in the pitch channel and 0.0036 deg in the yaw channel. The bounds: the
+/// pitch channel's orbit within 460-540 km (its worst perigee and apogee are 24.5 and
+/// 33.6 km from 500 km: margins 1.6x and 1.2x), the yaw channel's within 9 km of the
+/// unbiased orbit (3x); the inclination within 0.0006 deg (pitch) and 0.011 deg (yaw) of
+/// the unbiased one (3x). (Before: 460-540 km and 80 +- 0.5 deg for all four.)
 #[test]
 fn a_thrust_misalignment_in_either_channel_still_reaches_orbit() {
     use microlauncher::mission::fly_with_command_bias;
     use microlauncher::vehicle::actuators::Commands;
     let b = 0.1f64.to_radians();
-    for (u_m, u_n) in [(0.0, b), (0.0, -b), (b, 0.0), (-b, 0.0)] {
+    let mut nominal = None;
+    for (u_m, u_n) in [(0.0, 0.0), (0.0, b), (0.0, -b), (b, 0.0), (-b, 0.0)] {
         let mut max_climb = f64::NEG_INFINITY;
         let bias = Commands { u_l: 0.0, u_m, u_n };
         let flight = fly_with_command_bias(
@@ -252,18 +263,26 @@ fn a_thrust_misalignment_in_either_channel_still_reaches_orbit() {
         .unwrap();
         assert!(flight.failure.is_none(), "{bias:?}: {:?}", flight.failure);
         let c = flight.summary.at_cut_off.expect("a cut-off");
+        let (perigee_km, apogee_km, i_deg) =
+            (c.perigee_altitude_m / 1e3, c.apogee_altitude_m / 1e3, c.inclination_rad.to_degrees());
+        let (p0, a0, i0) = *nominal.get_or_insert((perigee_km, apogee_km, i_deg));
         println!(
-            "bias u_m {:+.2} u_n {:+.2} deg: {:.1} x {:.1} km, i {:.3} deg, max |gamma| {:.3} deg",
+            "bias u_m {:+.2} u_n {:+.2} deg: {perigee_km:.1} x {apogee_km:.1} km, i {i_deg:.4} deg (change {:+.1} x {:+.1} km, {:+.4} deg), max |gamma| {:.3} deg",
             u_m.to_degrees(),
             u_n.to_degrees(),
-            c.perigee_altitude_m / 1e3,
-            c.apogee_altitude_m / 1e3,
-            c.inclination_rad.to_degrees(),
+            perigee_km - p0,
+            apogee_km - a0,
+            i_deg - i0,
             max_climb.to_degrees()
         );
         assert!(max_climb <= std::f64::consts::FRAC_PI_2, "{bias:?}: climb angle {max_climb}");
-        assert!(c.perigee_altitude_m > 460e3 && c.apogee_altitude_m < 540e3, "{bias:?}: {c:?}");
-        assert!((c.inclination_rad.to_degrees() - 80.0).abs() <= 0.5, "{bias:?}");
+        if u_n != 0.0 {
+            assert!(perigee_km > 460.0 && apogee_km < 540.0, "{bias:?}: {c:?}");
+        } else {
+            assert!((perigee_km - p0).abs() <= 9.0 && (apogee_km - a0).abs() <= 9.0, "{bias:?}: {c:?}");
+        }
+        let i_bound_deg = if u_n != 0.0 { 0.0006 } else { 0.011 };
+        assert!((i_deg - i0).abs() <= i_bound_deg, "{bias:?}: i {i_deg} deg against {i0}");
     }
 }
 
