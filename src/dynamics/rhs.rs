@@ -553,4 +553,20 @@ mod tests {
             assert!((got[i] - want[i]).abs() <= 3e-15 * want[i].abs(), "{got} against {want}");
         }
     }
+
+    /// `SIN_COS_PER_EVALUATION` (the benchmark's floor) is the number of `sin_cos` calls in
+    /// the code, counted in the source: those of `evaluate_inline`'s body (the 9 state
+    /// angles and the 3 geographic ones) and of `vehicle::propulsion::thrust_loads` (2).
+    #[test]
+    fn the_documented_sin_cos_count_is_the_codes() {
+        fn calls_in(source: &str, from: &str, to: &str) -> usize {
+            let start = source.find(from).expect(from);
+            let body = &source[start..];
+            body[..body.find(to).expect(to)].matches(".sin_cos()").count()
+        }
+        let rhs = calls_in(include_str!("rhs.rs"), "\nfn evaluate_inline(", "\npub fn derivative(");
+        let thrust = calls_in(include_str!("../vehicle/propulsion.rs"), "\npub fn thrust_loads(", "\n}\n");
+        assert_eq!((rhs, thrust), (12, 2));
+        assert_eq!(SIN_COS_PER_EVALUATION, rhs + thrust);
+    }
 }
