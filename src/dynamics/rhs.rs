@@ -569,4 +569,38 @@ mod tests {
         assert_eq!((rhs, thrust), (12, 2));
         assert_eq!(SIN_COS_PER_EVALUATION, rhs + thrust);
     }
+
+    /// Above `geographic_sync_above_pitch_rad` (|theta_g| > 80 deg, the vertical rise) the
+    /// geographic angles' rates are zero (the plant re-initialises the angles from the
+    /// attitude after each step); at and below it relation (19) is integrated (non-zero
+    /// rates with body rates w = (0.1, -0.05, 0.02) rad/s).
+    #[test]
+    fn the_geographic_rates_are_held_above_the_sync_pitch() {
+        let plant = crate::plant::Plant::new(PlantConfig::reference()).unwrap();
+        let config = plant.config();
+        let segment = config.vehicle.segment(0.0);
+        let ctx = RhsContext {
+            vehicle: &config.vehicle,
+            aero: plant.aero_tables(),
+            segment: &segment,
+            frames: plant.frames(),
+            earth: &config.earth,
+            settings: &config.formulation,
+            commands: Commands::default(),
+        };
+        let limit = config.formulation.geographic_sync_above_pitch_rad;
+        for (theta_g, held) in
+            [(limit + 1e-9, true), (-limit - 0.05, true), (limit, false), (-limit, false), (1.0, false)]
+        {
+            let mut x = *plant.state_vector();
+            x.fixed_rows_mut::<3>(6).copy_from(&Vector3::new(0.1, -0.05, 0.02));
+            x[14] = theta_g;
+            let rates = derivative(0.0, &x, &ctx).fixed_rows::<3>(12).into_owned();
+            if held {
+                assert_eq!(rates, Vector3::zeros(), "theta_g {theta_g}");
+            } else {
+                assert!(rates.iter().all(|r| r.abs() > 1e-3), "theta_g {theta_g}: {rates}");
+            }
+        }
+    }
 }
