@@ -225,4 +225,45 @@ mod tests {
         assert_eq!(s.thrust_vac_n(20.0), 0.0);
         assert_eq!(s.burn_span_s(), Some((0.0, 20.0)));
     }
+
+    /// The propellant burned up to t, by hand on a table that ramps 0 -> 1000 N over
+    /// 0-10 s, jumps to 500 N at 10 s and holds 500 N to 20 s (with a zero-width row pair
+    /// at 10 s and an explicit start at 2 s, so that the first window is skipped):
+    /// impulse(5 s) = 250 N * 5 s = 1250 N s (the mean of 0 and 500 N), impulse(10 s) =
+    /// 5000 N s, impulse(15 s) = 5000 + 500 * 5 = 7500 N s, impulse(t >= 20 s) = 10 000 N s;
+    /// 0 before the table. Mass = impulse / (Isp g0), Isp = 100 s.
+    #[test]
+    fn burned_propellant_until_t_by_hand() {
+        let s = Stage {
+            name: "s".into(),
+            thrust_table: vec![
+                ThrustPoint { t_s: -2.0, thrust_vac_n: 0.0 },
+                ThrustPoint { t_s: -2.0, thrust_vac_n: 0.0 },
+                ThrustPoint { t_s: 0.0, thrust_vac_n: 0.0 },
+                ThrustPoint { t_s: 10.0, thrust_vac_n: 1000.0 },
+                ThrustPoint { t_s: 10.0, thrust_vac_n: 500.0 },
+                ThrustPoint { t_s: 20.0, thrust_vac_n: 500.0 },
+            ],
+            nozzle_exit_area_m2: 0.0,
+            nozzle_exit_from_nose_m: 1.0,
+            propellant_kg: 10.0,
+            isp_vac_s: 100.0,
+        };
+        let per_n_s = 1.0 / (100.0 * G0_M_S2);
+        for (t, impulse_n_s) in [
+            (-5.0, 0.0),
+            (-2.0, 0.0),
+            (0.0, 0.0),
+            (5.0, 1250.0),
+            (10.0, 5000.0),
+            (15.0, 7500.0),
+            (20.0, 10_000.0),
+            (99.0, 10_000.0),
+        ] {
+            let got = s.burned_propellant_until_kg(t);
+            // The impulses are sums of integers (exact); the division by Isp g0 rounds: 2 ulps.
+            assert!((got - impulse_n_s * per_n_s).abs() <= 2.0 * f64::EPSILON * impulse_n_s * per_n_s, "t {t}: {got}");
+        }
+        assert_eq!(s.burned_propellant_until_kg(99.0), s.burned_propellant_kg());
+    }
 }
