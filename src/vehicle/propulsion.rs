@@ -227,11 +227,12 @@ mod tests {
     }
 
     /// The propellant burned up to t, by hand on a table that ramps 0 -> 1000 N over
-    /// 0-10 s, jumps to 500 N at 10 s and holds 500 N to 20 s (with a zero-width row pair
-    /// at 10 s and an explicit start at 2 s, so that the first window is skipped):
+    /// 0-10 s, jumps to 500 N at 10 s, holds 500 N to 20 s and ramps down to 300 N at 30 s
+    /// (with a zero-width row pair at -2 s before the start, so that windows are skipped):
     /// impulse(5 s) = 250 N * 5 s = 1250 N s (the mean of 0 and 500 N), impulse(10 s) =
-    /// 5000 N s, impulse(15 s) = 5000 + 500 * 5 = 7500 N s, impulse(t >= 20 s) = 10 000 N s;
-    /// 0 before the table. Mass = impulse / (Isp g0), Isp = 100 s.
+    /// 5000 N s, impulse(15 s) = 5000 + 500 * 5 = 7500 N s, impulse(20 s) = 10 000 N s,
+    /// impulse(25 s) = 10 000 + (500 + 400) / 2 * 5 = 12 250 N s, impulse(t >= 30 s) =
+    /// 14 000 N s; 0 before the table. Mass = impulse / (Isp g0), Isp = 100 s.
     #[test]
     fn burned_propellant_until_t_by_hand() {
         let s = Stage {
@@ -243,6 +244,7 @@ mod tests {
                 ThrustPoint { t_s: 10.0, thrust_vac_n: 1000.0 },
                 ThrustPoint { t_s: 10.0, thrust_vac_n: 500.0 },
                 ThrustPoint { t_s: 20.0, thrust_vac_n: 500.0 },
+                ThrustPoint { t_s: 30.0, thrust_vac_n: 300.0 },
             ],
             nozzle_exit_area_m2: 0.0,
             nozzle_exit_from_nose_m: 1.0,
@@ -258,7 +260,9 @@ mod tests {
             (10.0, 5000.0),
             (15.0, 7500.0),
             (20.0, 10_000.0),
-            (99.0, 10_000.0),
+            (25.0, 12_250.0),
+            (30.0, 14_000.0),
+            (99.0, 14_000.0),
         ] {
             let got = s.burned_propellant_until_kg(t);
             // The impulses are sums of integers (exact); the division by Isp g0 rounds: 2 ulps.
