@@ -485,4 +485,122 @@ mod tests {
             }
         }
     }
+
+    /// The gravitation models in radial (outward) and north components, against the Earth
+    /// model's Cartesian J2 field (a separate formula: `a = -mu r/|r|^3 [...]` per axis)
+    /// projected by hand on r/|r| and on north = (-sin phi, 0, cos phi) at geocentric
+    /// latitudes from -69 to 80 deg; the point mass is -mu / r^2, radial; `None` is zero.
+    #[test]
+    fn the_gravity_components_are_the_cartesian_fields_projections() {
+        let earth = EarthModel::reference();
+        for radius_m in [6.36e6, 7.0e6, 4.2e7] {
+            for lat in [-1.2f64, -0.3, 0.0, 0.5, 1.4] {
+                let (s, c) = lat.sin_cos();
+                let g = earth.j2_gravity_cartesian(&Vector3::new(radius_m * c, 0.0, radius_m * s));
+                let want = (g.x * c + g.z * s, -g.x * s + g.z * c);
+                let got = GravityModel::J2.radial_north_m_s2(&earth, radius_m, lat);
+                let scale = earth.gm_m3_s2 / (radius_m * radius_m);
+                let d = (got.0 - want.0).abs().max((got.1 - want.1).abs()) / scale;
+                // Measured 4.4e-16 of mu / r^2 at worst (2 ulps); allowed 8.9e-16 (4 ulps).
+                assert!(d <= 4.0 * f64::EPSILON, "r {radius_m}, latitude {lat}: {got:?} against {want:?}");
+                assert_eq!(GravityModel::PointMass.radial_north_m_s2(&earth, radius_m, lat), (-scale, 0.0));
+                assert_eq!(GravityModel::None.radial_north_m_s2(&earth, radius_m, lat), (0.0, 0.0));
+            }
+        }
+    }
+
+    /// The inertia-rate moment (`VehicleParams::inertia_rate_moment_factor`, k = 1/2) adds
+    /// M = -k (A' w_rel,x, B' w_rel,y, B' w_rel,z) to relation (9), on the body rates
+    /// relative to the Earth w_rel = w - A_BS Omega_S (A_BS = 1 with the start angles at
+    /// zero): since (9) is linear in the moment, the body-rate derivatives with k = 1/2 exceed
+    /// those with k = 0 by (M_x / A, M_y / B, M_z / B), at the lift-off state of the
+    /// reference mission with w = (0.1, -0.05, 0.02) rad/s.
+    #[test]
+    fn the_inertia_rate_moment_enters_relation_9_on_the_earth_relative_rates() {
+        let plant = crate::plant::Plant::new(PlantConfig::reference()).unwrap();
+        let config = plant.config();
+        let segment = config.vehicle.segment(0.0);
+        let mut with_moment = config.vehicle.clone();
+        with_moment.inertia_rate_moment_factor = 0.5;
+        let mut x = *plant.state_vector();
+        let w = Vector3::new(0.1, -0.05, 0.02);
+        x.fixed_rows_mut::<3>(6).copy_from(&w);
+        x.fixed_rows_mut::<3>(9).fill(0.0);
+        let rates = |vehicle: &VehicleParams| {
+            let ctx = RhsContext {
+                vehicle,
+                aero: plant.aero_tables(),
+                segment: &segment,
+                frames: plant.frames(),
+                earth: &config.earth,
+                settings: &config.formulation,
+                commands: Commands::default(),
+            };
+            derivative(0.0, &x, &ctx).fixed_rows::<3>(6).into_owned()
+        };
+        let (without, with) = (rates(&config.vehicle), rates(&with_moment));
+        let m = segment.mass_properties(0.0);
+        let moment = segment.inertia_rate_moment_n_m(0.5, &(w - plant.frames().earth_rate_start_rad_s));
+        let want = Vector3::new(
+            moment.x / m.roll_inertia_kg_m2,
+            moment.y / m.transverse_inertia_kg_m2,
+            moment.z / m.transverse_inertia_kg_m2,
+        );
+        let got = with - without;
+        assert!(want.iter().all(|v| v.abs() > 1e-6), "a moment on each axis: {want}");
+        // Measured 9.6e-16 relative at worst; allowed 3e-15.
+        for i in 0..3 {
+            assert!((got[i] - want[i]).abs() <= 3e-15 * want[i].abs(), "{got} against {want}");
+        }
+    }
+
+    /// `SIN_COS_PER_EVALUATION` (the benchmark's floor) is the number of `sin_cos` calls in
+    /// the code, counted in the source: those of `evaluate_inline`'s body (the 9 state
+    /// angles and the 3 geographic ones) and of `vehicle::propulsion::thrust_loads` (2).
+    #[test]
+    fn the_documented_sin_cos_count_is_the_codes() {
+        fn calls_in(source: &str, from: &str, to: &str) -> usize {
+            let start = source.find(from).expect(from);
+            let body = &source[start..];
+            body[..body.find(to).expect(to)].matches(".sin_cos()").count()
+        }
+        let rhs = calls_in(include_str!("rhs.rs"), "\nfn evaluate_inline(", "\npub fn derivative(");
+        let thrust = calls_in(include_str!("../vehicle/propulsion.rs"), "\npub fn thrust_loads(", "\n}\n");
+        assert_eq!((rhs, thrust), (12, 2));
+        assert_eq!(SIN_COS_PER_EVALUATION, rhs + thrust);
+    }
+
+    /// Above `geographic_sync_above_pitch_rad` (|theta_g| > 80 deg, the vertical rise) the
+    /// geographic angles' rates are zero (the plant re-initialises the angles from the
+    /// attitude after each step); at and below it relation (19) is integrated (non-zero
+    /// rates with body rates w = (0.1, -0.05, 0.02) rad/s).
+    #[test]
+    fn the_geographic_rates_are_held_above_the_sync_pitch() {
+        let plant = crate::plant::Plant::new(PlantConfig::reference()).unwrap();
+        let config = plant.config();
+        let segment = config.vehicle.segment(0.0);
+        let ctx = RhsContext {
+            vehicle: &config.vehicle,
+            aero: plant.aero_tables(),
+            segment: &segment,
+            frames: plant.frames(),
+            earth: &config.earth,
+            settings: &config.formulation,
+            commands: Commands::default(),
+        };
+        let limit = config.formulation.geographic_sync_above_pitch_rad;
+        for (theta_g, held) in
+            [(limit + 1e-9, true), (-limit - 0.05, true), (limit, false), (-limit, false), (1.0, false)]
+        {
+            let mut x = *plant.state_vector();
+            x.fixed_rows_mut::<3>(6).copy_from(&Vector3::new(0.1, -0.05, 0.02));
+            x[14] = theta_g;
+            let rates = derivative(0.0, &x, &ctx).fixed_rows::<3>(12).into_owned();
+            if held {
+                assert_eq!(rates, Vector3::zeros(), "theta_g {theta_g}");
+            } else {
+                assert!(rates.iter().all(|r| r.abs() > 1e-3), "theta_g {theta_g}: {rates}");
+            }
+        }
+    }
 }
