@@ -51,7 +51,9 @@ def test_fmpy_validates_the_fmi3_fmus(fmu_id):
     problems = validate_fmu(str(DIST3 / f"{fmu_id}.fmu"))
     assert problems == []
     md = read_model_description(str(DIST3 / f"{fmu_id}.fmu"))
-    assert md.fmiVersion == "3.0" and md.coSimulation is not None and md.modelExchange is None
+    assert md.fmiVersion == "3.0" and md.coSimulation is not None
+    # The plant is also Model Exchange (export_fmi3!(M, model_exchange)), the controller not.
+    assert (md.modelExchange is not None) == (fmu_id == "LauncherPlant")
     # The communication step both models were made for (the controller samples once per step).
     assert float(md.defaultExperiment.stepSize) == REFERENCE_STEP_S
 

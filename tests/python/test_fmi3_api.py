@@ -186,8 +186,15 @@ def test_a_hostile_master_gets_errors_with_log_lines(raws3, fmu_id):
         r.messages.clear()
         assert not r.instantiate(**kw)
         assert any(text in m for m in r.errors()), (kw, r.messages)
-    assert not r.fmi3InstantiateModelExchange(b"me", r.token, r.resources, False, False, ENV, r.logger)
-    assert any("Co-Simulation FMU only" in m for m in r.errors())
+    me = r.fmi3InstantiateModelExchange(b"me", r.token, r.resources, False, False, ENV, r.logger)
+    if fmu_id == "LauncherPlant":  # also Model Exchange
+        assert me, r.messages
+        r.fmi3FreeInstance(me)
+        me_refusal = "not a function of an instance made with fmi3InstantiateCoSimulation"
+    else:
+        assert not me
+        assert any("Co-Simulation FMU only" in m for m in r.errors())
+        me_refusal = f"not supported by {fmu_id}"
     assert not r.instantiate(token=b"{wrong}", logger=False)  # no logger: NULL, silently
     c = r.instantiate()
     assert c
@@ -202,9 +209,9 @@ def test_a_hostile_master_gets_errors_with_log_lines(raws3, fmu_id):
             "fmi3DoStep: illegal call sequence",
         ),
         (lambda: r.fmi3ExitConfigurationMode(c), "fmi3ExitConfigurationMode: illegal call sequence"),
-        (lambda: r.fmi3EnterEventMode(c), f"fmi3EnterEventMode: not supported by {fmu_id}"),
-        (lambda: r.fmi3UpdateDiscreteStates(c, None, None, None, None, None, None), "not supported"),
-        (lambda: r.fmi3SetTime(c, 1.0), "fmi3SetTime: not supported"),
+        (lambda: r.fmi3EnterEventMode(c), f"fmi3EnterEventMode: {me_refusal}"),
+        (lambda: r.fmi3UpdateDiscreteStates(c, None, None, None, None, None, None), me_refusal),
+        (lambda: r.fmi3SetTime(c, 1.0), f"fmi3SetTime: {me_refusal}"),
         (lambda: r.fmi3GetDirectionalDerivative(c, None, 0, None, 0, None, 0, None, 0), "not supported"),
         (lambda: r.fmi3SetFloat64(c, None, 2, out, 2), "valueReferences[] is NULL with 2 elements"),
         (

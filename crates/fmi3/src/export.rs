@@ -15,10 +15,13 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use fmi2_export::export as e2;
 use fmi2_export::types::{
-    fmi2CallbackFunctions, fmi2CoSimulation, fmi2FMUstate, fmi2LastSuccessfulTime, fmi2Status, fmi2Terminated,
+    fmi2CallbackFunctions, fmi2CoSimulation, fmi2FMUstate, fmi2LastSuccessfulTime, fmi2ModelExchange, fmi2Status,
+    fmi2Terminated,
 };
 
-use super::instance::{decode_layer, encode_layer, Func3, Instance3, Snapshot3, State3, Structural};
+use super::instance::{
+    decode_layer, encode_layer, Func3, IndicatorsFn, Instance3, Interface3, Snapshot3, State3, Structural,
+};
 use super::logging::{fmi2_logger, LogTarget};
 use super::types::fmi3Status::*;
 use super::types::*;
@@ -43,7 +46,7 @@ impl From<&str> for Fail {
     }
 }
 
-type Outcome = Result<fmi3Status, Fail>;
+pub(crate) type Outcome = Result<fmi3Status, Fail>;
 
 fn panic_text(p: &(dyn Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
@@ -68,7 +71,7 @@ unsafe fn instance_mut<'a, M: Fmi3Model>(c: fmi3Instance) -> Option<&'a mut Inst
 ///
 /// # Safety
 /// `c` must be NULL or a live handle of an `Instance3<M>`.
-unsafe fn guarded<M: Fmi3Model>(
+pub(crate) unsafe fn guarded<M: Fmi3Model>(
     c: fmi3Instance,
     f: Func3,
     body: impl FnOnce(&mut Instance3<M>) -> Outcome,
@@ -81,10 +84,19 @@ unsafe fn guarded<M: Fmi3Model>(
     inst.log.configuring.set(inst.state() == State3::ConfigurationMode);
     let before = inst.state();
     let result = catch_unwind(AssertUnwindSafe(|| -> Outcome {
-        if f.unsupported() {
+        // A Model Exchange function of a model that is not Model Exchange is not supported;
+        // of one that is, it is refused on a Co-Simulation instance (and the reverse).
+        let of_interface = f.mask_for(inst.interface) != 0;
+        if f.unsupported() || (!of_interface && M::MODEL_EXCHANGE.is_none()) {
             return Err(Fail::Error(format!("not supported by {}", M::MODEL_IDENTIFIER)));
         }
-        if !f.allowed_in(inst.state()) {
+        if !of_interface {
+            return Err(Fail::Error(format!(
+                "not a function of an instance made with {}",
+                inst.interface.instantiated_by()
+            )));
+        }
+        if !f.allowed_for(inst.interface, inst.state()) {
             return Err(Fail::Error("illegal call sequence".to_string()));
         }
         body(inst)
@@ -122,7 +134,7 @@ unsafe fn guarded<M: Fmi3Model>(
 ///
 /// # Safety
 /// A non-NULL `p` must point to `n` readable values.
-unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fail> {
+pub(crate) unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fail> {
     if n == 0 {
         return Ok(&[]);
     }
@@ -140,7 +152,7 @@ unsafe fn slice_in<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], 
 ///
 /// # Safety
 /// A non-NULL `p` must point to `n` writable values.
-unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Fail> {
+pub(crate) unsafe fn slice_out<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], Fail> {
     if n == 0 {
         return Ok(&mut []);
     }
@@ -167,12 +179,12 @@ unsafe fn str_in<'a>(p: *const c_char, what: &str) -> Result<&'a str, String> {
 }
 
 /// The FMI 2.0 layer's status as this call's outcome (that layer logged any reason).
-fn from2(s: fmi2Status) -> Outcome {
+pub(crate) fn from2(s: fmi2Status) -> Outcome {
     Ok(status_of_fmi2(s))
 }
 
 /// Whether an FMI 2.0 status lets the call go on.
-fn ok2(s: fmi2Status) -> bool {
+pub(crate) fn ok2(s: fmi2Status) -> bool {
     matches!(s, fmi2Status::fmi2OK | fmi2Status::fmi2Warning)
 }
 
@@ -225,22 +237,87 @@ pub unsafe fn fmi3_instantiate_co_simulation<M: Fmi3Model>(
     log_message: Option<fmi3LogMessageCallback>,
     _intermediate_update: Option<fmi3IntermediateUpdateCallback>,
 ) -> fmi3Instance {
+    let refusal = || {
+        if event_mode_used != 0 {
+            return Some(format!(
+                "eventModeUsed requested, {} has no Event Mode (hasEventMode=\"false\")",
+                M::MODEL_IDENTIFIER
+            ));
+        }
+        if n_required_intermediate_variables > 0 {
+            return Some(format!(
+                "{n_required_intermediate_variables} required intermediate variables requested, {} provides no intermediate update",
+                M::MODEL_IDENTIFIER
+            ));
+        }
+        None
+    };
+    // SAFETY: per the contract.
+    unsafe {
+        instantiate::<M>(
+            Interface3::CoSimulation,
+            instance_name,
+            instantiation_token,
+            resource_path,
+            visible,
+            logging_on,
+            instance_environment,
+            log_message,
+            refusal,
+            None,
+            e2::fmi2_instantiate::<M>,
+        )
+    }
+}
+
+/// The FMI 2.0 layer's `fmi2Instantiate` body of the interface (`fmi2_instantiate_me` for
+/// Model Exchange).
+pub(crate) type Fmi2Instantiate = unsafe fn(
+    fmi2_export::types::fmi2String,
+    fmi2_export::types::fmi2Type,
+    fmi2_export::types::fmi2String,
+    fmi2_export::types::fmi2String,
+    *const fmi2CallbackFunctions,
+    fmi2_export::types::fmi2Boolean,
+    fmi2_export::types::fmi2Boolean,
+) -> fmi2_export::types::fmi2Component;
+
+/// The instantiation both interfaces share: the FMI 3.0 table, the logger, the checks of the
+/// name and token, `refusal` (the interface's own), the FMI 2.0 instance of the same
+/// interface inside. NULL on any refusal (logged when the master gave a callback).
+///
+/// # Safety
+/// Pointer arguments must be NULL or valid per the FMI 3.0 standard.
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn instantiate<M: Fmi3Model>(
+    interface: Interface3,
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    resource_path: fmi3String,
+    visible: fmi3Boolean,
+    logging_on: fmi3Boolean,
+    instance_environment: fmi3InstanceEnvironment,
+    log_message: Option<fmi3LogMessageCallback>,
+    refusal: impl FnOnce() -> Option<String>,
+    event_indicators: Option<IndicatorsFn>,
+    fmi2_instantiate: Fmi2Instantiate,
+) -> fmi3Instance {
     let r = catch_unwind(AssertUnwindSafe(|| {
-        const F: &str = "fmi3InstantiateCoSimulation";
+        let func: &str = interface.instantiated_by();
         let fmi2_vars = M::variables();
-        let vars = match view::build(&fmi2_vars, M::ARRAYS, M::STRUCTURAL) {
+        let vars = match view::build_for::<M>() {
             Ok(v) => v,
             Err(e) => {
                 LogTarget::new(log_message, instance_environment, Vec::new())
-                    .status(fmi3Error, &format!("{F}: invalid FMI 3.0 variable table of {}: {e}", M::MODEL_NAME));
+                    .status(fmi3Error, &format!("{func}: invalid FMI 3.0 variable table of {}: {e}", M::MODEL_NAME));
                 return std::ptr::null_mut();
             }
         };
         let renames = view::renames(&vars, &fmi2_vars);
         let log = Box::new(LogTarget::new(log_message, instance_environment, renames));
-        log.function.set(F);
+        log.function.set(func);
         let refuse = |msg: String| {
-            log.status(fmi3Error, &format!("{F}: {msg}"));
+            log.status(fmi3Error, &format!("{func}: {msg}"));
             std::ptr::null_mut()
         };
         // SAFETY: per the contract.
@@ -261,17 +338,8 @@ pub unsafe fn fmi3_instantiate_co_simulation<M: Fmi3Model>(
             }
             Err(e) => return refuse(e),
         }
-        if event_mode_used != 0 {
-            return refuse(format!(
-                "eventModeUsed requested, {} has no Event Mode (hasEventMode=\"false\")",
-                M::MODEL_IDENTIFIER
-            ));
-        }
-        if n_required_intermediate_variables > 0 {
-            return refuse(format!(
-                "{n_required_intermediate_variables} required intermediate variables requested, {} provides no intermediate update",
-                M::MODEL_IDENTIFIER
-            ));
+        if let Some(msg) = refusal() {
+            return refuse(msg);
         }
         let resource_uri = if resource_path.is_null() {
             None
@@ -280,7 +348,7 @@ pub unsafe fn fmi3_instantiate_co_simulation<M: Fmi3Model>(
             match unsafe { str_in(resource_path, "resourcePath") } {
                 Ok(p) => Some(fmi2_export::logging::sanitized_cstring(&resource_uri(p))),
                 Err(e) => {
-                    log.status(fmi3Warning, &format!("{F}: {e}; continuing without resources"));
+                    log.status(fmi3Warning, &format!("{func}: {e}; continuing without resources"));
                     None
                 }
             }
@@ -296,9 +364,12 @@ pub unsafe fn fmi3_instantiate_co_simulation<M: Fmi3Model>(
         // SAFETY: valid strings and callbacks; the logger's environment (the boxed target)
         // lives as long as the instance that keeps it.
         let inner = unsafe {
-            e2::fmi2_instantiate::<M>(
+            fmi2_instantiate(
                 name.as_ptr(),
-                fmi2CoSimulation,
+                match interface {
+                    Interface3::CoSimulation => fmi2CoSimulation,
+                    Interface3::ModelExchange => fmi2ModelExchange,
+                },
                 guid.as_ptr(),
                 resource_uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr()),
                 &callbacks,
@@ -309,7 +380,8 @@ pub unsafe fn fmi3_instantiate_co_simulation<M: Fmi3Model>(
         if inner.is_null() {
             return std::ptr::null_mut(); // The FMI 2.0 layer logged why.
         }
-        let inst = Box::new(Instance3::<M>::new(log, inner, vars, name, resource_uri));
+        let mut inst = Box::new(Instance3::<M>::new(log, inner, vars, name, resource_uri, interface));
+        inst.event_indicators = event_indicators;
         Box::into_raw(inst) as fmi3Instance
     }));
     r.unwrap_or(std::ptr::null_mut())
@@ -432,14 +504,24 @@ unsafe fn lifecycle<M: Fmi3Model>(
     }
 }
 
-/// `fmi3ExitInitializationMode`: the model validates its parameters; Step Mode.
+/// `fmi3ExitInitializationMode`: the model validates its parameters; Step Mode
+/// (Co-Simulation) or Event Mode (Model Exchange, as the FMI 2.0 instance inside).
 ///
 /// # Safety
 /// Per the FMI 3.0 standard.
 pub unsafe fn fmi3_exit_initialization_mode<M: Fmi3Model>(c: fmi3Instance) -> fmi3Status {
     // SAFETY: per the contract.
     unsafe {
-        lifecycle::<M>(c, Func3::ExitInitializationMode, e2::fmi2_exit_initialization_mode::<M>, State3::StepMode)
+        guarded::<M>(c, Func3::ExitInitializationMode, |inst| {
+            let s = e2::fmi2_exit_initialization_mode::<M>(inst.inner);
+            if ok2(s) {
+                inst.layer.state = match inst.interface {
+                    Interface3::CoSimulation => State3::StepMode,
+                    Interface3::ModelExchange => State3::EventMode,
+                };
+            }
+            from2(s)
+        })
     }
 }
 
@@ -642,6 +724,9 @@ pub unsafe fn fmi3_get_float64<M: Fmi3Model>(
                 }
                 return from2(e2::fmi2_get_real::<M>(inst.inner, vrs.as_ptr(), nvr, out.as_mut_ptr()));
             }
+            if vrs.iter().any(|&r| inst.var(r).is_some_and(|v| matches!(v.backing, Backing::EventIndicators { .. }))) {
+                return get_float64_with_indicators(inst, vrs, out);
+            }
             let cells = expand(inst, vrs, Kind3::Float64, false)?;
             if cells.len() != n_values {
                 return Err(count_failure(inst, vrs, n_values, cells.len()));
@@ -649,6 +734,44 @@ pub unsafe fn fmi3_get_float64<M: Fmi3Model>(
             from2(e2::fmi2_get_real::<M>(inst.inner, cells.as_ptr(), cells.len(), out.as_mut_ptr()))
         })
     }
+}
+
+/// `fmi3GetFloat64` of value references among which the event-indicator array is: each
+/// variable in turn (the indicators through the Model Exchange instance's
+/// `fmi2GetEventIndicators`, the others as [`fmi3_get_float64`] reads them).
+fn get_float64_with_indicators<M: Fmi3Model>(inst: &Instance3<M>, vrs: &[u32], out: &mut [f64]) -> Outcome {
+    let total: usize = vrs.iter().map(|&r| inst.var(r).map_or(1, |v| inst.size_of(v))).sum();
+    if total != out.len() {
+        return Err(count_failure(inst, vrs, out.len(), total));
+    }
+    let mut worst = fmi3OK;
+    let mut k = 0;
+    for &r in vrs {
+        let v = inst.var_of(r, Kind3::Float64)?;
+        let n = inst.size_of(v);
+        let part = &mut out[k..k + n];
+        let s = if matches!(v.backing, Backing::EventIndicators { .. }) {
+            let Some(f) = inst.event_indicators else {
+                return Err(Fail::Error(format!(
+                    "{} (vr {r}) is read on an instance made with fmi3InstantiateModelExchange only",
+                    v.name
+                )));
+            };
+            // SAFETY: the FMI 2.0 Model Exchange instance of this instance; n writable values.
+            unsafe { f(inst.inner, part.as_mut_ptr(), n) }
+        } else {
+            let cells = expand(inst, &[r], Kind3::Float64, false)?;
+            // SAFETY: the FMI 2.0 instance; cells.len() == n writable values.
+            unsafe { e2::fmi2_get_real::<M>(inst.inner, cells.as_ptr(), cells.len(), part.as_mut_ptr()) }
+        };
+        let s = status_of_fmi2(s);
+        if s > fmi3Warning {
+            return Ok(s);
+        }
+        worst = worst.max(s);
+        k += n;
+    }
+    Ok(worst)
 }
 
 /// `fmi3SetFloat64`: scalars and arrays; a non-finite element of an array is refused here,
@@ -1165,6 +1288,14 @@ pub unsafe fn fmi3_deserialize_fmu_state<M: Fmi3Model>(
             let slot = state.as_mut().ok_or("FMUState is NULL")?;
             let data = slice_in(bytes, size, "serializedState")?;
             let (layer, rest) = decode_layer::<M>(data, inst.dimensions.len())?;
+            if !layer.state.belongs_to(inst.interface) {
+                return Err(format!(
+                    "serialized FMU state was taken in state {}, which an instance made with {} does not have",
+                    layer.state.name(),
+                    inst.interface.instantiated_by()
+                )
+                .into());
+            }
             let inner = inst.inner;
             store(
                 inst,

@@ -37,10 +37,14 @@ pub enum State3 {
     StepDiscarded,
     Terminated,
     Error,
+    /// Model Exchange: event iteration (after initialization and `fmi3EnterEventMode`).
+    EventMode,
+    /// Model Exchange: the master integrates the continuous states.
+    ContinuousTimeMode,
 }
 
 impl State3 {
-    pub const ALL: [State3; 7] = [
+    pub const ALL: [State3; 9] = [
         State3::Instantiated,
         State3::ConfigurationMode,
         State3::InitializationMode,
@@ -48,8 +52,10 @@ impl State3 {
         State3::StepDiscarded,
         State3::Terminated,
         State3::Error,
+        State3::EventMode,
+        State3::ContinuousTimeMode,
     ];
-    pub const fn bit(self) -> u8 {
+    pub const fn bit(self) -> u16 {
         match self {
             State3::Instantiated => 1,
             State3::ConfigurationMode => 2,
@@ -58,6 +64,28 @@ impl State3 {
             State3::StepDiscarded => 16,
             State3::Terminated => 32,
             State3::Error => 64,
+            State3::EventMode => 128,
+            State3::ContinuousTimeMode => 256,
+        }
+    }
+    /// The one-byte code of a serialized FMU state (the Co-Simulation states keep the bits
+    /// they had in version 1 of the layout).
+    pub(crate) const fn code(self) -> u8 {
+        match self {
+            State3::EventMode => 65,
+            State3::ContinuousTimeMode => 66,
+            s => s.bit() as u8,
+        }
+    }
+    pub(crate) fn from_code(b: u8) -> Option<State3> {
+        State3::ALL.into_iter().find(|s| s.code() == b)
+    }
+    /// Whether an instance of `interface` can be in this state.
+    pub fn belongs_to(self, interface: Interface3) -> bool {
+        match self {
+            State3::StepMode | State3::StepDiscarded => interface == Interface3::CoSimulation,
+            State3::EventMode | State3::ContinuousTimeMode => interface == Interface3::ModelExchange,
+            _ => true,
         }
     }
     pub fn name(self) -> &'static str {
@@ -69,20 +97,38 @@ impl State3 {
             State3::StepDiscarded => "StepDiscarded",
             State3::Terminated => "Terminated",
             State3::Error => "Error",
+            State3::EventMode => "EventMode",
+            State3::ContinuousTimeMode => "ContinuousTimeMode",
         }
-    }
-    pub(crate) fn from_bit(b: u8) -> Option<State3> {
-        State3::ALL.into_iter().find(|s| s.bit() == b)
     }
 }
 
-const INST: u8 = State3::Instantiated.bit();
-const CONF: u8 = State3::ConfigurationMode.bit();
-const INIT: u8 = State3::InitializationMode.bit();
-const STEP: u8 = State3::StepMode.bit();
-const DISC: u8 = State3::StepDiscarded.bit();
-const TERM: u8 = State3::Terminated.bit();
-const ERR: u8 = State3::Error.bit();
+/// Which interface an instance was made for (fixed at instantiation).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface3 {
+    CoSimulation,
+    ModelExchange,
+}
+
+impl Interface3 {
+    /// The instantiation function, for log lines.
+    pub fn instantiated_by(self) -> &'static str {
+        match self {
+            Interface3::CoSimulation => "fmi3InstantiateCoSimulation",
+            Interface3::ModelExchange => "fmi3InstantiateModelExchange",
+        }
+    }
+}
+
+const INST: u16 = State3::Instantiated.bit();
+const CONF: u16 = State3::ConfigurationMode.bit();
+const INIT: u16 = State3::InitializationMode.bit();
+const STEP: u16 = State3::StepMode.bit();
+const DISC: u16 = State3::StepDiscarded.bit();
+const TERM: u16 = State3::Terminated.bit();
+const ERR: u16 = State3::Error.bit();
+const EVT: u16 = State3::EventMode.bit();
+const CONT: u16 = State3::ContinuousTimeMode.bit();
 
 /// The fmi3 functions that take an instance (for the masks and the log lines).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -116,6 +162,18 @@ pub enum Func3 {
     EnterStepMode,
     GetOutputDerivatives,
     DoStep,
+    // Model Exchange (of a model exported with `export_fmi3!(M, model_exchange)`).
+    EnterContinuousTimeMode,
+    UpdateDiscreteStates,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    GetContinuousStateDerivatives,
+    GetEventIndicators,
+    GetContinuousStates,
+    GetNominalsOfContinuousStates,
+    GetNumberOfEventIndicators,
+    GetNumberOfContinuousStates,
 }
 
 impl Func3 {
@@ -145,12 +203,71 @@ impl Func3 {
             Func3::EnterStepMode => "fmi3EnterStepMode",
             Func3::GetOutputDerivatives => "fmi3GetOutputDerivatives",
             Func3::DoStep => "fmi3DoStep",
+            Func3::EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
+            Func3::UpdateDiscreteStates => "fmi3UpdateDiscreteStates",
+            Func3::CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
+            Func3::SetTime => "fmi3SetTime",
+            Func3::SetContinuousStates => "fmi3SetContinuousStates",
+            Func3::GetContinuousStateDerivatives => "fmi3GetContinuousStateDerivatives",
+            Func3::GetEventIndicators => "fmi3GetEventIndicators",
+            Func3::GetContinuousStates => "fmi3GetContinuousStates",
+            Func3::GetNominalsOfContinuousStates => "fmi3GetNominalsOfContinuousStates",
+            Func3::GetNumberOfEventIndicators => "fmi3GetNumberOfEventIndicators",
+            Func3::GetNumberOfContinuousStates => "fmi3GetNumberOfContinuousStates",
         }
     }
 
-    /// The states in which the function is accepted (bit set of [`State3::bit`]); 0: not
-    /// supported (`fmi3Error` in every state).
-    pub const fn mask(self) -> u8 {
+    /// The states in which the function is accepted on an instance of `interface`.
+    #[inline]
+    pub const fn mask_for(self, interface: Interface3) -> u16 {
+        match interface {
+            Interface3::CoSimulation => self.mask(),
+            Interface3::ModelExchange => self.mask_me(),
+        }
+    }
+
+    /// The FMI 3.0 Model Exchange state machine (section 3.2, the Reference FMUs' masks),
+    /// within what the FMI 2.0 Model Exchange instance inside accepts (its FMI 2.0.5 table:
+    /// no derivatives in Initialization Mode). 0: not a function of this interface.
+    pub const fn mask_me(self) -> u16 {
+        match self {
+            Func3::SetDebugLogging => INST | CONF | INIT | EVT | CONT | TERM,
+            Func3::FreeInstance | Func3::Reset => INST | CONF | INIT | EVT | CONT | TERM | ERR,
+            Func3::EnterInitializationMode | Func3::EnterConfigurationMode => INST,
+            Func3::ExitInitializationMode => INIT,
+            Func3::ExitConfigurationMode => CONF,
+            Func3::Terminate | Func3::EnterEventMode | Func3::SetTime => EVT | CONT,
+            Func3::Get(_) => INIT | EVT | CONT | TERM,
+            // Each variable is checked against the state as well (Var3::settable_in).
+            Func3::Set(_) => INST | CONF | INIT | EVT | CONT,
+            Func3::GetFMUState
+            | Func3::FreeFMUState
+            | Func3::SerializedFMUStateSize
+            | Func3::SerializeFMUState
+            | Func3::DeserializeFMUState => INST | INIT | EVT | CONT | TERM,
+            Func3::SetFMUState => INST | INIT | EVT | CONT | TERM | ERR,
+            Func3::EnterContinuousTimeMode | Func3::UpdateDiscreteStates => EVT,
+            Func3::CompletedIntegratorStep | Func3::SetContinuousStates => CONT,
+            Func3::GetContinuousStateDerivatives => EVT | CONT | TERM,
+            Func3::GetEventIndicators | Func3::GetContinuousStates => INIT | EVT | CONT | TERM,
+            Func3::GetNominalsOfContinuousStates => INST | EVT | CONT | TERM,
+            Func3::GetNumberOfEventIndicators | Func3::GetNumberOfContinuousStates => {
+                INST | CONF | INIT | EVT | CONT | TERM
+            }
+            Func3::EnterStepMode
+            | Func3::DoStep
+            | Func3::GetNumberOfVariableDependencies
+            | Func3::GetVariableDependencies
+            | Func3::GetDirectionalDerivative
+            | Func3::GetAdjointDerivative
+            | Func3::GetOutputDerivatives
+            | Func3::Unsupported(_) => 0,
+        }
+    }
+
+    /// The states in which the function is accepted on a Co-Simulation instance (bit set
+    /// of [`State3::bit`]); 0: not supported (`fmi3Error` in every state).
+    pub const fn mask(self) -> u16 {
         match self {
             Func3::SetDebugLogging => INST | CONF | INIT | STEP | DISC | TERM,
             Func3::FreeInstance => INST | CONF | INIT | STEP | DISC | TERM | ERR,
@@ -181,16 +298,35 @@ impl Func3 {
             | Func3::GetDirectionalDerivative
             | Func3::GetAdjointDerivative
             | Func3::GetOutputDerivatives
-            | Func3::Unsupported(_) => 0,
+            | Func3::Unsupported(_)
+            | Func3::EnterContinuousTimeMode
+            | Func3::UpdateDiscreteStates
+            | Func3::CompletedIntegratorStep
+            | Func3::SetTime
+            | Func3::SetContinuousStates
+            | Func3::GetContinuousStateDerivatives
+            | Func3::GetEventIndicators
+            | Func3::GetContinuousStates
+            | Func3::GetNominalsOfContinuousStates
+            | Func3::GetNumberOfEventIndicators
+            | Func3::GetNumberOfContinuousStates => 0,
         }
     }
 
+    /// Not supported by this FMU on any instance.
     pub const fn unsupported(self) -> bool {
-        self.mask() == 0
+        self.mask() == 0 && self.mask_me() == 0
     }
 
+    /// Accepted in state `s` on a Co-Simulation instance.
     pub fn allowed_in(self, s: State3) -> bool {
         self.mask() & s.bit() != 0
+    }
+
+    /// Accepted in state `s` on an instance of `interface`.
+    #[inline]
+    pub fn allowed_for(self, interface: Interface3, s: State3) -> bool {
+        self.mask_for(interface) & s.bit() != 0
     }
 }
 
@@ -216,6 +352,9 @@ pub(crate) struct Snapshot3 {
     pub inner: fmi2_export::types::fmi2FMUstate,
 }
 
+/// `fmi2_export::export_me::fmi2_get_event_indicators::<M>`.
+pub(crate) type IndicatorsFn = unsafe fn(fmi2Component, *mut f64, usize) -> fmi2_export::types::fmi2Status;
+
 /// One FMI 3.0 instance. Owned through the `fmi3Instance` handle.
 pub struct Instance3<M: Fmi3Model> {
     /// Boxed: its address is the FMI 2.0 instance's logger environment.
@@ -228,6 +367,8 @@ pub struct Instance3<M: Fmi3Model> {
     /// The value references of the dimension parameters (`UInt64` structural parameters).
     pub(crate) dimensions: Vec<u32>,
     pub(crate) layer: Layer3,
+    /// Co-Simulation or Model Exchange (the FMI 2.0 instance inside has the same).
+    pub(crate) interface: Interface3,
     /// A structural parameter that is not a dimension was set in this Configuration Mode:
     /// the dimensions are read again when it ends ([`crate::export`]'s probe).
     pub(crate) structural_changed: bool,
@@ -235,6 +376,10 @@ pub struct Instance3<M: Fmi3Model> {
     pub(crate) name: CString,
     pub(crate) resource_uri: Option<CString>,
     pub(crate) live_states: Vec<*mut Snapshot3>,
+    /// A Model Exchange instance's `fmi2GetEventIndicators` (the body of `M`'s, which the
+    /// generic getters cannot name without `M: ModelExchange`): serves the
+    /// [`Backing::EventIndicators`] array. `None` on a Co-Simulation instance.
+    pub(crate) event_indicators: Option<IndicatorsFn>,
     _model: std::marker::PhantomData<M>,
 }
 
@@ -245,6 +390,7 @@ impl<M: Fmi3Model> Instance3<M> {
         vars: Vec<Var3>,
         name: CString,
         resource_uri: Option<CString>,
+        interface: Interface3,
     ) -> Self {
         let max = vars.iter().map(|v| v.value_reference).max().unwrap_or(0) as usize;
         let mut index = vec![u32::MAX; max + 1];
@@ -262,10 +408,12 @@ impl<M: Fmi3Model> Instance3<M> {
             index,
             dimensions,
             layer,
+            interface,
             structural_changed: false,
             name,
             resource_uri,
             live_states: Vec::new(),
+            event_indicators: None,
             _model: std::marker::PhantomData,
         }
     }
@@ -301,6 +449,7 @@ impl<M: Fmi3Model> Instance3<M> {
     pub(crate) fn size_of(&self, v: &Var3) -> usize {
         match &v.backing {
             Backing::Array { rows_vr, columns, .. } => self.dim(*rows_vr) * columns,
+            Backing::EventIndicators { count } => *count,
             _ => 1,
         }
     }
@@ -339,7 +488,7 @@ pub(crate) fn encode_layer<M: Fmi3Model>(l: &Layer3, out: &mut Vec<u8>) {
     out.extend_from_slice(&STATE_MAGIC);
     out.extend_from_slice(&STATE_VERSION.to_le_bytes());
     out.extend_from_slice(&fmi2_export::instance::guid_hash(M::GUID).to_le_bytes());
-    out.push(l.state.bit());
+    out.push(l.state.code());
     out.extend_from_slice(&(l.dims.len() as u32).to_le_bytes());
     for d in &l.dims {
         out.extend_from_slice(&d.to_le_bytes());
@@ -391,7 +540,7 @@ pub(crate) fn decode_layer<M: Fmi3Model>(bytes: &[u8], n_dims: usize) -> Result<
             M::GUID
         ));
     }
-    let state = State3::from_bit(take(&mut b, 1)?[0]).ok_or("serialized FMU state has an unknown state code")?;
+    let state = State3::from_code(take(&mut b, 1)?[0]).ok_or("serialized FMU state has an unknown state code")?;
     if matches!(state, State3::Error | State3::ConfigurationMode) {
         return Err(format!("serialized FMU state was taken in state {}", state.name()));
     }

@@ -19,12 +19,16 @@
 #![allow(unsafe_code)]
 
 pub mod export;
+pub mod export_me;
 pub mod instance;
 pub mod logging;
 pub mod types;
 pub mod view;
 
 pub use view::{ArraySpec, Shape};
+
+#[doc(hidden)]
+pub use fmi2_export::{FmiModel as __FmiModel, ModelExchangeInfo as __ModelExchangeInfo};
 
 /// What a model adds to its [`fmi2_export::FmiModel`] to be an FMI 3.0 FMU: which FMI 2.0
 /// tables are FMI 3.0 arrays, and which other parameters are structural. Both empty by
@@ -45,6 +49,20 @@ pub trait Fmi3Model: fmi2_export::FmiModel {
 #[macro_export]
 macro_rules! export_fmi3 {
     ($model:ty) => {
+        const _: () = assert!(
+            <$model as $crate::__FmiModel>::MODEL_EXCHANGE.is_none(),
+            "the model is also Model Exchange: export it with export_fmi3!(M, model_exchange)"
+        );
+        $crate::export_fmi3!(@functions $model, __fmi3_me_refused);
+    };
+    ($model:ty, model_exchange) => {
+        const _: () = assert!(
+            $crate::__ModelExchangeInfo::declared_by::<$model>(),
+            "export_fmi3!(M, model_exchange) needs FmiModel::MODEL_EXCHANGE = Some(ModelExchangeInfo::of::<M>())"
+        );
+        $crate::export_fmi3!(@functions $model, __fmi3_me_served);
+    };
+    (@functions $model:ty, $me_functions:ident) => {
         #[doc(hidden)]
         type __Fmi3ExportedModel = $model;
 
@@ -53,7 +71,11 @@ macro_rules! export_fmi3 {
         pub mod fmi3_exports {
             use super::__Fmi3ExportedModel as M;
             use ::std::ffi::c_char;
+            #[allow(unused_imports)]
             use $crate::export as e;
+            #[allow(unused_imports)]
+            use $crate::export_me as me;
+            #[allow(unused_imports)]
             use $crate::instance::Func3;
             use $crate::types::*;
 
@@ -69,18 +91,6 @@ macro_rules! export_fmi3 {
                 cats: *const fmi3String,
             ) -> fmi3Status {
                 unsafe { e::fmi3_set_debug_logging::<M>(c, on, n, cats) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-                _name: fmi3String,
-                _token: fmi3String,
-                _res: fmi3String,
-                _visible: fmi3Boolean,
-                _logging: fmi3Boolean,
-                env: fmi3InstanceEnvironment,
-                log: Option<fmi3LogMessageCallback>,
-            ) -> fmi3Instance {
-                e::fmi3_instantiate_other::<M>("fmi3InstantiateModelExchange", "Model Exchange", env, log)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -520,20 +530,12 @@ macro_rules! export_fmi3 {
                 unsafe { e::fmi3_unsupported::<M>(c, Func3::GetAdjointDerivative) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::EnterEventMode) }
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3EnterStepMode(c: fmi3Instance) -> fmi3Status {
                 unsafe { e::fmi3_unsupported::<M>(c, Func3::EnterStepMode) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(c: fmi3Instance) -> fmi3Status {
                 unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3EvaluateDiscreteStates")) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3EnterContinuousTimeMode")) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetIntervalDecimal(
@@ -614,79 +616,6 @@ macro_rules! export_fmi3 {
                 unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3SetShiftFraction")) }
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
-                c: fmi3Instance,
-                _a: *mut fmi3Boolean,
-                _b: *mut fmi3Boolean,
-                _nominals_changed: *mut fmi3Boolean,
-                _d: *mut fmi3Boolean,
-                _e: *mut fmi3Boolean,
-                _t: *mut fmi3Float64,
-            ) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3UpdateDiscreteStates")) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
-                c: fmi3Instance,
-                _no_prior: fmi3Boolean,
-                _enter: *mut fmi3Boolean,
-                _term: *mut fmi3Boolean,
-            ) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3CompletedIntegratorStep")) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, _t: fmi3Float64) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3SetTime")) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3SetContinuousStates(
-                c: fmi3Instance,
-                _x: *const fmi3Float64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3SetContinuousStates")) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
-                c: fmi3Instance,
-                _dx: *mut fmi3Float64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetContinuousStateDerivatives")) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetEventIndicators(
-                c: fmi3Instance,
-                _z: *mut fmi3Float64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetEventIndicators")) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetContinuousStates(
-                c: fmi3Instance,
-                _x: *mut fmi3Float64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetContinuousStates")) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
-                c: fmi3Instance,
-                _x: *mut fmi3Float64,
-                _n: usize,
-            ) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetNominalsOfContinuousStates")) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: fmi3Instance, _n: *mut usize) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetNumberOfEventIndicators")) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: fmi3Instance, _n: *mut usize) -> fmi3Status {
-                unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetNumberOfContinuousStates")) }
-            }
-            #[no_mangle]
             pub unsafe extern "C" fn fmi3ActivateModelPartition(
                 c: fmi3Instance,
                 _clock: fmi3ValueReference,
@@ -705,6 +634,7 @@ macro_rules! export_fmi3 {
             ) -> fmi3Status {
                 unsafe { e::fmi3_unsupported::<M>(c, Func3::GetOutputDerivatives) }
             }
+            $crate::$me_functions!();
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(
                 c: fmi3Instance,
@@ -718,6 +648,212 @@ macro_rules! export_fmi3 {
             ) -> fmi3Status {
                 unsafe { e::fmi3_do_step::<M>(c, t, h, no_prior, event, terminate, early, last) }
             }
+        }
+    };
+}
+
+/// The Model Exchange functions of a Co-Simulation-only FMU (`export_fmi3!(M)`): each refuses
+/// with `fmi3Error`, logged ("not supported"). Used by [`export_fmi3!`] only.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_me_refused {
+    () => {
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+            _name: fmi3String,
+            _token: fmi3String,
+            _res: fmi3String,
+            _visible: fmi3Boolean,
+            _logging: fmi3Boolean,
+            env: fmi3InstanceEnvironment,
+            log: Option<fmi3LogMessageCallback>,
+        ) -> fmi3Instance {
+            e::fmi3_instantiate_other::<M>("fmi3InstantiateModelExchange", "Model Exchange", env, log)
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::EnterEventMode) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3EnterContinuousTimeMode")) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+            c: fmi3Instance,
+            _a: *mut fmi3Boolean,
+            _b: *mut fmi3Boolean,
+            _nominals_changed: *mut fmi3Boolean,
+            _d: *mut fmi3Boolean,
+            _e: *mut fmi3Boolean,
+            _t: *mut fmi3Float64,
+        ) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3UpdateDiscreteStates")) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+            c: fmi3Instance,
+            _no_prior: fmi3Boolean,
+            _enter: *mut fmi3Boolean,
+            _term: *mut fmi3Boolean,
+        ) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3CompletedIntegratorStep")) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, _t: fmi3Float64) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3SetTime")) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3SetContinuousStates(
+            c: fmi3Instance,
+            _x: *const fmi3Float64,
+            _n: usize,
+        ) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3SetContinuousStates")) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+            c: fmi3Instance,
+            _dx: *mut fmi3Float64,
+            _n: usize,
+        ) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetContinuousStateDerivatives")) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetEventIndicators(
+            c: fmi3Instance,
+            _z: *mut fmi3Float64,
+            _n: usize,
+        ) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetEventIndicators")) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetContinuousStates(
+            c: fmi3Instance,
+            _x: *mut fmi3Float64,
+            _n: usize,
+        ) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetContinuousStates")) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+            c: fmi3Instance,
+            _x: *mut fmi3Float64,
+            _n: usize,
+        ) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetNominalsOfContinuousStates")) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: fmi3Instance, _n: *mut usize) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetNumberOfEventIndicators")) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: fmi3Instance, _n: *mut usize) -> fmi3Status {
+            unsafe { e::fmi3_unsupported::<M>(c, Func3::Unsupported("fmi3GetNumberOfContinuousStates")) }
+        }
+    };
+}
+
+/// The Model Exchange functions of `export_fmi3!(M, model_exchange)`, each a one-line call
+/// into [`export_me`]. Used by [`export_fmi3!`] only.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi3_me_served {
+    () => {
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3InstantiateModelExchange(
+            name: fmi3String,
+            token: fmi3String,
+            res: fmi3String,
+            visible: fmi3Boolean,
+            logging: fmi3Boolean,
+            env: fmi3InstanceEnvironment,
+            log: Option<fmi3LogMessageCallback>,
+        ) -> fmi3Instance {
+            unsafe { me::fmi3_instantiate_model_exchange::<M>(name, token, res, visible, logging, env, log) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3EnterEventMode(c: fmi3Instance) -> fmi3Status {
+            unsafe { me::fmi3_enter_event_mode::<M>(c) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: fmi3Instance) -> fmi3Status {
+            unsafe { me::fmi3_enter_continuous_time_mode::<M>(c) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+            c: fmi3Instance,
+            need: *mut fmi3Boolean,
+            term: *mut fmi3Boolean,
+            nominals_changed: *mut fmi3Boolean,
+            values_changed: *mut fmi3Boolean,
+            next_defined: *mut fmi3Boolean,
+            next: *mut fmi3Float64,
+        ) -> fmi3Status {
+            unsafe {
+                me::fmi3_update_discrete_states::<M>(
+                    c,
+                    need,
+                    term,
+                    nominals_changed,
+                    values_changed,
+                    next_defined,
+                    next,
+                )
+            }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+            c: fmi3Instance,
+            no_prior: fmi3Boolean,
+            enter: *mut fmi3Boolean,
+            term: *mut fmi3Boolean,
+        ) -> fmi3Status {
+            unsafe { me::fmi3_completed_integrator_step::<M>(c, no_prior, enter, term) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3SetTime(c: fmi3Instance, t: fmi3Float64) -> fmi3Status {
+            unsafe { me::fmi3_set_time::<M>(c, t) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3SetContinuousStates(
+            c: fmi3Instance,
+            x: *const fmi3Float64,
+            n: usize,
+        ) -> fmi3Status {
+            unsafe { me::fmi3_set_continuous_states::<M>(c, x, n) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+            c: fmi3Instance,
+            dx: *mut fmi3Float64,
+            n: usize,
+        ) -> fmi3Status {
+            unsafe { me::fmi3_get_continuous_state_derivatives::<M>(c, dx, n) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetEventIndicators(c: fmi3Instance, z: *mut fmi3Float64, n: usize) -> fmi3Status {
+            unsafe { me::fmi3_get_event_indicators::<M>(c, z, n) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetContinuousStates(c: fmi3Instance, x: *mut fmi3Float64, n: usize) -> fmi3Status {
+            unsafe { me::fmi3_get_continuous_states::<M>(c, x, n) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+            c: fmi3Instance,
+            x: *mut fmi3Float64,
+            n: usize,
+        ) -> fmi3Status {
+            unsafe { me::fmi3_get_nominals_of_continuous_states::<M>(c, x, n) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(c: fmi3Instance, n: *mut usize) -> fmi3Status {
+            unsafe { me::fmi3_get_number_of_event_indicators::<M>(c, n) }
+        }
+        #[no_mangle]
+        pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(c: fmi3Instance, n: *mut usize) -> fmi3Status {
+            unsafe { me::fmi3_get_number_of_continuous_states::<M>(c, n) }
         }
     };
 }

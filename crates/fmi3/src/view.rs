@@ -134,6 +134,56 @@ pub enum Backing {
     /// row the FMI 2.0 table has (`max_rows`); the array has the first `rows` of them, `rows`
     /// being the value of the dimension parameter `rows_vr`.
     Array { rows_vr: u32, columns: usize, max_rows: usize, cells: Vec<u32>, cell_names: Vec<String> },
+    /// Model Exchange: the model's `count` event indicators as one array (FMI 3.0 declares each
+    /// event indicator as a variable, FMI 2.0 only counted them); read through
+    /// `fmi2GetEventIndicators` of a Model Exchange instance, no FMI 2.0 variable behind it.
+    EventIndicators { count: usize },
+}
+
+/// The FMI 3.0 name of the event-indicator array ([`with_event_indicators`]).
+pub const EVENT_INDICATORS_NAME: &str = "event_indicators";
+
+/// Appends the event-indicator array of a Model Exchange model with `count > 0` indicators:
+/// a `Float64` local, continuous, `calculated` array `event_indicators[count]` with the
+/// value reference after the table's highest (the FMI 2.0 table has no variable for them;
+/// FMI 3.0 lists each `<EventIndicator>` by a variable's value reference, and an array
+/// stands for all its elements). Nothing for `count == 0`.
+pub fn with_event_indicators(vars: &mut Vec<Var3>, count: usize) {
+    if count == 0 {
+        return;
+    }
+    let vr = vars.iter().map(|v| v.value_reference).max().map_or(0, |m| m + 1);
+    let fmi2 = Variable::real(EVENT_INDICATORS_NAME, vr).local().initial(Initial::Calculated);
+    vars.push(Var3 {
+        name: Cow::Borrowed(EVENT_INDICATORS_NAME),
+        value_reference: vr,
+        kind: Kind3::Float64,
+        causality: Causality3::Local,
+        variability: Variability::Continuous,
+        initial: Some(Initial::Calculated),
+        start: Start3::None,
+        unit: None,
+        description: Cow::Owned(format!(
+            "the {count} event indicators of Model Exchange (fmi3GetEventIndicators; docs/model-exchange.md), \
+             readable on a Model Exchange instance"
+        )),
+        min: None,
+        max: None,
+        dependencies: None,
+        dims: vec![Dim::Fixed(count as u64)],
+        backing: Backing::EventIndicators { count },
+        fmi2,
+    });
+}
+
+/// The FMI 3.0 table of `M` as the layer and the packer use it: [`build`] over its FMI 2.0
+/// table, and for a Model Exchange model its event indicators ([`with_event_indicators`]).
+pub fn build_for<M: crate::Fmi3Model>() -> Result<Vec<Var3>, ViewError> {
+    let mut vars = build(&M::variables(), M::ARRAYS, M::STRUCTURAL)?;
+    if let Some(me) = M::MODEL_EXCHANGE {
+        with_event_indicators(&mut vars, me.event_indicators);
+    }
+    Ok(vars)
 }
 
 /// One variable of the FMI 3.0 interface.
@@ -172,7 +222,8 @@ impl Var3 {
 
     /// Whether `fmi3Set*` may write this variable in the layer state `s` (FMI 3.0 section
     /// 2.3: structural parameters in Configuration Mode only; the others as the FMI 2.0 rules
-    /// say for Instantiated, Initialization Mode and Step Mode).
+    /// say for Instantiated, Initialization Mode, Step Mode and Event Mode (inputs and tunable
+    /// parameters) and Continuous-Time Mode (continuous inputs)).
     pub fn settable_in(&self, s: crate::instance::State3) -> bool {
         use crate::instance::State3 as S;
         match (self.causality, s) {
@@ -180,7 +231,8 @@ impl Var3 {
             (Causality3::StructuralParameter, _) | (_, S::ConfigurationMode) => false,
             (_, S::Instantiated) => self.fmi2.settable_when_instantiated(),
             (_, S::InitializationMode) => self.fmi2.settable_in_initialization(),
-            (_, S::StepMode) => self.fmi2.settable_at_step(),
+            (_, S::StepMode | S::EventMode) => self.fmi2.settable_at_step(),
+            (_, S::ContinuousTimeMode) => self.fmi2.settable_in_continuous_time(),
             _ => false,
         }
     }
@@ -481,7 +533,7 @@ pub fn renames(vars3: &[Var3], vars: &[Variable]) -> Vec<(String, String)> {
                     }
                 }
             }
-            Backing::Scalar => {}
+            Backing::Scalar | Backing::EventIndicators { .. } => {}
         }
     }
     // Longest first, so that no name is rewritten inside a longer one.

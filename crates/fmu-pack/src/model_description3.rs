@@ -10,7 +10,15 @@
 //!   inputs' value references; `""` when the table declares none) and `<InitialUnknown>` for
 //!   the same variables as in FMI 2.0 (outputs with initial approx/calculated, calculated
 //!   parameters), without `dependencies` (depends on every known: conservative and legal);
-//! - `<CoSimulation>` declares no Event Mode, no intermediate update, no early return.
+//! - `<CoSimulation>` declares no Event Mode, no intermediate update, no early return;
+//! - for a model whose [`fmi2_export::FmiModel::MODEL_EXCHANGE`] is `Some` (exported with
+//!   `export_fmi3!(M, model_exchange)`): `<ModelExchange>` before it, the `derivative`
+//!   attribute (the state's value reference) on each derivative variable,
+//!   `<ContinuousStateDerivative>` for each (in table order, i.e. the state vector's order,
+//!   with the table's dependencies), the states and derivatives with initial approx or
+//!   calculated among the `<InitialUnknown>`s, and one `<EventIndicator>` for the
+//!   event-indicator array the layer adds (`fmi3_export::view::with_event_indicators`: the
+//!   FMI 2.0 table has no variable per indicator).
 
 use std::io::Cursor;
 
@@ -19,7 +27,7 @@ use quick_xml::Writer;
 
 use fmi2_export::logging::STANDARD_CATEGORIES;
 use fmi2_export::variables::{base_unit, unit_factor, Initial, Variability};
-use fmi3_export::view::{build, Causality3, Dim, Kind3, Start3, Var3};
+use fmi3_export::view::{build_for, Backing, Causality3, Dim, Kind3, Start3, Var3};
 use fmi3_export::Fmi3Model;
 
 use crate::model_description::{fmt_real, XmlError};
@@ -42,18 +50,34 @@ fn initial_str(i: Initial) -> &'static str {
     }
 }
 
-/// The FMI 3.0 variable table of `M` (the same for the XML and the layer).
+/// The FMI 3.0 variable table of `M` (the same for the XML and the layer; with the
+/// event-indicator array of a Model Exchange model).
 pub fn variables3<M: Fmi3Model>() -> Result<Vec<Var3>, XmlError> {
-    build(&M::variables(), M::ARRAYS, M::STRUCTURAL)
+    build_for::<M>()
         .map_err(|e| XmlError::Io(std::io::Error::other(format!("FMI 3.0 table of {}: {e}", M::MODEL_NAME))))
 }
 
-/// Whether the variable is an initial unknown (the FMI 2.0 rule).
-fn initial_unknown(v: &Var3) -> bool {
+/// Whether the variable is an initial unknown (FMI 3.0 section 2.4.8: outputs and, for Model
+/// Exchange, continuous-time states and their derivatives, each with initial approx or
+/// calculated; calculated parameters).
+fn initial_unknown(v: &Var3, vars: &[Var3]) -> bool {
+    let calculated = matches!(v.fmi2.effective_initial(), Some(Initial::Approx | Initial::Calculated));
+    let is_state = vars.iter().any(|w| w.fmi2.derivative == Some(v.value_reference));
     match v.causality {
-        Causality3::Output => matches!(v.fmi2.effective_initial(), Some(Initial::Approx | Initial::Calculated)),
+        Causality3::Output => calculated,
         Causality3::CalculatedParameter => true,
-        _ => false,
+        _ => calculated && (v.fmi2.derivative.is_some() || is_state),
+    }
+}
+
+/// A `dependencies` attribute (sorted value references) on `e`, when the table gives them.
+fn push_dependencies(e: &mut BytesStart, deps: &Option<Vec<u32>>) {
+    if let Some(d) = deps {
+        let mut d = d.clone();
+        d.sort_unstable();
+        d.dedup();
+        let text = d.iter().map(|r| r.to_string()).collect::<Vec<_>>().join(" ");
+        e.push_attribute(("dependencies", text.as_str()));
     }
 }
 
@@ -72,6 +96,14 @@ pub fn try_write_model_description3<M: Fmi3Model>() -> Result<String, XmlError> 
         ("generationTool", M::GENERATION_TOOL),
         ("variableNamingConvention", "structured"),
     ])))?;
+    if let Some(info) = M::MODEL_EXCHANGE {
+        w.write_event(Event::Empty(BytesStart::new("ModelExchange").with_attributes([
+            ("modelIdentifier", M::MODEL_IDENTIFIER),
+            ("needsCompletedIntegratorStep", if info.completed_integrator_step_needed { "true" } else { "false" }),
+            ("canGetAndSetFMUState", "true"),
+            ("canSerializeFMUState", "true"),
+        ])))?;
+    }
     w.write_event(Event::Empty(BytesStart::new("CoSimulation").with_attributes([
         ("modelIdentifier", M::MODEL_IDENTIFIER),
         ("canHandleVariableCommunicationStepSize", "true"),
@@ -151,6 +183,9 @@ pub fn try_write_model_description3<M: Fmi3Model>() -> Result<String, XmlError> 
         if let Some(u) = v.unit {
             e.push_attribute(("unit", u));
         }
+        if let (Some(state), Backing::Scalar) = (v.fmi2.derivative, &v.backing) {
+            e.push_attribute(("derivative", state.to_string().as_str()));
+        }
         let integer = matches!(v.kind, Kind3::Int32 | Kind3::UInt64);
         let bound = |x: f64| if integer { format!("{}", x as i64) } else { fmt_real(x) };
         if let Some(lo) = v.min {
@@ -197,18 +232,26 @@ pub fn try_write_model_description3<M: Fmi3Model>() -> Result<String, XmlError> 
     for v in vars.iter().filter(|v| v.causality == Causality3::Output) {
         let mut u = BytesStart::new("Output");
         u.push_attribute(("valueReference", v.value_reference.to_string().as_str()));
-        if let Some(d) = &v.dependencies {
-            let mut d = d.clone();
-            d.sort_unstable();
-            d.dedup();
-            let text = d.iter().map(|r| r.to_string()).collect::<Vec<_>>().join(" ");
-            u.push_attribute(("dependencies", text.as_str()));
-        }
+        push_dependencies(&mut u, &v.dependencies);
         w.write_event(Event::Empty(u))?;
     }
-    for v in vars.iter().filter(|v| initial_unknown(v)) {
+    if M::MODEL_EXCHANGE.is_some() {
+        for v in vars.iter().filter(|v| v.fmi2.derivative.is_some() && v.backing == Backing::Scalar) {
+            let mut u = BytesStart::new("ContinuousStateDerivative");
+            u.push_attribute(("valueReference", v.value_reference.to_string().as_str()));
+            push_dependencies(&mut u, &v.dependencies);
+            w.write_event(Event::Empty(u))?;
+        }
+    }
+    for v in vars.iter().filter(|v| initial_unknown(v, &vars)) {
         w.write_event(Event::Empty(
             BytesStart::new("InitialUnknown")
+                .with_attributes([("valueReference", v.value_reference.to_string().as_str())]),
+        ))?;
+    }
+    for v in vars.iter().filter(|v| matches!(v.backing, Backing::EventIndicators { .. })) {
+        w.write_event(Event::Empty(
+            BytesStart::new("EventIndicator")
                 .with_attributes([("valueReference", v.value_reference.to_string().as_str())]),
         ))?;
     }

@@ -6,4 +6,4 @@
 //! library serves (the fmi2*/fmi3* names do not clash).
 #![allow(unsafe_code)]
 fmi2_export::export_fmi2!(launcher_models::launcher_plant::LauncherPlantFmu, model_exchange);
-fmi3_export::export_fmi3!(launcher_models::launcher_plant::LauncherPlantFmu);
+fmi3_export::export_fmi3!(launcher_models::launcher_plant::LauncherPlantFmu, model_exchange);
