@@ -92,6 +92,15 @@ SIGNATURES = {
     "fmi3UpdateDiscreteStates": (c_int, [P] + [POINTER(c_bool)] * 5 + [POINTER(c_double)]),
     "fmi3SetTime": (c_int, [P, c_double]),
     "fmi3GetClock": (c_int, [P, U, c_size_t, POINTER(c_bool)]),
+    "fmi3EnterContinuousTimeMode": (c_int, [P]),
+    "fmi3CompletedIntegratorStep": (c_int, [P, c_bool, POINTER(c_bool), POINTER(c_bool)]),
+    "fmi3SetContinuousStates": (c_int, [P, POINTER(c_double), c_size_t]),
+    "fmi3GetContinuousStateDerivatives": (c_int, [P, POINTER(c_double), c_size_t]),
+    "fmi3GetEventIndicators": (c_int, [P, POINTER(c_double), c_size_t]),
+    "fmi3GetContinuousStates": (c_int, [P, POINTER(c_double), c_size_t]),
+    "fmi3GetNominalsOfContinuousStates": (c_int, [P, POINTER(c_double), c_size_t]),
+    "fmi3GetNumberOfEventIndicators": (c_int, [P, POINTER(c_size_t)]),
+    "fmi3GetNumberOfContinuousStates": (c_int, [P, POINTER(c_size_t)]),
 }
 # Every function of the FMI 3.0 headers (fmpy looks up each one; so does the standard).
 ALL_FMI3 = sorted(n for n in dir(__import__("fmpy.fmi3", fromlist=["FMU3Slave"]).FMU3Slave) if n.startswith("fmi3"))
@@ -237,6 +246,85 @@ def test_a_hostile_master_gets_errors_with_log_lines(raws3, fmu_id):
     assert r.fmi3GetFloat64(c, vrs(*[v.valueReference for v in some]), 2, out, 3) == ERROR
     assert any("nValues is 3, the 2 variables have 2 values" in m for m in r.errors()), r.messages
     r.fmi3FreeInstance(c)
+
+
+def test_a_hostile_model_exchange_master_gets_errors_with_log_lines(raws3):
+    """The plant's FMI 3.0 Model Exchange instance: wrong states, NULL arrays and results,
+    wrong nx / nEventIndicators, a non-finite state, the Co-Simulation functions; each
+    fmi3Error with a line naming the function; the event-indicator array reads as
+    fmi3GetEventIndicators on an ME instance and is refused on a CS one."""
+    r = raws3["LauncherPlant"]
+    c = r.fmi3InstantiateModelExchange(b"me", r.token, r.resources, False, False, ENV, r.logger)
+    assert c, r.messages
+    nx, nz = c_size_t(), c_size_t()
+    assert r.fmi3GetNumberOfContinuousStates(c, byref(nx)) == OK and nx.value == 37
+    assert r.fmi3GetNumberOfEventIndicators(c, byref(nz)) == OK and nz.value == 8
+    x, z, z2 = (c_double * 37)(), (c_double * 8)(), (c_double * 8)()
+    flags = [c_bool() for _ in range(5)]
+    t_next = c_double()
+
+    def to_continuous_time(c):
+        r.initialize(c)  # ME: Initialization Mode -> Event Mode
+        assert r.fmi3UpdateDiscreteStates(c, *map(byref, flags), byref(t_next)) == OK, r.messages[-3:]
+        assert r.fmi3EnterContinuousTimeMode(c) == OK, r.messages[-3:]
+
+    cases = [
+        # (set-up, call, expected text)
+        (None, lambda: r.fmi3SetTime(c, 0.1), "fmi3SetTime: illegal call sequence (state Instantiated)"),
+        (r.initialize, lambda: r.fmi3SetContinuousStates(c, x, 37), "illegal call sequence (state EventMode)"),
+        (
+            r.initialize,
+            lambda: r.fmi3CompletedIntegratorStep(c, True, byref(c_bool()), byref(c_bool())),
+            "fmi3CompletedIntegratorStep: illegal call sequence (state EventMode)",
+        ),
+        (to_continuous_time, lambda: r.fmi3UpdateDiscreteStates(c, *map(byref, flags), byref(t_next)), "illegal"),
+        (
+            r.initialize,
+            lambda: r.fmi3DoStep(
+                c, 0.0, 0.02, True, byref(c_bool()), byref(c_bool()), byref(c_bool()), byref(c_double())
+            ),
+            "fmi3DoStep: not a function of an instance made with fmi3InstantiateModelExchange",
+        ),
+        (r.initialize, lambda: r.fmi3GetContinuousStates(c, x, 5), "nx = 5 given, 37 expected"),
+        (r.initialize, lambda: r.fmi3GetEventIndicators(c, z, 7), "ni = 7 given, 8 expected"),
+        (r.initialize, lambda: r.fmi3GetContinuousStateDerivatives(c, None, 37), "is NULL with 37 elements"),
+        (
+            r.initialize,
+            lambda: r.fmi3UpdateDiscreteStates(c, None, *map(byref, flags[1:]), byref(t_next)),
+            "fmi3UpdateDiscreteStates: discreteStatesNeedUpdate is NULL",
+        ),
+        (None, lambda: r.fmi3GetNumberOfContinuousStates(c, None), "nContinuousStates is NULL"),
+        (to_continuous_time, lambda: r.fmi3SetTime(c, math.nan), "fmi3SetTime: time NaN is not finite"),
+        (to_continuous_time, lambda: r.fmi3SetContinuousStates(c, x, 36), "nx = 36 given, 37 expected"),
+    ]
+    for setup, call, text in cases:
+        if setup:
+            setup(c)
+        r.messages.clear()
+        assert call() == ERROR, text
+        assert any(text in m and m.startswith("fmi3") for m in r.errors()), (text, r.messages)
+        assert all(m[0] == ENV for m in r.messages)
+        assert r.fmi3Reset(c) == OK
+    # A non-finite state names its variable.
+    to_continuous_time(c)
+    assert r.fmi3GetContinuousStates(c, x, 37) == OK
+    x[1] = math.inf
+    r.messages.clear()
+    assert r.fmi3SetContinuousStates(c, x, 37) == ERROR
+    assert any("fmi3SetContinuousStates: x[1] = inf for the state" in m for m in r.errors()), r.messages
+    # The event-indicator array is fmi3GetEventIndicators on an ME instance.
+    assert r.fmi3Reset(c) == OK
+    to_continuous_time(c)
+    ei = r.vr("event_indicators")
+    assert r.fmi3GetEventIndicators(c, z, 8) == OK and r.fmi3GetFloat64(c, vrs(ei), 1, z2, 8) == OK
+    assert list(z) == list(z2) and any(v != 0.0 for v in z)
+    r.fmi3FreeInstance(c)
+    cs = r.instantiate()
+    r.initialize(cs)
+    r.messages.clear()
+    assert r.fmi3GetFloat64(cs, vrs(ei), 1, z2, 8) == ERROR
+    assert any("read on an instance made with fmi3InstantiateModelExchange only" in m for m in r.errors())
+    r.fmi3FreeInstance(cs)
 
 
 def test_the_plants_arrays_refuse_wrong_sizes_and_dropped_cells(raws3):
