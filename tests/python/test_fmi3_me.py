@@ -35,6 +35,8 @@ def test_the_fmi3_plant_declares_model_exchange_and_validates():
     (indicators,) = md.eventIndicators
     assert indicators.variable.name == "event_indicators" and indicators.variable.dimensions[0].start == 8
     assert by_vr[indicators.variable.valueReference].causality == "local"
+    # The one after the table's highest (docs/fmi3.md); a new variable above it would move it.
+    assert indicators.variable.valueReference == 3357
 
 
 @pytest.mark.parametrize("solver", ["CVode", "Euler"])

@@ -1,5 +1,6 @@
-//! The instance behind an `fmi3Instance`: the FMI 3.0 Co-Simulation state machine over one
-//! FMI 2.0 instance of the same model, the FMU-state snapshots and their bytes.
+//! The instance behind an `fmi3Instance`: the FMI 3.0 state machines (Co-Simulation, Model
+//! Exchange) over one FMI 2.0 instance of the same model and interface, the FMU-state
+//! snapshots and their bytes.
 //!
 //! ## Why an FMI 2.0 instance inside
 //! The layer drives the model through the FMI 2.0 layer's generic functions
@@ -18,6 +19,15 @@
 //! The FMI 2.0 instance's state follows: Instantiated and ConfigurationMode -> Instantiated,
 //! InitializationMode -> InitializationMode, StepMode -> StepComplete, StepDiscarded ->
 //! StepFailed, Terminated -> Terminated.
+//!
+//! ## Model Exchange (FMI 3.0 section 3.2)
+//! An instance made with `fmi3InstantiateModelExchange` ([`Interface3::ModelExchange`]) has
+//! an FMI 2.0 Model Exchange instance inside and the masks of [`Func3::mask_me`]:
+//! Instantiated, ConfigurationMode, InitializationMode, then (after
+//! `fmi3ExitInitializationMode`) EventMode and ContinuousTimeMode, Terminated, Error; the FMI
+//! 2.0 instance's states follow one to one. A function of the other interface is refused
+//! naming the instantiation function; a serialized FMU state records the state, and one of the
+//! other interface's states is refused.
 
 use std::ffi::CString;
 

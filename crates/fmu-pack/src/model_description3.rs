@@ -1,4 +1,5 @@
-//! Generates the FMI 3.0 `modelDescription.xml` (Co-Simulation) from a model's FMI 3.0
+//! Generates the FMI 3.0 `modelDescription.xml` (Co-Simulation, and Model Exchange where
+//! declared) from a model's FMI 3.0
 //! variable table ([`fmi3_export::view::build`] over its FMI 2.0 table and its
 //! [`Fmi3Model`] declarations), with quick-xml, and the FMI 3.0 FMU's documentation page.
 //!
@@ -284,7 +285,7 @@ pub fn documentation3<M: Fmi3Model>(summary: &str) -> String {
     let exp = M::default_experiment();
     let mut h = String::new();
     h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
-    h.push_str(&format!("<title>{} (FMI 3.0 Co-Simulation)</title>\n", esc(M::MODEL_NAME)));
+    h.push_str(&format!("<title>{} (FMI 3.0)</title>\n", esc(M::MODEL_NAME)));
     h.push_str("<style>body{font-family:sans-serif;margin:2em}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:2px 6px;text-align:left;vertical-align:top}th{background:#eee}</style>\n</head>\n<body>\n");
     h.push_str(&format!(
         "<h1>{} (FMI 3.0)</h1>\n<p>{}</p>\n<p>{}</p>\n",
@@ -293,7 +294,12 @@ pub fn documentation3<M: Fmi3Model>(summary: &str) -> String {
         esc(summary)
     ));
     h.push_str(&format!(
-        "<ul>\n<li>Standard: FMI 3.0, Co-Simulation only (no Event Mode, no clocks); platform <code>x86_64-linux</code></li>\n<li>modelIdentifier: <code>{}</code>, instantiationToken <code>{}</code></li>\n<li>Default experiment: start {} s, stop {} s, step {} s (the communication step both models were made for; the controller samples once per step)</li>\n<li>Tables are <code>Float64</code> arrays whose row count is a <code>UInt64</code> structural parameter, set in Configuration Mode (fmi3EnterConfigurationMode .. fmi3ExitConfigurationMode)</li>\n</ul>\n",
+        "<ul>\n<li>Standard: FMI 3.0, {} (no Event Mode in Co-Simulation, no clocks); platform <code>x86_64-linux</code></li>\n<li>modelIdentifier: <code>{}</code>, instantiationToken <code>{}</code></li>\n<li>Default experiment: start {} s, stop {} s, step {} s (the communication step both models were made for; the controller samples once per step)</li>\n<li>Tables are <code>Float64</code> arrays whose row count is a <code>UInt64</code> structural parameter, set in Configuration Mode (fmi3EnterConfigurationMode .. fmi3ExitConfigurationMode)</li>\n</ul>\n",
+        if M::MODEL_EXCHANGE.is_some() {
+            "Co-Simulation and Model Exchange (the event indicators as the array <code>event_indicators</code>)"
+        } else {
+            "Co-Simulation only"
+        },
         esc(M::MODEL_IDENTIFIER),
         esc(M::GUID),
         exp.start_time,
