@@ -4,6 +4,15 @@
 //! opened with [`libloading`], every `fmi2` function looked up as a typed symbol, and one
 //! Co-Simulation instance driven through those pointers only.
 //!
+//! # FMI 2.0 and FMI 3.0
+//!
+//! [`Fmu`], [`Instance`] (and the master over them) are generic over the FMI version's C
+//! API, an [`Api`]: [`Fmi2`] (the default: `Fmu::open`, `Instance::new`) and
+//! [`crate::fmi3::Fmi3`] (FMI 3.0 Co-Simulation, `binaries/x86_64-linux/`,
+//! `Fmu::<Fmi3>::load`). The version is a type, resolved once when the runner starts; every
+//! call of the stepping loop is the plain call through the version's function pointer
+//! (the FMI 2.0 loop's code is what it was before FMI 3.0 existed).
+//!
 //! # The logger
 //!
 //! `fmi2CallbackLogger` is a C variadic function (FMI 2.0, section 2.1.5); stable Rust can
@@ -55,10 +64,14 @@ pub enum FmuError {
     MissingSymbol { path: PathBuf, symbol: &'static str, source: libloading::Error },
     #[error("{}: types platform {platform:?}, version {version:?} (expected \"default\", \"2.0\")", path.display())]
     Platform { path: PathBuf, platform: String, version: String },
+    #[error("{}: {function}() returned {version:?} (expected {expected:?})", path.display())]
+    Version { path: PathBuf, function: &'static str, version: String, expected: &'static str },
+    #[error("{name} is {what}: the runner cannot {action} it")]
+    Unsupported { name: String, what: &'static str, action: &'static str },
     #[error("NUL in the {what} {text:?}")]
     Nul { what: &'static str, text: String },
-    #[error("fmi2Instantiate of {model_identifier} returned NULL{}", log_text(log))]
-    InstantiateFailed { model_identifier: String, log: Vec<LogLine> },
+    #[error("{function} of {model_identifier} returned NULL{}", log_text(log))]
+    InstantiateFailed { function: &'static str, model_identifier: String, log: Vec<LogLine> },
     #[error("{instance}: no variable {name:?}")]
     NoVariable { instance: String, name: String },
     #[error("{name} is {ty} {causality}: cannot read {text:?} as {expected}")]
@@ -97,8 +110,10 @@ pub enum ModelDescriptionError {
     BadDependency(String),
     #[error("not a Co-Simulation FMU (no CoSimulation element)")]
     NotCoSimulation,
-    #[error("fmiVersion {0:?}, this master reads FMI 2.0")]
-    FmiVersion(String),
+    #[error("fmiVersion {found:?}, this master was asked to read FMI {expected}")]
+    FmiVersion { found: String, expected: &'static str },
+    #[error("variable {variable:?}: its type {element} is not one this master reads (FMI 3.0: Float64, Int32, UInt64, Boolean, String)")]
+    UnsupportedType { variable: String, element: String },
     #[error("variable {0:?} is declared twice")]
     DuplicateVariable(String),
 }
@@ -145,6 +160,9 @@ pub enum VarType {
     Boolean,
     String,
     Enumeration,
+    /// FMI 3.0 `UInt64` (the plant's structural row counts): read from the description, never
+    /// connected, read or set by the runner.
+    UInt64,
 }
 
 impl fmt::Display for VarType {
@@ -155,6 +173,7 @@ impl fmt::Display for VarType {
             VarType::Boolean => "Boolean",
             VarType::String => "String",
             VarType::Enumeration => "Enumeration",
+            VarType::UInt64 => "UInt64",
         })
     }
 }
@@ -172,6 +191,16 @@ pub struct ScalarVariable {
     pub variability: String,
     pub start: Option<String>,
     pub unit: Option<String>,
+    /// The number of `<Dimension>`s of an FMI 3.0 array variable (0: a scalar, always in
+    /// FMI 2.0). The runner connects, reads and sets scalars only.
+    pub dimensions: usize,
+}
+
+impl ScalarVariable {
+    /// Whether the runner can connect, read and set it: a scalar of a type it calls.
+    pub fn is_scalar_value(&self) -> bool {
+        self.dimensions == 0 && self.ty != VarType::UInt64
+    }
 }
 
 /// What the master needs of `modelDescription.xml`.
@@ -192,7 +221,7 @@ pub struct ModelDescription {
     by_name: HashMap<String, usize>,
 }
 
-fn attributes(e: &quick_xml::events::BytesStart) -> Result<HashMap<String, String>, ModelDescriptionError> {
+pub(crate) fn attributes(e: &quick_xml::events::BytesStart) -> Result<HashMap<String, String>, ModelDescriptionError> {
     let mut m = HashMap::new();
     for a in e.attributes() {
         let a = a.map_err(|err| ModelDescriptionError::Attribute(err.to_string()))?;
@@ -239,6 +268,9 @@ impl ModelDescription {
             match (parent, name.as_str()) {
                 ("", "fmiModelDescription") => {
                     md.fmi_version = a.get("fmiVersion").cloned().unwrap_or_default();
+                    if md.fmi_version != "2.0" {
+                        return Err(ModelDescriptionError::FmiVersion { found: md.fmi_version, expected: "2.0" });
+                    }
                     md.model_name = a.get("modelName").cloned().unwrap_or_default();
                     md.guid = a.get("guid").cloned().ok_or(ModelDescriptionError::MissingAttribute {
                         element: "fmiModelDescription",
@@ -307,6 +339,7 @@ impl ModelDescription {
                         variability: sv.get("variability").cloned().unwrap_or_else(|| "continuous".into()),
                         start: a.get("start").cloned(),
                         unit: a.get("unit").cloned(),
+                        dimensions: 0,
                     });
                 }
                 _ => {}
@@ -318,14 +351,7 @@ impl ModelDescription {
         if md.model_identifier.is_empty() {
             return Err(ModelDescriptionError::NotCoSimulation);
         }
-        if md.fmi_version != "2.0" {
-            return Err(ModelDescriptionError::FmiVersion(md.fmi_version));
-        }
-        for (i, v) in md.variables.iter().enumerate() {
-            if md.by_name.insert(v.name.clone(), i).is_some() {
-                return Err(ModelDescriptionError::DuplicateVariable(v.name.clone()));
-            }
-        }
+        md.index_names()?;
         let has_inputs = md.with_causality(Causality::Input).next().is_some();
         let is_input = |i: &usize| md.variables.get(i.wrapping_sub(1)).is_some_and(|v| v.causality == Causality::Input);
         md.feedthrough = output_dependencies.iter().any(|d| match d {
@@ -333,6 +359,16 @@ impl ModelDescription {
             Some(list) => list.iter().any(is_input),
         });
         Ok(md)
+    }
+
+    /// Fills the name index; a name declared twice is an error.
+    pub(crate) fn index_names(&mut self) -> Result<(), ModelDescriptionError> {
+        for (i, v) in self.variables.iter().enumerate() {
+            if self.by_name.insert(v.name.clone(), i).is_some() {
+                return Err(ModelDescriptionError::DuplicateVariable(v.name.clone()));
+            }
+        }
+        Ok(())
     }
 
     /// The variable called `name`.
@@ -420,7 +456,7 @@ type FnGetStringStatus = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mu
 /// them next to the library they point into, which it closes only when dropped (and an
 /// [`Instance`] holds its `Fmu`): a pointer never outlives its library.
 #[allow(dead_code)]
-pub(crate) struct Functions {
+pub struct Functions {
     get_types_platform: FnStr,
     get_version: FnStr,
     set_debug_logging: FnSetDebugLogging,
@@ -459,7 +495,7 @@ pub(crate) struct Functions {
 
 /// Opens the shared library of an FMU (`RTLD_NOW | RTLD_LOCAL`: every symbol resolved at
 /// once, none made visible to the other FMU's library).
-fn open_library(path: &Path) -> Result<libloading::Library, FmuError> {
+pub(crate) fn open_library(path: &Path) -> Result<libloading::Library, FmuError> {
     // SAFETY: loading runs the library's initialisers; an FMU's library is trusted code
     // the master is about to call anyway.
     let lib = unsafe { libloading::os::unix::Library::open(Some(path), libc::RTLD_NOW | libc::RTLD_LOCAL) }
@@ -472,7 +508,11 @@ fn open_library(path: &Path) -> Result<libloading::Library, FmuError> {
 /// # Safety
 /// `T` must be the C type of the symbol, and the pointer must not be called after `lib`
 /// is closed ([`Functions`]).
-unsafe fn symbol<T: Copy>(lib: &libloading::Library, path: &Path, name: &'static str) -> Result<T, FmuError> {
+pub(crate) unsafe fn symbol<T: Copy>(
+    lib: &libloading::Library,
+    path: &Path,
+    name: &'static str,
+) -> Result<T, FmuError> {
     let missing =
         |e| FmuError::MissingSymbol { path: path.to_path_buf(), symbol: name.trim_end_matches('\0'), source: e };
     // SAFETY: the caller guarantees that T is the symbol's type.
@@ -523,6 +563,266 @@ impl Functions {
                 get_string_status: symbol(lib, path, "fmi2GetStringStatus\0")?,
             })
         }
+    }
+}
+
+// ---- The FMI version --------------------------------------------------------------------
+
+/// The names of the calls an [`Instance`] makes, as its errors quote them.
+#[derive(Clone, Copy, Debug)]
+pub struct CallNames {
+    pub instantiate: &'static str,
+    pub set_debug_logging: &'static str,
+    pub setup_experiment: &'static str,
+    pub enter_initialization_mode: &'static str,
+    pub exit_initialization_mode: &'static str,
+    pub terminate: &'static str,
+    pub do_step: &'static str,
+    pub get_real: &'static str,
+    pub get_integer: &'static str,
+    pub get_boolean: &'static str,
+    pub get_string: &'static str,
+    pub set_real: &'static str,
+    pub set_integer: &'static str,
+    pub set_boolean: &'static str,
+    pub set_string: &'static str,
+}
+
+/// One FMI version's Co-Simulation C API, as an [`Instance`] calls it: its model
+/// description, where its library lies, its function table and one method per call. The
+/// statuses are returned as `fmi2Status` (FMI 3.0's five statuses have the same numbers,
+/// [`Api::status_name`] names them in the version's words).
+///
+/// # Safety (of the `unsafe` methods)
+/// `fns` is the table [`Api::load`] made from a library that is still open, `comp` a live
+/// instance that [`Api::instantiate`] returned from it, and every pointer and length
+/// describes valid arrays of that length.
+pub trait Api: Sized + 'static {
+    /// The `fmiVersion` the model description must declare.
+    const FMI_VERSION: &'static str;
+    /// The directory under `binaries/` of this platform's library.
+    const PLATFORM_DIR: &'static str;
+    const NAMES: CallNames;
+    /// The function pointers, kept next to the library they point into ([`Fmu`]).
+    type Functions;
+    fn parse_model_description(xml: &str) -> Result<ModelDescription, ModelDescriptionError>;
+    /// Looks up every function the runner calls.
+    fn load(lib: &libloading::Library, path: &Path) -> Result<Self::Functions, FmuError>;
+    /// Checks the version (and platform) the library reports of itself.
+    fn check_library(fns: &Self::Functions, path: &Path) -> Result<(), FmuError>;
+    fn status_name(s: fmi2Status) -> &'static str;
+    /// The instance, NULL if the FMU refused; `env` is the instance's [`LoggerEnv`]
+    /// (`componentEnvironment` / `instanceEnvironment`) and lives as long as the instance.
+    ///
+    /// # Safety
+    /// See the trait.
+    unsafe fn instantiate(
+        fns: &Self::Functions,
+        name: &CStr,
+        token: &CStr,
+        fmu_dir: &Path,
+        env: *mut c_void,
+        logging_on: bool,
+    ) -> *mut c_void;
+    /// # Safety
+    /// See the trait; `comp` is not used afterwards.
+    unsafe fn free_instance(fns: &Self::Functions, comp: *mut c_void);
+    /// # Safety
+    /// See the trait.
+    unsafe fn set_debug_logging(fns: &Self::Functions, comp: *mut c_void, on: bool, cats: &[fmi2String]) -> fmi2Status;
+    /// FMI 2.0's `fmi2SetupExperiment`; FMI 3.0 has none (the values go with
+    /// [`Api::enter_initialization_mode`]): `None`, no call made.
+    ///
+    /// # Safety
+    /// See the trait.
+    unsafe fn setup_experiment(
+        fns: &Self::Functions,
+        comp: *mut c_void,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Option<fmi2Status>;
+    /// # Safety
+    /// See the trait.
+    unsafe fn enter_initialization_mode(
+        fns: &Self::Functions,
+        comp: *mut c_void,
+        start: f64,
+        stop: Option<f64>,
+    ) -> fmi2Status;
+    /// # Safety
+    /// See the trait.
+    unsafe fn exit_initialization_mode(fns: &Self::Functions, comp: *mut c_void) -> fmi2Status;
+    /// # Safety
+    /// See the trait.
+    unsafe fn terminate(fns: &Self::Functions, comp: *mut c_void) -> fmi2Status;
+    /// One communication step from `t` of `h` (no FMU state is set back before `t`).
+    ///
+    /// # Safety
+    /// See the trait.
+    unsafe fn do_step(fns: &Self::Functions, comp: *mut c_void, t: f64, h: f64) -> fmi2Status;
+    /// # Safety
+    /// See the trait.
+    unsafe fn get_real(fns: &Self::Functions, comp: *mut c_void, vrs: &[u32], out: &mut [f64]) -> fmi2Status;
+    /// # Safety
+    /// See the trait.
+    unsafe fn get_integer(fns: &Self::Functions, comp: *mut c_void, vrs: &[u32], out: &mut [i32]) -> fmi2Status;
+    /// # Safety
+    /// See the trait.
+    unsafe fn get_boolean(fns: &Self::Functions, comp: *mut c_void, vrs: &[u32], out: &mut [fmi2Boolean])
+        -> fmi2Status;
+    /// # Safety
+    /// See the trait; the strings are valid until the next call on the instance.
+    unsafe fn get_string(fns: &Self::Functions, comp: *mut c_void, vrs: &[u32], out: &mut [fmi2String]) -> fmi2Status;
+    /// # Safety
+    /// See the trait.
+    unsafe fn set_real(fns: &Self::Functions, comp: *mut c_void, vrs: &[u32], v: &[f64]) -> fmi2Status;
+    /// # Safety
+    /// See the trait.
+    unsafe fn set_integer(fns: &Self::Functions, comp: *mut c_void, vrs: &[u32], v: &[i32]) -> fmi2Status;
+    /// # Safety
+    /// See the trait.
+    unsafe fn set_boolean(fns: &Self::Functions, comp: *mut c_void, vrs: &[u32], v: &[fmi2Boolean]) -> fmi2Status;
+    /// # Safety
+    /// See the trait; the strings are NUL-terminated.
+    unsafe fn set_string(fns: &Self::Functions, comp: *mut c_void, vrs: &[u32], v: &[fmi2String]) -> fmi2Status;
+}
+
+/// FMI 2.0 Co-Simulation (`binaries/linux64/`, every `fmi2` function looked up).
+#[derive(Clone, Copy, Debug)]
+pub struct Fmi2;
+
+impl Api for Fmi2 {
+    const FMI_VERSION: &'static str = "2.0";
+    const PLATFORM_DIR: &'static str = "linux64";
+    const NAMES: CallNames = CallNames {
+        instantiate: "fmi2Instantiate",
+        set_debug_logging: "fmi2SetDebugLogging",
+        setup_experiment: "fmi2SetupExperiment",
+        enter_initialization_mode: "fmi2EnterInitializationMode",
+        exit_initialization_mode: "fmi2ExitInitializationMode",
+        terminate: "fmi2Terminate",
+        do_step: "fmi2DoStep",
+        get_real: "fmi2GetReal",
+        get_integer: "fmi2GetInteger",
+        get_boolean: "fmi2GetBoolean",
+        get_string: "fmi2GetString",
+        set_real: "fmi2SetReal",
+        set_integer: "fmi2SetInteger",
+        set_boolean: "fmi2SetBoolean",
+        set_string: "fmi2SetString",
+    };
+    type Functions = Functions;
+
+    fn parse_model_description(xml: &str) -> Result<ModelDescription, ModelDescriptionError> {
+        ModelDescription::parse(xml)
+    }
+    fn load(lib: &libloading::Library, path: &Path) -> Result<Functions, FmuError> {
+        Functions::load(lib, path)
+    }
+    fn check_library(fns: &Functions, path: &Path) -> Result<(), FmuError> {
+        // SAFETY: both return static NUL-terminated strings.
+        let (platform, version) =
+            unsafe { (c_str_or((fns.get_types_platform)(), ""), c_str_or((fns.get_version)(), "")) };
+        if platform != "default" || version != "2.0" {
+            return Err(FmuError::Platform { path: path.to_path_buf(), platform, version });
+        }
+        Ok(())
+    }
+    fn status_name(s: fmi2Status) -> &'static str {
+        status_name(s)
+    }
+    unsafe fn instantiate(
+        fns: &Functions,
+        name: &CStr,
+        token: &CStr,
+        fmu_dir: &Path,
+        env: *mut c_void,
+        logging_on: bool,
+    ) -> *mut c_void {
+        let callbacks = fmi2CallbackFunctions {
+            logger: Some(LOGGER),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: env,
+        };
+        let uri = resource_uri(fmu_dir).map(|u| CString::new(u).expect("encoded URI has no NUL"));
+        let uri_ptr = uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr());
+        // SAFETY: valid strings and callbacks; the FMU copies what it keeps (the layer
+        // copies the callback struct; the LoggerEnv box lives as long as the instance).
+        unsafe {
+            (fns.instantiate)(
+                name.as_ptr(),
+                fmi2CoSimulation,
+                token.as_ptr(),
+                uri_ptr,
+                &callbacks,
+                fmi2False,
+                if logging_on { fmi2True } else { fmi2False },
+            )
+        }
+    }
+    #[inline(always)]
+    unsafe fn free_instance(fns: &Functions, comp: *mut c_void) {
+        unsafe { (fns.free_instance)(comp) }
+    }
+    unsafe fn set_debug_logging(fns: &Functions, comp: *mut c_void, on: bool, cats: &[fmi2String]) -> fmi2Status {
+        unsafe { (fns.set_debug_logging)(comp, on as fmi2Boolean, cats.len(), cats.as_ptr()) }
+    }
+    unsafe fn setup_experiment(
+        fns: &Functions,
+        comp: *mut c_void,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Option<fmi2Status> {
+        Some(unsafe {
+            (fns.setup_experiment)(comp, fmi2False, 0.0, start, stop.is_some() as fmi2Boolean, stop.unwrap_or(0.0))
+        })
+    }
+    unsafe fn enter_initialization_mode(fns: &Functions, comp: *mut c_void, _: f64, _: Option<f64>) -> fmi2Status {
+        unsafe { (fns.enter_initialization_mode)(comp) }
+    }
+    unsafe fn exit_initialization_mode(fns: &Functions, comp: *mut c_void) -> fmi2Status {
+        unsafe { (fns.exit_initialization_mode)(comp) }
+    }
+    unsafe fn terminate(fns: &Functions, comp: *mut c_void) -> fmi2Status {
+        unsafe { (fns.terminate)(comp) }
+    }
+    #[inline(always)]
+    unsafe fn do_step(fns: &Functions, comp: *mut c_void, t: f64, h: f64) -> fmi2Status {
+        unsafe { (fns.do_step)(comp, t, h, fmi2True) }
+    }
+    #[inline(always)]
+    unsafe fn get_real(fns: &Functions, comp: *mut c_void, vrs: &[u32], out: &mut [f64]) -> fmi2Status {
+        unsafe { (fns.get_real)(comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
+    }
+    #[inline(always)]
+    unsafe fn get_integer(fns: &Functions, comp: *mut c_void, vrs: &[u32], out: &mut [i32]) -> fmi2Status {
+        unsafe { (fns.get_integer)(comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
+    }
+    #[inline(always)]
+    unsafe fn get_boolean(fns: &Functions, comp: *mut c_void, vrs: &[u32], out: &mut [fmi2Boolean]) -> fmi2Status {
+        unsafe { (fns.get_boolean)(comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
+    }
+    #[inline(always)]
+    unsafe fn get_string(fns: &Functions, comp: *mut c_void, vrs: &[u32], out: &mut [fmi2String]) -> fmi2Status {
+        unsafe { (fns.get_string)(comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
+    }
+    #[inline(always)]
+    unsafe fn set_real(fns: &Functions, comp: *mut c_void, vrs: &[u32], v: &[f64]) -> fmi2Status {
+        unsafe { (fns.set_real)(comp, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
+    }
+    #[inline(always)]
+    unsafe fn set_integer(fns: &Functions, comp: *mut c_void, vrs: &[u32], v: &[i32]) -> fmi2Status {
+        unsafe { (fns.set_integer)(comp, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
+    }
+    #[inline(always)]
+    unsafe fn set_boolean(fns: &Functions, comp: *mut c_void, vrs: &[u32], v: &[fmi2Boolean]) -> fmi2Status {
+        unsafe { (fns.set_boolean)(comp, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
+    }
+    #[inline(always)]
+    unsafe fn set_string(fns: &Functions, comp: *mut c_void, vrs: &[u32], v: &[fmi2String]) -> fmi2Status {
+        unsafe { (fns.set_string)(comp, vrs.as_ptr(), vrs.len(), v.as_ptr()) }
     }
 }
 
@@ -591,10 +891,10 @@ impl LogBuffer {
     pub fn take(&self) -> Vec<LogLine> {
         self.lines.lock().map(|mut l| l.drain(..).collect()).unwrap_or_default()
     }
-    fn push(&self, line: LogLine) {
+    pub(crate) fn push(&self, line: LogLine) {
         // Warnings are printed whatever `echo` says: the call that logged one succeeds
         // ([`call_succeeded`]), so no error report would show it.
-        if self.echo || line.status == "fmi2Warning" {
+        if self.echo || matches!(line.status, "fmi2Warning" | "fmi3Warning") {
             // Not eprintln!: this runs inside the C logger, where a panic (a closed stderr)
             // would abort the process.
             let _ = writeln!(std::io::stderr(), "{line}");
@@ -608,7 +908,7 @@ impl LogBuffer {
     }
 }
 
-fn c_str_or(p: *const c_char, default: &str) -> String {
+pub(crate) fn c_str_or(p: *const c_char, default: &str) -> String {
     if p.is_null() {
         default.to_string()
     } else {
@@ -630,9 +930,11 @@ type ForwardFn = unsafe extern "C" fn(
 /// `struct mission_runner_logger_env`, whose layout the first field matches) calls
 /// `forward(env, instance, status, category, formatted message)`.
 #[repr(C)]
-struct LoggerEnv {
+pub(crate) struct LoggerEnv {
     forward: ForwardFn,
-    buffer: LogBuffer,
+    pub(crate) buffer: LogBuffer,
+    /// The instance's name (FMI 3.0's log callback does not pass it).
+    pub(crate) instance: String,
 }
 
 extern "C" {
@@ -674,11 +976,15 @@ unsafe extern "C" fn forward_log_message(
 }
 
 impl LoggerEnv {
-    fn new(echo: bool) -> Box<LoggerEnv> {
-        Box::new(LoggerEnv { forward: forward_log_message, buffer: LogBuffer { echo, ..Default::default() } })
+    pub(crate) fn new(echo: bool, instance: &str) -> Box<LoggerEnv> {
+        Box::new(LoggerEnv {
+            forward: forward_log_message,
+            buffer: LogBuffer { echo, ..Default::default() },
+            instance: instance.to_string(),
+        })
     }
     /// The pointer registered as `componentEnvironment` (valid while the box lives).
-    fn as_env(&self) -> fmi2ComponentEnvironment {
+    pub(crate) fn as_env(&self) -> fmi2ComponentEnvironment {
         self as *const LoggerEnv as *mut c_void
     }
 }
@@ -689,11 +995,11 @@ const LOGGER: fmi2CallbackLogger = mission_runner_fmi2_logger;
 
 /// An FMU opened from a `.fmu` archive or an extracted directory: model description,
 /// library and functions. Holds the temporary directory (if any) until dropped.
-pub struct Fmu {
+pub struct Fmu<A: Api = Fmi2> {
     pub md: ModelDescription,
     pub dir: PathBuf,
     /// Pointers into `lib`, which is closed only when the `Fmu` is dropped.
-    fns: Functions,
+    fns: A::Functions,
     // Field order: the library is closed before the temporary directory is removed.
     _lib: libloading::Library,
     _tmp: Option<TempDir>,
@@ -711,11 +1017,25 @@ fn percent_encode_path(p: &Path) -> String {
     s
 }
 
-impl Fmu {
-    /// Opens `path`: a `.fmu` file (extracted into a temporary directory) or a directory
-    /// with the extracted layout (`modelDescription.xml`, `binaries/linux64/<Id>.so`,
-    /// `resources/`).
+/// The `fmuResourceLocation` URI of `dir/resources` (`None` without one).
+fn resource_uri(dir: &Path) -> Option<String> {
+    let abs = std::fs::canonicalize(dir.join("resources")).ok()?;
+    Some(percent_encode_path(&abs))
+}
+
+impl Fmu<Fmi2> {
+    /// Opens the FMI 2.0 FMU `path`: a `.fmu` file (extracted into a temporary directory)
+    /// or a directory with the extracted layout (`modelDescription.xml`,
+    /// `binaries/linux64/<Id>.so`, `resources/`).
     pub fn open(path: &Path) -> Result<Fmu, FmuError> {
+        Fmu::load(path)
+    }
+}
+
+impl<A: Api> Fmu<A> {
+    /// Opens `path` as an FMU of the FMI version `A`: a `.fmu` file or an extracted
+    /// directory, the library under `binaries/<A::PLATFORM_DIR>/`.
+    pub fn load(path: &Path) -> Result<Fmu<A>, FmuError> {
         let (dir, tmp) = if path.is_dir() {
             (path.to_path_buf(), None)
         } else {
@@ -729,25 +1049,18 @@ impl Fmu {
         };
         let md_path = dir.join("modelDescription.xml");
         let xml = std::fs::read_to_string(&md_path).map_err(|e| FmuError::Io { path: md_path.clone(), source: e })?;
-        let md = ModelDescription::parse(&xml)
+        let md = A::parse_model_description(&xml)
             .map_err(|e| FmuError::ModelDescription { path: md_path.clone(), source: e })?;
-        let so = dir.join("binaries").join("linux64").join(format!("{}.so", md.model_identifier));
+        let so = dir.join("binaries").join(A::PLATFORM_DIR).join(format!("{}.so", md.model_identifier));
         let lib = open_library(&so)?;
-        let fns = Functions::load(&lib, &so)?;
-        // SAFETY: both return static NUL-terminated strings.
-        let (platform, version) =
-            unsafe { (c_str_or((fns.get_types_platform)(), ""), c_str_or((fns.get_version)(), "")) };
-        if platform != "default" || version != "2.0" {
-            return Err(FmuError::Platform { path: so, platform, version });
-        }
+        let fns = A::load(&lib, &so)?;
+        A::check_library(&fns, &so)?;
         Ok(Fmu { md, dir, fns, _lib: lib, _tmp: tmp })
     }
 
     /// The `fmuResourceLocation` URI of the FMU's `resources/` directory.
     pub fn resource_uri(&self) -> Option<String> {
-        let r = self.dir.join("resources");
-        let abs = std::fs::canonicalize(&r).ok()?;
-        Some(percent_encode_path(&abs))
+        resource_uri(&self.dir)
     }
 }
 
@@ -757,13 +1070,16 @@ impl Fmu {
 #[derive(Clone, Debug)]
 pub struct CallError {
     pub call: String,
+    /// The status (an FMI 3.0 status as the `fmi2Status` of the same number).
     pub status: fmi2Status,
+    /// The status's name in the FMI version of the call (`fmi3Error`).
+    pub status_name: &'static str,
     pub log: Vec<LogLine>,
 }
 
 impl fmt::Display for CallError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} returned {}", self.call, status_name(self.status))?;
+        write!(f, "{} returned {}", self.call, self.status_name)?;
         for l in &self.log {
             write!(f, "\n    {l}")?;
         }
@@ -783,51 +1099,42 @@ pub enum Value {
 }
 
 /// One Co-Simulation instance of an [`Fmu`].
-pub struct Instance {
-    pub fmu: Fmu,
+pub struct Instance<A: Api = Fmi2> {
+    pub fmu: Fmu<A>,
     pub name: String,
-    comp: fmi2Component,
+    comp: *mut c_void,
     /// The component environment of `comp` (its logger's buffer); boxed, so that the
     /// pointer the FMU keeps stays valid while the instance lives.
     log: Box<LoggerEnv>,
+    /// The start and stop time of [`Instance::setup_experiment`], which FMI 3.0 passes to
+    /// its `fmi3EnterInitializationMode`.
+    experiment: std::cell::Cell<(f64, Option<f64>)>,
 }
 
-impl Instance {
+impl Instance<Fmi2> {
     /// `fmi2Instantiate` (Co-Simulation, not visible) with the real logger.
     pub fn new(fmu: Fmu, name: &str, logging_on: bool, echo_log: bool) -> Result<Instance, FmuError> {
-        let log = LoggerEnv::new(echo_log);
-        let callbacks = fmi2CallbackFunctions {
-            logger: Some(LOGGER),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: log.as_env(),
-        };
+        Instance::instantiate(fmu, name, logging_on, echo_log)
+    }
+}
+
+impl<A: Api> Instance<A> {
+    /// The version's Co-Simulation instantiation (not visible) with the real logger.
+    pub fn instantiate(fmu: Fmu<A>, name: &str, logging_on: bool, echo_log: bool) -> Result<Instance<A>, FmuError> {
+        let log = LoggerEnv::new(echo_log, name);
         let nul = |what, text: &str| FmuError::Nul { what, text: text.to_string() };
         let n = CString::new(name).map_err(|_| nul("instance name", name))?;
         let guid = CString::new(fmu.md.guid.as_str()).map_err(|_| nul("GUID", &fmu.md.guid))?;
-        let uri = fmu.resource_uri().map(|u| CString::new(u).expect("encoded URI has no NUL"));
-        let uri_ptr = uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr());
-        // SAFETY: valid strings and callbacks; the FMU copies what it keeps (the layer
-        // copies the callback struct; the LoggerEnv box lives as long as the instance).
-        let comp = unsafe {
-            (fmu.fns.instantiate)(
-                n.as_ptr(),
-                fmi2CoSimulation,
-                guid.as_ptr(),
-                uri_ptr,
-                &callbacks,
-                fmi2False,
-                if logging_on { fmi2True } else { fmi2False },
-            )
-        };
+        // SAFETY: valid strings; the LoggerEnv box lives as long as the instance.
+        let comp = unsafe { A::instantiate(&fmu.fns, &n, &guid, &fmu.dir, log.as_env(), logging_on) };
         if comp.is_null() {
             return Err(FmuError::InstantiateFailed {
+                function: A::NAMES.instantiate,
                 model_identifier: fmu.md.model_identifier.clone(),
                 log: log.buffer.take(),
             });
         }
-        Ok(Instance { fmu, name: name.to_string(), comp, log })
+        Ok(Instance { fmu, name: name.to_string(), comp, log, experiment: std::cell::Cell::new((0.0, None)) })
     }
 
     pub fn md(&self) -> &ModelDescription {
@@ -854,88 +1161,90 @@ impl Instance {
     fn call_error(&self, call: impl FnOnce() -> String, status: fmi2Status) -> Box<CallError> {
         // Boxed: a `Result<(), Box<CallError>>` is one register, which the calls of every
         // step return and test.
-        Box::new(CallError { call: format!("{}: {}", self.name, call()), status, log: self.log.buffer.take() })
+        Box::new(CallError {
+            call: format!("{}: {}", self.name, call()),
+            status,
+            status_name: A::status_name(status),
+            log: self.log.buffer.take(),
+        })
     }
 
-    /// `fmi2SetDebugLogging(on, categories)`.
+    /// `fmi2SetDebugLogging(on, categories)` (`fmi3SetDebugLogging`).
     pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Result<(), Box<CallError>> {
         let c: Vec<CString> = categories.iter().map(|s| CString::new(*s).expect("category without NUL")).collect();
         let p: Vec<fmi2String> = c.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: a live instance and an array of valid strings.
-        let s = unsafe { (self.fmu.fns.set_debug_logging)(self.comp, on as fmi2Boolean, p.len(), p.as_ptr()) };
-        self.check(|| "fmi2SetDebugLogging".into(), s).map(|_| ())
+        let s = unsafe { A::set_debug_logging(&self.fmu.fns, self.comp, on, &p) };
+        self.check(|| A::NAMES.set_debug_logging.into(), s).map(|_| ())
     }
 
+    /// `fmi2SetupExperiment(start, stop)`; with FMI 3.0 the times are kept for
+    /// [`Instance::enter_initialization_mode`] (no call).
     pub fn setup_experiment(&self, start: f64, stop: Option<f64>) -> Result<(), Box<CallError>> {
+        self.experiment.set((start, stop));
         // SAFETY: a live instance.
-        let s = unsafe {
-            (self.fmu.fns.setup_experiment)(
-                self.comp,
-                fmi2False,
-                0.0,
-                start,
-                stop.is_some() as fmi2Boolean,
-                stop.unwrap_or(0.0),
-            )
-        };
-        self.check(|| "fmi2SetupExperiment".into(), s).map(|_| ())
+        match unsafe { A::setup_experiment(&self.fmu.fns, self.comp, start, stop) } {
+            Some(s) => self.check(|| A::NAMES.setup_experiment.into(), s).map(|_| ()),
+            None => Ok(()),
+        }
     }
 
     pub fn enter_initialization_mode(&self) -> Result<(), Box<CallError>> {
+        let (start, stop) = self.experiment.get();
         // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.fns.enter_initialization_mode)(self.comp) };
-        self.check(|| "fmi2EnterInitializationMode".into(), s).map(|_| ())
+        let s = unsafe { A::enter_initialization_mode(&self.fmu.fns, self.comp, start, stop) };
+        self.check(|| A::NAMES.enter_initialization_mode.into(), s).map(|_| ())
     }
 
     pub fn exit_initialization_mode(&self) -> Result<(), Box<CallError>> {
         // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.fns.exit_initialization_mode)(self.comp) };
-        self.check(|| "fmi2ExitInitializationMode".into(), s).map(|_| ())
+        let s = unsafe { A::exit_initialization_mode(&self.fmu.fns, self.comp) };
+        self.check(|| A::NAMES.exit_initialization_mode.into(), s).map(|_| ())
     }
 
     pub fn terminate(&self) -> Result<(), Box<CallError>> {
         // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.fns.terminate)(self.comp) };
-        self.check(|| "fmi2Terminate".into(), s).map(|_| ())
+        let s = unsafe { A::terminate(&self.fmu.fns, self.comp) };
+        self.check(|| A::NAMES.terminate.into(), s).map(|_| ())
     }
 
-    /// `fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = true)`.
+    /// `fmi2DoStep(t, h, noSetFMUStatePriorToCurrentPoint = true)` (`fmi3DoStep`).
     #[inline]
     pub fn do_step(&self, t: f64, h: f64) -> Result<(), Box<CallError>> {
         // SAFETY: a live instance.
-        let s = unsafe { (self.fmu.fns.do_step)(self.comp, t, h, fmi2True) };
-        self.check(|| format!("fmi2DoStep(t = {t}, h = {h})"), s).map(|_| ())
+        let s = unsafe { A::do_step(&self.fmu.fns, self.comp, t, h) };
+        self.check(|| format!("{}(t = {t}, h = {h})", A::NAMES.do_step), s).map(|_| ())
     }
 
     #[inline]
     pub fn get_real(&self, vrs: &[fmi2ValueReference], out: &mut [f64]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of the given length.
-        let s = unsafe { (self.fmu.fns.get_real)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check(|| "fmi2GetReal".into(), s).map(|_| ())
+        let s = unsafe { A::get_real(&self.fmu.fns, self.comp, vrs, out) };
+        self.check(|| A::NAMES.get_real.into(), s).map(|_| ())
     }
 
     #[inline]
     pub fn get_integer(&self, vrs: &[fmi2ValueReference], out: &mut [i32]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of the given length.
-        let s = unsafe { (self.fmu.fns.get_integer)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check(|| "fmi2GetInteger".into(), s).map(|_| ())
+        let s = unsafe { A::get_integer(&self.fmu.fns, self.comp, vrs, out) };
+        self.check(|| A::NAMES.get_integer.into(), s).map(|_| ())
     }
 
     #[inline]
     pub fn get_boolean(&self, vrs: &[fmi2ValueReference], out: &mut [fmi2Boolean]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), out.len());
         // SAFETY: arrays of the given length.
-        let s = unsafe { (self.fmu.fns.get_boolean)(self.comp, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
-        self.check(|| "fmi2GetBoolean".into(), s).map(|_| ())
+        let s = unsafe { A::get_boolean(&self.fmu.fns, self.comp, vrs, out) };
+        self.check(|| A::NAMES.get_boolean.into(), s).map(|_| ())
     }
 
     pub fn get_string(&self, vrs: &[fmi2ValueReference]) -> Result<Vec<String>, Box<CallError>> {
         let mut p: Vec<fmi2String> = vec![std::ptr::null(); vrs.len()];
         // SAFETY: arrays of the given length; the strings are copied right away.
-        let s = unsafe { (self.fmu.fns.get_string)(self.comp, vrs.as_ptr(), vrs.len(), p.as_mut_ptr()) };
-        self.check(|| "fmi2GetString".into(), s)?;
+        let s = unsafe { A::get_string(&self.fmu.fns, self.comp, vrs, &mut p) };
+        self.check(|| A::NAMES.get_string.into(), s)?;
         Ok(p.iter().map(|&q| c_str_or(q, "")).collect())
     }
 
@@ -943,27 +1252,27 @@ impl Instance {
     pub fn set_real(&self, vrs: &[fmi2ValueReference], v: &[f64]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), v.len());
         // SAFETY: arrays of the given length.
-        let s = unsafe { (self.fmu.fns.set_real)(self.comp, vrs.as_ptr(), vrs.len(), v.as_ptr()) };
-        self.check(|| "fmi2SetReal".into(), s).map(|_| ())
+        let s = unsafe { A::set_real(&self.fmu.fns, self.comp, vrs, v) };
+        self.check(|| A::NAMES.set_real.into(), s).map(|_| ())
     }
 
     #[inline]
     pub fn set_integer(&self, vrs: &[fmi2ValueReference], v: &[i32]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), v.len());
         // SAFETY: arrays of the given length.
-        let s = unsafe { (self.fmu.fns.set_integer)(self.comp, vrs.as_ptr(), vrs.len(), v.as_ptr()) };
-        self.check(|| "fmi2SetInteger".into(), s).map(|_| ())
+        let s = unsafe { A::set_integer(&self.fmu.fns, self.comp, vrs, v) };
+        self.check(|| A::NAMES.set_integer.into(), s).map(|_| ())
     }
 
     #[inline]
     pub fn set_boolean(&self, vrs: &[fmi2ValueReference], v: &[fmi2Boolean]) -> Result<(), Box<CallError>> {
         assert_eq!(vrs.len(), v.len());
         // SAFETY: arrays of the given length.
-        let s = unsafe { (self.fmu.fns.set_boolean)(self.comp, vrs.as_ptr(), vrs.len(), v.as_ptr()) };
-        self.check(|| "fmi2SetBoolean".into(), s).map(|_| ())
+        let s = unsafe { A::set_boolean(&self.fmu.fns, self.comp, vrs, v) };
+        self.check(|| A::NAMES.set_boolean.into(), s).map(|_| ())
     }
 
-    /// `fmi2SetString`.
+    /// `fmi2SetString` (`fmi3SetString`).
     ///
     /// # Panics
     /// If a value contains a NUL character, which a C string cannot hold: the master passes
@@ -974,21 +1283,33 @@ impl Instance {
         let c: Vec<CString> = v.iter().map(|s| CString::new(*s).expect("a String value without NUL")).collect();
         let p: Vec<fmi2String> = c.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: arrays of the given length of valid strings.
-        let s = unsafe { (self.fmu.fns.set_string)(self.comp, vrs.as_ptr(), vrs.len(), p.as_ptr()) };
-        self.check(|| "fmi2SetString".into(), s).map(|_| ())
+        let s = unsafe { A::set_string(&self.fmu.fns, self.comp, vrs, &p) };
+        self.check(|| A::NAMES.set_string.into(), s).map(|_| ())
     }
 
-    /// The variable called `name`.
-    fn variable(&self, name: &str) -> Result<ScalarVariable, FmuError> {
-        self.md()
+    /// The variable called `name`, if the runner can read and set it.
+    fn variable(&self, name: &str, action: &'static str) -> Result<ScalarVariable, FmuError> {
+        let v = self
+            .md()
             .variable(name)
             .cloned()
-            .ok_or_else(|| FmuError::NoVariable { instance: self.name.clone(), name: name.to_string() })
+            .ok_or_else(|| FmuError::NoVariable { instance: self.name.clone(), name: name.to_string() })?;
+        if v.dimensions > 0 {
+            return Err(FmuError::Unsupported { name: name.to_string(), what: "an array", action });
+        }
+        if v.ty == VarType::UInt64 {
+            return Err(FmuError::Unsupported {
+                name: name.to_string(),
+                what: "a UInt64 (a structural parameter of Configuration Mode)",
+                action,
+            });
+        }
+        Ok(v)
     }
 
-    /// Reads one variable by name.
+    /// Reads one scalar variable by name.
     pub fn get(&self, name: &str) -> Result<Value, FmuError> {
-        let v = self.variable(name)?;
+        let v = self.variable(name, "read")?;
         let r = [v.value_reference];
         Ok(match v.ty {
             VarType::Real => {
@@ -1007,12 +1328,16 @@ impl Instance {
                 Value::Boolean(x[0] != 0)
             }
             VarType::String => Value::String(self.get_string(&r)?.remove(0)),
+            // Refused by Instance::variable already.
+            VarType::UInt64 => {
+                return Err(FmuError::Unsupported { name: name.into(), what: "a UInt64", action: "read" })
+            }
         })
     }
 
-    /// Sets one variable by name from its text (parsed by the variable's type).
+    /// Sets one scalar variable by name from its text (parsed by the variable's type).
     pub fn set_from_text(&self, name: &str, text: &str) -> Result<(), FmuError> {
-        let v = self.variable(name)?;
+        let v = self.variable(name, "set")?;
         let r = [v.value_reference];
         let bad = |expected| FmuError::BadValue {
             name: name.to_string(),
@@ -1042,15 +1367,17 @@ impl Instance {
                 Err(FmuError::Nul { what: "String value", text: text.to_string() })
             }
             VarType::String => Ok(self.set_string(&r, &[text])?),
+            // Refused by Instance::variable already.
+            VarType::UInt64 => Err(FmuError::Unsupported { name: name.into(), what: "a UInt64", action: "set" }),
         }
     }
 }
 
-impl Drop for Instance {
+impl<A: Api> Drop for Instance<A> {
     fn drop(&mut self) {
         // SAFETY: the component is live and freed exactly once; the library (in self.fmu)
         // is closed only after this (fields drop after the body).
-        unsafe { (self.fmu.fns.free_instance)(self.comp) };
+        unsafe { A::free_instance(&self.fmu.fns, self.comp) };
     }
 }
 
@@ -1071,7 +1398,7 @@ mod tests {
     /// `fmi2CallbackLogger` pointer type, with a format and its arguments.
     #[test]
     fn the_logger_shim_formats_the_message_with_its_arguments() {
-        let env = LoggerEnv::new(false);
+        let env = LoggerEnv::new(false, "test");
         let logger: fmi2CallbackLogger = LOGGER;
         // SAFETY: a live LoggerEnv, NUL-terminated strings, and arguments of the types the
         // conversions read (%s a string, %d an int, %g a double, %u an unsigned int).
@@ -1119,7 +1446,7 @@ mod tests {
 
     #[test]
     fn a_long_message_is_formatted_whole_and_null_arguments_do_not_crash() {
-        let env = LoggerEnv::new(false);
+        let env = LoggerEnv::new(false, "test");
         let long = CString::new("x".repeat(5000)).unwrap();
         // SAFETY: as above; a NULL environment and a NULL message are what a faulty FMU
         // may send, and the shim must ignore the one and log an empty text for the other.
@@ -1185,9 +1512,8 @@ mod tests {
             err(&doc(r#"<ScalarVariable name="x" valueReference="1"/>"#)).to_string(),
             r#"ScalarVariable Some("x") has no type element"#
         );
-        assert_eq!(
-            err(&doc("").replace(r#"fmiVersion="2.0""#, r#"fmiVersion="3.0""#)),
-            ModelDescriptionError::FmiVersion("3.0".into())
-        );
+        let e = err(&doc("").replace(r#"fmiVersion="2.0""#, r#"fmiVersion="3.0""#));
+        assert_eq!(e, ModelDescriptionError::FmiVersion { found: "3.0".into(), expected: "2.0" });
+        assert_eq!(e.to_string(), r#"fmiVersion "3.0", this master was asked to read FMI 2.0"#);
     }
 }

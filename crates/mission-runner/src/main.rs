@@ -1,37 +1,44 @@
 //! `mission-runner`: flies the reference mission by coupling dist/LauncherPlant.fmu and
-//! dist/AttitudeController.fmu through their FMI 2.0 C API, and writes out/mission.csv
-//! and out/summary.json.
+//! dist/AttitudeController.fmu through their FMI 2.0 C API (with `--fmi 3`
+//! dist/fmi3/LauncherPlant.fmu and dist/fmi3/AttitudeController.fmu through their FMI 3.0
+//! one), and writes out/mission.csv and out/summary.json.
 //!
 //! Exit status: 0 flown; 1 flown but a DoStep (or a Terminate) failed (the record up to the
 //! failure is written, and a `FAILURE:` line says which call); 2 a usage error or nothing
 //! flown (the error on stderr as `mission-runner: ...`).
 
 use std::io::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{anyhow, Context as _};
 use clap::{ArgGroup, Parser, ValueEnum};
 use microlauncher::mission::Sample;
-use mission_runner::fmu::Fmu;
+use mission_runner::fmi3::Fmi3;
+use mission_runner::fmu::{Api, Fmi2, Fmu};
 use mission_runner::fmu::{Causality, Instance, Value};
 use mission_runner::master::{CommandBias, Coupling, Master, RunOptions, StopReason, END_OF_MISSION_PHASE};
 use mission_runner::report::{extremes_text, summary_json, RunInfo, FINAL_OUTPUTS};
 
 /// Flies the reference mission: couples the LauncherPlant and AttitudeController FMUs
-/// (FMI 2.0 Co-Simulation, through their C API) with a fixed-step master.
+/// (FMI 2.0 or FMI 3.0 Co-Simulation, through their C API) with a fixed-step master.
 #[derive(Parser, Debug)]
 // allow_negative_numbers: `--step -1` is refused as a value, not as an unknown option. The
 // bias options also allow hyphen values: the negative-number rule alone took Python's repr of
 // a small negative bias ("-9.87e-05", as the campaign passes it) for the short option -9.
 #[command(name = "mission-runner", allow_negative_numbers = true, group(ArgGroup::new("bias").multiple(true).args(["bias_u_m", "bias_u_n"])))]
 struct Args {
-    /// LauncherPlant FMU (.fmu file or extracted directory)
-    #[arg(long, value_name = "PATH", default_value = "dist/LauncherPlant.fmu")]
-    plant: PathBuf,
-    /// AttitudeController FMU
-    #[arg(long, value_name = "PATH", default_value = "dist/AttitudeController.fmu")]
-    controller: PathBuf,
+    /// The FMI version of both FMUs: 2 (FMI 2.0 Co-Simulation) or 3 (FMI 3.0 Co-Simulation)
+    #[arg(long, value_name = "VERSION", value_enum, default_value_t = FmiArg::V2)]
+    fmi: FmiArg,
+    /// LauncherPlant FMU (.fmu file or extracted directory) [default: dist/LauncherPlant.fmu,
+    /// with --fmi 3 dist/fmi3/LauncherPlant.fmu]
+    #[arg(long, value_name = "PATH")]
+    plant: Option<PathBuf>,
+    /// AttitudeController FMU [default: dist/AttitudeController.fmu, with --fmi 3
+    /// dist/fmi3/AttitudeController.fmu]
+    #[arg(long, value_name = "PATH")]
+    controller: Option<PathBuf>,
     /// Communication step [s]
     #[arg(long, value_name = "H", default_value_t = RunOptions::default().step, value_parser = positive)]
     step: f64,
@@ -119,6 +126,27 @@ impl std::fmt::Display for CouplingArg {
     }
 }
 
+/// `--fmi`: the FMI version of the FMUs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum FmiArg {
+    /// FMI 2.0 (dist/*.fmu)
+    #[value(name = "2")]
+    V2,
+    /// FMI 3.0 (dist/fmi3/*.fmu)
+    #[value(name = "3")]
+    V3,
+}
+
+impl FmiArg {
+    /// Where `./build-fmu` puts the FMUs of this version.
+    fn dist(self) -> &'static str {
+        match self {
+            FmiArg::V2 => "dist",
+            FmiArg::V3 => "dist/fmi3",
+        }
+    }
+}
+
 /// `--bias-stages`: the stage numbers of the list (one value, not a repeated option).
 #[derive(Clone, Debug)]
 struct StageList(Vec<i32>);
@@ -165,6 +193,15 @@ fn stage_list(text: &str) -> Result<StageList, String> {
 }
 
 impl Args {
+    /// The plant FMU's path (`--plant` or the version's default).
+    fn plant_path(&self) -> PathBuf {
+        self.plant.clone().unwrap_or_else(|| Path::new(self.fmi.dist()).join("LauncherPlant.fmu"))
+    }
+    /// The controller FMU's path.
+    fn controller_path(&self) -> PathBuf {
+        self.controller.clone().unwrap_or_else(|| Path::new(self.fmi.dist()).join("AttitudeController.fmu"))
+    }
+
     /// What the master is asked to do.
     fn run_options(&self) -> RunOptions {
         let bias = (self.bias_u_m.is_some() || self.bias_u_n.is_some()).then(|| CommandBias {
@@ -188,7 +225,12 @@ impl Args {
 fn main() -> ExitCode {
     // Usage errors and --help: clap prints them (exit status 2 and 0).
     let args = Args::parse();
-    match run(&args, &args.run_options()) {
+    // The FMI version is chosen here, once: the master is compiled for each.
+    let flown = match args.fmi {
+        FmiArg::V2 => run::<Fmi2>(&args, &args.run_options()),
+        FmiArg::V3 => run::<Fmi3>(&args, &args.run_options()),
+    };
+    match flown {
         Ok(true) => ExitCode::SUCCESS,
         Ok(false) => ExitCode::from(1),
         Err(e) => {
@@ -231,7 +273,7 @@ fn csv_writer(
 }
 
 /// The first FMU (plant, then controller) with an output named `name`.
-fn output_owner<'a>(master: &'a Master, name: &str) -> Option<&'a Instance> {
+fn output_owner<'a, A: Api>(master: &'a Master<A>, name: &str) -> Option<&'a Instance<A>> {
     master.instances.iter().find(|i| i.md().variable(name).is_some_and(|v| v.causality == Causality::Output))
 }
 
@@ -282,16 +324,18 @@ impl Progress {
     }
 }
 
-fn run(args: &Args, opts: &RunOptions) -> anyhow::Result<bool> {
+fn run<A: Api>(args: &Args, opts: &RunOptions) -> anyhow::Result<bool> {
     let h = opts.step;
-    let plant = Fmu::open(&args.plant).context("cannot open the plant FMU")?;
-    let controller = Fmu::open(&args.controller).context("cannot open the controller FMU")?;
+    let (plant_path, controller_path) = (args.plant_path(), args.controller_path());
+    let plant = Fmu::<A>::load(&plant_path).context("cannot open the plant FMU")?;
+    let controller = Fmu::<A>::load(&controller_path).context("cannot open the controller FMU")?;
     println!(
-        "mission-runner: {} ({}) + {} ({}), {}, h = {h} s, stop {} s, coast after the end of mission {} s",
+        "mission-runner: FMI {}: {} ({}) + {} ({}), {}, h = {h} s, stop {} s, coast after the end of mission {} s",
+        A::FMI_VERSION,
         plant.md.model_identifier,
-        args.plant.display(),
+        plant_path.display(),
         controller.md.model_identifier,
-        args.controller.display(),
+        controller_path.display(),
         opts.coupling.name(),
         opts.stop,
         opts.coast
@@ -422,8 +466,8 @@ fn run(args: &Args, opts: &RunOptions) -> anyhow::Result<bool> {
         stop_s: opts.stop,
         coast_s: opts.coast,
         sets: &opts.sets,
-        plant_fmu: &args.plant.display().to_string(),
-        controller_fmu: &args.controller.display().to_string(),
+        plant_fmu: &plant_path.display().to_string(),
+        controller_fmu: &controller_path.display().to_string(),
         final_outputs: &final_outputs,
     };
     let json_path = args.out.join("summary.json");
@@ -467,12 +511,31 @@ mod tests {
             (d.step, d.coupling, d.stop, d.coast, false, false)
         );
         assert!(o.sets.is_empty() && o.bias.is_none());
+        assert_eq!(a.fmi, FmiArg::V2);
         assert_eq!(
-            (a.plant.to_str(), a.controller.to_str(), a.out.to_str()),
+            (a.plant_path().to_str(), a.controller_path().to_str(), a.out.to_str()),
             (Some("dist/LauncherPlant.fmu"), Some("dist/AttitudeController.fmu"), Some("out"))
         );
         assert_eq!(a.csv_every, 0.1);
         assert!(!a.no_csv && !a.quiet && !a.verbose && a.final_outputs.is_empty());
+    }
+
+    #[test]
+    fn fmi_3_takes_the_fmi3_fmus_unless_paths_are_given_and_other_versions_are_refused() {
+        let a = parse(&["--fmi", "3"]).unwrap();
+        assert_eq!(a.fmi, FmiArg::V3);
+        assert_eq!(
+            (a.plant_path().to_str(), a.controller_path().to_str()),
+            (Some("dist/fmi3/LauncherPlant.fmu"), Some("dist/fmi3/AttitudeController.fmu"))
+        );
+        let a = parse(&["--fmi=3", "--plant", "p.fmu"]).unwrap();
+        assert_eq!(
+            (a.plant_path().to_str(), a.controller_path().to_str()),
+            (Some("p.fmu"), Some("dist/fmi3/AttitudeController.fmu"))
+        );
+        let (kind, text) = error(&["--fmi", "1"]);
+        assert_eq!(kind, ErrorKind::InvalidValue, "{text}");
+        assert!(text.contains("--fmi") && text.contains("[possible values: 2, 3]"), "{text}");
     }
 
     #[test]

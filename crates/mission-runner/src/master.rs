@@ -25,7 +25,7 @@ use fmi2_export::types::*;
 pub use microlauncher::mission::{Coupling, REFERENCE_STEP_S};
 use microlauncher::mission::{Sample, Summary};
 
-use crate::fmu::{CallError, Causality, Fmu, FmuError, Instance, ModelDescription, VarType};
+use crate::fmu::{Api, CallError, Causality, Fmi2, Fmu, FmuError, Instance, ModelDescription, VarType};
 
 /// Why an input cannot be connected.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -36,6 +36,8 @@ pub enum ConnectionProblem {
     TypeMismatch { fmu: String, input: String, ty: VarType, from: String, from_ty: VarType },
     #[error("input {fmu}.{input} has {} candidate outputs ({})", candidates.len(), candidates.join(", "))]
     Ambiguous { fmu: String, input: String, candidates: Vec<String> },
+    #[error("input {fmu}.{input} is {what}, which the runner does not connect")]
+    Unsupported { fmu: String, input: String, what: &'static str },
 }
 
 /// Every input that [`connect`] could not connect, one line each.
@@ -111,12 +113,23 @@ pub fn connect(mds: &[&ModelDescription]) -> Result<Vec<Connection>, ConnectErro
     let mut problems = Vec::new();
     for (to, md) in mds.iter().enumerate() {
         for input in md.with_causality(Causality::Input) {
+            if !input.is_scalar_value() {
+                let what = if input.dimensions > 0 { "an array" } else { "a UInt64" };
+                problems.push(ConnectionProblem::Unsupported {
+                    fmu: md.model_identifier.clone(),
+                    input: input.name.clone(),
+                    what,
+                });
+                continue;
+            }
             let sources: Vec<(usize, &crate::fmu::ScalarVariable)> = mds
                 .iter()
                 .enumerate()
                 .filter(|(from, _)| *from != to)
                 .filter_map(|(from, m)| {
-                    m.variable(&input.name).filter(|v| v.causality == Causality::Output).map(|v| (from, v))
+                    m.variable(&input.name)
+                        .filter(|v| v.causality == Causality::Output && v.is_scalar_value())
+                        .map(|v| (from, v))
                 })
                 .collect();
             match sources.as_slice() {
@@ -228,7 +241,7 @@ impl Outputs {
     fn new(md: &ModelDescription, used: impl Fn(&str) -> bool, counts: &mut ValueCounts) -> Outputs {
         let mut o = Outputs { at: (counts.real, counts.int, counts.boolean), ..Default::default() };
         let mut real: Vec<&crate::fmu::ScalarVariable> = Vec::new();
-        for v in md.with_causality(Causality::Output).filter(|v| used(&v.name)) {
+        for v in md.with_causality(Causality::Output).filter(|v| v.is_scalar_value() && used(&v.name)) {
             let ty = if v.ty == VarType::Enumeration { VarType::Integer } else { v.ty };
             let (vrs, at) = match ty {
                 VarType::Real => {
@@ -238,6 +251,8 @@ impl Outputs {
                 VarType::Integer | VarType::Enumeration => (&mut o.int_vrs, o.at.1),
                 VarType::Boolean => (&mut o.bool_vrs, o.at.2),
                 VarType::String => (&mut o.string_vrs, 0),
+                // Not a scalar value (filtered out above).
+                VarType::UInt64 => continue,
             };
             let i = at + vrs.len();
             vrs.push(v.value_reference);
@@ -274,7 +289,7 @@ impl Outputs {
     }
 
     #[inline(always)]
-    fn read(&mut self, inst: &Instance, values: &mut Values) -> Result<(), Box<CallError>> {
+    fn read<A: Api>(&mut self, inst: &Instance<A>, values: &mut Values) -> Result<(), Box<CallError>> {
         if !self.real_vrs.is_empty() {
             inst.get_real(&self.real_vrs, &mut values.real[self.at.0..self.at.0 + self.real_vrs.len()])?;
         }
@@ -345,6 +360,8 @@ impl Inputs {
                     i.string_vrs.push(c.to_vr);
                     i.string_src.push((c.from, src));
                 }
+                // `connect` connects no UInt64.
+                VarType::UInt64 => {}
             }
         }
         // Set in value-reference order (an FMU can take consecutive ones as one copy).
@@ -365,7 +382,12 @@ impl Inputs {
     /// Every index of `real_src`, `int_src` and `bool_src` is less than the length of
     /// `values.real`, `values.int` and `values.boolean` ([`Master::new`] checks it).
     #[inline(always)]
-    unsafe fn write(&mut self, inst: &Instance, outputs: &[Outputs], values: &Values) -> Result<(), Box<CallError>> {
+    unsafe fn write<A: Api>(
+        &mut self,
+        inst: &Instance<A>,
+        outputs: &[Outputs],
+        values: &Values,
+    ) -> Result<(), Box<CallError>> {
         if let (Some(k), false) = (self.real_run, self.bias_on) {
             // The sources are one run of the values read: set from there (the FMUs' own
             // layout: the plant reads the controller's commands this way; the controller's
@@ -698,9 +720,10 @@ pub struct RunResult {
     pub wall_s: f64,
 }
 
-/// The two instances, their connections and the per-step buffers.
-pub struct Master {
-    pub instances: Vec<Instance>,
+/// The two instances, their connections and the per-step buffers; `A` the FMI version of
+/// the FMUs ([`crate::fmu::Api`]: a type, so the loop is compiled for each version).
+pub struct Master<A: Api = Fmi2> {
+    pub instances: Vec<Instance<A>>,
     pub connections: Vec<Connection>,
     outputs: Vec<Outputs>,
     values: Values,
@@ -738,17 +761,17 @@ fn gauss_seidel_order(
     Ok((direct, ordered))
 }
 
-impl Master {
+impl<A: Api> Master<A> {
     /// Instantiates the FMUs (instance name = model identifier), connects them, and maps
     /// the [`Sample`] fields to their outputs.
-    pub fn new(fmus: Vec<Fmu>, opts: &RunOptions) -> Result<Master, MasterError> {
+    pub fn new(fmus: Vec<Fmu<A>>, opts: &RunOptions) -> Result<Master<A>, MasterError> {
         let mds: Vec<ModelDescription> = fmus.iter().map(|f| f.md.clone()).collect();
         let refs: Vec<&ModelDescription> = mds.iter().collect();
         let connections = connect(&refs)?;
         let mut instances = Vec::new();
         for f in fmus {
             let name = f.md.model_identifier.clone();
-            instances.push(Instance::new(f, &name, false, opts.echo_events)?);
+            instances.push(Instance::instantiate(f, &name, false, opts.echo_events)?);
         }
         // Only the outputs the run uses are read at each step: the connected ones and the
         // ones the trajectory record holds.
@@ -813,7 +836,7 @@ impl Master {
         // What makes `at` sound (its safety contract): every index of the tables is inside
         // its slice of `values` (boxed: its length is fixed from here on).
         let (nr, ni, nb) = (values.real.len(), values.int.len(), values.boolean.len());
-        let inputs_ok = inputs.iter().all(|i: &Inputs| {
+        let inputs_ok = inputs.iter().all(|i| {
             i.real_src.iter().all(|&k| k < nr)
                 && i.int_src.iter().all(|&k| k < ni)
                 && i.bool_src.iter().all(|&k| k < nb)

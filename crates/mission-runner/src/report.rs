@@ -9,7 +9,7 @@ use microlauncher::mission::Sample;
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 
-use crate::fmu::{status_name, LogLine, Value};
+use crate::fmu::{LogLine, Value};
 use crate::master::{Extremes, RunResult, StopReason};
 
 /// The outputs whose final values `summary.json` always reports (`final_outputs`): the
@@ -265,7 +265,7 @@ pub fn summary_json(r: &RunResult, info: &RunInfo) -> Result<String, serde_json:
         failure: r.failure.as_ref().map(ToString::to_string),
         failure_detail: r.failure.as_ref().map(|f| FailureDetail {
             call: &f.call,
-            status: status_name(f.status),
+            status: f.status_name,
             log: f.log.iter().map(LogEntry::from).collect(),
         }),
         end_time_s: sim,
@@ -350,6 +350,7 @@ mod tests {
             failure: Some(CallError {
                 call: "LauncherPlant: fmi2DoStep(t = 3, h = 0.02)".into(),
                 status: fmi2Status::fmi2Discard,
+                status_name: "fmi2Discard",
                 log: vec![LogLine {
                     instance: "LauncherPlant".into(),
                     status: "fmi2Discard",
