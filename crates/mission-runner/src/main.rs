@@ -327,8 +327,13 @@ impl Progress {
 fn run<A: Api>(args: &Args, opts: &RunOptions) -> anyhow::Result<bool> {
     let h = opts.step;
     let (plant_path, controller_path) = (args.plant_path(), args.controller_path());
-    let plant = Fmu::<A>::load(&plant_path).context("cannot open the plant FMU")?;
-    let controller = Fmu::<A>::load(&controller_path).context("cannot open the controller FMU")?;
+    // The paths given (an archive is read from a temporary directory, which the causes name).
+    let open = |what: &str, path: &Path| {
+        Fmu::<A>::load(path)
+            .with_context(|| format!("cannot open the {what} FMU {} as FMI {}", path.display(), A::FMI_VERSION))
+    };
+    let plant = open("plant", &plant_path)?;
+    let controller = open("controller", &controller_path)?;
     println!(
         "mission-runner: FMI {}: {} ({}) + {} ({}), {}, h = {h} s, stop {} s, coast after the end of mission {} s",
         A::FMI_VERSION,
