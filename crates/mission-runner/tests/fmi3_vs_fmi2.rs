@@ -201,3 +201,36 @@ fn a_wrong_version_or_a_missing_fmi3_function_is_a_clear_error() {
     let e = Fmu::<Fmi3>::load(&bad).err().unwrap();
     assert!(e.to_string().starts_with("dlopen ") && e.to_string().ends_with("x86_64-linux/LauncherPlant.so"), "{e}");
 }
+
+/// `--verbose`'s event categories through `fmi3SetDebugLogging`: the plant's lift-off and
+/// stage events arrive through the FMI 3.0 log callback with `fmi3OK`, under the instance's
+/// name, and nothing is logged with the categories off.
+#[test]
+fn fmi3_debug_logging_switches_the_event_messages_on() {
+    let tmp = TempDir::new("mission-runner-fmi3-events").unwrap();
+    let p = pairs(tmp.path());
+    let events = |on: bool| {
+        let inst = Instance::instantiate(Fmu::<Fmi3>::load(&p.fmi3.0).unwrap(), "plant3", false, false).unwrap();
+        if on {
+            inst.set_debug_logging(true, &["logEvents"]).unwrap();
+        }
+        inst.setup_experiment(0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        let mut t = 0.0;
+        while t < 1.0 - 1e-9 {
+            inst.do_step(t, 0.02).unwrap();
+            t += 0.02;
+        }
+        inst.terminate().unwrap();
+        inst.take_log()
+    };
+    let lines = events(true);
+    assert!(!lines.is_empty());
+    assert!(
+        lines.iter().all(|l| (l.instance.as_str(), l.status, l.category.as_str()) == ("plant3", "fmi3OK", "logEvents")),
+        "{lines:?}"
+    );
+    assert!(lines.iter().any(|l| l.message.starts_with("lift-off")), "{lines:?}");
+    assert!(events(false).is_empty());
+}
