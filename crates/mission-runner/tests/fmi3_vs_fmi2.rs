@@ -16,7 +16,7 @@ use launcher_models::launcher_plant::LauncherPlantFmu;
 use microlauncher::mission::Sample;
 use mission_runner::fmi3::Fmi3;
 use mission_runner::fmu::{Api, Fmi2, Fmu, FmuError, Instance, ModelDescriptionError, TempDir};
-use mission_runner::master::{Master, RunOptions, RunResult};
+use mission_runner::master::{Coupling, Master, RunOptions, RunResult};
 
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap()
@@ -115,6 +115,19 @@ fn the_fmi3_pair_flies_the_fmi2_pairs_mission_bit_for_bit_to_the_cut_off() {
     assert!((c.perigee_altitude_m / 1e3 - 498.746).abs() < 5e-4, "{c:?}");
     assert!((c.apogee_altitude_m / 1e3 - 502.278).abs() < 5e-4, "{c:?}");
     assert!((c.inclination_rad.to_degrees() - 79.9994).abs() < 5e-5, "{c:?}");
+}
+
+/// The Jacobi coupling at 10 ms over FMI 3.0 is the FMI 2.0 one too (the other loop order).
+#[test]
+fn the_jacobi_coupling_over_fmi3_equals_the_fmi2_one() {
+    let tmp = TempDir::new("mission-runner-fmi3-jacobi").unwrap();
+    let p = pairs(tmp.path());
+    let opts = RunOptions { stop: 30.0, step: 0.01, coupling: Coupling::Jacobi, ..RunOptions::default() };
+    let (s2, r2) = fly::<Fmi2>(&p.fmi2.0, &p.fmi2.1, &opts);
+    let (s3, r3) = fly::<Fmi3>(&p.fmi3.0, &p.fmi3.1, &opts);
+    assert_eq!(s3.len(), 3001);
+    assert!(bits(&s3) == bits(&s2));
+    assert_eq!(r3.summary, r2.summary);
 }
 
 #[test]
