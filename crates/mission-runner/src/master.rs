@@ -1090,6 +1090,25 @@ mod tests {
     }
 
     #[test]
+    fn an_fmi3_array_or_uint64_input_is_refused_by_name_and_never_a_source() {
+        let a = ModelDescription::parse3(
+            r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="3.0" modelName="A" instantiationToken="t"><CoSimulation modelIdentifier="A"/><ModelVariables><Float64 name="x" valueReference="1" causality="input" start="0 0"><Dimension start="2"/></Float64><UInt64 name="n" valueReference="2" causality="input" start="1"/><Float64 name="y" valueReference="3" causality="input" start="0"/></ModelVariables><ModelStructure/></fmiModelDescription>"#,
+        )
+        .unwrap();
+        let b = ModelDescription::parse3(
+            r#"<?xml version="1.0"?><fmiModelDescription fmiVersion="3.0" modelName="B" instantiationToken="t"><CoSimulation modelIdentifier="B"/><ModelVariables><Float64 name="y" valueReference="1" causality="output"><Dimension start="2"/></Float64></ModelVariables><ModelStructure><Output valueReference="1"/></ModelStructure></fmiModelDescription>"#,
+        )
+        .unwrap();
+        let e = connect(&[&a, &b]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "input A.x is an array, which the runner does not connect\n\
+             input A.n is a UInt64, which the runner does not connect\n\
+             input A.y (Real) is not connected: no other FMU has an output of that name"
+        );
+    }
+
+    #[test]
     fn a_consecutive_run_of_sources_is_recognised_and_nothing_else() {
         assert_eq!(consecutive_run(&[5, 6, 7]), Some(5));
         assert_eq!(consecutive_run(&[0]), Some(0));
