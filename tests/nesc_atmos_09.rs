@@ -21,9 +21,10 @@
 #![allow(unsafe_code)] // a counting global allocator: the stepping must allocate nothing
 
 mod common;
+#[path = "common/counting_alloc.rs"]
+mod counting_alloc;
+use counting_alloc::allocations_in;
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::path::Path;
 
 use common::nesc::{fly_inside_the_band, references, sphere, Quantity, FT_M, LBF_N, POSITION_AND_VELOCITY};
@@ -163,42 +164,6 @@ fn atmos_09_eastward_cannonball_lies_inside_the_nesc_band() {
     );
 }
 
-/// Counts the heap allocations made on the counting thread (the stepping with table
-/// aerodynamics must make none, like relation (10)'s: tests/alloc_free_stepping.rs).
-struct Counting;
-
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn note() {
-    if COUNTING.try_with(|c| c.get()).unwrap_or(false) {
-        let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc_zeroed(l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        note();
-        unsafe { System.realloc(p, l, n) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        unsafe { System.dealloc(p, l) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
 #[test]
 fn stepping_with_table_aerodynamics_allocates_nothing() {
     // The cannonball with every kind of coefficient: a 1-D CD in alphaT, a 2-D CL in Mach
@@ -243,14 +208,15 @@ fn stepping_with_table_aerodynamics_allocates_nothing() {
     config.failure.tumbling_incidence_rad = std::f64::consts::PI;
     let mut plant = Plant::new(config).expect("a valid vehicle");
     plant.step(0.1).unwrap();
-    ALLOCATIONS.with(|n| n.set(0));
-    COUNTING.with(|c| c.set(true));
-    let mut result = Ok(());
-    for _ in 0..100 {
-        result = result.and(plant.step(0.1).map(|_| ()));
-    }
-    COUNTING.with(|c| c.set(false));
-    let allocations = ALLOCATIONS.with(|n| n.get());
+    // The stepping with table aerodynamics must make no allocation, like relation (10)'s
+    // (crates/models/tests/alloc_free_stepping.rs).
+    let (allocations, result) = allocations_in(|| {
+        let mut result = Ok(());
+        for _ in 0..100 {
+            result = result.and(plant.step(0.1).map(|_| ()));
+        }
+        result
+    });
     result.unwrap();
     let out = plant.outputs();
     println!(

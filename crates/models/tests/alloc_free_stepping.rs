@@ -19,12 +19,13 @@
 //! common case of a master that logs errors.
 #![allow(unsafe_code)] // FMI C ABI: calls the layer's extern "C" entry points
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::ffi::{c_char, c_void};
 
 mod common;
+#[path = "../../../tests/common/counting_alloc.rs"]
+mod counting_alloc;
 use common::fmi::{callbacks, instantiate};
+use counting_alloc::allocations_in;
 use fmi2_export::export as e;
 use fmi2_export::types::fmi2Status::*;
 use fmi2_export::types::*;
@@ -32,50 +33,6 @@ use fmi2_export::variables::{Causality, VarKind};
 use fmi2_export::FmiModel;
 use launcher_models::attitude_controller::AttitudeControllerFmu as Ctrl;
 use launcher_models::launcher_plant::LauncherPlantFmu as Plant;
-
-struct Counting;
-
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn note() {
-    // try_with: the thread-locals may be gone while a thread is torn down.
-    if COUNTING.try_with(|c| c.get()).unwrap_or(false) {
-        let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc_zeroed(l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        note();
-        unsafe { System.realloc(p, l, n) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        unsafe { System.dealloc(p, l) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-/// Counts the allocations `f` makes on this thread.
-fn allocations_in<R>(f: impl FnOnce() -> R) -> (usize, R) {
-    ALLOCATIONS.with(|n| n.set(0));
-    COUNTING.with(|c| c.set(true));
-    let r = f();
-    COUNTING.with(|c| c.set(false));
-    (ALLOCATIONS.with(|n| n.get()), r)
-}
 
 extern "C" fn logger(
     _env: *mut c_void,

@@ -6,47 +6,14 @@
 //! and the integrator-step check.
 #![allow(unsafe_code)] // a counting global allocator
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
+#[path = "../../../tests/common/counting_alloc.rs"]
+mod counting_alloc;
 
+use counting_alloc::allocations_in;
 use fmi2_export::logging::LogSink;
 use fmi2_export::{FmiModel, InstantiateContext, Logger, ModelExchange};
 use launcher_models::launcher_plant::LauncherPlantFmu;
 use microlauncher::plant::model_exchange::{ME_EVENT_INDICATORS, ME_STATE_LEN};
-
-struct Counting;
-
-thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn note() {
-    if COUNTING.try_with(|c| c.get()).unwrap_or(false) {
-        let _ = ALLOCATIONS.try_with(|n| n.set(n.get() + 1));
-    }
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
-        note();
-        unsafe { System.alloc_zeroed(l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        note();
-        unsafe { System.realloc(p, l, n) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        unsafe { System.dealloc(p, l) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
 
 #[test]
 fn a_model_exchange_evaluation_allocates_nothing() {
@@ -65,27 +32,25 @@ fn a_model_exchange_evaluation_allocates_nothing() {
     let mut z = [0.0; ME_EVENT_INDICATORS];
     m.get_continuous_states(&mut x);
 
-    ALLOCATIONS.with(|n| n.set(0));
-    COUNTING.with(|c| c.set(true));
     // Explicit Euler at 5 ms: the states move as in flight (the evaluation's cost and path
     // are what is counted, not the accuracy).
     let h = 0.005;
-    for k in 0..800 {
-        let t = k as f64 * h;
-        m.set_time(t);
-        m.set_continuous_states(&x).unwrap();
-        m.get_derivatives(&mut dx).unwrap();
-        for i in 0..ME_STATE_LEN {
-            x[i] += h * dx[i];
+    let (allocations, ()) = allocations_in(|| {
+        for k in 0..800 {
+            let t = k as f64 * h;
+            m.set_time(t);
+            m.set_continuous_states(&x).unwrap();
+            m.get_derivatives(&mut dx).unwrap();
+            for i in 0..ME_STATE_LEN {
+                x[i] += h * dx[i];
+            }
+            if k % 10 == 0 {
+                m.get_event_indicators(&mut z).unwrap();
+                let end = m.completed_integrator_step(true, &mut log).unwrap();
+                assert!(!end.terminate_simulation);
+            }
         }
-        if k % 10 == 0 {
-            m.get_event_indicators(&mut z).unwrap();
-            let end = m.completed_integrator_step(true, &mut log).unwrap();
-            assert!(!end.terminate_simulation);
-        }
-    }
-    COUNTING.with(|c| c.set(false));
-    let allocations = ALLOCATIONS.with(|n| n.get());
+    });
     println!("4 s of ME evaluations: speed {:.1} m/s, {allocations} allocations", x[0]);
     assert!(x[0] > 50.0, "the vehicle flew: {}", x[0]);
     assert_eq!(allocations, 0);
