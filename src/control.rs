@@ -176,6 +176,50 @@ mod tests {
     }
 
     #[test]
+    fn named_lists_every_gain_under_its_fmu_variable() {
+        let want = [
+            ("control.k_roll", 2.0),
+            ("control.k_pitch", 3.0),
+            ("control.k_yaw", 5.0),
+            ("control.k_p", 7.0),
+            ("control.k_q", 11.0),
+            ("control.k_r", 13.0),
+            ("control.k_alpha", 17.0),
+            ("control.k_beta", 19.0),
+            ("control.k_delta_n", 23.0),
+            ("control.k_delta_m", 29.0),
+        ];
+        assert_eq!(gains().named(), want);
+    }
+
+    #[test]
+    fn validate_refuses_a_negative_or_non_finite_gain_by_name_and_accepts_zero() {
+        assert_eq!(gains().validate(), Ok(()));
+        let zero = Gains { k_roll: 0.0, k_pitch: 0.0, k_yaw: 0.0, k_p: 0.0, k_q: 0.0, k_r: 0.0, k_alpha: 0.0, k_beta: 0.0, k_delta_n: 0.0, k_delta_m: 0.0 };
+        assert_eq!(zero.validate(), Ok(()));
+        let setters: [fn(&mut Gains, f64); 10] = [
+            |g, v| g.k_roll = v,
+            |g, v| g.k_pitch = v,
+            |g, v| g.k_yaw = v,
+            |g, v| g.k_p = v,
+            |g, v| g.k_q = v,
+            |g, v| g.k_r = v,
+            |g, v| g.k_alpha = v,
+            |g, v| g.k_beta = v,
+            |g, v| g.k_delta_n = v,
+            |g, v| g.k_delta_m = v,
+        ];
+        for (i, set) in setters.iter().enumerate() {
+            for bad in [-1e-9, f64::NAN, f64::INFINITY] {
+                let mut g = gains();
+                set(&mut g, bad);
+                let e = g.validate().expect_err("a bad gain must be refused");
+                assert_eq!(e.variable, gains().named()[i].0, "gain {i} = {bad}: {e:?}");
+            }
+        }
+    }
+
+    #[test]
     fn relation_27_by_hand_with_zero_roll_and_yaw() {
         let g = gains();
         let l = loop_inputs();

@@ -875,3 +875,51 @@ fn staged_form_errors_name_the_path() {
     let (p, _) = fails(&|v| v["inertia_rate_moment_factor"] = serde_json::json!(2.0));
     assert_eq!(p, "inertia_rate_moment_factor");
 }
+
+// --- a segment's linear pieces, by hand (independent of the tables) -------------------
+
+fn hand_segment() -> VehicleSegment {
+    VehicleSegment {
+        t_start_s: 10.0,
+        t_end_s: 20.0,
+        mass_start: MassProperties { mass_kg: 900.0, x_cg_from_nose_m: 4.0, roll_inertia_kg_m2: 50.0, transverse_inertia_kg_m2: 3000.0 },
+        mass_rate: MassProperties { mass_kg: -3.0, x_cg_from_nose_m: 0.01, roll_inertia_kg_m2: -0.2, transverse_inertia_kg_m2: -7.0 },
+        thrust_vac_start_n: 20_000.0,
+        thrust_vac_rate_n_per_s: -500.0,
+        burning_stage: Some(1),
+        nozzle_exit_area_m2: 0.05,
+        nozzle_exit_from_nose_m: 8.0,
+    }
+}
+
+#[test]
+fn segment_thrust_follows_its_slope_from_its_start_and_never_goes_negative() {
+    let s = hand_segment();
+    // 20 kN - 500 N/s (t - 10 s): 17.5 kN at 15 s, zero from 50 s on (clamped, not negative).
+    assert_eq!(s.thrust_vac_n(10.0), 20_000.0);
+    assert_eq!(s.thrust_vac_n(15.0), 17_500.0);
+    assert_eq!(s.thrust_vac_n(50.0), 0.0);
+    assert_eq!(s.thrust_vac_n(60.0), 0.0);
+}
+
+#[test]
+fn inertia_rate_moment_by_hand() {
+    // -k (dA/dt w_x, dB/dt w_y, dB/dt w_z) with k = 1/2, dA/dt = -0.2, dB/dt = -7 kg m^2/s.
+    let s = hand_segment();
+    let w = nalgebra::Vector3::new(0.3, -0.02, 0.05);
+    let m = s.inertia_rate_moment_n_m(0.5, &w);
+    let want = [0.5 * 0.2 * 0.3, 0.5 * 7.0 * -0.02, 0.5 * 7.0 * 0.05];
+    for i in 0..3 {
+        assert!((m[i] - want[i]).abs() < 1e-15, "component {i}: {} vs {}", m[i], want[i]);
+    }
+    assert_eq!(s.frozen(12.0).inertia_rate_moment_n_m(0.5, &w), nalgebra::Vector3::zeros());
+}
+
+#[test]
+fn json_keeps_a_nonzero_inertia_rate_moment_factor_and_leaves_out_a_zero_one() {
+    let v = VehicleParams { inertia_rate_moment_factor: 0.5, ..reference() };
+    let text = v.to_json_pretty();
+    assert!(text.contains("\"inertia_rate_moment_factor\": 0.5"), "{text}");
+    assert_eq!(VehicleParams::from_json_str(&text).unwrap(), v);
+    assert!(!reference().to_json_pretty().contains("inertia_rate_moment_factor"));
+}
