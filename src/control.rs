@@ -252,15 +252,17 @@ mod tests {
     #[test]
     fn relation_29_by_hand() {
         let g = gains();
-        let l = LoopInputs { deflections: Deflections::default(), ..loop_inputs() };
+        // With the deflection feedback (k_dm delta_m = 29 * 0.002, k_dn delta_n = 23 * -0.003)
+        // and a desired roll.
+        let l = loop_inputs();
         let (phi, psi, theta) = (-0.1f64, 0.4f64, 0.2f64);
         let a = GeographicAngles { roll_phi_g_rad: phi, yaw_psi_g_rad: psi, pitch_theta_g_rad: theta };
-        let d = DesiredAngles { roll_rad: 0.0, yaw_rad: 0.3, pitch_rad: 0.25 };
-        let (ur, up, uy) = (2.0 * phi, 3.0 * (theta - 0.25), 5.0 * (psi - 0.3));
+        let d = DesiredAngles { roll_rad: 0.05, yaw_rad: 0.3, pitch_rad: 0.25 };
+        let (ur, up, uy) = (2.0 * (phi - 0.05), 3.0 * (theta - 0.25), 5.0 * (psi - 0.3));
         let u = injection_law(&g, &a, &d, &l);
         let ul = -ur - 7.0 * 0.01 + uy * theta.sin();
-        let um = -uy * phi.cos() * theta.cos() - up * phi.sin() - 11.0 * -0.02 - 19.0 * -0.005;
-        let un = uy * phi.sin() * theta.cos() - up * phi.cos() - 13.0 * 0.03 - 17.0 * 0.004;
+        let um = -uy * phi.cos() * theta.cos() - up * phi.sin() - 11.0 * -0.02 - 19.0 * -0.005 - 29.0 * 0.002;
+        let un = uy * phi.sin() * theta.cos() - up * phi.cos() - 13.0 * 0.03 - 17.0 * 0.004 - 23.0 * -0.003;
         assert!((u.u_l - ul).abs() < 1e-14 && (u.u_m - um).abs() < 1e-14 && (u.u_n - un).abs() < 1e-14, "{u:?}");
     }
 

@@ -301,6 +301,29 @@ mod tests {
         }
     }
 
+    /// Validation names the offending parameter as its FMU variable: the gains of each law
+    /// under their law's prefix, the stage factors 1-based; zero is a valid factor.
+    #[test]
+    fn validate_names_the_bad_parameter() {
+        let p = ControllerParams::default();
+        assert_eq!(p.validate(), Ok(()));
+        assert_eq!(ControllerParams { stage_gain_scale: [0.0; 3], ..p }.validate(), Ok(()));
+        let name = |q: ControllerParams| q.validate().expect_err("must be refused").variable;
+        for bad in [-0.5, f64::NAN, f64::NEG_INFINITY, f64::INFINITY] {
+            for i in 0..3 {
+                let mut q = p;
+                q.stage_gain_scale[i] = bad;
+                assert_eq!(name(q), format!("control.stage_gain_scale[{}]", i + 1), "{bad}");
+            }
+            let mut q = p;
+            q.ascent_gains.k_q = bad;
+            assert_eq!(name(q), "control.ascent.k_q");
+            let mut q = p;
+            q.injection_gains.k_beta = bad;
+            assert_eq!(name(q), "control.injection.k_beta");
+        }
+    }
+
     /// The pitch-over's factor on k_alpha, k_beta is the same as those gains multiplied by
     /// it, and leaves the other phases alone.
     #[test]
