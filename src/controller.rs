@@ -353,6 +353,71 @@ mod tests {
         assert_eq!(a.commands, c.commands);
     }
 
+    /// The pitch-over's rate feed-forward: body rates q, r equal to the ones that turn the
+    /// start-frame pitch at the desired rate by relation (13) (theta' = (sin(phi) q +
+    /// cos(phi) r) / cos(psi), with psi' = 0: q = theta'_d cos(psi) sin(phi), r = theta'_d
+    /// cos(psi) cos(phi)) give the same commands as zero rates without the feed-forward.
+    #[test]
+    fn the_feed_forward_rates_turn_the_pitch_at_the_desired_rate() {
+        let p = ControllerParams::default();
+        let rate = (p.guidance.theta1_rad - p.guidance.theta0_rad) / (p.guidance.t2_s - p.guidance.t1_s);
+        assert!(rate < -0.05, "the pitch-over turns the pitch down ({rate} rad/s)");
+        let (phi, psi) = (0.3f64, 0.4f64);
+        let m = ControllerInputs {
+            start: StartAngles { roll_phi_rad: phi, yaw_psi_rad: psi, pitch_theta_rad: 78f64.to_radians() },
+            q_rad_s: rate * psi.cos() * phi.sin(),
+            r_rad_s: rate * psi.cos() * phi.cos(),
+            ..pitch_over_inputs()
+        };
+        let with = Controller::new(p).sample(&m);
+        let without = Controller::new(ControllerParams { pitch_rate_feed_forward: false, ..p })
+            .sample(&ControllerInputs { q_rad_s: 0.0, r_rad_s: 0.0, ..m });
+        assert_eq!(with.phase, Phase::PitchOver);
+        for (a, b) in [(with.commands.u_m, without.commands.u_m), (with.commands.u_n, without.commands.u_n)] {
+            assert!((a - b).abs() < 1e-15, "{a} vs {b}");
+        }
+        // And the feed-forward matters: the same rates without it command otherwise.
+        let lagging = Controller::new(ControllerParams { pitch_rate_feed_forward: false, ..p }).sample(&m);
+        assert!((lagging.commands.u_n - with.commands.u_n).abs() > 1e-3);
+    }
+
+    /// In the injection (law 1) the sideslip feedback carries
+    /// guidance.injection_sideslip_gain_scale: the same as k_beta multiplied by it.
+    #[test]
+    fn the_injection_sideslip_factor_scales_k_beta() {
+        let injection = |params: ControllerParams| {
+            let mut c = Controller::new(params);
+            c.guidance.phase = Phase::RaiseSemiMajorAxis;
+            c.guidance.injection_start_s = Some(300.0);
+            c.guidance.stage2_burning_seen = true;
+            c.guidance.stage2_burnout_s = Some(129.0);
+            c.sample(&ControllerInputs {
+                time_s: 301.0,
+                geographic: GeographicAngles { roll_phi_g_rad: 0.01, yaw_psi_g_rad: 0.2, pitch_theta_g_rad: 0.1 },
+                alpha_rad: 0.02,
+                beta_rad: -0.03,
+                q_rad_s: 0.001,
+                r_rad_s: 0.002,
+                thrust_n: 1600.0,
+                stage: 3,
+                ..Default::default()
+            })
+        };
+        let mut scaled_params = ControllerParams::default();
+        scaled_params.guidance.injection_sideslip_gain_scale = 0.5;
+        let mut by_gains = ControllerParams::default();
+        by_gains.guidance.injection_sideslip_gain_scale = 1.0;
+        by_gains.injection_gains.k_beta *= 0.5;
+        let (a, b) = (injection(scaled_params), injection(by_gains));
+        assert_eq!((a.phase, a.law), (Phase::RaiseSemiMajorAxis, LawKind::Injection));
+        assert!((a.commands.u_m - b.commands.u_m).abs() < 1e-15 && (a.commands.u_n - b.commands.u_n).abs() < 1e-15);
+        let unscaled = injection(ControllerParams {
+            guidance: GuidanceParams { injection_sideslip_gain_scale: 1.0, ..scaled_params.guidance },
+            ..scaled_params
+        });
+        assert!((unscaled.commands.u_m - a.commands.u_m).abs() > 1e-3, "the factor changes the yaw command");
+    }
+
     /// Injection law 2 needs its inputs: an unconnected position (0) or a non-finite input
     /// is refused by name and no sample is taken; law 1 does not read them.
     #[test]

@@ -923,3 +923,48 @@ fn json_keeps_a_nonzero_inertia_rate_moment_factor_and_leaves_out_a_zero_one() {
     assert_eq!(VehicleParams::from_json_str(&text).unwrap(), v);
     assert!(!reference().to_json_pretty().contains("inertia_rate_moment_factor"));
 }
+
+#[test]
+fn propellant_exactly_at_the_tolerance_is_accepted() {
+    // The refusal is for *more than* 0.5 % over: a stage whose burn equals its propellant
+    // times 1.005 to the last bit validates.
+    let mut v = reference();
+    let burned = v.stages[1].burned_propellant_kg();
+    let mut p = burned / (1.0 + PROPELLANT_TOLERANCE);
+    let mut found = false;
+    for _ in 0..16 {
+        if p * (1.0 + PROPELLANT_TOLERANCE) == burned {
+            found = true;
+            break;
+        }
+        p = if p * (1.0 + PROPELLANT_TOLERANCE) < burned { p.next_up() } else { p.next_down() };
+    }
+    assert!(found, "a propellant whose 1.005 multiple is exactly {burned} kg");
+    v.stages[1].propellant_kg = p;
+    assert_eq!(v.validate(), Ok(()));
+    v.stages[1].propellant_kg = p.next_down();
+    assert_eq!(err(&v).0, "stages[1].propellant_kg");
+}
+
+#[test]
+fn json_file_of_exactly_the_size_limit_is_read_and_one_byte_more_refused() {
+    // Leading whitespace pads the reference vehicle's JSON to MAX_VEHICLE_FILE_BYTES: it is
+    // read whole (a read cut short would cut the closing brace); one more byte is refused
+    // before parsing, by its size.
+    let json = reference().to_json_pretty();
+    let dir = std::env::temp_dir().join(format!("vehicle_size_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let limit = MAX_VEHICLE_FILE_BYTES as usize;
+    let mut text = " ".repeat(limit - json.len());
+    text.push_str(&json);
+    assert_eq!(text.len(), limit);
+    let at_limit = dir.join("at_limit.json");
+    std::fs::write(&at_limit, &text).unwrap();
+    assert_eq!(VehicleParams::from_json_file(&at_limit), Ok(reference()));
+    text.insert(0, ' ');
+    let over = dir.join("over.json");
+    std::fs::write(&over, &text).unwrap();
+    let e = VehicleParams::from_json_file(&over).unwrap_err();
+    assert_eq!(e.reason, "larger than 16777216 bytes, not a vehicle file");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
