@@ -223,10 +223,9 @@ impl Controller {
             }
             // After the cut-off the orbit is reached: the RCS only damps the roll rate (the
             // geographic roll is not held, since the uncontrolled vehicle turns through the
-            // vertical where the geographic angles are degenerate).
-            LawKind::RollOnlyGeographic => {
-                roll_only_law(&Gains { k_roll: 0.0, ..p.injection_gains }, 0.0, 0.0, m.p_rad_s)
-            }
+            // vertical where the geographic angles are degenerate): a zero roll error, so
+            // only k_p acts.
+            LawKind::RollOnlyGeographic => roll_only_law(&p.injection_gains, 0.0, 0.0, m.p_rad_s),
         };
         self.outputs =
             ControllerOutputs { commands, cut_off: g.cut_off, phase: g.phase, law: g.law, desired: g.desired };
@@ -438,6 +437,11 @@ mod tests {
             "velocity_eci.y: must be finite (got NaN); injection law 2 (guidance.injection_law = 2) needs it"
         );
         assert_eq!(c.try_sample(&placed).unwrap().phase, Phase::PitchOver);
+        // The smallest radius taken is MIN_NAVIGATION_RADIUS_M itself.
+        let at_min = ControllerInputs { position_eci_m: Vector3::new(0.0, 0.0, -MIN_NAVIGATION_RADIUS_M), ..m };
+        assert_eq!(c.try_sample(&at_min).unwrap().phase, Phase::PitchOver);
+        let below = ControllerInputs { position_eci_m: Vector3::new(0.0, 0.0, -MIN_NAVIGATION_RADIUS_M.next_down()), ..m };
+        assert!(c.try_sample(&below).is_err());
         // Law 1: the same sample whatever the navigation inputs.
         let mut a = Controller::new(ControllerParams::default());
         let mut b = a;

@@ -968,3 +968,25 @@ fn json_file_of_exactly_the_size_limit_is_read_and_one_byte_more_refused() {
     assert_eq!(e.reason, "larger than 16777216 bytes, not a vehicle file");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_thrust_ramp_from_zero_is_a_burning_segment_with_its_slope() {
+    // Stage 2 ignites with a 2 s ramp from 0 to its full thrust: the segment at ignition has
+    // zero thrust but is burning (its slope is positive), and the thrust rises along the ramp.
+    let mut v = reference();
+    let full = v.stages[1].thrust_table[0].thrust_vac_n;
+    let t_bo2 = v.stages[1].thrust_table[1].t_s;
+    v.stages[1].thrust_table = vec![
+        ThrustPoint { t_s: T_IGN2, thrust_vac_n: 0.0 },
+        ThrustPoint { t_s: T_IGN2 + 2.0, thrust_vac_n: full },
+        ThrustPoint { t_s: t_bo2, thrust_vac_n: full },
+        ThrustPoint { t_s: t_bo2, thrust_vac_n: 0.0 },
+    ];
+    assert_eq!(v.validate(), Ok(()));
+    let s = v.segment(T_IGN2);
+    assert_eq!(s.burning_stage(), Some(1));
+    assert_eq!(s.thrust_vac_start_n, 0.0);
+    assert!(close(s.thrust_vac_rate_n_per_s, full / 2.0, 1e-9), "{}", s.thrust_vac_rate_n_per_s);
+    assert!(close(s.thrust_vac_n(T_IGN2 + 0.5), full / 4.0, 1e-6));
+    assert_eq!(s.nozzle_exit_area_m2(), v.stages[1].nozzle_exit_area_m2);
+}
