@@ -417,6 +417,38 @@ mod tests {
         assert!((unscaled.commands.u_m - a.commands.u_m).abs() > 1e-3, "the factor changes the yaw command");
     }
 
+    /// control.stage_gain_scale[2] on stage 2 is the same as the six nozzle-channel gains
+    /// (k_pitch, k_yaw, k_q, k_r, k_alpha, k_beta) multiplied by it; the roll channel's
+    /// (k_roll, k_p) and the deflection feedback are not scaled.
+    #[test]
+    fn the_stage_factor_scales_the_nozzle_channel_gains_only() {
+        let m = ControllerInputs {
+            start: StartAngles { roll_phi_rad: 0.02, yaw_psi_rad: -0.03, pitch_theta_rad: 80f64.to_radians() },
+            p_rad_s: 0.004,
+            deflections: Deflections { roll: 0.2, yaw_m_rad: 0.001, pitch_n_rad: -0.002 },
+            stage: 2,
+            ..pitch_over_inputs()
+        };
+        let mut scaled_params = ControllerParams::default();
+        scaled_params.stage_gain_scale = [1.0, 0.3, 1.0];
+        scaled_params.ascent_gains.k_delta_n = 0.2;
+        scaled_params.ascent_gains.k_delta_m = 0.25;
+        let mut by_gains = scaled_params;
+        by_gains.stage_gain_scale = [1.0, 1.0, 1.0];
+        let g = &mut by_gains.ascent_gains;
+        for k in [&mut g.k_pitch, &mut g.k_yaw, &mut g.k_q, &mut g.k_r, &mut g.k_alpha, &mut g.k_beta] {
+            *k *= 0.3;
+        }
+        let a = Controller::new(scaled_params).sample(&m);
+        let b = Controller::new(by_gains).sample(&m);
+        assert_eq!(a.phase, Phase::PitchOver);
+        for (x, y) in [(a.commands.u_l, b.commands.u_l), (a.commands.u_m, b.commands.u_m), (a.commands.u_n, b.commands.u_n)] {
+            assert!((x - y).abs() < 1e-15, "{x} vs {y}");
+        }
+        let unscaled = Controller::new(ControllerParams { stage_gain_scale: [1.0; 3], ..scaled_params }).sample(&m);
+        assert!((unscaled.commands.u_m - a.commands.u_m).abs() > 1e-3 && (unscaled.commands.u_n - a.commands.u_n).abs() > 1e-3);
+    }
+
     /// Injection law 2 needs its inputs: an unconnected position (0) or a non-finite input
     /// is refused by name and no sample is taken; law 1 does not read them.
     #[test]

@@ -990,3 +990,31 @@ fn a_thrust_ramp_from_zero_is_a_burning_segment_with_its_slope() {
     assert!(close(s.thrust_vac_n(T_IGN2 + 0.5), full / 4.0, 1e-6));
     assert_eq!(s.nozzle_exit_area_m2(), v.stages[1].nozzle_exit_area_m2);
 }
+
+/// A fixed burn may consume its stage's propellant to within 1e-12 of it, and no more: with
+/// c = 100 s x 10 m/s^2 and 1 kN the flow is exactly 1 kg/s, so a burn of B s from 0 s
+/// consumes exactly B kg; B = 1000 (1 + 1e-12) kg is accepted, the next float refused, and
+/// so is 0.5 kg over (an absolute tolerance would take it).
+#[test]
+fn a_fixed_burn_may_consume_its_propellant_to_within_1e_12_and_no_more() {
+    let good: serde_json::Value = serde_json::from_str(&four_stage_json()).unwrap();
+    let limit = 1000.0 * (1.0 + 1e-12);
+    let with_burn = |for_s: f64| {
+        let mut v = good.clone();
+        let s1 = &mut v["staging"]["stages"][0];
+        s1["propellant_kg"] = serde_json::json!(1000.0);
+        s1["engine"] = serde_json::json!({"thrust_vac_n": 1000.0, "isp_vac_s": 100.0, "isp_g0_m_s2": 10.0,
+                                          "nozzle_exit_area_m2": 0.2, "nozzle_exit_from_nose_m": 12.0});
+        s1["burn"] = serde_json::json!({ "for_s": for_s });
+        v["staging"]["stages"][3]["ignition"] = serde_json::json!({"at_s": 3000.0});
+        assert_eq!(v["staging"]["stages"][0]["burn"]["for_s"].as_f64(), Some(for_s));
+        VehicleParams::from_json_str(&v.to_string())
+    };
+    let v = with_burn(limit).expect("a burn consuming exactly the limit");
+    assert!(close(v.stages[0].burned_propellant_kg(), 1000.0, 1e-9), "{}", v.stages[0].burned_propellant_kg());
+    for over in [limit.next_up(), 1000.5] {
+        let e = with_burn(over).expect_err("more than the propellant");
+        assert_eq!(e.path, "staging.stages[0].burn.for_s", "{over}: {e}");
+        assert!(e.reason.contains("consumes"), "{e}");
+    }
+}
