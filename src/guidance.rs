@@ -914,6 +914,20 @@ mod tests {
         }
     }
 
+    /// The `guidance.phase` output's indices 1-8 (paper order) and back; no phase outside.
+    #[test]
+    fn phase_indices_round_trip_and_nothing_else_is_a_phase() {
+        use Phase::*;
+        let all = [Vertical, PitchOver, ConstantPitch, GravityTurn, Coast, RaiseSemiMajorAxis, Circularisation, EndOfMission];
+        for (k, p) in all.into_iter().enumerate() {
+            assert_eq!(p.index(), k as i32 + 1);
+            assert_eq!(Phase::from_index(k as i32 + 1), Some(p));
+        }
+        for i in [i32::MIN, -1, 0, 9, 100] {
+            assert_eq!(Phase::from_index(i), None, "{i}");
+        }
+    }
+
     #[test]
     fn the_incidence_gain_factor_applies_in_the_pitch_over_only() {
         let p = GuidanceParams { pitch_over_incidence_gain_scale: 0.25, ..GuidanceParams::default() };
