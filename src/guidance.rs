@@ -926,6 +926,29 @@ mod tests {
         for i in [i32::MIN, -1, 0, 9, 100] {
             assert_eq!(Phase::from_index(i), None, "{i}");
         }
+        // The names the mission report prints, one per phase.
+        let names = all.map(Phase::name);
+        assert_eq!(names[0], "vertical flight");
+        assert_eq!(names[5], "semi-major-axis raise");
+        assert_eq!(names[7], "end of mission");
+        for (k, n) in names.iter().enumerate() {
+            assert!(n.len() > 3 && !names[..k].contains(n), "{names:?}");
+        }
+    }
+
+    /// The `guidance.injection_law` Integer: 1 and 2 and back; the angle sets of the laws.
+    #[test]
+    fn injection_law_indices_round_trip_and_the_law_kinds_angle_sets() {
+        for law in [InjectionLaw::TimedRaise, InjectionLaw::ClosedLoop] {
+            assert_eq!(InjectionLaw::from_index(law.index()), Ok(law));
+        }
+        assert_eq!(InjectionLaw::TimedRaise.index(), 1);
+        assert_eq!(InjectionLaw::ClosedLoop.index(), 2);
+        assert_eq!(InjectionLaw::from_index(0).unwrap_err().variable, "guidance.injection_law");
+        assert_eq!(LawKind::Ascending.angle_set(), 1);
+        assert_eq!(LawKind::RollOnlyStart.angle_set(), 1);
+        assert_eq!(LawKind::Injection.angle_set(), 2);
+        assert_eq!(LawKind::RollOnlyGeographic.angle_set(), 2);
     }
 
     #[test]
