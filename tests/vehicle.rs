@@ -863,6 +863,13 @@ fn staged_form_errors_name_the_path() {
     let (p, _) =
         fails(&|v| v["staging"]["stages"][0]["mass_properties"][0]["propellant_consumed_kg"] = serde_json::json!(10.0));
     assert_eq!(p, "staging.stages[0].mass_properties[0].propellant_consumed_kg");
+    for (row, consumed) in [(1, 0.0), (2, 999.0)] {
+        let (p, r) = fails(&|v| {
+            v["staging"]["stages"][0]["mass_properties"][row]["propellant_consumed_kg"] = serde_json::json!(consumed)
+        });
+        assert_eq!(p, format!("staging.stages[0].mass_properties[{row}].propellant_consumed_kg"));
+        assert_eq!(r, "must increase strictly");
+    }
     let (p, _) = fails(&|v| {
         v["staging"]["stages"][0]["mass_properties"][1]["transverse_inertia_kg_m2"] = serde_json::json!(0.0)
     });
