@@ -998,6 +998,16 @@ fn a_thrust_ramp_from_zero_is_a_burning_segment_with_its_slope() {
     assert_eq!(s.nozzle_exit_area_m2(), v.stages[1].nozzle_exit_area_m2);
 }
 
+/// four_stage_json's booster with 1000 kg of propellant and a flow of exactly 1 kg/s
+/// (1 kN at c = 100 s x 10 m/s^2), its kick stage ignited late enough for a 1000 s burn.
+fn one_kg_per_s_booster(v: &mut serde_json::Value) {
+    let s1 = &mut v["staging"]["stages"][0];
+    s1["propellant_kg"] = serde_json::json!(1000.0);
+    s1["engine"] = serde_json::json!({"thrust_vac_n": 1000.0, "isp_vac_s": 100.0, "isp_g0_m_s2": 10.0,
+                                      "nozzle_exit_area_m2": 0.2, "nozzle_exit_from_nose_m": 12.0});
+    v["staging"]["stages"][3]["ignition"] = serde_json::json!({"at_s": 3000.0});
+}
+
 /// A fixed burn may consume its stage's propellant to within 1e-12 of it, and no more: with
 /// c = 100 s x 10 m/s^2 and 1 kN the flow is exactly 1 kg/s, so a burn of B s from 0 s
 /// consumes exactly B kg; B = 1000 (1 + 1e-12) kg is accepted, the next float refused, and
@@ -1008,12 +1018,9 @@ fn a_fixed_burn_may_consume_its_propellant_to_within_1e_12_and_no_more() {
     let limit = 1000.0 * (1.0 + 1e-12);
     let with_burn = |for_s: f64| {
         let mut v = good.clone();
+        one_kg_per_s_booster(&mut v);
         let s1 = &mut v["staging"]["stages"][0];
-        s1["propellant_kg"] = serde_json::json!(1000.0);
-        s1["engine"] = serde_json::json!({"thrust_vac_n": 1000.0, "isp_vac_s": 100.0, "isp_g0_m_s2": 10.0,
-                                          "nozzle_exit_area_m2": 0.2, "nozzle_exit_from_nose_m": 12.0});
         s1["burn"] = serde_json::json!({ "for_s": for_s });
-        v["staging"]["stages"][3]["ignition"] = serde_json::json!({"at_s": 3000.0});
         assert_eq!(v["staging"]["stages"][0]["burn"]["for_s"].as_f64(), Some(for_s));
         VehicleParams::from_json_str(&v.to_string())
     };
@@ -1024,4 +1031,26 @@ fn a_fixed_burn_may_consume_its_propellant_to_within_1e_12_and_no_more() {
         assert_eq!(e.path, "staging.stages[0].burn.for_s", "{over}: {e}");
         assert!(e.reason.contains("consumes"), "{e}");
     }
+}
+
+/// The mass-property rows must reach the consumption to within 1e-12 of it: a stage burning
+/// its 1000 kg to depletion takes a last row at exactly 1000 (1 - 1e-12) kg, not one float
+/// below.
+#[test]
+fn the_mass_property_rows_must_reach_the_consumption_to_within_1e_12() {
+    let good: serde_json::Value = serde_json::from_str(&four_stage_json()).unwrap();
+    let bound = 1000.0 * (1.0 - 1e-12);
+    let with_last_row = |last: f64| {
+        let mut v = good.clone();
+        one_kg_per_s_booster(&mut v);
+        let s1 = &mut v["staging"]["stages"][0];
+        s1["mass_properties"][1]["propellant_consumed_kg"] = serde_json::json!(500.0);
+        s1["mass_properties"][2]["propellant_consumed_kg"] = serde_json::json!(last);
+        assert_eq!(v["staging"]["stages"][0]["mass_properties"][2]["propellant_consumed_kg"].as_f64(), Some(last));
+        VehicleParams::from_json_str(&v.to_string())
+    };
+    with_last_row(bound).expect("rows reaching the bound");
+    let e = with_last_row(bound.next_down()).expect_err("rows short of the consumption");
+    assert_eq!(e.path, "staging.stages[0].mass_properties");
+    assert!(e.reason.contains("the burn consumes 1000.0 kg"), "{e}");
 }
