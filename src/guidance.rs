@@ -1150,7 +1150,9 @@ mod tests {
 
     #[test]
     fn the_switch_of_angle_sets_is_bumpless() {
-        let p = GuidanceParams::default();
+        // A desired roll (guidance.roll) other than zero, so that the roll offset is the
+        // measured roll minus it.
+        let p = GuidanceParams { roll_rad: deg(3.0), ..GuidanceParams::default() };
         let mut g = Guidance::default();
         g.update(&p, &inputs(100.0, 5e4, 2));
         g.update(&p, &inputs(141.5, 0.0, 2));
@@ -1172,6 +1174,33 @@ mod tests {
         let out = g.update(&p, &m);
         let target = delta1_raise_semi_major_axis(0.6, deg(150.0));
         assert!((out.desired.pitch_rad - target).abs() < 1e-12);
+        assert!((out.desired.roll_rad - deg(3.0)).abs() < 1e-15);
+    }
+
+    /// The terminal hold while a bumpless-transfer offset still fades: the desired pitch is
+    /// the previous sample's (which already carries the offset), not the offset added again.
+    #[test]
+    fn the_terminal_hold_keeps_the_previous_desired_pitch_during_a_blend() {
+        let p = GuidanceParams::default();
+        assert!(p.blend_time_s > 1.0);
+        let mut g = Guidance {
+            phase: Phase::Circularisation,
+            stage2_burnout_s: Some(129.0),
+            injection_start_s: Some(233.2),
+            stage2_burning_seen: true,
+            min_eccentricity: 0.001,
+            blend_offset: DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.1 },
+            blend_start_s: 600.0,
+            last_law: Some(LawKind::Injection),
+            burn_start: None,
+        };
+        assert!(g.terminal(&p));
+        let mut m = inputs(601.0, 1500.0, 3);
+        m.eccentricity = 0.001;
+        m.previous_desired = DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.3 };
+        let out = g.update(&p, &m);
+        assert_eq!((out.phase, out.law), (Phase::Circularisation, LawKind::Injection));
+        assert!((out.desired.pitch_rad - 0.3).abs() < 1e-15, "{}", out.desired.pitch_rad);
     }
 
     /// The latitude from the two attitudes of one body, for sites and attitudes away from
