@@ -413,6 +413,19 @@ mod tests {
 
     const DEG: f64 = std::f64::consts::PI / 180.0;
 
+    /// The Fritsch-Butland slope (MATLAB's pchip interior slope) by hand on unequal
+    /// intervals: h0 = 1, h1 = 2, secants 2 and 0.5, weights 2 h1 + h0 = 5 (on the left
+    /// secant) and h1 + 2 h0 = 4: (5 + 4) / (5 / 2 + 4 / 0.5) = 6/7; zero at the ends and
+    /// at an extremum.
+    #[test]
+    fn hermite_slope_by_hand_on_unequal_intervals() {
+        let (m, v) = ([0.0, 1.0, 3.0], [0.0, 2.0, 3.0]);
+        assert!((hermite_slope(&m, &v, 1) - 6.0 / 7.0).abs() < 1e-15, "{}", hermite_slope(&m, &v, 1));
+        assert_eq!(hermite_slope(&m, &v, 0), 0.0);
+        assert_eq!(hermite_slope(&m, &v, 2), 0.0);
+        assert_eq!(hermite_slope(&m, &[0.0, 2.0, 1.0], 1), 0.0);
+    }
+
     #[test]
     fn fit_numbers() {
         let (k1, k3) = crossflow_cubic_fit(DEFAULT_FIT_RANGE_RAD);
