@@ -1169,12 +1169,37 @@ mod tests {
         assert!(wrap_pi(out.desired.pitch_rad - m.geographic.pitch_theta_g_rad).abs() < 1e-12);
         assert!(wrap_pi(out.desired.yaw_rad - m.geographic.yaw_psi_g_rad).abs() < 1e-12);
         assert!(wrap_pi(out.desired.roll_rad - m.geographic.roll_phi_g_rad).abs() < 1e-12);
-        // The offset fades out over the blend time.
-        m.time_s += p.blend_time_s;
-        let out = g.update(&p, &m);
+        // The offset fades out linearly over the blend time: half of it is left half-way.
         let target = delta1_raise_semi_major_axis(0.6, deg(150.0));
+        let switch_s = m.time_s;
+        m.time_s = switch_s + 0.5 * p.blend_time_s;
+        let out = g.update(&p, &m);
+        let half = target + 0.5 * wrap_pi(deg(12.0) - target);
+        assert!((out.desired.pitch_rad - half).abs() < 1e-12, "{} vs {half}", out.desired.pitch_rad);
+        m.time_s = switch_s + p.blend_time_s;
+        let out = g.update(&p, &m);
         assert!((out.desired.pitch_rad - target).abs() < 1e-12);
         assert!((out.desired.roll_rad - deg(3.0)).abs() < 1e-15);
+    }
+
+    /// Without a blend time (guidance.blend_time = 0) the switch carries no offset: the
+    /// desired angles at the switch are the new law's own.
+    #[test]
+    fn without_a_blend_time_the_switch_takes_the_new_laws_angles_at_once() {
+        let p = GuidanceParams { blend_time_s: 0.0, ..GuidanceParams::default() };
+        let mut g = Guidance::default();
+        g.update(&p, &inputs(100.0, 5e4, 2));
+        g.update(&p, &inputs(141.5, 0.0, 2));
+        let mut m = inputs(233.2, 1500.0, 3);
+        m.geographic =
+            GeographicAngles { roll_phi_g_rad: deg(2.0), yaw_psi_g_rad: deg(-9.0), pitch_theta_g_rad: deg(12.0) };
+        m.eccentricity = 0.6;
+        m.eccentric_anomaly_rad = deg(150.0);
+        let out = g.update(&p, &m);
+        assert_eq!(out.law, LawKind::Injection);
+        assert_eq!(g.blend_start_s, 233.2, "the switch is this sample");
+        assert_eq!(out.desired.pitch_rad, delta1_raise_semi_major_axis(0.6, deg(150.0)));
+        assert_eq!(out.desired.roll_rad, 0.0);
     }
 
     /// The terminal hold while a bumpless-transfer offset still fades: the desired pitch is
@@ -1410,6 +1435,10 @@ mod tests {
         assert_eq!(g.update(&p1, &m).phase, Phase::RaiseSemiMajorAxis);
         m.time_s = 233.2 + p1.delta3_s;
         assert_eq!(g.update(&p1, &m).phase, Phase::Circularisation);
+        // A negative t1 is refused by name, t1 = 0 (pitch-over from lift-off) taken.
+        let early = GuidanceParams { t1_s: -0.5, ..p };
+        assert_eq!(early.validate().unwrap_err().variable, "guidance.t1");
+        assert_eq!(GuidanceParams { t1_s: 0.0, ..p }.validate(), Ok(()));
         // The Integer parameter and the target altitude are checked by name.
         assert_eq!(InjectionLaw::from_index(2), Ok(InjectionLaw::ClosedLoop));
         assert_eq!(
