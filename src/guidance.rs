@@ -1202,6 +1202,100 @@ mod tests {
         assert_eq!(out.desired.roll_rad, 0.0);
     }
 
+    /// Every parameter check at its boundaries: the limit itself taken or refused as the
+    /// check says (closed or open interval), a value just outside refused naming the FMU
+    /// variable, and NaN refused for each.
+    #[test]
+    fn validate_checks_every_parameter_at_its_boundaries() {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        type Set = fn(&mut GuidanceParams, f64);
+        let eps = 1e-9;
+        let d = GuidanceParams::default();
+        let lat89 = 89f64.to_radians();
+        let cases: [(&str, Set, Vec<f64>, Vec<f64>); 22] = [
+            ("guidance.t1", |p, v| p.t1_s = v, vec![0.0], vec![-eps]),
+            ("guidance.t2", |p, v| p.t2_s = v, vec![d.t1_s + eps], vec![d.t1_s]),
+            ("guidance.theta0", |p, v| p.theta0_rad = v, vec![0.0, FRAC_PI_2], vec![-eps, FRAC_PI_2 + eps]),
+            ("guidance.theta1", |p, v| p.theta1_rad = v, vec![0.0, FRAC_PI_2], vec![-eps, FRAC_PI_2 + eps]),
+            ("guidance.delta1", |p, v| p.delta1_s = v, vec![0.0], vec![-eps]),
+            ("guidance.delta2", |p, v| p.delta2_s = v, vec![0.0], vec![-eps]),
+            ("guidance.delta3", |p, v| p.delta3_s = v, vec![0.0], vec![-eps]),
+            (
+                "guidance.target_altitude",
+                |p, v| p.target_altitude_m = v,
+                vec![MIN_TARGET_ALTITUDE_M, MAX_TARGET_ALTITUDE_M],
+                vec![MIN_TARGET_ALTITUDE_M - 1.0, MAX_TARGET_ALTITUDE_M + 1.0],
+            ),
+            ("guidance.terminal_time_to_go", |p, v| p.terminal_time_to_go_s = v, vec![eps], vec![0.0]),
+            ("guidance.yaw_ascent", |p, v| p.yaw_ascent_rad = v, vec![-1.0, 1.0], vec![]),
+            ("guidance.roll", |p, v| p.roll_rad = v, vec![-1.0, 1.0], vec![]),
+            ("guidance.k3", |p, v| p.k3 = v, vec![0.0], vec![-eps]),
+            ("guidance.target_inclination", |p, v| p.target_inclination_rad = v, vec![0.0, PI], vec![-eps, PI + eps]),
+            ("guidance.site_latitude", |p, v| p.site_latitude_rad = v, vec![lat89.next_down(), -lat89.next_down()], vec![lat89, -lat89]),
+            ("guidance.launch_azimuth", |p, v| p.launch_azimuth_rad = v, vec![PI, -PI], vec![PI + eps, -PI - eps]),
+            ("guidance.cutoff_eccentricity", |p, v| p.cutoff_eccentricity = v, vec![eps], vec![0.0, 1.0]),
+            (
+                "guidance.terminal_eccentricity",
+                |p, v| p.terminal_eccentricity = v,
+                vec![d.cutoff_eccentricity.next_up(), 1.0 - eps],
+                vec![d.cutoff_eccentricity, 1.0],
+            ),
+            ("guidance.coast_thrust_threshold", |p, v| p.coast_thrust_threshold_n = v, vec![0.0], vec![-eps]),
+            ("guidance.blend_time", |p, v| p.blend_time_s = v, vec![0.0], vec![-eps]),
+            ("guidance.max_injection_pitch", |p, v| p.max_injection_pitch_rad = v, vec![eps, FRAC_PI_2], vec![0.0, FRAC_PI_2 + eps]),
+            ("guidance.pitch_over_incidence_gain_scale", |p, v| p.pitch_over_incidence_gain_scale = v, vec![0.0], vec![-eps]),
+            ("guidance.injection_sideslip_gain_scale", |p, v| p.injection_sideslip_gain_scale = v, vec![0.0], vec![-eps]),
+        ];
+        assert_eq!(d.validate(), Ok(()));
+        for (name, set, taken, refused) in &cases {
+            let with = |v: f64| {
+                let mut p = d;
+                set(&mut p, v);
+                p.validate()
+            };
+            for &v in taken {
+                assert_eq!(with(v), Ok(()), "{name} = {v}");
+            }
+            for &v in refused.iter().chain(&[f64::NAN]) {
+                assert_eq!(with(v).map_err(|e| e.variable), Err(name.to_string()), "{name} = {v}");
+            }
+        }
+    }
+
+    /// Injection law 2 records the burn's start (for the exhaust velocity of (L4)) at the
+    /// first sample that is both powered (thrust above the coast threshold) and has a
+    /// positive thrust acceleration, not before.
+    #[test]
+    fn law_2_records_the_burn_start_at_the_first_powered_sample_with_acceleration() {
+        use closed_loop::{target_radius_m, Navigation};
+        let p = GuidanceParams { injection_law: InjectionLaw::ClosedLoop, blend_time_s: 0.0, ..GuidanceParams::default() };
+        let r = target_radius_m(p.target_altitude_m);
+        let mut g = Guidance {
+            phase: Phase::RaiseSemiMajorAxis,
+            stage2_burnout_s: Some(129.0),
+            injection_start_s: Some(233.0),
+            stage2_burning_seen: true,
+            last_law: Some(LawKind::Injection),
+            ..Guidance::default()
+        };
+        let sample = |g: &mut Guidance, t: f64, thrust: f64, accel: f64| {
+            let mut m = inputs(t, thrust, 3);
+            m.navigation = Some(Navigation {
+                position_eci_m: Vector3::new(r - 20e3, 0.0, 0.0),
+                velocity_eci_m_s: Vector3::new(30.0, 0.0, 7000.0),
+                axial_acceleration_m_s2: accel,
+            });
+            g.update(&p, &m);
+        };
+        sample(&mut g, 233.1, 0.0, 5.0);
+        assert_eq!(g.burn_start, None, "not powered");
+        sample(&mut g, 233.2, 1500.0, 0.0);
+        assert_eq!(g.burn_start, None, "no thrust acceleration");
+        sample(&mut g, 233.3, 1500.0, 4.0);
+        assert_eq!(g.burn_start, Some((233.3, 0.25)));
+        assert_eq!(g.phase, Phase::RaiseSemiMajorAxis);
+    }
+
     /// The terminal hold while a bumpless-transfer offset still fades: the desired pitch is
     /// the previous sample's (which already carries the offset), not the offset added again.
     #[test]
@@ -1220,6 +1314,8 @@ mod tests {
             burn_start: None,
         };
         assert!(g.terminal(&p));
+        // Terminal only once the eccentricity has been below terminal_eccentricity.
+        assert!(!Guidance { min_eccentricity: p.terminal_eccentricity, ..g }.terminal(&p));
         let mut m = inputs(601.0, 1500.0, 3);
         m.eccentricity = 0.001;
         m.previous_desired = DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.3 };
