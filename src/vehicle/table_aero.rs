@@ -620,6 +620,27 @@ mod tests {
         }
     }
 
+    /// A vehicle with a table model: its JSON keeps the model (the default relation (10)
+    /// is left out of the file, a table model not), and the vehicle's validation checks it.
+    #[test]
+    fn a_vehicle_keeps_and_validates_its_table_model() {
+        use crate::vehicle::VehicleParams;
+        let v = VehicleParams {
+            aero_model: AeroModelChoice::Tables(Box::new(sphere(0.1))),
+            ..VehicleParams::reference()
+        };
+        assert!(!v.aero_model.is_relation_10() && AeroModelChoice::Relation10.is_relation_10());
+        assert_eq!(v.validate(), Ok(()));
+        let text = v.to_json_pretty();
+        assert!(text.contains("\"aero_model\""), "{text}");
+        assert_eq!(VehicleParams::from_json_str(&text).unwrap(), v);
+        let mut broken = sphere(0.1);
+        broken.reference_area_m2 = -1.0;
+        let bad = VehicleParams { aero_model: AeroModelChoice::Tables(Box::new(broken)), ..v };
+        let e = bad.validate().unwrap_err();
+        assert!(e.path.starts_with("aero_model"), "{e}");
+    }
+
     #[test]
     fn the_force_on_a_sphere_is_its_drag_against_the_air_relative_velocity() {
         let m = sphere(0.1);
