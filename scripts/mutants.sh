@@ -2,7 +2,7 @@
 # Mutation testing of the physics, guidance and control code and the FMI layer (issue 23)
 # with cargo-mutants, and its report docs/verification/mutants.md.
 #
-# Usage: scripts/mutants.sh [--shard K/N] [--check] [--iterate | --recheck] [--no-report | --report-only] [FILES...]
+# Usage: scripts/mutants.sh [--shard K/N] [--check] [--iterate | --recheck | --only NAMES] [--no-report | --report-only] [FILES...]
 #   FILES      source files to mutate (default: every file issue 23 lists, the ones
 #              .cargo/mutants.toml does not exclude); each group of files is run with the
 #              test targets that exercise it (tests_for below)
@@ -13,6 +13,9 @@
 #   --report-only  only rewrite it from the results kept in target/mutants
 #   --iterate  test again only the mutants of the same files and shard that the previous
 #              run did not catch (cargo-mutants --iterate: after a test was added)
+#   --only NAMES  test only the mutants of FILES named in the file NAMES, one name per
+#              line as `cargo mutants --list` prints them (a run split by hand), in
+#              target/mutants/<group>--only-<files>-<UTC time>
 #   --recheck  test again only the mutants of FILES that the report lists as missed,
 #              whichever runs found them (after a test was added; an interrupted run, or
 #              one of other files, cannot be --iterate'd): one run per group, in
@@ -38,6 +41,7 @@ report=1
 report_only=0
 iterate=()
 recheck=0
+only=""
 files=()
 while [[ $# -gt 0 ]]; do
     case "$1" in
@@ -69,8 +73,12 @@ while [[ $# -gt 0 ]]; do
         recheck=1
         shift
         ;;
+    --only)
+        only="$2"
+        shift 2
+        ;;
     -h | --help)
-        sed -n '2,29p' "$0"
+        sed -n '2,32p' "$0"
         exit 0
         ;;
     -*)
@@ -83,8 +91,16 @@ while [[ $# -gt 0 ]]; do
         ;;
     esac
 done
-if [[ $recheck -eq 1 && ( -n $shard || ${#iterate[@]} -gt 0 || $report_only -eq 1 ) ]]; then
-    echo "mutants.sh: --recheck takes neither --shard, --iterate nor --report-only" >&2
+if [[ ( $recheck -eq 1 || -n $only ) && ( -n $shard || ${#iterate[@]} -gt 0 || $report_only -eq 1 ) ]]; then
+    echo "mutants.sh: --recheck and --only take neither --shard, --iterate nor --report-only" >&2
+    exit 2
+fi
+if [[ $recheck -eq 1 && -n $only ]]; then
+    echo "mutants.sh: --recheck or --only, not both" >&2
+    exit 2
+fi
+if [[ -n $only && ! -f $only ]]; then
+    echo "mutants.sh: --only: no file $only" >&2
     exit 2
 fi
 if [[ -n $shard && ! $shard =~ ^[0-9]+/[1-9][0-9]*$ ]]; then
@@ -195,11 +211,18 @@ for g in "${!group_files[@]}"; do
     [[ ${#names} -gt 60 ]] && names=$(echo "$names" | md5sum | cut -c1-10)
     out="target/mutants/$g--$names"
     recheck_args=()
-    if [[ $recheck -eq 1 ]]; then
-        # shellcheck disable=SC2086
-        mapfile -t pending < <(python3 scripts/mutants_report.py missed target/mutants ${group_files[$g]//--file /})
+    if [[ $recheck -eq 1 || -n $only ]]; then
+        if [[ $recheck -eq 1 ]]; then
+            # shellcheck disable=SC2086
+            mapfile -t pending < <(python3 scripts/mutants_report.py missed target/mutants ${group_files[$g]//--file /})
+            kind=recheck
+        else
+            # The named mutants of this group's files.
+            mapfile -t pending < <(grep -F -f <(printf '%s:\n' ${group_files[$g]//--file /}) "$only" || true)
+            kind=only
+        fi
         if [[ ${#pending[@]} -eq 0 ]]; then
-            echo "mutants.sh: group $g: no missed mutant to recheck" >&2
+            echo "mutants.sh: group $g: no mutant to $kind" >&2
             continue
         fi
         # Exactly these mutants: cargo-mutants' --re on their names, each escaped.
@@ -207,7 +230,7 @@ for g in "${!group_files[@]}"; do
         recheck_args=(--re "$re")
         # A folder of its own (a later recheck of the still-missed ones must not drop
         # what this one caught).
-        out="target/mutants/$g--recheck-$names-$(date -u +%Y%m%dT%H%M%S)"
+        out="target/mutants/$g--$kind-$names-$(date -u +%Y%m%dT%H%M%S)"
     fi
     shard_args=()
     if [[ -n $shard ]]; then
