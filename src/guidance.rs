@@ -1296,6 +1296,40 @@ mod tests {
         assert_eq!(g.phase, Phase::RaiseSemiMajorAxis);
     }
 
+    /// The circularisation's cut-off at its boundaries (law 1): e at the cut-off eccentricity
+    /// is not yet below it; the minimum has passed only once it was below the window and e
+    /// rose by more than the tolerance.
+    #[test]
+    fn the_circularisation_cut_off_at_its_boundaries() {
+        let p = GuidanceParams::default();
+        let phase_after = |min_e: f64, e: f64| {
+            let mut g = Guidance {
+                phase: Phase::Circularisation,
+                stage2_burnout_s: Some(129.0),
+                injection_start_s: Some(233.2),
+                stage2_burning_seen: true,
+                min_eccentricity: min_e,
+                last_law: Some(LawKind::Injection),
+                ..Guidance::default()
+            };
+            let mut m = inputs(600.0, 1500.0, 3);
+            m.eccentricity = e;
+            g.update(&p, &m).phase
+        };
+        let c = p.cutoff_eccentricity;
+        assert_eq!(phase_after(0.01, c), Phase::Circularisation);
+        assert_eq!(phase_after(0.01, c.next_down()), Phase::EndOfMission);
+        // The rise after the minimum: min below the window, e more than the tolerance above it.
+        let w = CUTOFF_WINDOW_ECCENTRICITY;
+        let below = w.next_down();
+        let at_tolerance = below + CUTOFF_RISE_ECCENTRICITY;
+        assert!(at_tolerance > c);
+        assert_eq!(phase_after(below, at_tolerance), Phase::Circularisation);
+        assert_eq!(phase_after(below, at_tolerance.next_up()), Phase::EndOfMission);
+        let at_window_rise = w + CUTOFF_RISE_ECCENTRICITY;
+        assert_eq!(phase_after(w, at_window_rise.next_up()), Phase::Circularisation, "the minimum not below the window");
+    }
+
     /// The terminal hold while a bumpless-transfer offset still fades: the desired pitch is
     /// the previous sample's (which already carries the offset), not the offset added again.
     #[test]
