@@ -2,7 +2,7 @@
 # Mutation testing of the physics, guidance and control code and the FMI layer (issue 23)
 # with cargo-mutants, and its report docs/verification/mutants.md.
 #
-# Usage: scripts/mutants.sh [--shard K/N] [--check] [--iterate | --recheck | --only NAMES] [--no-report | --report-only] [FILES...]
+# Usage: scripts/mutants.sh [--shard K/N] [--check] [--iterate | --recheck | --untested | --only NAMES] [--no-report | --report-only] [FILES...]
 #   FILES      source files to mutate (default: every file issue 23 lists, the ones
 #              .cargo/mutants.toml does not exclude); each group of files is run with the
 #              test targets that exercise it (tests_for below)
@@ -16,6 +16,9 @@
 #   --only NAMES  test only the mutants of FILES named in the file NAMES, one name per
 #              line as `cargo mutants --list` prints them (a run split by hand), in
 #              target/mutants/<group>--only-<files>-<UTC time>
+#   --untested  test only the mutants of FILES that no run has tested in the current code
+#              (an interrupted run's rest, or lines that moved), in
+#              target/mutants/<group>--untested-<files>-<UTC time>
 #   --recheck  test again only the mutants of FILES that the report lists as missed,
 #              whichever runs found them (after a test was added; an interrupted run, or
 #              one of other files, cannot be --iterate'd): one run per group, in
@@ -41,6 +44,7 @@ report=1
 report_only=0
 iterate=()
 recheck=0
+untested=0
 only=""
 files=()
 while [[ $# -gt 0 ]]; do
@@ -77,8 +81,12 @@ while [[ $# -gt 0 ]]; do
         only="$2"
         shift 2
         ;;
+    --untested)
+        untested=1
+        shift
+        ;;
     -h | --help)
-        sed -n '2,32p' "$0"
+        sed -n '2,35p' "$0"
         exit 0
         ;;
     -*)
@@ -91,12 +99,13 @@ while [[ $# -gt 0 ]]; do
         ;;
     esac
 done
-if [[ ( $recheck -eq 1 || -n $only ) && ( -n $shard || ${#iterate[@]} -gt 0 || $report_only -eq 1 ) ]]; then
-    echo "mutants.sh: --recheck and --only take neither --shard, --iterate nor --report-only" >&2
+selections=$((recheck + untested + (${#only} > 0 ? 1 : 0)))
+if [[ $selections -gt 0 && ( -n $shard || ${#iterate[@]} -gt 0 || $report_only -eq 1 ) ]]; then
+    echo "mutants.sh: --recheck, --untested and --only take neither --shard, --iterate nor --report-only" >&2
     exit 2
 fi
-if [[ $recheck -eq 1 && -n $only ]]; then
-    echo "mutants.sh: --recheck or --only, not both" >&2
+if [[ $selections -gt 1 ]]; then
+    echo "mutants.sh: one of --recheck, --untested and --only" >&2
     exit 2
 fi
 if [[ -n $only && ! -f $only ]]; then
@@ -189,8 +198,15 @@ fi
 # (3) The report: per file caught/missed/unviable/timeout and the score, each missed or
 # timed-out mutant with file:line and its change, from every target/mutants/*/mutants.out
 # (for each mutant the newest run's outcome), written between the markers of mutants.md.
+# The mutants the tree has now (`cargo mutants --list`, no build), against which the
+# results are read: a result of an older tree under a name the code no longer has is stale.
+current_list() {
+    { cargo mutants --list && cargo mutants --list --package fmi2-export; } >target/mutants/current.txt
+}
+
 write_report() {
-    python3 scripts/mutants_report.py report target/mutants docs/verification/mutants.md $(all_files)
+    current_list
+    python3 scripts/mutants_report.py report target/mutants target/mutants/current.txt docs/verification/mutants.md $(all_files)
 }
 
 if [[ $report_only -eq 1 ]]; then
@@ -211,11 +227,14 @@ for g in "${!group_files[@]}"; do
     [[ ${#names} -gt 60 ]] && names=$(echo "$names" | md5sum | cut -c1-10)
     out="target/mutants/$g--$names"
     recheck_args=()
-    if [[ $recheck -eq 1 || -n $only ]]; then
-        if [[ $recheck -eq 1 ]]; then
-            # shellcheck disable=SC2086
-            mapfile -t pending < <(python3 scripts/mutants_report.py missed target/mutants ${group_files[$g]//--file /})
+    if [[ $recheck -eq 1 || $untested -eq 1 || -n $only ]]; then
+        if [[ $recheck -eq 1 || $untested -eq 1 ]]; then
             kind=recheck
+            [[ $untested -eq 1 ]] && kind=untested
+            current_list
+            # shellcheck disable=SC2086
+            mapfile -t pending < <(python3 scripts/mutants_report.py "${kind/recheck/missed}" target/mutants \
+                target/mutants/current.txt ${group_files[$g]//--file /})
         else
             # The named mutants of this group's files.
             mapfile -t pending < <(grep -F -f <(printf '%s:\n' ${group_files[$g]//--file /}) "$only" || true)

@@ -6,11 +6,18 @@ unviable.txt, timeout.txt; an --iterate run also previously_caught.txt). A mutan
 is the newest run's that tested it (runs ordered by the time of their caught.txt), so shards,
 files run on different days and rechecks after a new test add up.
 
-  mutants_report.py report ROOT DOC FILES...  rewrite DOC's generated block (the per-file
-                                              table, the missed and timed-out mutants, the
-                                              FILES without results, the runs)
-  mutants_report.py missed ROOT FILES...      print the mutants of FILES whose outcome is
-                                              missed, one name per line (mutants.sh --recheck)
+  mutants_report.py report ROOT CURRENT DOC FILES...
+      rewrite DOC's generated block: per file of FILES the outcomes of the mutants the code
+      has now (CURRENT: `cargo mutants --list` of the tree, one name per line), those not
+      tested yet, the missed and timed-out mutants, the runs
+  mutants_report.py missed ROOT CURRENT FILES...
+      print the current mutants of FILES whose outcome is missed (mutants.sh --recheck)
+  mutants_report.py untested ROOT CURRENT FILES...
+      print the current mutants of FILES without an outcome (mutants.sh --only)
+
+A mutant's name holds its line and column, so a result of an older tree whose name the
+current code no longer has (its line moved, or the code changed) is stale: it counts for
+nothing, and the mutant with the new name is untested until a run tests it.
 """
 import os
 import re
@@ -61,27 +68,40 @@ def natural(name):
     return [int(x) if x.isdigit() else x for x in re.split(r"(\d+)", name)]
 
 
-def report(root, doc, examined):
+def current_names(path):
+    return [l.rstrip("\n") for l in open(path, encoding="utf-8") if l.strip()]
+
+
+def current_outcomes(root, current, files):
+    """(name, kind or None) of the current mutants of `files`, in the list's order."""
+    wanted = set(files)
+    seen = outcomes(root)
+    return [(n, seen.get(n, (None, None))[0]) for n in current_names(current) if file_of(n) in wanted]
+
+
+def report(root, current, doc, examined):
     per_file = defaultdict(lambda: defaultdict(list))
-    for name, (kind, _) in outcomes(root).items():
-        per_file[file_of(name)][kind].append(name)
+    for name, kind in current_outcomes(root, current, examined):
+        per_file[file_of(name)][kind or "untested"].append(name)
+    kinds = ("caught", "missed", "unviable", "timeout", "untested")
     lines = [
         BEGIN + ": do not edit by hand -->",
         "",
-        "| file | caught | missed | unviable | timeout | score caught/(caught+missed) |",
-        "| --- | ---: | ---: | ---: | ---: | ---: |",
+        "| file | caught | missed | unviable | timeout | not tested yet | score caught/(caught+missed) |",
+        "| --- | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     tot = defaultdict(int)
     for f in sorted(per_file):
         k = per_file[f]
-        c, m, u, t = (len(k[x]) for x in ("caught", "missed", "unviable", "timeout"))
-        for x, n in zip(("caught", "missed", "unviable", "timeout"), (c, m, u, t)):
-            tot[x] += n
+        n = {x: len(k[x]) for x in kinds}
+        for x in kinds:
+            tot[x] += n[x]
+        c, m = n["caught"], n["missed"]
         score = f"{100.0 * c / (c + m):.1f} %" if c + m else "-"
-        lines.append(f"| `{f}` | {c} | {m} | {u} | {t} | {score} |")
+        lines.append(f"| `{f}` | {c} | {m} | {n['unviable']} | {n['timeout']} | {n['untested']} | {score} |")
     c, m = tot["caught"], tot["missed"]
     score = f"{100.0 * c / (c + m):.1f} %" if c + m else "-"
-    lines.append(f"| all run | {c} | {m} | {tot['unviable']} | {tot['timeout']} | {score} |")
+    lines.append(f"| all | {c} | {m} | {tot['unviable']} | {tot['timeout']} | {tot['untested']} | {score} |")
     lines += ["", "Missed and timed-out mutants (file:line:column: the change):", ""]
     any_left = False
     for f in sorted(per_file):
@@ -91,9 +111,9 @@ def report(root, doc, examined):
                 any_left = True
     if not any_left:
         lines.append("- none")
-    not_run = [f for f in examined if f not in per_file]
-    lines += ["", "Examined files without results (not run yet, or no mutant in them): "
-              + (", ".join(f"`{f}`" for f in not_run) if not_run else "none") + "."]
+    no_mutants = [f for f in examined if f not in per_file]
+    lines += ["", "Examined files in which cargo-mutants makes no mutant: "
+              + (", ".join(f"`{f}`" for f in no_mutants) if no_mutants else "none") + "."]
     lines += ["", "Runs: " + ", ".join(f"`{d}` ({time.strftime('%Y-%m-%d %H:%M', time.gmtime(t))} UTC)"
                                        for t, d, _ in runs(root)), "", END]
     block = "\n".join(lines)
@@ -104,20 +124,19 @@ def report(root, doc, examined):
         sys.exit(f"mutants.sh: {doc} has no generated block (the BEGIN/END markers)")
     open(doc, "w", encoding="utf-8").write(new)
     print(f"mutants.sh: wrote {doc}: {c} caught, {m} missed, {tot['unviable']} unviable, "
-          f"{tot['timeout']} timeout", file=sys.stderr)
+          f"{tot['timeout']} timeout, {tot['untested']} not tested yet", file=sys.stderr)
 
 
-def missed(root, files):
-    wanted = set(files)
-    for name, (kind, _) in sorted(outcomes(root).items(), key=lambda x: natural(x[0])):
-        if kind == "missed" and file_of(name) in wanted:
+def listing(root, current, files, which):
+    for name, kind in current_outcomes(root, current, files):
+        if kind == which:
             print(name)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) >= 4 and sys.argv[1] == "report":
-        report(sys.argv[2], sys.argv[3], sys.argv[4:])
-    elif len(sys.argv) >= 3 and sys.argv[1] == "missed":
-        missed(sys.argv[2], sys.argv[3:])
+    if len(sys.argv) >= 5 and sys.argv[1] == "report":
+        report(sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5:])
+    elif len(sys.argv) >= 4 and sys.argv[1] in ("missed", "untested"):
+        listing(sys.argv[2], sys.argv[3], sys.argv[4:], "missed" if sys.argv[1] == "missed" else None)
     else:
         sys.exit(__doc__)
