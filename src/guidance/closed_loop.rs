@@ -198,6 +198,36 @@ mod tests {
         assert!((time_to_go_s(&s, r_t, a_t, None) - 100f64.hypot(0.5 * g_n * 10.0) / a_t).abs() < 0.01);
     }
 
+    /// (L3)-(L4) with a climb: the radial speed to cancel is -v_r plus the net weight's
+    /// 0.5 g_n t_go, and t_go is the fixed point of t = burn(hypot(dv_h, -v_r + 0.5 g_n t)),
+    /// here found by bisection (the fixed-point passes converge by a factor of about
+    /// 0.5 g_n / a_T per pass).
+    #[test]
+    fn the_time_to_go_cancels_the_climb_and_the_net_weight() {
+        let r_t = target_radius_m(500e3);
+        let v_t = (EARTH_GM_M3_S2 / r_t).sqrt();
+        let s = RadialState::of(&circular(r_t, 1.0 - 100.0 / v_t, 30.0));
+        assert!((s.radial_velocity_m_s - 30.0).abs() < 1e-9);
+        let g_n = (v_t * v_t - (v_t - 100.0).powi(2)) / r_t;
+        assert!((s.net_gravity_m_s2 - g_n).abs() < 1e-9);
+        let a_t = 10.0;
+        for c in [None, Some(3000.0)] {
+            let burn = |dv: f64| c.map_or(dv / a_t, |c| c / a_t * (1.0 - (-dv / c).exp()));
+            let f = |t: f64| t - burn(100f64.hypot(-30.0 + 0.5 * g_n * t));
+            let (mut lo, mut hi) = (0.0, 100.0);
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if f(mid) > 0.0 {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            let got = time_to_go_s(&s, r_t, a_t, c);
+            assert!((got - lo).abs() < 1e-6, "{c:?}: {got} vs {lo}");
+        }
+    }
+
     /// (L5)-(L6) against hand values: 1 km below the target, no radial speed, t_go 100 s:
     /// A = 6000 / 1e4 = 0.6 m/s^2; with the net weight sin(delta_1) = (0.6 + g_n) / a_T.
     /// A climb of 20 m/s instead: A = -0.8 m/s^2. The bound holds the elevation.
