@@ -1055,15 +1055,21 @@ fn the_mass_property_rows_must_reach_the_consumption_to_within_1e_12() {
     assert!(e.reason.contains("the burn consumes 1000.0 kg"), "{e}");
 }
 
-/// A row of a later stage's mass properties inside its second thrust step: the expansion
-/// puts a mass-table row where the consumption reaches it, t_ign + 5 s + (400 kg - 5 s x
-/// mdot_1) / mdot_2 with mdot = T / (Isp g0), at the stack's mass less 400 kg.
+/// A later stage of three thrust steps (5 s at 50 kN, 5 s at 40 kN, then 30 kN) with a
+/// mass-property row inside its third: the expansion puts mass-table rows at the step
+/// ends, at the stack's mass less 5 s x mdot_1 and less 5 s x (mdot_1 + mdot_2), and where
+/// the consumption reaches the row, t_ign + 10 s + (400 kg - 5 s x (mdot_1 + mdot_2)) /
+/// mdot_3, with mdot = T / (Isp g0), at the stack's mass less 400 kg.
 #[test]
-fn a_mass_property_row_in_a_later_stages_second_step_lands_at_its_consumption_time() {
+fn a_later_stages_steps_and_a_mass_property_row_land_at_their_consumption_times() {
     let mut v: serde_json::Value = serde_json::from_str(&four_stage_json()).unwrap();
     let s2 = &mut v["staging"]["stages"][1];
     s2["engine"].as_object_mut().unwrap().remove("thrust_vac_n");
-    s2["engine"]["thrust_steps"] = serde_json::json!([{"duration_s": 5.0, "thrust_vac_n": 50000.0}, {"thrust_vac_n": 30000.0}]);
+    s2["engine"]["thrust_steps"] = serde_json::json!([
+        {"duration_s": 5.0, "thrust_vac_n": 50000.0},
+        {"duration_s": 5.0, "thrust_vac_n": 40000.0},
+        {"thrust_vac_n": 30000.0}
+    ]);
     s2["mass_properties"] = serde_json::json!([
         {"propellant_consumed_kg": 0.0, "x_cg_from_nose_m": 5.0, "roll_inertia_kg_m2": 100.0, "transverse_inertia_kg_m2": 5000.0},
         {"propellant_consumed_kg": 400.0, "x_cg_from_nose_m": 4.6, "roll_inertia_kg_m2": 80.0, "transverse_inertia_kg_m2": 4000.0},
@@ -1073,10 +1079,15 @@ fn a_mass_property_row_in_a_later_stages_second_step_lands_at_its_consumption_ti
     let t_ign2 = v.events.iter().find(|e| e.kind == EventKind::Ignition { stage: 2 }).unwrap().t_s;
     assert!(t_ign2 > 10.0);
     let c = 290.0 * G0;
-    let t_row = t_ign2 + 5.0 + (400.0 - 5.0 * 50000.0 / c) / (30000.0 / c);
-    let row = v.mass_table.iter().find(|r| (r.t_s - t_row).abs() < 1e-9).expect("a row at the consumption of 400 kg");
+    let (m1, m2, m3) = (50000.0 / c, 40000.0 / c, 30000.0 / c);
     // The stack while stage 2 is the bottom one: stages 2-4 full and the payload.
     let full = 30.0 + (120.0 + 900.0) + (60.0 + 240.0) + (10.0 + 20.0);
+    let row_at = |t: f64| v.mass_table.iter().find(|r| (r.t_s - t).abs() < 1e-9);
+    for (t, consumed) in [(t_ign2 + 5.0, 5.0 * m1), (t_ign2 + 10.0, 5.0 * (m1 + m2))] {
+        let row = row_at(t).expect("a row at a step's end");
+        assert!(close(row.mass_kg, full - consumed, 1e-9), "{t}: {} vs {}", row.mass_kg, full - consumed);
+    }
+    let row = row_at(t_ign2 + 10.0 + (400.0 - 5.0 * (m1 + m2)) / m3).expect("a row at the consumption of 400 kg");
     assert!(close(row.mass_kg, full - 400.0, 1e-9), "{}", row.mass_kg);
     assert_eq!(row.x_cg_from_nose_m, 4.6);
 }
