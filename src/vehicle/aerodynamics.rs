@@ -278,16 +278,15 @@ impl AeroModel {
         let b1 = round_to(-f * (DEFAULT_CN_SLOPE + kc * k1), 6);
         let b2 = round_to(-f * kc * k3, 6);
         let l_ref = 0.8;
-        // Moments about the nose (moment_reference_from_nose_m = 0): the arm of the normal
-        // force is the centre of pressure's distance from the nose, in reference lengths.
-        let arm = DEFAULT_X_CP_FROM_NOSE_M / l_ref;
+        let x_ref = 0.0;
+        let arm = (DEFAULT_X_CP_FROM_NOSE_M - x_ref) / l_ref;
         let d1 = round_to(b1 * arm, 6);
         let d2 = round_to(b2 * arm, 6);
         let c = |v: f64| vec![v; n];
         Self {
             reference_area_m2: 0.5027,
             reference_length_m: l_ref,
-            moment_reference_from_nose_m: 0.0,
+            moment_reference_from_nose_m: x_ref,
             mach: DEFAULT_MACH.to_vec(),
             a1: DEFAULT_CA.iter().map(|&ca| -ca).collect(),
             a2: c(0.0),
