@@ -1140,6 +1140,10 @@ mod tests {
         }
         // At apogee the circularisation thrust is horizontal.
         assert!(delta1_decrease_eccentricity(0.2, std::f64::consts::PI).abs() < 1e-12);
+        // A zero denominator (e = 0: zeta = f = 1) gives atan's limit, +-90 deg with the sign
+        // of the numerator (a signed zero here).
+        assert_eq!(delta1_decrease_eccentricity(0.0, 1.0), std::f64::consts::FRAC_PI_2);
+        assert_eq!(delta1_decrease_eccentricity(0.0, -1.0), -std::f64::consts::FRAC_PI_2);
         // (35): k3 = 20, i = 81 deg, i_d = 80 deg: delta_2 = -20 deg.
         assert!((delta2_inclination(20.0, deg(81.0), deg(80.0)).to_degrees() + 20.0).abs() < 1e-12);
         // (34) as read here: psi_d = chi + delta_2 cos(chi).

@@ -1091,3 +1091,29 @@ fn a_later_stages_steps_and_a_mass_property_row_land_at_their_consumption_times(
     assert!(close(row.mass_kg, full - 400.0, 1e-9), "{}", row.mass_kg);
     assert_eq!(row.x_cg_from_nose_m, 4.6);
 }
+
+/// A later stage that runs dry inside a step with a duration: its burn to depletion ends at
+/// t_ign + m_p Isp g0 / T (100 kg at 50 kN and 290 s: 5.69 s, inside the 10 s step), not at
+/// the step's end; and only the last step may leave its duration out.
+#[test]
+fn a_stage_runs_dry_inside_a_timed_step_and_only_the_last_step_is_open() {
+    let good: serde_json::Value = serde_json::from_str(&four_stage_json()).unwrap();
+    let mut v = good.clone();
+    let s2 = &mut v["staging"]["stages"][1];
+    s2["propellant_kg"] = serde_json::json!(100.0);
+    s2["mass_properties"][1]["propellant_consumed_kg"] = serde_json::json!(100.0);
+    s2["engine"].as_object_mut().unwrap().remove("thrust_vac_n");
+    s2["engine"]["thrust_steps"] = serde_json::json!([{"duration_s": 10.0, "thrust_vac_n": 50000.0}, {"thrust_vac_n": 30000.0}]);
+    let v = VehicleParams::from_json_str(&v.to_string()).expect("a valid staged vehicle");
+    let at = |kind: EventKind| v.events.iter().find(|e| e.kind == kind).unwrap().t_s;
+    let burn = at(EventKind::Burnout { stage: 2 }) - at(EventKind::Ignition { stage: 2 });
+    let want = 100.0 * 290.0 * G0 / 50000.0;
+    assert!(close(burn, want, 1e-9), "{burn} vs {want}");
+    assert!(close(v.stages[1].burned_propellant_kg(), 100.0, 1e-9));
+    let mut open_first = good.clone();
+    open_first["staging"]["stages"][0]["engine"]["thrust_steps"] =
+        serde_json::json!([{"thrust_vac_n": 200000.0}, {"thrust_vac_n": 120000.0}]);
+    let e = VehicleParams::from_json_str(&open_first.to_string()).unwrap_err();
+    assert_eq!(e.path, "staging.stages[0].engine.thrust_steps[0].duration_s");
+    assert_eq!(e.reason, "only the last step may run until the burn ends");
+}
