@@ -195,7 +195,18 @@ mod tests {
     #[test]
     fn validate_refuses_a_negative_or_non_finite_gain_by_name_and_accepts_zero() {
         assert_eq!(gains().validate(), Ok(()));
-        let zero = Gains { k_roll: 0.0, k_pitch: 0.0, k_yaw: 0.0, k_p: 0.0, k_q: 0.0, k_r: 0.0, k_alpha: 0.0, k_beta: 0.0, k_delta_n: 0.0, k_delta_m: 0.0 };
+        let zero = Gains {
+            k_roll: 0.0,
+            k_pitch: 0.0,
+            k_yaw: 0.0,
+            k_p: 0.0,
+            k_q: 0.0,
+            k_r: 0.0,
+            k_alpha: 0.0,
+            k_beta: 0.0,
+            k_delta_n: 0.0,
+            k_delta_m: 0.0,
+        };
         assert_eq!(zero.validate(), Ok(()));
         let setters: [fn(&mut Gains, f64); 10] = [
             |g, v| g.k_roll = v,

@@ -442,11 +442,16 @@ mod tests {
         let a = Controller::new(scaled_params).sample(&m);
         let b = Controller::new(by_gains).sample(&m);
         assert_eq!(a.phase, Phase::PitchOver);
-        for (x, y) in [(a.commands.u_l, b.commands.u_l), (a.commands.u_m, b.commands.u_m), (a.commands.u_n, b.commands.u_n)] {
+        for (x, y) in
+            [(a.commands.u_l, b.commands.u_l), (a.commands.u_m, b.commands.u_m), (a.commands.u_n, b.commands.u_n)]
+        {
             assert!((x - y).abs() < 1e-15, "{x} vs {y}");
         }
         let unscaled = Controller::new(ControllerParams { stage_gain_scale: [1.0; 3], ..scaled_params }).sample(&m);
-        assert!((unscaled.commands.u_m - a.commands.u_m).abs() > 1e-3 && (unscaled.commands.u_n - a.commands.u_n).abs() > 1e-3);
+        assert!(
+            (unscaled.commands.u_m - a.commands.u_m).abs() > 1e-3
+                && (unscaled.commands.u_n - a.commands.u_n).abs() > 1e-3
+        );
     }
 
     /// Injection law 2 needs its inputs: an unconnected position (0) or a non-finite input
@@ -472,7 +477,8 @@ mod tests {
         // The smallest radius taken is MIN_NAVIGATION_RADIUS_M itself.
         let at_min = ControllerInputs { position_eci_m: Vector3::new(0.0, 0.0, -MIN_NAVIGATION_RADIUS_M), ..m };
         assert_eq!(c.try_sample(&at_min).unwrap().phase, Phase::PitchOver);
-        let below = ControllerInputs { position_eci_m: Vector3::new(0.0, 0.0, -MIN_NAVIGATION_RADIUS_M.next_down()), ..m };
+        let below =
+            ControllerInputs { position_eci_m: Vector3::new(0.0, 0.0, -MIN_NAVIGATION_RADIUS_M.next_down()), ..m };
         assert!(c.try_sample(&below).is_err());
         // Law 1: the same sample whatever the navigation inputs.
         let mut a = Controller::new(ControllerParams::default());

@@ -918,7 +918,8 @@ mod tests {
     #[test]
     fn phase_indices_round_trip_and_nothing_else_is_a_phase() {
         use Phase::*;
-        let all = [Vertical, PitchOver, ConstantPitch, GravityTurn, Coast, RaiseSemiMajorAxis, Circularisation, EndOfMission];
+        let all =
+            [Vertical, PitchOver, ConstantPitch, GravityTurn, Coast, RaiseSemiMajorAxis, Circularisation, EndOfMission];
         for (k, p) in all.into_iter().enumerate() {
             assert_eq!(p.index(), k as i32 + 1);
             assert_eq!(Phase::from_index(k as i32 + 1), Some(p));
@@ -1235,7 +1236,12 @@ mod tests {
             ("guidance.roll", |p, v| p.roll_rad = v, vec![-1.0, 1.0], vec![]),
             ("guidance.k3", |p, v| p.k3 = v, vec![0.0], vec![-eps]),
             ("guidance.target_inclination", |p, v| p.target_inclination_rad = v, vec![0.0, PI], vec![-eps, PI + eps]),
-            ("guidance.site_latitude", |p, v| p.site_latitude_rad = v, vec![lat89.next_down(), -lat89.next_down()], vec![lat89, -lat89]),
+            (
+                "guidance.site_latitude",
+                |p, v| p.site_latitude_rad = v,
+                vec![lat89.next_down(), -lat89.next_down()],
+                vec![lat89, -lat89],
+            ),
             ("guidance.launch_azimuth", |p, v| p.launch_azimuth_rad = v, vec![PI, -PI], vec![PI + eps, -PI - eps]),
             ("guidance.cutoff_eccentricity", |p, v| p.cutoff_eccentricity = v, vec![eps], vec![0.0, 1.0]),
             (
@@ -1246,9 +1252,24 @@ mod tests {
             ),
             ("guidance.coast_thrust_threshold", |p, v| p.coast_thrust_threshold_n = v, vec![0.0], vec![-eps]),
             ("guidance.blend_time", |p, v| p.blend_time_s = v, vec![0.0], vec![-eps]),
-            ("guidance.max_injection_pitch", |p, v| p.max_injection_pitch_rad = v, vec![eps, FRAC_PI_2], vec![0.0, FRAC_PI_2 + eps]),
-            ("guidance.pitch_over_incidence_gain_scale", |p, v| p.pitch_over_incidence_gain_scale = v, vec![0.0], vec![-eps]),
-            ("guidance.injection_sideslip_gain_scale", |p, v| p.injection_sideslip_gain_scale = v, vec![0.0], vec![-eps]),
+            (
+                "guidance.max_injection_pitch",
+                |p, v| p.max_injection_pitch_rad = v,
+                vec![eps, FRAC_PI_2],
+                vec![0.0, FRAC_PI_2 + eps],
+            ),
+            (
+                "guidance.pitch_over_incidence_gain_scale",
+                |p, v| p.pitch_over_incidence_gain_scale = v,
+                vec![0.0],
+                vec![-eps],
+            ),
+            (
+                "guidance.injection_sideslip_gain_scale",
+                |p, v| p.injection_sideslip_gain_scale = v,
+                vec![0.0],
+                vec![-eps],
+            ),
         ];
         assert_eq!(d.validate(), Ok(()));
         for (name, set, taken, refused) in &cases {
@@ -1272,7 +1293,8 @@ mod tests {
     #[test]
     fn law_2_records_the_burn_start_at_the_first_powered_sample_with_acceleration() {
         use closed_loop::{target_radius_m, Navigation};
-        let p = GuidanceParams { injection_law: InjectionLaw::ClosedLoop, blend_time_s: 0.0, ..GuidanceParams::default() };
+        let p =
+            GuidanceParams { injection_law: InjectionLaw::ClosedLoop, blend_time_s: 0.0, ..GuidanceParams::default() };
         let r = target_radius_m(p.target_altitude_m);
         let mut g = Guidance {
             phase: Phase::RaiseSemiMajorAxis,
@@ -1331,7 +1353,11 @@ mod tests {
         assert_eq!(phase_after(below, at_tolerance), Phase::Circularisation);
         assert_eq!(phase_after(below, at_tolerance.next_up()), Phase::EndOfMission);
         let at_window_rise = w + CUTOFF_RISE_ECCENTRICITY;
-        assert_eq!(phase_after(w, at_window_rise.next_up()), Phase::Circularisation, "the minimum not below the window");
+        assert_eq!(
+            phase_after(w, at_window_rise.next_up()),
+            Phase::Circularisation,
+            "the minimum not below the window"
+        );
     }
 
     /// The terminal hold while a bumpless-transfer offset still fades: the desired pitch is

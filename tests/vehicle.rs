@@ -889,8 +889,18 @@ fn hand_segment() -> VehicleSegment {
     VehicleSegment {
         t_start_s: 10.0,
         t_end_s: 20.0,
-        mass_start: MassProperties { mass_kg: 900.0, x_cg_from_nose_m: 4.0, roll_inertia_kg_m2: 50.0, transverse_inertia_kg_m2: 3000.0 },
-        mass_rate: MassProperties { mass_kg: -3.0, x_cg_from_nose_m: 0.01, roll_inertia_kg_m2: -0.2, transverse_inertia_kg_m2: -7.0 },
+        mass_start: MassProperties {
+            mass_kg: 900.0,
+            x_cg_from_nose_m: 4.0,
+            roll_inertia_kg_m2: 50.0,
+            transverse_inertia_kg_m2: 3000.0,
+        },
+        mass_rate: MassProperties {
+            mass_kg: -3.0,
+            x_cg_from_nose_m: 0.01,
+            roll_inertia_kg_m2: -0.2,
+            transverse_inertia_kg_m2: -7.0,
+        },
         thrust_vac_start_n: 20_000.0,
         thrust_vac_rate_n_per_s: -500.0,
         burning_stage: Some(1),
@@ -1103,7 +1113,8 @@ fn a_stage_runs_dry_inside_a_timed_step_and_only_the_last_step_is_open() {
     s2["propellant_kg"] = serde_json::json!(100.0);
     s2["mass_properties"][1]["propellant_consumed_kg"] = serde_json::json!(100.0);
     s2["engine"].as_object_mut().unwrap().remove("thrust_vac_n");
-    s2["engine"]["thrust_steps"] = serde_json::json!([{"duration_s": 10.0, "thrust_vac_n": 50000.0}, {"thrust_vac_n": 30000.0}]);
+    s2["engine"]["thrust_steps"] =
+        serde_json::json!([{"duration_s": 10.0, "thrust_vac_n": 50000.0}, {"thrust_vac_n": 30000.0}]);
     let v = VehicleParams::from_json_str(&v.to_string()).expect("a valid staged vehicle");
     let at = |kind: EventKind| v.events.iter().find(|e| e.kind == kind).unwrap().t_s;
     let burn = at(EventKind::Burnout { stage: 2 }) - at(EventKind::Ignition { stage: 2 });

@@ -625,10 +625,8 @@ mod tests {
     #[test]
     fn a_vehicle_keeps_and_validates_its_table_model() {
         use crate::vehicle::VehicleParams;
-        let v = VehicleParams {
-            aero_model: AeroModelChoice::Tables(Box::new(sphere(0.1))),
-            ..VehicleParams::reference()
-        };
+        let v =
+            VehicleParams { aero_model: AeroModelChoice::Tables(Box::new(sphere(0.1))), ..VehicleParams::reference() };
         assert!(!v.aero_model.is_relation_10() && AeroModelChoice::Relation10.is_relation_10());
         assert_eq!(v.validate(), Ok(()));
         let text = v.to_json_pretty();
