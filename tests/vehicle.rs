@@ -1128,3 +1128,21 @@ fn a_stage_runs_dry_inside_a_timed_step_and_only_the_last_step_is_open() {
     assert_eq!(e.path, "staging.stages[0].engine.thrust_steps[0].duration_s");
     assert_eq!(e.reason, "only the last step may run until the burn ends");
 }
+
+/// A thrust step of zero duration burns nothing: the staged vehicle expands to the same
+/// tables and events as without it.
+#[test]
+fn a_zero_duration_thrust_step_changes_nothing() {
+    let good: serde_json::Value = serde_json::from_str(&four_stage_json()).unwrap();
+    let mut with_empty = good.clone();
+    with_empty["staging"]["stages"][0]["engine"]["thrust_steps"] = serde_json::json!([
+        {"duration_s": 0.0, "thrust_vac_n": 99000.0},
+        {"duration_s": 10.0, "thrust_vac_n": 200000.0},
+        {"thrust_vac_n": 120000.0}
+    ]);
+    let plain = VehicleParams::from_json_str(&good.to_string()).unwrap();
+    let v = VehicleParams::from_json_str(&with_empty.to_string()).expect("a zero-duration step is valid");
+    assert_eq!(v.mass_table, plain.mass_table);
+    assert_eq!(v.stages[0].thrust_table, plain.stages[0].thrust_table);
+    assert_eq!(v.events, plain.events);
+}
