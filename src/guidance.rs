@@ -1360,6 +1360,18 @@ mod tests {
         );
     }
 
+    /// Powered means a thrust above guidance.coast_thrust_threshold: at exactly the
+    /// threshold the stage-2 burn is not yet seen, one newton more it is.
+    #[test]
+    fn powered_is_a_thrust_above_the_coast_threshold() {
+        let p = GuidanceParams::default();
+        let mut g = Guidance::default();
+        g.update(&p, &inputs(80.0, p.coast_thrust_threshold_n, 2));
+        assert!(!g.stage2_burning_seen);
+        g.update(&p, &inputs(80.1, p.coast_thrust_threshold_n + 1.0, 2));
+        assert!(g.stage2_burning_seen);
+    }
+
     /// The terminal hold while a bumpless-transfer offset still fades: the desired pitch is
     /// the previous sample's (which already carries the offset), not the offset added again.
     #[test]
