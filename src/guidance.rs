@@ -1360,6 +1360,37 @@ mod tests {
         );
     }
 
+    /// Law 2's hold of (L7) while a bumpless-transfer offset still fades: the desired pitch
+    /// is the previous sample's, as in law 1's terminal hold.
+    #[test]
+    fn law_2_holds_the_previous_desired_pitch_during_a_blend() {
+        use closed_loop::{target_radius_m, Navigation};
+        let p = GuidanceParams { injection_law: InjectionLaw::ClosedLoop, ..GuidanceParams::default() };
+        assert!(p.blend_time_s > 1.0);
+        let r = target_radius_m(p.target_altitude_m);
+        let mut g = Guidance {
+            phase: Phase::Circularisation,
+            stage2_burnout_s: Some(129.0),
+            injection_start_s: Some(233.0),
+            stage2_burning_seen: true,
+            blend_offset: DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.1 },
+            blend_start_s: 600.0,
+            last_law: Some(LawKind::Injection),
+            burn_start: Some((300.0, 0.2)),
+            ..Guidance::default()
+        };
+        let mut m = inputs(601.0, 1500.0, 3);
+        m.navigation = Some(Navigation {
+            position_eci_m: Vector3::new(r - 2e3, 0.0, 0.0),
+            velocity_eci_m_s: Vector3::new(5.0, 0.0, 7500.0),
+            axial_acceleration_m_s2: 5.0,
+        });
+        m.previous_desired = DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.3 };
+        let out = g.update(&p, &m);
+        assert_eq!((out.phase, out.law), (Phase::Circularisation, LawKind::Injection));
+        assert!((out.desired.pitch_rad - 0.3).abs() < 1e-15, "{}", out.desired.pitch_rad);
+    }
+
     /// Powered means a thrust above guidance.coast_thrust_threshold: at exactly the
     /// threshold the stage-2 burn is not yet seen, one newton more it is.
     #[test]
