@@ -639,6 +639,23 @@ mod tests {
         assert!(e.path.starts_with("aero_model"), "{e}");
     }
 
+    /// The moment reference centres' stages must increase strictly, entry by entry.
+    #[test]
+    fn the_moment_reference_stages_must_increase_strictly() {
+        let with_stages = |stages: &[u32]| {
+            let mut m = sphere(0.1);
+            m.moment_reference =
+                stages.iter().map(|&from_stage| MomentReference { from_stage, x_from_nose_m: 1.0 }).collect();
+            m.validate(3)
+        };
+        assert_eq!(with_stages(&[1, 2, 3]), Ok(()));
+        for (stages, bad) in [(&[1, 1][..], 1), (&[1, 3, 2][..], 2)] {
+            let e = with_stages(stages).unwrap_err();
+            assert!(e.path.ends_with(&format!("moment_reference[{bad}].from_stage")), "{e}");
+            assert_eq!(e.reason, "must increase strictly");
+        }
+    }
+
     #[test]
     fn the_force_on_a_sphere_is_its_drag_against_the_air_relative_velocity() {
         let m = sphere(0.1);
