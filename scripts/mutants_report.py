@@ -19,6 +19,7 @@ A mutant's name holds its line and column, so a result of an older tree whose na
 current code no longer has (its line moved, or the code changed) is stale: it counts for
 nothing, and the mutant with the new name is untested until a run tests it.
 """
+
 import os
 import re
 import sys
@@ -47,9 +48,14 @@ def outcomes(root):
         # previously_caught.txt: the mutants an --iterate run skipped (caught or unviable
         # before; unviable-before-iterate.txt, kept by mutants.sh, tells which).
         before = os.path.join(root, d, "unviable-before-iterate.txt")
-        was_unviable = set(l.strip() for l in open(before, encoding="utf-8")) if os.path.isfile(before) else set()
-        for kind, txt in (("caught", "previously_caught"), ("caught", "caught"), ("missed", "missed"),
-                          ("unviable", "unviable"), ("timeout", "timeout")):
+        was_unviable = set(line.strip() for line in open(before, encoding="utf-8")) if os.path.isfile(before) else set()
+        for kind, txt in (
+            ("caught", "previously_caught"),
+            ("caught", "caught"),
+            ("missed", "missed"),
+            ("unviable", "unviable"),
+            ("timeout", "timeout"),
+        ):
             path = os.path.join(out, txt + ".txt")
             if os.path.isfile(path):
                 for line in open(path, encoding="utf-8"):
@@ -69,7 +75,7 @@ def natural(name):
 
 
 def current_names(path):
-    return [l.rstrip("\n") for l in open(path, encoding="utf-8") if l.strip()]
+    return [line.rstrip("\n") for line in open(path, encoding="utf-8") if line.strip()]
 
 
 def current_outcomes(root, current, files):
@@ -112,19 +118,30 @@ def report(root, current, doc, examined):
     if not any_left:
         lines.append("- none")
     no_mutants = [f for f in examined if f not in per_file]
-    lines += ["", "Examined files in which cargo-mutants makes no mutant: "
-              + (", ".join(f"`{f}`" for f in no_mutants) if no_mutants else "none") + "."]
-    lines += ["", "Runs: " + ", ".join(f"`{d}` ({time.strftime('%Y-%m-%d %H:%M', time.gmtime(t))} UTC)"
-                                       for t, d, _ in runs(root)), "", END]
+    lines += [
+        "",
+        "Examined files in which cargo-mutants makes no mutant: "
+        + (", ".join(f"`{f}`" for f in no_mutants) if no_mutants else "none")
+        + ".",
+    ]
+    lines += [
+        "",
+        "Runs: "
+        + ", ".join(f"`{d}` ({time.strftime('%Y-%m-%d %H:%M', time.gmtime(t))} UTC)" for t, d, _ in runs(root)),
+        "",
+        END,
+    ]
     block = "\n".join(lines)
-    text = (open(doc, encoding="utf-8").read() if os.path.isfile(doc)
-            else f"# Mutation testing\n\n{BEGIN} -->\n{END}\n")
+    text = open(doc, encoding="utf-8").read() if os.path.isfile(doc) else f"# Mutation testing\n\n{BEGIN} -->\n{END}\n"
     new, n = re.subn(re.escape(BEGIN) + r".*?" + re.escape(END), lambda _: block, text, flags=re.S)
     if n != 1:
         sys.exit(f"mutants.sh: {doc} has no generated block (the BEGIN/END markers)")
     open(doc, "w", encoding="utf-8").write(new)
-    print(f"mutants.sh: wrote {doc}: {c} caught, {m} missed, {tot['unviable']} unviable, "
-          f"{tot['timeout']} timeout, {tot['untested']} not tested yet", file=sys.stderr)
+    print(
+        f"mutants.sh: wrote {doc}: {c} caught, {m} missed, {tot['unviable']} unviable, "
+        f"{tot['timeout']} timeout, {tot['untested']} not tested yet",
+        file=sys.stderr,
+    )
 
 
 def listing(root, current, files, which):
