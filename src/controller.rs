@@ -429,8 +429,7 @@ mod tests {
             stage: 2,
             ..pitch_over_inputs()
         };
-        let mut scaled_params = ControllerParams::default();
-        scaled_params.stage_gain_scale = [1.0, 0.3, 1.0];
+        let mut scaled_params = ControllerParams { stage_gain_scale: [1.0, 0.3, 1.0], ..Default::default() };
         scaled_params.ascent_gains.k_delta_n = 0.2;
         scaled_params.ascent_gains.k_delta_m = 0.25;
         let mut by_gains = scaled_params;
