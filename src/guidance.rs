@@ -914,6 +914,34 @@ mod tests {
         }
     }
 
+    /// The guidance in `phase` of the injection: stage 2 burnt out at 129 s, the injection
+    /// begun at 233.2 s under the injection law (no law switch at the next sample).
+    fn injecting(phase: Phase) -> Guidance {
+        Guidance {
+            phase,
+            stage2_burnout_s: Some(129.0),
+            injection_start_s: Some(233.2),
+            stage2_burning_seen: true,
+            last_law: Some(LawKind::Injection),
+            ..Guidance::default()
+        }
+    }
+
+    /// The desired pitch of a circularisation sample at 601 s while a blend offset of
+    /// 0.1 rad set at 600 s fades, the previous sample's desired pitch 0.3 rad.
+    fn pitch_held_during_a_blend(p: &GuidanceParams, g: Guidance, mut m: GuidanceInputs) -> f64 {
+        let mut g = Guidance {
+            blend_offset: DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.1 },
+            blend_start_s: 600.0,
+            ..g
+        };
+        m.time_s = 601.0;
+        m.previous_desired = DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.3 };
+        let out = g.update(p, &m);
+        assert_eq!((out.phase, out.law), (Phase::Circularisation, LawKind::Injection));
+        out.desired.pitch_rad
+    }
+
     /// The `guidance.phase` output's indices 1-8 (paper order) and back; no phase outside.
     #[test]
     fn phase_indices_round_trip_and_nothing_else_is_a_phase() {
@@ -1296,14 +1324,7 @@ mod tests {
         let p =
             GuidanceParams { injection_law: InjectionLaw::ClosedLoop, blend_time_s: 0.0, ..GuidanceParams::default() };
         let r = target_radius_m(p.target_altitude_m);
-        let mut g = Guidance {
-            phase: Phase::RaiseSemiMajorAxis,
-            stage2_burnout_s: Some(129.0),
-            injection_start_s: Some(233.0),
-            stage2_burning_seen: true,
-            last_law: Some(LawKind::Injection),
-            ..Guidance::default()
-        };
+        let mut g = injecting(Phase::RaiseSemiMajorAxis);
         let sample = |g: &mut Guidance, t: f64, thrust: f64, accel: f64| {
             let mut m = inputs(t, thrust, 3);
             m.navigation = Some(Navigation {
@@ -1329,15 +1350,7 @@ mod tests {
     fn the_circularisation_cut_off_at_its_boundaries() {
         let p = GuidanceParams::default();
         let phase_after = |min_e: f64, e: f64| {
-            let mut g = Guidance {
-                phase: Phase::Circularisation,
-                stage2_burnout_s: Some(129.0),
-                injection_start_s: Some(233.2),
-                stage2_burning_seen: true,
-                min_eccentricity: min_e,
-                last_law: Some(LawKind::Injection),
-                ..Guidance::default()
-            };
+            let mut g = Guidance { min_eccentricity: min_e, ..injecting(Phase::Circularisation) };
             let mut m = inputs(600.0, 1500.0, 3);
             m.eccentricity = e;
             g.update(&p, &m).phase
@@ -1368,27 +1381,15 @@ mod tests {
         let p = GuidanceParams { injection_law: InjectionLaw::ClosedLoop, ..GuidanceParams::default() };
         assert!(p.blend_time_s > 1.0);
         let r = target_radius_m(p.target_altitude_m);
-        let mut g = Guidance {
-            phase: Phase::Circularisation,
-            stage2_burnout_s: Some(129.0),
-            injection_start_s: Some(233.0),
-            stage2_burning_seen: true,
-            blend_offset: DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.1 },
-            blend_start_s: 600.0,
-            last_law: Some(LawKind::Injection),
-            burn_start: Some((300.0, 0.2)),
-            ..Guidance::default()
-        };
+        let g = Guidance { burn_start: Some((300.0, 0.2)), ..injecting(Phase::Circularisation) };
         let mut m = inputs(601.0, 1500.0, 3);
         m.navigation = Some(Navigation {
             position_eci_m: Vector3::new(r - 2e3, 0.0, 0.0),
             velocity_eci_m_s: Vector3::new(5.0, 0.0, 7500.0),
             axial_acceleration_m_s2: 5.0,
         });
-        m.previous_desired = DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.3 };
-        let out = g.update(&p, &m);
-        assert_eq!((out.phase, out.law), (Phase::Circularisation, LawKind::Injection));
-        assert!((out.desired.pitch_rad - 0.3).abs() < 1e-15, "{}", out.desired.pitch_rad);
+        let pitch = pitch_held_during_a_blend(&p, g, m);
+        assert!((pitch - 0.3).abs() < 1e-15, "{pitch}");
     }
 
     /// Powered means a thrust above guidance.coast_thrust_threshold: at exactly the
@@ -1409,26 +1410,14 @@ mod tests {
     fn the_terminal_hold_keeps_the_previous_desired_pitch_during_a_blend() {
         let p = GuidanceParams::default();
         assert!(p.blend_time_s > 1.0);
-        let mut g = Guidance {
-            phase: Phase::Circularisation,
-            stage2_burnout_s: Some(129.0),
-            injection_start_s: Some(233.2),
-            stage2_burning_seen: true,
-            min_eccentricity: 0.001,
-            blend_offset: DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.1 },
-            blend_start_s: 600.0,
-            last_law: Some(LawKind::Injection),
-            burn_start: None,
-        };
+        let g = Guidance { min_eccentricity: 0.001, ..injecting(Phase::Circularisation) };
         assert!(g.terminal(&p));
         // Terminal only once the eccentricity has been below terminal_eccentricity.
         assert!(!Guidance { min_eccentricity: p.terminal_eccentricity, ..g }.terminal(&p));
         let mut m = inputs(601.0, 1500.0, 3);
         m.eccentricity = 0.001;
-        m.previous_desired = DesiredAngles { roll_rad: 0.0, yaw_rad: 0.0, pitch_rad: 0.3 };
-        let out = g.update(&p, &m);
-        assert_eq!((out.phase, out.law), (Phase::Circularisation, LawKind::Injection));
-        assert!((out.desired.pitch_rad - 0.3).abs() < 1e-15, "{}", out.desired.pitch_rad);
+        let pitch = pitch_held_during_a_blend(&p, g, m);
+        assert!((pitch - 0.3).abs() < 1e-15, "{pitch}");
     }
 
     /// The latitude from the two attitudes of one body, for sites and attitudes away from
