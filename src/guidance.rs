@@ -1181,19 +1181,27 @@ mod tests {
         assert!((d.yaw_rad - (deg(-7.0) + deg(-2.0) * deg(-7.0).cos())).abs() < 1e-15);
     }
 
-    #[test]
-    fn the_switch_of_angle_sets_is_bumpless() {
-        // A desired roll (guidance.roll) other than zero, so that the roll offset is the
-        // measured roll minus it.
-        let p = GuidanceParams { roll_rad: deg(3.0), ..GuidanceParams::default() };
+    /// Guidance that saw the stage-2 burn (to 141.5 s) and the inputs of its first
+    /// injection sample at 233.2 s: the switch to relation (29)'s angles, the vehicle at
+    /// geographic roll 2, yaw -9, pitch 12 deg, e = 0.6 at E = 150 deg.
+    fn before_the_switch_to_injection(p: &GuidanceParams) -> (Guidance, GuidanceInputs) {
         let mut g = Guidance::default();
-        g.update(&p, &inputs(100.0, 5e4, 2));
-        g.update(&p, &inputs(141.5, 0.0, 2));
+        g.update(p, &inputs(100.0, 5e4, 2));
+        g.update(p, &inputs(141.5, 0.0, 2));
         let mut m = inputs(233.2, 1500.0, 3);
         m.geographic =
             GeographicAngles { roll_phi_g_rad: deg(2.0), yaw_psi_g_rad: deg(-9.0), pitch_theta_g_rad: deg(12.0) };
         m.eccentricity = 0.6;
         m.eccentric_anomaly_rad = deg(150.0);
+        (g, m)
+    }
+
+    #[test]
+    fn the_switch_of_angle_sets_is_bumpless() {
+        // A desired roll (guidance.roll) other than zero, so that the roll offset is the
+        // measured roll minus it.
+        let p = GuidanceParams { roll_rad: deg(3.0), ..GuidanceParams::default() };
+        let (mut g, mut m) = before_the_switch_to_injection(&p);
         m.track_chi_rad = deg(-6.0);
         m.inclination_rad = deg(80.4);
         let out = g.update(&p, &m);
@@ -1220,14 +1228,7 @@ mod tests {
     #[test]
     fn without_a_blend_time_the_switch_takes_the_new_laws_angles_at_once() {
         let p = GuidanceParams { blend_time_s: 0.0, ..GuidanceParams::default() };
-        let mut g = Guidance::default();
-        g.update(&p, &inputs(100.0, 5e4, 2));
-        g.update(&p, &inputs(141.5, 0.0, 2));
-        let mut m = inputs(233.2, 1500.0, 3);
-        m.geographic =
-            GeographicAngles { roll_phi_g_rad: deg(2.0), yaw_psi_g_rad: deg(-9.0), pitch_theta_g_rad: deg(12.0) };
-        m.eccentricity = 0.6;
-        m.eccentric_anomaly_rad = deg(150.0);
+        let (mut g, m) = before_the_switch_to_injection(&p);
         let out = g.update(&p, &m);
         assert_eq!(out.law, LawKind::Injection);
         assert_eq!(g.blend_start_s, 233.2, "the switch is this sample");
