@@ -146,6 +146,9 @@ tests_for() {
         echo "--lib --test=injection_law --test=terminal_guidance --test=general_start"
         ;;
     crates/fmi2/*)
+        # fmi2-export's unit tests and the tests of the layer through its test model
+        # (crates/fmi-testmodel/tests: the exported C functions in every state, Model
+        # Exchange, dlopen), both packages' (--test-package below).
         echo "--lib --tests"
         ;;
     *)
@@ -264,7 +267,10 @@ for g in "${!group_files[@]}"; do
     echo "mutants.sh: group $g:${group_files[$g]//--file /} ${shard:+(shard $shard)}" >&2
     # cargo-mutants examines the root package only unless told another one.
     package_args=()
-    [[ $g == fmi2 ]] && package_args=(--package fmi2-export)
+    # fmi2-export is exercised by its test model's tests (crates/fmi-testmodel), which
+    # cargo-mutants runs only when told (--test-package): the layer's own unit tests
+    # alone would leave its C entry points untested.
+    [[ $g == fmi2 ]] && package_args=(--package fmi2-export --test-package fmi2-export --test-package fmi-testmodel)
     # The test targets go in as cargo arguments (--cargo-arg), not after `--`: those would
     # reach only `cargo test`, and the build phase (`cargo test --no-run`) would build
     # every test target and example of the package for each mutant.
@@ -279,8 +285,9 @@ for g in "${!group_files[@]}"; do
     # numbers; they run slower, but the build dominates.
     pkg=microlauncher
     [[ $g == fmi2 ]] && pkg=fmi2-export
-    profile_args=("--cargo-arg=--config=profile.release.package.$pkg.opt-level=1"
-        "--cargo-arg=--config=profile.release.incremental=true")
+    profile_args=("--cargo-arg=--config=profile.release.package.$pkg.opt-level=1")
+    [[ $g == fmi2 ]] && profile_args+=("--cargo-arg=--config=profile.release.package.fmi-testmodel.opt-level=1")
+    profile_args+=("--cargo-arg=--config=profile.release.incremental=true")
     # After `--`, for the test binaries: the library's decimal tests (34 of its 38 s, the
     # CSV text formatting, none of the examined files) are skipped.
     # CARGO_TARGET_DIR: one build directory for every run (the dependencies are built once
