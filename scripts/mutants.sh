@@ -269,7 +269,9 @@ for g in "${!group_files[@]}"; do
     package_args=()
     # fmi2-export is exercised by its test model's tests (crates/fmi-testmodel), which
     # cargo-mutants runs only when told (--test-package): the layer's own unit tests
-    # alone would leave its C entry points untested.
+    # alone would leave its C entry points untested. (cargo-mutants 27.1 runs the
+    # unmutated baseline with the mutated package's tests only, lab.rs run_baseline; each
+    # mutant with both packages'.)
     [[ $g == fmi2 ]] && package_args=(--package fmi2-export --test-package fmi2-export --test-package fmi-testmodel)
     # The test targets go in as cargo arguments (--cargo-arg), not after `--`: those would
     # reach only `cargo test`, and the build phase (`cargo test --no-run`) would build
